@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.22)
+project(lithe VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Language-Informed Transfer for Household Embodied activities")
+
+# C++20 everywhere except targets that include Simbody headers (C++17, see plugins/simulator/simbody).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# Plugins export exactly one symbol; everything else stays hidden.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(LITHE_BUILD_TESTS "Build the test suite" ON)
+option(LITHE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(LITHE_BUILD_SIMBODY "Build the Simbody simulator plugin" ON)
+
+include(GNUInstallDirs)
+# One layout for the build tree and the install tree: bin/lithe finds its plugins in
+# ../lib/lithe/plugins with no configuration.
+set(LITHE_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/lithe/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(LITHE_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${LITHE_PLUGIN_SUBDIR}")
+
+# Shared data the tests and defaults read (BEHAVIOR-100 definitions, taxonomy).
+set(LITHE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The read-only shared/ folder")
+get_filename_component(LITHE_SHARED_DIR "${LITHE_SHARED_DIR}" ABSOLUTE)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+if(LITHE_BUILD_SIMBODY)
+  find_package(Simbody REQUIRED)
+endif()
+
+# Warnings are errors in lithe's own code.
+# -Wno-restrict: GCC 12 reports false positives inside std::string at -O3 (GCC bug 105329).
+set(LITHE_WARNINGS -Wall -Wextra -Werror -Wno-missing-field-initializers)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND LITHE_WARNINGS -Wno-restrict)
+endif()
+# Boost.DLL on std::filesystem: no Boost library is linked anywhere.
+add_compile_definitions(BOOST_DLL_USE_STD_FS)
+
+find_package(nlohmann_json 3 REQUIRED)
+if(LITHE_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  include(Catch)
+endif()
+
+include(cmake/lithe.cmake)
+
+add_subdirectory(sdk)
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(runner)
+add_subdirectory(bench)
+if(LITHE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+include(cmake/install.cmake)

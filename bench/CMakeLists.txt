@@ -1,0 +1,1 @@
+# On-demand benchmark programs (not tests); see docs/benchmarks.md.

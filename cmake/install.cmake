@@ -1,0 +1,16 @@
+# cmake --install: the runner, the in-tree plugins, and the SDK for third-party plugins
+# (find_package(lithe) -> lithe::sdk, lithe::sdk_testing).
+include(CMakePackageConfigHelpers)
+install(DIRECTORY sdk/include/ sdk/testing/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        COMPONENT sdk)
+install(TARGETS lithe_sdk lithe_sdk_testing EXPORT litheTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk)
+install(EXPORT litheTargets NAMESPACE lithe:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe
+        COMPONENT sdk)
+configure_package_config_file(cmake/litheConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/litheConfig.cmake" INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/litheConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/litheConfig.cmake" "${CMAKE_BINARY_DIR}/litheConfigVersion.cmake"
+        cmake/litheAddPlugin.cmake cmake/plugin.map
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe COMPONENT sdk)

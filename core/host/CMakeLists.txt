@@ -1,0 +1,11 @@
+# The plugin host: load and check plugin libraries, keep the registries, validate parameters.
+add_library(lithe_host STATIC
+  src/library.cpp
+  src/registry.cpp
+  src/spec_error.cpp
+  src/yaml_params.cpp)
+add_library(lithe::host ALIAS lithe_host)
+target_include_directories(lithe_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lithe_host PUBLIC lithe_sdk yaml-cpp PRIVATE Boost::headers ${CMAKE_DL_LIBS})
+target_compile_definitions(lithe_host PRIVATE LITHE_PLUGIN_RELDIR="../${LITHE_PLUGIN_SUBDIR}")
+lithe_target_defaults(lithe_host)

@@ -1,0 +1,57 @@
+// One loaded plugin library, checked before any of its code beyond the entry function runs.
+#ifndef LITHE_HOST_LIBRARY_H_
+#define LITHE_HOST_LIBRARY_H_
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lithe/sdk/abi.h"
+#include "lithe/sdk/params.h"
+#include "lithe/sdk/types.h"
+
+namespace lithe::host {
+
+class PluginLibrary {
+ public:
+  // Opens `path` and checks, in order: it is a shared library, it exports lithe_plugin_entry
+  // (read from the ELF without loading it), it loads, the entry returns a descriptor, and the
+  // descriptor's ABI version, size, alignment, kind, names, parameter specification and api
+  // table are what this lithe expects. Throws LoadError naming the file and the first check
+  // that failed.
+  static std::shared_ptr<PluginLibrary> open(const std::filesystem::path& path);
+  ~PluginLibrary();
+  PluginLibrary(const PluginLibrary&) = delete;
+  PluginLibrary& operator=(const PluginLibrary&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  Kind kind() const { return kind_; }
+  const std::string& short_name() const { return short_name_; }
+  const std::string& long_name() const { return long_name_; }
+  const std::string& version() const { return version_; }
+  const std::string& description() const { return description_; }
+  const std::vector<ParamSpec>& params() const { return params_; }
+  // "simulator 'symbolic'"
+  std::string label() const;
+
+  // The kind's api table, e.g. api<lithe_simulator_api>().
+  template <class Api>
+  const Api* api() const {
+    return static_cast<const Api*>(api_);
+  }
+
+ private:
+  PluginLibrary() = default;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::filesystem::path path_;
+  Kind kind_ = Kind::Simulator;
+  std::string short_name_, long_name_, version_, description_;
+  std::vector<ParamSpec> params_;
+  const void* api_ = nullptr;
+};
+
+}  // namespace lithe::host
+
+#endif  // LITHE_HOST_LIBRARY_H_

@@ -1,0 +1,83 @@
+// The plugin registries: one per kind, keyed by short_name, filled by scanning folders.
+#ifndef LITHE_HOST_REGISTRY_H_
+#define LITHE_HOST_REGISTRY_H_
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lithe/host/library.h"
+#include "lithe/sdk/activity.h"
+#include "lithe/sdk/encoder.h"
+#include "lithe/sdk/learner.h"
+#include "lithe/sdk/params.h"
+#include "lithe/sdk/simulator.h"
+
+namespace lithe::host {
+
+// The folder of in-tree plugins relative to the running executable (bin/../lib/lithe/plugins).
+std::filesystem::path builtin_plugin_dir();
+// Search order: the built-in folder, then `extra` (e.g. --plugin-path), then the folders in
+// LITHE_PLUGIN_PATH (colon-separated).
+std::vector<std::filesystem::path> plugin_search_path(
+    const std::vector<std::filesystem::path>& extra = {});
+
+// Unknown plugin name; the message lists the valid names with a "did you mean".
+class UnknownPlugin : public Error {
+ public:
+  UnknownPlugin(Kind kind, const std::string& name, const std::vector<std::string>& known);
+};
+
+class Registry {
+ public:
+  struct Problem {
+    std::filesystem::path path;
+    std::string message;
+  };
+
+  // Loads every lib*.so in each folder (not recursive). A library that fails its checks is
+  // recorded in problems() and skipped; a second plugin with the same kind and short_name
+  // throws LoadError naming both libraries.
+  void scan(const std::vector<std::filesystem::path>& folders);
+  // Adds one loaded library (same duplicate rule).
+  void add(std::shared_ptr<PluginLibrary> library);
+
+  // The plugin, or UnknownPlugin listing what there is.
+  const PluginLibrary& get(Kind kind, std::string_view name) const;
+  const PluginLibrary* find(Kind kind, std::string_view name) const;
+  std::vector<std::string> names(Kind kind) const;  // sorted
+  std::vector<std::shared_ptr<PluginLibrary>> plugins(Kind kind) const;  // sorted by name
+  const std::vector<Problem>& problems() const { return problems_; }
+
+  // Instances. `params` are checked against the plugin's specification (unknown names, types,
+  // bounds, choices; InvalidArgument naming the plugin and the valid choices) and completed
+  // with defaults. Every instance keeps its library loaded for as long as it lives.
+  std::unique_ptr<Simulator> make_simulator(std::string_view name, const Params& params,
+                                            const ActivityData& activity) const;
+  std::unique_ptr<Activity> make_activity(std::string_view name, const Params& params) const;
+  std::vector<std::string> list_activities(std::string_view name, const Params& params) const;
+  std::unique_ptr<Encoder> make_encoder(std::string_view name, const Params& params) const;
+  std::unique_ptr<Learner> make_learner(std::string_view name, const Params& params) const;
+
+  // A raw C handle to a new simulator (for handing to learner plugins without a proxy
+  // in between). Dispose of it with ref.api->destroy(ref.self).
+  lithe_simulator_ref make_simulator_ref(std::string_view name, const Params& params,
+                                         const ActivityData& activity) const;
+
+ private:
+  std::shared_ptr<PluginLibrary> lookup(Kind kind, std::string_view name) const;
+  std::map<std::pair<Kind, std::string>, std::shared_ptr<PluginLibrary>> plugins_;
+  std::vector<Problem> problems_;
+};
+
+// Checks `given` against `specs` and fills in defaults. Throws InvalidArgument naming `owner`
+// ("simulator 'symbolic'"), the parameter and the valid choices.
+Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
+                       const std::string& owner);
+
+}  // namespace lithe::host
+
+#endif  // LITHE_HOST_REGISTRY_H_

@@ -1,0 +1,51 @@
+// Typed parameters from YAML: strict, with errors that name the file, line, key and choices.
+//
+// YAML scalars are untyped text; the plugin's specification decides how each is read:
+//   bool   true / false only. YAML 1.1 spellings (yes, no, on, off, y, n) are refused.
+//   int    a plain integer literal. 3.0 or "3" are refused.
+//   float  a plain number (1e-4, 0.5, 3, .inf). A quoted "1e-4" is refused: it is a string.
+//   string any scalar.
+//   lists  a YAML sequence of the element type ([64, 64]); a bare scalar is refused.
+// Nothing is coerced silently; the one widening allowed is an integer literal for a float.
+#ifndef LITHE_HOST_YAML_PARAMS_H_
+#define LITHE_HOST_YAML_PARAMS_H_
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "lithe/host/spec_error.h"
+#include "lithe/sdk/params.h"
+
+namespace lithe::host {
+
+// A YAML document and the file it came from, so errors can point into it.
+struct YamlDoc {
+  std::string file;
+  YAML::Node root;
+};
+// Parses a YAML file. Syntax errors and unreadable files throw SpecError.
+YamlDoc load_yaml_file(const std::string& path);
+YamlDoc load_yaml_string(const std::string& text, const std::string& file = "");
+
+SourceLocation location(const YamlDoc& doc, const YAML::Node& node);
+
+// Reads the mapping `node` (found at key path `key_path`) as parameters of `owner`
+// ("simulator 'symbolic'") with specification `specs`. Keys in `skip` belong to the caller
+// (e.g. "name"). Unknown keys, wrong types, bounds and choices throw SpecError. The result
+// has only the keys that were given; Registry::make_* fills in defaults.
+Params params_from_yaml(const YamlDoc& doc, const YAML::Node& node, const std::string& key_path,
+                        const std::vector<ParamSpec>& specs, const std::string& owner,
+                        const std::vector<std::string>& skip = {"name"});
+
+// One value read under `spec`'s rules.
+ParamValue value_from_yaml(const YamlDoc& doc, const YAML::Node& node, const std::string& key_path,
+                           const ParamSpec& spec);
+
+// Parses the text of a command-line override (--set key=value) as a YAML value.
+YAML::Node parse_override_value(const std::string& text);
+
+}  // namespace lithe::host
+
+#endif  // LITHE_HOST_YAML_PARAMS_H_

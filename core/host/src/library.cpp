@@ -1,0 +1,174 @@
+#include "lithe/host/library.h"
+
+#include <boost/dll/library_info.hpp>
+#include <boost/dll/shared_library.hpp>
+#include <regex>
+#include <set>
+
+#include "lithe/host/spec_error.h"
+#include "lithe/sdk/bridge.h"
+
+namespace lithe::host {
+
+struct PluginLibrary::Impl {
+  boost::dll::shared_library lib;
+};
+
+PluginLibrary::~PluginLibrary() = default;
+
+std::string PluginLibrary::label() const {
+  return std::string(kind_name(kind_)) + " '" + short_name_ + "'";
+}
+
+namespace {
+
+bool snake_case(const char* s) {
+  static const std::regex re("[a-z][a-z0-9_]*");
+  return s != nullptr && std::regex_match(s, re);
+}
+
+std::string kinds_list() {
+  std::string out;
+  for (Kind k : kAllKinds)
+    out += (out.empty() ? "" : ", ") + std::to_string(static_cast<uint32_t>(k)) + " (" +
+           std::string(kind_name(k)) + ")";
+  return out;
+}
+
+template <class Api>
+void check_api(const std::string& file, const lithe_plugin_descriptor& d) {
+  if (d.api == nullptr) throw LoadError(file, "descriptor has no api table");
+  if (d.api_size != sizeof(Api) || static_cast<const Api*>(d.api)->struct_size != sizeof(Api))
+    throw LoadError(file, "api table is " + std::to_string(d.api_size) +
+                              " bytes, this lithe expects " + std::to_string(sizeof(Api)) +
+                              "; rebuild the plugin against this SDK");
+}
+
+void check_functions(const std::string& file, std::initializer_list<std::pair<const void*, const char*>> fns) {
+  for (const auto& [fn, name] : fns)
+    if (fn == nullptr) throw LoadError(file, std::string("api table lacks ") + name);
+}
+
+}  // namespace
+
+std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw LoadError(file, "no such file");
+
+  // Look for the entry point in the ELF symbol table first: a library without one is refused
+  // without running any of its code.
+  try {
+    boost::dll::library_info info(path);
+    auto symbols = info.symbols();
+    bool found = false;
+    for (const auto& s : symbols) found = found || s == LITHE_PLUGIN_ENTRY_SYMBOL;
+    if (!found)
+      throw LoadError(file, std::string("not a lithe plugin: it does not export ") +
+                                LITHE_PLUGIN_ENTRY_SYMBOL +
+                                " (register the plugin with a LITHE_*_PLUGIN macro)");
+  } catch (const LoadError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw LoadError(file, std::string("not a shared library: ") + e.what());
+  }
+
+  std::shared_ptr<PluginLibrary> self(new PluginLibrary());
+  self->impl_ = std::make_unique<Impl>();
+  self->path_ = path;
+  try {
+    self->impl_->lib.load(path, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
+  } catch (const std::exception& e) {
+    throw LoadError(file, std::string("cannot be loaded: ") + e.what());
+  }
+  if (!self->impl_->lib.has(LITHE_PLUGIN_ENTRY_SYMBOL))
+    throw LoadError(file, std::string("does not export ") + LITHE_PLUGIN_ENTRY_SYMBOL);
+  auto& entry = self->impl_->lib.get<const lithe_plugin_descriptor*()>(LITHE_PLUGIN_ENTRY_SYMBOL);
+  const lithe_plugin_descriptor* d = entry();
+  if (d == nullptr)
+    throw LoadError(file, "the entry function returned no descriptor (the plugin's info() failed)");
+
+  // The version gate: nothing in the descriptor beyond these three fields is read before
+  // they match.
+  if (d->abi_version != LITHE_SDK_ABI_VERSION)
+    throw LoadError(file, "built against lithe SDK ABI version " +
+                              std::to_string(d->abi_version) + ", this lithe has version " +
+                              std::to_string(LITHE_SDK_ABI_VERSION) +
+                              "; rebuild the plugin against this SDK");
+  if (d->descriptor_size != sizeof(lithe_plugin_descriptor) ||
+      d->descriptor_align != alignof(lithe_plugin_descriptor))
+    throw LoadError(file, "descriptor size/alignment " + std::to_string(d->descriptor_size) +
+                              "/" + std::to_string(d->descriptor_align) + " differ from " +
+                              std::to_string(sizeof(lithe_plugin_descriptor)) + "/" +
+                              std::to_string(alignof(lithe_plugin_descriptor)) +
+                              " (incompatible SDK headers)");
+  if (d->kind < LITHE_KIND_SIMULATOR || d->kind > LITHE_KIND_LEARNER)
+    throw LoadError(file, "unknown plugin kind " + std::to_string(d->kind) + " (valid: " +
+                              kinds_list() + ")");
+  if (!snake_case(d->short_name))
+    throw LoadError(file, std::string("short_name '") + (d->short_name ? d->short_name : "") +
+                              "' is not snake_case ([a-z][a-z0-9_]*)");
+
+  self->kind_ = static_cast<Kind>(d->kind);
+  self->short_name_ = d->short_name;
+  self->long_name_ = d->long_name ? d->long_name : "";
+  self->version_ = d->version ? d->version : "";
+  self->description_ = d->description ? d->description : "";
+
+  switch (self->kind_) {
+    case Kind::Simulator: {
+      check_api<lithe_simulator_api>(file, *d);
+      auto* a = static_cast<const lithe_simulator_api*>(d->api);
+      check_functions(file, {{(const void*)a->create, "create"}, {(const void*)a->destroy, "destroy"},
+                             {(const void*)a->spaces, "spaces"}, {(const void*)a->reset, "reset"},
+                             {(const void*)a->step, "step"}});
+      break;
+    }
+    case Kind::Activity: {
+      check_api<lithe_activity_api>(file, *d);
+      auto* a = static_cast<const lithe_activity_api*>(d->api);
+      check_functions(file, {{(const void*)a->list, "list"}, {(const void*)a->create, "create"},
+                             {(const void*)a->destroy, "destroy"}, {(const void*)a->describe, "describe"}});
+      break;
+    }
+    case Kind::Encoder: {
+      check_api<lithe_encoder_api>(file, *d);
+      auto* a = static_cast<const lithe_encoder_api*>(d->api);
+      check_functions(file, {{(const void*)a->create, "create"}, {(const void*)a->destroy, "destroy"},
+                             {(const void*)a->dim, "dim"}, {(const void*)a->encode, "encode"},
+                             {(const void*)a->capabilities, "capabilities"},
+                             {(const void*)a->encode_sparse, "encode_sparse"}, {(const void*)a->fit, "fit"}});
+      break;
+    }
+    case Kind::Learner: {
+      check_api<lithe_learner_api>(file, *d);
+      auto* a = static_cast<const lithe_learner_api*>(d->api);
+      check_functions(file, {{(const void*)a->create, "create"}, {(const void*)a->destroy, "destroy"},
+                             {(const void*)a->train, "train"}, {(const void*)a->act, "act"},
+                             {(const void*)a->save, "save"}, {(const void*)a->load, "load"},
+                             {(const void*)a->init_from, "init_from"}});
+      break;
+    }
+  }
+  self->api_ = d->api;
+
+  std::set<std::string> seen;
+  for (uint64_t i = 0; i < d->n_params; ++i) {
+    const lithe_param_spec& c = d->params[i];
+    if (!snake_case(c.name))
+      throw LoadError(file, std::string("parameter name '") + (c.name ? c.name : "") +
+                                "' is not snake_case");
+    if (c.type < LITHE_PARAM_BOOL || c.type > LITHE_PARAM_STRING_LIST ||
+        c.default_value.type != c.type)
+      throw LoadError(file, std::string("parameter '") + c.name + "' has an invalid type");
+    ParamSpec spec = bridge::spec_from_c(c);
+    if (!seen.insert(spec.name).second)
+      throw LoadError(file, "parameter '" + spec.name + "' is declared twice");
+    if (auto err = check_param(spec, spec.default_value))
+      throw LoadError(file, "default of " + *err);
+    self->params_.push_back(std::move(spec));
+  }
+  return self;
+}
+
+}  // namespace lithe::host

@@ -1,0 +1,207 @@
+#include "lithe/host/registry.h"
+
+#include <algorithm>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <cstdlib>
+
+#include "lithe/host/spec_error.h"
+#include "lithe/sdk/bridge.h"
+
+#ifndef LITHE_PLUGIN_RELDIR
+#define LITHE_PLUGIN_RELDIR "../lib/lithe/plugins"
+#endif
+
+namespace lithe::host {
+
+namespace fs = std::filesystem;
+
+fs::path builtin_plugin_dir() {
+  fs::path exe = boost::dll::program_location();
+  return (exe.parent_path() / LITHE_PLUGIN_RELDIR).lexically_normal();
+}
+
+std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra) {
+  std::vector<fs::path> out{builtin_plugin_dir()};
+  for (const auto& p : extra) out.push_back(p);
+  if (const char* env = std::getenv("LITHE_PLUGIN_PATH")) {
+    std::string s(env);
+    size_t start = 0;
+    while (start <= s.size()) {
+      size_t end = s.find(':', start);
+      if (end == std::string::npos) end = s.size();
+      if (end > start) out.emplace_back(s.substr(start, end - start));
+      start = end + 1;
+    }
+  }
+  return out;
+}
+
+namespace {
+std::string unknown_message(Kind kind, const std::string& name,
+                            const std::vector<std::string>& known) {
+  std::string msg = "unknown " + std::string(kind_name(kind)) + " '" + name + "'";
+  std::string guess = did_you_mean(name, known);
+  if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+  msg += " Available " + std::string(kind_name(kind)) + "s: " + join(known);
+  return msg;
+}
+}  // namespace
+
+UnknownPlugin::UnknownPlugin(Kind kind, const std::string& name,
+                             const std::vector<std::string>& known)
+    : Error(unknown_message(kind, name, known), LITHE_ERROR_INVALID_ARGUMENT) {}
+
+void Registry::scan(const std::vector<fs::path>& folders) {
+  for (const auto& folder : folders) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      const auto name = entry.path().filename().string();
+      if (entry.is_regular_file() && name.rfind("lib", 0) == 0 && entry.path().extension() == ".so")
+        files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());  // deterministic order, deterministic messages
+    for (const auto& f : files) {
+      std::shared_ptr<PluginLibrary> lib;
+      try {
+        lib = PluginLibrary::open(f);
+      } catch (const LoadError& e) {
+        problems_.push_back({f, e.reason()});
+        continue;
+      }
+      add(std::move(lib));
+    }
+  }
+}
+
+void Registry::add(std::shared_ptr<PluginLibrary> library) {
+  auto key = std::make_pair(library->kind(), library->short_name());
+  auto it = plugins_.find(key);
+  if (it != plugins_.end()) {
+    if (fs::equivalent(it->second->path(), library->path())) return;  // same file twice
+    throw LoadError(library->path().string(),
+                    "duplicate " + library->label() + ": already provided by " +
+                        it->second->path().string());
+  }
+  plugins_.emplace(std::move(key), std::move(library));
+}
+
+const PluginLibrary* Registry::find(Kind kind, std::string_view name) const {
+  auto it = plugins_.find(std::make_pair(kind, std::string(name)));
+  return it == plugins_.end() ? nullptr : it->second.get();
+}
+
+std::shared_ptr<PluginLibrary> Registry::lookup(Kind kind, std::string_view name) const {
+  auto it = plugins_.find(std::make_pair(kind, std::string(name)));
+  if (it == plugins_.end()) throw UnknownPlugin(kind, std::string(name), names(kind));
+  return it->second;
+}
+
+const PluginLibrary& Registry::get(Kind kind, std::string_view name) const {
+  return *lookup(kind, name);
+}
+
+std::vector<std::string> Registry::names(Kind kind) const {
+  std::vector<std::string> out;
+  for (const auto& [key, lib] : plugins_)
+    if (key.first == kind) out.push_back(key.second);
+  return out;  // std::map order is sorted by name within a kind
+}
+
+std::vector<std::shared_ptr<PluginLibrary>> Registry::plugins(Kind kind) const {
+  std::vector<std::shared_ptr<PluginLibrary>> out;
+  for (const auto& [key, lib] : plugins_)
+    if (key.first == kind) out.push_back(lib);
+  return out;
+}
+
+Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
+                       const std::string& owner) {
+  std::vector<std::string> valid;
+  for (const auto& s : specs) valid.push_back(s.name);
+  for (const auto& [name, value] : given.values()) {
+    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
+    if (it == specs.end()) {
+      std::string msg = "unknown parameter '" + name + "' for " + owner;
+      std::string guess = did_you_mean(name, valid);
+      if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+      throw InvalidArgument(msg + " Valid parameters: " + join(valid));
+    }
+    if (auto err = check_param(*it, value)) throw InvalidArgument(owner + ": " + *err);
+  }
+  return Params::with_defaults(specs, given);
+}
+
+namespace {
+// Keeps the library loaded for as long as the instance lives.
+bridge::KeepAlive keep(const std::shared_ptr<PluginLibrary>& lib) { return lib; }
+}  // namespace
+
+lithe_simulator_ref Registry::make_simulator_ref(std::string_view name, const Params& params,
+                                                 const ActivityData& activity) const {
+  auto lib = lookup(Kind::Simulator, name);
+  Params full = complete_params(lib->params(), params, lib->label());
+  bridge::CParams c(full);
+  bridge::CActivity act(activity);
+  const auto* api = lib->api<lithe_simulator_api>();
+  lithe_simulator* self = nullptr;
+  bridge::ErrorCollector ec;
+  ec.check(api->create(c.get(), act.get(), &self, ec.sink()), lib->label());
+  return {self, api};
+}
+
+std::unique_ptr<Simulator> Registry::make_simulator(std::string_view name, const Params& params,
+                                                    const ActivityData& activity) const {
+  auto lib = lookup(Kind::Simulator, name);
+  lithe_simulator_ref ref = make_simulator_ref(name, params, activity);
+  return std::make_unique<bridge::SimulatorProxy>(ref, lib->label(), keep(lib));
+}
+
+std::unique_ptr<Activity> Registry::make_activity(std::string_view name,
+                                                  const Params& params) const {
+  auto lib = lookup(Kind::Activity, name);
+  Params full = complete_params(lib->params(), params, lib->label());
+  bridge::CParams c(full);
+  const auto* api = lib->api<lithe_activity_api>();
+  lithe_activity* self = nullptr;
+  bridge::ErrorCollector ec;
+  ec.check(api->create(c.get(), &self, ec.sink()), lib->label());
+  return std::make_unique<bridge::ActivityProxy>(self, api, lib->label(), keep(lib));
+}
+
+std::vector<std::string> Registry::list_activities(std::string_view name,
+                                                   const Params& params) const {
+  auto lib = lookup(Kind::Activity, name);
+  Params full = complete_params(lib->params(), params, lib->label());
+  bridge::CParams c(full);
+  bridge::StringCollector names;
+  bridge::ErrorCollector ec;
+  ec.check(lib->api<lithe_activity_api>()->list(c.get(), names.sink(), ec.sink()), lib->label());
+  return names.strings;
+}
+
+std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Params& params) const {
+  auto lib = lookup(Kind::Encoder, name);
+  Params full = complete_params(lib->params(), params, lib->label());
+  bridge::CParams c(full);
+  const auto* api = lib->api<lithe_encoder_api>();
+  lithe_encoder* self = nullptr;
+  bridge::ErrorCollector ec;
+  ec.check(api->create(c.get(), &self, ec.sink()), lib->label());
+  return std::make_unique<bridge::EncoderProxy>(lithe_encoder_ref{self, api}, lib->label(),
+                                                keep(lib));
+}
+
+std::unique_ptr<Learner> Registry::make_learner(std::string_view name, const Params& params) const {
+  auto lib = lookup(Kind::Learner, name);
+  Params full = complete_params(lib->params(), params, lib->label());
+  bridge::CParams c(full);
+  const auto* api = lib->api<lithe_learner_api>();
+  lithe_learner* self = nullptr;
+  bridge::ErrorCollector ec;
+  ec.check(api->create(c.get(), &self, ec.sink()), lib->label());
+  return std::make_unique<bridge::LearnerProxy>(self, api, lib->label(), keep(lib));
+}
+
+}  // namespace lithe::host

@@ -1,0 +1,3 @@
+# In-tree plugins, one folder each: plugins/<kind>/<name>/.
+add_subdirectory(encoder/hashing)
+add_subdirectory(learner/random)

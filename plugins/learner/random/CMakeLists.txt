@@ -1,0 +1,1 @@
+lithe_add_plugin(learner random SOURCES random_learner.cpp)

@@ -1,0 +1,70 @@
+// lithe: the runner. Loads plugins, validates experiment specs and runs them.
+#include <iostream>
+
+#include "cli.h"
+#include "lithe/host/spec_error.h"
+#include "lithe/sdk/error.h"
+
+namespace lithe::runner {
+
+const host::Registry& Context::registry() {
+  if (!registry_) {
+    std::vector<std::filesystem::path> extra(plugin_paths.begin(), plugin_paths.end());
+    registry_ = std::make_unique<host::Registry>();
+    registry_->scan(host::plugin_search_path(extra));
+  }
+  return *registry_;
+}
+
+void Context::warn_problems() {
+  if (warned_ || !registry_) return;
+  warned_ = true;
+  for (const auto& p : registry_->problems())
+    std::cerr << "warning: skipped plugin " << p.path.string() << ": " << p.message << "\n";
+}
+
+}  // namespace lithe::runner
+
+int main(int argc, char** argv) {
+  using namespace lithe::runner;
+  CLI::App app{"lithe: language-informed transfer for household embodied activities"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "lithe 0.1.0 (SDK ABI " +
+                                        std::to_string(LITHE_SDK_ABI_VERSION) + ")");
+  Context ctx;
+  app.add_option("--plugin-path", ctx.plugin_paths,
+                 "extra folder to load plugins from (after the built-in one, before "
+                 "LITHE_PLUGIN_PATH); repeatable")
+      ->type_name("DIR");
+  app.add_flag("-q,--quiet", ctx.quiet, "print only results and errors");
+
+  Action run;
+  add_plugins_commands(app, ctx, run);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+  try {
+    int code = run ? run() : kExitUsage;
+    ctx.warn_problems();
+    return code;
+  } catch (const lithe::host::SpecError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const lithe::host::LoadError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const lithe::host::UnknownPlugin& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const lithe::InvalidArgument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitRunFailure;
+  }
+}

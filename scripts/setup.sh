@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs what lithe needs from Debian 12 packages. Idempotent: when everything is present it
+# only checks (well under a second) and installs nothing.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build ccache   # toolchain
+  clang libclang-rt-14-dev                   # libFuzzer for the BDDL parser fuzz target
+  libsimbody-dev                             # physics (the default simulator)
+  libeigen3-dev                              # linear algebra (learners)
+  libboost-dev                               # Boost.DLL (header-only with BOOST_DLL_USE_STD_FS)
+  libyaml-cpp-dev                            # experiment specs
+  catch2                                     # tests (v2)
+  libcli11-dev                               # command line
+  nlohmann-json3-dev                         # JSON output and fixtures
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO="sudo"; else
+    echo "setup: need root (or sudo) to install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

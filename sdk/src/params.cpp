@@ -1,0 +1,226 @@
+#include "lithe/sdk/params.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "lithe/sdk/error.h"
+
+namespace lithe {
+
+std::string_view param_type_name(ParamType t) {
+  switch (t) {
+    case ParamType::Bool: return "bool";
+    case ParamType::Int: return "int";
+    case ParamType::Float: return "float";
+    case ParamType::String: return "string";
+    case ParamType::IntList: return "list of int";
+    case ParamType::FloatList: return "list of float";
+    case ParamType::StringList: return "list of string";
+  }
+  return "unknown";
+}
+
+ParamType param_type_of(const ParamValue& v) { return static_cast<ParamType>(v.index() + 1); }
+
+namespace {
+
+std::string format_double(double d) {
+  std::ostringstream os;
+  os.precision(17);
+  os << d;
+  std::string s = os.str();
+  // Keep floats recognisable as floats when printed (3 -> 3.0).
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+template <class T, class F>
+std::string join_list(const std::vector<T>& v, F&& f) {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) out += ", ";
+    out += f(v[i]);
+  }
+  return out + "]";
+}
+
+ParamSpec make_spec(std::string name, ParamType type, ParamValue value, std::string doc) {
+  ParamSpec s;
+  s.name = std::move(name);
+  s.type = type;
+  s.default_value = std::move(value);
+  s.doc = std::move(doc);
+  return s;
+}
+
+std::optional<std::string> check_bounds(const ParamSpec& spec, double x, const std::string& shown) {
+  if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
+    std::string range = "[" + (spec.min ? format_double(*spec.min) : std::string("-inf")) + ", " +
+                        (spec.max ? format_double(*spec.max) : std::string("inf")) + "]";
+    return "parameter '" + spec.name + "' = " + shown + " is out of range " + range;
+  }
+  if (std::isnan(x)) return "parameter '" + spec.name + "' is NaN";
+  return std::nullopt;
+}
+
+std::optional<std::string> check_choice(const ParamSpec& spec, const std::string& s) {
+  if (spec.choices.empty()) return std::nullopt;
+  for (const auto& c : spec.choices)
+    if (c == s) return std::nullopt;
+  std::string valid;
+  for (const auto& c : spec.choices) valid += (valid.empty() ? "" : ", ") + c;
+  return "parameter '" + spec.name + "' = " + quote(s) + " is not one of: " + valid;
+}
+
+}  // namespace
+
+std::string param_to_string(const ParamValue& v) {
+  switch (param_type_of(v)) {
+    case ParamType::Bool: return std::get<bool>(v) ? "true" : "false";
+    case ParamType::Int: return std::to_string(std::get<int64_t>(v));
+    case ParamType::Float: return format_double(std::get<double>(v));
+    case ParamType::String: return quote(std::get<std::string>(v));
+    case ParamType::IntList:
+      return join_list(std::get<std::vector<int64_t>>(v), [](int64_t x) { return std::to_string(x); });
+    case ParamType::FloatList:
+      return join_list(std::get<std::vector<double>>(v), format_double);
+    case ParamType::StringList:
+      return join_list(std::get<std::vector<std::string>>(v), quote);
+  }
+  return "?";
+}
+
+ParamSpec param_bool(std::string name, bool value, std::string doc) {
+  return make_spec(std::move(name), ParamType::Bool, value, std::move(doc));
+}
+ParamSpec param_int(std::string name, int64_t value, std::string doc, std::optional<double> min,
+                    std::optional<double> max) {
+  auto s = make_spec(std::move(name), ParamType::Int, value, std::move(doc));
+  s.min = min;
+  s.max = max;
+  return s;
+}
+ParamSpec param_float(std::string name, double value, std::string doc, std::optional<double> min,
+                      std::optional<double> max) {
+  auto s = make_spec(std::move(name), ParamType::Float, value, std::move(doc));
+  s.min = min;
+  s.max = max;
+  return s;
+}
+ParamSpec param_string(std::string name, std::string value, std::string doc,
+                       std::vector<std::string> choices) {
+  auto s = make_spec(std::move(name), ParamType::String, std::move(value), std::move(doc));
+  s.choices = std::move(choices);
+  return s;
+}
+ParamSpec param_int_list(std::string name, std::vector<int64_t> value, std::string doc,
+                         std::optional<double> min, std::optional<double> max) {
+  auto s = make_spec(std::move(name), ParamType::IntList, std::move(value), std::move(doc));
+  s.min = min;
+  s.max = max;
+  return s;
+}
+ParamSpec param_float_list(std::string name, std::vector<double> value, std::string doc) {
+  return make_spec(std::move(name), ParamType::FloatList, std::move(value), std::move(doc));
+}
+ParamSpec param_string_list(std::string name, std::vector<std::string> value, std::string doc,
+                            std::vector<std::string> choices) {
+  auto s = make_spec(std::move(name), ParamType::StringList, std::move(value), std::move(doc));
+  s.choices = std::move(choices);
+  return s;
+}
+
+std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& value) {
+  if (param_type_of(value) != spec.type) {
+    return "parameter '" + spec.name + "' must be a " + std::string(param_type_name(spec.type)) +
+           ", got " + std::string(param_type_name(param_type_of(value))) + " " +
+           param_to_string(value);
+  }
+  switch (spec.type) {
+    case ParamType::Int: {
+      auto x = std::get<int64_t>(value);
+      return check_bounds(spec, static_cast<double>(x), std::to_string(x));
+    }
+    case ParamType::Float: {
+      auto x = std::get<double>(value);
+      return check_bounds(spec, x, format_double(x));
+    }
+    case ParamType::IntList:
+      for (auto x : std::get<std::vector<int64_t>>(value))
+        if (auto e = check_bounds(spec, static_cast<double>(x), std::to_string(x))) return e;
+      return std::nullopt;
+    case ParamType::FloatList:
+      for (auto x : std::get<std::vector<double>>(value))
+        if (auto e = check_bounds(spec, x, format_double(x))) return e;
+      return std::nullopt;
+    case ParamType::String:
+      return check_choice(spec, std::get<std::string>(value));
+    case ParamType::StringList:
+      for (const auto& x : std::get<std::vector<std::string>>(value))
+        if (auto e = check_choice(spec, x)) return e;
+      return std::nullopt;
+    case ParamType::Bool:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+const ParamValue& Params::at(std::string_view name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) {
+    std::string known;
+    for (const auto& [k, v] : values_) known += (known.empty() ? "" : ", ") + k;
+    throw InvalidArgument("no parameter '" + std::string(name) + "' (have: " +
+                          (known.empty() ? std::string("none") : known) + ")");
+  }
+  return it->second;
+}
+
+namespace {
+template <class T>
+const T& typed(const Params& p, std::string_view name, ParamType want) {
+  const ParamValue& v = p.at(name);
+  if (const T* x = std::get_if<T>(&v)) return *x;
+  throw InvalidArgument("parameter '" + std::string(name) + "' is a " +
+                        std::string(param_type_name(param_type_of(v))) + ", not a " +
+                        std::string(param_type_name(want)));
+}
+}  // namespace
+
+bool Params::get_bool(std::string_view n) const { return typed<bool>(*this, n, ParamType::Bool); }
+int64_t Params::get_int(std::string_view n) const {
+  return typed<int64_t>(*this, n, ParamType::Int);
+}
+double Params::get_float(std::string_view n) const {
+  return typed<double>(*this, n, ParamType::Float);
+}
+const std::string& Params::get_string(std::string_view n) const {
+  return typed<std::string>(*this, n, ParamType::String);
+}
+const std::vector<int64_t>& Params::get_int_list(std::string_view n) const {
+  return typed<std::vector<int64_t>>(*this, n, ParamType::IntList);
+}
+const std::vector<double>& Params::get_float_list(std::string_view n) const {
+  return typed<std::vector<double>>(*this, n, ParamType::FloatList);
+}
+const std::vector<std::string>& Params::get_string_list(std::string_view n) const {
+  return typed<std::vector<std::string>>(*this, n, ParamType::StringList);
+}
+
+Params Params::with_defaults(const std::vector<ParamSpec>& specs, const Params& given) {
+  Params out;
+  for (const auto& s : specs) out.set(s.name, s.default_value);
+  for (const auto& [k, v] : given.values()) out.set(k, v);
+  return out;
+}
+
+}  // namespace lithe

@@ -1,0 +1,77 @@
+// lithe SDK conformance suites: what every plugin of a kind must do, checked the same way for
+// in-tree and third-party plugins (in the spirit of Gymnasium's check_env and OpenSpiel's
+// RandomSimTest). Each check returns a Report; a plugin's own test asserts report.ok() and
+// prints report.text() on failure. No test framework is assumed.
+//
+//   auto report = lithe::testing::check_simulator([&] { return make_my_sim(); });
+//   REQUIRE(report.ok());   // Catch2; or ASSERT_TRUE / assert / if (!ok) return 1
+#ifndef LITHE_TESTING_CONFORMANCE_H_
+#define LITHE_TESTING_CONFORMANCE_H_
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lithe/sdk/activity.h"
+#include "lithe/sdk/encoder.h"
+#include "lithe/sdk/learner.h"
+#include "lithe/sdk/simulator.h"
+
+namespace lithe::testing {
+
+class Report {
+ public:
+  explicit Report(std::string subject) : subject_(std::move(subject)) {}
+  // Records a failure unless `ok`. Returns ok.
+  bool expect(bool ok, const std::string& what);
+  void fail(const std::string& what) { failures_.push_back(what); }
+  void merge(const Report& other);
+  bool ok() const { return failures_.empty(); }
+  const std::vector<std::string>& failures() const { return failures_; }
+  size_t checks() const { return checks_; }
+  // "<subject>: N checks, M failures" and one line per failure.
+  std::string text() const;
+
+ private:
+  std::string subject_;
+  std::vector<std::string> failures_;
+  size_t checks_ = 0;
+};
+
+struct SimulatorCheck {
+  int episodes = 4;                 // random episodes played
+  uint64_t seed = 1;                // base seed
+  bool expect_seed_variation = false;  // different seeds must give different first states
+  bool expect_text = true;          // state and goal text must be non-empty when asked for
+};
+
+// Plays random episodes (executable and non-executable actions) and checks the contract:
+// spaces, step-before-reset, mask agreement, unchanged state after non-executable actions,
+// termination/truncation and the step after them, bad actions, observation parts, and
+// determinism (same seed and actions on a fresh instance give identical results).
+Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
+                       const SimulatorCheck& options = {});
+
+// Structural checks of an activity as simulators receive it: unique names, indices in range,
+// arities, bound variables, quantified categories that exist, options, texts.
+Report check_activity(const ActivityData& activity, bool expect_completed = true);
+
+// Dimension, determinism, batch equals single calls, finite values, different texts differ,
+// and (if offered) sparse equals dense.
+Report check_encoder(Encoder& encoder, const std::vector<std::string>& corpus = {});
+
+struct LearnerCheck {
+  uint64_t episodes = 3;  // training budget for the check
+  std::string scratch_dir = ".";  // where save/load writes its file
+};
+
+// Trains briefly, checks callbacks (episode order, early stop), act() stays in the action
+// space, and save -> load into a fresh instance gives the same deterministic actions.
+Report check_learner(const std::function<std::unique_ptr<Learner>()>& make, EnvSource& envs,
+                     Encoder& encoder, const LearnerCheck& options = {});
+
+}  // namespace lithe::testing
+
+#endif  // LITHE_TESTING_CONFORMANCE_H_

@@ -1,0 +1,439 @@
+#include "lithe/testing/conformance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "lithe/sdk/error.h"
+
+namespace lithe::testing {
+
+bool Report::expect(bool ok, const std::string& what) {
+  ++checks_;
+  if (!ok) failures_.push_back(what);
+  return ok;
+}
+
+void Report::merge(const Report& other) {
+  checks_ += other.checks_;
+  for (const auto& f : other.failures_) failures_.push_back(other.subject_ + ": " + f);
+}
+
+std::string Report::text() const {
+  std::ostringstream os;
+  os << subject_ << ": " << checks_ << " checks, " << failures_.size() << " failures";
+  for (const auto& f : failures_) os << "\n  - " << f;
+  return os.str();
+}
+
+namespace {
+
+std::string action_str(const Spaces& s, Action a) {
+  std::string prim = a.primitive >= 0 && a.primitive < static_cast<int>(s.primitive_names.size())
+                         ? s.primitive_names[static_cast<size_t>(a.primitive)]
+                         : std::to_string(a.primitive);
+  std::string obj = a.object >= 0 && a.object < static_cast<int>(s.object_names.size())
+                        ? s.object_names[static_cast<size_t>(a.object)]
+                        : std::to_string(a.object);
+  return prim + "(" + obj + ")";
+}
+
+// Compares everything observable of two step results.
+bool same_result(const StepResult& x, const StepResult& y) {
+  return x.observation.state_text == y.observation.state_text &&
+         x.observation.goal_text == y.observation.goal_text &&
+         x.observation.facts == y.observation.facts && x.reward == y.reward &&
+         x.terminated == y.terminated && x.truncated == y.truncated &&
+         x.info.action_mask == y.info.action_mask &&
+         x.info.action_executable == y.info.action_executable &&
+         x.info.action_succeeded == y.info.action_succeeded &&
+         x.info.feedback == y.info.feedback &&
+         x.info.subgoals_satisfied == y.info.subgoals_satisfied && x.info.success == y.info.success;
+}
+
+template <class E, class F>
+bool throws(F&& f) {
+  try {
+    f();
+  } catch (const E&) {
+    return true;
+  } catch (const PluginError& e) {
+    // Through a plugin boundary the type becomes PluginError; the status code survives.
+    if constexpr (std::is_same_v<E, StateError>) return e.code() == LITHE_ERROR_STATE;
+    if constexpr (std::is_same_v<E, InvalidArgument>)
+      return e.code() == LITHE_ERROR_INVALID_ARGUMENT;
+    return false;
+  } catch (...) {
+    return false;
+  }
+  return false;
+}
+
+void check_result(Report& r, const Spaces& s, const StepResult& res, uint32_t parts,
+                  bool expect_text, const std::string& where) {
+  r.expect(std::isfinite(res.reward), where + ": reward is not finite");
+  if (parts & kObsMask) {
+    r.expect(res.info.action_mask.size() == static_cast<size_t>(s.n_actions()),
+             where + ": action mask has " + std::to_string(res.info.action_mask.size()) +
+                 " entries, expected " + std::to_string(s.n_actions()));
+  }
+  if ((parts & kObsText) && expect_text) {
+    r.expect(!res.observation.state_text.empty(), where + ": empty state text");
+    r.expect(!res.observation.goal_text.empty(), where + ": empty goal text");
+  }
+  if (!(parts & kObsText)) {
+    r.expect(res.observation.state_text.empty() && res.observation.goal_text.empty(),
+             where + ": text computed although not asked for");
+  }
+  for (const auto& f : res.observation.facts) {
+    bool ok = f.a >= 0 && f.a < s.n_objects && f.b >= -1 && f.b < s.n_objects &&
+              static_cast<int>(f.predicate) >= 0 &&
+              static_cast<int>(f.predicate) < kNumPredicates;
+    if (!r.expect(ok, where + ": fact with an index out of range")) break;
+  }
+  r.expect(res.info.subgoals_satisfied >= 0 && res.info.subgoals_satisfied <= res.info.subgoals_total,
+           where + ": subgoals_satisfied outside [0, subgoals_total]");
+}
+
+}  // namespace
+
+Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
+                       const SimulatorCheck& opt) {
+  Report r("simulator");
+  std::unique_ptr<Simulator> sim;
+  try {
+    sim = make();
+  } catch (const std::exception& e) {
+    r.fail(std::string("could not create: ") + e.what());
+    return r;
+  }
+  const Spaces s = sim->spaces();
+  r.expect(s.n_primitives > 0, "no primitives");
+  r.expect(s.n_objects > 0, "no action objects");
+  r.expect(s.primitive_names.size() == static_cast<size_t>(s.n_primitives),
+           "primitive_names size differs from n_primitives");
+  r.expect(s.object_names.size() == static_cast<size_t>(s.n_objects),
+           "object_names size differs from n_objects");
+  r.expect(s.activity_object.size() == static_cast<size_t>(s.n_objects),
+           "activity_object size differs from n_objects");
+  r.expect(s.max_episode_steps > 0, "max_episode_steps must be positive");
+  r.expect(s.autoreset == AutoReset::Disabled, "auto-reset must be disabled");
+  r.expect(std::set<std::string>(s.object_names.begin(), s.object_names.end()).size() ==
+               s.object_names.size(),
+           "object names are not unique");
+  if (!r.ok()) return r;
+
+  r.expect(throws<StateError>([&] { sim->step(Action{0, 0}); }),
+           "step before reset must throw StateError");
+
+  std::mt19937_64 rng(opt.seed);
+  std::vector<std::vector<Action>> played;
+  std::vector<std::vector<StepResult>> seen;
+  for (int ep = 0; ep < opt.episodes; ++ep) {
+    const uint64_t seed = opt.seed + static_cast<uint64_t>(ep);
+    std::vector<Action> actions;
+    std::vector<StepResult> results;
+    StepResult res = sim->reset(seed, {}, kObsAll);
+    std::string where = "episode " + std::to_string(ep) + " reset";
+    check_result(r, s, res, kObsAll, opt.expect_text, where);
+    r.expect(!res.terminated && !res.truncated, where + ": reset returned a finished episode");
+    r.expect(res.info.episode_step == 0, where + ": episode_step is not 0");
+    results.push_back(res);
+    for (int t = 0; t < s.max_episode_steps + 1; ++t) {
+      // Half the time pick among executable actions, otherwise anything.
+      Action a;
+      std::vector<int32_t> executable;
+      for (int32_t i = 0; i < s.n_actions(); ++i)
+        if (res.info.action_mask[static_cast<size_t>(i)]) executable.push_back(i);
+      if (!executable.empty() && (rng() & 1u)) {
+        a = s.unflat(executable[rng() % executable.size()]);
+      } else {
+        a = s.unflat(static_cast<int32_t>(rng() % static_cast<uint64_t>(s.n_actions())));
+      }
+      const bool masked_ok = res.info.action_mask[static_cast<size_t>(s.flat(a))] != 0;
+      const auto facts_before = res.observation.facts;
+      where = "episode " + std::to_string(ep) + " step " + std::to_string(t) + " " +
+              action_str(s, a);
+      res = sim->step(a, kObsAll);
+      actions.push_back(a);
+      results.push_back(res);
+      check_result(r, s, res, kObsAll, opt.expect_text, where);
+      r.expect(res.info.action_executable == masked_ok,
+               where + ": mask said " + (masked_ok ? "executable" : "not executable") +
+                   " but the step said otherwise");
+      if (!res.info.action_executable) {
+        r.expect(res.observation.facts == facts_before,
+                 where + ": a non-executable action changed the state");
+        r.expect(res.reward <= 0.0, where + ": a non-executable action was rewarded");
+      }
+      r.expect(res.info.episode_step == t + 1, where + ": episode_step did not advance by one");
+      r.expect(!(res.terminated && !res.info.success), where + ": terminated without success");
+      if (res.terminated || res.truncated) break;
+      if (!r.expect(t + 1 < s.max_episode_steps,
+                    where + ": not truncated at max_episode_steps"))
+        break;
+    }
+    if (res.terminated || res.truncated) {
+      r.expect(throws<StateError>([&] { sim->step(actions.back()); }),
+               "episode " + std::to_string(ep) + ": step after the end must throw StateError");
+    }
+    played.push_back(std::move(actions));
+    seen.push_back(std::move(results));
+  }
+
+  // Bad actions.
+  sim->reset(opt.seed, {}, kObsAll);
+  r.expect(throws<InvalidArgument>([&] { sim->step(Action{s.n_primitives, 0}); }),
+           "a primitive outside the space must throw InvalidArgument");
+  r.expect(throws<InvalidArgument>([&] { sim->step(Action{0, s.n_objects}); }),
+           "an object outside the space must throw InvalidArgument");
+  r.expect(throws<InvalidArgument>([&] { sim->step(Action{-1, 0}); }),
+           "a negative primitive must throw InvalidArgument");
+
+  // Observation parts: facts alone equal the facts of a full request.
+  {
+    StepResult full = sim->reset(opt.seed, {}, kObsAll);
+    StepResult facts = sim->reset(opt.seed, {}, kObsFacts);
+    r.expect(facts.observation.facts == full.observation.facts,
+             "facts differ between a full and a facts-only reset");
+    r.expect(facts.observation.state_text.empty(), "facts-only reset rendered text");
+  }
+
+  // Determinism on a fresh instance, and reset reproducing the same episode.
+  try {
+    auto again = make();
+    for (size_t ep = 0; ep < played.size(); ++ep) {
+      StepResult res = again->reset(opt.seed + ep, {}, kObsAll);
+      bool same = same_result(res, seen[ep][0]);
+      for (size_t t = 0; same && t < played[ep].size(); ++t) {
+        res = again->step(played[ep][t], kObsAll);
+        same = same_result(res, seen[ep][t + 1]);
+      }
+      r.expect(same, "episode " + std::to_string(ep) +
+                         ": same seed and actions gave a different trajectory");
+    }
+  } catch (const std::exception& e) {
+    r.fail(std::string("replay failed: ") + e.what());
+  }
+
+  if (opt.expect_seed_variation && seen.size() >= 2) {
+    bool varied = false;
+    for (size_t ep = 1; ep < seen.size(); ++ep)
+      varied = varied || seen[ep][0].observation.facts != seen[0][0].observation.facts ||
+               seen[ep][0].observation.state_text != seen[0][0].observation.state_text;
+    r.expect(varied, "different seeds all gave the same first state");
+  }
+  return r;
+}
+
+Report check_activity(const ActivityData& a, bool expect_completed) {
+  Report r("activity '" + a.name + "'");
+  r.expect(!a.name.empty(), "no name");
+  r.expect(!a.objects.empty(), "no objects");
+  const auto n = static_cast<int32_t>(a.objects.size());
+  std::set<std::string> names, shown;
+  for (const auto& o : a.objects) {
+    r.expect(names.insert(o.name).second, "object name '" + o.name + "' is not unique");
+    r.expect(!o.category.empty(), "object '" + o.name + "' has no category");
+    r.expect(o.room >= -1 && o.room < static_cast<int32_t>(a.rooms.size()),
+             "object '" + o.name + "' has a room index out of range");
+    if (expect_completed) {
+      r.expect(!o.display_name.empty(), "object '" + o.name + "' has no display name");
+      r.expect(shown.insert(o.display_name).second,
+               "display name '" + o.display_name + "' is not unique");
+    }
+  }
+  auto check_literal = [&](const Literal& l, const std::string& where) {
+    const bool inroom = l.predicate == Predicate::InRoom;
+    const int arity = predicate_arity(l.predicate);
+    bool ok = l.a >= 0 && l.a < n && l.negations >= 0;
+    if (inroom) {
+      ok = ok && l.b >= 0 && l.b < static_cast<int32_t>(a.rooms.size());
+    } else if (arity == 2) {
+      ok = ok && l.b >= 0 && l.b < n;
+    } else {
+      ok = ok && l.b == -1;
+    }
+    r.expect(ok, where + ": literal " + std::string(predicate_name(l.predicate)) +
+                     " has arguments out of range or of the wrong arity");
+  };
+  for (size_t i = 0; i < a.init.size(); ++i) check_literal(a.init[i], "init " + std::to_string(i));
+
+  const std::vector<std::string> cats = a.categories();
+  std::function<void(const Formula&, std::set<int32_t>&)> walk = [&](const Formula& f,
+                                                                     std::set<int32_t>& bound) {
+    switch (f.op) {
+      case Op::Atom:
+        r.expect(f.children.empty(), "atom with children");
+        r.expect(f.arity == predicate_arity(f.predicate),
+                 "atom " + std::string(predicate_name(f.predicate)) + " has arity " +
+                     std::to_string(f.arity));
+        for (int i = 0; i < f.arity && i < 2; ++i) {
+          int32_t t = f.args[static_cast<size_t>(i)];
+          if (is_variable_term(t)) {
+            r.expect(bound.count(term_variable(t)) > 0, "atom uses an unbound variable");
+          } else {
+            r.expect(t >= 0 && t < n, "atom names an object out of range");
+          }
+        }
+        return;
+      case Op::Not:
+        r.expect(f.children.size() == 1, "not needs one child");
+        break;
+      case Op::Imply:
+        r.expect(f.children.size() == 2, "imply needs two children");
+        break;
+      case Op::And:
+      case Op::Or:
+        break;
+      case Op::ForAll:
+      case Op::Exists:
+      case Op::ForN:
+      case Op::ForPairs:
+      case Op::ForNPairs: {
+        r.expect(f.children.size() == 1, std::string(op_name(f.op)) + " needs one body");
+        const int nv = (f.op == Op::ForPairs || f.op == Op::ForNPairs) ? 2 : 1;
+        std::set<int32_t> inner = bound;
+        for (int i = 0; i < nv; ++i) {
+          const auto& cat = f.categories[static_cast<size_t>(i)];
+          r.expect(std::find(cats.begin(), cats.end(), cat) != cats.end(),
+                   std::string(op_name(f.op)) + " over category '" + cat +
+                       "' that no object has");
+          const int32_t v = f.vars[static_cast<size_t>(i)];
+          r.expect(v >= 0 && v < static_cast<int32_t>(a.variables.size()),
+                   "quantifier variable id out of range");
+          inner.insert(v);
+        }
+        for (const auto& c : f.children) walk(c, inner);
+        return;
+      }
+    }
+    for (const auto& c : f.children) walk(c, bound);
+  };
+  std::set<int32_t> none;
+  walk(a.goal, none);
+
+  if (expect_completed) {
+    r.expect(!a.options.empty(), "no ground goal options");
+    r.expect(!a.goal_text.empty(), "no goal text");
+    r.expect(!a.init_text.empty(), "no initial-state text");
+    r.expect(!a.description_text.empty(), "no description text");
+  }
+  for (size_t i = 0; i < a.options.size(); ++i) {
+    r.expect(!a.options[i].empty(), "option " + std::to_string(i) + " is empty");
+    for (const auto& l : a.options[i]) check_literal(l, "option " + std::to_string(i));
+  }
+  return r;
+}
+
+Report check_encoder(Encoder& enc, const std::vector<std::string>& corpus_in) {
+  Report r("encoder");
+  std::vector<std::string> corpus = corpus_in;
+  if (corpus.empty()) {
+    corpus = {"cabinet_1 is dusty. bowl_1 is inside cabinet_2.",
+              "countertop_1 is in reach of robot.",
+              "For every cabinet, the following is NOT true: the cabinet is dusty.",
+              "", "window_1 is open. window_2 is open."};
+  }
+  std::vector<std::string_view> views(corpus.begin(), corpus.end());
+  try {
+    if (enc.needs_fit()) enc.fit(views.data(), views.size());
+    const size_t d = enc.dim();
+    if (!r.expect(d > 0, "dimension is 0")) return r;
+    std::vector<float> batch(views.size() * d, std::nanf(""));
+    enc.encode(views.data(), views.size(), batch.data());
+    for (float x : batch)
+      if (!r.expect(std::isfinite(x), "non-finite value in an encoding")) break;
+    bool differ = false;
+    for (size_t i = 0; i < views.size(); ++i) {
+      std::vector<float> one = enc.encode_one(views[i]);
+      std::vector<float> twice = enc.encode_one(views[i]);
+      r.expect(one == twice, "encoding text " + std::to_string(i) + " twice differs");
+      r.expect(std::equal(one.begin(), one.end(), batch.begin() + static_cast<long>(i * d)),
+               "batch row " + std::to_string(i) + " differs from a single call");
+      if (i > 0 && corpus[i] != corpus[0])
+        differ = differ || !std::equal(one.begin(), one.end(), batch.begin());
+      if (enc.has_sparse()) {
+        SparseVector sv = enc.encode_sparse(views[i]);
+        std::vector<float> dense(d, 0.0f);
+        bool sorted = sv.indices.size() == sv.values.size();
+        for (size_t k = 0; sorted && k < sv.indices.size(); ++k) {
+          sorted = sv.indices[k] < d && (k == 0 || sv.indices[k - 1] < sv.indices[k]);
+          if (sorted) dense[sv.indices[k]] = sv.values[k];
+        }
+        r.expect(sorted, "sparse form of text " + std::to_string(i) +
+                             " has unsorted or out-of-range indices");
+        r.expect(dense == one, "sparse form of text " + std::to_string(i) + " differs from dense");
+      }
+    }
+    r.expect(differ, "different texts gave identical encodings");
+  } catch (const std::exception& e) {
+    r.fail(std::string("threw: ") + e.what());
+  }
+  return r;
+}
+
+namespace {
+struct RecordingCallbacks : TrainCallbacks {
+  std::vector<EpisodeSummary> episodes;
+  uint64_t stop_after = 0;  // 0 = never
+  bool on_episode(const EpisodeSummary& e) override {
+    episodes.push_back(e);
+    return stop_after == 0 || episodes.size() < stop_after;
+  }
+};
+}  // namespace
+
+Report check_learner(const std::function<std::unique_ptr<Learner>()>& make, EnvSource& envs,
+                     Encoder& encoder, const LearnerCheck& opt) {
+  Report r("learner");
+  try {
+    auto learner = make();
+    RecordingCallbacks cb;
+    learner->train(envs, encoder, Budget{0, opt.episodes}, cb);
+    r.expect(cb.episodes.size() == opt.episodes,
+             "trained " + std::to_string(cb.episodes.size()) + " episodes for a budget of " +
+                 std::to_string(opt.episodes));
+    for (size_t i = 0; i < cb.episodes.size(); ++i) {
+      const auto& e = cb.episodes[i];
+      r.expect(e.episode == i, "episode indices are not 0, 1, 2, ...");
+      r.expect(e.length > 0 && std::isfinite(e.reward), "episode with no steps or bad reward");
+      r.expect(i == 0 || e.total_steps >= cb.episodes[i - 1].total_steps,
+               "total_steps went backwards");
+    }
+
+    RecordingCallbacks stopper;
+    stopper.stop_after = 1;
+    learner->train(envs, encoder, Budget{0, opt.episodes + 5}, stopper);
+    r.expect(stopper.episodes.size() == 1, "a callback returning false did not stop training (" +
+                                               std::to_string(stopper.episodes.size()) +
+                                               " episodes)");
+
+    auto sim = envs.make();
+    const Spaces& s = sim->spaces();
+    StepResult first = sim->reset(7, {}, kObsAll);
+    Action a = learner->act(s, first.observation, first.info, encoder, true);
+    r.expect(a.primitive >= 0 && a.primitive < s.n_primitives && a.object >= 0 &&
+                 a.object < s.n_objects,
+             "act returned an action outside the space");
+    Action a2 = learner->act(s, first.observation, first.info, encoder, true);
+    r.expect(a == a2, "deterministic act differs between two calls");
+
+    const std::string path =
+        (std::filesystem::path(opt.scratch_dir) / "lithe_conformance_policy.bin").string();
+    learner->save(path);
+    auto loaded = make();
+    loaded->load(path);
+    Action b = loaded->act(s, first.observation, first.info, encoder, true);
+    r.expect(a == b, "save then load into a fresh learner changed the deterministic action");
+    std::filesystem::remove(path);
+  } catch (const std::exception& e) {
+    r.fail(std::string("threw: ") + e.what());
+  }
+  return r;
+}
+
+}  // namespace lithe::testing

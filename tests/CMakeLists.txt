@@ -1,0 +1,1 @@
+# The test suite: unit tests of the core, fixture plugins, CLI smoke tests.
