@@ -20,6 +20,10 @@ std::string_view param_type_name(ParamType t) {
   return "unknown";
 }
 
+std::string param_type_phrase(ParamType t) {
+  return (t == ParamType::Int ? "an " : "a ") + std::string(param_type_name(t));
+}
+
 ParamType param_type_of(const ParamValue& v) { return static_cast<ParamType>(v.index() + 1); }
 
 namespace {
@@ -141,7 +145,7 @@ ParamSpec param_string_list(std::string name, std::vector<std::string> value, st
 
 std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& value) {
   if (param_type_of(value) != spec.type) {
-    return "parameter '" + spec.name + "' must be a " + std::string(param_type_name(spec.type)) +
+ return "parameter '" + spec.name + "' must be " + param_type_phrase(spec.type) +
            ", got " + std::string(param_type_name(param_type_of(value))) + " " +
            param_to_string(value);
   }

@@ -38,8 +38,9 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra) {
 
 namespace {
 std::string unknown_message(Kind kind, const std::string& name,
-                            const std::vector<std::string>& known) {
+                            const std::vector<std::string>& known, const std::string& other) {
   std::string msg = "unknown " + std::string(kind_name(kind)) + " '" + name + "'";
+  if (!other.empty()) msg += " ('" + name + "' is the " + other + ", another kind)";
   std::string guess = did_you_mean(name, known);
   if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
   msg += " Available " + std::string(kind_name(kind)) + "s: " + join(known);
@@ -48,8 +49,8 @@ std::string unknown_message(Kind kind, const std::string& name,
 }  // namespace
 
 UnknownPlugin::UnknownPlugin(Kind kind, const std::string& name,
-                             const std::vector<std::string>& known)
-    : Error(unknown_message(kind, name, known), LITHE_ERROR_INVALID_ARGUMENT) {}
+                             const std::vector<std::string>& known, const std::string& other)
+    : Error(unknown_message(kind, name, known, other), LITHE_ERROR_INVALID_ARGUMENT) {}
 
 void Registry::scan(const std::vector<fs::path>& folders) {
   for (const auto& folder : folders) {
@@ -94,8 +95,12 @@ const PluginLibrary* Registry::find(Kind kind, std::string_view name) const {
 
 std::shared_ptr<PluginLibrary> Registry::lookup(Kind kind, std::string_view name) const {
   auto it = plugins_.find(std::make_pair(kind, std::string(name)));
-  if (it == plugins_.end()) throw UnknownPlugin(kind, std::string(name), names(kind));
-  return it->second;
+  if (it != plugins_.end()) return it->second;
+  for (Kind other : kAllKinds) {
+    if (const PluginLibrary* p = find(other, name))
+      throw UnknownPlugin(kind, std::string(name), names(kind), p->label());
+  }
+  throw UnknownPlugin(kind, std::string(name), names(kind));
 }
 
 const PluginLibrary& Registry::get(Kind kind, std::string_view name) const {

@@ -131,7 +131,9 @@ std::vector<T> read_list(const YamlDoc& doc, const YAML::Node& n, const std::str
   for (size_t i = 0; i < n.size(); ++i) {
     const YAML::Node& e = n[i];
     const std::string ek = key + "[" + std::to_string(i) + "]";
-    if (!e.IsScalar()) fail(doc, e, ek, std::string("expected a ") + what + ", got " + node_kind(e));
+    if (!e.IsScalar())
+      fail(doc, e, ek, std::string(std::string(what) == "int" ? "expected an " : "expected a ") +
+                           what + ", got " + node_kind(e));
     out.push_back(read(doc, e, ek));
   }
   return out;
@@ -142,13 +144,12 @@ std::vector<T> read_list(const YamlDoc& doc, const YAML::Node& n, const std::str
 ParamValue value_from_yaml(const YamlDoc& doc, const YAML::Node& n, const std::string& key,
                            const ParamSpec& spec) {
   if (!n.IsDefined() || n.IsNull())
-    fail(doc, n, key, "missing value; expected a " + std::string(param_type_name(spec.type)));
+    fail(doc, n, key, "missing value; expected " + param_type_phrase(spec.type));
   ParamValue v;
   const bool scalar_type = spec.type == ParamType::Bool || spec.type == ParamType::Int ||
                            spec.type == ParamType::Float || spec.type == ParamType::String;
   if (scalar_type && !n.IsScalar())
-    fail(doc, n, key, "expected a " + std::string(param_type_name(spec.type)) + ", got " +
-                          node_kind(n));
+    fail(doc, n, key, "expected " + param_type_phrase(spec.type) + ", got " + node_kind(n));
   switch (spec.type) {
     case ParamType::Bool: v = read_bool(doc, n, key); break;
     case ParamType::Int: v = read_int(doc, n, key); break;

@@ -25,10 +25,12 @@ std::filesystem::path builtin_plugin_dir();
 std::vector<std::filesystem::path> plugin_search_path(
     const std::vector<std::filesystem::path>& extra = {});
 
-// Unknown plugin name; the message lists the valid names with a "did you mean".
+// Unknown plugin name; the message lists the valid names with a "did you mean", and says so
+// when the name belongs to a plugin of another kind (`other`, e.g. "encoder 'hashing'").
 class UnknownPlugin : public Error {
  public:
-  UnknownPlugin(Kind kind, const std::string& name, const std::vector<std::string>& known);
+  UnknownPlugin(Kind kind, const std::string& name, const std::vector<std::string>& known,
+                const std::string& other = "");
 };
 
 class Registry {

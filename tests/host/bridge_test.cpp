@@ -1,0 +1,159 @@
+// The C boundary: what goes in comes out, errors survive the crossing, and the conformance
+// suite accepts a correct simulator and catches broken ones.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "../support/switches.h"
+#include "lithe/host/registry.h"
+#include "lithe/sdk/bridge.h"
+#include "lithe/testing/conformance.h"
+
+using namespace lithe;
+using lithe::test::Switches;
+
+TEST_CASE("bridge: parameters round-trip through the C structs", "[bridge]") {
+  Params p;
+  p.set("b", true);
+  p.set("i", int64_t{-7});
+  p.set("f", 0.25);
+  p.set("s", std::string("text with spaces"));
+  p.set("il", std::vector<int64_t>{64, 64});
+  p.set("fl", std::vector<double>{1.5});
+  p.set("sl", std::vector<std::string>{"a", "", "c"});
+  bridge::CParams c(p);
+  CHECK(bridge::from_c(c.get()) == p);
+  CHECK(bridge::from_c(nullptr).empty());
+}
+
+TEST_CASE("bridge: an activity round-trips through the C description", "[bridge]") {
+  ActivityData a;
+  a.name = "switching_lights";
+  a.problem_name = "switching_lights_0";
+  a.source = "test";
+  a.rooms = {"kitchen"};
+  a.objects = {{"lamp.n.02_1", "lamp.n.02", "lamp_1", -1, LITHE_ABILITY_TOGGLEABLE},
+               {"floor.n.01_1", "floor.n.01", "floor_1", 0, 0}};
+  a.init = {{Predicate::InRoom, 1, 0, 0}, {Predicate::ToggledOn, 0, -1, 1}};
+  a.variables = {"?lamp.n.02"};
+  a.goal = Formula::make(
+      Op::And, {Formula::quantifier(Op::ForAll, 0, "lamp.n.02",
+                                    Formula::atom(Predicate::ToggledOn, variable_term(0))),
+                Formula::negate(Formula::atom(Predicate::OnFloor, 0, 1))});
+  a.goal.children[0].line = 12;
+  a.options = {{{Predicate::ToggledOn, 0, -1, 0}, {Predicate::OnFloor, 0, 1, 1}}};
+  a.goal_text = "goal";
+  a.init_text = "init";
+  a.description_text = "both";
+  bridge::CActivity c(a);
+  ActivityData back = bridge::from_c(*c.get());
+  CHECK(back.name == a.name);
+  CHECK(back.objects.size() == 2);
+  CHECK(back.objects[0].abilities == LITHE_ABILITY_TOGGLEABLE);
+  CHECK(back.objects[1].room == 0);
+  CHECK(back.init == a.init);
+  CHECK(back.goal == a.goal);
+  CHECK(back.goal.children[0].line == 12);
+  CHECK(back.options == a.options);
+  CHECK(back.variables == a.variables);
+  CHECK(back.description_text == "both");
+}
+
+TEST_CASE("bridge: malformed formula node lists are refused, not trusted", "[bridge]") {
+  ActivityData a;
+  a.name = "x";
+  a.goal = Formula::make(Op::And, {Formula::atom(Predicate::Open, 0)});
+  bridge::CActivity c(a);
+  lithe_activity_desc d = *c.get();
+  d.n_goal_nodes = 1;  // the root claims a child that is not there
+  CHECK_THROWS_WITH(bridge::from_c(d), Catch::Contains("ends inside a subtree"));
+}
+
+TEST_CASE("conformance: a correct simulator passes, in process and through the C boundary",
+          "[conformance]") {
+  lithe::testing::SimulatorCheck opt;
+  opt.expect_seed_variation = true;
+  auto in_process = lithe::testing::check_simulator([] { return std::make_unique<Switches>(); }, opt);
+  INFO(in_process.text());
+  CHECK(in_process.ok());
+  CHECK(in_process.checks() > 100);
+
+  auto through_c = lithe::testing::check_simulator(
+      [] {
+        static const lithe_simulator_api api = bridge::simulator_api_base();
+        lithe_simulator_ref ref{bridge::wrap_simulator(new Switches(), true), &api};
+        return std::make_unique<bridge::SimulatorProxy>(ref, "simulator 'switches'");
+      },
+      opt);
+  INFO(through_c.text());
+  CHECK(through_c.ok());
+}
+
+TEST_CASE("conformance: broken simulators are caught", "[conformance]") {
+  auto check = [](Switches::Fault f) {
+    return lithe::testing::check_simulator([f] { return std::make_unique<Switches>(4, 12, f); });
+  };
+  auto lying = check(Switches::Fault::LyingMask);
+  CHECK_FALSE(lying.ok());
+  CHECK_THAT(lying.text(), Catch::Contains("mask said executable but the step said otherwise"));
+  auto no_state = check(Switches::Fault::NoStateError);
+  CHECK_THAT(no_state.text(), Catch::Contains("step after the end must throw StateError"));
+  auto nondet = check(Switches::Fault::Nondeterministic);
+  CHECK_THAT(nondet.text(), Catch::Contains("same seed and actions gave a different trajectory"));
+  auto parts = check(Switches::Fault::IgnoresParts);
+  CHECK_THAT(parts.text(), Catch::Contains("facts-only reset rendered text"));
+}
+
+TEST_CASE("the random learner plugin trains on a host simulator through the C boundary",
+          "[bridge][learner][random]") {
+  host::Registry reg;
+  reg.scan({LITHE_PLUGIN_DIR});
+  auto encoder = reg.make_encoder("hashing", {});
+  lithe::test::SwitchesSource envs;
+  lithe::testing::LearnerCheck opt;
+  opt.scratch_dir = std::filesystem::temp_directory_path().string();
+  auto report = lithe::testing::check_learner(
+      [&] { return reg.make_learner("random", {}); }, envs, *encoder, opt);
+  INFO(report.text());
+  CHECK(report.ok());
+}
+
+namespace {
+struct Collect : TrainCallbacks {
+  std::vector<EpisodeSummary> eps;
+  bool on_episode(const EpisodeSummary& e) override {
+    eps.push_back(e);
+    return true;
+  }
+};
+}  // namespace
+
+TEST_CASE("random learner: the mask matters, and runs reproduce from the seed",
+          "[learner][random]") {
+  host::Registry reg;
+  reg.scan({LITHE_PLUGIN_DIR});
+  auto encoder = reg.make_encoder("hashing", {});
+  lithe::test::SwitchesSource envs;
+  auto run = [&](bool mask, int64_t seed) {
+    Params p;
+    p.set("use_mask", mask);
+    p.set("seed", seed);
+    auto learner = reg.make_learner("random", p);
+    Collect c;
+    learner->train(envs, *encoder, Budget{0, 50}, c);
+    return c.eps;
+  };
+  auto unmasked = run(false, 1), masked = run(true, 1), again = run(false, 1), other = run(false, 2);
+  double invalid_unmasked = 0, invalid_masked = 0;
+  for (const auto& e : unmasked) invalid_unmasked += e.invalid_actions;
+  for (const auto& e : masked) invalid_masked += e.invalid_actions;
+  CHECK(invalid_masked == 0);
+  CHECK(invalid_unmasked > 100);  // 14 actions per light, at most 1 executable
+  REQUIRE(again.size() == unmasked.size());
+  bool same = true, differ = false;
+  for (size_t i = 0; i < again.size(); ++i) {
+    same = same && again[i].reward == unmasked[i].reward && again[i].length == unmasked[i].length;
+    differ = differ || other[i].reward != unmasked[i].reward;
+  }
+  CHECK(same);
+  CHECK(differ);
+}
