@@ -5,3 +5,13 @@ lithe_add_test(host_test host/loader_test.cpp host/yaml_params_test.cpp host/bri
                LIBS lithe_host lithe_sdk_testing)
 target_compile_definitions(host_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(host_test lithe_fixture_plugins lithe_encoder_hashing lithe_learner_random)
+
+# A third-party plugin, built against the installed SDK only.
+add_test(NAME install:out_of_tree_plugin
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/out_of_tree_test.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/out_of_tree)
+set_tests_properties(install:out_of_tree_plugin PROPERTIES TIMEOUT 300)
+
+lithe_add_test(cli_test cli/plugins_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
+add_dependencies(cli_test lithe lithe_fixture_plugins)

@@ -1,0 +1,70 @@
+// Smoke tests of the plugin catalogue commands, through the real binary.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "../support/run_lithe.h"
+#include "lithe/sdk/abi.h"
+
+using lithe::test::run_lithe;
+
+namespace {
+const nlohmann::json* find_plugin(const nlohmann::json& cat, const std::string& kind,
+                                  const std::string& name) {
+  for (const auto& p : cat["plugins"])
+    if (p["kind"] == kind && p["name"] == name) return &p;
+  return nullptr;
+}
+}  // namespace
+
+TEST_CASE("lithe plugins --json parses and lists the reference plugins with parameters",
+          "[cli]") {
+  auto r = run_lithe("plugins --json");
+  REQUIRE(r.exit_code == 0);
+  nlohmann::json cat = nlohmann::json::parse(r.out);
+  CHECK(cat["sdk_abi_version"] == LITHE_SDK_ABI_VERSION);
+  const auto* hashing = find_plugin(cat, "encoder", "hashing");
+  REQUIRE(hashing != nullptr);
+  bool has_dim = false;
+  for (const auto& p : (*hashing)["parameters"])
+    has_dim = has_dim || (p["name"] == "dim" && p["type"] == "int" && p["default"] == 512);
+  CHECK(has_dim);
+  const auto* random = find_plugin(cat, "learner", "random");
+  REQUIRE(random != nullptr);
+  CHECK((*random)["version"] == "1.0.0");
+  CHECK((*random)["parameters"].size() == 2);
+  CHECK(cat["problems"].empty());
+}
+
+TEST_CASE("lithe plugin info refuses a broken library with exit code 2", "[cli]") {
+  auto r = run_lithe(std::string("plugin info ") + LITHE_FIXTURE_DIR +
+                     "/bad_abi_version/libbad_abi_version.so");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("libbad_abi_version.so: built against lithe SDK ABI version 999"));
+}
+
+TEST_CASE("lithe plugin info describes a good library", "[cli]") {
+  auto r = run_lithe(std::string("plugin info --json ") + LITHE_PLUGIN_DIR +
+                     "/liblithe_learner_random.so");
+  REQUIRE(r.exit_code == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["kind"] == "learner");
+  CHECK(j["name"] == "random");
+}
+
+TEST_CASE("plugins on --plugin-path and LITHE_PLUGIN_PATH are found; broken ones are warned about",
+          "[cli]") {
+  auto r = run_lithe(std::string("--plugin-path ") + LITHE_FIXTURE_DIR + "/throwing_factory plugins",
+                     std::string("LITHE_PLUGIN_PATH=") + LITHE_FIXTURE_DIR + "/bad_kind");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("throwing_factory"));
+  CHECK_THAT(r.err, Catch::Contains("warning: skipped plugin") &&
+                        Catch::Contains("libbad_kind.so: unknown plugin kind 42"));
+}
+
+TEST_CASE("usage errors exit with code 2", "[cli]") {
+  CHECK(run_lithe("no-such-command").exit_code == 2);
+  CHECK(run_lithe("").exit_code == 2);
+  auto v = run_lithe("--version");
+  CHECK(v.exit_code == 0);
+  CHECK_THAT(v.out, Catch::Contains("SDK ABI"));
+}
