@@ -1,0 +1,76 @@
+// Experiment specs: the YAML files users write to combine plugins into studies.
+//
+//   lithe: 1                       # spec format version
+//   name: quickstart               # names the output folder
+//   seed: 0                        # master seed; run k uses seed + k
+//   study: scratch                 # what to run (see docs/specs.md)
+//   activities: [storing_food]     # names any activity plugin serves, or {name: plugin, ...}
+//   simulator: {name: symbolic}    # default: simbody
+//   encoder: {name: hashing, dim: 512}
+//   learner: {name: random}
+//   train: {episodes: 64, runs: 3} # budget per run (episodes and/or steps)
+//
+// Every key is checked: unknown keys, plugin names and parameters are SpecErrors naming the
+// file, line, key path and the valid choices.
+#ifndef LITHE_STUDY_SPEC_H_
+#define LITHE_STUDY_SPEC_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lithe/host/registry.h"
+#include "lithe/host/yaml_params.h"
+#include "lithe/sdk/params.h"
+
+namespace lithe::study {
+
+constexpr int kSpecVersion = 1;
+constexpr const char* kDefaultSimulator = "simbody";
+
+// One `{name: X, key: value, ...}` block: a plugin and the parameters the user gave.
+struct PluginChoice {
+  std::string name;
+  Params params;  // as given; the registry fills in defaults
+  host::SourceLocation where;
+};
+
+// One activity: the plugin that serves it and the parameters that select it.
+struct ActivityChoice {
+  std::string label;  // the activity's name, e.g. "storing_food"
+  PluginChoice plugin;
+};
+
+struct TrainBudget {
+  uint64_t episodes = 0;  // per run; 0 = no episode limit
+  uint64_t steps = 0;     // per run; 0 = no step limit
+  uint64_t runs = 1;      // independent runs (seeds) per activity
+};
+
+struct Spec {
+  std::string file;
+  std::string name;
+  uint64_t seed = 0;
+  std::string study = "scratch";
+  std::vector<ActivityChoice> activities;
+  PluginChoice simulator, encoder, learner;
+  TrainBudget train;
+};
+
+// The study kinds this lithe runs.
+const std::vector<std::string>& study_kinds();
+
+// Applies `--set key.path=value` overrides to the document before it is read; a value is
+// parsed as YAML. Unknown paths are created (and then checked like anything else).
+void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets);
+
+// Reads and checks a spec: keys, types, plugins (by kind), parameters, activity names.
+Spec load_spec(const host::YamlDoc& doc, const host::Registry& registry);
+
+// The spec with every parameter resolved (defaults filled in) and the versions of lithe and
+// each plugin: what a result folder records, and what resume compares.
+YAML::Node resolved_spec(const Spec& spec, const host::Registry& registry);
+
+}  // namespace lithe::study
+
+#endif  // LITHE_STUDY_SPEC_H_

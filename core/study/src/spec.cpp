@@ -1,0 +1,288 @@
+#include "lithe/study/spec.h"
+
+#include <algorithm>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "lithe/host/spec_error.h"
+
+namespace lithe::study {
+
+using host::SpecError;
+
+const std::vector<std::string>& study_kinds() {
+  static const std::vector<std::string> kinds = {"scratch"};
+  return kinds;
+}
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {"lithe",     "name",    "seed",    "study",
+                                           "activity",  "activities", "simulator", "encoder",
+                                           "learner",   "train"};
+const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
+
+[[noreturn]] void fail(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
+                       const std::string& msg) {
+  throw SpecError(host::location(doc, n), key, msg);
+}
+
+void check_keys(const host::YamlDoc& doc, const YAML::Node& map, const std::string& path,
+                const std::vector<std::string>& valid) {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
+    std::string msg = "unknown key";
+    std::string guess = host::did_you_mean(key, valid);
+    if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+    fail(doc, kv.first, path.empty() ? key : path + "." + key,
+         msg + " Valid keys: " + host::join(valid));
+  }
+}
+
+int64_t read_int(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
+                 int64_t min) {
+  ParamSpec spec = param_int(key, 0, "", static_cast<double>(min));
+  return std::get<int64_t>(host::value_from_yaml(doc, n, key, spec));
+}
+
+std::string read_string(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
+                        const std::vector<std::string>& choices = {}) {
+  ParamSpec spec = param_string(key, "", "", choices);
+  return std::get<std::string>(host::value_from_yaml(doc, n, key, spec));
+}
+
+// `{name: X, ...}` for a plugin of `kind`; parameters checked against X's specification.
+PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
+                         Kind kind, const host::Registry& reg) {
+  PluginChoice c;
+  c.where = host::location(doc, n);
+  if (!n.IsMap())
+    fail(doc, n, key, "expected a mapping like {name: " +
+                          (reg.names(kind).empty() ? std::string("...") : reg.names(kind)[0]) +
+                          "}, got " + (n.IsScalar() ? "'" + n.Scalar() + "'" : "something else"));
+  if (!n["name"]) fail(doc, n, key, "missing 'name': which " + std::string(kind_name(kind)) +
+                                        "? Available: " + host::join(reg.names(kind)));
+  c.name = read_string(doc, n["name"], key + ".name");
+  try {
+    const auto& lib = reg.get(kind, c.name);
+    c.params = host::params_from_yaml(doc, n, key, lib.params(), lib.label());
+  } catch (const host::UnknownPlugin& e) {
+    fail(doc, n["name"], key + ".name", e.what());
+  }
+  return c;
+}
+
+// Which activity plugins serve which names (each plugin listed with its default parameters).
+std::map<std::string, std::vector<std::string>> served_activities(const host::Registry& reg) {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const auto& lib : reg.plugins(Kind::Activity)) {
+    for (const auto& name : reg.list_activities(lib->short_name(), {}))
+      out[name].push_back(lib->short_name());
+  }
+  return out;
+}
+
+ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n,
+                             const std::string& key, const host::Registry& reg,
+                             std::map<std::string, std::vector<std::string>>& served,
+                             bool& served_ready) {
+  ActivityChoice a;
+  if (n.IsMap()) {
+    a.plugin = read_plugin(doc, n, key, Kind::Activity, reg);
+    auto names = reg.list_activities(a.plugin.name, a.plugin.params);
+    if (a.plugin.params.has("activity")) {
+      a.label = a.plugin.params.get_string("activity");
+      if (std::find(names.begin(), names.end(), a.label) == names.end()) {
+        std::string msg = "activity plugin '" + a.plugin.name + "' does not serve '" + a.label + "'";
+        std::string guess = host::did_you_mean(a.label, names);
+        if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+        fail(doc, n["activity"], key + ".activity", msg);
+      }
+    } else if (names.size() == 1) {
+      a.label = names[0];
+    } else {
+      fail(doc, n, key, "activity plugin '" + a.plugin.name + "' serves " +
+                            std::to_string(names.size()) + " activities; pick one with activity: NAME");
+    }
+    return a;
+  }
+  const std::string name = read_string(doc, n, key);
+  if (!served_ready) {
+    served = served_activities(reg);
+    served_ready = true;
+  }
+  auto it = served.find(name);
+  if (it == served.end()) {
+    std::vector<std::string> all;
+    for (const auto& [k, v] : served) all.push_back(k);
+    std::string msg = "no activity plugin serves '" + name + "'";
+    std::string guess = host::did_you_mean(name, all);
+    if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+    fail(doc, n, key, msg + " (" + std::to_string(all.size()) +
+                          " activities are available: lithe activities lists them)");
+  }
+  if (it->second.size() > 1)
+    fail(doc, n, key, "'" + name + "' is served by several activity plugins (" +
+                          host::join(it->second) + "); write {name: PLUGIN, activity: " + name + "}");
+  a.label = name;
+  a.plugin.name = it->second[0];
+  a.plugin.where = host::location(doc, n);
+  if (const auto* lib = reg.find(Kind::Activity, a.plugin.name)) {
+    for (const auto& p : lib->params())
+      if (p.name == "activity") a.plugin.params.set("activity", name);
+  }
+  return a;
+}
+
+}  // namespace
+
+void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets) {
+  for (const auto& set : sets) {
+    const auto eq = set.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw SpecError(host::SourceLocation{"--set", 0, 0}, set,
+                      "expected KEY.PATH=VALUE, e.g. --set train.episodes=10");
+    const std::string path = set.substr(0, eq);
+    YAML::Node value = host::parse_override_value(set.substr(eq + 1));
+    static const std::regex part_re("[A-Za-z_][A-Za-z0-9_]*");
+    std::vector<std::string> parts;
+    size_t start = 0;
+    while (start <= path.size()) {
+      size_t dot = path.find('.', start);
+      if (dot == std::string::npos) dot = path.size();
+      parts.push_back(path.substr(start, dot - start));
+      start = dot + 1;
+    }
+    for (const auto& p : parts)
+      if (!std::regex_match(p, part_re))
+        throw SpecError(host::SourceLocation{"--set", 0, 0}, path,
+                        "'" + p + "' is not a key name");
+    if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
+    // yaml-cpp nodes are handles: walk down, creating maps as needed, then assign.
+    std::vector<YAML::Node> chain{doc.root};
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node next = chain.back()[parts[i]];
+      if (!next.IsDefined() || next.IsNull()) {
+        chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+        next = chain.back()[parts[i]];
+      }
+      if (!next.IsMap())
+        throw SpecError(host::SourceLocation{"--set", 0, 0}, path,
+                        "'" + parts[i] + "' is not a mapping in the spec");
+      chain.push_back(next);
+    }
+    chain.back()[parts.back()] = value;
+  }
+}
+
+Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
+  const YAML::Node& root = doc.root;
+  if (!root.IsMap()) fail(doc, root, "", "a spec is a YAML mapping (see docs/specs.md)");
+  check_keys(doc, root, "", kTopKeys);
+  Spec s;
+  s.file = doc.file;
+  if (!root["lithe"]) fail(doc, root, "lithe", "missing the spec version: add 'lithe: 1' at the top");
+  const int64_t version = read_int(doc, root["lithe"], "lithe", 1);
+  if (version != kSpecVersion)
+    fail(doc, root["lithe"], "lithe", "spec version " + std::to_string(version) +
+                                           " is not supported; this lithe reads version " +
+                                           std::to_string(kSpecVersion));
+  if (!root["name"]) fail(doc, root, "name", "missing 'name' (it names the output folder)");
+  s.name = read_string(doc, root["name"], "name");
+  if (!std::regex_match(s.name, std::regex("[A-Za-z0-9_.-]+")))
+    fail(doc, root["name"], "name", "use letters, digits, '_', '-' and '.' only");
+  if (root["seed"]) s.seed = static_cast<uint64_t>(read_int(doc, root["seed"], "seed", 0));
+  if (root["study"]) s.study = read_string(doc, root["study"], "study", study_kinds());
+
+  if (root["activity"] && root["activities"])
+    fail(doc, root["activity"], "activity", "give either 'activity' or 'activities', not both");
+  std::map<std::string, std::vector<std::string>> served;
+  bool served_ready = false;
+  if (root["activity"]) {
+    s.activities.push_back(read_activity(doc, root["activity"], "activity", reg, served, served_ready));
+  } else if (root["activities"]) {
+    const YAML::Node& list = root["activities"];
+    if (!list.IsSequence() || list.size() == 0)
+      fail(doc, list, "activities", "expected a non-empty list, e.g. [storing_food, locking_every_window]");
+    std::set<std::string> seen;
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string key = "activities[" + std::to_string(i) + "]";
+      ActivityChoice a = read_activity(doc, list[i], key, reg, served, served_ready);
+      if (!seen.insert(a.label).second) fail(doc, list[i], key, "'" + a.label + "' is listed twice");
+      s.activities.push_back(std::move(a));
+    }
+  } else {
+    fail(doc, root, "activities", "missing: which activities? e.g. activities: [storing_food]");
+  }
+
+  if (root["simulator"]) {
+    s.simulator = read_plugin(doc, root["simulator"], "simulator", Kind::Simulator, reg);
+  } else {
+    s.simulator.name = kDefaultSimulator;
+    if (!reg.find(Kind::Simulator, s.simulator.name))
+      fail(doc, root, "simulator",
+           std::string("no simulator given and the default '") + kDefaultSimulator +
+               "' is not available; available simulators: " + host::join(reg.names(Kind::Simulator)));
+  }
+  if (!root["encoder"]) fail(doc, root, "encoder", "missing; available encoders: " +
+                                                        host::join(reg.names(Kind::Encoder)));
+  s.encoder = read_plugin(doc, root["encoder"], "encoder", Kind::Encoder, reg);
+  if (!root["learner"]) fail(doc, root, "learner", "missing; available learners: " +
+                                                        host::join(reg.names(Kind::Learner)));
+  s.learner = read_plugin(doc, root["learner"], "learner", Kind::Learner, reg);
+
+  if (!root["train"]) fail(doc, root, "train", "missing the budget, e.g. train: {episodes: 64, runs: 3}");
+  const YAML::Node& t = root["train"];
+  if (!t.IsMap()) fail(doc, t, "train", "expected a mapping like {episodes: 64, runs: 3}");
+  check_keys(doc, t, "train", kTrainKeys);
+  if (t["episodes"]) s.train.episodes = static_cast<uint64_t>(read_int(doc, t["episodes"], "train.episodes", 1));
+  if (t["steps"]) s.train.steps = static_cast<uint64_t>(read_int(doc, t["steps"], "train.steps", 1));
+  if (t["runs"]) s.train.runs = static_cast<uint64_t>(read_int(doc, t["runs"], "train.runs", 1));
+  if (s.train.episodes == 0 && s.train.steps == 0)
+    fail(doc, t, "train", "give a budget: episodes, steps, or both");
+  return s;
+}
+
+namespace {
+YAML::Node value_yaml(const ParamValue& v) {
+  return std::visit([](const auto& x) { return YAML::Node(x); }, v);
+}
+
+YAML::Node plugin_yaml(const PluginChoice& c, Kind kind, const host::Registry& reg) {
+  const auto& lib = reg.get(kind, c.name);
+  YAML::Node n;
+  n["name"] = c.name;
+  n["version"] = lib.version();
+  YAML::Node params(YAML::NodeType::Map);
+  Params full = host::complete_params(lib.params(), c.params, lib.label());
+  for (const auto& [k, v] : full.values()) params[k] = value_yaml(v);
+  n["params"] = params;
+  return n;
+}
+}  // namespace
+
+YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
+  YAML::Node n;
+  n["lithe"] = kSpecVersion;
+  n["lithe_version"] = "0.1.0";
+  n["sdk_abi_version"] = LITHE_SDK_ABI_VERSION;
+  n["name"] = s.name;
+  n["seed"] = s.seed;
+  n["study"] = s.study;
+  for (const auto& a : s.activities) {
+    YAML::Node an = plugin_yaml(a.plugin, Kind::Activity, reg);
+    an["activity"] = a.label;
+    n["activities"].push_back(an);
+  }
+  n["simulator"] = plugin_yaml(s.simulator, Kind::Simulator, reg);
+  n["encoder"] = plugin_yaml(s.encoder, Kind::Encoder, reg);
+  n["learner"] = plugin_yaml(s.learner, Kind::Learner, reg);
+  n["train"]["episodes"] = s.train.episodes;
+  n["train"]["steps"] = s.train.steps;
+  n["train"]["runs"] = s.train.runs;
+  return n;
+}
+
+}  // namespace lithe::study

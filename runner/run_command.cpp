@@ -1,0 +1,98 @@
+// lithe validate SPEC and lithe run SPEC: experiment specs.
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli.h"
+#include "lithe/study/run.h"
+#include "lithe/study/spec.h"
+
+namespace lithe::runner {
+
+namespace {
+
+struct SpecArgs {
+  std::string file;
+  std::vector<std::string> sets;
+  std::string out;
+};
+
+void add_spec_args(CLI::App* cmd, SpecArgs& a) {
+  cmd->add_option("SPEC", a.file, "the experiment spec (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--set", a.sets, "override a spec value, e.g. --set train.episodes=10; repeatable")
+      ->type_name("KEY.PATH=VALUE");
+}
+
+study::Spec read_spec(Context& ctx, const SpecArgs& a) {
+  host::YamlDoc doc = host::load_yaml_file(a.file);
+  study::apply_overrides(doc, a.sets);
+  return study::load_spec(doc, ctx.registry());
+}
+
+std::string describe(const study::Spec& s, const host::Registry& reg) {
+  std::ostringstream os;
+  auto v = [&](Kind k, const std::string& n) { return n + " " + reg.get(k, n).version(); };
+  os << s.study << " study '" << s.name << "': " << s.activities.size() << " activit"
+     << (s.activities.size() == 1 ? "y" : "ies") << " x " << s.train.runs << " run"
+     << (s.train.runs == 1 ? "" : "s");
+  if (s.train.episodes) os << ", " << s.train.episodes << " episodes";
+  if (s.train.steps) os << ", " << s.train.steps << " steps";
+  os << " each\n  simulator " << v(Kind::Simulator, s.simulator.name) << ", encoder "
+     << v(Kind::Encoder, s.encoder.name) << ", learner " << v(Kind::Learner, s.learner.name);
+  os << "\n  activities:";
+  for (const auto& a : s.activities) os << " " << a.label;
+  return os.str();
+}
+
+}  // namespace
+
+void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
+  auto vargs = std::make_shared<SpecArgs>();
+  auto* validate = app.add_subcommand("validate", "check a spec without running it");
+  add_spec_args(validate, *vargs);
+  validate->callback([&ctx, &run, vargs] {
+    run = [&ctx, vargs] {
+      study::Spec s = read_spec(ctx, *vargs);
+      // Loading every activity checks that it can really be built, not just named.
+      for (const auto& a : s.activities) study::load_activity(ctx.registry(), a);
+      std::cout << vargs->file << ": OK\n" << describe(s, ctx.registry()) << "\n";
+      return kExitOk;
+    };
+  });
+
+  auto rargs = std::make_shared<SpecArgs>();
+  auto* runcmd = app.add_subcommand("run", "run a spec; rerunning resumes where it stopped");
+  add_spec_args(runcmd, *rargs);
+  runcmd->add_option("--out", rargs->out, "output folder (default: results/<spec name>)")
+      ->type_name("DIR");
+  runcmd->callback([&ctx, &run, rargs] {
+    run = [&ctx, rargs] {
+      study::Spec s = read_spec(ctx, *rargs);
+      study::RunOptions opt;
+      opt.out = rargs->out.empty() ? std::filesystem::path("results") / s.name
+                                   : std::filesystem::path(rargs->out);
+      opt.progress = ctx.quiet ? nullptr : &std::cerr;
+      if (!ctx.quiet) std::cerr << describe(s, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
+      study::StudyOutcome o = study::run_study(s, ctx.registry(), opt);
+      // The summary table on stdout.
+      auto summary = nlohmann::json::parse(std::ifstream(opt.out / "summary.json"));
+      std::cout << std::left << std::setw(40) << "activity" << std::right << std::setw(6) << "runs"
+                << std::setw(14) << "mean reward" << std::setw(14) << "final reward"
+                << std::setw(10) << "success" << "\n";
+      for (const auto& row : summary) {
+        std::cout << std::left << std::setw(40) << row["activity"].get<std::string>() << std::right
+                  << std::setw(6) << row["runs"].get<int>() << std::fixed << std::setprecision(1)
+                  << std::setw(14) << row["mean_reward"].get<double>() << std::setw(14)
+                  << row["final_reward"].get<double>() << std::setw(9) << std::setprecision(0)
+                  << 100.0 * row["success_rate"].get<double>() << "%\n";
+      }
+      std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, "
+                << o.failures.size() << " failed; results in " << opt.out.string() << "\n";
+      for (const auto& f : o.failures) std::cerr << "failed: " << f << "\n";
+      return o.failures.empty() ? kExitOk : kExitRunFailure;
+    };
+  });
+}
+
+}  // namespace lithe::runner

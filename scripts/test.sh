@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# Quick start, part 2: set up, build, and run the whole test suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh release
+ctest --preset release
