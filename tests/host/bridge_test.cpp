@@ -3,13 +3,13 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "../support/switches.h"
 #include "lithe/host/registry.h"
 #include "lithe/sdk/bridge.h"
 #include "lithe/testing/conformance.h"
+#include "lithe/testing/switches.h"
 
 using namespace lithe;
-using lithe::test::Switches;
+using lithe::testing::Switches;
 
 TEST_CASE("bridge: parameters round-trip through the C structs", "[bridge]") {
   Params p;
@@ -108,7 +108,7 @@ TEST_CASE("the random learner plugin trains on a host simulator through the C bo
   host::Registry reg;
   reg.scan({LITHE_PLUGIN_DIR});
   auto encoder = reg.make_encoder("hashing", {});
-  lithe::test::SwitchesSource envs;
+  lithe::testing::SwitchesSource envs;
   lithe::testing::LearnerCheck opt;
   opt.scratch_dir = std::filesystem::temp_directory_path().string();
   auto report = lithe::testing::check_learner(
@@ -117,43 +117,3 @@ TEST_CASE("the random learner plugin trains on a host simulator through the C bo
   CHECK(report.ok());
 }
 
-namespace {
-struct Collect : TrainCallbacks {
-  std::vector<EpisodeSummary> eps;
-  bool on_episode(const EpisodeSummary& e) override {
-    eps.push_back(e);
-    return true;
-  }
-};
-}  // namespace
-
-TEST_CASE("random learner: the mask matters, and runs reproduce from the seed",
-          "[learner][random]") {
-  host::Registry reg;
-  reg.scan({LITHE_PLUGIN_DIR});
-  auto encoder = reg.make_encoder("hashing", {});
-  lithe::test::SwitchesSource envs;
-  auto run = [&](bool mask, int64_t seed) {
-    Params p;
-    p.set("use_mask", mask);
-    p.set("seed", seed);
-    auto learner = reg.make_learner("random", p);
-    Collect c;
-    learner->train(envs, *encoder, Budget{0, 50}, c);
-    return c.eps;
-  };
-  auto unmasked = run(false, 1), masked = run(true, 1), again = run(false, 1), other = run(false, 2);
-  double invalid_unmasked = 0, invalid_masked = 0;
-  for (const auto& e : unmasked) invalid_unmasked += e.invalid_actions;
-  for (const auto& e : masked) invalid_masked += e.invalid_actions;
-  CHECK(invalid_masked == 0);
-  CHECK(invalid_unmasked > 100);  // 14 actions per light, at most 1 executable
-  REQUIRE(again.size() == unmasked.size());
-  bool same = true, differ = false;
-  for (size_t i = 0; i < again.size(); ++i) {
-    same = same && again[i].reward == unmasked[i].reward && again[i].length == unmasked[i].length;
-    differ = differ || other[i].reward != unmasked[i].reward;
-  }
-  CHECK(same);
-  CHECK(differ);
-}

@@ -1,19 +1,25 @@
-// A small, complete simulator used by tests of the SDK machinery (bridge, conformance suite,
-// learners): n lights that TOGGLE_ON / TOGGLE_OFF switch; the goal is all lights on.
-// Options of the `Fault` enum break one rule of the simulator contract on purpose, so tests can
-// show the conformance suite catches it.
-#ifndef LITHE_TESTS_SUPPORT_SWITCHES_H_
-#define LITHE_TESTS_SUPPORT_SWITCHES_H_
+// Switches: a tiny simulator with a known optimum, for testing learners and the SDK machinery
+// without a household world (like SB3's identity environments). n lights; TOGGLE_ON / TOGGLE_OFF
+// switch one; every other action is not executable; the goal is all lights on. Seeds vary which
+// lights start on. The optimal return is 200 minus nothing: one TOGGLE_ON per light that is off.
+//
+// A `Fault` breaks one rule of the simulator contract on purpose, so tests can show that the
+// conformance suite catches it.
+#ifndef LITHE_TESTING_SWITCHES_H_
+#define LITHE_TESTING_SWITCHES_H_
 
 #include <random>
 #include <string>
 #include <vector>
 
+#include <algorithm>
+
+#include "lithe/sdk/encoder.h"
 #include "lithe/sdk/error.h"
 #include "lithe/sdk/learner.h"
 #include "lithe/sdk/simulator.h"
 
-namespace lithe::test {
+namespace lithe::testing {
 
 class Switches : public Simulator {
  public:
@@ -116,12 +122,28 @@ class Switches : public Simulator {
   StepResult res_;
 };
 
+// A deterministic 27-dimensional encoder (letter counts a-z plus length) for learner tests
+// that need an encoder but not a good one.
+class LetterCountEncoder : public Encoder {
+ public:
+  size_t dim() const override { return 27; }
+  void encode(const std::string_view* texts, size_t n, float* out) override {
+    for (size_t i = 0; i < n; ++i) {
+      float* row = out + 27 * i;
+      std::fill(row, row + 27, 0.0f);
+      for (char c : texts[i])
+        if (c >= 'a' && c <= 'z') row[c - 'a'] += 1.0f;
+      row[26] = static_cast<float>(texts[i].size());
+    }
+  }
+};
+
 // Makes Switches simulators for learners.
 class SwitchesSource : public EnvSource {
  public:
   std::unique_ptr<Simulator> make() override { return std::make_unique<Switches>(); }
 };
 
-}  // namespace lithe::test
+}  // namespace lithe::testing
 
-#endif  // LITHE_TESTS_SUPPORT_SWITCHES_H_
+#endif  // LITHE_TESTING_SWITCHES_H_
