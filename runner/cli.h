@@ -34,6 +34,7 @@ struct Context {
 // Each subcommand registers itself and sets `run` when it was chosen.
 using Action = std::function<int()>;
 void add_plugins_commands(CLI::App& app, Context& ctx, Action& run);
+void add_activities_commands(CLI::App& app, Context& ctx, Action& run);
 
 }  // namespace lithe::runner
 

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
 
   Action run;
   add_plugins_commands(app, ctx, run);
+  add_activities_commands(app, ctx, run);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,21 @@
+# BDDL activities: parsing, goal semantics (evaluation and grounding, exactly as upstream bddl
+# 1.0.1), the object taxonomy and the texts. Depends on the SDK only (privately on its
+# conformance checks, which validate plugin activities, and nlohmann_json); public headers stay C++17 so the Simbody plugin can include them.
+add_library(lithe_activity STATIC
+  src/bddl.cpp
+  src/catalog.cpp
+  src/complete.cpp
+  src/errors.cpp
+  src/goal.cpp
+  src/grounding.cpp
+  src/sexpr.cpp
+  src/summary.cpp
+  src/taxonomy.cpp
+  src/text.cpp)
+add_library(lithe::activity ALIAS lithe_activity)
+target_include_directories(lithe_activity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lithe_activity PUBLIC lithe_sdk PRIVATE lithe_sdk_testing nlohmann_json::nlohmann_json)
+target_compile_definitions(lithe_activity PRIVATE
+  LITHE_DEFAULT_ACTIVITIES_DIR="${LITHE_SHARED_DIR}/bddl/activities"
+  LITHE_DEFAULT_TAXONOMY_FILE="${LITHE_SHARED_DIR}/bddl/hierarchy_owned.json")
+lithe_target_defaults(lithe_activity)

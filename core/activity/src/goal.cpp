@@ -1,0 +1,182 @@
+#include "lithe/activity/goal.h"
+
+#include <algorithm>
+
+#include "lithe/activity/errors.h"
+
+namespace lithe::activity {
+
+// Builds the flat structure. Not in an anonymous namespace: GroundGoal befriends it.
+class GoalCompiler {
+ public:
+  using Kind = GroundGoal::Kind;
+  using Node = GroundGoal::Node;
+
+  GoalCompiler(const ActivityData& activity, size_t max_nodes)
+      : a_(activity), max_nodes_(max_nodes), binding_(activity.variables.size(), -1) {}
+
+  GroundGoal run() {
+    for (const Formula* c : a_.conjuncts()) g_.conjuncts_.push_back(build(*c));
+    for (const Node& n : g_.nodes_) {
+      if (n.kind == Kind::Atom || n.kind == Kind::NotAtom)
+        g_.atoms_.push_back(Literal{n.predicate, n.a, n.b, 0});
+    }
+    std::sort(g_.atoms_.begin(), g_.atoms_.end());
+    g_.atoms_.erase(std::unique(g_.atoms_.begin(), g_.atoms_.end()), g_.atoms_.end());
+    return std::move(g_);
+  }
+
+ private:
+  uint32_t add(const Formula& at, Node n, const std::vector<uint32_t>& kids) {
+    if (g_.nodes_.size() + kids.size() >= max_nodes_) {
+      throw LimitError(a_.source, {at.line, at.column},
+                       "expanding the goal over the declared instances needs more than " +
+                           std::to_string(max_nodes_) + " nodes (lithe's limit)");
+    }
+    n.first = static_cast<uint32_t>(g_.children_.size());
+    n.n = static_cast<uint32_t>(kids.size());
+    g_.children_.insert(g_.children_.end(), kids.begin(), kids.end());
+    g_.nodes_.push_back(n);
+    return static_cast<uint32_t>(g_.nodes_.size() - 1);
+  }
+
+  int32_t resolve(int32_t term) const {
+    return is_variable_term(term) ? binding_[static_cast<size_t>(term_variable(term))] : term;
+  }
+
+  // not x, folding nots into atoms: nodes returned by build() are referenced by nobody else,
+  // so they can be rewritten in place.
+  uint32_t negate(const Formula& at, uint32_t k) {
+    Node& n = g_.nodes_[k];
+    if (n.kind == Kind::Atom || n.kind == Kind::NotAtom) {
+      n.kind = n.kind == Kind::Atom ? Kind::NotAtom : Kind::Atom;
+      return k;
+    }
+    if (n.kind == Kind::Not) return g_.children_[n.first];
+    Node not_node;
+    not_node.kind = Kind::Not;
+    return add(at, not_node, {k});
+  }
+
+  // and / or over `kids`, splicing children of the same kind into this node.
+  uint32_t junction(const Formula& at, Kind kind, const std::vector<uint32_t>& kids) {
+    std::vector<uint32_t> flat;
+    for (uint32_t k : kids) {
+      const Node& n = g_.nodes_[k];
+      if (n.kind == kind) {
+        flat.insert(flat.end(), g_.children_.begin() + n.first,
+                    g_.children_.begin() + n.first + n.n);
+      } else {
+        flat.push_back(k);
+      }
+    }
+    if (flat.size() == 1) return flat[0];
+    Node n;
+    n.kind = kind;
+    return add(at, n, flat);
+  }
+
+  // The body once per instance of the quantified category, in declaration order.
+  std::vector<uint32_t> instances(const Formula& f) {
+    std::vector<uint32_t> kids;
+    const auto var = static_cast<size_t>(f.vars[0]);
+    for (int32_t obj : a_.objects_of(f.categories[0])) {
+      binding_[var] = obj;
+      kids.push_back(build(f.children[0]));
+    }
+    return kids;
+  }
+
+  uint32_t build(const Formula& f) {
+    switch (f.op) {
+      case Op::Atom: {
+        Node n;
+        n.kind = Kind::Atom;
+        n.predicate = f.predicate;
+        n.a = resolve(f.args[0]);
+        n.b = f.arity == 2 ? resolve(f.args[1]) : -1;
+        return add(f, n, {});
+      }
+      case Op::And:
+      case Op::Or: {
+        std::vector<uint32_t> kids;
+        for (const Formula& c : f.children) kids.push_back(build(c));
+        return junction(f, f.op == Op::And ? Kind::And : Kind::Or, kids);
+      }
+      case Op::Not:
+        return negate(f, build(f.children[0]));
+      case Op::Imply: {
+        const uint32_t antecedent = negate(f, build(f.children[0]));
+        return junction(f, Kind::Or, {antecedent, build(f.children[1])});
+      }
+      case Op::ForAll:
+        return junction(f, Kind::And, instances(f));
+      case Op::Exists:
+        return junction(f, Kind::Or, instances(f));
+      case Op::ForN: {
+        Node n;
+        n.kind = Kind::Count;
+        n.count = f.count;
+        return add(f, n, instances(f));
+      }
+      case Op::ForPairs:
+      case Op::ForNPairs:
+        return pairs(f);
+    }
+    return 0;
+  }
+
+  uint32_t pairs(const Formula& f) {
+    const std::vector<int32_t> rows = a_.objects_of(f.categories[0]);
+    const std::vector<int32_t> cols = a_.objects_of(f.categories[1]);
+    std::vector<uint32_t> kids;
+    uint32_t width = 0;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      binding_[static_cast<size_t>(f.vars[0])] = rows[i];
+      uint32_t w = 0;
+      for (int32_t c : cols) {
+        if (c == rows[i]) continue;  // upstream skips an object paired with itself
+        binding_[static_cast<size_t>(f.vars[1])] = c;
+        kids.push_back(build(f.children[0]));
+        ++w;
+      }
+      if (i == 0) width = w;
+    }
+    Node n;
+    n.kind = Kind::Pairs;
+    n.rows = static_cast<uint32_t>(rows.size());
+    n.cols = width;
+    n.count = f.op == Op::ForPairs ? static_cast<int32_t>(std::min<size_t>(rows.size(), width))
+                                   : f.count;
+    return add(f, n, kids);
+  }
+
+  const ActivityData& a_;
+  size_t max_nodes_;
+  std::vector<int32_t> binding_;  // variable id -> object while its quantifier expands
+  GroundGoal g_;
+};
+
+GroundGoal compile_goal(const ActivityData& activity, size_t max_nodes) {
+  return GoalCompiler(activity, max_nodes).run();
+}
+
+namespace {
+uint64_t pack(Predicate p, int32_t a, int32_t b) {
+  return (static_cast<uint64_t>(p) << 56) | (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 28) |
+         static_cast<uint64_t>(static_cast<uint32_t>(b + 1) & 0x0fffffffu);
+}
+}  // namespace
+
+AtomSet::AtomSet(const std::vector<Literal>& literals) {
+  for (const Literal& l : literals)
+    if (l.negations == 0) keys_.push_back(pack(l.predicate, l.a, l.b));
+  std::sort(keys_.begin(), keys_.end());
+  keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+}
+
+bool AtomSet::contains(Predicate p, int32_t a, int32_t b) const {
+  return std::binary_search(keys_.begin(), keys_.end(), pack(p, a, b));
+}
+
+}  // namespace lithe::activity

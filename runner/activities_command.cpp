@@ -1,0 +1,240 @@
+// lithe activities [--bddl DIR]... [--activity NAME]... [--jsonl] and lithe activity show NAME:
+// the activities lithe can run, from BDDL folders or from the activity plugins.
+#include <iomanip>
+#include <iostream>
+#include <optional>
+
+#include "cli.h"
+#include "lithe/activity/bddl.h"
+#include "lithe/activity/catalog.h"
+#include "lithe/activity/complete.h"
+#include "lithe/activity/errors.h"
+#include "lithe/activity/summary.h"
+#include "lithe/activity/text.h"
+#include "lithe/host/spec_error.h"
+
+namespace lithe::runner {
+
+namespace {
+
+namespace act = lithe::activity;
+
+// Options shared by both commands.
+struct Sources {
+  std::vector<std::string> bddl;  // --bddl folders; none = the activity plugins
+  std::string taxonomy = act::default_taxonomy_file().string();
+  size_t option_cap = act::GroundingLimits{}.max_options;
+
+  void add_to(CLI::App* cmd) {
+    cmd->add_option("--bddl", bddl,
+                    "read BDDL activities from this folder (of <activity>/problem0.bddl "
+                    "folders) instead of the activity plugins; repeatable")
+        ->type_name("DIR");
+    cmd->add_option("--taxonomy", taxonomy, "object taxonomy JSON for abilities (\"\" = none)")
+        ->capture_default_str()
+        ->type_name("FILE");
+    cmd->add_option("--option-cap", option_cap,
+                    "most ground goal options any part of a goal may have (upstream bddl has no "
+                    "cap; past it the activity fails instead of exhausting memory)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+  }
+};
+
+// One activity lithe can load: a BDDL file or an activity plugin's served name.
+struct Entry {
+  std::string name;
+  std::string origin;  // the file, or "plugin '<name>'"
+  std::function<ActivityData()> load;
+};
+
+std::vector<Entry> collect(Context& ctx, const Sources& src) {
+  std::vector<Entry> out;
+  if (!src.bddl.empty()) {
+    std::vector<std::filesystem::path> folders(src.bddl.begin(), src.bddl.end());
+    for (const auto& f : act::find_bddl_files(folders)) {
+      out.push_back({f.activity, f.file.string(),
+                     [f] { return act::load_problem(f.file, f.activity); }});
+    }
+    return out;
+  }
+  const auto& reg = ctx.registry();
+  for (const auto& lib : reg.plugins(Kind::Activity)) {
+    const std::string plugin = lib->short_name();
+    bool takes_name = false;
+    for (const auto& p : lib->params()) takes_name = takes_name || p.name == "activity";
+    for (const auto& name : reg.list_activities(plugin, {})) {
+      out.push_back({name, "plugin '" + plugin + "'", [&reg, plugin, name, takes_name] {
+                       Params params;
+                       if (takes_name) params.set("activity", name);
+                       return reg.make_activity(plugin, params)->data();
+                     }});
+    }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Entry& a, const Entry& b) { return a.name < b.name; });
+  return out;
+}
+
+// Loads and completes, or prints why not and returns the exit code in `code`.
+std::optional<ActivityData> load(const Entry& e, const act::Taxonomy* taxonomy,
+                                 const Sources& src, int& code) {
+  try {
+    ActivityData a = e.load();
+    act::CompleteOptions options;
+    options.limits.max_options = src.option_cap;
+    act::complete_activity(a, taxonomy, options);
+    return a;
+  } catch (const act::LimitError& err) {
+    std::cerr << "error: " << err.what() << "\n";
+    code = std::max(code, kExitRunFailure);
+  } catch (const Error& err) {
+    std::cerr << "error: " << e.name << ": " << err.what() << "\n";
+    code = std::max(code, err.code() == LITHE_ERROR_INVALID_ARGUMENT ? kExitUsage
+                                                                     : kExitRunFailure);
+  }
+  return std::nullopt;
+}
+
+std::optional<act::Taxonomy> taxonomy_of(const Sources& src) {
+  if (src.taxonomy.empty()) return std::nullopt;
+  return act::Taxonomy::load(src.taxonomy);
+}
+
+void print_table(const std::vector<ActivityData>& acts, const std::vector<std::string>& origins) {
+  size_t width = 8;
+  for (const auto& a : acts) width = std::max(width, a.name.size());
+  std::cout << std::left << std::setw(static_cast<int>(width)) << "activity" << std::right
+            << std::setw(9) << "objects" << std::setw(6) << "init" << std::setw(11)
+            << "conjuncts" << std::setw(9) << "options"
+            << "  source\n";
+  for (size_t i = 0; i < acts.size(); ++i) {
+    const auto& a = acts[i];
+    std::cout << std::left << std::setw(static_cast<int>(width)) << a.name << std::right
+              << std::setw(9) << a.objects.size() << std::setw(6) << a.init.size()
+              << std::setw(11) << a.conjuncts().size() << std::setw(9) << a.options.size()
+              << "  " << origins[i] << "\n";
+  }
+}
+
+// Continuation lines of a multi-line text under the first one.
+std::string indented(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '\n' ? std::string("\n  ") : std::string(1, c);
+  return out;
+}
+
+void show(const ActivityData& a, const std::string& origin, size_t max_options) {
+  std::cout << "activity " << a.name << " (problem " << a.problem_name << ", version "
+            << a.version << ")\nsource: " << origin << "\n\nobjects (" << a.objects.size()
+            << "):\n";
+  for (const auto& o : a.objects) {
+    std::cout << "  " << std::left << std::setw(28) << o.name << std::setw(22) << o.display_name
+              << std::setw(14) << (o.room >= 0 ? a.rooms[static_cast<size_t>(o.room)] : "-")
+              << abilities_to_string(o.abilities) << "\n";
+  }
+  std::cout << "\ninitial state (" << a.init.size() << " literals):\n";
+  for (const auto& l : a.init) std::cout << "  " << act::literal_sexpr(a, l) << "\n";
+  const auto conjuncts = a.conjuncts();
+  std::cout << "\ngoal (" << conjuncts.size() << " conjuncts):\n";
+  for (const Formula* c : conjuncts) std::cout << "  " << act::formula_sexpr(a, *c) << "\n";
+  std::cout << "\nground goal options (" << a.options.size() << "):\n";
+  for (size_t i = 0; i < a.options.size() && i < max_options; ++i) {
+    std::cout << "  option " << i << " (" << a.options[i].size() << " literals):";
+    for (const auto& l : a.options[i]) std::cout << " " << act::literal_sexpr(a, l);
+    std::cout << "\n";
+  }
+  if (a.options.size() > max_options)
+    std::cout << "  ... " << a.options.size() - max_options << " more (--max-options)\n";
+  std::cout << "\ngoal text:\n  " << a.goal_text << "\n\ninitial-state text:\n  " << a.init_text
+            << "\n\ndescription:\n  " << indented(a.description_text) << "\n";
+}
+
+}  // namespace
+
+void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
+  auto* list = app.add_subcommand("activities", "list the activities lithe can run, by name");
+  auto src = std::make_shared<Sources>();
+  auto names = std::make_shared<std::vector<std::string>>();
+  auto jsonl = std::make_shared<bool>(false);
+  src->add_to(list);
+  list->add_option("--activity", *names, "only this activity; repeatable")->type_name("NAME");
+  list->add_flag("--jsonl", *jsonl,
+                 "one JSON object per line: counts, ground goal options and whether the goal "
+                 "holds at init (the keys of bddl's parity fixture)");
+  list->callback([&ctx, &run, src, names, jsonl] {
+    run = [&ctx, src, names, jsonl] {
+      std::vector<Entry> entries = collect(ctx, *src);
+      int code = kExitOk;
+      for (const auto& wanted : *names) {
+        bool found = false;
+        for (const auto& e : entries) found = found || e.name == wanted;
+        if (!found) {
+          std::vector<std::string> known;
+          for (const auto& e : entries) known.push_back(e.name);
+          const std::string guess = host::did_you_mean(wanted, known);
+          std::cerr << "error: unknown activity '" << wanted << "'"
+                    << (guess.empty() ? "" : "; did you mean '" + guess + "'?") << "\n";
+          code = kExitUsage;
+        }
+      }
+      const auto taxonomy = taxonomy_of(*src);
+      std::vector<ActivityData> acts;
+      std::vector<std::string> origins;
+      for (const auto& e : entries) {
+        if (!names->empty() && std::find(names->begin(), names->end(), e.name) == names->end())
+          continue;
+        auto a = load(e, taxonomy ? &*taxonomy : nullptr, *src, code);
+        if (!a) continue;
+        if (*jsonl) {
+          std::cout << act::to_json_line(act::summarize(*a)) << "\n";
+        } else {
+          acts.push_back(std::move(*a));
+          origins.push_back(e.origin);
+        }
+      }
+      if (!*jsonl) print_table(acts, origins);
+      return code;
+    };
+  });
+
+  auto* activity = app.add_subcommand("activity", "inspect one activity");
+  activity->require_subcommand(1);
+  auto* show_cmd = activity->add_subcommand(
+      "show", "objects, initial state, goal, ground goal options and the three texts");
+  auto show_src = std::make_shared<Sources>();
+  auto name = std::make_shared<std::string>();
+  auto max_options = std::make_shared<size_t>(20);
+  show_cmd->add_option("NAME", *name, "the activity, e.g. storing_food")->required();
+  show_src->add_to(show_cmd);
+  show_cmd->add_option("--max-options", *max_options, "ground goal options to print")
+      ->capture_default_str();
+  show_cmd->callback([&ctx, &run, show_src, name, max_options] {
+    run = [&ctx, show_src, name, max_options] {
+      // --bddl folders first, then the activity plugins.
+      std::vector<Entry> entries;
+      if (!show_src->bddl.empty()) entries = collect(ctx, *show_src);
+      Sources plugins = *show_src;
+      plugins.bddl.clear();
+      for (auto& e : collect(ctx, plugins)) entries.push_back(std::move(e));
+      std::vector<std::string> known;
+      for (const auto& e : entries) {
+        if (e.name != *name) {
+          known.push_back(e.name);
+          continue;
+        }
+        const auto taxonomy = taxonomy_of(*show_src);
+        int code = kExitOk;
+        auto a = load(e, taxonomy ? &*taxonomy : nullptr, *show_src, code);
+        if (a) show(*a, e.origin, *max_options);
+        return code;
+      }
+      const std::string guess = host::did_you_mean(*name, known);
+      std::cerr << "error: unknown activity '" << *name << "'"
+                << (guess.empty() ? "" : "; did you mean '" + guess + "'?") << "\n";
+      return kExitUsage;
+    };
+  });
+}
+
+}  // namespace lithe::runner
