@@ -1,3 +1,5 @@
 # In-tree plugins, one folder each: plugins/<kind>/<name>/.
+add_subdirectory(activity/bddl)
+add_subdirectory(activity/breakfast)
 add_subdirectory(encoder/hashing)
 add_subdirectory(learner/random)

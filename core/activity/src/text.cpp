@@ -116,8 +116,11 @@ class GoalWriter {
   const ActivityData& a_;
 };
 
-void append_sentence(std::string& text, std::string sentence) {
-  if (!sentence.empty()) sentence[0] = static_cast<char>(std::toupper(sentence[0]));
+// Sentences start with a capital unless they start with an object's name, which stays as the
+// state text spells it.
+void append_sentence(std::string& text, std::string sentence, bool capitalize) {
+  if (capitalize && !sentence.empty())
+    sentence[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(sentence[0])));
   if (!text.empty()) text += ' ';
   text += sentence;
   text += '.';
@@ -217,7 +220,10 @@ std::string init_text(const ActivityData& activity) {
 std::string goal_text(const ActivityData& activity) {
   const GoalWriter writer(activity);
   std::string out;
-  for (const Formula* c : activity.conjuncts()) append_sentence(out, writer.write(*c));
+  for (const Formula* c : activity.conjuncts()) {
+    const bool names_object_first = c->op == Op::Atom && !is_variable_term(c->args[0]);
+    append_sentence(out, writer.write(*c), !names_object_first);
+  }
   return out;
 }
 

@@ -1,0 +1,81 @@
+#include "bddl_activity.h"
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "lithe/activity/bddl.h"
+#include "lithe/activity/catalog.h"
+#include "lithe/activity/complete.h"
+#include "lithe/activity/taxonomy.h"
+#include "lithe/sdk/error.h"
+
+namespace lithe::plugins {
+
+namespace act = lithe::activity;
+
+namespace {
+
+std::vector<std::filesystem::path> folders_of(const Params& params) {
+  const auto& given = params.get_string_list("folders");
+  if (given.empty()) throw InvalidArgument("parameter 'folders' lists no folder");
+  return {given.begin(), given.end()};
+}
+
+// Taxonomies are large and immutable: one per file for the life of the library.
+std::shared_ptr<const act::Taxonomy> taxonomy(const std::string& file) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const act::Taxonomy>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = cache[file];
+  if (!slot) slot = std::make_shared<const act::Taxonomy>(act::Taxonomy::load(file));
+  return slot;
+}
+
+}  // namespace
+
+PluginInfo BddlActivity::info() {
+  return {"bddl",
+          "BDDL activities (BEHAVIOR-100)",
+          "1.0.0",
+          "Serves every <activity>/problem0.bddl in its folders, with upstream bddl's semantics.",
+          {param_string("activity", "storing_food",
+                        "the activity to serve: its folder name, capitals kept"),
+           param_string_list("folders", {act::default_activities_folder().string()},
+                             "folders of activity folders, searched in order"),
+           param_string("taxonomy", act::default_taxonomy_file().string(),
+                        "object taxonomy JSON for abilities; \"\" leaves abilities empty"),
+           param_int("option_cap", static_cast<int64_t>(act::GroundingLimits{}.max_options),
+                     "most ground goal options any part of a goal may have (upstream has no "
+                     "cap; past it the activity is refused)",
+                     1, 1e9)}};
+}
+
+std::vector<std::string> BddlActivity::list(const Params& params) {
+  std::vector<std::string> names;
+  for (const auto& f : act::find_bddl_files(folders_of(params))) names.push_back(f.activity);
+  return names;
+}
+
+BddlActivity::BddlActivity(const Params& params) {
+  const std::string& name = params.get_string("activity");
+  const auto files = act::find_bddl_files(folders_of(params));
+  const act::BddlFile* file = nullptr;
+  for (const auto& f : files)
+    if (f.activity == name) file = &f;
+  if (!file) {
+    std::string known;
+    for (const auto& f : files) known += (known.empty() ? "" : ", ") + f.activity;
+    throw InvalidArgument("no activity '" + name + "' in the BDDL folders; they hold: " + known);
+  }
+  data_ = act::load_problem(file->file, file->activity);
+  const std::string& taxonomy_file = params.get_string("taxonomy");
+  const auto tax = taxonomy_file.empty() ? nullptr : taxonomy(taxonomy_file);
+  act::CompleteOptions options;
+  options.limits.max_options = static_cast<size_t>(params.get_int("option_cap"));
+  act::complete_activity(data_, tax.get(), options);
+}
+
+}  // namespace lithe::plugins
+
+LITHE_ACTIVITY_PLUGIN(lithe::plugins::BddlActivity)

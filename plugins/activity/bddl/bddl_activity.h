@@ -1,0 +1,40 @@
+// bddl: every BDDL activity found in the configured folders, by name
+// (`activity: {name: bddl, activity: storing_food}`). The default folder is the shared
+// BEHAVIOR-100 set; each activity is <folder>/<activity>/problem0.bddl. The plugin parses the
+// definition with lithe_activity and completes it (display names, abilities from the
+// taxonomy, ground goal options, texts) with upstream bddl 1.0.1's semantics, so what it
+// serves equals bddl's own output (docs/bddl.md).
+//
+// Parameters:
+//   activity    string       the activity (folder name, capitals kept); default storing_food
+//   folders     string list  folders searched in order; the first holding the activity wins
+//   taxonomy    string       hierarchy JSON for abilities ("" = none); default hierarchy_owned
+//   option_cap  int          most ground goal options any part of a goal may have
+//
+// Version history: 1.0.0 first version.
+#ifndef LITHE_PLUGINS_ACTIVITY_BDDL_BDDL_ACTIVITY_H_
+#define LITHE_PLUGINS_ACTIVITY_BDDL_BDDL_ACTIVITY_H_
+
+#include <string>
+#include <vector>
+
+#include "lithe/sdk/activity.h"
+#include "lithe/sdk/plugin.h"
+
+namespace lithe::plugins {
+
+class BddlActivity : public Activity {
+ public:
+  static PluginInfo info();
+  // The names of the activities in `folders`, sorted.
+  static std::vector<std::string> list(const Params& params);
+  explicit BddlActivity(const Params& params);
+  const ActivityData& data() const override { return data_; }
+
+ private:
+  ActivityData data_;
+};
+
+}  // namespace lithe::plugins
+
+#endif  // LITHE_PLUGINS_ACTIVITY_BDDL_BDDL_ACTIVITY_H_
