@@ -35,6 +35,7 @@ struct Context {
 using Action = std::function<int()>;
 void add_plugins_commands(CLI::App& app, Context& ctx, Action& run);
 void add_run_commands(CLI::App& app, Context& ctx, Action& run);
+void add_activities_commands(CLI::App& app, Context& ctx, Action& run);
 
 }  // namespace lithe::runner
 
