@@ -1,0 +1,124 @@
+// Running studies: results are written as they come, complete runs are not redone, the same
+// spec gives the same numbers, and a failing run neither loses its episodes nor stops the rest.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lithe/host/spec_error.h"
+#include "lithe/study/run.h"
+
+using namespace lithe;
+namespace fs = std::filesystem;
+
+namespace {
+
+const host::Registry& registry() {
+  static host::Registry reg = [] {
+    host::Registry r;
+    r.scan({LITHE_PLUGIN_DIR, fs::path(LITHE_FIXTURE_DIR) / "flaky_learner"});
+    return r;
+  }();
+  return reg;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+size_t lines(const fs::path& p) {
+  std::ifstream in(p);
+  size_t n = 0;
+  std::string l;
+  while (std::getline(in, l)) ++n;
+  return n;
+}
+
+study::Spec spec(const std::string& learner = "{name: random}", const std::string& extra = "") {
+  auto doc = host::load_yaml_string(
+      "lithe: 1\n"
+      "name: run_test\n"
+      "activities: [locking_every_window, cleaning_microwave_oven]\n"
+      "simulator: {name: symbolic}\n"
+      "encoder: {name: hashing}\n"
+      "learner: " + learner + "\n"
+      "train: {episodes: 6, runs: 2}\n" + extra,
+      "run_test.yaml");
+  return study::load_spec(doc, registry());
+}
+
+fs::path scratch(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("lithe_run_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("a study writes its results, resumes, and reproduces", "[study][run]") {
+  REQUIRE(registry().find(Kind::Simulator, "symbolic") != nullptr);
+  const fs::path out = scratch("a"), again = scratch("b");
+  study::RunOptions opt;
+  opt.out = out;
+  auto o = study::run_study(spec(), registry(), opt);
+  CHECK(o.runs_total == 4);
+  CHECK(o.runs_done == 4);
+  CHECK(o.failures.empty());
+  for (const char* act : {"locking_every_window", "cleaning_microwave_oven"}) {
+    for (int k = 0; k < 2; ++k) {
+      fs::path dir = out / "runs" / act / ("run_" + std::to_string(k));
+      CHECK(lines(dir / "episodes.csv") == 7);  // header + 6 episodes
+      CHECK(fs::exists(dir / "result.json"));
+      CHECK(fs::exists(dir / "policy"));
+    }
+  }
+  CHECK(lines(out / "summary.csv") == 3);
+  CHECK_THAT(slurp(out / "spec.yaml"), Catch::Contains("lithe_version"));
+
+  // Run 1 differs from run 0 (another seed), and the same spec elsewhere gives the same files.
+  fs::path r0 = out / "runs/locking_every_window/run_0/episodes.csv";
+  fs::path r1 = out / "runs/locking_every_window/run_1/episodes.csv";
+  CHECK(slurp(r0) != slurp(r1));
+  opt.out = again;
+  study::run_study(spec(), registry(), opt);
+  CHECK(slurp(r0) == slurp(again / "runs/locking_every_window/run_0/episodes.csv"));
+  CHECK(slurp(out / "summary.csv") == slurp(again / "summary.csv"));
+
+  // Resume: complete runs are skipped; a removed one is redone.
+  fs::remove(out / "runs/cleaning_microwave_oven/run_1/result.json");
+  opt.out = out;
+  auto resumed = study::run_study(spec(), registry(), opt);
+  CHECK(resumed.runs_resumed == 3);
+  CHECK(resumed.runs_done == 1);
+  CHECK(slurp(out / "summary.csv") == slurp(again / "summary.csv"));
+
+  // Another spec into the same folder is refused, saying what differs.
+  auto other = spec("{name: random, use_mask: true}");
+  CHECK_THROWS_WITH(study::run_study(other, registry(), opt),
+                    Catch::Contains("holds results of a different spec") &&
+                        Catch::Contains("use_mask"));
+  fs::remove_all(out);
+  fs::remove_all(again);
+}
+
+TEST_CASE("a run that throws keeps its episodes and the study goes on", "[study][run]") {
+  REQUIRE(registry().find(Kind::Simulator, "symbolic") != nullptr);
+  const fs::path out = scratch("flaky");
+  study::RunOptions opt;
+  opt.out = out;
+  // Run k gets seed k: run 1 of each activity fails after 2 episodes.
+  auto o = study::run_study(spec("{name: flaky, fail_seed: 1, fail_after: 2}"), registry(), opt);
+  CHECK(o.runs_done == 2);
+  REQUIRE(o.failures.size() == 2);
+  CHECK_THAT(o.failures[0], Catch::Contains("locking_every_window run 1") &&
+                                Catch::Contains("failed on purpose in episode 2"));
+  fs::path failed = out / "runs/locking_every_window/run_1";
+  CHECK(lines(failed / "episodes.csv") == 3);  // the 2 episodes before the failure survive
+  CHECK_THAT(slurp(failed / "error.txt"), Catch::Contains("failed on purpose"));
+  CHECK_FALSE(fs::exists(failed / "result.json"));
+  CHECK(fs::exists(out / "runs/cleaning_microwave_oven/run_0/result.json"));
+  fs::remove_all(out);
+}

@@ -1,0 +1,105 @@
+// Experiment specs: every mistake is an error that points at the file, line and key.
+#include <catch2/catch.hpp>
+
+#include "lithe/host/spec_error.h"
+#include "lithe/study/spec.h"
+
+using namespace lithe;
+
+namespace {
+
+const host::Registry& registry() {
+  static host::Registry reg = [] {
+    host::Registry r;
+    r.scan({LITHE_PLUGIN_DIR});
+    return r;
+  }();
+  return reg;
+}
+
+const std::string kGood =
+    "lithe: 1\n"
+    "name: t\n"
+    "activities: [storing_food, {name: bddl, activity: locking_every_window}]\n"
+    "simulator: {name: symbolic}\n"
+    "encoder: {name: hashing, dim: 64}\n"
+    "learner: {name: random}\n"
+    "train: {episodes: 3, runs: 2}\n";
+
+std::string error_of(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  try {
+    auto doc = host::load_yaml_string(yaml, "spec.yaml");
+    study::apply_overrides(doc, sets);
+    study::load_spec(doc, registry());
+  } catch (const host::SpecError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("spec: a good spec reads, with bare and plugin-block activities", "[study][spec]") {
+  REQUIRE(registry().find(Kind::Simulator, "symbolic") != nullptr);
+  auto doc = host::load_yaml_string(kGood, "spec.yaml");
+  study::Spec s = study::load_spec(doc, registry());
+  REQUIRE(s.activities.size() == 2);
+  CHECK(s.activities[0].label == "storing_food");
+  CHECK(s.activities[0].plugin.name == "bddl");
+  CHECK(s.activities[0].plugin.params.get_string("activity") == "storing_food");
+  CHECK(s.activities[1].label == "locking_every_window");
+  CHECK(s.encoder.params.get_int("dim") == 64);
+  CHECK(s.train.runs == 2);
+  auto resolved = study::resolved_spec(s, registry());
+  CHECK(resolved["encoder"]["params"]["ngrams"].as<int>() == 2);  // defaults filled in
+  CHECK(resolved["learner"]["version"].as<std::string>() == "1.0.0");
+}
+
+TEST_CASE("spec: mistakes name file, line, key and choices", "[study][spec]") {
+  CHECK_THAT(error_of(replace(kGood, "train:", "trian:")),
+             Catch::Contains("spec.yaml:7:1: trian: unknown key; did you mean 'train'?"));
+  CHECK_THAT(error_of(replace(kGood, "lithe: 1\n", "")), Catch::Contains("add 'lithe: 1'"));
+  CHECK_THAT(error_of(replace(kGood, "lithe: 1", "lithe: 2")),
+             Catch::Contains("spec.yaml:1:8: lithe: spec version 2 is not supported"));
+  CHECK_THAT(error_of(replace(kGood, "storing_food,", "storing_fod,")),
+             Catch::Contains("spec.yaml:3:14: activities[0]: no activity plugin serves "
+                             "'storing_fod'; did you mean 'storing_food'?"));
+  CHECK_THAT(error_of(replace(kGood, "locking_every_window", "storing_food")),
+             Catch::Contains("activities[1]: 'storing_food' is listed twice"));
+  CHECK_THAT(error_of(replace(kGood, "activity: locking_every_window", "activity: lock")),
+             Catch::Contains("activities[1].activity: activity plugin 'bddl' does not serve 'lock'"));
+  CHECK_THAT(error_of(replace(kGood, "{name: hashing, dim: 64}", "{name: hash}")),
+             Catch::Contains("spec.yaml:5:17: encoder.name: unknown encoder 'hash'; did you mean "
+                             "'hashing'?"));
+  CHECK_THAT(error_of(replace(kGood, "{name: random}", "{name: hashing}")),
+             Catch::Contains("'hashing' is the encoder 'hashing', another kind"));
+  CHECK_THAT(error_of(replace(kGood, "{name: random}", "{name: random, use_mask: no}")),
+             Catch::Contains("learner.use_mask: 'no' is not a boolean here"));
+  CHECK_THAT(error_of(replace(kGood, "{episodes: 3, runs: 2}", "{runs: 2}")),
+             Catch::Contains("train: give a budget"));
+  CHECK_THAT(error_of(replace(kGood, "{episodes: 3, runs: 2}", "{episodes: 3, runs: 0}")),
+             Catch::Contains("train.runs: parameter 'train.runs' = 0 is out of range"));
+  CHECK_THAT(error_of(replace(kGood, "name: t", "name: a/b")),
+             Catch::Contains("name: use letters, digits"));
+  CHECK_THAT(error_of("- just\n- a list\n"), Catch::Contains("a spec is a YAML mapping"));
+}
+
+TEST_CASE("spec: --set overrides values before they are checked", "[study][spec]") {
+  REQUIRE(registry().find(Kind::Simulator, "symbolic") != nullptr);
+  auto doc = host::load_yaml_string(kGood, "spec.yaml");
+  study::apply_overrides(doc, {"train.episodes=9", "learner.use_mask=true", "seed=4"});
+  study::Spec s = study::load_spec(doc, registry());
+  CHECK(s.train.episodes == 9);
+  CHECK(s.learner.params.get_bool("use_mask"));
+  CHECK(s.seed == 4);
+  CHECK_THAT(error_of(kGood, {"learner.use_masc=true"}),
+             Catch::Contains("learner.use_masc: unknown parameter of learner 'random'; did you "
+                             "mean 'use_mask'?"));
+  CHECK_THAT(error_of(kGood, {"train"}), Catch::Contains("expected KEY.PATH=VALUE"));
+  CHECK_THAT(error_of(kGood, {"name.x=1"}), Catch::Contains("'name' is not a mapping"));
+}
