@@ -1,0 +1,38 @@
+// Goal semantics on an episode: the grounded subgoals the reward counts and whether the whole
+// goal formula holds. The formula and its ground options come from the activity (lithe_activity
+// computes them with upstream bddl's semantics).
+#ifndef LITHE_WORLD_GOAL_H_
+#define LITHE_WORLD_GOAL_H_
+
+#include <vector>
+
+#include "lithe/sdk/activity.h"
+#include "lithe/world/episode.h"
+#include "lithe/world/world.h"
+
+namespace lithe::world {
+
+class GoalModel {
+ public:
+  GoalModel(const ActivityData& activity, RewardOption mode);
+
+  struct Progress {
+    int satisfied = 0;  // literals of the counted option that hold
+    int total = 0;      // its length
+    double fraction() const { return total > 0 ? static_cast<double>(satisfied) / total : 0.0; }
+  };
+  // The counted option: option 0, or the one with the largest satisfied fraction.
+  Progress progress(const Episode& episode) const;
+  // Fewest unsatisfied literals over all options (the planner's guide).
+  int fewest_unsatisfied(const Episode& episode) const;
+  bool holds(const Episode& episode) const;
+  const std::vector<std::vector<Literal>>& options() const { return options_; }
+
+ private:
+  std::vector<std::vector<Literal>> options_;
+  RewardOption mode_;
+};
+
+}  // namespace lithe::world
+
+#endif  // LITHE_WORLD_GOAL_H_

@@ -1,0 +1,408 @@
+#include "lithe/world/episode.h"
+
+#include "lithe/sdk/error.h"
+
+namespace lithe::world {
+
+void Relations::clear(int n) {
+  for (auto& rows_p : rows) std::fill(rows_p.begin(), rows_p.begin() + n, Bits{0});
+  in_reach = same_room = carried = 0;
+}
+
+namespace {
+
+// Iterates the set bits of b.
+template <class F>
+void for_bits(Bits b, F&& f) {
+  while (b) {
+    f(__builtin_ctzll(b));
+    b &= b - 1;
+  }
+}
+
+size_t pid(Predicate p) { return static_cast<size_t>(p); }
+
+// The paper's Fig. 1 phrasing ("X is on top Y", "X is in reach of robot").
+const char* phrase(Predicate p) {
+  switch (p) {
+    case Predicate::Inside: return " is inside ";
+    case Predicate::NextTo: return " is next to ";
+    case Predicate::OnTop: return " is on top ";
+    case Predicate::Under: return " is under ";
+    case Predicate::OnFloor: return " is on floor ";
+    case Predicate::Touching: return " is touching ";
+    case Predicate::InRoom: return " is in room ";
+    case Predicate::Open: return " is open";
+    case Predicate::ToggledOn: return " is toggled on";
+    case Predicate::Dusty: return " is dusty";
+    case Predicate::Stained: return " is stained";
+    case Predicate::Soaked: return " is soaked";
+    case Predicate::Cooked: return " is cooked";
+    case Predicate::Frozen: return " is frozen";
+    case Predicate::Sliced: return " is sliced";
+    case Predicate::Burnt: return " is burnt";
+    case Predicate::Broken: return " is broken";
+    case Predicate::Perished: return " is perished";
+    case Predicate::Screwed: return " is screwed";
+    case Predicate::TimeSet: return " is time set";
+    case Predicate::InReachOfRobot: return " is in reach of robot";
+    case Predicate::InSameRoomAsRobot: return " is in same room as robot";
+    case Predicate::InFovOfRobot: return " is in field of view of robot";
+    case Predicate::InHandOfRobot: return " is in hand of robot";
+  }
+  return " is ";
+}
+
+// Unary states an episode tracks, in state-text order.
+constexpr Predicate kUnary[] = {Predicate::Open,    Predicate::ToggledOn, Predicate::Dusty,
+                                Predicate::Stained, Predicate::Soaked,    Predicate::Cooked,
+                                Predicate::Frozen,  Predicate::Sliced,    Predicate::Burnt};
+// Relations in state-text order. Touching is a fact but not text: Fig. 1 has none, and every
+// touch the world makes is already said by on top, inside or on floor.
+constexpr Predicate kRelations[] = {Predicate::Inside, Predicate::OnTop, Predicate::NextTo,
+                                    Predicate::Under, Predicate::OnFloor, Predicate::Touching};
+
+}  // namespace
+
+Episode::Episode(const World& world, Kinematics& kinematics) : world_(world), kin_(kinematics) {
+  for (int p = 0; p < kNumPredicates; ++p) predicate_phrase_.emplace_back(phrase(Predicate(p)));
+}
+
+void Episode::reset(uint64_t seed) {
+  rng_.seed(seed);
+  state_ = SharedState{};
+  for (const Literal& l : world_.activity().init) {
+    if (is_kinematic(l.predicate) || l.predicate == Predicate::InRoom) continue;
+    Bits& b = state_.unary[pid(l.predicate)];
+    if (l.negations & 1) {
+      b &= ~bit(l.a);
+    } else {
+      b |= bit(l.a);
+    }
+  }
+  kin_.reset(rng_);
+  for_bits(state_.unary[pid(Predicate::Open)], [&](int o) { kin_.set_open(o, true); });
+  kin_.measure(rel_);
+  std::string failed;
+  if (!initial_literals_hold(failed))
+    throw Error("activity '" + world_.activity().name + "': initial literal " + failed +
+                " does not hold after reset");
+}
+
+void Episode::restore(const SharedState& s) {
+  state_ = s;
+  kin_.measure(rel_);
+}
+
+bool Episode::initial_literals_hold(std::string& failed) const {
+  for (const Literal& l : world_.activity().init) {
+    if (l.predicate == Predicate::InRoom || l.a == world_.agent()) continue;
+    if (!literal(l)) {
+      failed = world_.literal_text(l);
+      return false;
+    }
+  }
+  return true;
+}
+
+Bits Episode::hidden() const {
+  const Bits closed = world_.openable & ~state_.unary[pid(Predicate::Open)];
+  Bits h = 0;
+  const auto& inside = rel_.rows[pid(Predicate::Inside)];
+  for_bits(world_.all, [&](int o) {
+    if (inside[static_cast<size_t>(o)] & closed) h |= bit(o);
+  });
+  return h;
+}
+
+bool Episode::atom(Predicate p, int a, int b) const {
+  if (is_kinematic(p)) return b >= 0 && rel_.holds(p, a, b);
+  switch (p) {
+    case Predicate::InReachOfRobot: return test(rel_.in_reach, a);
+    case Predicate::InSameRoomAsRobot: return test(rel_.same_room, a);
+    case Predicate::InFovOfRobot: return test(in_fov(), a);
+    case Predicate::InHandOfRobot: return state_.holding == a;
+    case Predicate::InRoom: return world_.object(a).room == b;
+    default: return test(state_.unary[pid(p)], a);
+  }
+}
+
+ActionSets Episode::executable() const {
+  ActionSets s{};
+  const Bits ok = world_.all & ~hidden();
+  const Bits open = state_.unary[pid(Predicate::Open)];
+  const Bits on = state_.unary[pid(Predicate::ToggledOn)];
+  const int h = state_.holding;
+  if (h < 0) {
+    s[LITHE_PRIM_GRASP] = world_.graspable & ok;
+  } else {
+    const Bits targets = ok & ~(bit(h) | rel_.carried);
+    const auto hs = static_cast<size_t>(h);
+    s[LITHE_PRIM_PLACE_ON_TOP] = world_.on_top_targets[hs] & targets;
+    s[LITHE_PRIM_PLACE_INSIDE] =
+        ((world_.fits_inside[hs] & (~world_.openable | open)) | world_.fits_under[hs]) & targets;
+  }
+  s[LITHE_PRIM_OPEN] = world_.openable & ~open & ok;
+  s[LITHE_PRIM_CLOSE] = world_.openable & open & ok;
+  s[LITHE_PRIM_TOGGLE_ON] = world_.toggleable & ~on & ok;
+  s[LITHE_PRIM_TOGGLE_OFF] = world_.toggleable & on & ok;
+  return s;
+}
+
+void Episode::why_not(Primitive p, int o, std::string& out) const {
+  out.clear();
+  const ObjectModel& m = world_.object(o);
+  const Category& c = *m.category;
+  auto enclosure = [&]() -> const std::string& {
+    const Bits closed = world_.openable & ~state_.unary[pid(Predicate::Open)];
+    const Bits around = rel_.rows[pid(Predicate::Inside)][static_cast<size_t>(o)] & closed;
+    return world_.object(__builtin_ctzll(around)).display;
+  };
+  const bool is_hidden = test(hidden(), o);
+  const int h = state_.holding;
+  switch (p) {
+    case Primitive::Grasp:
+      if (h == o) {
+        out = "it is already in the hand";
+      } else if (h >= 0) {
+        out = "the hand already holds " + world_.object(h).display;
+      } else if (test(world_.floors, o)) {
+        out = "it is a floor";
+      } else if (m.fixed) {
+        out = "it is fixed furniture";
+      } else if (c.mass > world_.config().grasp_max_mass) {
+        out = "it is too heavy to carry";
+      } else if (!m.graspable) {
+        out = "it is too large to carry";
+      } else if (is_hidden) {
+        out = "it is inside closed " + enclosure();
+      }
+      return;
+    case Primitive::PlaceOnTop:
+    case Primitive::PlaceInside: {
+      const bool inside = p == Primitive::PlaceInside;
+      if (h < 0) {
+        out = "the hand is empty";
+      } else if (h == o) {
+        out = "it is the object in the hand";
+      } else if (test(rel_.carried, o)) {
+        out = "it rests on or in " + world_.object(h).display + ", which is in the hand";
+      } else if (is_hidden) {
+        out = "it is inside closed " + enclosure();
+      } else if (!inside && !test(world_.on_top_targets[static_cast<size_t>(h)], o)) {
+        out = "it is not a surface";
+      } else if (inside && !test(world_.containers | world_.under_spaces, o)) {
+        out = "it is not a container";
+      } else if (inside && test(world_.containers, o) &&
+                 !test(world_.fits_inside[static_cast<size_t>(h)], o)) {
+        out = world_.object(h).display + " does not fit inside it";
+      } else if (inside && test(world_.under_spaces, o) &&
+                 !test(world_.fits_under[static_cast<size_t>(h)], o)) {
+        out = world_.object(h).display + " does not fit beneath it";
+      } else if (inside && test(world_.openable & ~state_.unary[pid(Predicate::Open)], o)) {
+        out = "it is closed";
+      }
+      return;
+    }
+    case Primitive::Open:
+    case Primitive::Close: {
+      const bool is_open = test(state_.unary[pid(Predicate::Open)], o);
+      if (!test(world_.openable, o)) {
+        out = "it cannot be opened or closed";
+      } else if (is_hidden) {
+        out = "it is inside closed " + enclosure();
+      } else if (p == Primitive::Open && is_open) {
+        out = "it is already open";
+      } else if (p == Primitive::Close && !is_open) {
+        out = "it is already closed";
+      }
+      return;
+    }
+    case Primitive::ToggleOn:
+    case Primitive::ToggleOff: {
+      const bool is_on = test(state_.unary[pid(Predicate::ToggledOn)], o);
+      if (!test(world_.toggleable, o)) {
+        out = "it has no switch";
+      } else if (is_hidden) {
+        out = "it is inside closed " + enclosure();
+      } else if (p == Primitive::ToggleOn && is_on) {
+        out = "it is already on";
+      } else if (p == Primitive::ToggleOff && !is_on) {
+        out = "it is already off";
+      }
+      return;
+    }
+  }
+}
+
+Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
+  const ActionSets can = executable();
+  const std::string& name = world_.object(o).display;
+  if (!test(can[static_cast<size_t>(p)], o)) {
+    std::string why;
+    why_not(p, o, why);
+    feedback.assign("cannot ");
+    switch (p) {
+      case Primitive::Grasp: feedback += "grasp "; break;
+      case Primitive::ToggleOn: feedback += "toggle on "; break;
+      case Primitive::ToggleOff: feedback += "toggle off "; break;
+      case Primitive::Open: feedback += "open "; break;
+      case Primitive::Close: feedback += "close "; break;
+      case Primitive::PlaceInside: feedback += "place anything inside "; break;
+      case Primitive::PlaceOnTop: feedback += "place anything on top of "; break;
+    }
+    feedback += name;
+    feedback += ": ";
+    feedback += why;
+    return {false, false};
+  }
+  Outcome out{true, true};
+  kin_.navigate(o);
+  Bits& open = state_.unary[pid(Predicate::Open)];
+  Bits& on = state_.unary[pid(Predicate::ToggledOn)];
+  switch (p) {
+    case Primitive::Grasp:
+      out.succeeded = kin_.grasp(o, rng_);
+      if (out.succeeded) {
+        state_.holding = o;
+        feedback.assign("grasped ").append(name);
+      } else {
+        feedback.assign("tried to grasp ").append(name).append(" but it slipped");
+      }
+      break;
+    case Primitive::PlaceOnTop:
+    case Primitive::PlaceInside: {
+      const int h = state_.holding;
+      const bool inside = p == Primitive::PlaceInside;
+      const Placement how = inside ? (test(world_.containers, o) ? Placement::Inside
+                                                                   : Placement::Beneath)
+                                   : (test(world_.floors, o) ? Placement::OnFloor
+                                                             : Placement::OnTop);
+      const PlaceOutcome r = kin_.place(h, o, how, rng_);
+      const std::string& held = world_.object(h).display;
+      const char* where = how == Placement::Inside    ? " inside "
+                          : how == Placement::Beneath ? " under "
+                          : how == Placement::OnFloor ? " on "
+                                                      : " on top of ";
+      if (r != PlaceOutcome::Kept) state_.holding = -1;
+      out.succeeded = r == PlaceOutcome::Placed;
+      if (r == PlaceOutcome::Placed) {
+        feedback.assign("placed ").append(held).append(where).append(name);
+      } else if (r == PlaceOutcome::Dropped) {
+        feedback.assign("tried to place ").append(held).append(where).append(name);
+        feedback.append(" but it fell to the floor");
+      } else {
+        feedback.assign("found no room to place ").append(held).append(where).append(name);
+      }
+      break;
+    }
+    case Primitive::Open:
+    case Primitive::Close: {
+      const bool opening = p == Primitive::Open;
+      kin_.set_open(o, opening);
+      open = opening ? (open | bit(o)) : (open & ~bit(o));
+      feedback.assign(opening ? "opened " : "closed ").append(name);
+      break;
+    }
+    case Primitive::ToggleOn:
+    case Primitive::ToggleOff: {
+      const bool turning_on = p == Primitive::ToggleOn;
+      on = turning_on ? (on | bit(o)) : (on & ~bit(o));
+      feedback.assign("toggled ").append(name).append(turning_on ? " on" : " off");
+      break;
+    }
+  }
+  kin_.measure(rel_);
+  run_processes();
+  return out;
+}
+
+// Discrete versions of iGibson's object-state updates (docs/world.md "Household processes"),
+// applied after every executed action in this order: water, cleaning, heat and cold, slicing.
+void Episode::run_processes() {
+  auto& u = state_.unary;
+  const auto& inside = rel_.rows[pid(Predicate::Inside)];
+  const auto& ontop = rel_.rows[pid(Predicate::OnTop)];
+  const auto& touching = rel_.rows[pid(Predicate::Touching)];
+  const Bits on = u[pid(Predicate::ToggledOn)] | ~world_.toggleable;
+  const Bits closed = ~u[pid(Predicate::Open)] | ~world_.openable;
+
+  // Under running water: in or on a water source that is on (or has no switch).
+  const Bits water = world_.water_sources & on;
+  if (water) {
+    for_bits(world_.soakable, [&](int o) {
+      const auto i = static_cast<size_t>(o);
+      if ((inside[i] | ontop[i]) & water) u[pid(Predicate::Soaked)] |= bit(o);
+    });
+  }
+  // A cleaning tool removes the dust of what it touches; stains need it soaked.
+  for_bits(world_.cleaning_tools, [&](int t) {
+    const Bits touched = touching[static_cast<size_t>(t)];
+    u[pid(Predicate::Dusty)] &= ~touched;
+    if (test(u[pid(Predicate::Soaked)], t)) u[pid(Predicate::Stained)] &= ~touched;
+  });
+  // Heat sources that are on (and closed, for ovens) cook what is in them or on them; a pan on
+  // a hob passes the heat on. Cold sources that are on and closed freeze what is inside.
+  const Bits sources = world_.heat_sources | world_.cold_sources;
+  if (sources) {
+    const Bits active_inside = world_.source_inside & on & closed;
+    const Bits active_ontop = ~world_.source_inside & on;
+    const Bits heat_in = world_.heat_sources & active_inside;
+    const Bits heat_on = world_.heat_sources & active_ontop;
+    const Bits cold_in = world_.cold_sources & active_inside;
+    Bits pans = 0;
+    for_bits(world_.movable, [&](int x) {
+      if (ontop[static_cast<size_t>(x)] & heat_on) pans |= bit(x);
+    });
+    for_bits(world_.cookable | world_.freezable, [&](int o) {
+      const auto i = static_cast<size_t>(o);
+      const bool heated = (inside[i] & heat_in) || (ontop[i] & heat_on) ||
+                          ((inside[i] | ontop[i]) & pans);
+      if (heated) {
+        if (test(world_.cookable, o)) u[pid(Predicate::Cooked)] |= bit(o);
+        u[pid(Predicate::Frozen)] &= ~bit(o);
+      } else if ((inside[i] & cold_in) && test(world_.freezable, o)) {
+        u[pid(Predicate::Frozen)] |= bit(o);
+      }
+    });
+  }
+  // A slicer cuts the sliceable things it touches.
+  for_bits(world_.slicers, [&](int s) {
+    u[pid(Predicate::Sliced)] |= touching[static_cast<size_t>(s)] & world_.sliceable;
+  });
+}
+
+void Episode::facts(std::vector<Fact>& out) const {
+  out.clear();
+  const Bits fov = in_fov();
+  const Bits fixed_same_room = rel_.same_room & world_.fixed;
+  for (int o : world_.action_objects()) {
+    const auto i = static_cast<size_t>(o);
+    const int32_t a = world_.object(o).action;
+    for (Predicate p : kUnary)
+      if (test(state_.unary[pid(p)], o)) out.push_back(Fact{p, a, -1});
+    for (Predicate p : kRelations) {
+      for_bits(rel_.rows[pid(p)][i] & world_.all,
+               [&](int b) { out.push_back(Fact{p, a, world_.object(b).action}); });
+    }
+    if (state_.holding == o) out.push_back(Fact{Predicate::InHandOfRobot, a, -1});
+    if (test(rel_.in_reach, o)) out.push_back(Fact{Predicate::InReachOfRobot, a, -1});
+    if (test(fixed_same_room, o)) out.push_back(Fact{Predicate::InSameRoomAsRobot, a, -1});
+    if (test(fov, o)) out.push_back(Fact{Predicate::InFovOfRobot, a, -1});
+  }
+}
+
+void Episode::render(const std::vector<Fact>& facts, std::string& out) const {
+  out.clear();
+  const auto& act = world_.action_objects();
+  for (const Fact& f : facts) {
+    if (f.predicate == Predicate::Touching) continue;
+    if (!out.empty()) out += ' ';
+    out += world_.object(act[static_cast<size_t>(f.a)]).display;
+    out += predicate_phrase_[pid(f.predicate)];
+    if (f.b >= 0) out += world_.object(act[static_cast<size_t>(f.b)]).display;
+    out += '.';
+  }
+}
+
+}  // namespace lithe::world

@@ -1,0 +1,42 @@
+#include "lithe/world/goal.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace lithe::world {
+
+GoalModel::GoalModel(const ActivityData& activity, RewardOption mode)
+    : options_(activity.options), mode_(mode) {}
+
+namespace {
+int count(const Episode& e, const std::vector<Literal>& option) {
+  int n = 0;
+  for (const Literal& l : option) n += e.literal(l) ? 1 : 0;
+  return n;
+}
+}  // namespace
+
+GoalModel::Progress GoalModel::progress(const Episode& e) const {
+  if (options_.empty()) return {};
+  Progress best{count(e, options_[0]), static_cast<int>(options_[0].size())};
+  if (mode_ == RewardOption::First) return best;
+  for (size_t k = 1; k < options_.size(); ++k) {
+    Progress p{count(e, options_[k]), static_cast<int>(options_[k].size())};
+    if (p.fraction() > best.fraction()) best = p;
+  }
+  return best;
+}
+
+int GoalModel::fewest_unsatisfied(const Episode& e) const {
+  int best = std::numeric_limits<int>::max();
+  for (const auto& o : options_) best = std::min(best, static_cast<int>(o.size()) - count(e, o));
+  return options_.empty() ? 0 : best;
+}
+
+bool GoalModel::holds(const Episode& e) const {
+  for (const auto& o : options_)
+    if (count(e, o) == static_cast<int>(o.size())) return true;
+  return false;
+}
+
+}  // namespace lithe::world

@@ -1,0 +1,114 @@
+#include "lithe/world/simulator.h"
+
+#include "lithe/sdk/error.h"
+
+namespace lithe::world {
+
+HouseholdSimulator::HouseholdSimulator(const ActivityData& activity, const Config& config,
+                                       const KinematicsFactory& make_kinematics)
+    : custom_categories_(config.categories.empty() ? CategoryTable()
+                                                   : CategoryTable::load(config.categories)),
+      world_(activity,
+             config.categories.empty() ? CategoryTable::builtin() : custom_categories_, config),
+      kinematics_(make_kinematics(world_)),
+      episode_(world_, *kinematics_),
+      goal_(world_.activity(), config.reward_option) {
+  spaces_.n_primitives = kNumPrimitives;
+  spaces_.n_objects = world_.n_actions_objects();
+  for (int p = 0; p < kNumPrimitives; ++p)
+    spaces_.primitive_names.emplace_back(primitive_name(Primitive(p)));
+  for (int o : world_.action_objects()) {
+    spaces_.object_names.push_back(world_.object(o).display);
+    spaces_.activity_object.push_back(o);
+  }
+  spaces_.max_episode_steps = config.max_steps;
+}
+
+const StepResult& HouseholdSimulator::reset(uint64_t seed, const Params&, uint32_t parts) {
+  episode_.reset(seed);
+  active_ = true;
+  facts_fresh_ = false;
+  const GoalModel::Progress p = goal_.progress(episode_);
+  progress_ = p.fraction();
+  result_.reward = 0;
+  result_.terminated = result_.truncated = false;
+  Info& info = result_.info;
+  info.action_executable = info.action_succeeded = true;
+  info.feedback.assign("the episode starts");
+  info.subgoals_satisfied = p.satisfied;
+  info.subgoals_total = p.total;
+  info.success = goal_.holds(episode_);
+  info.episode_step = 0;
+  observe(parts);
+  return result_;
+}
+
+const StepResult& HouseholdSimulator::step(Action action, uint32_t parts) {
+  if (action.primitive < 0 || action.primitive >= kNumPrimitives || action.object < 0 ||
+      action.object >= spaces_.n_objects)
+    throw InvalidArgument("action (" + std::to_string(action.primitive) + ", " +
+                          std::to_string(action.object) + ") is outside the space of " +
+                          std::to_string(kNumPrimitives) + " primitives x " +
+                          std::to_string(spaces_.n_objects) + " objects");
+  if (!active_)
+    throw StateError(result_.info.episode_step > 0 || result_.terminated || result_.truncated
+                         ? "the episode has ended; call reset"
+                         : "step before reset");
+  Info& info = result_.info;
+  const int object = world_.action_objects()[static_cast<size_t>(action.object)];
+  const Episode::Outcome out =
+      episode_.apply(Primitive(action.primitive), object, info.feedback);
+  ++info.episode_step;
+  info.action_executable = out.executable;
+  info.action_succeeded = out.succeeded;
+  if (out.executable) {
+    facts_fresh_ = false;
+    const GoalModel::Progress p = goal_.progress(episode_);
+    const double now = p.fraction();
+    result_.reward = world_.config().reward_scale * (now - progress_);
+    progress_ = now;
+    info.subgoals_satisfied = p.satisfied;
+    info.subgoals_total = p.total;
+    info.success = goal_.holds(episode_);
+  } else {
+    result_.reward = -1.0;
+  }
+  result_.terminated = info.success;
+  result_.truncated = !result_.terminated && info.episode_step >= world_.config().max_steps;
+  active_ = !result_.terminated && !result_.truncated;
+  observe(parts);
+  return result_;
+}
+
+void HouseholdSimulator::observe(uint32_t parts) {
+  Observation& obs = result_.observation;
+  if ((parts & (kObsFacts | kObsText)) && !facts_fresh_) {
+    episode_.facts(facts_);
+    facts_fresh_ = true;
+  }
+  if (parts & kObsFacts) {
+    obs.facts = facts_;
+  } else {
+    obs.facts.clear();
+  }
+  if (parts & kObsText) {
+    episode_.render(facts_, obs.state_text);
+    obs.goal_text = world_.activity().goal_text;
+  } else {
+    obs.state_text.clear();
+    obs.goal_text.clear();
+  }
+  std::vector<uint8_t>& mask = result_.info.action_mask;
+  if (parts & kObsMask) {
+    const ActionSets sets = episode_.executable();
+    const auto& act = world_.action_objects();
+    const size_t n = act.size();
+    mask.resize(static_cast<size_t>(kNumPrimitives) * n);
+    for (size_t p = 0; p < static_cast<size_t>(kNumPrimitives); ++p)
+      for (size_t j = 0; j < n; ++j) mask[p * n + j] = test(sets[p], act[j]) ? 1 : 0;
+  } else {
+    mask.clear();
+  }
+}
+
+}  // namespace lithe::world

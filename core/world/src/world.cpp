@@ -1,0 +1,260 @@
+#include "lithe/world/world.h"
+
+#include <algorithm>
+#include <set>
+
+#include "lithe/sdk/error.h"
+
+namespace lithe::world {
+
+std::vector<ParamSpec> Config::param_specs() {
+  const Config d;
+  return {
+      param_float("reward_scale", d.reward_scale,
+                  "the paper's c: reward for satisfying every subgoal", 0.0),
+      param_int("max_steps", d.max_steps, "steps after which an episode is truncated", 1),
+      param_string("reward_option", "first",
+                   "grounded subgoals the reward counts: upstream's option 0 (first) or the "
+                   "option with most satisfied literals (best)",
+                   {"first", "best"}),
+      param_float("grasp_max_mass", d.grasp_max_mass, "heaviest graspable object, kg", 0.0),
+      param_float("grasp_max_size", d.grasp_max_size,
+                  "longest side of a graspable object, m", 0.0),
+      param_string("categories", "",
+                   "category table (YAML, as core/world/data/categories.yaml); empty = the "
+                   "built-in table"),
+  };
+}
+
+Config Config::from_params(const Params& p) {
+  Config c;
+  c.reward_scale = p.get_float("reward_scale");
+  c.max_steps = static_cast<int>(p.get_int("max_steps"));
+  c.reward_option =
+      p.get_string("reward_option") == "best" ? RewardOption::Best : RewardOption::First;
+  c.grasp_max_mass = p.get_float("grasp_max_mass");
+  c.grasp_max_size = p.get_float("grasp_max_size");
+  c.categories = p.get_string("categories");
+  return c;
+}
+
+namespace {
+
+std::array<double, 3> sorted_size(const Category& c) {
+  auto s = c.size;
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+// A held object fits into a container when its volume leaves room and its thinnest side
+// passes the opening (soft things fold, so the other sides do not matter).
+bool fits_into(const Category& held, const Category& box) {
+  return held.volume() <= 0.8 * box.volume() &&
+         sorted_size(held)[0] <= 0.9 * sorted_size(box)[0];
+}
+
+// The space beneath furniture on legs is about half its height.
+bool fits_beneath(const Category& held, const Category& furniture) {
+  return held.size[2] <= 0.5 * furniture.size[2];
+}
+
+}  // namespace
+
+World::World(const ActivityData& activity, const CategoryTable& categories, const Config& config)
+    : activity_(activity), config_(config) {
+  const int n = static_cast<int>(activity.objects.size());
+  if (n > kMaxObjects)
+    throw InvalidArgument("activity '" + activity.name + "' has " + std::to_string(n) +
+                          " objects; the household world supports at most " +
+                          std::to_string(kMaxObjects));
+  room_floor_.assign(activity.rooms.size(), -1);
+  for (int i = 0; i < n; ++i) {
+    const ObjectInfo& info = activity.objects[static_cast<size_t>(i)];
+    ObjectModel m;
+    m.name = info.name;
+    m.display = info.display_name;
+    if (m.display.empty())
+      throw InvalidArgument("activity '" + activity.name + "': object '" + info.name +
+                            "' has no display name (complete the activity first)");
+    try {
+      m.category = &categories.at(info.category);
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("activity '" + activity.name + "': " + e.what());
+    }
+    m.abilities = info.abilities;
+    m.room = info.room;
+    m.fixed = info.fixed();
+    const Category& c = *m.category;
+    const bool is_agent = c.agent || static_cast<int32_t>(i) == activity.agent();
+    m.graspable = !m.fixed && !c.floor && !is_agent && c.mass <= config.grasp_max_mass &&
+                  c.longest_side() <= config.grasp_max_size;
+    if (is_agent) {
+      agent_ = i;
+    } else {
+      m.action = static_cast<int>(action_objects_.size());
+      action_objects_.push_back(i);
+      all |= bit(i);
+    }
+    if (c.floor && m.room >= 0 && room_floor_[static_cast<size_t>(m.room)] < 0)
+      room_floor_[static_cast<size_t>(m.room)] = i;
+    objects_.push_back(std::move(m));
+  }
+
+  for (int i = 0; i < n; ++i) {
+    const ObjectModel& m = objects_[static_cast<size_t>(i)];
+    if (i == agent_) continue;
+    const Category& c = *m.category;
+    const Abilities a = m.abilities;
+    const Bits b = bit(i);
+    (m.fixed ? fixed : movable) |= b;
+    if (m.graspable) graspable |= b;
+    if (c.floor) floors |= b;
+    if (c.surface) surfaces |= b;
+    if (c.container) containers |= b;
+    if (c.under_space && !c.container) under_spaces |= b;
+    if (has_ability(a, LITHE_ABILITY_OPENABLE)) openable |= b;
+    if (has_ability(a, LITHE_ABILITY_TOGGLEABLE)) toggleable |= b;
+    if (has_ability(a, LITHE_ABILITY_HEAT_SOURCE)) heat_sources |= b;
+    if (has_ability(a, LITHE_ABILITY_COLD_SOURCE)) cold_sources |= b;
+    if (has_ability(a, LITHE_ABILITY_WATER_SOURCE)) water_sources |= b;
+    if (has_ability(a, LITHE_ABILITY_CLEANING_TOOL)) cleaning_tools |= b;
+    if (has_ability(a, LITHE_ABILITY_SOAKABLE)) soakable |= b;
+    if (has_ability(a, LITHE_ABILITY_SLICER)) slicers |= b;
+    if (has_ability(a, LITHE_ABILITY_SLICEABLE)) sliceable |= b;
+    if (has_ability(a, LITHE_ABILITY_COOKABLE)) cookable |= b;
+    if (has_ability(a, LITHE_ABILITY_FREEZABLE)) freezable |= b;
+    if (has_ability(a, LITHE_ABILITY_DUSTYABLE)) dustyable |= b;
+    if (has_ability(a, LITHE_ABILITY_STAINABLE)) stainable |= b;
+    // A source without a zone in the table acts on what is inside it if it has a cavity.
+    if (c.source == SourceZone::Inside || (c.source == SourceZone::None && c.container))
+      source_inside |= b;
+  }
+
+  for (int h = 0; h < n; ++h) {
+    if (!test(graspable, h)) continue;
+    const Category& held = *objects_[static_cast<size_t>(h)].category;
+    Bits tools_act_on = 0;
+    if (test(cleaning_tools, h)) tools_act_on |= dustyable | stainable;
+    if (test(slicers, h)) tools_act_on |= sliceable;
+    on_top_targets[static_cast<size_t>(h)] = (surfaces | floors | tools_act_on) & all & ~bit(h);
+    for (int t = 0; t < n; ++t) {
+      if (t == h || !test(all, t)) continue;
+      const Category& target = *objects_[static_cast<size_t>(t)].category;
+      if (test(containers, t) && fits_into(held, target))
+        fits_inside[static_cast<size_t>(h)] |= bit(t);
+      if (test(under_spaces, t) && fits_beneath(held, target))
+        fits_under[static_cast<size_t>(h)] |= bit(t);
+    }
+  }
+}
+
+std::string World::literal_text(const Literal& l) const {
+  std::string s = "(" + std::string(predicate_name(l.predicate)) + " " + object(l.a).display;
+  if (l.b >= 0)
+    s += " " + (l.predicate == Predicate::InRoom ? activity_.rooms[static_cast<size_t>(l.b)]
+                                                  : object(l.b).display);
+  s += ")";
+  for (int i = 0; i < l.negations; ++i) s = "(not " + s + ")";
+  return s;
+}
+
+std::vector<std::string> World::unreachable_literals(const std::vector<Literal>& option) const {
+  std::vector<std::string> out;
+  std::set<Literal> init(activity_.init.begin(), activity_.init.end());
+  const bool any_water = water_sources != 0;
+  const bool soaked_tool_possible = any_water && (cleaning_tools & graspable & soakable) != 0;
+  bool soaked_tool_at_init = false;
+  for (const auto& l : activity_.init)
+    if (l.predicate == Predicate::Soaked && l.negations == 0 && test(cleaning_tools, l.a))
+      soaked_tool_at_init = true;
+  for (const Literal& l : option) {
+    const bool positive = (l.negations & 1) == 0;
+    const int x = l.a, y = l.b;
+    const bool gx = test(graspable, x), gy = y >= 0 && test(graspable, y);
+    const bool true_at_init = init.count(l.atom()) > 0;
+    std::string why;
+    switch (l.predicate) {
+      case Predicate::OnTop:
+        if (positive && !(gx && test(on_top_targets[static_cast<size_t>(x)], y)))
+          why = gx ? "nothing can be put on top of it" : "the object cannot be grasped";
+        if (!positive && !gx) why = "the object cannot be grasped";
+        break;
+      case Predicate::Inside:
+        if (positive && !(gx && test(fits_inside[static_cast<size_t>(x)], y)))
+          why = gx ? "it does not fit inside" : "the object cannot be grasped";
+        if (!positive && !gx) why = "the object cannot be grasped";
+        break;
+      case Predicate::OnFloor:
+        if (!gx) why = "the object cannot be grasped";
+        if (positive && !test(floors, y)) why = "the second object is not a floor";
+        break;
+      case Predicate::Under:
+        if (positive && !((gx && test(fits_under[static_cast<size_t>(x)], y)) ||
+                          (gy && test(on_top_targets[static_cast<size_t>(y)], x))))
+          why = "nothing puts one beneath the other";
+        if (!positive && !gx && !gy) why = "neither object can be grasped";
+        break;
+      case Predicate::NextTo:
+      case Predicate::Touching:
+        if (!gx && !gy) why = "neither object can be grasped";
+        if (positive && floors == 0 && l.predicate == Predicate::NextTo)
+          why = "there is no floor to put things down beside others";
+        break;
+      case Predicate::Open:
+        if (!test(openable, x)) why = "it is not openable";
+        break;
+      case Predicate::ToggledOn:
+        if (!test(toggleable, x)) why = "it has no switch";
+        break;
+      case Predicate::Dusty:
+        if (positive) why = "nothing makes objects dusty";
+        if (!positive && (cleaning_tools & graspable) == 0) why = "no graspable cleaning tool";
+        break;
+      case Predicate::Stained:
+        if (positive) why = "nothing stains objects";
+        if (!positive && !soaked_tool_at_init && !soaked_tool_possible)
+          why = "no cleaning tool that can be soaked under running water";
+        break;
+      case Predicate::Soaked:
+        if (positive && !(test(soakable, x) && any_water && gx))
+          why = "it cannot be brought under running water";
+        if (!positive && true_at_init) why = "nothing dries";
+        break;
+      case Predicate::Cooked:
+        if (positive && !(test(cookable, x) && heat_sources != 0 && gx))
+          why = "no heat source can cook it";
+        if (!positive && true_at_init) why = "cooking cannot be undone";
+        break;
+      case Predicate::Frozen:
+        if (positive && !(test(freezable, x) && cold_sources != 0 && gx))
+          why = "no cold source can freeze it";
+        if (!positive && true_at_init && !(heat_sources != 0 && gx))
+          why = "no heat source can thaw it";
+        break;
+      case Predicate::Sliced:
+        if (positive && !(test(sliceable, x) && (slicers & graspable) != 0))
+          why = "no slicer to cut it";
+        if (!positive && true_at_init) why = "slicing cannot be undone";
+        break;
+      default:
+        if (positive != true_at_init) why = "the world model has no process for it";
+        break;
+    }
+    if (!why.empty()) out.push_back(literal_text(l) + ": " + why);
+  }
+  return out;
+}
+
+std::string World::unsupported_reason() const {
+  std::vector<std::string> first;
+  for (size_t k = 0; k < activity_.options.size(); ++k) {
+    auto why = unreachable_literals(activity_.options[k]);
+    if (why.empty()) return "";
+    if (k == 0) first = why;
+  }
+  std::string s;
+  for (const auto& w : first) s += (s.empty() ? "" : "; ") + w;
+  return s;
+}
+
+}  // namespace lithe::world

@@ -1,0 +1,25 @@
+#include "symbolic_simulator.h"
+
+#include "lithe/world/symbolic.h"
+
+namespace lithe::plugins {
+
+PluginInfo SymbolicSimulator::info() {
+  std::vector<ParamSpec> params = world::Config::param_specs();
+  for (auto& s : world::SymbolicConfig::param_specs()) params.push_back(std::move(s));
+  return {"symbolic", "Symbolic household world", "1.0.0",
+          "BEHAVIOR activities over logical predicates: seven primitives, text state, the "
+          "paper's reward; millions of steps per second",
+          std::move(params)};
+}
+
+SymbolicSimulator::SymbolicSimulator(const ActivityData& activity, const Params& params)
+    : HouseholdSimulator(activity, world::Config::from_params(params),
+                         [sym = world::SymbolicConfig::from_params(params)](
+                             const world::World& w) -> std::unique_ptr<world::Kinematics> {
+                           return std::make_unique<world::SymbolicKinematics>(w, sym);
+                         }) {}
+
+}  // namespace lithe::plugins
+
+LITHE_SIMULATOR_PLUGIN(lithe::plugins::SymbolicSimulator)

@@ -1,0 +1,37 @@
+// symbolic: the fast household world. The shared world model (core/world, docs/world.md) with
+// the symbolic backend: kinematic relations from logical rules, stochastic primitive outcomes.
+// Millions of steps per second without text; the reference the physics backend agrees with.
+//
+// Parameters:
+//   reward_scale    float   the paper's c: reward for satisfying every subgoal (default 200)
+//   max_steps       int     steps after which an episode is truncated (default 64)
+//   reward_option   string  subgoals the reward counts: first (upstream option 0) or best
+//                           (the option with the largest satisfied fraction) (default first)
+//   grasp_max_mass  float   heaviest graspable object in kg (default 10)
+//   grasp_max_size  float   longest side of a graspable object in m (default 2)
+//   categories      string  category table YAML; empty = the built-in one (default "")
+//   grasp_success   float   probability that an executable GRASP holds the object (0.85)
+//   place_success   float   probability that an executable placement lands; otherwise the
+//                           object falls to the floor beside the robot (0.95)
+//
+// Reset options: none. Observation parts are honoured: without kObsText no text is rendered,
+// without kObsFacts no facts are copied, without kObsMask no mask is computed.
+//
+// Version history: 1.0.0 first version.
+#ifndef LITHE_PLUGINS_SIMULATOR_SYMBOLIC_SYMBOLIC_SIMULATOR_H_
+#define LITHE_PLUGINS_SIMULATOR_SYMBOLIC_SYMBOLIC_SIMULATOR_H_
+
+#include "lithe/sdk/plugin.h"
+#include "lithe/world/simulator.h"
+
+namespace lithe::plugins {
+
+class SymbolicSimulator : public world::HouseholdSimulator {
+ public:
+  static PluginInfo info();
+  SymbolicSimulator(const ActivityData& activity, const Params& params);
+};
+
+}  // namespace lithe::plugins
+
+#endif  // LITHE_PLUGINS_SIMULATOR_SYMBOLIC_SYMBOLIC_SIMULATOR_H_
