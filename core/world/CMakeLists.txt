@@ -13,6 +13,7 @@ add_library(lithe_world STATIC
   src/categories.cpp
   src/episode.cpp
   src/goal.cpp
+  src/planner.cpp
   src/simulator.cpp
   src/symbolic.cpp
   src/world.cpp
@@ -21,3 +22,7 @@ add_library(lithe::world ALIAS lithe_world)
 target_include_directories(lithe_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lithe_world PUBLIC lithe_sdk PRIVATE yaml-cpp)
 lithe_target_defaults(lithe_world)
+
+if(LITHE_BUILD_TESTS)
+  lithe_add_test(world_test test/world_test.cpp LIBS lithe_world)
+endif()
