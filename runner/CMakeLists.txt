@@ -1,7 +1,10 @@
 add_executable(lithe
   activities_command.cpp
+  activity_loader.cpp
+  bench_command.cpp
   main.cpp
-  plugins_command.cpp)
-target_link_libraries(lithe PRIVATE lithe_host lithe_activity CLI11::CLI11 nlohmann_json::nlohmann_json)
+  plugins_command.cpp
+  solve_command.cpp)
+target_link_libraries(lithe PRIVATE lithe_host lithe_activity lithe_world CLI11::CLI11 nlohmann_json::nlohmann_json)
 lithe_target_defaults(lithe)
 install(TARGETS lithe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   Action run;
   add_plugins_commands(app, ctx, run);
   add_activities_commands(app, ctx, run);
+  add_solve_command(app, ctx, run);
+  add_bench_commands(app, ctx, run);
 
   try {
     app.parse(argc, argv);

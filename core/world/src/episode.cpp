@@ -22,51 +22,17 @@ void for_bits(Bits b, F&& f) {
 
 size_t pid(Predicate p) { return static_cast<size_t>(p); }
 
-// The paper's Fig. 1 phrasing ("X is on top Y", "X is in reach of robot").
-const char* phrase(Predicate p) {
-  switch (p) {
-    case Predicate::Inside: return " is inside ";
-    case Predicate::NextTo: return " is next to ";
-    case Predicate::OnTop: return " is on top ";
-    case Predicate::Under: return " is under ";
-    case Predicate::OnFloor: return " is on floor ";
-    case Predicate::Touching: return " is touching ";
-    case Predicate::InRoom: return " is in room ";
-    case Predicate::Open: return " is open";
-    case Predicate::ToggledOn: return " is toggled on";
-    case Predicate::Dusty: return " is dusty";
-    case Predicate::Stained: return " is stained";
-    case Predicate::Soaked: return " is soaked";
-    case Predicate::Cooked: return " is cooked";
-    case Predicate::Frozen: return " is frozen";
-    case Predicate::Sliced: return " is sliced";
-    case Predicate::Burnt: return " is burnt";
-    case Predicate::Broken: return " is broken";
-    case Predicate::Perished: return " is perished";
-    case Predicate::Screwed: return " is screwed";
-    case Predicate::TimeSet: return " is time set";
-    case Predicate::InReachOfRobot: return " is in reach of robot";
-    case Predicate::InSameRoomAsRobot: return " is in same room as robot";
-    case Predicate::InFovOfRobot: return " is in field of view of robot";
-    case Predicate::InHandOfRobot: return " is in hand of robot";
-  }
-  return " is ";
-}
-
 // Unary states an episode tracks, in state-text order.
 constexpr Predicate kUnary[] = {Predicate::Open,    Predicate::ToggledOn, Predicate::Dusty,
                                 Predicate::Stained, Predicate::Soaked,    Predicate::Cooked,
                                 Predicate::Frozen,  Predicate::Sliced,    Predicate::Burnt};
-// Relations in state-text order. Touching is a fact but not text: Fig. 1 has none, and every
-// touch the world makes is already said by on top, inside or on floor.
+// Relations in state-text order.
 constexpr Predicate kRelations[] = {Predicate::Inside, Predicate::OnTop, Predicate::NextTo,
                                     Predicate::Under, Predicate::OnFloor, Predicate::Touching};
 
 }  // namespace
 
-Episode::Episode(const World& world, Kinematics& kinematics) : world_(world), kin_(kinematics) {
-  for (int p = 0; p < kNumPredicates; ++p) predicate_phrase_.emplace_back(phrase(Predicate(p)));
-}
+Episode::Episode(const World& world, Kinematics& kinematics) : world_(world), kin_(kinematics) {}
 
 void Episode::reset(uint64_t seed) {
   rng_.seed(seed);
@@ -372,7 +338,7 @@ void Episode::run_processes() {
   });
 }
 
-void Episode::facts(std::vector<Fact>& out) const {
+void Episode::facts(std::vector<Fact>& out, std::vector<Fact>* text) const {
   out.clear();
   const Bits fov = in_fov();
   const Bits fixed_same_room = rel_.same_room & world_.fixed;
@@ -390,18 +356,10 @@ void Episode::facts(std::vector<Fact>& out) const {
     if (test(fixed_same_room, o)) out.push_back(Fact{Predicate::InSameRoomAsRobot, a, -1});
     if (test(fov, o)) out.push_back(Fact{Predicate::InFovOfRobot, a, -1});
   }
-}
-
-void Episode::render(const std::vector<Fact>& facts, std::string& out) const {
-  out.clear();
-  const auto& act = world_.action_objects();
-  for (const Fact& f : facts) {
-    if (f.predicate == Predicate::Touching) continue;
-    if (!out.empty()) out += ' ';
-    out += world_.object(act[static_cast<size_t>(f.a)]).display;
-    out += predicate_phrase_[pid(f.predicate)];
-    if (f.b >= 0) out += world_.object(act[static_cast<size_t>(f.b)]).display;
-    out += '.';
+  if (text) {
+    text->clear();
+    for (const Fact& f : out)
+      if (f.predicate != Predicate::Touching) text->push_back(f);
   }
 }
 

@@ -6,13 +6,12 @@
 namespace lithe::world {
 
 GoalModel::GoalModel(const ActivityData& activity, RewardOption mode)
-    : options_(activity.options), mode_(mode) {}
+    : goal_(activity::compile_goal(activity)), options_(activity.options), mode_(mode) {}
 
 namespace {
 int count(const Episode& e, const std::vector<Literal>& option) {
-  int n = 0;
-  for (const Literal& l : option) n += e.literal(l) ? 1 : 0;
-  return n;
+  return activity::count_satisfied(
+      option, [&](Predicate p, int32_t a, int32_t b) { return e.atom(p, a, b); });
 }
 }  // namespace
 
@@ -34,9 +33,7 @@ int GoalModel::fewest_unsatisfied(const Episode& e) const {
 }
 
 bool GoalModel::holds(const Episode& e) const {
-  for (const auto& o : options_)
-    if (count(e, o) == static_cast<int>(o.size())) return true;
-  return false;
+  return goal_.holds([&](Predicate p, int32_t a, int32_t b) { return e.atom(p, a, b); });
 }
 
 }  // namespace lithe::world

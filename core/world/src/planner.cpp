@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <deque>
 #include <queue>
 #include <unordered_map>
 
@@ -37,32 +38,73 @@ std::string key_of(const Node& node, int n) {
   return k;
 }
 
-int heuristic(const World& world, const Episode& e, const GoalModel& goal) {
-  int best = -1;
-  std::vector<int> cost(static_cast<size_t>(world.n()));
-  for (const auto& option : goal.options()) {
-    std::fill(cost.begin(), cost.end(), 0);
-    for (const Literal& l : option) {
-      if (e.literal(l)) continue;
-      int who = l.a, need = 1;
-      if (is_kinematic(l.predicate)) {
-        if (!test(world.graspable, l.a) && l.b >= 0 && test(world.graspable, l.b)) who = l.b;
-        need = e.state().holding == who ? 1 : 2;
+// A lower bound on the actions left (see planner.h), evaluated on the episode's state. The
+// distinct literals of all options are evaluated once per state.
+class Guide {
+ public:
+  Guide(const World& world, const GoalModel& goal) : world_(world) {
+    for (const auto& option : goal.options()) {
+      std::vector<uint32_t> ids;
+      for (const Literal& l : option) {
+        auto it = std::find(literals_.begin(), literals_.end(), l);
+        ids.push_back(static_cast<uint32_t>(it - literals_.begin()));
+        if (it == literals_.end()) literals_.push_back(l);
       }
-      auto& c = cost[static_cast<size_t>(who)];
-      c = std::max(c, need);
+      options_.push_back(std::move(ids));
     }
-    int h = 0;
-    for (int c : cost) h += c;
-    if (best < 0 || h < best) best = h;
+    truth_.resize(literals_.size());
   }
-  return std::max(best, 0);
-}
+
+  int operator()(const Episode& e) {
+    for (size_t i = 0; i < literals_.size(); ++i) truth_[i] = e.literal(literals_[i]);
+    const int holding = e.state().holding;
+    const Bits closed = world_.openable & ~e.state().unary[static_cast<size_t>(Predicate::Open)];
+    int best = -1;
+    for (const auto& ids : options_) {
+      std::array<uint8_t, kMaxObjects> cost{};
+      Bits to_open = 0;
+      bool need_cleaner = false, need_slicer = false;
+      for (uint32_t id : ids) {
+        if (truth_[id]) continue;
+        const Literal& l = literals_[id];
+        int who = l.a, need = 1;
+        switch (l.predicate) {
+          case Predicate::Dusty:
+          case Predicate::Stained: need_cleaner = true; break;
+          case Predicate::Sliced: need_slicer = true; break;
+          case Predicate::Soaked: need = holding == who ? 1 : 2; break;
+          default:
+            if (!is_kinematic(l.predicate)) break;
+            if (!test(world_.graspable, l.a) && l.b >= 0 && test(world_.graspable, l.b)) who = l.b;
+            need = holding == who ? 1 : 2;
+            if (l.predicate == Predicate::Inside && (l.negations & 1) == 0 && l.b >= 0 &&
+                test(closed, l.b))
+              to_open |= bit(l.b);
+        }
+        auto& c = cost[static_cast<size_t>(who)];
+        c = std::max<uint8_t>(c, static_cast<uint8_t>(need));
+      }
+      int h = __builtin_popcountll(to_open);
+      if (need_cleaner && !(holding >= 0 && test(world_.cleaning_tools, holding))) ++h;
+      if (need_slicer && !(holding >= 0 && test(world_.slicers, holding))) ++h;
+      for (uint8_t c : cost) h += c;
+      if (best < 0 || h < best) best = h;
+    }
+    return std::max(best, 0);
+  }
+
+ private:
+  const World& world_;
+  std::vector<Literal> literals_;
+  std::vector<std::vector<uint32_t>> options_;
+  std::vector<uint8_t> truth_;
+};
 
 }  // namespace
 
-PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options) {
+static PlanResult search(const World& world, uint64_t seed, const PlanOptions& options) {
   PlanResult out;
+  out.optimal = options.weight == 1 || options.breadth_first;
   SymbolicKinematics kin(world, SymbolicConfig{1.0, 1.0});
   Episode e(world, kin);
   GoalModel goal(world.activity(), RewardOption::First);
@@ -73,7 +115,8 @@ PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options) {
   std::unordered_map<std::string, int32_t> best_g;  // key -> node index with the smallest g
   using Entry = std::tuple<int32_t, int32_t, int32_t>;  // f, -g, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  auto h_of = [&] { return options.breadth_first ? 0 : heuristic(world, e, goal); };
+  Guide guide(world, goal);
+  auto h_of = [&] { return options.breadth_first ? 0 : options.weight * guide(e); };
 
   nodes.push_back(Node{kin.state(), e.state(), -1, {}, 0});
   best_g.emplace(key_of(nodes[0], n), 0);
@@ -123,6 +166,58 @@ PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options) {
     }
   }
   out.reason = "no sequence of primitives reaches the goal";
+  return out;
+}
+
+PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options) {
+  PlanResult first = search(world, seed, options);
+  if (first.found || first.expanded <= options.max_expansions || options.breadth_first ||
+      options.weight > 1)
+    return first;
+  PlanOptions greedy = options;
+  greedy.weight = kFallbackWeight;
+  PlanResult second = search(world, seed, greedy);
+  second.expanded += first.expanded;
+  if (!second.found) second.reason = first.reason + ", and so did the weighted search";
+  return second;
+}
+
+Execution execute(Simulator& sim, uint64_t seed, const std::vector<Action>& plan) {
+  Execution out;
+  constexpr uint32_t kParts = kObsFacts;
+  const StepResult* r = &sim.reset(seed, {}, kParts);
+  std::deque<Action> todo(plan.begin(), plan.end());
+  int32_t held = -1;
+  while (!todo.empty() && !r->terminated && !r->truncated) {
+    const Action a = todo.front();
+    r = &sim.step(a, kParts);
+    out.actions.push_back(a);
+    out.reward += r->reward;
+    if (!r->info.action_executable) {
+      out.diverged = true;
+      break;
+    }
+    const auto p = Primitive(a.primitive);
+    const bool place = p == Primitive::PlaceOnTop || p == Primitive::PlaceInside;
+    if (r->info.action_succeeded) {
+      todo.pop_front();
+      if (p == Primitive::Grasp) held = a.object;
+      if (place) held = -1;
+      continue;
+    }
+    ++out.failures;
+    if (place) {
+      bool in_hand = false;
+      for (const Fact& f : r->observation.facts)
+        in_hand = in_hand || (f.predicate == Predicate::InHandOfRobot && f.a == held);
+      if (!in_hand) {
+        todo.push_front(Action{static_cast<int32_t>(Primitive::Grasp), held});
+        held = -1;
+      }
+    }
+  }
+  out.success = r->info.success;
+  out.truncated = r->truncated;
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "lithe/world/simulator.h"
 
+#include "lithe/activity/text.h"
 #include "lithe/sdk/error.h"
 
 namespace lithe::world {
@@ -83,7 +84,7 @@ const StepResult& HouseholdSimulator::step(Action action, uint32_t parts) {
 void HouseholdSimulator::observe(uint32_t parts) {
   Observation& obs = result_.observation;
   if ((parts & (kObsFacts | kObsText)) && !facts_fresh_) {
-    episode_.facts(facts_);
+    episode_.facts(facts_, &text_facts_);
     facts_fresh_ = true;
   }
   if (parts & kObsFacts) {
@@ -92,7 +93,8 @@ void HouseholdSimulator::observe(uint32_t parts) {
     obs.facts.clear();
   }
   if (parts & kObsText) {
-    episode_.render(facts_, obs.state_text);
+    activity::render_facts(text_facts_.data(), text_facts_.size(), spaces_.object_names,
+                           obs.state_text);
     obs.goal_text = world_.activity().goal_text;
   } else {
     obs.state_text.clear();

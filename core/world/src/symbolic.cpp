@@ -127,6 +127,12 @@ void SymbolicKinematics::reset(Rng& rng) {
     switch (l.predicate) {
       case Predicate::OnTop:
       case Predicate::Inside:
+        // An onfloor literal realised first is implied by resting on a thin thing on the floor
+        // (checked with every other literal after reset).
+        if (r.rel == Rest::OnFloor && !anchored[static_cast<size_t>(l.a)] &&
+            l.predicate == Predicate::OnTop && test(world_.thin, l.b)) {
+          r.rel = Rest::None;
+        }
         if (r.rel != Rest::None) throw fail(l, "the object already rests elsewhere");
         put(l.a, Resting{l.predicate == Predicate::OnTop ? Rest::OnTop : Rest::Inside,
                          static_cast<int8_t>(l.b), -1, -1, 0});
@@ -134,6 +140,8 @@ void SymbolicKinematics::reset(Rng& rng) {
       case Predicate::OnFloor:
         if (r.rel == Rest::Beneath && r.parent < 0) {
           r.parent = static_cast<int8_t>(l.b);
+        } else if (r.rel == Rest::OnTop && test(world_.thin, r.parent)) {
+          break;  // implied by the thin support, if that lies on this floor
         } else if (r.rel != Rest::None) {
           throw fail(l, "the object already rests elsewhere");
         } else {
@@ -208,11 +216,17 @@ void SymbolicKinematics::measure(Relations& out) const {
   for (int o = 0; o < n; ++o) {
     const Resting& r = s_.rest[static_cast<size_t>(o)];
     switch (r.rel) {
-      case Rest::OnTop:
+      case Rest::OnTop: {
         out.set(Predicate::OnTop, o, r.parent);
         out.set(Predicate::Under, r.parent, o);
         both(Predicate::Touching, o, r.parent);
+        const Resting& below = s_.rest[static_cast<size_t>(r.parent)];
+        if (test(world_.thin, r.parent) && below.rel == Rest::OnFloor && below.parent >= 0) {
+          out.set(Predicate::OnFloor, o, below.parent);
+          both(Predicate::Touching, o, below.parent);
+        }
         break;
+      }
       case Rest::Inside:
         both(Predicate::Touching, o, r.parent);
         both(Predicate::NextTo, o, r.parent);

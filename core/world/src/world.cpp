@@ -47,10 +47,11 @@ std::array<double, 3> sorted_size(const Category& c) {
 }
 
 // A held object fits into a container when its volume leaves room and its thinnest side
-// passes the opening (soft things fold, so the other sides do not matter).
+// passes the opening, whose narrow side is the container's middle dimension (soft things
+// fold, and food may stand above the rim of a dish).
 bool fits_into(const Category& held, const Category& box) {
   return held.volume() <= 0.8 * box.volume() &&
-         sorted_size(held)[0] <= 0.9 * sorted_size(box)[0];
+         sorted_size(held)[0] <= 0.9 * sorted_size(box)[1];
 }
 
 // The space beneath furniture on legs is about half its height.
@@ -112,6 +113,7 @@ World::World(const ActivityData& activity, const CategoryTable& categories, cons
     if (c.surface) surfaces |= b;
     if (c.container) containers |= b;
     if (c.under_space && !c.container) under_spaces |= b;
+    if (!m.fixed && c.size[2] <= kThinHeight) thin |= b;
     if (has_ability(a, LITHE_ABILITY_OPENABLE)) openable |= b;
     if (has_ability(a, LITHE_ABILITY_TOGGLEABLE)) toggleable |= b;
     if (has_ability(a, LITHE_ABILITY_HEAT_SOURCE)) heat_sources |= b;

@@ -91,7 +91,7 @@ TEST_CASE("cleaning the microwave: soak the rag under the running sink, then wip
   auto sim = make(fixtures::microwave(), SymbolicConfig{1.0, 1.0});
   StepResult r = sim->reset(1);
   CHECK(has(r.observation.state_text, "microwave_1 is dusty. microwave_1 is stained."));
-  CHECK(has(r.observation.state_text, "rag_1 is on top countertop_1."));
+  CHECK(has(r.observation.state_text, "rag_1 is on top of countertop_1."));
   CHECK(has(r.observation.state_text, "countertop_1 is under rag_1."));
   CHECK(r.observation.goal_text == "the goal");
   CHECK(r.info.subgoals_total == 2);
@@ -113,7 +113,7 @@ TEST_CASE("cleaning the microwave: soak the rag under the running sink, then wip
   total += sim->step(act(*sim, Primitive::Grasp, "rag_1")).reward;
   r = sim->step(act(*sim, Primitive::PlaceOnTop, "microwave_1"));
   total += r.reward;
-  CHECK(has(r.observation.state_text, "rag_1 is on top microwave_1"));
+  CHECK(has(r.observation.state_text, "rag_1 is on top of microwave_1"));
   CHECK(r.terminated);
   CHECK(r.info.success);
   CHECK(total == Approx(200.0));
@@ -156,7 +156,7 @@ TEST_CASE("different seeds start differently, every initial literal holding", "[
     const StepResult& r = sim->reset(seed);
     for (int k = 1; k <= 3; ++k)
       CHECK(has(r.observation.state_text,
-                "oatmeal_" + std::to_string(k) + " is on top countertop_1."));
+                "oatmeal_" + std::to_string(k) + " is on top of countertop_1."));
     starts.insert(r.observation.state_text);
   }
   CHECK(starts.size() > 3);
@@ -185,6 +185,6 @@ TEST_CASE("placing on a floor puts the object beside the robot's place", "[world
   sim->step(act(*sim, Primitive::Grasp, "caldron_1"));
   const StepResult& r = sim->step(act(*sim, Primitive::PlaceOnTop, "floor_1"));
   CHECK(has(r.observation.state_text, "caldron_1 is next to table_1."));
-  CHECK(has(r.observation.state_text, "caldron_1 is on floor floor_1."));
+  CHECK(has(r.observation.state_text, "caldron_1 is on floor_1."));
   CHECK(r.terminated);
 }

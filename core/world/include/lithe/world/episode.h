@@ -64,10 +64,10 @@ class Episode {
   bool literal(const Literal& l) const { return atom(l.predicate, l.a, l.b) != (l.negations & 1); }
 
   // True facts over action-object indices, grouped by object: unary states, relations,
-  // robot relations (the order of the state text).
-  void facts(std::vector<Fact>& out) const;
-  // Fig. 1 style text of `facts` ("cabinet_1 is dusty. bowl_1 is inside cabinet_2. ...").
-  void render(const std::vector<Fact>& facts, std::string& out) const;
+  // robot relations (the order of the state text). `text` gets those the state text says:
+  // all but touching (Fig. 1 has none, and every touch the world makes is already said by
+  // on top, inside or on floor).
+  void facts(std::vector<Fact>& out, std::vector<Fact>* text = nullptr) const;
 
  private:
   void run_processes();
@@ -77,7 +77,6 @@ class Episode {
   SharedState state_;
   Relations rel_;
   Rng rng_;
-  std::vector<std::string> predicate_phrase_;  // " is inside " ..., by predicate id
 };
 
 }  // namespace lithe::world

@@ -1,11 +1,11 @@
-// Goal semantics on an episode: the grounded subgoals the reward counts and whether the whole
-// goal formula holds. The formula and its ground options come from the activity (lithe_activity
-// computes them with upstream bddl's semantics).
+// Goal semantics on an episode, by lithe_activity (upstream bddl's semantics): the grounded
+// subgoals the reward counts and whether the whole goal formula holds.
 #ifndef LITHE_WORLD_GOAL_H_
 #define LITHE_WORLD_GOAL_H_
 
 #include <vector>
 
+#include "lithe/activity/goal.h"
 #include "lithe/sdk/activity.h"
 #include "lithe/world/episode.h"
 #include "lithe/world/world.h"
@@ -29,6 +29,7 @@ class GoalModel {
   const std::vector<std::vector<Literal>>& options() const { return options_; }
 
  private:
+  activity::GroundGoal goal_;
   std::vector<std::vector<Literal>> options_;
   RewardOption mode_;
 };

@@ -49,7 +49,7 @@ class HouseholdSimulator : public Simulator {
   GoalModel goal_;
   Spaces spaces_;
   StepResult result_;
-  std::vector<Fact> facts_;  // of the current state, when facts_fresh_
+  std::vector<Fact> facts_, text_facts_;  // of the current state, when facts_fresh_
   bool facts_fresh_ = false;
   bool active_ = false;
   double progress_ = 0;  // g(s) / |subgoals|

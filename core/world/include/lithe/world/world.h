@@ -77,6 +77,10 @@ class World {
        cold_sources = 0, water_sources = 0, cleaning_tools = 0, soakable = 0, slicers = 0,
        sliceable = 0, cookable = 0, freezable = 0, dustyable = 0, stainable = 0;
   Bits source_inside = 0;  // heat/cold sources acting on what is inside (else on top)
+  // Flat movable things (cloths, paper, tiles): what rests on one that lies on a floor is on
+  // the floor too.
+  Bits thin = 0;
+  static constexpr double kThinHeight = 0.03;  // m
   // Per held object h: targets PLACE_INSIDE can put it into (containers it fits, open or not)
   // and under (under_space furniture it fits beneath), and PLACE_ON_TOP targets (surfaces,
   // floors, and objects a tool acts on by contact).

@@ -1,0 +1,100 @@
+// lithe solve ACTIVITY: a shortest plan on the world model, executed in a simulator.
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "activity_loader.h"
+#include "cli.h"
+#include "lithe/world/planner.h"
+
+namespace lithe::runner {
+
+namespace {
+
+struct SolveArgs {
+  std::string activity;
+  std::string simulator = "symbolic";
+  uint64_t seed = 0;
+  size_t max_expansions = world::PlanOptions{}.max_expansions;
+  bool json = false;
+};
+
+std::string action_text(const Spaces& s, lithe::Action a) {
+  return s.primitive_names[static_cast<size_t>(a.primitive)] + "(" +
+         s.object_names[static_cast<size_t>(a.object)] + ")";
+}
+
+int solve(Context& ctx, const SolveArgs& args) {
+  const auto& registry = ctx.registry();
+  const ActivityData activity = load_activity(registry, args.activity);
+  const world::World model(activity, world::CategoryTable::builtin(), world::Config{});
+  world::PlanOptions options;
+  options.max_expansions = args.max_expansions;
+  const world::PlanResult plan = world::plan(model, args.seed, options);
+  auto sim = registry.make_simulator(args.simulator, {}, activity);
+  const Spaces& s = sim->spaces();
+  world::Execution run;
+  if (plan.found) run = world::execute(*sim, args.seed, plan.actions);
+
+  if (args.json) {
+    nlohmann::json j{{"activity", activity.name},
+                     {"simulator", args.simulator},
+                     {"seed", args.seed},
+                     {"plan_found", plan.found},
+                     {"expanded", plan.expanded},
+                     {"plan", nlohmann::json::array()},
+                     {"plan_length", plan.actions.size()}};
+    for (const lithe::Action& a : plan.actions) j["plan"].push_back(action_text(s, a));
+    if (plan.found) {
+      j["executed"] = nlohmann::json::array();
+      for (const lithe::Action& a : run.actions) j["executed"].push_back(action_text(s, a));
+      j["steps"] = run.actions.size();
+      j["failures"] = run.failures;
+      j["diverged"] = run.diverged;
+      j["truncated"] = run.truncated;
+      j["goal_reached"] = run.success;
+      j["reward"] = run.reward;
+    } else {
+      j["reason"] = plan.reason;
+      j["unsupported"] = model.unsupported_reason();
+      j["goal_reached"] = false;
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "activity: " << activity.name << "  simulator: " << args.simulator
+              << "  seed: " << args.seed << "\n";
+    if (!plan.found) {
+      std::cout << "no plan: " << plan.reason << " (" << plan.expanded << " states)\n";
+      const std::string why = model.unsupported_reason();
+      if (!why.empty()) std::cout << "unsupported: " << why << "\n";
+      return kExitRunFailure;
+    }
+    std::cout << "plan: " << plan.actions.size() << " actions (" << plan.expanded
+              << " states expanded)\n";
+    for (size_t i = 0; i < plan.actions.size(); ++i)
+      std::cout << "  " << (i + 1) << ". " << action_text(s, plan.actions[i]) << "\n";
+    std::cout << "executed: " << run.actions.size() << " steps, " << run.failures
+              << " failed and repaired" << (run.diverged ? ", diverged from the plan" : "")
+              << (run.truncated ? ", truncated" : "") << "\n";
+    std::cout << "goal reached: " << (run.success ? "yes" : "no") << "\n";
+    std::cout << "episode reward: " << run.reward << "\n";
+  }
+  return plan.found && run.success ? kExitOk : kExitRunFailure;
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app, Context& ctx, Action& run) {
+  auto args = std::make_shared<SolveArgs>();
+  auto* cmd = app.add_subcommand(
+      "solve", "find a shortest plan for an activity on the world model and execute it");
+  cmd->add_option("activity", args->activity, "activity name, e.g. storing_food")->required();
+  cmd->add_option("--simulator", args->simulator, "simulator plugin that executes the plan")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "episode seed")->capture_default_str();
+  cmd->add_option("--max-expansions", args->max_expansions, "give up after this many states")
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json, "print the result as JSON");
+  cmd->callback([&ctx, &run, args] { run = [&ctx, args] { return solve(ctx, *args); }; });
+}
+
+}  // namespace lithe::runner
