@@ -2,4 +2,5 @@
 # SDK; world (the household world model) on activity; study (experiment specs) on all.
 add_subdirectory(host)
 add_subdirectory(activity)
+add_subdirectory(world)
 add_subdirectory(study)

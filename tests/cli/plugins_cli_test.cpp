@@ -51,7 +51,7 @@ TEST_CASE("lithe plugin info describes a good library", "[cli]") {
   CHECK(j["name"] == "random");
 }
 
-TEST_CASE("plugins on --plugin-path and LITHE_PLUGIN_PATH are found; broken ones are warned about",
+TEST_CASE("plugins on --plugin-path and LITHE_PLUGIN_PATH are found, broken ones warned about",
           "[cli]") {
   auto r = run_lithe(std::string("--plugin-path ") + LITHE_FIXTURE_DIR + "/throwing_factory plugins",
                      std::string("LITHE_PLUGIN_PATH=") + LITHE_FIXTURE_DIR + "/bad_kind");

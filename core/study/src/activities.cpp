@@ -1,11 +1,40 @@
+#include <map>
 #include <memory>
 
 #include "lithe/activity/catalog.h"
 #include "lithe/activity/complete.h"
 #include "lithe/activity/taxonomy.h"
+#include "lithe/host/spec_error.h"
 #include "lithe/study/run.h"
 
 namespace lithe::study {
+
+ActivityChoice find_activity(const host::Registry& registry, const std::string& name) {
+  std::vector<std::string> all, serving;
+  for (const auto& lib : registry.plugins(Kind::Activity)) {
+    for (const auto& served : registry.list_activities(lib->short_name(), {})) {
+      all.push_back(served);
+      if (served == name) serving.push_back(lib->short_name());
+    }
+  }
+  if (serving.empty()) {
+    std::string msg = "no activity plugin serves '" + name + "'";
+    std::string guess = host::did_you_mean(name, all);
+    if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+    throw InvalidArgument(msg + " (" + std::to_string(all.size()) +
+                          " activities are available: lithe activities lists them)");
+  }
+  if (serving.size() > 1)
+    throw InvalidArgument("'" + name + "' is served by several activity plugins (" +
+                          host::join(serving) + "); write {name: PLUGIN, activity: " + name + "}");
+  ActivityChoice c;
+  c.label = name;
+  c.plugin.name = serving[0];
+  // Plugins serving several activities pick one with their `activity` parameter.
+  for (const auto& p : registry.get(Kind::Activity, c.plugin.name).params())
+    if (p.name == "activity") c.plugin.params.set("activity", name);
+  return c;
+}
 
 ActivityData load_activity(const host::Registry& registry, const ActivityChoice& choice) {
   auto act = registry.make_activity(choice.plugin.name, choice.plugin.params);

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "lithe/host/spec_error.h"
+#include "lithe/study/run.h"
 
 namespace lithe::study {
 
@@ -74,20 +75,8 @@ PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const st
   return c;
 }
 
-// Which activity plugins serve which names (each plugin listed with its default parameters).
-std::map<std::string, std::vector<std::string>> served_activities(const host::Registry& reg) {
-  std::map<std::string, std::vector<std::string>> out;
-  for (const auto& lib : reg.plugins(Kind::Activity)) {
-    for (const auto& name : reg.list_activities(lib->short_name(), {}))
-      out[name].push_back(lib->short_name());
-  }
-  return out;
-}
-
 ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n,
-                             const std::string& key, const host::Registry& reg,
-                             std::map<std::string, std::vector<std::string>>& served,
-                             bool& served_ready) {
+                             const std::string& key, const host::Registry& reg) {
   ActivityChoice a;
   if (n.IsMap()) {
     a.plugin = read_plugin(doc, n, key, Kind::Activity, reg);
@@ -109,30 +98,12 @@ ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n,
     return a;
   }
   const std::string name = read_string(doc, n, key);
-  if (!served_ready) {
-    served = served_activities(reg);
-    served_ready = true;
+  try {
+    a = find_activity(reg, name);
+  } catch (const InvalidArgument& e) {
+    fail(doc, n, key, e.what());
   }
-  auto it = served.find(name);
-  if (it == served.end()) {
-    std::vector<std::string> all;
-    for (const auto& [k, v] : served) all.push_back(k);
-    std::string msg = "no activity plugin serves '" + name + "'";
-    std::string guess = host::did_you_mean(name, all);
-    if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
-    fail(doc, n, key, msg + " (" + std::to_string(all.size()) +
-                          " activities are available: lithe activities lists them)");
-  }
-  if (it->second.size() > 1)
-    fail(doc, n, key, "'" + name + "' is served by several activity plugins (" +
-                          host::join(it->second) + "); write {name: PLUGIN, activity: " + name + "}");
-  a.label = name;
-  a.plugin.name = it->second[0];
   a.plugin.where = host::location(doc, n);
-  if (const auto* lib = reg.find(Kind::Activity, a.plugin.name)) {
-    for (const auto& p : lib->params())
-      if (p.name == "activity") a.plugin.params.set("activity", name);
-  }
   return a;
 }
 
@@ -198,10 +169,8 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
 
   if (root["activity"] && root["activities"])
     fail(doc, root["activity"], "activity", "give either 'activity' or 'activities', not both");
-  std::map<std::string, std::vector<std::string>> served;
-  bool served_ready = false;
   if (root["activity"]) {
-    s.activities.push_back(read_activity(doc, root["activity"], "activity", reg, served, served_ready));
+    s.activities.push_back(read_activity(doc, root["activity"], "activity", reg));
   } else if (root["activities"]) {
     const YAML::Node& list = root["activities"];
     if (!list.IsSequence() || list.size() == 0)
@@ -209,7 +178,7 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
     std::set<std::string> seen;
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string key = "activities[" + std::to_string(i) + "]";
-      ActivityChoice a = read_activity(doc, list[i], key, reg, served, served_ready);
+      ActivityChoice a = read_activity(doc, list[i], key, reg);
       if (!seen.insert(a.label).second) fail(doc, list[i], key, "'" + a.label + "' is listed twice");
       s.activities.push_back(std::move(a));
     }

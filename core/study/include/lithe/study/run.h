@@ -22,9 +22,16 @@
 
 namespace lithe::study {
 
+// The activity plugin (with its default parameters) serving `name`. Throws InvalidArgument
+// with a did-you-mean when none does, or when several do.
+ActivityChoice find_activity(const host::Registry& registry, const std::string& name);
+
 // The activity a choice names, completed (options, texts, display names, abilities) the way
 // every simulator receives it.
 ActivityData load_activity(const host::Registry& registry, const ActivityChoice& choice);
+inline ActivityData load_activity(const host::Registry& registry, const std::string& name) {
+  return load_activity(registry, find_activity(registry, name));
+}
 
 struct RunOptions {
   std::filesystem::path out;       // output folder

@@ -1,0 +1,224 @@
+#include "lithe/world/planner.h"
+
+#include <algorithm>
+#include <cstring>
+#include <deque>
+#include <queue>
+#include <unordered_map>
+
+#include "lithe/world/episode.h"
+#include "lithe/world/goal.h"
+#include "lithe/world/symbolic.h"
+
+namespace lithe::world {
+
+namespace {
+
+struct Node {
+  SymbolicState kin;
+  SharedState shared;
+  int32_t parent = -1;
+  Action action{};
+  int32_t g = 0;
+};
+
+// The bytes that identify a state: the first n resting places, the robot, the unary states
+// and the hand.
+std::string key_of(const Node& node, int n) {
+  std::string k;
+  k.resize(static_cast<size_t>(n) * sizeof(Resting) + 2 + sizeof(node.shared.unary) + 1);
+  char* p = k.data();
+  for (int i = 0; i < n; ++i, p += sizeof(Resting))
+    std::memcpy(p, &node.kin.rest[static_cast<size_t>(i)], sizeof(Resting));
+  *p++ = static_cast<char>(node.kin.robot_at);
+  *p++ = static_cast<char>(node.kin.robot_room);
+  std::memcpy(p, node.shared.unary.data(), sizeof(node.shared.unary));
+  p += sizeof(node.shared.unary);
+  *p = static_cast<char>(node.shared.holding);
+  return k;
+}
+
+// A lower bound on the actions left (see planner.h), evaluated on the episode's state. The
+// distinct literals of all options are evaluated once per state.
+class Guide {
+ public:
+  Guide(const World& world, const GoalModel& goal) : world_(world) {
+    for (const auto& option : goal.options()) {
+      std::vector<uint32_t> ids;
+      for (const Literal& l : option) {
+        auto it = std::find(literals_.begin(), literals_.end(), l);
+        ids.push_back(static_cast<uint32_t>(it - literals_.begin()));
+        if (it == literals_.end()) literals_.push_back(l);
+      }
+      options_.push_back(std::move(ids));
+    }
+    truth_.resize(literals_.size());
+  }
+
+  int operator()(const Episode& e) {
+    for (size_t i = 0; i < literals_.size(); ++i) truth_[i] = e.literal(literals_[i]);
+    const int holding = e.state().holding;
+    const Bits closed = world_.openable & ~e.state().unary[static_cast<size_t>(Predicate::Open)];
+    int best = -1;
+    for (const auto& ids : options_) {
+      std::array<uint8_t, kMaxObjects> cost{};
+      Bits to_open = 0;
+      bool need_cleaner = false, need_slicer = false;
+      for (uint32_t id : ids) {
+        if (truth_[id]) continue;
+        const Literal& l = literals_[id];
+        int who = l.a, need = 1;
+        switch (l.predicate) {
+          case Predicate::Dusty:
+          case Predicate::Stained: need_cleaner = true; break;
+          case Predicate::Sliced: need_slicer = true; break;
+          case Predicate::Soaked: need = holding == who ? 1 : 2; break;
+          default:
+            if (!is_kinematic(l.predicate)) break;
+            if (!test(world_.graspable, l.a) && l.b >= 0 && test(world_.graspable, l.b)) who = l.b;
+            need = holding == who ? 1 : 2;
+            if (l.predicate == Predicate::Inside && (l.negations & 1) == 0 && l.b >= 0 &&
+                test(closed, l.b))
+              to_open |= bit(l.b);
+        }
+        auto& c = cost[static_cast<size_t>(who)];
+        c = std::max<uint8_t>(c, static_cast<uint8_t>(need));
+      }
+      int h = __builtin_popcountll(to_open);
+      if (need_cleaner && !(holding >= 0 && test(world_.cleaning_tools, holding))) ++h;
+      if (need_slicer && !(holding >= 0 && test(world_.slicers, holding))) ++h;
+      for (uint8_t c : cost) h += c;
+      if (best < 0 || h < best) best = h;
+    }
+    return std::max(best, 0);
+  }
+
+ private:
+  const World& world_;
+  std::vector<Literal> literals_;
+  std::vector<std::vector<uint32_t>> options_;
+  std::vector<uint8_t> truth_;
+};
+
+}  // namespace
+
+static PlanResult search(const World& world, uint64_t seed, const PlanOptions& options) {
+  PlanResult out;
+  out.optimal = options.weight == 1 || options.breadth_first;
+  SymbolicKinematics kin(world, SymbolicConfig{1.0, 1.0});
+  Episode e(world, kin);
+  GoalModel goal(world.activity(), RewardOption::First);
+  e.reset(seed);
+  const int n = world.n();
+
+  std::vector<Node> nodes;
+  std::unordered_map<std::string, int32_t> best_g;  // key -> node index with the smallest g
+  using Entry = std::tuple<int32_t, int32_t, int32_t>;  // f, -g, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  Guide guide(world, goal);
+  auto h_of = [&] { return options.breadth_first ? 0 : options.weight * guide(e); };
+
+  nodes.push_back(Node{kin.state(), e.state(), -1, {}, 0});
+  best_g.emplace(key_of(nodes[0], n), 0);
+  open.emplace(h_of(), 0, 0);
+  std::string feedback;
+  const auto& act = world.action_objects();
+  while (!open.empty()) {
+    const int32_t id = std::get<2>(open.top());
+    open.pop();
+    const Node node = nodes[static_cast<size_t>(id)];
+    if (best_g[key_of(node, n)] != id) continue;  // a shorter path to this state came later
+    kin.set_state(node.kin);
+    e.restore(node.shared);
+    if (goal.holds(e)) {
+      out.found = true;
+      for (int32_t i = id; nodes[static_cast<size_t>(i)].parent >= 0;
+           i = nodes[static_cast<size_t>(i)].parent)
+        out.actions.push_back(nodes[static_cast<size_t>(i)].action);
+      std::reverse(out.actions.begin(), out.actions.end());
+      return out;
+    }
+    if (++out.expanded > options.max_expansions) {
+      out.reason = "gave up after " + std::to_string(options.max_expansions) + " states";
+      return out;
+    }
+    const ActionSets can = e.executable();
+    for (int p = 0; p < kNumPrimitives; ++p) {
+      for (size_t j = 0; j < act.size(); ++j) {
+        if (!test(can[static_cast<size_t>(p)], act[j])) continue;
+        kin.set_state(node.kin);
+        e.restore(node.shared);
+        e.apply(Primitive(p), act[j], feedback);
+        Node child{kin.state(), e.state(), id, Action{p, static_cast<int32_t>(j)}, node.g + 1};
+        std::string key = key_of(child, n);
+        auto it = best_g.find(key);
+        if (it != best_g.end() && nodes[static_cast<size_t>(it->second)].g <= child.g) continue;
+        const int32_t cid = static_cast<int32_t>(nodes.size());
+        const int h = h_of();
+        nodes.push_back(child);
+        if (it != best_g.end()) {
+          it->second = cid;
+        } else {
+          best_g.emplace(std::move(key), cid);
+        }
+        open.emplace(child.g + h, -child.g, cid);
+      }
+    }
+  }
+  out.reason = "no sequence of primitives reaches the goal";
+  return out;
+}
+
+PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options) {
+  PlanResult first = search(world, seed, options);
+  if (first.found || first.expanded <= options.max_expansions || options.breadth_first ||
+      options.weight > 1)
+    return first;
+  PlanOptions greedy = options;
+  greedy.weight = kFallbackWeight;
+  PlanResult second = search(world, seed, greedy);
+  second.expanded += first.expanded;
+  if (!second.found) second.reason = first.reason + ", and so did the weighted search";
+  return second;
+}
+
+Execution execute(Simulator& sim, uint64_t seed, const std::vector<Action>& plan) {
+  Execution out;
+  constexpr uint32_t kParts = kObsFacts;
+  const StepResult* r = &sim.reset(seed, {}, kParts);
+  std::deque<Action> todo(plan.begin(), plan.end());
+  int32_t held = -1;
+  while (!todo.empty() && !r->terminated && !r->truncated) {
+    const Action a = todo.front();
+    r = &sim.step(a, kParts);
+    out.actions.push_back(a);
+    out.reward += r->reward;
+    if (!r->info.action_executable) {
+      out.diverged = true;
+      break;
+    }
+    const auto p = Primitive(a.primitive);
+    const bool place = p == Primitive::PlaceOnTop || p == Primitive::PlaceInside;
+    if (r->info.action_succeeded) {
+      todo.pop_front();
+      if (p == Primitive::Grasp) held = a.object;
+      if (place) held = -1;
+      continue;
+    }
+    ++out.failures;
+    if (place) {
+      bool in_hand = false;
+      for (const Fact& f : r->observation.facts)
+        in_hand = in_hand || (f.predicate == Predicate::InHandOfRobot && f.a == held);
+      if (!in_hand) {
+        todo.push_front(Action{static_cast<int32_t>(Primitive::Grasp), held});
+        held = -1;
+      }
+    }
+  }
+  out.success = r->info.success;
+  out.truncated = r->truncated;
+  return out;
+}
+
+}  // namespace lithe::world
