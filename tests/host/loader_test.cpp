@@ -149,7 +149,7 @@ TEST_CASE("an unknown name lists the available plugins with a did-you-mean", "[h
   }
 }
 
-TEST_CASE("a plugin instance outliving its registry stays valid; the library unloads after",
+TEST_CASE("a plugin instance outliving its registry stays valid, and the library unloads after",
           "[host][loader]") {
   fs::path lib = fs::path(LITHE_PLUGIN_DIR) / "liblithe_encoder_hashing.so";
   std::unique_ptr<lithe::Encoder> enc;
