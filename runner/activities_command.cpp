@@ -53,8 +53,8 @@ std::vector<Entry> collect(Context& ctx, const Sources& src) {
   if (!src.bddl.empty()) {
     std::vector<std::filesystem::path> folders(src.bddl.begin(), src.bddl.end());
     for (const auto& f : act::find_bddl_files(folders)) {
-      out.push_back({f.activity, f.file.string(),
-                     [f] { return act::load_problem(f.file, f.activity); }});
+      out.push_back(
+          {f.activity, f.file.string(), [f] { return act::load_problem(f.file, f.activity); }});
     }
     return out;
   }
@@ -77,21 +77,24 @@ std::vector<Entry> collect(Context& ctx, const Sources& src) {
 }
 
 // Loads and completes, or prints why not and returns the exit code in `code`.
-std::optional<ActivityData> load(const Entry& e, const act::Taxonomy* taxonomy,
-                                 const Sources& src, int& code) {
+std::optional<ActivityData> load(const Entry& e, const act::Taxonomy* taxonomy, const Sources& src,
+                                 int& code) {
   try {
     ActivityData a = e.load();
     act::CompleteOptions options;
     options.limits.max_options = src.option_cap;
     act::complete_activity(a, taxonomy, options);
     return a;
-  } catch (const act::LimitError& err) {
+  } catch (const act::LimitError& err) {  // what() names the file and place
     std::cerr << "error: " << err.what() << "\n";
     code = std::max(code, kExitRunFailure);
+  } catch (const act::BddlError& err) {
+    std::cerr << "error: " << err.what() << "\n";
+    code = std::max(code, kExitUsage);
   } catch (const Error& err) {
     std::cerr << "error: " << e.name << ": " << err.what() << "\n";
-    code = std::max(code, err.code() == LITHE_ERROR_INVALID_ARGUMENT ? kExitUsage
-                                                                     : kExitRunFailure);
+    code =
+        std::max(code, err.code() == LITHE_ERROR_INVALID_ARGUMENT ? kExitUsage : kExitRunFailure);
   }
   return std::nullopt;
 }
@@ -102,18 +105,19 @@ std::optional<act::Taxonomy> taxonomy_of(const Sources& src) {
 }
 
 void print_table(const std::vector<ActivityData>& acts, const std::vector<std::string>& origins) {
+  if (acts.empty()) return;
   size_t width = 8;
   for (const auto& a : acts) width = std::max(width, a.name.size());
   std::cout << std::left << std::setw(static_cast<int>(width)) << "activity" << std::right
-            << std::setw(9) << "objects" << std::setw(6) << "init" << std::setw(11)
-            << "conjuncts" << std::setw(9) << "options"
+            << std::setw(9) << "objects" << std::setw(6) << "init" << std::setw(11) << "conjuncts"
+            << std::setw(9) << "options"
             << "  source\n";
   for (size_t i = 0; i < acts.size(); ++i) {
     const auto& a = acts[i];
     std::cout << std::left << std::setw(static_cast<int>(width)) << a.name << std::right
-              << std::setw(9) << a.objects.size() << std::setw(6) << a.init.size()
-              << std::setw(11) << a.conjuncts().size() << std::setw(9) << a.options.size()
-              << "  " << origins[i] << "\n";
+              << std::setw(9) << a.objects.size() << std::setw(6) << a.init.size() << std::setw(11)
+              << a.conjuncts().size() << std::setw(9) << a.options.size() << "  " << origins[i]
+              << "\n";
   }
 }
 
@@ -125,9 +129,8 @@ std::string indented(const std::string& text) {
 }
 
 void show(const ActivityData& a, const std::string& origin, size_t max_options) {
-  std::cout << "activity " << a.name << " (problem " << a.problem_name << ", version "
-            << a.version << ")\nsource: " << origin << "\n\nobjects (" << a.objects.size()
-            << "):\n";
+  std::cout << "activity " << a.name << " (problem " << a.problem_name << ", version " << a.version
+            << ")\nsource: " << origin << "\n\nobjects (" << a.objects.size() << "):\n";
   for (const auto& o : a.objects) {
     std::cout << "  " << std::left << std::setw(28) << o.name << std::setw(22) << o.display_name
               << std::setw(14) << (o.room >= 0 ? a.rooms[static_cast<size_t>(o.room)] : "-")

@@ -16,10 +16,15 @@ constexpr uint32_t kMaxCount = 1000000;  // forn / fornpairs counts beyond any i
 std::string at(Location l) { return std::to_string(l.line) + ":" + std::to_string(l.column); }
 
 std::optional<Op> operator_from_token(std::string_view t) {
-  static constexpr std::pair<std::string_view, Op> kOps[] = {
-      {"and", Op::And},       {"or", Op::Or},         {"not", Op::Not},
-      {"imply", Op::Imply},   {"forall", Op::ForAll}, {"exists", Op::Exists},
-      {"forn", Op::ForN},     {"forpairs", Op::ForPairs}, {"fornpairs", Op::ForNPairs}};
+  static constexpr std::pair<std::string_view, Op> kOps[] = {{"and", Op::And},
+                                                             {"or", Op::Or},
+                                                             {"not", Op::Not},
+                                                             {"imply", Op::Imply},
+                                                             {"forall", Op::ForAll},
+                                                             {"exists", Op::Exists},
+                                                             {"forn", Op::ForN},
+                                                             {"forpairs", Op::ForPairs},
+                                                             {"fornpairs", Op::ForNPairs}};
   for (const auto& [name, op] : kOps)
     if (name == t) return op;
   return std::nullopt;
@@ -67,9 +72,8 @@ class ProblemParser {
     out.where = root.where;
     if (!root.is_list || root.head() != "define") {
       Cursor c{root, 0};
-      fail(root.is_list ? c.here() : root.where,
-           "expected '(define (problem NAME) ...)', found " +
-               (root.is_list ? c.found() : describe(root)));
+      fail(root.is_list ? c.here() : root.where, "expected '(define (problem NAME) ...)', found " +
+                                                     (root.is_list ? c.found() : describe(root)));
     }
     const SExpr* sections[5] = {};  // problem, :domain, :objects, :init, :goal
     static constexpr std::string_view kNames[5] = {"problem", ":domain", ":objects", ":init",
@@ -79,15 +83,18 @@ class ProblemParser {
       const std::string_view h = s.head();
       if (h == ":requirements") continue;  // accepted and ignored, as upstream
       if (h == "domain") {
-        fail(s.where, "expected (problem NAME), found '(domain ...)': this is a domain "
-                      "definition, not a problem");
+        fail(s.where,
+             "expected (problem NAME), found '(domain ...)': this is a domain "
+             "definition, not a problem");
       }
       int slot = -1;
       for (int k = 0; k < 5; ++k)
         if (h == kNames[k]) slot = k;
       if (slot < 0) {
-        fail(s.where, "expected a section (problem NAME), (:domain NAME), (:requirements ...), "
-                      "(:objects ...), (:init ...) or (:goal ...), found " + describe(s));
+        fail(s.where,
+             "expected a section (problem NAME), (:domain NAME), (:requirements ...), "
+             "(:objects ...), (:init ...) or (:goal ...), found " +
+                 describe(s));
       }
       if (sections[slot]) {
         fail(s.where, "expected one (" + std::string(kNames[slot]) +
@@ -191,9 +198,10 @@ class ProblemParser {
                           ": (:init ...) lists literals without connectives");
       }
       fail(e.items.empty() ? e.where : e.items[0].where,
-           std::string(ground ? "expected a predicate" : "expected an operator (and, or, not, "
-                                                         "imply, forall, exists, forn, forpairs, "
-                                                         "fornpairs) or a predicate") +
+           std::string(ground ? "expected a predicate"
+                              : "expected an operator (and, or, not, "
+                                "imply, forall, exists, forn, forpairs, "
+                                "fornpairs) or a predicate") +
                " (" + predicate_list() + "), found " +
                (e.items.empty() ? std::string("'()'") : describe(e.items[0])));
     }
@@ -211,8 +219,9 @@ class ProblemParser {
     for (size_t i = 1; i < e.items.size(); ++i) {
       const SExpr& t = e.items[i];
       if (t.is_list || t.token == "-") {
-        fail(t.where, std::string(ground ? "expected an object name" : "expected a term such as "
-                                                                         "?bowl.n.01_1") +
+        fail(t.where, std::string(ground ? "expected an object name"
+                                         : "expected a term such as "
+                                           "?bowl.n.01_1") +
                           ", found " + describe(t));
       }
       const bool room = *p == Predicate::InRoom && i == 2;
@@ -230,8 +239,8 @@ class ProblemParser {
     for (size_t i = 1; i < s.items.size(); ++i) {
       const SExpr& e = s.items[i];
       if (!e.is_list || e.head().empty()) {
-        fail(e.where, "expected a literal such as (ontop a b) or (not (dusty a)), found " +
-                          describe(e));
+        fail(e.where,
+             "expected a literal such as (ontop a b) or (not (dusty a)), found " + describe(e));
       }
       InitAst lit;
       lit.where = e.where;
@@ -242,13 +251,15 @@ class ProblemParser {
         }
         const SExpr& inner = e.items[1];
         if (inner.head() == "not") {
-          fail(inner.where, "expected an atom inside (not ...), found '(not ...)': :init "
-                            "literals take at most one 'not'");
+          fail(inner.where,
+               "expected an atom inside (not ...), found '(not ...)': :init "
+               "literals take at most one 'not'");
         }
         lit.atom = atom(inner, true);
         if (lit.atom.predicate == Predicate::InRoom) {
-          fail(inner.where, "expected a state inside (not ...), found 'inroom' (a room anchor "
-                            "cannot be negated)");
+          fail(inner.where,
+               "expected a state inside (not ...), found 'inroom' (a room anchor "
+               "cannot be negated)");
         }
         lit.negated = true;
       } else {
@@ -285,8 +296,7 @@ class ProblemParser {
 
   GoalAst formula(const SExpr& e) const {
     if (!e.is_list || e.items.empty() || e.items[0].is_list) {
-      fail(e.where, "expected a formula such as (inside ?a ?b) or (and ...), found " +
-                        describe(e));
+      fail(e.where, "expected a formula such as (inside ?a ?b) or (and ...), found " + describe(e));
     }
     GoalAst g;
     g.where = e.where;
@@ -301,11 +311,22 @@ class ProblemParser {
     size_t n_count = 0, n_bindings = 0, n_formulas = 0;  // 0 formulas = any number
     std::string form;
     switch (*op) {
-      case Op::And: form = "(and formula...)"; break;
-      case Op::Or: form = "(or formula...)"; break;
-      case Op::Not: n_formulas = 1; form = "(not formula)"; break;
-      case Op::Imply: n_formulas = 2; form = "(imply antecedent consequent)"; break;
-      case Op::ForAll: case Op::Exists:
+      case Op::And:
+        form = "(and formula...)";
+        break;
+      case Op::Or:
+        form = "(or formula...)";
+        break;
+      case Op::Not:
+        n_formulas = 1;
+        form = "(not formula)";
+        break;
+      case Op::Imply:
+        n_formulas = 2;
+        form = "(imply antecedent consequent)";
+        break;
+      case Op::ForAll:
+      case Op::Exists:
         n_bindings = 1;
         n_formulas = 1;
         form = "(" + std::string(e.head()) + " (?x - category) formula)";
@@ -324,7 +345,8 @@ class ProblemParser {
         n_bindings = 2;
         form = "(fornpairs (N) (?x - category1) (?y - category2) formula)";
         break;
-      case Op::Atom: break;
+      case Op::Atom:
+        break;
     }
     const size_t operands = e.items.size() - 1;
     const size_t fixed = n_count + n_bindings + n_formulas;
@@ -346,12 +368,14 @@ class ProblemParser {
       fail(c.here(), s.items.size() < 2
                          ? "expected a goal formula in (:goal ...), found ')'"
                          : "expected one goal formula in (:goal ...) (wrap several in (and ...)), "
-                           "found a second one: " + c.found());
+                           "found a second one: " +
+                               c.found());
     }
     GoalAst g = formula(s.items[1]);
     if (g.op == Op::And && g.children.empty()) {
-      fail(s.items[1].where, "expected at least one goal condition in the top-level (and ...), "
-                             "found none");
+      fail(s.items[1].where,
+           "expected at least one goal condition in the top-level (and ...), "
+           "found none");
     }
     return g;
   }
@@ -495,9 +519,9 @@ std::string read_text_file(const std::filesystem::path& file, size_t max_bytes) 
   std::error_code ec;
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw BddlError(name, {}, std::filesystem::exists(file, ec)
-                                  ? "cannot read: not a regular file"
-                                  : "cannot read: no such file");
+    throw BddlError(name, {},
+                    std::filesystem::exists(file, ec) ? "cannot read: not a regular file"
+                                                      : "cannot read: no such file");
   }
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) throw BddlError(name, {}, "cannot read: " + ec.message());
@@ -514,8 +538,8 @@ std::string read_text_file(const std::filesystem::path& file, size_t max_bytes) 
 ActivityData load_problem(const std::filesystem::path& file, std::string activity_name,
                           const ParseOptions& options) {
   if (activity_name.empty()) activity_name = file.parent_path().filename().string();
-  return parse_problem(read_text_file(file, options.limits.max_bytes), file.string(),
-                       activity_name, options);
+  return parse_problem(read_text_file(file, options.limits.max_bytes), file.string(), activity_name,
+                       options);
 }
 
 DomainAst parse_domain(std::string_view text, const std::string& file, const ReadLimits& limits) {
@@ -554,19 +578,22 @@ DomainAst parse_domain(std::string_view text, const std::string& file, const Rea
         PredicateDeclAst decl{std::string(p.head()), {}, p.where};
         for (size_t j = 1; j < p.items.size(); ++j) {
           if (p.items[j].is_list || p.items[j].token[0] != '?') {
-            fail(p.items[j].where, "expected a parameter such as ?obj1, found " +
-                                       describe(p.items[j]));
+            fail(p.items[j].where,
+                 "expected a parameter such as ?obj1, found " + describe(p.items[j]));
           }
           decl.parameters.push_back(p.items[j].token);
         }
         out.predicates.push_back(std::move(decl));
       }
     } else if (h == "problem") {
-      fail(s.where, "expected (domain NAME), found '(problem ...)': this is a problem "
-                    "definition, not a domain");
+      fail(s.where,
+           "expected (domain NAME), found '(problem ...)': this is a problem "
+           "definition, not a domain");
     } else {
-      fail(s.where, "expected a section (domain NAME), (:requirements ...) or (:predicates ...), "
-                    "found " + describe(s));
+      fail(s.where,
+           "expected a section (domain NAME), (:requirements ...) or (:predicates ...), "
+           "found " +
+               describe(s));
     }
   }
   if (!named) fail(root.where, "expected a (domain NAME) section, found none");

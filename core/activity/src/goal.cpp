@@ -146,8 +146,8 @@ class GoalCompiler {
     n.kind = Kind::Pairs;
     n.rows = static_cast<uint32_t>(rows.size());
     n.cols = width;
-    n.count = f.op == Op::ForPairs ? static_cast<int32_t>(std::min<size_t>(rows.size(), width))
-                                   : f.count;
+    n.count =
+        f.op == Op::ForPairs ? static_cast<int32_t>(std::min<size_t>(rows.size(), width)) : f.count;
     return add(f, n, kids);
   }
 
@@ -163,7 +163,8 @@ GroundGoal compile_goal(const ActivityData& activity, size_t max_nodes) {
 
 namespace {
 uint64_t pack(Predicate p, int32_t a, int32_t b) {
-  return (static_cast<uint64_t>(p) << 56) | (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 28) |
+  return (static_cast<uint64_t>(p) << 56) |
+         (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 28) |
          static_cast<uint64_t>(static_cast<uint32_t>(b + 1) & 0x0fffffffu);
 }
 }  // namespace

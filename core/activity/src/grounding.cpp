@@ -21,7 +21,7 @@ TruncatedProduct truncated_product(const std::vector<size_t>& sizes, size_t max_
     for (size_t j = 0; j < bars.size(); ++j) bars[j] = j;
     for (bool more = true; more;) {
       if (counter >= max_options) break;
-      ++counter;  // before the lookup: tuples out of range consume the budget too
+      ++counter;            // before the lookup: tuples out of range consume the budget too
       size_t previous = 0;  // one past the previous bar
       bool valid = true;
       for (size_t j = 0; j < k; ++j) {
@@ -152,7 +152,9 @@ class Grounder {
     }
   }
 
-  std::string label(const Formula& f) const { return "this (" + std::string(op_name(f.op)) + " ...)"; }
+  std::string label(const Formula& f) const {
+    return "this (" + std::string(op_name(f.op)) + " ...)";
+  }
 
   int32_t resolve(int32_t term) const {
     return is_variable_term(term) ? binding_[static_cast<size_t>(term_variable(term))] : term;
@@ -330,7 +332,8 @@ class Grounder {
     double literals = 0;
     for (const auto& cells : choices) {
       std::vector<const Options*> parts;
-      for (size_t k = 0; k + 1 < cells.size(); k += 2) parts.push_back(&grid[cells[k]][cells[k + 1]]);
+      for (size_t k = 0; k + 1 < cells.size(); k += 2)
+        parts.push_back(&grid[cells[k]][cells[k + 1]]);
       append(f, out, literals, truncated(f, parts));
     }
     return out;

@@ -38,9 +38,10 @@ SExpr read_sexpr(std::string_view text, const std::string& file, const ReadLimit
   uint32_t line = 1, column = 1;
   size_t i = 0;
   auto after_top = [&](Location where, const std::string& found) {
-    return BddlError(file, where, "expected end of file after the expression at " +
-                                      std::to_string(top[0].where.line) + ":" +
-                                      std::to_string(top[0].where.column) + ", found " + found);
+    return BddlError(file, where,
+                     "expected end of file after the expression at " +
+                         std::to_string(top[0].where.line) + ":" +
+                         std::to_string(top[0].where.column) + ", found " + found);
   };
   auto finish = [&](SExpr e) {
     if (open.empty()) {
@@ -64,8 +65,9 @@ SExpr read_sexpr(std::string_view text, const std::string& file, const ReadLimit
       while (i < text.size() && text[i] != '\n') ++i;
     } else if (c == '(') {
       if (open.size() >= limits.max_depth) {
-        throw BddlError(file, here, "expected at most " + std::to_string(limits.max_depth) +
-                                        " nested parentheses, found more");
+        throw BddlError(file, here,
+                        "expected at most " + std::to_string(limits.max_depth) +
+                            " nested parentheses, found more");
       }
       if (open.empty() && !top.empty()) throw after_top(here, "'('");
       SExpr list;

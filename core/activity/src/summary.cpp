@@ -59,9 +59,8 @@ std::string to_json_line(const ActivitySummary& s) {
   field("option_sizes", list(s.option_sizes, number));
   field("goal_satisfied_at_init", s.goal_satisfied_at_init ? "true" : "false");
   field("option0_satisfied_at_init", std::to_string(s.option0_satisfied_at_init));
-  field("options", list(s.options, [](const std::vector<std::string>& o) {
-          return list(o, quoted);
-        }));
+  field("options",
+        list(s.options, [](const std::vector<std::string>& o) { return list(o, quoted); }));
   return out + "}";
 }
 

@@ -61,7 +61,8 @@ class Loader {
     if (auto c = node.find("igibson_categories"); c != node.end()) {
       if (!c->is_array()) fail("expected \"igibson_categories\" of '" + s.name + "' to be a list");
       for (const auto& x : *c) {
-        if (!x.is_string()) fail("expected the igibson_categories of '" + s.name + "' to be strings");
+        if (!x.is_string())
+          fail("expected the igibson_categories of '" + s.name + "' to be strings");
         s.igibson_categories.push_back(x.get<std::string>());
       }
     }

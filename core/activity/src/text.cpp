@@ -12,13 +12,30 @@ namespace lithe::activity {
 namespace {
 
 // Indexed by lithe_predicate. Every phrase starts with "is " so negation can insert "not".
-constexpr std::array<std::string_view, kNumPredicates> kPhrases = {
-    "is inside",     "is next to",        "is on top of",       "is under",
-    "is on",         "is touching",       "is in",              "is open",
-    "is toggled on", "is dusty",          "is stained",         "is soaked",
-    "is cooked",     "is frozen",         "is sliced",          "is burnt",
-    "is broken",     "is perished",       "is screwed",         "is time set",
-    "is in reach of", "is in same room as", "is in field of view of", "is in hand of"};
+constexpr std::array<std::string_view, kNumPredicates> kPhrases = {"is inside",
+                                                                   "is next to",
+                                                                   "is on top of",
+                                                                   "is under",
+                                                                   "is on",
+                                                                   "is touching",
+                                                                   "is in",
+                                                                   "is open",
+                                                                   "is toggled on",
+                                                                   "is dusty",
+                                                                   "is stained",
+                                                                   "is soaked",
+                                                                   "is cooked",
+                                                                   "is frozen",
+                                                                   "is sliced",
+                                                                   "is burnt",
+                                                                   "is broken",
+                                                                   "is perished",
+                                                                   "is screwed",
+                                                                   "is time set",
+                                                                   "is in reach of",
+                                                                   "is in same room as",
+                                                                   "is in field of view of",
+                                                                   "is in hand of"};
 
 std::string_view lemma(std::string_view name) {
   while (!name.empty() && name.front() == '?') name.remove_prefix(1);
@@ -49,8 +66,8 @@ const std::string& object_text(const ActivityData& a, int32_t i) {
 // "<a> is [not ]<rest>[ <b>]" without the final period.
 std::string clause(const ActivityData& a, const Literal& l, bool negated) {
   const std::string_view phrase = predicate_phrase(l.predicate);
-  std::string out = object_text(a, l.a) + " is " + (negated ? "not " : "") +
-                    std::string(phrase.substr(3));
+  std::string out =
+      object_text(a, l.a) + " is " + (negated ? "not " : "") + std::string(phrase.substr(3));
   if (l.predicate == Predicate::InRoom) {
     out += " the " + room_words(a.rooms.at(static_cast<size_t>(l.b)));
   } else if (binary(l)) {
@@ -115,6 +132,15 @@ class GoalWriter {
 
   const ActivityData& a_;
 };
+
+// Whether the sentence written for `f` starts with an object's name: an atom about an object,
+// or an and / or whose first operand does.
+bool object_first(const Formula& f) {
+  if (f.op == Op::Atom) return !is_variable_term(f.args[0]);
+  if ((f.op == Op::And || f.op == Op::Or) && !f.children.empty())
+    return object_first(f.children[0]);
+  return false;
+}
 
 // Sentences start with a capital unless they start with an object's name, which stays as the
 // state text spells it.
@@ -220,10 +246,8 @@ std::string init_text(const ActivityData& activity) {
 std::string goal_text(const ActivityData& activity) {
   const GoalWriter writer(activity);
   std::string out;
-  for (const Formula* c : activity.conjuncts()) {
-    const bool names_object_first = c->op == Op::Atom && !is_variable_term(c->args[0]);
-    append_sentence(out, writer.write(*c), !names_object_first);
-  }
+  for (const Formula* c : activity.conjuncts())
+    append_sentence(out, writer.write(*c), !object_first(*c));
   return out;
 }
 
@@ -254,8 +278,8 @@ std::string formula_sexpr(const ActivityData& activity, const Formula& f) {
     return "(" + activity.variables.at(static_cast<size_t>(f.vars[static_cast<size_t>(i)])) +
            " - " + f.categories[static_cast<size_t>(i)] + ")";
   };
-  std::string out = "(" + std::string(f.op == Op::Atom ? predicate_name(f.predicate)
-                                                       : op_name(f.op));
+  std::string out =
+      "(" + std::string(f.op == Op::Atom ? predicate_name(f.predicate) : op_name(f.op));
   switch (f.op) {
     case Op::Atom:
       for (int i = 0; i < f.arity; ++i) out += " " + term(f.args[static_cast<size_t>(i)]);

@@ -15,7 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Params params(Params given = {}) { return Params::with_defaults(BddlActivity::info().params, given); }
+Params params(Params given = {}) {
+  return Params::with_defaults(BddlActivity::info().params, given);
+}
 
 Params named(const std::string& activity) {
   Params p;
@@ -54,8 +56,9 @@ TEST_CASE("bddl plugin: serves every shared activity, each passing the conforman
 TEST_CASE("bddl plugin: abilities come from the configured taxonomy", "[activity][bddl]") {
   BddlActivity with(named("cleaning_kitchen_cupboard"));
   const auto& d = with.data();
-  REQUIRE(lithe::has_ability(d.objects[static_cast<size_t>(d.find_object("cabinet.n.01_1"))].abilities,
-                             LITHE_ABILITY_OPENABLE));
+  REQUIRE(
+      lithe::has_ability(d.objects[static_cast<size_t>(d.find_object("cabinet.n.01_1"))].abilities,
+                         LITHE_ABILITY_OPENABLE));
   Params none = named("cleaning_kitchen_cupboard");
   none.set("taxonomy", std::string());
   BddlActivity without(none);
@@ -63,9 +66,9 @@ TEST_CASE("bddl plugin: abilities come from the configured taxonomy", "[activity
 }
 
 TEST_CASE("bddl plugin: an unknown activity names the ones it has", "[activity][bddl]") {
-  REQUIRE_THROWS_WITH(BddlActivity(named("storing_fod")),
-                      Catch::Contains("no activity 'storing_fod'") &&
-                          Catch::Contains("storing_food"));
+  REQUIRE_THROWS_WITH(
+      BddlActivity(named("storing_fod")),
+      Catch::Contains("no activity 'storing_fod'") && Catch::Contains("storing_food"));
 }
 
 TEST_CASE("bddl plugin: the option cap refuses a goal with more options", "[activity][bddl]") {

@@ -56,7 +56,7 @@ struct BindingAst {  // (?cabinet.n.01 - cabinet.n.01)
 
 struct GoalAst {
   Op op = Op::And;
-  AtomAst atom;                     // Atom
+  AtomAst atom;                      // Atom
   std::vector<BindingAst> bindings;  // quantifiers: one, or two for the pair forms
   int32_t count = 0;                 // ForN, ForNPairs
   std::vector<GoalAst> children;

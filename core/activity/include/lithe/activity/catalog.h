@@ -15,7 +15,7 @@ namespace lithe::activity {
 inline constexpr const char* kProblemFileName = "problem0.bddl";
 
 struct BddlFile {
-  std::string activity;         // the folder's name, capitals kept
+  std::string activity;        // the folder's name, capitals kept
   std::filesystem::path file;  // .../<activity>/problem0.bddl
 };
 

@@ -21,7 +21,7 @@ struct ActivitySummary {
   std::vector<size_t> option_sizes;
   // Closed-world evaluation over the positive :init literals (AtomSet::positive_init).
   bool goal_satisfied_at_init = false;
-  int option0_satisfied_at_init = 0;  // literals of option 0 that hold
+  int option0_satisfied_at_init = 0;              // literals of option 0 that hold
   std::vector<std::vector<std::string>> options;  // literal_sexpr of every literal
 };
 

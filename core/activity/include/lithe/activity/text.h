@@ -51,8 +51,8 @@ inline std::string render_facts(const std::vector<Fact>& facts,
 // "the following is NOT true: the following is NOT true: cup_1 is open." for deeper nots.
 std::string literal_sentence(const ActivityData& activity, const Literal& literal);
 
-std::string init_text(const ActivityData& activity);         // every :init literal, in order
-std::string goal_text(const ActivityData& activity);         // Fig. 2
+std::string init_text(const ActivityData& activity);  // every :init literal, in order
+std::string goal_text(const ActivityData& activity);  // Fig. 2
 // The activity's init_text and goal_text (each computed when empty), joined by a newline.
 std::string description_text(const ActivityData& activity);
 

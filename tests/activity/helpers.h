@@ -1,0 +1,46 @@
+// Small helpers shared by the lithe_activity tests.
+#ifndef LITHE_TESTS_ACTIVITY_HELPERS_H_
+#define LITHE_TESTS_ACTIVITY_HELPERS_H_
+
+#include <string>
+
+#include "lithe/activity/bddl.h"
+#include "lithe/activity/complete.h"
+
+namespace lithe::test {
+
+// A problem file with the given :objects, :init and :goal bodies.
+inline std::string problem(const std::string& objects, const std::string& init,
+                           const std::string& goal) {
+  return "(define (problem test_0) (:domain igibson)\n (:objects " + objects + ")\n (:init " +
+         init + ")\n (:goal " + goal + "))\n";
+}
+
+// The :objects body declaring the objects of `a`, in its order.
+inline std::string objects_text(const ActivityData& a) {
+  std::string out;
+  for (const auto& category : a.categories()) {
+    for (int32_t i : a.objects_of(category)) out += a.objects[static_cast<size_t>(i)].name + " ";
+    out += "- " + category + " ";
+  }
+  return out;
+}
+
+inline ActivityData parse(const std::string& text) {
+  return activity::parse_problem(text, "test.bddl", "test");
+}
+
+// Parsed and completed without a taxonomy.
+inline ActivityData complete(const std::string& text, activity::CompleteOptions options = {}) {
+  ActivityData a = parse(text);
+  activity::complete_activity(a, nullptr, options);
+  return a;
+}
+
+inline std::string shared(const std::string& relative) {
+  return std::string(LITHE_SHARED_DIR) + "/" + relative;
+}
+
+}  // namespace lithe::test
+
+#endif  // LITHE_TESTS_ACTIVITY_HELPERS_H_
