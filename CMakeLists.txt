@@ -59,6 +59,16 @@ endif()
 
 include(cmake/lithe.cmake)
 
+# Fuzzing builds instrument lithe's own code for libFuzzer's coverage and check it with
+# AddressSanitizer and UndefinedBehaviorSanitizer.
+if(LITHE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LITHE_BUILD_FUZZERS needs clang (cmake --preset fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(sdk)
 add_subdirectory(core)
 add_subdirectory(plugins)
@@ -66,6 +76,9 @@ add_subdirectory(runner)
 add_subdirectory(bench)
 if(LITHE_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(LITHE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(cmake/install.cmake)

@@ -244,3 +244,25 @@ TEST_CASE("evaluator: literals and option counts follow their nots", "[activity]
               "a.n.01_1 - a.n.01", "(dusty a.n.01_1) (not (open a.n.01_1))", "(dusty ?a.n.01_1)")))
           .size() == 1);
 }
+
+TEST_CASE("evaluator: each shared activity's ground options, made true alone, reach the goal",
+          "[activity][evaluator]") {
+  // Options are DNF alternatives of the goal: the state holding exactly an option's positive
+  // literals satisfies the goal (true of BEHAVIOR-100; forn over atoms shared between
+  // instances would be an exception).
+  for (const auto& f : act::find_bddl_files({lithe::test::shared("bddl/activities")})) {
+    INFO(f.activity);
+    ActivityData a = act::load_problem(f.file);
+    act::complete_activity(a, nullptr);
+    const act::GroundGoal goal = act::compile_goal(a);
+    for (size_t i = 0; i < a.options.size(); ++i) {
+      INFO("option " << i);
+      std::vector<Literal> positive;
+      for (const auto& l : a.options[i])
+        if (l.negations % 2 == 0) positive.push_back(l.atom());
+      const act::AtomSet state(positive);
+      REQUIRE(act::count_satisfied(a.options[i], state) == static_cast<int>(a.options[i].size()));
+      REQUIRE(goal.holds(state));
+    }
+  }
+}

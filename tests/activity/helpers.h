@@ -16,16 +16,6 @@ inline std::string problem(const std::string& objects, const std::string& init,
          init + ")\n (:goal " + goal + "))\n";
 }
 
-// The :objects body declaring the objects of `a`, in its order.
-inline std::string objects_text(const ActivityData& a) {
-  std::string out;
-  for (const auto& category : a.categories()) {
-    for (int32_t i : a.objects_of(category)) out += a.objects[static_cast<size_t>(i)].name + " ";
-    out += "- " + category + " ";
-  }
-  return out;
-}
-
 inline ActivityData parse(const std::string& text) {
   return activity::parse_problem(text, "test.bddl", "test");
 }

@@ -34,7 +34,7 @@ act::AtomSet state(const ActivityData& a, const std::vector<std::string>& atoms)
   std::string init;
   for (const auto& atom : atoms) init += atom + " ";
   const ActivityData parsed = lithe::test::parse(
-      problem(lithe::test::objects_text(a), init, "(dusty ?" + a.objects[0].name + ")"));
+      problem(act::objects_sexpr(a), init, "(dusty ?" + a.objects[0].name + ")"));
   return act::AtomSet(parsed.init);
 }
 

@@ -120,13 +120,28 @@ TEST_CASE("text: every operator's template", "[activity][text]") {
           "the following is NOT true: candle_1 is not dusty.");
 }
 
-TEST_CASE("text: formula_sexpr reads back as the same goal", "[activity][text]") {
+TEST_CASE("text: problem_sexpr reads back as the same activity", "[activity][text]") {
   for (const auto& f : act::find_bddl_files({lithe::test::shared("bddl/activities")})) {
     INFO(f.activity);
     const ActivityData a = act::load_problem(f.file);
-    const ActivityData back = lithe::test::parse(
-        problem(lithe::test::objects_text(a), "", act::formula_sexpr(a, a.goal)));
+    const ActivityData back = act::parse_problem(act::problem_sexpr(a), "back.bddl", a.name);
+    REQUIRE(back.problem_name == a.problem_name);
+    REQUIRE(back.objects.size() == a.objects.size());
+    for (size_t i = 0; i < a.objects.size(); ++i) {
+      REQUIRE(back.objects[i].name == a.objects[i].name);
+      REQUIRE(back.objects[i].category == a.objects[i].category);
+      REQUIRE(back.objects[i].room == a.objects[i].room);
+    }
+    REQUIRE(back.rooms == a.rooms);
+    REQUIRE(back.init == a.init);
     REQUIRE(back.goal == a.goal);
     REQUIRE(back.variables == a.variables);
   }
+  const ActivityData a = lithe::test::parse(problem(
+      "bowl.n.01_1 - bowl.n.01", "(dusty bowl.n.01_1)", "(forall (?b - bowl.n.01) (open ?b))"));
+  REQUIRE(
+      act::problem_sexpr(a) ==
+      "(define (problem test_0)\n    (:domain igibson)\n    (:objects bowl.n.01_1 - bowl.n.01)\n"
+      "    (:init\n        (dusty bowl.n.01_1))\n    (:goal (forall (?b - bowl.n.01) (open "
+      "?b))))\n");
 }

@@ -297,4 +297,23 @@ std::string formula_sexpr(const ActivityData& activity, const Formula& f) {
   return out + ")";
 }
 
+std::string objects_sexpr(const ActivityData& activity) {
+  std::string out;
+  for (const auto& category : activity.categories()) {
+    for (int32_t i : activity.objects_of(category))
+      out += activity.objects[static_cast<size_t>(i)].name + " ";
+    out += "- " + category;
+    out += ' ';
+  }
+  if (!out.empty()) out.pop_back();
+  return out;
+}
+
+std::string problem_sexpr(const ActivityData& activity) {
+  std::string out = "(define (problem " + activity.problem_name + ")\n    (:domain igibson)\n" +
+                    "    (:objects " + objects_sexpr(activity) + ")\n    (:init";
+  for (const auto& l : activity.init) out += "\n        " + literal_sexpr(activity, l);
+  return out + ")\n    (:goal " + formula_sexpr(activity, activity.goal) + "))\n";
+}
+
 }  // namespace lithe::activity

@@ -61,6 +61,11 @@ std::string description_text(const ActivityData& activity);
 std::string literal_sexpr(const ActivityData& activity, const Literal& literal);
 // The formula with bound variables by name, on one line.
 std::string formula_sexpr(const ActivityData& activity, const Formula& formula);
+// The body of (:objects ...): "bowl.n.01_1 bowl.n.01_2 - bowl.n.01 cabinet.n.01_1 - ...".
+std::string objects_sexpr(const ActivityData& activity);
+// The activity as a BDDL problem file of domain igibson, which parse_problem reads back as the
+// same objects, rooms, init literals, goal and variables.
+std::string problem_sexpr(const ActivityData& activity);
 
 }  // namespace lithe::activity
 

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Builds the BDDL parser fuzz target (preset fuzz: clang, libFuzzer, ASan + UBSan) and runs it
+# for N seconds (default 60) on one core, starting from the shared BEHAVIOR-100 activities and
+# the malformed corpus. Exits nonzero on a finding; the input is left in build/fuzz/crashes/.
+# Turn every finding into a test: fix the bug, then add the input as a case under
+# tests/activity/malformed/<case>/problem0.bddl with its "; expect:" line.
+#
+#   scripts/fuzz.sh [SECONDS]
+set -euo pipefail
+
+seconds="${1:-60}"
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$root/build/fuzz"
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
+cmake --preset fuzz -S "$root" "${launcher[@]}" >/dev/null
+cmake --build "$build" --target bddl_parser_fuzz -j2
+
+# Seeds: every shared definition and every malformed case, one file each.
+seeds="$build/seeds"
+rm -rf "$seeds"
+mkdir -p "$seeds" "$build/corpus" "$build/crashes"
+shared="$(cd "$root/../shared/bddl/activities" 2>/dev/null && pwd || true)"
+for f in "$root"/tests/activity/malformed/*/problem0.bddl ${shared:+"$shared"/*/problem0.bddl}; do
+  cp "$f" "$seeds/$(basename "$(dirname "$f")").bddl"
+done
+
+cd "$build"
+./bin/bddl_parser_fuzz -max_total_time="$seconds" -max_len=16384 -timeout=10 \
+  -rss_limit_mb=2048 -dict="$root/tests/fuzz/bddl.dict" -artifact_prefix="$build/crashes/" \
+  -print_final_stats=1 "$build/corpus" "$seeds"

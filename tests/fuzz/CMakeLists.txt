@@ -1,0 +1,5 @@
+# libFuzzer targets (LITHE_BUILD_FUZZERS, preset fuzz). scripts/fuzz.sh builds and runs them.
+add_executable(bddl_parser_fuzz bddl_parser_fuzz.cpp)
+target_link_libraries(bddl_parser_fuzz PRIVATE lithe_activity)
+target_link_options(bddl_parser_fuzz PRIVATE -fsanitize=fuzzer)
+lithe_target_defaults(bddl_parser_fuzz)
