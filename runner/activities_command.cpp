@@ -48,7 +48,16 @@ struct Entry {
   std::function<ActivityData()> load;
 };
 
-std::vector<Entry> collect(Context& ctx, const Sources& src) {
+// Prints the error and raises `code` to its exit code: 2 for what the user got wrong (a bad
+// definition, an unknown name), 1 for a valid definition over a limit or a plugin failing.
+void report(const Error& err, int& code) {
+  std::cerr << "error: " << err.what() << "\n";
+  const bool usage = dynamic_cast<const act::LimitError*>(&err) == nullptr &&
+                     err.code() == LITHE_ERROR_INVALID_ARGUMENT;
+  code = std::max(code, usage ? kExitUsage : kExitRunFailure);
+}
+
+std::vector<Entry> collect(Context& ctx, const Sources& src, int& code) {
   std::vector<Entry> out;
   if (!src.bddl.empty()) {
     std::vector<std::filesystem::path> folders(src.bddl.begin(), src.bddl.end());
@@ -61,11 +70,23 @@ std::vector<Entry> collect(Context& ctx, const Sources& src) {
   const auto& reg = ctx.registry();
   for (const auto& lib : reg.plugins(Kind::Activity)) {
     const std::string plugin = lib->short_name();
-    bool takes_name = false;
-    for (const auto& p : lib->params()) takes_name = takes_name || p.name == "activity";
-    for (const auto& name : reg.list_activities(plugin, {})) {
-      out.push_back({name, "plugin '" + plugin + "'", [&reg, plugin, name, takes_name] {
-                       Params params;
+    // The command's options reach the plugins that declare parameters of the same meaning.
+    Params shared;
+    for (const auto& p : lib->params()) {
+      if (p.name == "option_cap") shared.set("option_cap", static_cast<int64_t>(src.option_cap));
+      if (p.name == "taxonomy") shared.set("taxonomy", src.taxonomy);
+    }
+    const bool takes_name = std::any_of(lib->params().begin(), lib->params().end(),
+                                        [](const ParamSpec& p) { return p.name == "activity"; });
+    std::vector<std::string> names;
+    try {
+      names = reg.list_activities(plugin, {});
+    } catch (const Error& err) {  // one broken plugin does not hide the others
+      report(err, code);
+    }
+    for (const auto& name : names) {
+      out.push_back({name, "plugin '" + plugin + "'", [&reg, plugin, name, takes_name, shared] {
+                       Params params = shared;
                        if (takes_name) params.set("activity", name);
                        return reg.make_activity(plugin, params)->data();
                      }});
@@ -76,7 +97,7 @@ std::vector<Entry> collect(Context& ctx, const Sources& src) {
   return out;
 }
 
-// Loads and completes, or prints why not and returns the exit code in `code`.
+// Loads and completes, or reports why not.
 std::optional<ActivityData> load(const Entry& e, const act::Taxonomy* taxonomy, const Sources& src,
                                  int& code) {
   try {
@@ -85,16 +106,8 @@ std::optional<ActivityData> load(const Entry& e, const act::Taxonomy* taxonomy, 
     options.limits.max_options = src.option_cap;
     act::complete_activity(a, taxonomy, options);
     return a;
-  } catch (const act::LimitError& err) {  // what() names the file and place
-    std::cerr << "error: " << err.what() << "\n";
-    code = std::max(code, kExitRunFailure);
-  } catch (const act::BddlError& err) {
-    std::cerr << "error: " << err.what() << "\n";
-    code = std::max(code, kExitUsage);
   } catch (const Error& err) {
-    std::cerr << "error: " << e.name << ": " << err.what() << "\n";
-    code =
-        std::max(code, err.code() == LITHE_ERROR_INVALID_ARGUMENT ? kExitUsage : kExitRunFailure);
+    report(err, code);
   }
   return std::nullopt;
 }
@@ -167,8 +180,8 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
                  "holds at init (the keys of bddl's parity fixture)");
   list->callback([&ctx, &run, src, names, jsonl] {
     run = [&ctx, src, names, jsonl] {
-      std::vector<Entry> entries = collect(ctx, *src);
       int code = kExitOk;
+      std::vector<Entry> entries = collect(ctx, *src, code);
       for (const auto& wanted : *names) {
         bool found = false;
         for (const auto& e : entries) found = found || e.name == wanted;
@@ -215,11 +228,12 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
   show_cmd->callback([&ctx, &run, show_src, name, max_options] {
     run = [&ctx, show_src, name, max_options] {
       // --bddl folders first, then the activity plugins.
+      int code = kExitOk;
       std::vector<Entry> entries;
-      if (!show_src->bddl.empty()) entries = collect(ctx, *show_src);
+      if (!show_src->bddl.empty()) entries = collect(ctx, *show_src, code);
       Sources plugins = *show_src;
       plugins.bddl.clear();
-      for (auto& e : collect(ctx, plugins)) entries.push_back(std::move(e));
+      for (auto& e : collect(ctx, plugins, code)) entries.push_back(std::move(e));
       std::vector<std::string> known;
       for (const auto& e : entries) {
         if (e.name != *name) {
@@ -227,7 +241,6 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
           continue;
         }
         const auto taxonomy = taxonomy_of(*show_src);
-        int code = kExitOk;
         auto a = load(e, taxonomy ? &*taxonomy : nullptr, *show_src, code);
         if (a) show(*a, e.origin, *max_options);
         return code;
@@ -235,7 +248,7 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
       const std::string guess = host::did_you_mean(*name, known);
       std::cerr << "error: unknown activity '" << *name << "'"
                 << (guess.empty() ? "" : "; did you mean '" + guess + "'?") << "\n";
-      return kExitUsage;
+      return std::max(code, kExitUsage);
     };
   });
 }

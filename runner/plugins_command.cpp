@@ -73,7 +73,8 @@ void add_plugins_commands(CLI::App& app, Context& ctx, Action& run) {
         return kExitOk;
       }
       for (Kind k : kAllKinds) {
-        std::cout << (k == Kind::Activity ? "activities" : std::string(kind_name(k)) + "s") << ":\n";
+        std::cout << (k == Kind::Activity ? "activities" : std::string(kind_name(k)) + "s")
+                  << ":\n";
         auto plugins = reg.plugins(k);
         if (plugins.empty()) std::cout << "  (none)\n";
         for (const auto& p : plugins) print_plugin(std::cout, *p, false);

@@ -100,7 +100,7 @@ TEST_CASE("parity: `lithe activities --bddl DIR --jsonl` prints the fixture, lin
   for (size_t i = 0; i < want.size(); ++i) require_same(got[i], want[i]);
 }
 
-TEST_CASE("cli: activity show prints the three texts; unknown names exit with 2",
+TEST_CASE("cli: activity show prints the three texts and unknown names exit with 2",
           "[activity][cli]") {
   int status = 0;
   const std::string out =
@@ -124,4 +124,9 @@ TEST_CASE("cli: activity show prints the three texts; unknown names exit with 2"
                               status);
   REQUIRE(WEXITSTATUS(status) == 2);
   REQUIRE_THAT(bad, Catch::Contains("unbalanced_open"));
+  // A valid goal over the cap is a run failure, and the plugins get the command's cap.
+  const std::string capped =
+      run(lithe_binary() + " activities --activity sorting_mail --option-cap 100 2>&1", status);
+  REQUIRE(WEXITSTATUS(status) == 1);
+  REQUIRE_THAT(capped, Catch::Contains("has 400 ground goal options, above lithe's cap of 100"));
 }

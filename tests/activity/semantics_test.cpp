@@ -174,7 +174,7 @@ TEST_CASE("forpairs over one category: self-pairs skipped, columns are positions
   REQUIRE(holds(a, {n13, n21}));
 }
 
-TEST_CASE("fornpairs: N rows and columns; N identity rows with 10 column permutations",
+TEST_CASE("fornpairs: N rows and columns, N identity rows with 10 column permutations",
           "[activity][semantics]") {
   const ActivityData a = bowls_on_tables("fornpairs (1)");
   REQUIRE(options(a) ==
@@ -255,7 +255,7 @@ TEST_CASE("quantifiers range over exactly the declared category", "[activity][se
   REQUIRE(holds(a, {"(dusty cup.n.01_1)"}));
 }
 
-TEST_CASE("exists: options of every instance; evaluation any", "[activity][semantics]") {
+TEST_CASE("exists: options of every instance, evaluation any", "[activity][semantics]") {
   const ActivityData a =
       complete(problem(kBowls, "", "(and (exists (?bowl.n.01 - bowl.n.01) (dusty ?bowl.n.01)))"));
   REQUIRE(a.options.size() == 3);

@@ -59,10 +59,12 @@ TEST_CASE("taxonomy: every category of the shared activities but the agent is kn
   }
 }
 
-TEST_CASE("taxonomy: hierarchy_all loads too; bad files are refused", "[activity][taxonomy]") {
+TEST_CASE("taxonomy: hierarchy_all loads too and bad files are refused", "[activity][taxonomy]") {
   const act::Taxonomy all = act::Taxonomy::load(lithe::test::shared("bddl/hierarchy_all.json"));
   REQUIRE(all.size() == 1822);
-  REQUIRE(all.abilities("cabinet.n.01") == owned().abilities("cabinet.n.01"));
+  // The larger hierarchy annotates more: its cabinet is also burnable.
+  REQUIRE(all.abilities("cabinet.n.01") ==
+          (owned().abilities("cabinet.n.01") | LITHE_ABILITY_BURNABLE));
   REQUIRE_THROWS_WITH(act::Taxonomy::parse("{\"name\": ", "t.json"),
                       Catch::StartsWith("t.json: expected a JSON taxonomy"));
   REQUIRE_THROWS_WITH(
