@@ -29,6 +29,15 @@ endfunction()
 # become CTest tests. Tests find the shared data and the built plugins through definitions.
 function(lithe_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  # catch_discover_tests splits test names at ';' (a CMake list) and the halves then "pass"
+  # without running: refuse such names at configure time.
+  foreach(src ${T_UNPARSED_ARGUMENTS})
+    get_filename_component(abs "${src}" ABSOLUTE)
+    file(STRINGS "${abs}" bad REGEX "TEST_CASE\\(\"[^\"]*;")
+    if(bad)
+      message(FATAL_ERROR "${abs}: a TEST_CASE name contains ';', which CTest splits: ${bad}")
+    endif()
+  endforeach()
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain lithe_sdk ${T_LIBS})
   target_compile_definitions(${name} PRIVATE

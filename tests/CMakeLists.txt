@@ -19,3 +19,5 @@ add_dependencies(cli_test lithe lithe_fixture_plugins)
 lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp LIBS lithe_study)
 target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(study_test lithe_fixture_plugins)
+
+add_subdirectory(activity)
