@@ -52,42 +52,62 @@ class Guide {
       }
       options_.push_back(std::move(ids));
     }
-    truth_.resize(literals_.size());
+    needs_.resize(literals_.size());
   }
 
   int operator()(const Episode& e) {
-    for (size_t i = 0; i < literals_.size(); ++i) truth_[i] = e.literal(literals_[i]);
     const int holding = e.state().holding;
     const Bits closed = world_.openable & ~e.state().unary[static_cast<size_t>(Predicate::Open)];
+    // What each unsatisfied literal needs, once per state.
+    for (size_t i = 0; i < literals_.size(); ++i) {
+      Need& n = needs_[i];
+      n = Need{};
+      const Literal& l = literals_[i];
+      if (e.literal(l)) continue;
+      n.who = static_cast<int8_t>(l.a);
+      n.actions = 1;
+      switch (l.predicate) {
+        case Predicate::Dusty:
+        case Predicate::Stained: n.cleaner = true; break;
+        case Predicate::Sliced: n.slicer = true; break;
+        case Predicate::Soaked: n.actions = holding == l.a ? 1 : 2; break;
+        default:
+          if (!is_kinematic(l.predicate)) break;
+          if (!test(world_.graspable, l.a) && l.b >= 0 && test(world_.graspable, l.b))
+            n.who = static_cast<int8_t>(l.b);
+          n.actions = holding == n.who ? 1 : 2;
+          if (l.predicate == Predicate::Inside && (l.negations & 1) == 0 && l.b >= 0 &&
+              test(closed, l.b))
+            n.opens = bit(l.b);
+      }
+    }
+    const bool holds_cleaner = holding >= 0 && test(world_.cleaning_tools, holding);
+    const bool holds_slicer = holding >= 0 && test(world_.slicers, holding);
     int best = -1;
     for (const auto& ids : options_) {
-      std::array<uint8_t, kMaxObjects> cost{};
+      ++stamp_;
       Bits to_open = 0;
-      bool need_cleaner = false, need_slicer = false;
+      bool cleaner = false, slicer = false;
+      int h = 0;
       for (uint32_t id : ids) {
-        if (truth_[id]) continue;
-        const Literal& l = literals_[id];
-        int who = l.a, need = 1;
-        switch (l.predicate) {
-          case Predicate::Dusty:
-          case Predicate::Stained: need_cleaner = true; break;
-          case Predicate::Sliced: need_slicer = true; break;
-          case Predicate::Soaked: need = holding == who ? 1 : 2; break;
-          default:
-            if (!is_kinematic(l.predicate)) break;
-            if (!test(world_.graspable, l.a) && l.b >= 0 && test(world_.graspable, l.b)) who = l.b;
-            need = holding == who ? 1 : 2;
-            if (l.predicate == Predicate::Inside && (l.negations & 1) == 0 && l.b >= 0 &&
-                test(closed, l.b))
-              to_open |= bit(l.b);
+        const Need& n = needs_[id];
+        if (n.actions == 0) continue;
+        to_open |= n.opens;
+        cleaner = cleaner || n.cleaner;
+        slicer = slicer || n.slicer;
+        // Per object, the largest need counts once.
+        auto& seen = seen_[static_cast<size_t>(n.who)];
+        auto& cost = cost_[static_cast<size_t>(n.who)];
+        if (seen != stamp_) {
+          seen = stamp_;
+          cost = 0;
         }
-        auto& c = cost[static_cast<size_t>(who)];
-        c = std::max<uint8_t>(c, static_cast<uint8_t>(need));
+        if (n.actions > cost) {
+          h += n.actions - cost;
+          cost = n.actions;
+        }
       }
-      int h = __builtin_popcountll(to_open);
-      if (need_cleaner && !(holding >= 0 && test(world_.cleaning_tools, holding))) ++h;
-      if (need_slicer && !(holding >= 0 && test(world_.slicers, holding))) ++h;
-      for (uint8_t c : cost) h += c;
+      h += __builtin_popcountll(to_open) + (cleaner && !holds_cleaner) + (slicer && !holds_slicer);
       if (best < 0 || h < best) best = h;
     }
     return std::max(best, 0);
@@ -97,7 +117,16 @@ class Guide {
   const World& world_;
   std::vector<Literal> literals_;
   std::vector<std::vector<uint32_t>> options_;
-  std::vector<uint8_t> truth_;
+  struct Need {
+    int8_t who = 0;
+    uint8_t actions = 0;  // 0: the literal holds
+    bool cleaner = false, slicer = false;
+    Bits opens = 0;
+  };
+  std::vector<Need> needs_;
+  std::array<uint32_t, kMaxObjects> seen_{};
+  std::array<uint8_t, kMaxObjects> cost_{};
+  uint32_t stamp_ = 0;
 };
 
 }  // namespace

@@ -138,8 +138,11 @@ void SymbolicKinematics::reset(Rng& rng) {
                          static_cast<int8_t>(l.b), -1, -1, 0});
         break;
       case Predicate::OnFloor:
-        if (r.rel == Rest::Beneath && r.parent < 0) {
+        if (r.rel == Rest::Beneath) {
+          // Which floor it lies on is the onfloor literal's to say (BEHAVIOR has shoes under a
+          // living-room table on the dining-room floor).
           r.parent = static_cast<int8_t>(l.b);
+          r.room = static_cast<int8_t>(world_.object(l.b).room);
         } else if (r.rel == Rest::OnTop && test(world_.thin, r.parent)) {
           break;  // implied by the thin support, if that lies on this floor
         } else if (r.rel != Rest::None) {
@@ -152,10 +155,11 @@ void SymbolicKinematics::reset(Rng& rng) {
       case Predicate::Under:
       case Predicate::NextTo: {
         const bool beneath = l.predicate == Predicate::Under;
-        const int room = room_of(l.b) >= 0 ? room_of(l.b) : 0;
+        int room = room_of(l.b) >= 0 ? room_of(l.b) : 0;
         int floor = world_.floor_of(room);
         if (before.rel == Rest::OnFloor && before.anchor < 0) {
           floor = before.parent;
+          room = before.room;
         } else if (before.rel != Rest::None) {
           throw fail(l, "the object already rests elsewhere");
         }
@@ -277,8 +281,8 @@ void SymbolicKinematics::measure(Relations& out) const {
 
 void SymbolicKinematics::navigate(int target) {
   if (in_reach(target)) return;
-  s_.robot_room = static_cast<int8_t>(room_of(target));
   s_.robot_at = static_cast<int8_t>(test(world_.floors, target) ? -1 : place_of(target));
+  s_.robot_room = static_cast<int8_t>(room_of(s_.robot_at >= 0 ? s_.robot_at : target));
 }
 
 bool SymbolicKinematics::grasp(int object, Rng& rng) {
