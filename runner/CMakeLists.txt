@@ -2,6 +2,7 @@ add_executable(lithe
   activities_command.cpp
   activity_loader.cpp
   bench_command.cpp
+  bench_loop.cpp
   main.cpp
   plugins_command.cpp
   solve_command.cpp)

@@ -1,14 +1,10 @@
 // lithe bench simulator: primitive steps per second of a simulator plugin, measured through
-// the plugin boundary as learners use it.
-//
-// The measurement loop takes its actions from an ActionSource, so other load patterns (plan
-// replay, place-latency distributions) plug in next to the random one.
-#include <chrono>
-#include <functional>
+// the plugin boundary as learners use it (the loop is in bench_loop.h).
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "activity_loader.h"
+#include "bench_loop.h"
 #include "cli.h"
 
 namespace lithe::runner {
@@ -22,55 +18,6 @@ struct BenchArgs {
   uint64_t seed = 0;
   bool text = false;
 };
-
-// The next action, given the last step's result.
-using ActionSource = std::function<lithe::Action(const StepResult&)>;
-
-// Half the time an executable action (from the mask), otherwise any action: the mix a
-// learner that is still exploring produces.
-ActionSource random_actions(const Spaces& s, uint64_t seed) {
-  auto state = std::make_shared<uint64_t>(seed * 0x9E3779B97F4A7C15ull + 1);
-  auto executable = std::make_shared<std::vector<int32_t>>();
-  return [s, state, executable](const StepResult& r) -> lithe::Action {
-    auto next = [&] {  // splitmix64: cheap next to a simulator step
-      uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-      return z ^ (z >> 31);
-    };
-    const uint64_t x = next();
-    if (x & 1u) {
-      executable->clear();
-      const auto& mask = r.info.action_mask;
-      for (size_t i = 0; i < mask.size(); ++i)
-        if (mask[i]) executable->push_back(static_cast<int32_t>(i));
-      if (!executable->empty()) return s.unflat((*executable)[(x >> 1) % executable->size()]);
-    }
-    return s.unflat(static_cast<int32_t>((x >> 1) % static_cast<uint64_t>(s.n_actions())));
-  };
-}
-
-struct Measured {
-  uint64_t steps = 0, episodes = 0, executable = 0;
-  double seconds = 0;
-};
-
-Measured measure(Simulator& sim, const ActionSource& next, uint64_t steps, uint64_t seed,
-                 uint32_t parts) {
-  Measured m;
-  const auto start = std::chrono::steady_clock::now();
-  const StepResult* r = &sim.reset(seed, {}, parts);
-  for (; m.steps < steps; ++m.steps) {
-    if (r->terminated || r->truncated) {
-      ++m.episodes;
-      r = &sim.reset(seed + m.episodes, {}, parts);
-    }
-    r = &sim.step(next(*r), parts);
-    m.executable += r->info.action_executable ? 1 : 0;
-  }
-  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return m;
-}
 
 int bench(Context& ctx, const BenchArgs& args) {
   const auto& registry = ctx.registry();
@@ -89,7 +36,9 @@ int bench(Context& ctx, const BenchArgs& args) {
                    {"executable_fraction",
                     m.steps ? static_cast<double>(m.executable) / static_cast<double>(m.steps) : 0},
                    {"seconds", m.seconds},
-                   {"steps_per_second", m.seconds > 0 ? static_cast<double>(m.steps) / m.seconds : 0}};
+                   {"cpu_seconds", m.cpu_seconds},
+                   {"steps_per_second", m.steps_per_second()},
+                   {"steps_per_cpu_second", m.steps_per_cpu_second()}};
   std::cout << j.dump(2) << "\n";
   return kExitOk;
 }

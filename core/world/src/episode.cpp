@@ -48,7 +48,7 @@ void Episode::reset(uint64_t seed) {
   }
   kin_.reset(rng_);
   for_bits(state_.unary[pid(Predicate::Open)], [&](int o) { kin_.set_open(o, true); });
-  kin_.measure(rel_);
+  measure();
   std::string failed;
   if (!initial_literals_hold(failed))
     throw Error("activity '" + world_.activity().name + "': initial literal " + failed +
@@ -57,7 +57,7 @@ void Episode::reset(uint64_t seed) {
 
 void Episode::restore(const SharedState& s) {
   state_ = s;
-  kin_.measure(rel_);
+  measure();
 }
 
 bool Episode::initial_literals_hold(std::string& failed) const {
@@ -71,14 +71,14 @@ bool Episode::initial_literals_hold(std::string& failed) const {
   return true;
 }
 
-Bits Episode::hidden() const {
+void Episode::measure() {
+  kin_.measure(rel_);
   const Bits closed = world_.openable & ~state_.unary[pid(Predicate::Open)];
-  Bits h = 0;
+  hidden_ = 0;
   const auto& inside = rel_.rows[pid(Predicate::Inside)];
   for_bits(world_.all, [&](int o) {
-    if (inside[static_cast<size_t>(o)] & closed) h |= bit(o);
+    if (inside[static_cast<size_t>(o)] & closed) hidden_ |= bit(o);
   });
-  return h;
 }
 
 bool Episode::atom(Predicate p, int a, int b) const {
@@ -95,7 +95,7 @@ bool Episode::atom(Predicate p, int a, int b) const {
 
 ActionSets Episode::executable() const {
   ActionSets s{};
-  const Bits ok = world_.all & ~hidden();
+  const Bits ok = world_.all & ~hidden_;
   const Bits open = state_.unary[pid(Predicate::Open)];
   const Bits on = state_.unary[pid(Predicate::ToggledOn)];
   const int h = state_.holding;
@@ -124,7 +124,7 @@ void Episode::why_not(Primitive p, int o, std::string& out) const {
     const Bits around = rel_.rows[pid(Predicate::Inside)][static_cast<size_t>(o)] & closed;
     return world_.object(__builtin_ctzll(around)).display;
   };
-  const bool is_hidden = test(hidden(), o);
+  const bool is_hidden = test(hidden_, o);
   const int h = state_.holding;
   switch (p) {
     case Primitive::Grasp:
@@ -278,7 +278,7 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
       break;
     }
   }
-  kin_.measure(rel_);
+  measure();
   run_processes();
   return out;
 }
@@ -342,14 +342,15 @@ void Episode::facts(std::vector<Fact>& out, std::vector<Fact>* text) const {
   out.clear();
   const Bits fov = in_fov();
   const Bits fixed_same_room = rel_.same_room & world_.fixed;
+  const auto& action = world_.action_index();
   for (int o : world_.action_objects()) {
     const auto i = static_cast<size_t>(o);
-    const int32_t a = world_.object(o).action;
+    const int32_t a = action[i];
     for (Predicate p : kUnary)
       if (test(state_.unary[pid(p)], o)) out.push_back(Fact{p, a, -1});
     for (Predicate p : kRelations) {
       for_bits(rel_.rows[pid(p)][i] & world_.all,
-               [&](int b) { out.push_back(Fact{p, a, world_.object(b).action}); });
+               [&](int b) { out.push_back(Fact{p, a, action[static_cast<size_t>(b)]}); });
     }
     if (state_.holding == o) out.push_back(Fact{Predicate::InHandOfRobot, a, -1});
     if (test(rel_.in_reach, o)) out.push_back(Fact{Predicate::InReachOfRobot, a, -1});

@@ -28,7 +28,7 @@ HouseholdSimulator::HouseholdSimulator(const ActivityData& activity, const Confi
 const StepResult& HouseholdSimulator::reset(uint64_t seed, const Params&, uint32_t parts) {
   episode_.reset(seed);
   active_ = true;
-  facts_fresh_ = false;
+  changed();
   const GoalModel::Progress p = goal_.progress(episode_);
   progress_ = p.fraction();
   result_.reward = 0;
@@ -63,7 +63,7 @@ const StepResult& HouseholdSimulator::step(Action action, uint32_t parts) {
   info.action_executable = out.executable;
   info.action_succeeded = out.succeeded;
   if (out.executable) {
-    facts_fresh_ = false;
+    changed();
     const GoalModel::Progress p = goal_.progress(episode_);
     const double now = p.fraction();
     result_.reward = world_.config().reward_scale * (now - progress_);
@@ -81,36 +81,49 @@ const StepResult& HouseholdSimulator::step(Action action, uint32_t parts) {
   return result_;
 }
 
+// Parts are recomputed only when the state changed since they were last made: a
+// non-executable action leaves the observation as it was.
 void HouseholdSimulator::observe(uint32_t parts) {
   Observation& obs = result_.observation;
   if ((parts & (kObsFacts | kObsText)) && !facts_fresh_) {
     episode_.facts(facts_, &text_facts_);
     facts_fresh_ = true;
+    obs_facts_fresh_ = text_fresh_ = false;
   }
-  if (parts & kObsFacts) {
-    obs.facts = facts_;
-  } else {
+  if (!(parts & kObsFacts)) {
     obs.facts.clear();
+    obs_facts_fresh_ = false;
+  } else if (!obs_facts_fresh_) {
+    obs.facts = facts_;
+    obs_facts_fresh_ = true;
   }
-  if (parts & kObsText) {
+  if (!(parts & kObsText)) {
+    obs.state_text.clear();
+    obs.goal_text.clear();
+    text_fresh_ = false;
+  } else if (!text_fresh_) {
     activity::render_facts(text_facts_.data(), text_facts_.size(), spaces_.object_names,
                            obs.state_text);
     obs.goal_text = world_.activity().goal_text;
-  } else {
-    obs.state_text.clear();
-    obs.goal_text.clear();
+    text_fresh_ = true;
   }
   std::vector<uint8_t>& mask = result_.info.action_mask;
-  if (parts & kObsMask) {
+  if (!(parts & kObsMask)) {
+    mask.clear();
+    mask_fresh_ = false;
+  } else if (!mask_fresh_) {
     const ActionSets sets = episode_.executable();
     const auto& act = world_.action_objects();
     const size_t n = act.size();
     mask.resize(static_cast<size_t>(kNumPrimitives) * n);
     for (size_t p = 0; p < static_cast<size_t>(kNumPrimitives); ++p)
       for (size_t j = 0; j < n; ++j) mask[p * n + j] = test(sets[p], act[j]) ? 1 : 0;
-  } else {
-    mask.clear();
+    mask_fresh_ = true;
   }
+}
+
+void HouseholdSimulator::changed() {
+  facts_fresh_ = obs_facts_fresh_ = text_fresh_ = mask_fresh_ = false;
 }
 
 }  // namespace lithe::world

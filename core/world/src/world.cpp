@@ -89,9 +89,11 @@ World::World(const ActivityData& activity, const CategoryTable& categories, cons
     const bool is_agent = c.agent || static_cast<int32_t>(i) == activity.agent();
     m.graspable = !m.fixed && !c.floor && !is_agent && c.mass <= config.grasp_max_mass &&
                   c.longest_side() <= config.grasp_max_size;
+    action_index_[static_cast<size_t>(i)] = -1;
     if (is_agent) {
       agent_ = i;
     } else {
+      action_index_[static_cast<size_t>(i)] = static_cast<int32_t>(action_objects_.size());
       m.action = static_cast<int>(action_objects_.size());
       action_objects_.push_back(i);
       all |= bit(i);

@@ -58,8 +58,8 @@ class Episode {
   Rng& rng() { return rng_; }
 
   // Objects hidden inside a closed container: not reachable, not visible.
-  Bits hidden() const;
-  Bits in_fov() const { return rel_.in_reach & ~hidden(); }
+  Bits hidden() const { return hidden_; }
+  Bits in_fov() const { return rel_.in_reach & ~hidden_; }
   bool atom(Predicate p, int a, int b) const;
   bool literal(const Literal& l) const { return atom(l.predicate, l.a, l.b) != (l.negations & 1); }
 
@@ -71,11 +71,13 @@ class Episode {
 
  private:
   void run_processes();
+  void measure();  // relations and hidden objects of the current configuration
   bool initial_literals_hold(std::string& failed) const;
   const World& world_;
   Kinematics& kin_;
   SharedState state_;
   Relations rel_;
+  Bits hidden_ = 0;
   Rng rng_;
 };
 

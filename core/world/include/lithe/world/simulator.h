@@ -42,6 +42,7 @@ class HouseholdSimulator : public Simulator {
 
  private:
   void observe(uint32_t parts);
+  void changed();  // the state changed: every observation part is stale
   CategoryTable custom_categories_;  // when config.categories names a file
   World world_;
   std::unique_ptr<Kinematics> kinematics_;
@@ -50,7 +51,7 @@ class HouseholdSimulator : public Simulator {
   Spaces spaces_;
   StepResult result_;
   std::vector<Fact> facts_, text_facts_;  // of the current state, when facts_fresh_
-  bool facts_fresh_ = false;
+  bool facts_fresh_ = false, obs_facts_fresh_ = false, text_fresh_ = false, mask_fresh_ = false;
   bool active_ = false;
   double progress_ = 0;  // g(s) / |subgoals|
 };

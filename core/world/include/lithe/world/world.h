@@ -65,6 +65,7 @@ class World {
   int agent() const { return agent_; }
   int n_actions_objects() const { return static_cast<int>(action_objects_.size()); }
   const std::vector<int>& action_objects() const { return action_objects_; }  // -> object
+  const std::array<int32_t, kMaxObjects>& action_index() const { return action_index_; }
   int n_rooms() const { return static_cast<int>(activity_.rooms.size()); }
   // The first floor object of a room, -1 if the activity has none there.
   int floor_of(int room) const {
@@ -100,6 +101,7 @@ class World {
   Config config_;
   std::vector<ObjectModel> objects_;
   std::vector<int> action_objects_;
+  std::array<int32_t, kMaxObjects> action_index_{};  // object -> action object, -1 for the agent
   std::vector<int> room_floor_;
   int agent_ = -1;
 };

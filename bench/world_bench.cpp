@@ -1,0 +1,56 @@
+// world_bench [--steps N] [ACTIVITY...]: random-action steps per second of the symbolic
+// household world, in process (HouseholdSimulator called directly) and through the plugin
+// boundary (the symbolic plugin loaded by the host, as learners use it), with and without
+// state text. One JSON object per line. Default activities: the paper's seven.
+#include <cstring>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "../core/world/test/shared_activities.h"
+#include "../runner/bench_loop.h"
+#include "lithe/host/registry.h"
+#include "lithe/world/simulator.h"
+#include "lithe/world/symbolic.h"
+
+using namespace lithe;
+
+int main(int argc, char** argv) {
+  uint64_t steps = 2000000;
+  std::vector<std::string> names;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--steps") == 0 && i + 1 < argc) {
+      steps = std::stoull(argv[++i]);
+    } else {
+      names.emplace_back(argv[i]);
+    }
+  }
+  if (names.empty()) names = world::fixtures::paper_activities();
+  host::Registry registry;
+  registry.scan(host::plugin_search_path());
+  for (const auto& name : names) {
+    const ActivityData activity = world::fixtures::shared_activity(name);
+    world::HouseholdSimulator direct(
+        activity, world::Config{}, [](const world::World& w) -> std::unique_ptr<world::Kinematics> {
+          return std::make_unique<world::SymbolicKinematics>(w, world::SymbolicConfig{});
+        });
+    auto plugin = registry.make_simulator("symbolic", {}, activity);
+    for (bool text : {false, true}) {
+      const uint32_t parts = kObsFacts | kObsMask | (text ? kObsText : 0u);
+      for (Simulator* sim : {static_cast<Simulator*>(&direct), plugin.get()}) {
+        const auto m = runner::measure(*sim, runner::random_actions(sim->spaces(), 1), steps, 1,
+                                       parts);
+        std::cout << nlohmann::json{{"activity", name},
+                                    {"objects", sim->spaces().n_objects},
+                                    {"boundary", sim == &direct ? "in-process" : "plugin"},
+                                    {"text", text},
+                                    {"steps", m.steps},
+                                    {"executable_fraction",
+                                     static_cast<double>(m.executable) / static_cast<double>(m.steps)},
+                                    {"steps_per_second", m.steps_per_second()},
+                                    {"steps_per_cpu_second", m.steps_per_cpu_second()}}
+                         .dump()
+                  << std::endl;
+      }
+    }
+  }
+}
