@@ -40,6 +40,7 @@ int solve(Context& ctx, const SolveArgs& args) {
                      {"simulator", args.simulator},
                      {"seed", args.seed},
                      {"plan_found", plan.found},
+                     {"plan_optimal", plan.optimal},
                      {"expanded", plan.expanded},
                      {"plan", nlohmann::json::array()},
                      {"plan_length", plan.actions.size()}};
@@ -55,7 +56,6 @@ int solve(Context& ctx, const SolveArgs& args) {
       j["reward"] = run.reward;
     } else {
       j["reason"] = plan.reason;
-      j["unsupported"] = model.unsupported_reason();
       j["goal_reached"] = false;
     }
     std::cout << j.dump(2) << "\n";
@@ -64,12 +64,11 @@ int solve(Context& ctx, const SolveArgs& args) {
               << "  seed: " << args.seed << "\n";
     if (!plan.found) {
       std::cout << "no plan: " << plan.reason << " (" << plan.expanded << " states)\n";
-      const std::string why = model.unsupported_reason();
-      if (!why.empty()) std::cout << "unsupported: " << why << "\n";
       return kExitRunFailure;
     }
-    std::cout << "plan: " << plan.actions.size() << " actions (" << plan.expanded
-              << " states expanded)\n";
+    std::cout << "plan: " << plan.actions.size() << " actions ("
+              << (plan.optimal ? "shortest" : "weighted search, not proven shortest") << ", "
+              << plan.expanded << " states expanded)\n";
     for (size_t i = 0; i < plan.actions.size(); ++i)
       std::cout << "  " << (i + 1) << ". " << action_text(s, plan.actions[i]) << "\n";
     std::cout << "executed: " << run.actions.size() << " steps, " << run.failures

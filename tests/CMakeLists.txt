@@ -1,1 +1,4 @@
 # The test suite: unit tests of the core, fixture plugins, CLI smoke tests.
+lithe_add_test(symbolic_plugin_test symbolic_plugin_test.cpp
+               LIBS lithe_host lithe_world lithe_sdk_testing)
+add_dependencies(symbolic_plugin_test lithe_simulator_symbolic)

@@ -199,6 +199,11 @@ static PlanResult search(const World& world, uint64_t seed, const PlanOptions& o
 }
 
 PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options) {
+  if (std::string why = world.unsupported_reason(); !why.empty()) {
+    PlanResult out;
+    out.reason = "unsupported: " + why;
+    return out;
+  }
   PlanResult first = search(world, seed, options);
   if (first.found || first.expanded <= options.max_expansions || options.breadth_first ||
       options.weight > 1)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fixtures.h"
+#include "shared_activities.h"
 #include "lithe/sdk/error.h"
 #include "lithe/world/planner.h"
 #include "lithe/world/simulator.h"
@@ -187,4 +188,115 @@ TEST_CASE("placing on a floor puts the object beside the robot's place", "[world
   CHECK(has(r.observation.state_text, "caldron_1 is next to table_1."));
   CHECK(has(r.observation.state_text, "caldron_1 is on floor_1."));
   CHECK(r.terminated);
+}
+
+TEST_CASE("heat sources cook, cold sources freeze, slicers slice", "[world][processes]") {
+  fixtures::Builder b("kitchen");
+  const int mw = b.object("microwave.n.02", 1,
+                          LITHE_ABILITY_OPENABLE | LITHE_ABILITY_TOGGLEABLE |
+                              LITHE_ABILITY_HEAT_SOURCE,
+                          "kitchen");
+  const int fridge = b.object("electric_refrigerator.n.01", 1,
+                              LITHE_ABILITY_OPENABLE | LITHE_ABILITY_COLD_SOURCE, "kitchen");
+  const int counter = b.object("countertop.n.01", 1, 0, "kitchen");
+  const int floor = b.object("floor.n.01", 1, 0, "kitchen");
+  const int chicken = b.object("chicken.n.01", 1, LITHE_ABILITY_COOKABLE | LITHE_ABILITY_FREEZABLE);
+  const int fish = b.object("fish.n.02", 1, LITHE_ABILITY_FREEZABLE | LITHE_ABILITY_COOKABLE);
+  const int apple = b.object("apple.n.01", 1, LITHE_ABILITY_SLICEABLE);
+  const int knife = b.object("knife.n.01", 1, LITHE_ABILITY_SLICER);
+  const int agent = b.object("agent.n.01", 1);
+  for (int o : {chicken, fish, apple, knife}) b.init(Predicate::OnTop, o, counter);
+  b.init(Predicate::OnFloor, agent, floor);
+  const ActivityData a = b.goal({fixtures::lit(Predicate::Cooked, chicken),
+                                 fixtures::lit(Predicate::Frozen, fish),
+                                 fixtures::lit(Predicate::Sliced, apple)});
+  (void)mw;
+  (void)fridge;
+  auto sim = make(a, SymbolicConfig{1.0, 1.0});
+  sim->reset(2);
+  auto run = [&](Primitive p, const std::string& o) { return sim->step(act(*sim, p, o)); };
+  run(Primitive::Open, "microwave_1");
+  run(Primitive::Grasp, "chicken_1");
+  run(Primitive::PlaceInside, "microwave_1");
+  run(Primitive::ToggleOn, "microwave_1");
+  CHECK_FALSE(has(sim->step(act(*sim, Primitive::Grasp, "knife_1")).observation.state_text,
+                  "chicken_1 is cooked"));  // the door is open
+  run(Primitive::PlaceOnTop, "apple_1");
+  CHECK(has(run(Primitive::Close, "microwave_1").observation.state_text, "chicken_1 is cooked"));
+  CHECK(has(sim->episode().world().object(apple).display, "apple_1"));
+  CHECK(sim->episode().atom(Predicate::Sliced, apple, -1));
+  run(Primitive::Open, "electric_refrigerator_1");
+  run(Primitive::Grasp, "fish_1");
+  run(Primitive::PlaceInside, "electric_refrigerator_1");
+  CHECK_FALSE(sim->episode().atom(Predicate::Frozen, fish, -1));  // open door
+  const StepResult& r = run(Primitive::Close, "electric_refrigerator_1");
+  CHECK(sim->episode().atom(Predicate::Frozen, fish, -1));
+  CHECK(r.terminated);
+}
+
+TEST_CASE("upstream's option 0 or the best option", "[world]") {
+  const ActivityData a = fixtures::shared_activity("cleaning_kitchen_cupboard");
+  REQUIRE(a.options.size() == 2);
+  World w(a, CategoryTable::builtin(), Config{});
+  for (uint64_t seed = 0; seed < 6; ++seed) {
+    const PlanResult p = plan(w, seed);
+    REQUIRE(p.found);
+    double first_return = 0, best_return = 0;
+    for (RewardOption mode : {RewardOption::First, RewardOption::Best}) {
+      Config cfg;
+      cfg.reward_option = mode;
+      auto sim = make(a, SymbolicConfig{1.0, 1.0}, cfg);
+      const StepResult start = sim->reset(seed);
+      double total = 0;
+      StepResult r = start;
+      for (const Action& x : p.actions) total += (r = sim->step(x)).reward;
+      REQUIRE(r.terminated);
+      CHECK(total == Approx(200.0 * (static_cast<double>(r.info.subgoals_satisfied) -
+                                     start.info.subgoals_satisfied) /
+                            r.info.subgoals_total));
+      (mode == RewardOption::First ? first_return : best_return) = total;
+      if (mode == RewardOption::Best) CHECK(r.info.subgoals_satisfied == r.info.subgoals_total);
+    }
+    CHECK(best_return >= first_return);
+  }
+}
+
+TEST_CASE("activities no primitive sequence can solve are reported with the reason", "[world]") {
+  const World meal(fixtures::shared_activity("cleaning_up_after_a_meal"),
+                   CategoryTable::builtin(), Config{});
+  CHECK_THAT(meal.unsupported_reason(), Catch::Contains("(not (stained bowl_1))") &&
+                                            Catch::Contains("cleaning tool"));
+  const PlanResult p = plan(meal, 0);
+  CHECK_FALSE(p.found);
+  CHECK_THAT(p.reason, Catch::StartsWith("unsupported: "));
+  CHECK(World(fixtures::shared_activity("storing_food"), CategoryTable::builtin(), Config{})
+            .unsupported_reason()
+            .empty());
+}
+
+TEST_CASE("every shared activity starts with its initial literals holding", "[world]") {
+  for (const auto& name : fixtures::shared_activity_names()) {
+    INFO(name);
+    const ActivityData a = fixtures::shared_activity(name);
+    auto sim = make(a);
+    for (uint64_t seed = 0; seed < 3; ++seed) CHECK_NOTHROW(sim->reset(seed));
+  }
+}
+
+// On demand (about ten minutes): the solvability table of docs/world.md.
+TEST_CASE("solvability of the shared activities", "[.planner53]") {
+  int solved = 0, shortest = 0;
+  for (const auto& name : fixtures::shared_activity_names()) {
+    const World w(fixtures::shared_activity(name), CategoryTable::builtin(), Config{});
+    PlanOptions o;
+    o.max_expansions = 200000;
+    const PlanResult p = plan(w, 0, o);
+    solved += p.found;
+    shortest += p.found && p.optimal;
+    std::printf("%-42s %-9s %3zu actions %7zu states  %s\n", name.c_str(),
+                p.found ? (p.optimal ? "shortest" : "weighted") : "none", p.actions.size(),
+                p.expanded, p.reason.c_str());
+  }
+  std::printf("solved %d of 53 (%d shortest)\n", solved, shortest);
+  CHECK(solved >= 45);
 }
