@@ -1,4 +1,5 @@
 # The test suite: unit tests of the core, fixture plugins, CLI smoke tests.
+add_subdirectory(activity)
 lithe_add_test(symbolic_plugin_test symbolic_plugin_test.cpp
                LIBS lithe_host lithe_world lithe_sdk_testing)
 add_dependencies(symbolic_plugin_test lithe_simulator_symbolic)
