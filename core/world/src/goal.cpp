@@ -1,8 +1,5 @@
 #include "lithe/world/goal.h"
 
-#include <algorithm>
-#include <limits>
-
 namespace lithe::world {
 
 GoalModel::GoalModel(const ActivityData& activity, RewardOption mode)
@@ -24,12 +21,6 @@ GoalModel::Progress GoalModel::progress(const Episode& e) const {
     if (p.fraction() > best.fraction()) best = p;
   }
   return best;
-}
-
-int GoalModel::fewest_unsatisfied(const Episode& e) const {
-  int best = std::numeric_limits<int>::max();
-  for (const auto& o : options_) best = std::min(best, static_cast<int>(o.size()) - count(e, o));
-  return options_.empty() ? 0 : best;
 }
 
 bool GoalModel::holds(const Episode& e) const {

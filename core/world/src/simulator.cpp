@@ -85,19 +85,19 @@ const StepResult& HouseholdSimulator::step(Action action, uint32_t parts) {
 // non-executable action leaves the observation as it was.
 void HouseholdSimulator::observe(uint32_t parts) {
   Observation& obs = result_.observation;
-  if ((parts & (kObsFacts | kObsText)) && !facts_fresh_) {
-    episode_.facts(facts_, &text_facts_);
-    facts_fresh_ = true;
-    obs_facts_fresh_ = text_fresh_ = false;
-  }
-  if (!(parts & kObsFacts)) {
+  const bool want_facts = parts & kObsFacts, want_text = parts & kObsText;
+  if (!want_facts) {
     obs.facts.clear();
-    obs_facts_fresh_ = false;
-  } else if (!obs_facts_fresh_) {
-    obs.facts = facts_;
-    obs_facts_fresh_ = true;
+    facts_fresh_ = false;
   }
-  if (!(parts & kObsText)) {
+  if ((want_facts && !facts_fresh_) || (want_text && !text_facts_fresh_)) {
+    // Facts go straight into the observation; without kObsFacts into scratch.
+    episode_.facts(want_facts ? obs.facts : scratch_facts_, want_text ? &text_facts_ : nullptr);
+    facts_fresh_ = want_facts;
+    text_facts_fresh_ = want_text;
+    text_fresh_ = false;
+  }
+  if (!want_text) {
     obs.state_text.clear();
     obs.goal_text.clear();
     text_fresh_ = false;
@@ -123,7 +123,7 @@ void HouseholdSimulator::observe(uint32_t parts) {
 }
 
 void HouseholdSimulator::changed() {
-  facts_fresh_ = obs_facts_fresh_ = text_fresh_ = mask_fresh_ = false;
+  facts_fresh_ = text_facts_fresh_ = text_fresh_ = mask_fresh_ = false;
 }
 
 }  // namespace lithe::world

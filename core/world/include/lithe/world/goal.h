@@ -23,8 +23,6 @@ class GoalModel {
   };
   // The counted option: option 0, or the one with the largest satisfied fraction.
   Progress progress(const Episode& episode) const;
-  // Fewest unsatisfied literals over all options (the planner's guide).
-  int fewest_unsatisfied(const Episode& episode) const;
   bool holds(const Episode& episode) const;
   const std::vector<std::vector<Literal>>& options() const { return options_; }
 

@@ -50,8 +50,9 @@ class HouseholdSimulator : public Simulator {
   GoalModel goal_;
   Spaces spaces_;
   StepResult result_;
-  std::vector<Fact> facts_, text_facts_;  // of the current state, when facts_fresh_
-  bool facts_fresh_ = false, obs_facts_fresh_ = false, text_fresh_ = false, mask_fresh_ = false;
+  std::vector<Fact> scratch_facts_, text_facts_;
+  // Which observation parts describe the current state (a non-executable step keeps them).
+  bool facts_fresh_ = false, text_facts_fresh_ = false, text_fresh_ = false, mask_fresh_ = false;
   bool active_ = false;
   double progress_ = 0;  // g(s) / |subgoals|
 };
