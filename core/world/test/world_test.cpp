@@ -300,3 +300,36 @@ TEST_CASE("solvability of the shared activities", "[.planner53]") {
   std::printf("solved %d of 53 (%d shortest)\n", solved, shortest);
   CHECK(solved >= 45);
 }
+
+TEST_CASE("cleaning_sneakers is reachable: wipe, then two shoes under and two beside the table",
+          "[world]") {
+  // Longer than the planner's budget reaches (docs/world.md); this 30-step plan proves it.
+  auto sim = make(fixtures::shared_activity("cleaning_sneakers"), SymbolicConfig{1.0, 1.0});
+  sim->reset(0);
+  const std::vector<std::pair<Primitive, std::string>> plan = {
+      {Primitive::ToggleOn, "sink_1"},        {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceInside, "sink_1"},     {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "gym_shoe_1"},  {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "gym_shoe_2"},  {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "gym_shoe_3"},  {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "gym_shoe_4"},  {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "countertop_1"}, {Primitive::Grasp, "brush_1"},
+      {Primitive::PlaceOnTop, "countertop_1"}, {Primitive::Open, "cabinet_1"},
+      {Primitive::Grasp, "soap_1"},           {Primitive::PlaceInside, "sink_1"},
+      {Primitive::Grasp, "gym_shoe_1"},       {Primitive::PlaceInside, "table_1"},
+      {Primitive::Grasp, "gym_shoe_2"},       {Primitive::PlaceInside, "table_1"},
+      {Primitive::Grasp, "gym_shoe_3"},       {Primitive::PlaceOnTop, "table_1"},
+      {Primitive::Grasp, "gym_shoe_3"},       {Primitive::PlaceOnTop, "floor_1"},
+      {Primitive::Grasp, "gym_shoe_4"},       {Primitive::PlaceOnTop, "table_1"},
+      {Primitive::Grasp, "gym_shoe_4"},       {Primitive::PlaceOnTop, "floor_1"}};
+  StepResult r;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    r = sim->step(act(*sim, plan[i].first, plan[i].second));
+    INFO(i << ": " << r.info.feedback);
+    REQUIRE(r.info.action_succeeded);
+    REQUIRE(r.terminated == (i + 1 == plan.size()));
+  }
+  CHECK(has(r.observation.state_text, "gym_shoe_1 is under table_1."));
+  CHECK(has(r.observation.state_text, "gym_shoe_3 is next to table_1."));
+  CHECK(has(r.observation.state_text, "brush_1 is next to towel_1."));
+}
