@@ -37,15 +37,15 @@ int main(int argc, char** argv) {
     for (bool text : {false, true}) {
       const uint32_t parts = kObsFacts | kObsMask | (text ? kObsText : 0u);
       for (Simulator* sim : {static_cast<Simulator*>(&direct), plugin.get()}) {
-        const auto m = runner::measure(*sim, runner::random_actions(sim->spaces(), 1), steps, 1,
-                                       parts);
+        const auto m =
+            runner::measure(*sim, runner::random_actions(sim->spaces(), 1), steps, 1, parts);
         std::cout << nlohmann::json{{"activity", name},
                                     {"objects", sim->spaces().n_objects},
                                     {"boundary", sim == &direct ? "in-process" : "plugin"},
                                     {"text", text},
                                     {"steps", m.steps},
-                                    {"executable_fraction",
-                                     static_cast<double>(m.executable) / static_cast<double>(m.steps)},
+                                    {"executable_fraction", static_cast<double>(m.executable) /
+                                                                static_cast<double>(m.steps)},
                                     {"steps_per_second", m.steps_per_second()},
                                     {"steps_per_cpu_second", m.steps_per_cpu_second()}}
                          .dump()

@@ -49,8 +49,8 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
   auto* bench_cmd = app.add_subcommand("bench", "measure plugin performance");
   bench_cmd->require_subcommand(1);
   auto args = std::make_shared<BenchArgs>();
-  auto* sim = bench_cmd->add_subcommand(
-      "simulator", "primitive steps per second with random actions, as JSON");
+  auto* sim = bench_cmd->add_subcommand("simulator",
+                                        "primitive steps per second with random actions, as JSON");
   sim->add_option("--simulator", args->simulator, "simulator plugin")->capture_default_str();
   sim->add_option("--activity", args->activity, "activity name")->required();
   sim->add_option("--steps", args->steps, "steps to time")->capture_default_str();

@@ -20,8 +20,9 @@ ActionSource random_actions(const Spaces& spaces, uint64_t seed);
 
 struct Measured {
   uint64_t steps = 0, episodes = 0, executable = 0;
-  double seconds = 0;      // wall clock
-  double cpu_seconds = 0;  // CPU time of the measuring thread: the per-core figure on a busy machine
+  double seconds = 0;  // wall clock
+  double cpu_seconds =
+      0;  // CPU time of the measuring thread: the per-core figure on a busy machine
   double steps_per_second() const { return seconds > 0 ? static_cast<double>(steps) / seconds : 0; }
   double steps_per_cpu_second() const {
     return cpu_seconds > 0 ? static_cast<double>(steps) / cpu_seconds : 0;

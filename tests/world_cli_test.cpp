@@ -25,7 +25,8 @@ std::string capture(const std::string& args, int& status) {
 TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]") {
   for (const char* name : {"putting_away_Halloween_decorations", "locking_every_window"}) {
     int status = 0;
-    const auto j = nlohmann::json::parse(capture(std::string("solve ") + name + " --seed 2 --json", status));
+    const auto j =
+        nlohmann::json::parse(capture(std::string("solve ") + name + " --seed 2 --json", status));
     INFO(j.dump(2));
     CHECK(status == 0);
     CHECK(j["plan_found"] == true);

@@ -93,7 +93,8 @@ CategoryTable CategoryTable::load(const std::filesystem::path& path) {
 }
 
 const CategoryTable& CategoryTable::builtin() {
-  static const CategoryTable table = parse(kBuiltinCategoriesYaml, "core/world/data/categories.yaml");
+  static const CategoryTable table =
+      parse(kBuiltinCategoriesYaml, "core/world/data/categories.yaml");
   return table;
 }
 

@@ -27,8 +27,8 @@ constexpr Predicate kUnary[] = {Predicate::Open,    Predicate::ToggledOn, Predic
                                 Predicate::Stained, Predicate::Soaked,    Predicate::Cooked,
                                 Predicate::Frozen,  Predicate::Sliced,    Predicate::Burnt};
 // Relations in state-text order.
-constexpr Predicate kRelations[] = {Predicate::Inside, Predicate::OnTop, Predicate::NextTo,
-                                    Predicate::Under, Predicate::OnFloor, Predicate::Touching};
+constexpr Predicate kRelations[] = {Predicate::Inside, Predicate::OnTop,   Predicate::NextTo,
+                                    Predicate::Under,  Predicate::OnFloor, Predicate::Touching};
 
 }  // namespace
 
@@ -84,12 +84,18 @@ void Episode::measure() {
 bool Episode::atom(Predicate p, int a, int b) const {
   if (is_kinematic(p)) return b >= 0 && rel_.holds(p, a, b);
   switch (p) {
-    case Predicate::InReachOfRobot: return test(rel_.in_reach, a);
-    case Predicate::InSameRoomAsRobot: return test(rel_.same_room, a);
-    case Predicate::InFovOfRobot: return test(in_fov(), a);
-    case Predicate::InHandOfRobot: return state_.holding == a;
-    case Predicate::InRoom: return world_.object(a).room == b;
-    default: return test(state_.unary[pid(p)], a);
+    case Predicate::InReachOfRobot:
+      return test(rel_.in_reach, a);
+    case Predicate::InSameRoomAsRobot:
+      return test(rel_.same_room, a);
+    case Predicate::InFovOfRobot:
+      return test(in_fov(), a);
+    case Predicate::InHandOfRobot:
+      return state_.holding == a;
+    case Predicate::InRoom:
+      return world_.object(a).room == b;
+    default:
+      return test(state_.unary[pid(p)], a);
   }
 }
 
@@ -209,13 +215,27 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
     why_not(p, o, why);
     feedback.assign("cannot ");
     switch (p) {
-      case Primitive::Grasp: feedback += "grasp "; break;
-      case Primitive::ToggleOn: feedback += "toggle on "; break;
-      case Primitive::ToggleOff: feedback += "toggle off "; break;
-      case Primitive::Open: feedback += "open "; break;
-      case Primitive::Close: feedback += "close "; break;
-      case Primitive::PlaceInside: feedback += "place anything inside "; break;
-      case Primitive::PlaceOnTop: feedback += "place anything on top of "; break;
+      case Primitive::Grasp:
+        feedback += "grasp ";
+        break;
+      case Primitive::ToggleOn:
+        feedback += "toggle on ";
+        break;
+      case Primitive::ToggleOff:
+        feedback += "toggle off ";
+        break;
+      case Primitive::Open:
+        feedback += "open ";
+        break;
+      case Primitive::Close:
+        feedback += "close ";
+        break;
+      case Primitive::PlaceInside:
+        feedback += "place anything inside ";
+        break;
+      case Primitive::PlaceOnTop:
+        feedback += "place anything on top of ";
+        break;
     }
     feedback += name;
     feedback += ": ";
@@ -240,10 +260,9 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
     case Primitive::PlaceInside: {
       const int h = state_.holding;
       const bool inside = p == Primitive::PlaceInside;
-      const Placement how = inside ? (test(world_.containers, o) ? Placement::Inside
-                                                                   : Placement::Beneath)
-                                   : (test(world_.floors, o) ? Placement::OnFloor
-                                                             : Placement::OnTop);
+      const Placement how =
+          inside ? (test(world_.containers, o) ? Placement::Inside : Placement::Beneath)
+                 : (test(world_.floors, o) ? Placement::OnFloor : Placement::OnTop);
       const PlaceOutcome r = kin_.place(h, o, how, rng_);
       const std::string& held = world_.object(h).display;
       const char* where = how == Placement::Inside    ? " inside "
@@ -322,8 +341,8 @@ void Episode::run_processes() {
     });
     for_bits(world_.cookable | world_.freezable, [&](int o) {
       const auto i = static_cast<size_t>(o);
-      const bool heated = (inside[i] & heat_in) || (ontop[i] & heat_on) ||
-                          ((inside[i] | ontop[i]) & pans);
+      const bool heated =
+          (inside[i] & heat_in) || (ontop[i] & heat_on) || ((inside[i] | ontop[i]) & pans);
       if (heated) {
         if (test(world_.cookable, o)) u[pid(Predicate::Cooked)] |= bit(o);
         u[pid(Predicate::Frozen)] &= ~bit(o);
@@ -357,8 +376,9 @@ void Episode::facts(std::vector<Fact>& out, std::vector<Fact>* text) const {
     for (Predicate p : kUnary)
       if (test(state_.unary[pid(p)], o)) *f++ = Fact{p, a, -1};
     for (Predicate p : kRelations)
-      for_bits(rel_.rows[pid(p)][i] & world_.all,
-               [&](int b) { *f++ = Fact{p, a, action[static_cast<size_t>(b)]}; });
+      for_bits(rel_.rows[pid(p)][i] & world_.all, [&](int b) {
+        *f++ = Fact{p, a, action[static_cast<size_t>(b)]};
+      });
     if (state_.holding == o) *f++ = Fact{Predicate::InHandOfRobot, a, -1};
     if (test(rel_.in_reach, o)) *f++ = Fact{Predicate::InReachOfRobot, a, -1};
     if (test(fixed_same_room, o)) *f++ = Fact{Predicate::InSameRoomAsRobot, a, -1};

@@ -68,9 +68,15 @@ class Guide {
       n.actions = 1;
       switch (l.predicate) {
         case Predicate::Dusty:
-        case Predicate::Stained: n.cleaner = true; break;
-        case Predicate::Sliced: n.slicer = true; break;
-        case Predicate::Soaked: n.actions = holding == l.a ? 1 : 2; break;
+        case Predicate::Stained:
+          n.cleaner = true;
+          break;
+        case Predicate::Sliced:
+          n.slicer = true;
+          break;
+        case Predicate::Soaked:
+          n.actions = holding == l.a ? 1 : 2;
+          break;
         default:
           if (!is_kinematic(l.predicate)) break;
           if (!test(world_.graspable, l.a) && l.b >= 0 && test(world_.graspable, l.b))
@@ -141,7 +147,7 @@ static PlanResult search(const World& world, uint64_t seed, const PlanOptions& o
   const int n = world.n();
 
   std::vector<Node> nodes;
-  std::unordered_map<std::string, int32_t> best_g;  // key -> node index with the smallest g
+  std::unordered_map<std::string, int32_t> best_g;      // key -> node index with the smallest g
   using Entry = std::tuple<int32_t, int32_t, int32_t>;  // f, -g, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   Guide guide(world, goal);

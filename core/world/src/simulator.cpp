@@ -9,8 +9,8 @@ HouseholdSimulator::HouseholdSimulator(const ActivityData& activity, const Confi
                                        const KinematicsFactory& make_kinematics)
     : custom_categories_(config.categories.empty() ? CategoryTable()
                                                    : CategoryTable::load(config.categories)),
-      world_(activity,
-             config.categories.empty() ? CategoryTable::builtin() : custom_categories_, config),
+      world_(activity, config.categories.empty() ? CategoryTable::builtin() : custom_categories_,
+             config),
       kinematics_(make_kinematics(world_)),
       episode_(world_, *kinematics_),
       goal_(world_.activity(), config.reward_option) {
@@ -57,8 +57,7 @@ const StepResult& HouseholdSimulator::step(Action action, uint32_t parts) {
                          : "step before reset");
   Info& info = result_.info;
   const int object = world_.action_objects()[static_cast<size_t>(action.object)];
-  const Episode::Outcome out =
-      episode_.apply(Primitive(action.primitive), object, info.feedback);
+  const Episode::Outcome out = episode_.apply(Primitive(action.primitive), object, info.feedback);
   ++info.episode_step;
   info.action_executable = out.executable;
   info.action_succeeded = out.succeeded;

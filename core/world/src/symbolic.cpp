@@ -45,13 +45,19 @@ int SymbolicKinematics::room_of(int o) const {
   for (int x = o, guard = 0; x >= 0 && guard <= kMaxObjects; ++guard) {
     const Resting& r = s_.rest[static_cast<size_t>(x)];
     switch (r.rel) {
-      case Rest::Fixed: return world_.object(x).room;
-      case Rest::Held: return s_.robot_room;
+      case Rest::Fixed:
+        return world_.object(x).room;
+      case Rest::Held:
+        return s_.robot_room;
       case Rest::OnFloor:
-      case Rest::Beneath: return r.room;
+      case Rest::Beneath:
+        return r.room;
       case Rest::OnTop:
-      case Rest::Inside: x = r.parent; break;
-      case Rest::None: return -1;
+      case Rest::Inside:
+        x = r.parent;
+        break;
+      case Rest::None:
+        return -1;
     }
   }
   return -1;
@@ -61,16 +67,21 @@ int SymbolicKinematics::place_of(int o) const {
   for (int x = o, guard = 0; x >= 0 && guard <= 2 * kMaxObjects; ++guard) {
     const Resting& r = s_.rest[static_cast<size_t>(x)];
     switch (r.rel) {
-      case Rest::Fixed: return x;
-      case Rest::Held: return kHand;
+      case Rest::Fixed:
+        return x;
+      case Rest::Held:
+        return kHand;
       case Rest::OnTop:
-      case Rest::Inside: x = r.parent; break;
+      case Rest::Inside:
+        x = r.parent;
+        break;
       case Rest::OnFloor:
       case Rest::Beneath:
         if (r.anchor < 0) return x;
         x = r.anchor;
         break;
-      case Rest::None: return -1;
+      case Rest::None:
+        return -1;
     }
   }
   return -1;
@@ -170,7 +181,8 @@ void SymbolicKinematics::reset(Rng& rng) {
       }
       case Predicate::Touching:
         throw fail(l, "an initial touching literal has no place in the household world");
-      default: break;
+      default:
+        break;
     }
   }
 
@@ -182,8 +194,9 @@ void SymbolicKinematics::reset(Rng& rng) {
     Resting& r = s_.rest[static_cast<size_t>(o)];
     if (r.rel == Rest::None) {
       const int room = world_.n_rooms() > 0 ? pick(rng, static_cast<size_t>(world_.n_rooms())) : 0;
-      put(o, Resting{Rest::OnFloor, static_cast<int8_t>(world_.n_rooms() ? world_.floor_of(room) : -1),
-                     -1, static_cast<int8_t>(room), 0});
+      put(o,
+          Resting{Rest::OnFloor, static_cast<int8_t>(world_.n_rooms() ? world_.floor_of(room) : -1),
+                  -1, static_cast<int8_t>(room), 0});
     }
     if (r.rel == Rest::OnFloor && !anchored[static_cast<size_t>(o)] && (rng() & 1u)) {
       furniture.clear();
@@ -198,14 +211,13 @@ void SymbolicKinematics::reset(Rng& rng) {
   }
 
   // The robot starts in the room of its floor, at a random piece of furniture or mid-room.
-  s_.robot_room = static_cast<int8_t>(
-      agent_floor >= 0 && world_.object(agent_floor).room >= 0 ? world_.object(agent_floor).room
-                                                                : 0);
+  s_.robot_room = static_cast<int8_t>(agent_floor >= 0 && world_.object(agent_floor).room >= 0
+                                          ? world_.object(agent_floor).room
+                                          : 0);
   furniture.clear();
   furniture.push_back(-1);
   for (int f = 0; f < n; ++f)
-    if (world_.object(f).fixed && !test(world_.floors, f) &&
-        world_.object(f).room == s_.robot_room)
+    if (world_.object(f).fixed && !test(world_.floors, f) && world_.object(f).room == s_.robot_room)
       furniture.push_back(f);
   s_.robot_at = static_cast<int8_t>(furniture[static_cast<size_t>(pick(rng, furniture.size()))]);
 }
@@ -247,7 +259,8 @@ void SymbolicKinematics::measure(Relations& out) const {
           both(Predicate::NextTo, o, r.anchor);
         }
         break;
-      default: break;
+      default:
+        break;
     }
     // Inside through the chain of supports; carried with the hand at its end.
     for (int x = o, guard = 0; guard <= kMaxObjects; ++guard) {
@@ -297,7 +310,8 @@ bool SymbolicKinematics::grasp(int object, Rng& rng) {
     r.anchor = inherited;
     r.slot = next_slot(Rest::OnFloor, r.parent, r.anchor);
   }
-  if (s_.robot_at == object) s_.robot_at = inherited >= 0 ? static_cast<int8_t>(place_of(inherited)) : -1;
+  if (s_.robot_at == object)
+    s_.robot_at = inherited >= 0 ? static_cast<int8_t>(place_of(inherited)) : -1;
   s_.rest[static_cast<size_t>(object)] = Resting{Rest::Held, -1, -1, -1, 0};
   return true;
 }
@@ -311,8 +325,12 @@ PlaceOutcome SymbolicKinematics::place(int held, int target, Placement how, Rng&
     return PlaceOutcome::Dropped;
   }
   switch (how) {
-    case Placement::OnTop: put(held, Resting{Rest::OnTop, t, -1, -1, 0}); break;
-    case Placement::Inside: put(held, Resting{Rest::Inside, t, -1, -1, 0}); break;
+    case Placement::OnTop:
+      put(held, Resting{Rest::OnTop, t, -1, -1, 0});
+      break;
+    case Placement::Inside:
+      put(held, Resting{Rest::Inside, t, -1, -1, 0});
+      break;
     case Placement::OnFloor: {
       const int8_t room = static_cast<int8_t>(world_.object(target).room);
       put(held, Resting{Rest::OnFloor, t, room == s_.robot_room ? at : int8_t{-1}, room, 0});

@@ -18,8 +18,7 @@ std::vector<ParamSpec> Config::param_specs() {
                    "option with most satisfied literals (best)",
                    {"first", "best"}),
       param_float("grasp_max_mass", d.grasp_max_mass, "heaviest graspable object, kg", 0.0),
-      param_float("grasp_max_size", d.grasp_max_size,
-                  "longest side of a graspable object, m", 0.0),
+      param_float("grasp_max_size", d.grasp_max_size, "longest side of a graspable object, m", 0.0),
       param_string("categories", "",
                    "category table (YAML, as core/world/data/categories.yaml); empty = the "
                    "built-in table"),
@@ -50,8 +49,7 @@ std::array<double, 3> sorted_size(const Category& c) {
 // passes the opening, whose narrow side is the container's middle dimension (soft things
 // fold, and food may stand above the rim of a dish).
 bool fits_into(const Category& held, const Category& box) {
-  return held.volume() <= 0.8 * box.volume() &&
-         sorted_size(held)[0] <= 0.9 * sorted_size(box)[1];
+  return held.volume() <= 0.8 * box.volume() && sorted_size(held)[0] <= 0.9 * sorted_size(box)[1];
 }
 
 // The space beneath furniture on legs is about half its height.
@@ -156,7 +154,7 @@ std::string World::literal_text(const Literal& l) const {
   std::string s = "(" + std::string(predicate_name(l.predicate)) + " " + object(l.a).display;
   if (l.b >= 0)
     s += " " + (l.predicate == Predicate::InRoom ? activity_.rooms[static_cast<size_t>(l.b)]
-                                                  : object(l.b).display);
+                                                 : object(l.b).display);
   s += ")";
   for (int i = 0; i < l.negations; ++i) s = "(not " + s + ")";
   return s;

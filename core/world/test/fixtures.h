@@ -22,8 +22,8 @@ class Builder {
     o.abilities = abilities;
     if (!room.empty()) {
       o.room = room_index(room);
-      a_.init.push_back(Literal{Predicate::InRoom, static_cast<int32_t>(a_.objects.size()),
-                                o.room, 0});
+      a_.init.push_back(
+          Literal{Predicate::InRoom, static_cast<int32_t>(a_.objects.size()), o.room, 0});
     }
     a_.objects.push_back(o);
     return static_cast<int>(a_.objects.size()) - 1;
@@ -64,22 +64,22 @@ inline Literal lit(Predicate p, int a, int b = -1, int negations = 0) {
 // cleaning_microwave_oven: a dusty, stained microwave, a rag on the countertop, a sink.
 inline ActivityData microwave() {
   Builder b("cleaning_microwave_oven");
-  const int mw = b.object("microwave.n.02", 1,
-                          LITHE_ABILITY_DUSTYABLE | LITHE_ABILITY_STAINABLE |
-                              LITHE_ABILITY_OPENABLE | LITHE_ABILITY_TOGGLEABLE |
-                              LITHE_ABILITY_HEAT_SOURCE,
-                          "kitchen");
-  const int rag = b.object("rag.n.01", 1,
-                           LITHE_ABILITY_CLEANING_TOOL | LITHE_ABILITY_SOAKABLE |
-                               LITHE_ABILITY_STAINABLE);
-  const int counter = b.object("countertop.n.01", 1,
-                               LITHE_ABILITY_DUSTYABLE | LITHE_ABILITY_STAINABLE, "kitchen");
+  const int mw =
+      b.object("microwave.n.02", 1,
+               LITHE_ABILITY_DUSTYABLE | LITHE_ABILITY_STAINABLE | LITHE_ABILITY_OPENABLE |
+                   LITHE_ABILITY_TOGGLEABLE | LITHE_ABILITY_HEAT_SOURCE,
+               "kitchen");
+  const int rag =
+      b.object("rag.n.01", 1,
+               LITHE_ABILITY_CLEANING_TOOL | LITHE_ABILITY_SOAKABLE | LITHE_ABILITY_STAINABLE);
+  const int counter =
+      b.object("countertop.n.01", 1, LITHE_ABILITY_DUSTYABLE | LITHE_ABILITY_STAINABLE, "kitchen");
   const int ashcan = b.object("ashcan.n.01", 1, LITHE_ABILITY_DUSTYABLE);
   const int floor = b.object("floor.n.01", 1, LITHE_ABILITY_DUSTYABLE, "kitchen");
-  const int cabinet = b.object("cabinet.n.01", 1,
-                               LITHE_ABILITY_OPENABLE | LITHE_ABILITY_DUSTYABLE, "kitchen");
-  const int sink = b.object("sink.n.01", 1,
-                            LITHE_ABILITY_TOGGLEABLE | LITHE_ABILITY_WATER_SOURCE, "kitchen");
+  const int cabinet =
+      b.object("cabinet.n.01", 1, LITHE_ABILITY_OPENABLE | LITHE_ABILITY_DUSTYABLE, "kitchen");
+  const int sink =
+      b.object("sink.n.01", 1, LITHE_ABILITY_TOGGLEABLE | LITHE_ABILITY_WATER_SOURCE, "kitchen");
   const int agent = b.object("agent.n.01", 1);
   (void)cabinet;
   (void)sink;

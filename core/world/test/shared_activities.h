@@ -13,19 +13,21 @@
 namespace lithe::world::fixtures {
 
 inline const std::vector<std::string>& paper_activities() {
-  static const std::vector<std::string> names = {
-      "storing_food",         "cleaning_kitchen_cupboard",
-      "putting_away_Halloween_decorations", "collect_misplaced_items",
-      "putting_dishes_away_after_cleaning", "locking_every_window",
-      "cleaning_microwave_oven"};
+  static const std::vector<std::string> names = {"storing_food",
+                                                 "cleaning_kitchen_cupboard",
+                                                 "putting_away_Halloween_decorations",
+                                                 "collect_misplaced_items",
+                                                 "putting_dishes_away_after_cleaning",
+                                                 "locking_every_window",
+                                                 "cleaning_microwave_oven"};
   return names;
 }
 
 inline ActivityData shared_activity(const std::string& name) {
   static const activity::Taxonomy taxonomy =
       activity::Taxonomy::load(activity::default_taxonomy_file());
-  ActivityData a = activity::load_problem(
-      activity::default_activities_folder() / name / activity::kProblemFileName);
+  ActivityData a = activity::load_problem(activity::default_activities_folder() / name /
+                                          activity::kProblemFileName);
   activity::complete_activity(a, &taxonomy);
   return a;
 }

@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include "fixtures.h"
-#include "shared_activities.h"
 #include "lithe/sdk/error.h"
 #include "lithe/world/planner.h"
 #include "lithe/world/simulator.h"
 #include "lithe/world/symbolic.h"
+#include "shared_activities.h"
 
 using namespace lithe;
 using namespace lithe::world;
@@ -19,10 +19,10 @@ namespace {
 
 std::unique_ptr<HouseholdSimulator> make(const ActivityData& a, SymbolicConfig sym = {},
                                          Config cfg = {}) {
-  return std::make_unique<HouseholdSimulator>(
-      a, cfg, [sym](const World& w) -> std::unique_ptr<Kinematics> {
-        return std::make_unique<SymbolicKinematics>(w, sym);
-      });
+  return std::make_unique<HouseholdSimulator>(a, cfg,
+                                              [sym](const World& w) -> std::unique_ptr<Kinematics> {
+                                                return std::make_unique<SymbolicKinematics>(w, sym);
+                                              });
 }
 
 Action act(const HouseholdSimulator& sim, Primitive p, const std::string& display) {
@@ -192,10 +192,9 @@ TEST_CASE("placing on a floor puts the object beside the robot's place", "[world
 
 TEST_CASE("heat sources cook, cold sources freeze, slicers slice", "[world][processes]") {
   fixtures::Builder b("kitchen");
-  const int mw = b.object("microwave.n.02", 1,
-                          LITHE_ABILITY_OPENABLE | LITHE_ABILITY_TOGGLEABLE |
-                              LITHE_ABILITY_HEAT_SOURCE,
-                          "kitchen");
+  const int mw = b.object(
+      "microwave.n.02", 1,
+      LITHE_ABILITY_OPENABLE | LITHE_ABILITY_TOGGLEABLE | LITHE_ABILITY_HEAT_SOURCE, "kitchen");
   const int fridge = b.object("electric_refrigerator.n.01", 1,
                               LITHE_ABILITY_OPENABLE | LITHE_ABILITY_COLD_SOURCE, "kitchen");
   const int counter = b.object("countertop.n.01", 1, 0, "kitchen");
@@ -207,9 +206,9 @@ TEST_CASE("heat sources cook, cold sources freeze, slicers slice", "[world][proc
   const int agent = b.object("agent.n.01", 1);
   for (int o : {chicken, fish, apple, knife}) b.init(Predicate::OnTop, o, counter);
   b.init(Predicate::OnFloor, agent, floor);
-  const ActivityData a = b.goal({fixtures::lit(Predicate::Cooked, chicken),
-                                 fixtures::lit(Predicate::Frozen, fish),
-                                 fixtures::lit(Predicate::Sliced, apple)});
+  const ActivityData a =
+      b.goal({fixtures::lit(Predicate::Cooked, chicken), fixtures::lit(Predicate::Frozen, fish),
+              fixtures::lit(Predicate::Sliced, apple)});
   (void)mw;
   (void)fridge;
   auto sim = make(a, SymbolicConfig{1.0, 1.0});
@@ -251,8 +250,9 @@ TEST_CASE("upstream's option 0 or the best option", "[world]") {
       StepResult r = start;
       for (const Action& x : p.actions) total += (r = sim->step(x)).reward;
       REQUIRE(r.terminated);
-      CHECK(total == Approx(200.0 * (static_cast<double>(r.info.subgoals_satisfied) -
-                                     start.info.subgoals_satisfied) /
+      CHECK(total == Approx(200.0 *
+                            (static_cast<double>(r.info.subgoals_satisfied) -
+                             start.info.subgoals_satisfied) /
                             r.info.subgoals_total));
       (mode == RewardOption::First ? first_return : best_return) = total;
       if (mode == RewardOption::Best) CHECK(r.info.subgoals_satisfied == r.info.subgoals_total);
@@ -262,10 +262,10 @@ TEST_CASE("upstream's option 0 or the best option", "[world]") {
 }
 
 TEST_CASE("activities no primitive sequence can solve are reported with the reason", "[world]") {
-  const World meal(fixtures::shared_activity("cleaning_up_after_a_meal"),
-                   CategoryTable::builtin(), Config{});
-  CHECK_THAT(meal.unsupported_reason(), Catch::Contains("(not (stained bowl_1))") &&
-                                            Catch::Contains("cleaning tool"));
+  const World meal(fixtures::shared_activity("cleaning_up_after_a_meal"), CategoryTable::builtin(),
+                   Config{});
+  CHECK_THAT(meal.unsupported_reason(),
+             Catch::Contains("(not (stained bowl_1))") && Catch::Contains("cleaning tool"));
   const PlanResult p = plan(meal, 0);
   CHECK_FALSE(p.found);
   CHECK_THAT(p.reason, Catch::StartsWith("unsupported: "));
@@ -307,21 +307,36 @@ TEST_CASE("cleaning_sneakers is reachable: wipe, then two shoes under and two be
   auto sim = make(fixtures::shared_activity("cleaning_sneakers"), SymbolicConfig{1.0, 1.0});
   sim->reset(0);
   const std::vector<std::pair<Primitive, std::string>> plan = {
-      {Primitive::ToggleOn, "sink_1"},        {Primitive::Grasp, "towel_1"},
-      {Primitive::PlaceInside, "sink_1"},     {Primitive::Grasp, "towel_1"},
-      {Primitive::PlaceOnTop, "gym_shoe_1"},  {Primitive::Grasp, "towel_1"},
-      {Primitive::PlaceOnTop, "gym_shoe_2"},  {Primitive::Grasp, "towel_1"},
-      {Primitive::PlaceOnTop, "gym_shoe_3"},  {Primitive::Grasp, "towel_1"},
-      {Primitive::PlaceOnTop, "gym_shoe_4"},  {Primitive::Grasp, "towel_1"},
-      {Primitive::PlaceOnTop, "countertop_1"}, {Primitive::Grasp, "brush_1"},
-      {Primitive::PlaceOnTop, "countertop_1"}, {Primitive::Open, "cabinet_1"},
-      {Primitive::Grasp, "soap_1"},           {Primitive::PlaceInside, "sink_1"},
-      {Primitive::Grasp, "gym_shoe_1"},       {Primitive::PlaceInside, "table_1"},
-      {Primitive::Grasp, "gym_shoe_2"},       {Primitive::PlaceInside, "table_1"},
-      {Primitive::Grasp, "gym_shoe_3"},       {Primitive::PlaceOnTop, "table_1"},
-      {Primitive::Grasp, "gym_shoe_3"},       {Primitive::PlaceOnTop, "floor_1"},
-      {Primitive::Grasp, "gym_shoe_4"},       {Primitive::PlaceOnTop, "table_1"},
-      {Primitive::Grasp, "gym_shoe_4"},       {Primitive::PlaceOnTop, "floor_1"}};
+      {Primitive::ToggleOn, "sink_1"},
+      {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceInside, "sink_1"},
+      {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "gym_shoe_1"},
+      {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "gym_shoe_2"},
+      {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "gym_shoe_3"},
+      {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "gym_shoe_4"},
+      {Primitive::Grasp, "towel_1"},
+      {Primitive::PlaceOnTop, "countertop_1"},
+      {Primitive::Grasp, "brush_1"},
+      {Primitive::PlaceOnTop, "countertop_1"},
+      {Primitive::Open, "cabinet_1"},
+      {Primitive::Grasp, "soap_1"},
+      {Primitive::PlaceInside, "sink_1"},
+      {Primitive::Grasp, "gym_shoe_1"},
+      {Primitive::PlaceInside, "table_1"},
+      {Primitive::Grasp, "gym_shoe_2"},
+      {Primitive::PlaceInside, "table_1"},
+      {Primitive::Grasp, "gym_shoe_3"},
+      {Primitive::PlaceOnTop, "table_1"},
+      {Primitive::Grasp, "gym_shoe_3"},
+      {Primitive::PlaceOnTop, "floor_1"},
+      {Primitive::Grasp, "gym_shoe_4"},
+      {Primitive::PlaceOnTop, "table_1"},
+      {Primitive::Grasp, "gym_shoe_4"},
+      {Primitive::PlaceOnTop, "floor_1"}};
   StepResult r;
   for (size_t i = 0; i < plan.size(); ++i) {
     r = sim->step(act(*sim, plan[i].first, plan[i].second));

@@ -4,8 +4,8 @@
 
 #include "../../../core/world/test/fixtures.h"
 #include "../../../core/world/test/shared_activities.h"
-#include "lithe/world/planner.h"
 #include "lithe/testing/conformance.h"
+#include "lithe/world/planner.h"
 
 using lithe::Params;
 using lithe::plugins::SymbolicSimulator;
@@ -18,7 +18,8 @@ Params defaults(Params given = {}) {
 
 TEST_CASE("symbolic passes the simulator conformance suite on hand-made activities",
           "[simulator][symbolic]") {
-  for (const auto& activity : {lithe::world::fixtures::microwave(), lithe::world::fixtures::pantry()}) {
+  for (const auto& activity :
+       {lithe::world::fixtures::microwave(), lithe::world::fixtures::pantry()}) {
     lithe::testing::SimulatorCheck check;
     check.episodes = 6;
     check.expect_seed_variation = true;

@@ -17,15 +17,15 @@ namespace lithe::world {
 enum class SourceZone { None, Inside, OnTop };
 
 struct Category {
-  std::string name;                      // WordNet synset, e.g. "cabinet.n.01"
+  std::string name;                       // WordNet synset, e.g. "cabinet.n.01"
   std::array<double, 3> size{{0, 0, 0}};  // upright bounding box x, y, z in metres
-  double mass = 0;                       // kg
-  bool surface = false;      // things can rest on top of it
-  bool container = false;    // a cavity with an opening
-  bool under_space = false;  // stands on legs: things can be put beneath it
-  bool floor = false;        // a room floor
-  bool agent = false;        // the robot
-  SourceZone source = SourceZone::None;  // heat/cold sources: where they act
+  double mass = 0;                        // kg
+  bool surface = false;                   // things can rest on top of it
+  bool container = false;                 // a cavity with an opening
+  bool under_space = false;               // stands on legs: things can be put beneath it
+  bool floor = false;                     // a room floor
+  bool agent = false;                     // the robot
+  SourceZone source = SourceZone::None;   // heat/cold sources: where they act
 
   double volume() const { return size[0] * size[1] * size[2]; }
   double longest_side() const;

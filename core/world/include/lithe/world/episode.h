@@ -19,9 +19,7 @@ namespace lithe::world {
 struct SharedState {
   std::array<Bits, kNumPredicates> unary{};
   int holding = -1;
-  bool operator==(const SharedState& o) const {
-    return unary == o.unary && holding == o.holding;
-  }
+  bool operator==(const SharedState& o) const { return unary == o.unary && holding == o.holding; }
 };
 
 // Executable objects (activity indices) of each primitive, by primitive id.

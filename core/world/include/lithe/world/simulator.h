@@ -42,7 +42,7 @@ class HouseholdSimulator : public Simulator {
 
  private:
   void observe(uint32_t parts);
-  void changed();  // the state changed: every observation part is stale
+  void changed();                    // the state changed: every observation part is stale
   CategoryTable custom_categories_;  // when config.categories names a file
   World world_;
   std::unique_ptr<Kinematics> kinematics_;

@@ -73,10 +73,10 @@ class World {
   }
 
   // Object sets.
-  Bits all = 0, fixed = 0, movable = 0, graspable = 0, floors = 0, surfaces = 0,
-       containers = 0, under_spaces = 0, openable = 0, toggleable = 0, heat_sources = 0,
-       cold_sources = 0, water_sources = 0, cleaning_tools = 0, soakable = 0, slicers = 0,
-       sliceable = 0, cookable = 0, freezable = 0, dustyable = 0, stainable = 0;
+  Bits all = 0, fixed = 0, movable = 0, graspable = 0, floors = 0, surfaces = 0, containers = 0,
+       under_spaces = 0, openable = 0, toggleable = 0, heat_sources = 0, cold_sources = 0,
+       water_sources = 0, cleaning_tools = 0, soakable = 0, slicers = 0, sliceable = 0,
+       cookable = 0, freezable = 0, dustyable = 0, stainable = 0;
   Bits source_inside = 0;  // heat/cold sources acting on what is inside (else on top)
   // Flat movable things (cloths, paper, tiles): what rests on one that lies on a floor is on
   // the floor too.
