@@ -27,8 +27,8 @@ constexpr Predicate kUnary[] = {Predicate::Open,    Predicate::ToggledOn, Predic
                                 Predicate::Stained, Predicate::Soaked,    Predicate::Cooked,
                                 Predicate::Frozen,  Predicate::Sliced,    Predicate::Burnt};
 // Relations in state-text order.
-constexpr Predicate kRelations[] = {Predicate::Inside, Predicate::OnTop, Predicate::NextTo,
-                                    Predicate::Under, Predicate::OnFloor, Predicate::Touching};
+constexpr Predicate kRelations[] = {Predicate::Inside, Predicate::OnTop,   Predicate::NextTo,
+                                    Predicate::Under,  Predicate::OnFloor, Predicate::Touching};
 
 }  // namespace
 
@@ -48,7 +48,7 @@ void Episode::reset(uint64_t seed) {
   }
   kin_.reset(rng_);
   for_bits(state_.unary[pid(Predicate::Open)], [&](int o) { kin_.set_open(o, true); });
-  kin_.measure(rel_);
+  measure();
   std::string failed;
   if (!initial_literals_hold(failed))
     throw Error("activity '" + world_.activity().name + "': initial literal " + failed +
@@ -57,7 +57,7 @@ void Episode::reset(uint64_t seed) {
 
 void Episode::restore(const SharedState& s) {
   state_ = s;
-  kin_.measure(rel_);
+  measure();
 }
 
 bool Episode::initial_literals_hold(std::string& failed) const {
@@ -71,31 +71,37 @@ bool Episode::initial_literals_hold(std::string& failed) const {
   return true;
 }
 
-Bits Episode::hidden() const {
+void Episode::measure() {
+  kin_.measure(rel_);
   const Bits closed = world_.openable & ~state_.unary[pid(Predicate::Open)];
-  Bits h = 0;
+  hidden_ = 0;
   const auto& inside = rel_.rows[pid(Predicate::Inside)];
   for_bits(world_.all, [&](int o) {
-    if (inside[static_cast<size_t>(o)] & closed) h |= bit(o);
+    if (inside[static_cast<size_t>(o)] & closed) hidden_ |= bit(o);
   });
-  return h;
 }
 
 bool Episode::atom(Predicate p, int a, int b) const {
   if (is_kinematic(p)) return b >= 0 && rel_.holds(p, a, b);
   switch (p) {
-    case Predicate::InReachOfRobot: return test(rel_.in_reach, a);
-    case Predicate::InSameRoomAsRobot: return test(rel_.same_room, a);
-    case Predicate::InFovOfRobot: return test(in_fov(), a);
-    case Predicate::InHandOfRobot: return state_.holding == a;
-    case Predicate::InRoom: return world_.object(a).room == b;
-    default: return test(state_.unary[pid(p)], a);
+    case Predicate::InReachOfRobot:
+      return test(rel_.in_reach, a);
+    case Predicate::InSameRoomAsRobot:
+      return test(rel_.same_room, a);
+    case Predicate::InFovOfRobot:
+      return test(in_fov(), a);
+    case Predicate::InHandOfRobot:
+      return state_.holding == a;
+    case Predicate::InRoom:
+      return world_.object(a).room == b;
+    default:
+      return test(state_.unary[pid(p)], a);
   }
 }
 
 ActionSets Episode::executable() const {
   ActionSets s{};
-  const Bits ok = world_.all & ~hidden();
+  const Bits ok = world_.all & ~hidden_;
   const Bits open = state_.unary[pid(Predicate::Open)];
   const Bits on = state_.unary[pid(Predicate::ToggledOn)];
   const int h = state_.holding;
@@ -124,7 +130,7 @@ void Episode::why_not(Primitive p, int o, std::string& out) const {
     const Bits around = rel_.rows[pid(Predicate::Inside)][static_cast<size_t>(o)] & closed;
     return world_.object(__builtin_ctzll(around)).display;
   };
-  const bool is_hidden = test(hidden(), o);
+  const bool is_hidden = test(hidden_, o);
   const int h = state_.holding;
   switch (p) {
     case Primitive::Grasp:
@@ -209,13 +215,27 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
     why_not(p, o, why);
     feedback.assign("cannot ");
     switch (p) {
-      case Primitive::Grasp: feedback += "grasp "; break;
-      case Primitive::ToggleOn: feedback += "toggle on "; break;
-      case Primitive::ToggleOff: feedback += "toggle off "; break;
-      case Primitive::Open: feedback += "open "; break;
-      case Primitive::Close: feedback += "close "; break;
-      case Primitive::PlaceInside: feedback += "place anything inside "; break;
-      case Primitive::PlaceOnTop: feedback += "place anything on top of "; break;
+      case Primitive::Grasp:
+        feedback += "grasp ";
+        break;
+      case Primitive::ToggleOn:
+        feedback += "toggle on ";
+        break;
+      case Primitive::ToggleOff:
+        feedback += "toggle off ";
+        break;
+      case Primitive::Open:
+        feedback += "open ";
+        break;
+      case Primitive::Close:
+        feedback += "close ";
+        break;
+      case Primitive::PlaceInside:
+        feedback += "place anything inside ";
+        break;
+      case Primitive::PlaceOnTop:
+        feedback += "place anything on top of ";
+        break;
     }
     feedback += name;
     feedback += ": ";
@@ -240,10 +260,9 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
     case Primitive::PlaceInside: {
       const int h = state_.holding;
       const bool inside = p == Primitive::PlaceInside;
-      const Placement how = inside ? (test(world_.containers, o) ? Placement::Inside
-                                                                   : Placement::Beneath)
-                                   : (test(world_.floors, o) ? Placement::OnFloor
-                                                             : Placement::OnTop);
+      const Placement how =
+          inside ? (test(world_.containers, o) ? Placement::Inside : Placement::Beneath)
+                 : (test(world_.floors, o) ? Placement::OnFloor : Placement::OnTop);
       const PlaceOutcome r = kin_.place(h, o, how, rng_);
       const std::string& held = world_.object(h).display;
       const char* where = how == Placement::Inside    ? " inside "
@@ -278,7 +297,7 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
       break;
     }
   }
-  kin_.measure(rel_);
+  measure();
   run_processes();
   return out;
 }
@@ -322,8 +341,8 @@ void Episode::run_processes() {
     });
     for_bits(world_.cookable | world_.freezable, [&](int o) {
       const auto i = static_cast<size_t>(o);
-      const bool heated = (inside[i] & heat_in) || (ontop[i] & heat_on) ||
-                          ((inside[i] | ontop[i]) & pans);
+      const bool heated =
+          (inside[i] & heat_in) || (ontop[i] & heat_on) || ((inside[i] | ontop[i]) & pans);
       if (heated) {
         if (test(world_.cookable, o)) u[pid(Predicate::Cooked)] |= bit(o);
         u[pid(Predicate::Frozen)] &= ~bit(o);
@@ -339,27 +358,39 @@ void Episode::run_processes() {
 }
 
 void Episode::facts(std::vector<Fact>& out, std::vector<Fact>* text) const {
-  out.clear();
+  // Written through a pointer into a buffer sized for the worst case: this runs every step.
+  const auto& objects = world_.action_objects();
+  size_t bound = objects.size() * (std::size(kUnary) + 4);
+  for (int o : objects)
+    for (Predicate p : kRelations)
+      bound += static_cast<size_t>(
+          __builtin_popcountll(rel_.rows[pid(p)][static_cast<size_t>(o)] & world_.all));
+  if (out.size() < bound) out.resize(bound);
+  Fact* f = out.data();
   const Bits fov = in_fov();
   const Bits fixed_same_room = rel_.same_room & world_.fixed;
-  for (int o : world_.action_objects()) {
+  const auto& action = world_.action_index();
+  for (int o : objects) {
     const auto i = static_cast<size_t>(o);
-    const int32_t a = world_.object(o).action;
+    const int32_t a = action[i];
     for (Predicate p : kUnary)
-      if (test(state_.unary[pid(p)], o)) out.push_back(Fact{p, a, -1});
-    for (Predicate p : kRelations) {
-      for_bits(rel_.rows[pid(p)][i] & world_.all,
-               [&](int b) { out.push_back(Fact{p, a, world_.object(b).action}); });
-    }
-    if (state_.holding == o) out.push_back(Fact{Predicate::InHandOfRobot, a, -1});
-    if (test(rel_.in_reach, o)) out.push_back(Fact{Predicate::InReachOfRobot, a, -1});
-    if (test(fixed_same_room, o)) out.push_back(Fact{Predicate::InSameRoomAsRobot, a, -1});
-    if (test(fov, o)) out.push_back(Fact{Predicate::InFovOfRobot, a, -1});
+      if (test(state_.unary[pid(p)], o)) *f++ = Fact{p, a, -1};
+    for (Predicate p : kRelations)
+      for_bits(rel_.rows[pid(p)][i] & world_.all, [&](int b) {
+        *f++ = Fact{p, a, action[static_cast<size_t>(b)]};
+      });
+    if (state_.holding == o) *f++ = Fact{Predicate::InHandOfRobot, a, -1};
+    if (test(rel_.in_reach, o)) *f++ = Fact{Predicate::InReachOfRobot, a, -1};
+    if (test(fixed_same_room, o)) *f++ = Fact{Predicate::InSameRoomAsRobot, a, -1};
+    if (test(fov, o)) *f++ = Fact{Predicate::InFovOfRobot, a, -1};
   }
+  out.resize(static_cast<size_t>(f - out.data()));
   if (text) {
-    text->clear();
-    for (const Fact& f : out)
-      if (f.predicate != Predicate::Touching) text->push_back(f);
+    if (text->size() < out.size()) text->resize(out.size());
+    Fact* t = text->data();
+    for (const Fact& x : out)
+      if (x.predicate != Predicate::Touching) *t++ = x;
+    text->resize(static_cast<size_t>(t - text->data()));
   }
 }
 
