@@ -1,6 +1,5 @@
 add_executable(lithe
   activities_command.cpp
-  activity_loader.cpp
   bench_command.cpp
   bench_loop.cpp
   main.cpp

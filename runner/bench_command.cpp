@@ -3,7 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "activity_loader.h"
+#include "lithe/study/run.h"
 #include "bench_loop.h"
 #include "cli.h"
 
@@ -21,7 +21,7 @@ struct BenchArgs {
 
 int bench(Context& ctx, const BenchArgs& args) {
   const auto& registry = ctx.registry();
-  const ActivityData activity = load_activity(registry, args.activity);
+  const ActivityData activity = study::load_activity(registry, args.activity);
   auto sim = registry.make_simulator(args.simulator, {}, activity);
   const uint32_t parts = kObsFacts | kObsMask | (args.text ? kObsText : 0u);
   const Measured m =

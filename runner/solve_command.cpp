@@ -2,7 +2,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "activity_loader.h"
+#include "lithe/study/run.h"
 #include "cli.h"
 #include "lithe/world/planner.h"
 
@@ -25,7 +25,7 @@ std::string action_text(const Spaces& s, lithe::Action a) {
 
 int solve(Context& ctx, const SolveArgs& args) {
   const auto& registry = ctx.registry();
-  const ActivityData activity = load_activity(registry, args.activity);
+  const ActivityData activity = study::load_activity(registry, args.activity);
   const world::World model(activity, world::CategoryTable::builtin(), world::Config{});
   world::PlanOptions options;
   options.max_expansions = args.max_expansions;

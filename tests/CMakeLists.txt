@@ -21,8 +21,8 @@ target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE
 add_dependencies(study_test lithe_fixture_plugins)
 
 add_subdirectory(activity)
-lithe_add_test(symbolic_plugin_test symbolic_plugin_test.cpp
+lithe_add_test(symbolic_plugin_test world/symbolic_plugin_test.cpp
                LIBS lithe_host lithe_world lithe_sdk_testing)
 add_dependencies(symbolic_plugin_test lithe_simulator_symbolic)
-lithe_add_test(world_cli_test world_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+lithe_add_test(world_cli_test cli/world_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl)
