@@ -139,21 +139,30 @@ Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
 }
 
 namespace {
+
 // Keeps the library loaded for as long as the instance lives.
 bridge::KeepAlive keep(const std::shared_ptr<PluginLibrary>& lib) { return lib; }
+
+// A raw instance from the plugin's create(params, extra..., &self, err), after the parameters
+// are checked and completed with defaults.
+template <class Api, class Self, class... Extra>
+Self* create_raw(const PluginLibrary& lib, const Params& params, Extra... extra) {
+  Params full = complete_params(lib.params(), params, lib.label());
+  bridge::CParams c(full);
+  Self* self = nullptr;
+  bridge::ErrorCollector ec;
+  ec.check(lib.api<Api>()->create(c.get(), extra..., &self, ec.sink()), lib.label());
+  return self;
+}
+
 }  // namespace
 
 lithe_simulator_ref Registry::make_simulator_ref(std::string_view name, const Params& params,
                                                  const ActivityData& activity) const {
   auto lib = lookup(Kind::Simulator, name);
-  Params full = complete_params(lib->params(), params, lib->label());
-  bridge::CParams c(full);
   bridge::CActivity act(activity);
-  const auto* api = lib->api<lithe_simulator_api>();
-  lithe_simulator* self = nullptr;
-  bridge::ErrorCollector ec;
-  ec.check(api->create(c.get(), act.get(), &self, ec.sink()), lib->label());
-  return {self, api};
+  auto* self = create_raw<lithe_simulator_api, lithe_simulator>(*lib, params, act.get());
+  return {self, lib->api<lithe_simulator_api>()};
 }
 
 std::unique_ptr<Simulator> Registry::make_simulator(std::string_view name, const Params& params,
@@ -166,13 +175,9 @@ std::unique_ptr<Simulator> Registry::make_simulator(std::string_view name, const
 std::unique_ptr<Activity> Registry::make_activity(std::string_view name,
                                                   const Params& params) const {
   auto lib = lookup(Kind::Activity, name);
-  Params full = complete_params(lib->params(), params, lib->label());
-  bridge::CParams c(full);
-  const auto* api = lib->api<lithe_activity_api>();
-  lithe_activity* self = nullptr;
-  bridge::ErrorCollector ec;
-  ec.check(api->create(c.get(), &self, ec.sink()), lib->label());
-  return std::make_unique<bridge::ActivityProxy>(self, api, lib->label(), keep(lib));
+  auto* self = create_raw<lithe_activity_api, lithe_activity>(*lib, params);
+  return std::make_unique<bridge::ActivityProxy>(self, lib->api<lithe_activity_api>(),
+                                                 lib->label(), keep(lib));
 }
 
 std::vector<std::string> Registry::list_activities(std::string_view name,
@@ -188,25 +193,16 @@ std::vector<std::string> Registry::list_activities(std::string_view name,
 
 std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Params& params) const {
   auto lib = lookup(Kind::Encoder, name);
-  Params full = complete_params(lib->params(), params, lib->label());
-  bridge::CParams c(full);
-  const auto* api = lib->api<lithe_encoder_api>();
-  lithe_encoder* self = nullptr;
-  bridge::ErrorCollector ec;
-  ec.check(api->create(c.get(), &self, ec.sink()), lib->label());
-  return std::make_unique<bridge::EncoderProxy>(lithe_encoder_ref{self, api}, lib->label(),
-                                                keep(lib));
+  auto* self = create_raw<lithe_encoder_api, lithe_encoder>(*lib, params);
+  return std::make_unique<bridge::EncoderProxy>(
+      lithe_encoder_ref{self, lib->api<lithe_encoder_api>()}, lib->label(), keep(lib));
 }
 
 std::unique_ptr<Learner> Registry::make_learner(std::string_view name, const Params& params) const {
   auto lib = lookup(Kind::Learner, name);
-  Params full = complete_params(lib->params(), params, lib->label());
-  bridge::CParams c(full);
-  const auto* api = lib->api<lithe_learner_api>();
-  lithe_learner* self = nullptr;
-  bridge::ErrorCollector ec;
-  ec.check(api->create(c.get(), &self, ec.sink()), lib->label());
-  return std::make_unique<bridge::LearnerProxy>(self, api, lib->label(), keep(lib));
+  auto* self = create_raw<lithe_learner_api, lithe_learner>(*lib, params);
+  return std::make_unique<bridge::LearnerProxy>(self, lib->api<lithe_learner_api>(),
+                                                lib->label(), keep(lib));
 }
 
 }  // namespace lithe::host
