@@ -1,3 +1,4 @@
 # In-tree plugins, one folder each: plugins/<kind>/<name>/.
 add_subdirectory(encoder/hashing)
 add_subdirectory(learner/random)
+add_subdirectory(simulator)

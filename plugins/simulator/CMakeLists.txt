@@ -1,0 +1,3 @@
+if(LITHE_BUILD_SIMBODY)
+  add_subdirectory(simbody)
+endif()

@@ -1,0 +1,63 @@
+// Bodies of a physical scene: rigid parts made of convex solids, probe points for contact,
+// and joints for the moving parts of furniture (doors, drawers, window sashes).
+#ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_BODY_H_
+#define LITHE_PLUGINS_SIMULATOR_SIMBODY_BODY_H_
+
+#include <string>
+#include <vector>
+
+#include "geometry.h"
+
+namespace lithe::simbody {
+
+// A one-degree-of-freedom joint between a furniture body and one of its parts. The part's
+// frame is origin * motion(q): a rotation about origin's z (revolute) or a translation along
+// it (prismatic). q = closed at `closed`, fully open at `open` (either order).
+struct Joint {
+  enum class Type { Revolute, Prismatic };
+  Type type = Type::Revolute;
+  Frame origin;
+  double closed = 0, open = 0;
+  double q = 0;
+  Frame motion() const;
+  // iGibson's Open: beyond 5% of the range from the closed end.
+  bool is_open() const;
+};
+
+// One rigid piece: solids with their contact probes (points on the solids' surfaces, body
+// frame). joint < 0: the base part, fixed to the body frame.
+struct Part {
+  std::vector<Solid> solids;
+  std::vector<V3> probes;
+  int joint = -1;
+};
+
+struct Body {
+  std::string name;
+  bool movable = false;  // movable objects are free rigid bodies; furniture stays put
+  double mass = 0;       // kg, movable only
+  Frame pose;            // base frame in the world; its origin is the centre of mass
+  std::vector<Part> parts;
+  std::vector<Joint> joints;
+  // A movable body that is one sphere: contact against it is analytic instead of by probes.
+  double sphere_radius = 0;
+  // Where PLACE_ON_TOP and PLACE_INSIDE put things, in the base frame.
+  std::vector<Region> tops, cavities;
+
+  Frame part_frame(size_t part) const;
+  // World bounding box of every part.
+  Aabb world_aabb() const;
+  // Bounding box of the base part in the base frame (the object's size when upright).
+  Aabb local_aabb() const;
+};
+
+// Builders for the solids bodies are made of. Each adds the solid and its probes to `part`.
+// Probes lie on corners, along edges (at most `spacing` apart) and on face centres.
+void add_box(Part& part, const Frame& local, V3 half, double spacing);
+// Upright cylinder (axis along local z): rim points on both caps and the cap centres.
+void add_cylinder(Part& part, const Frame& local, double radius, double half_height, int rim_points);
+void add_sphere(Part& part, const Frame& local, double radius);
+
+}  // namespace lithe::simbody
+
+#endif  // LITHE_PLUGINS_SIMULATOR_SIMBODY_BODY_H_
