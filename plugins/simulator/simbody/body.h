@@ -34,6 +34,8 @@ struct Part {
 
 struct Body {
   std::string name;
+  std::string shape;  // shapes.h
+  V3 size;            // nominal size from the category table
   bool movable = false;  // movable objects are free rigid bodies; furniture stays put
   double mass = 0;       // kg, movable only
   Frame pose;            // base frame in the world; its origin is the centre of mass
@@ -41,8 +43,9 @@ struct Body {
   std::vector<Joint> joints;
   // A movable body that is one sphere: contact against it is analytic instead of by probes.
   double sphere_radius = 0;
-  // Where PLACE_ON_TOP and PLACE_INSIDE put things, in the base frame.
-  std::vector<Region> tops, cavities;
+  // Where PLACE_ON_TOP and PLACE_INSIDE put things, and the floor beneath furniture on
+  // legs (PLACE_INSIDE on a table puts things under it), in the base frame.
+  std::vector<Region> tops, cavities, beneath;
 
   Frame part_frame(size_t part) const;
   // World bounding box of every part.

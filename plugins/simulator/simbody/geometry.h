@@ -51,6 +51,10 @@ struct Frame {
   V3 inverse_apply(V3 world) const { return R.transposed() * (world - p); }
   V3 inverse_rotate(V3 world) const { return R.transposed() * world; }
   Frame operator*(const Frame& local) const { return {R * local.R, apply(local.p)}; }
+  Frame inverse() const {
+    const M3 t = R.transposed();
+    return {t, -(t * p)};
+  }
   static Frame at(V3 p, double yaw = 0) { return {M3::rot_z(yaw), p}; }
 };
 

@@ -1,0 +1,150 @@
+#include "layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shapes.h"
+
+namespace lithe::simbody {
+
+namespace {
+
+constexpr double kGap = 0.15;          // between neighbouring pieces along a wall
+constexpr double kMargin = 0.3;        // from a room's side walls
+constexpr double kFrontZone = 1.0;     // along the front wall: windows, doors, the robot
+constexpr double kStand = 0.6;         // robot spot, in front of a piece
+constexpr double kClearance = 1.0;     // kept clear in front of wall furniture
+constexpr double kCenterAisle = 1.2;   // around the middle row
+constexpr double kWindowSill = 0.9;    // height of a window's bottom
+
+void shuffle(std::vector<int>& v, Rng& rng) {
+  // Fisher-Yates with rng() % n: the same sequence on every standard library.
+  for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng() % i]);
+}
+
+double row_length(const std::vector<int>& ids, const std::vector<Body>& bodies, double gap) {
+  double len = 0;
+  for (int id : ids) len += bodies[static_cast<size_t>(id)].size.x;
+  return ids.empty() ? 0 : len + gap * static_cast<double>(ids.size() - 1);
+}
+
+double max_depth(const std::vector<int>& ids, const std::vector<Body>& bodies) {
+  double d = 0;
+  for (int id : ids) d = std::max(d, bodies[static_cast<size_t>(id)].size.y);
+  return d;
+}
+
+Aabb area(double x0, double y0, double x1, double y1) {
+  Aabb a;
+  a.add(V3{x0, y0, 0});
+  a.add(V3{x1, y1, 0});
+  return a;
+}
+
+}  // namespace
+
+int Layout::room_at(V3 p) const {
+  for (size_t r = 0; r < rooms.size(); ++r)
+    if (rooms[r].contains(p.x, p.y)) return static_cast<int>(r);
+  return -1;
+}
+
+Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
+               const std::vector<int>& floors, const std::vector<std::string>& room_names, Rng& rng) {
+  Layout out;
+  out.spot.assign(bodies.size(), V3{});
+  out.room_of_body.assign(bodies.size(), -1);
+  double x0 = 0;
+  for (size_t r = 0; r < room_names.size(); ++r) {
+    std::vector<int> wall, center, in_wall, on_counter;
+    for (const Piece& p : pieces) {
+      if (p.room != static_cast<int>(r)) continue;
+      out.room_of_body[static_cast<size_t>(p.body)] = p.room;
+      switch (placing_of(bodies[static_cast<size_t>(p.body)].shape)) {
+        case Placing::Center: center.push_back(p.body); break;
+        case Placing::InWall: in_wall.push_back(p.body); break;
+        case Placing::OnCounter: on_counter.push_back(p.body); break;
+        default: wall.push_back(p.body); break;
+      }
+    }
+    // A microwave needs a countertop of its room; without one it stands by the wall.
+    std::vector<int> counters;
+    for (int id : wall)
+      if (bodies[static_cast<size_t>(id)].shape == "counter") counters.push_back(id);
+    if (counters.empty()) wall.insert(wall.end(), on_counter.begin(), on_counter.end());
+    shuffle(wall, rng);
+    shuffle(center, rng);
+    shuffle(in_wall, rng);
+
+    const double back_len = row_length(wall, bodies, kGap);
+    const double center_len = row_length(center, bodies, 0.6);
+    const double wall_len = row_length(in_wall, bodies, 0.5);
+    const double width = std::max({3.0, back_len + 2 * kMargin, center_len + 2 * kCenterAisle,
+                                   wall_len + 2 * kMargin});
+    const double back_d = max_depth(wall, bodies), center_d = max_depth(center, bodies);
+    const double depth = std::max(3.0, kFrontZone + (center_d > 0 ? center_d + kCenterAisle : 0.8) +
+                                           (back_d > 0 ? back_d + kClearance : 0));
+    Room room{room_names[r], x0, 0, x0 + width, depth};
+
+    // Back wall, facing -y (the body's own front).
+    double x = x0 + (width - back_len) / 2;
+    for (int id : wall) {
+      Body& b = bodies[static_cast<size_t>(id)];
+      const double cx = x + b.size.x / 2, cy = depth - b.size.y / 2;
+      b.pose = Frame::at({cx, cy, 0});
+      out.spot[static_cast<size_t>(id)] = {cx, depth - b.size.y - kStand, 0};
+      // The door swings out over its own width, from the left edge.
+      const double swing = std::max(b.size.x, kClearance);
+      out.keep_clear.push_back(area(x - 0.05, depth - b.size.y - swing, x + b.size.x, depth - b.size.y));
+      x += b.size.x + kGap;
+    }
+    // Microwaves on the first countertop, left to right from its left end.
+    if (!counters.empty()) {
+      const Body& c = bodies[static_cast<size_t>(counters.front())];
+      double mx = c.pose.p.x - c.size.x / 2 + 0.05;
+      for (int id : on_counter) {
+        Body& b = bodies[static_cast<size_t>(id)];
+        const double cx = mx + b.size.x / 2;
+        b.pose = Frame::at({cx, c.pose.p.y + (c.size.y - b.size.y) / 2, c.size.z});
+        out.spot[static_cast<size_t>(id)] = {cx, c.pose.p.y - c.size.y / 2 - kStand, 0};
+        mx += b.size.x + 0.05;
+      }
+    }
+    // The middle row.
+    const double row_y = kFrontZone + kCenterAisle / 2 + center_d / 2;
+    x = x0 + (width - center_len) / 2;
+    for (int id : center) {
+      Body& b = bodies[static_cast<size_t>(id)];
+      const double cx = x + b.size.x / 2;
+      b.pose = Frame::at({cx, row_y, 0});
+      out.spot[static_cast<size_t>(id)] = {cx, row_y - b.size.y / 2 - kStand, 0};
+      out.keep_clear.push_back(area(x - 0.05, row_y - b.size.y / 2 - 0.05, x + b.size.x + 0.05,
+                                    row_y + b.size.y / 2 + 0.05));
+      x += b.size.x + 0.6;
+    }
+    // The front wall, turned to face +y into the room.
+    x = x0 + (width - wall_len) / 2;
+    for (int id : in_wall) {
+      Body& b = bodies[static_cast<size_t>(id)];
+      const double cx = x + b.size.x / 2;
+      const double z = b.shape == "window" ? kWindowSill : 0;
+      b.pose = Frame::at({cx, b.size.y / 2, z}, M_PI);
+      out.spot[static_cast<size_t>(id)] = {cx, b.size.y + kStand + 0.2, 0};
+      out.keep_clear.push_back(area(x - 0.05, 0, x + b.size.x + 0.05, b.size.y + std::max(b.size.x, 0.8)));
+      x += b.size.x + 0.5;
+    }
+    if (r < floors.size()) {
+      const int f = floors[r];
+      Body floor = build_floor(bodies[static_cast<size_t>(f)].name, width, depth);
+      floor.pose = Frame::at({x0, 0, 0});
+      bodies[static_cast<size_t>(f)] = floor;
+      out.room_of_body[static_cast<size_t>(f)] = static_cast<int>(r);
+      out.spot[static_cast<size_t>(f)] = {x0 + width / 2, kFrontZone + kCenterAisle / 2, 0};
+    }
+    out.rooms.push_back(room);
+    x0 += width;
+  }
+  return out;
+}
+
+}  // namespace lithe::simbody

@@ -1,0 +1,94 @@
+#include "measure.h"
+
+#include <cmath>
+
+namespace lithe::simbody {
+
+namespace {
+
+constexpr double kVertical = 5.0;    // iGibson _MAX_DISTANCE_VERTICAL
+constexpr double kHorizontal = 1.0;  // iGibson _MAX_DISTANCE_HORIZONTAL
+constexpr int kPlanes = 5;           // iGibson _HORIZONTAL_AXIS_COUNT
+
+// The two axes of horizontal plane k: first at angle k * (pi/2) / (kPlanes - 1), second
+// perpendicular to it in the xy plane.
+void plane_axes(int k, V3* first, V3* second) {
+  const double a = k * (M_PI / 2) / (kPlanes - 1);
+  *first = {std::cos(a), std::sin(a), 0};
+  *second = {-std::sin(a), std::cos(a), 0};
+}
+
+}  // namespace
+
+Measurer::Measurer(const std::vector<Body>& bodies) : bodies_(bodies) {
+  colliders_.reserve(bodies.size());
+  for (const Body& b : bodies) colliders_.push_back(make_collider(b));
+}
+
+V3 Measurer::center(int body) const {
+  const Body& b = bodies_[static_cast<size_t>(body)];
+  return b.movable ? b.pose.p : box(body).center();
+}
+
+bool Measurer::ray_hits(int body, V3 origin, V3 dir, double max_t) const {
+  const Collider& c = collider(body);
+  // Cheap rejection against the bounding box first.
+  Solid bound{SolidType::Box, Frame::at(c.box.center()), 0.5 * c.box.size()};
+  if (ray_solid(bound, Frame{}, origin, dir, max_t) < 0) return false;
+  for (const Solid& s : c.solids)
+    if (ray_solid(s, Frame{}, origin, dir, max_t) >= 0) return true;
+  return false;
+}
+
+bool Measurer::touching(int a, int b, double tolerance) const {
+  return simbody::touching(collider(a), collider(b), tolerance);
+}
+
+bool Measurer::ontop(int a, int b, double tolerance) const {
+  const V3 o = center(a);
+  const Aabb& bb = box(b);
+  if (o.x < bb.lo.x || o.x > bb.hi.x || o.y < bb.lo.y || o.y > bb.hi.y) return false;
+  return ray_hits(b, o, {0, 0, -1}, kVertical) && !ray_hits(b, o, {0, 0, 1}, kVertical) &&
+         touching(a, b, tolerance);
+}
+
+bool Measurer::under(int a, int b) const {
+  const V3 o = center(a);
+  const Aabb& bb = box(b);
+  if (o.x < bb.lo.x || o.x > bb.hi.x || o.y < bb.lo.y || o.y > bb.hi.y) return false;
+  return ray_hits(b, o, {0, 0, 1}, kVertical) && !ray_hits(b, o, {0, 0, -1}, kVertical);
+}
+
+bool Measurer::inside(int a, int b) const {
+  const V3 o = center(a);
+  if (!box(b).contains(o)) return false;
+  auto both = [&](V3 d) { return ray_hits(b, o, d, kHorizontal) && ray_hits(b, o, -d, kHorizontal); };
+  const bool vertical = ray_hits(b, o, {0, 0, 1}, kVertical) && ray_hits(b, o, {0, 0, -1}, kVertical);
+  for (int k = 0; k < kPlanes; ++k) {
+    V3 first, second;
+    plane_axes(k, &first, &second);
+    const bool f = both(first), s = both(second);
+    if ((f || s) && vertical) return true;
+    if (f && s) return true;
+  }
+  return false;
+}
+
+bool Measurer::nextto(int a, int b) const {
+  const Aabb &ba = box(a), &bb = box(b);
+  const V3 dims = ba.size() + bb.size();
+  if (ba.gap(bb) > (dims.x + dims.y + dims.z) / 3 / 6) return false;
+  auto sees = [&](int from, int to) {
+    const V3 o = center(from);
+    for (int k = 0; k < kPlanes; ++k) {
+      V3 first, second;
+      plane_axes(k, &first, &second);
+      for (V3 d : {first, -first, second, -second})
+        if (ray_hits(to, o, d, kHorizontal)) return true;
+    }
+    return false;
+  };
+  return sees(a, b) || sees(b, a);
+}
+
+}  // namespace lithe::simbody

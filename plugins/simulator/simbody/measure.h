@@ -1,0 +1,51 @@
+// BEHAVIOR's kinematic predicates measured on bodies at their current poses
+// (research/igibson.md section 3.2; docs/simbody.md "Predicates"):
+//
+//   touching(a, b)  the contact model finds a contact between them (gap <= tolerance)
+//   ontop(a, b)     touching, b is pierced by the ray down from a's centre and not by the
+//                   ray up
+//   under(a, b)     b is pierced by the ray up from a's centre and not by the ray down
+//   inside(a, b)    a's centre is in b's bounding box, and b is on both sides of it along z
+//                   and along one of 10 horizontal axes, or on both sides of both axes of
+//                   one of 5 horizontal planes
+//   nextto(a, b)    bounding-box gap <= mean(size a + size b) / 6, and one's 20 horizontal
+//                   rays (1 m) pierce the other
+// Rays pierce everything within their range (iGibson collects all hits, not the first), up to
+// 5 m vertically and 1 m horizontally.
+#ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_MEASURE_H_
+#define LITHE_PLUGINS_SIMULATOR_SIMBODY_MEASURE_H_
+
+#include <vector>
+
+#include "body.h"
+#include "contact.h"
+
+namespace lithe::simbody {
+
+class Measurer {
+ public:
+  // Colliders of every body at its current pose.
+  explicit Measurer(const std::vector<Body>& bodies);
+
+  const Collider& collider(int body) const { return colliders_[static_cast<size_t>(body)]; }
+  const Aabb& box(int body) const { return colliders_[static_cast<size_t>(body)].box; }
+  // A body's centre: its pose origin for movable bodies, its bounding-box centre for
+  // furniture (whose origin is on the floor).
+  V3 center(int body) const;
+
+  bool touching(int a, int b, double tolerance) const;
+  bool ontop(int a, int b, double tolerance) const;
+  bool under(int a, int b) const;
+  bool inside(int a, int b) const;
+  bool nextto(int a, int b) const;
+  // True if the ray pierces `body` within max_t.
+  bool ray_hits(int body, V3 origin, V3 dir, double max_t) const;
+
+ private:
+  const std::vector<Body>& bodies_;
+  std::vector<Collider> colliders_;
+};
+
+}  // namespace lithe::simbody
+
+#endif  // LITHE_PLUGINS_SIMULATOR_SIMBODY_MEASURE_H_

@@ -1,0 +1,560 @@
+#include "scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lithe/sdk/error.h"
+#include "measure.h"
+#include "shapes.h"
+
+namespace lithe::simbody {
+
+namespace {
+
+constexpr double kUpright = 0.985;  // cos(0.17 rad): iGibson's max angle of a support with z
+constexpr double kRegionMargin = 0.01;  // a sampled footprint stays this far inside its region
+constexpr double kHandHeight = 1.1;     // m above the floor, where the held object hangs
+
+// A uniform draw in [0, 1) that is the same on every standard library.
+double uniform(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+size_t pid(Predicate p) { return static_cast<size_t>(p); }
+
+// Aimed predicates of the initial literals, in the order an object's primary one is chosen.
+int init_priority(Predicate p) {
+  switch (p) {
+    case Predicate::Inside: return 0;
+    case Predicate::OnTop: return 1;
+    case Predicate::Under: return 2;
+    case Predicate::OnFloor: return 3;
+    default: return -1;
+  }
+}
+
+}  // namespace
+
+Scene::Scene(const ActivityData& activity, std::vector<ObjectSpec> specs, const SceneConfig& config)
+    : config_(config) {
+  build(activity, specs);
+}
+
+void Scene::build(const ActivityData& activity, const std::vector<ObjectSpec>& specs) {
+  agent_ = activity.agent();
+  room_names_ = activity.rooms;
+  const size_t n = activity.objects.size();
+  if (n > 64) throw InvalidArgument("activity '" + activity.name + "' has more than 64 objects");
+  objects_.assign(n, Object{});
+  names_.assign(n, std::string());
+  // One floor body per room, named after the room's first floor object.
+  floor_bodies_.assign(room_names_.size(), -1);
+  for (size_t r = 0; r < room_names_.size(); ++r) {
+    floor_bodies_[r] = static_cast<int>(pristine_.size());
+    Body placeholder;
+    placeholder.name = "floor of " + room_names_[r];
+    pristine_.push_back(placeholder);
+    body_objects_.push_back(-1);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const ObjectInfo& info = activity.objects[i];
+    names_[i] = info.display_name.empty() ? info.name : info.display_name;
+    Object& o = objects_[i];
+    o.fixed = info.fixed();
+    o.room = info.room;
+    if (static_cast<int>(i) == agent_) continue;
+    const ObjectSpec& spec = specs[i];
+    if (spec.shape == "floor") {
+      if (!o.fixed)
+        throw InvalidArgument("object '" + names_[i] + "' is a floor but no inroom puts it in a room");
+      o.floor = true;
+      o.body = floor_bodies_[static_cast<size_t>(o.room)];
+      if (body_objects_[static_cast<size_t>(o.body)] < 0) {
+        body_objects_[static_cast<size_t>(o.body)] = static_cast<int>(i);
+        pristine_[static_cast<size_t>(o.body)].name = names_[i];
+      }
+      continue;
+    }
+    if (!o.fixed && !is_movable_shape(spec.shape) && placing_of(spec.shape) == Placing::InWall)
+      throw InvalidArgument("object '" + names_[i] + "' has shape '" + spec.shape +
+                            "', which is set into a wall, but no inroom puts it in a room");
+    Body b = build_body(names_[i], spec.shape, spec.size, spec.mass);
+    // Furniture shapes can be free objects (a highchair) and small shapes furniture.
+    b.movable = !o.fixed;
+    b.mass = spec.mass;
+    o.body = static_cast<int>(pristine_.size());
+    pristine_.push_back(b);
+    body_objects_.push_back(static_cast<int>(i));
+    if (o.fixed) pieces_.push_back({o.body, o.room});
+  }
+  for (const Literal& l : activity.init) {
+    if (!is_kinematic(l.predicate) || l.negations != 0) continue;
+    if (l.a == agent_) {
+      if (l.predicate == Predicate::OnFloor) agent_floor_ = l.b;
+      continue;
+    }
+    init_.push_back(l);
+  }
+}
+
+int Scene::body_object(int body) const { return body_objects_[static_cast<size_t>(body)]; }
+
+int Scene::room_of(int object) const {
+  const Object& o = objects_[static_cast<size_t>(object)];
+  if (o.fixed) return o.room;
+  if (o.body < 0) return robot_room_;
+  if (ignored_[static_cast<size_t>(o.body)]) return robot_room_;
+  return layout_.room_at(bodies_[static_cast<size_t>(o.body)].pose.p);
+}
+
+V3 Scene::position(int object) const {
+  const Body& b = bodies_[static_cast<size_t>(body_of(object))];
+  return b.movable ? b.pose.p : b.world_aabb().center();
+}
+
+SettleReport Scene::settle(std::vector<int> awake) {
+  SettleReport r = simbody::settle(bodies_, awake, ignored_, config_.physics);
+  if (!r.awake.empty()) ++stats_.settles;
+  stats_.steps += r.steps;
+  stats_.sim_time += r.sim_time;
+  if (!r.at_rest) ++stats_.unsettled;
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------
+// Sampling
+
+void Scene::pose_group(const Group& g, const Frame& held_pose) {
+  for (size_t k = 0; k < g.bodies.size(); ++k)
+    bodies_[static_cast<size_t>(g.bodies[k])].pose = held_pose * g.offsets[k];
+}
+
+bool Scene::collides(const Group& g) const {
+  std::vector<char> member(bodies_.size(), 0);
+  for (int b : g.bodies) member[static_cast<size_t>(b)] = 1;
+  for (int b : g.bodies) {
+    const Collider mine = make_collider(bodies_[static_cast<size_t>(b)]);
+    for (size_t o = 0; o < bodies_.size(); ++o) {
+      if (member[o] || ignored_[o]) continue;
+      const Collider other = make_collider(bodies_[o]);
+      if (simbody::touching(mine, other, config_.clearance)) return true;
+    }
+  }
+  return false;
+}
+
+bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int owner, bool cavity,
+                      bool floor, Rng& rng, int tries) {
+  if (regions.empty()) return false;
+  const Frame base = owner >= 0 ? bodies_[static_cast<size_t>(owner)].pose : Frame{};
+  if (base.R.r[2].z < kUpright) return false;  // a toppled support holds nothing
+  const Body& held = bodies_[static_cast<size_t>(g.bodies.front())];
+  // Orientations to try: upright, then on either side (a stack travels upright only).
+  std::vector<M3> orientations{M3{}};
+  if (held.sphere_radius == 0 && g.bodies.size() == 1) {
+    orientations.push_back(M3::rot_y(M_PI / 2));
+    orientations.push_back(M3::rot_x(M_PI / 2));
+  }
+  // Bounding box of the group in a frame turned by `turn`, relative to the held body.
+  auto group_box = [&](const M3& turn) {
+    Aabb box;
+    for (size_t k = 0; k < g.bodies.size(); ++k) {
+      const Body& b = bodies_[static_cast<size_t>(g.bodies[k])];
+      const Frame f = Frame{turn, {}} * g.offsets[k];
+      for (const Part& part : b.parts)
+        for (const Solid& s : part.solids) box.add(solid_aabb(s, f));
+    }
+    return box;
+  };
+  // (region, orientation) pairs where the group fits in height.
+  struct Option {
+    size_t region;
+    size_t orientation;
+    double weight;
+  };
+  std::vector<Option> options;
+  double total = 0;
+  for (size_t r = 0; r < regions.size(); ++r) {
+    for (size_t k = 0; k < orientations.size(); ++k) {
+      const double height = group_box(orientations[k]).size().z;
+      if (cavity && height + config_.drop + config_.clearance > regions[r].height) continue;
+      const double w = regions[r].hx * regions[r].hy;
+      options.push_back({r, k, w});
+      total += w;
+      break;  // the first orientation that fits is the one used there
+    }
+  }
+  if (options.empty() || total <= 0) return false;
+  for (int t = 0; t < tries; ++t) {
+    double pick = uniform(rng) * total;
+    const Option* opt = &options.back();
+    for (const Option& o : options) {
+      if (pick < o.weight) {
+        opt = &o;
+        break;
+      }
+      pick -= o.weight;
+    }
+    const Region& reg = regions[opt->region];
+    const M3 turn = M3::rot_z(2 * M_PI * uniform(rng)) * orientations[opt->orientation];
+    const Aabb box = group_box(turn);
+    const V3 c = box.center(), e = 0.5 * box.size();
+    // Footprints larger than the region stay centred on it (their centre of mass over it).
+    const double rx = std::max(0.0, reg.hx - e.x - kRegionMargin);
+    const double ry = std::max(0.0, reg.hy - e.y - kRegionMargin);
+    const double dx = (2 * uniform(rng) - 1) * rx, dy = (2 * uniform(rng) - 1) * ry;
+    const V3 local{reg.center.x + dx - c.x, reg.center.y + dy - c.y,
+                   reg.center.z - box.lo.z + config_.drop};
+    const Frame pose = base * Frame{turn, local};
+    pose_group(g, pose);
+    if (floor) {
+      Aabb foot;
+      for (int b : g.bodies) foot.add(bodies_[static_cast<size_t>(b)].world_aabb());
+      bool clear = true;
+      for (const Aabb& k : layout_.keep_clear)
+        if (foot.lo.x < k.hi.x && k.lo.x < foot.hi.x && foot.lo.y < k.hi.y && k.lo.y < foot.hi.y)
+          clear = false;
+      if (!clear) continue;
+    }
+    if (!collides(g)) return true;
+  }
+  return false;
+}
+
+// ---------------------------------------------------------------------------------------
+// Reset
+
+bool Scene::sample_initial(Rng& rng, std::string& failed) {
+  bodies_ = pristine_;
+  layout_ = lay_out(bodies_, pieces_, floor_bodies_, room_names_, rng);
+  held_ = -1;
+  carried_ = Group{};
+  // Movable bodies take part in contact once placed.
+  ignored_.assign(bodies_.size(), false);
+  for (size_t b = 0; b < bodies_.size(); ++b) ignored_[b] = bodies_[b].movable;
+
+  // Each movable object's primary literal: inside, else ontop, under, onfloor.
+  const int n = n_objects();
+  std::vector<const Literal*> primary(static_cast<size_t>(n), nullptr);
+  for (const Literal& l : init_) {
+    const int prio = init_priority(l.predicate);
+    if (prio < 0)
+      throw Error("cannot realise initial literal (" + std::string(predicate_name(l.predicate)) +
+                  " " + names_[static_cast<size_t>(l.a)] + " " + names_[static_cast<size_t>(l.b)] +
+                  "): the simbody scene samples only inside, ontop, under and onfloor");
+    if (objects_[static_cast<size_t>(l.a)].fixed)
+      throw Error("cannot realise initial literal (" + std::string(predicate_name(l.predicate)) +
+                  " " + names_[static_cast<size_t>(l.a)] + " ...): fixed furniture does not move");
+    const Literal*& p = primary[static_cast<size_t>(l.a)];
+    if (p == nullptr || prio < init_priority(p->predicate)) p = &l;
+  }
+  // Supports before what rests on them.
+  std::vector<int> order;
+  std::vector<char> placed(static_cast<size_t>(n), 0);
+  for (int o = 0; o < n; ++o)
+    if (o == agent_ || objects_[static_cast<size_t>(o)].fixed) placed[static_cast<size_t>(o)] = 1;
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (int o = 0; o < n; ++o) {
+      if (placed[static_cast<size_t>(o)]) continue;
+      const Literal* l = primary[static_cast<size_t>(o)];
+      if (l != nullptr && !placed[static_cast<size_t>(l->b)]) continue;
+      order.push_back(o);
+      placed[static_cast<size_t>(o)] = 1;
+      progress = true;
+    }
+  }
+  if (std::count(placed.begin(), placed.end(), 0) != 0)
+    throw Error("cannot realise the initial state: objects rest on each other in a cycle");
+
+  for (int o : order) {
+    const int body = body_of(o);
+    const Group g{{body}, {Frame{}}};
+    const Literal* l = primary[static_cast<size_t>(o)];
+    int target = -1;
+    PlaceHow how = PlaceHow::OnFloor;
+    if (l == nullptr) {
+      // Unplaced objects lie on a random floor, as in the symbolic world.
+      target = floor_bodies_[static_cast<size_t>(rng() % floor_bodies_.size())];
+    } else {
+      target = body_of(l->b);
+      how = l->predicate == Predicate::Inside  ? PlaceHow::Inside
+            : l->predicate == Predicate::Under ? PlaceHow::Beneath
+            : objects_[static_cast<size_t>(l->b)].floor ? PlaceHow::OnFloor
+                                                        : PlaceHow::OnTop;
+    }
+    const Body& t = bodies_[static_cast<size_t>(target)];
+    const std::vector<Region>& regions =
+        how == PlaceHow::Inside ? t.cavities : how == PlaceHow::Beneath ? t.beneath : t.tops;
+    ignored_[static_cast<size_t>(body)] = false;
+    if (!sample_in(g, regions, target, how == PlaceHow::Inside || how == PlaceHow::Beneath,
+                   how == PlaceHow::OnFloor, rng, config_.place_tries)) {
+      failed = "no free pose for " + names_[static_cast<size_t>(o)] +
+               (l ? " (" + std::string(predicate_name(l->predicate)) + " " +
+                        names_[static_cast<size_t>(l->b)] + ")"
+                  : std::string(" on a floor"));
+      return false;
+    }
+  }
+  std::vector<int> all;
+  for (int o : order) all.push_back(body_of(o));
+  settle(all);
+  return initial_literals_hold(failed);
+}
+
+bool Scene::initial_literals_hold(std::string& failed) const {
+  SceneRelations rel;
+  measure(rel);
+  failed.clear();
+  for (const Literal& l : init_) {
+    if (rel.holds(l.predicate, l.a, l.b)) continue;
+    if (!failed.empty()) failed += ", ";
+    failed += "(" + std::string(predicate_name(l.predicate)) + " " + names_[static_cast<size_t>(l.a)] +
+              " " + names_[static_cast<size_t>(l.b)] + ")";
+  }
+  return failed.empty();
+}
+
+void Scene::reset(Rng& rng) {
+  std::string failed;
+  bool ok = false;
+  for (int attempt = 0; attempt < config_.reset_tries && !ok; ++attempt) {
+    ++stats_.reset_samples;
+    // The robot stands where initial literals can be measured from (reach does not matter
+    // for them); its start is chosen below.
+    robot_room_ = 0;
+    ok = sample_initial(rng, failed);
+  }
+  if (!ok)
+    throw Error("cannot realise the initial state geometrically after " +
+                std::to_string(config_.reset_tries) + " samples; last failure: " + failed);
+  // The robot starts in the room of its floor, at a random piece of furniture or mid-room.
+  const int room = agent_floor_ >= 0 ? objects_[static_cast<size_t>(agent_floor_)].room : 0;
+  std::vector<V3> spots{layout_.spot[static_cast<size_t>(floor_bodies_[static_cast<size_t>(room)])]};
+  for (const Piece& p : pieces_)
+    if (p.room == room) spots.push_back(layout_.spot[static_cast<size_t>(p.body)]);
+  move_robot(spots[static_cast<size_t>(rng() % spots.size())]);
+}
+
+// ---------------------------------------------------------------------------------------
+// Measuring
+
+void Scene::measure(SceneRelations& out) const {
+  const int n = n_objects();
+  for (auto& row : out.rows) row.assign(static_cast<size_t>(n), 0);
+  out.in_reach = out.same_room = out.carried = 0;
+  const Measurer m(bodies_);
+  const double tol = config_.touch_tolerance;
+  auto set = [&](Predicate p, int a, int b) { out.rows[pid(p)][static_cast<size_t>(a)] |= uint64_t{1} << b; };
+  for (int a = 0; a < n; ++a) {
+    const Object& oa = objects_[static_cast<size_t>(a)];
+    if (oa.body < 0) continue;
+    const bool carried_a = ignored_[static_cast<size_t>(oa.body)];
+    if (carried_a) out.carried |= uint64_t{1} << a;
+    for (int b = 0; b < n; ++b) {
+      const Object& ob = objects_[static_cast<size_t>(b)];
+      if (b == a || ob.body < 0 || ob.body == oa.body) continue;
+      // Things in the hand relate only to each other.
+      if (carried_a != ignored_[static_cast<size_t>(ob.body)]) continue;
+      if (oa.floor) {
+        if (m.touching(oa.body, ob.body, tol)) set(Predicate::Touching, a, b);
+        continue;
+      }
+      if (!m.box(oa.body).overlaps(m.box(ob.body), 1.0)) continue;
+      const bool touch = m.touching(oa.body, ob.body, tol);
+      if (touch) set(Predicate::Touching, a, b);
+      if (ob.floor) {
+        const int room = layout_.room_at(m.box(oa.body).center());
+        if (touch && room == ob.room) set(Predicate::OnFloor, a, b);
+        continue;
+      }
+      if (touch && m.ontop(oa.body, ob.body, tol)) set(Predicate::OnTop, a, b);
+      if (m.under(oa.body, ob.body)) set(Predicate::Under, a, b);
+      if (m.inside(oa.body, ob.body)) set(Predicate::Inside, a, b);
+      if (m.nextto(oa.body, ob.body)) set(Predicate::NextTo, a, b);
+    }
+  }
+  const V3 eye{robot_.x, robot_.y, config_.robot_height};
+  for (int o = 0; o < n; ++o) {
+    const Object& ob = objects_[static_cast<size_t>(o)];
+    if (ob.body < 0) continue;
+    const bool carried = ignored_[static_cast<size_t>(ob.body)];
+    const bool reach = carried || (ob.floor ? ob.room == robot_room_
+                                            : norm(m.center(ob.body) - eye) < config_.reach);
+    if (reach) out.in_reach |= uint64_t{1} << o;
+    if (room_of(o) == robot_room_) out.same_room |= uint64_t{1} << o;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Primitives
+
+void Scene::move_robot(V3 spot) {
+  robot_ = {spot.x, spot.y, 0};
+  const int room = layout_.room_at(robot_);
+  if (room >= 0) robot_room_ = room;
+  // What the hand holds travels with the robot.
+  if (held_ >= 0) {
+    const M3& turn = bodies_[static_cast<size_t>(carried_.bodies.front())].pose.R;
+    pose_group(carried_, Frame{turn, {robot_.x, robot_.y, kHandHeight}});
+  }
+}
+
+V3 Scene::spot_for(int object) const {
+  const Object& o = objects_[static_cast<size_t>(object)];
+  if (o.fixed) return layout_.spot[static_cast<size_t>(o.body)];
+  const V3 p = bodies_[static_cast<size_t>(o.body)].pose.p;
+  // The piece of furniture it is on or in: the smallest whose box holds its centre (x, y).
+  int best = -1;
+  double best_volume = 0;
+  for (const Piece& piece : pieces_) {
+    const Aabb box = bodies_[static_cast<size_t>(piece.body)].world_aabb();
+    if (p.x < box.lo.x || p.x > box.hi.x || p.y < box.lo.y || p.y > box.hi.y || p.z < box.lo.z) continue;
+    const V3 s = box.size();
+    const double volume = s.x * s.y * std::max(s.z, 0.01);
+    if (best < 0 || volume < best_volume) {
+      best = piece.body;
+      best_volume = volume;
+    }
+  }
+  if (best >= 0) return layout_.spot[static_cast<size_t>(best)];
+  // On a floor: stand beside it, on the side towards the middle of its room.
+  const int room = layout_.room_at(p);
+  const double mid = room >= 0 ? 0.5 * (layout_.rooms[static_cast<size_t>(room)].y0 +
+                                        layout_.rooms[static_cast<size_t>(room)].y1)
+                               : 0;
+  return {p.x, p.y + (p.y > mid ? -0.6 : 0.6), 0};
+}
+
+void Scene::navigate(int target) {
+  SceneRelations rel;
+  measure(rel);
+  if ((rel.in_reach >> target) & 1u) return;
+  move_robot(spot_for(target));
+}
+
+Scene::Group Scene::group_of(int object) const {
+  SceneRelations rel;
+  measure(rel);
+  Group g;
+  std::vector<int> members{object};
+  for (size_t k = 0; k < members.size(); ++k) {
+    for (int o = 0; o < n_objects(); ++o) {
+      if (objects_[static_cast<size_t>(o)].fixed || objects_[static_cast<size_t>(o)].body < 0) continue;
+      if (std::find(members.begin(), members.end(), o) != members.end()) continue;
+      if (rel.holds(Predicate::OnTop, o, members[k]) || rel.holds(Predicate::Inside, o, members[k]))
+        members.push_back(o);
+    }
+  }
+  const Frame inv = bodies_[static_cast<size_t>(body_of(object))].pose.inverse();
+  for (int o : members) {
+    g.bodies.push_back(body_of(o));
+    g.offsets.push_back(inv * bodies_[static_cast<size_t>(body_of(o))].pose);
+  }
+  return g;
+}
+
+bool Scene::grasp(int object, Rng& rng) {
+  const int body = body_of(object);
+  const Body& b = bodies_[static_cast<size_t>(body)];
+  // Blocked: no headroom to reach in from above, and something between it and the robot.
+  const Aabb box = b.world_aabb();
+  auto hits_other = [&](V3 origin, V3 dir, double length) {
+    const Measurer m(bodies_);
+    for (size_t o = 0; o < bodies_.size(); ++o) {
+      if (static_cast<int>(o) == body || ignored_[o]) continue;
+      if (m.ray_hits(static_cast<int>(o), origin, dir, length)) return true;
+    }
+    return false;
+  };
+  const V3 top{b.pose.p.x, b.pose.p.y, box.hi.z + 1e-3};
+  V3 towards{robot_.x - b.pose.p.x, robot_.y - b.pose.p.y, 0};
+  const double dist = norm(towards);
+  const bool from_above = !hits_other(top, {0, 0, 1}, config_.grasp_headroom);
+  const bool from_side = dist < 1e-9 || !hits_other(b.pose.p, (1.0 / dist) * towards, std::min(dist, 1.0));
+  if (!from_above && !from_side) return false;
+  if (uniform(rng) >= config_.grasp_success) return false;
+
+  const Group g = group_of(object);
+  // What leaned on the group but does not travel with it is left to settle.
+  std::vector<int> neighbours;
+  {
+    const Measurer m(bodies_);
+    for (size_t o = 0; o < bodies_.size(); ++o) {
+      if (!bodies_[o].movable || ignored_[o]) continue;
+      if (std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) != g.bodies.end()) continue;
+      for (int member : g.bodies)
+        if (m.touching(static_cast<int>(o), member, config_.touch_tolerance)) {
+          neighbours.push_back(static_cast<int>(o));
+          break;
+        }
+    }
+  }
+  for (int member : g.bodies) ignored_[static_cast<size_t>(member)] = true;
+  held_ = object;
+  carried_ = g;
+  move_robot(robot_);
+  if (!neighbours.empty()) settle(neighbours);
+  return true;
+}
+
+PlaceResult Scene::place(int held, int target, PlaceHow how, Rng& rng) {
+  const int tb = body_of(target);
+  const Body& t = bodies_[static_cast<size_t>(tb)];
+  const std::vector<Region>& regions =
+      how == PlaceHow::Inside ? t.cavities : how == PlaceHow::Beneath ? t.beneath : t.tops;
+  const Group g = carried_;
+  const std::vector<Frame> hand_poses = [&] {
+    std::vector<Frame> v;
+    for (int b : g.bodies) v.push_back(bodies_[static_cast<size_t>(b)].pose);
+    return v;
+  }();
+  const bool inside = how == PlaceHow::Inside || how == PlaceHow::Beneath;
+  bool found = false;
+  if (how == PlaceHow::OnFloor) {
+    // Down beside the robot first, anywhere in the room after that.
+    const Room& room = layout_.rooms[static_cast<size_t>(objects_[static_cast<size_t>(target)].room)];
+    const Frame floor = t.pose;
+    const double x0 = std::max(room.x0, robot_.x - 1.0), x1 = std::min(room.x1, robot_.x + 1.0);
+    const double y0 = std::max(room.y0, robot_.y - 1.0), y1 = std::min(room.y1, robot_.y + 1.0);
+    if (x1 > x0 && y1 > y0) {
+      const Region near{{0.5 * (x0 + x1) - floor.p.x, 0.5 * (y0 + y1) - floor.p.y, 0}, 0.5 * (x1 - x0),
+                        0.5 * (y1 - y0), 0};
+      found = sample_in(g, {near}, tb, false, true, rng, config_.place_tries / 2);
+    }
+    if (!found) found = sample_in(g, regions, tb, false, true, rng, config_.place_tries - config_.place_tries / 2);
+  } else {
+    found = sample_in(g, regions, tb, inside, false, rng, config_.place_tries);
+  }
+  if (!found) {
+    for (size_t k = 0; k < g.bodies.size(); ++k) bodies_[static_cast<size_t>(g.bodies[k])].pose = hand_poses[k];
+    return PlaceResult::Kept;
+  }
+  for (int b : g.bodies) ignored_[static_cast<size_t>(b)] = false;
+  held_ = -1;
+  carried_ = Group{};
+  settle(g.bodies);
+  SceneRelations rel;
+  measure(rel);
+  const Predicate aim = how == PlaceHow::OnTop     ? Predicate::OnTop
+                        : how == PlaceHow::OnFloor ? Predicate::OnFloor
+                        : how == PlaceHow::Inside  ? Predicate::Inside
+                                                   : Predicate::Under;
+  return rel.holds(aim, held, target) ? PlaceResult::Placed : PlaceResult::Dropped;
+}
+
+void Scene::set_open(int object, bool open) {
+  const int body = body_of(object);
+  Body& b = bodies_[static_cast<size_t>(body)];
+  if (b.joints.empty()) return;
+  for (Joint& j : b.joints) j.q = open ? j.open : j.closed;
+  // Whatever the moving parts now overlap is pushed out by the contact forces.
+  Body moving = b;
+  moving.parts.erase(moving.parts.begin());
+  const Collider parts = make_collider(moving);
+  std::vector<int> pushed;
+  for (size_t o = 0; o < bodies_.size(); ++o)
+    if (bodies_[o].movable && !ignored_[o] && simbody::touching(make_collider(bodies_[o]), parts, 0.0))
+      pushed.push_back(static_cast<int>(o));
+  if (!pushed.empty()) settle(pushed);
+}
+
+}  // namespace lithe::simbody

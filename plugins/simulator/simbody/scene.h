@@ -1,0 +1,151 @@
+// A physical household scene: the activity's objects as bodies in a floor plan, with the
+// robot, its hand, and the primitives acting on them by sampling poses and simulating.
+//
+// The interface follows the world model's Kinematics seam (lithe/world/kinematics.h): reset
+// realises the initial kinematic literals, measure reports the kinematic and robot relations
+// as measured on the geometry, and navigate / grasp / place / set_open carry out primitives
+// whose shared preconditions held. Outcomes are decided by the geometry after settling.
+#ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_SCENE_H_
+#define LITHE_PLUGINS_SIMULATOR_SIMBODY_SCENE_H_
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "body.h"
+#include "layout.h"
+#include "lithe/sdk/activity.h"
+#include "physics.h"
+
+namespace lithe::simbody {
+
+// What the category table says about an object's body.
+struct ObjectSpec {
+  std::string shape;  // shapes.h
+  V3 size;            // m
+  double mass = 0;    // kg
+};
+
+struct SceneConfig {
+  PhysicsConfig physics;
+  double grasp_success = 0.85;  // the grasp model: probability that an unblocked grasp holds
+  int place_tries = 20;         // sampled poses per placement (iGibson: max_trials = 20)
+  int reset_tries = 20;         // whole-scene samples before the init is declared unrealisable
+  double reach = 2.0;           // m, InReachOfRobot (iGibson's threshold)
+  double robot_height = 0.7;    // m, the robot's reference point above the floor
+  double touch_tolerance = 0.002;  // m, a gap this small still counts as touching
+  double drop = 0.005;          // m, sampled poses sit this far above their support
+  double clearance = 0.003;     // m, a sampled pose keeps this far from everything else
+  double grasp_headroom = 0.12;  // m, free space above an object for a grasp from above
+};
+
+// Measured relations over activity object indices (mirrors lithe::world::Relations).
+constexpr int kKinematic = 6;  // Inside, NextTo, OnTop, Under, OnFloor, Touching
+struct SceneRelations {
+  std::array<std::vector<uint64_t>, kKinematic> rows;  // rows[p][a] has bit b when p(a, b)
+  uint64_t in_reach = 0, same_room = 0, carried = 0;
+  bool holds(Predicate p, int a, int b) const {
+    return (rows[static_cast<size_t>(p)][static_cast<size_t>(a)] >> b) & 1u;
+  }
+};
+
+enum class PlaceHow { OnTop, OnFloor, Inside, Beneath };
+enum class PlaceResult { Placed, Dropped, Kept };
+
+// Counters for the bench and metrics.
+struct SceneStats {
+  int64_t settles = 0;
+  int64_t steps = 0;        // integrator steps
+  double sim_time = 0;      // simulated seconds
+  int64_t unsettled = 0;    // settles stopped at max_time
+  int64_t reset_samples = 0;  // whole-scene samples used by resets
+};
+
+class Scene {
+ public:
+  // specs[i] for activity object i (ignored for the agent). Throws InvalidArgument for a
+  // shape an object cannot take (a furniture shape for a movable object, ...).
+  Scene(const ActivityData& activity, std::vector<ObjectSpec> specs, const SceneConfig& config);
+
+  // New episode: lays out the rooms, samples poses for the initial literals, settles, and
+  // resamples until every initial kinematic literal holds as measured. Throws lithe::Error
+  // naming the literals that never held after reset_tries samples.
+  void reset(Rng& rng);
+  void measure(SceneRelations& out) const;
+  int robot_room() const { return robot_room_; }
+  void navigate(int target);
+  // True if the object (and what rests on or in it) is now in the hand. Fails when the
+  // object is blocked (no headroom above it and something between it and the robot) or by
+  // the grasp model.
+  bool grasp(int object, Rng& rng);
+  PlaceResult place(int held, int target, PlaceHow how, Rng& rng);
+  // Moves every joint of the object to its open end or its closed end; whatever the moving
+  // parts now push is settled.
+  void set_open(int object, bool open);
+
+  int n_objects() const { return static_cast<int>(objects_.size()); }
+  const std::vector<Body>& bodies() const { return bodies_; }
+  int body_of(int object) const { return objects_[static_cast<size_t>(object)].body; }
+  const Layout& layout() const { return layout_; }
+  V3 robot() const { return robot_; }
+  int held() const { return held_; }
+  const SceneStats& stats() const { return stats_; }
+  const SceneConfig& config() const { return config_; }
+  // The room an object is in: its inroom room (furniture, floors), the robot's when carried,
+  // else the room under its centre.
+  int room_of(int object) const;
+  // Where an object is, for distances: its body's centre.
+  V3 position(int object) const;
+
+ private:
+  struct Object {
+    int body = -1;  // -1: the agent
+    bool fixed = false;
+    bool floor = false;
+    int room = -1;  // inroom room
+  };
+  struct Group {  // bodies moving together with the held one, with their offsets
+    std::vector<int> bodies;
+    std::vector<Frame> offsets;  // pose of each relative to the held body
+  };
+
+  void build(const ActivityData& activity, const std::vector<ObjectSpec>& specs);
+  bool sample_initial(Rng& rng, std::string& failed);
+  bool initial_literals_hold(std::string& failed) const;
+  // Samples a pose for group `g` (held body first) resting in one of `regions` of `owner`
+  // (regions in the owner's frame, or the world when owner < 0); poses the group on success.
+  bool sample_in(const Group& g, const std::vector<Region>& regions, int owner, bool cavity,
+                 bool floor, Rng& rng, int tries);
+  bool collides(const Group& g) const;
+  SettleReport settle(std::vector<int> awake);
+  Group group_of(int object) const;  // the object and what rests on or in it
+  void pose_group(const Group& g, const Frame& held_pose);
+  int body_object(int body) const;   // activity object of a body, -1 if none
+  V3 spot_for(int object) const;
+  void move_robot(V3 spot);
+
+  SceneConfig config_;
+  std::vector<std::string> names_;
+  std::vector<Object> objects_;
+  std::vector<int> body_objects_;  // body -> activity object (-1: a floor of no object)
+  std::vector<Piece> pieces_;
+  std::vector<int> floor_bodies_;  // per room
+  std::vector<std::string> room_names_;
+  std::vector<Literal> init_;      // kinematic initial literals
+  int agent_ = -1;
+  int agent_floor_ = -1;
+  std::vector<Body> pristine_;     // bodies as built, before layout
+  std::vector<Body> bodies_;
+  std::vector<bool> ignored_;      // in the hand: no contact, no relations with the rest
+  Layout layout_;
+  V3 robot_;
+  int robot_room_ = 0;
+  int held_ = -1;
+  Group carried_;
+  SceneStats stats_;
+};
+
+}  // namespace lithe::simbody
+
+#endif  // LITHE_PLUGINS_SIMULATOR_SIMBODY_SCENE_H_

@@ -1,0 +1,178 @@
+// The physical scene on a hand-built kitchen: initial literals realised and measured, the
+// primitives acting physically, determinism, and clear errors.
+#include <catch2/catch.hpp>
+
+#include "lithe/sdk/error.h"
+#include "measure.h"
+#include "scene.h"
+#include "test_scenes.h"
+
+using namespace lithe;
+using namespace lithe::simbody;
+using lithe::simbody::test::Kitchen;
+
+namespace {
+
+SceneRelations measured(const Scene& s) {
+  SceneRelations r;
+  s.measure(r);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("reset realises the initial literals as measured") {
+  Kitchen k;
+  Scene scene(k.act.data, k.act.specs, SceneConfig{});
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    Rng rng(seed);
+    scene.reset(rng);
+    const SceneRelations r = measured(scene);
+    for (int i : k.items) {
+      CHECK(r.holds(Predicate::OnTop, i, k.counter));
+      CHECK(r.holds(Predicate::Touching, i, k.counter));
+      CHECK_FALSE(r.holds(Predicate::Inside, i, k.cabinet));
+    }
+    CHECK(r.holds(Predicate::Under, k.shoe, k.table));
+    CHECK(r.holds(Predicate::OnFloor, k.shoe, k.floor));
+    CHECK_FALSE(r.holds(Predicate::OnTop, k.shoe, k.table));
+    // The robot starts in its room, and its floor is in reach there.
+    CHECK(scene.robot_room() == 0);
+    CHECK((r.in_reach >> k.floor) & 1u);
+  }
+}
+
+TEST_CASE("objects come to rest on their support") {
+  Kitchen k;
+  Scene scene(k.act.data, k.act.specs, SceneConfig{});
+  Rng rng(5);
+  scene.reset(rng);
+  for (int i : k.items) {
+    const Body& b = scene.bodies()[static_cast<size_t>(scene.body_of(i))];
+    const double bottom = b.world_aabb().lo.z;
+    // Penalty contact sinks a fraction of a millimetre into the 0.9 m countertop.
+    CHECK(bottom == Approx(0.9).margin(0.002));
+    CHECK(b.pose.R.r[2].z > 0.99);  // still upright
+  }
+}
+
+TEST_CASE("same seed, same scene, bit for bit") {
+  Kitchen k;
+  Scene a(k.act.data, k.act.specs, SceneConfig{});
+  Scene b(k.act.data, k.act.specs, SceneConfig{});
+  Rng ra(11), rb(11);
+  a.reset(ra);
+  b.reset(rb);
+  for (size_t i = 0; i < a.bodies().size(); ++i) {
+    const Frame &fa = a.bodies()[i].pose, &fb = b.bodies()[i].pose;
+    for (int c = 0; c < 3; ++c) CHECK(fa.p[c] == fb.p[c]);
+    for (size_t r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) CHECK(fa.R.r[r][c] == fb.R.r[r][c]);
+  }
+  Rng rc(12);
+  Scene c(k.act.data, k.act.specs, SceneConfig{});
+  c.reset(rc);
+  bool differs = false;
+  for (int i : k.items)
+    differs |= c.bodies()[static_cast<size_t>(c.body_of(i))].pose.p.x !=
+               a.bodies()[static_cast<size_t>(a.body_of(i))].pose.p.x;
+  CHECK(differs);
+}
+
+TEST_CASE("grasp, then place inside the open cabinet") {
+  Kitchen k;
+  SceneConfig cfg;
+  cfg.grasp_success = 1.0;
+  Scene scene(k.act.data, k.act.specs, cfg);
+  Rng rng(3);
+  scene.reset(rng);
+  scene.navigate(k.cabinet);
+  scene.set_open(k.cabinet, true);
+  for (int item : k.items) {
+    scene.navigate(item);
+    REQUIRE(scene.grasp(item, rng));
+    SceneRelations r = measured(scene);
+    CHECK((r.carried >> item) & 1u);
+    CHECK((r.in_reach >> item) & 1u);
+    CHECK_FALSE(r.holds(Predicate::OnTop, item, k.counter));
+    scene.navigate(k.cabinet);
+    CHECK(scene.place(item, k.cabinet, PlaceHow::Inside, rng) == PlaceResult::Placed);
+    r = measured(scene);
+    CHECK(r.holds(Predicate::Inside, item, k.cabinet));
+    CHECK_FALSE(r.holds(Predicate::OnTop, item, k.cabinet));
+  }
+  // Closing the door leaves everything inside.
+  scene.set_open(k.cabinet, false);
+  const SceneRelations r = measured(scene);
+  for (int item : k.items) CHECK(r.holds(Predicate::Inside, item, k.cabinet));
+}
+
+TEST_CASE("place on the floor beside the robot and beneath the table") {
+  Kitchen k;
+  SceneConfig cfg;
+  cfg.grasp_success = 1.0;
+  Scene scene(k.act.data, k.act.specs, cfg);
+  Rng rng(4);
+  scene.reset(rng);
+  const int item = k.items[1];
+  scene.navigate(item);
+  REQUIRE(scene.grasp(item, rng));
+  CHECK(scene.place(item, k.floor, PlaceHow::OnFloor, rng) == PlaceResult::Placed);
+  SceneRelations r = measured(scene);
+  CHECK(r.holds(Predicate::OnFloor, item, k.floor));
+  REQUIRE(scene.grasp(item, rng));
+  scene.navigate(k.table);
+  CHECK(scene.place(item, k.table, PlaceHow::Beneath, rng) == PlaceResult::Placed);
+  r = measured(scene);
+  CHECK(r.holds(Predicate::Under, item, k.table));
+}
+
+TEST_CASE("a stack travels with the object under it") {
+  Kitchen k;
+  SceneConfig cfg;
+  cfg.grasp_success = 1.0;
+  Scene scene(k.act.data, k.act.specs, cfg);
+  Rng rng(8);
+  scene.reset(rng);
+  const int plate = k.items[3], apple = k.items[2];
+  scene.navigate(apple);
+  REQUIRE(scene.grasp(apple, rng));
+  scene.navigate(plate);
+  REQUIRE(scene.place(apple, plate, PlaceHow::OnTop, rng) == PlaceResult::Placed);
+  REQUIRE(scene.grasp(plate, rng));
+  SceneRelations r = measured(scene);
+  CHECK((r.carried >> apple) & 1u);
+  CHECK(r.holds(Predicate::OnTop, apple, plate));
+  scene.navigate(k.table);
+  CHECK(scene.place(plate, k.table, PlaceHow::OnTop, rng) == PlaceResult::Placed);
+  r = measured(scene);
+  CHECK(r.holds(Predicate::OnTop, plate, k.table));
+  CHECK(r.holds(Predicate::OnTop, apple, plate));
+}
+
+TEST_CASE("the window's sash opens and closes its 5% band") {
+  Kitchen k;
+  Scene scene(k.act.data, k.act.specs, SceneConfig{});
+  Rng rng(2);
+  scene.reset(rng);
+  const Body& w = scene.bodies()[static_cast<size_t>(scene.body_of(k.window))];
+  CHECK_FALSE(w.joints[0].is_open());
+  scene.set_open(k.window, true);
+  CHECK(scene.bodies()[static_cast<size_t>(scene.body_of(k.window))].joints[0].is_open());
+}
+
+TEST_CASE("an unrealisable initial state is a clear error") {
+  Kitchen k;
+  // A cabinet stands on its plinth: nothing fits beneath it.
+  k.act.init(Predicate::Under, k.items[0], k.cabinet);
+  SceneConfig cfg;
+  cfg.reset_tries = 3;
+  Scene scene(k.act.data, k.act.specs, cfg);
+  Rng rng(1);
+  try {
+    scene.reset(rng);
+    FAIL("reset succeeded");
+  } catch (const Error& e) {
+    CHECK_THAT(e.what(), Catch::Contains("oatmeal_1") && Catch::Contains("3 samples"));
+  }
+}
