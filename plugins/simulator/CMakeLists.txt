@@ -1,3 +1,0 @@
-if(LITHE_BUILD_SIMBODY)
-  add_subdirectory(simbody)
-endif()
