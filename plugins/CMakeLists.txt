@@ -1,4 +1,6 @@
 # In-tree plugins, one folder each: plugins/<kind>/<name>/.
+add_subdirectory(activity/bddl)
+add_subdirectory(activity/breakfast)
 add_subdirectory(encoder/hashing)
 add_subdirectory(learner/random)
 add_subdirectory(simulator/symbolic)
