@@ -42,6 +42,8 @@ Category parse_entry(const std::string& name, const YAML::Node& node, const std:
         c.floor = v.as<bool>();
       } else if (key == "agent") {
         c.agent = v.as<bool>();
+      } else if (key == "shape") {
+        c.shape = v.as<std::string>();
       } else if (key == "source") {
         const auto s = v.as<std::string>();
         if (s == "inside") {
@@ -52,7 +54,7 @@ Category parse_entry(const std::string& name, const YAML::Node& node, const std:
           throw fail("source must be inside or ontop, not '" + s + "'");
         }
       }
-      // Other keys belong to backends (the Simbody shapes) and are not the world's business.
+      // Other keys are ignored: backends may add their own.
     } catch (const YAML::Exception& e) {
       throw fail("key '" + key + "': " + e.what());
     }

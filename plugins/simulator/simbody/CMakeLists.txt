@@ -19,10 +19,15 @@ add_library(lithe_simbody_scene STATIC layout.cpp measure.cpp scene.cpp shapes.c
 target_link_libraries(lithe_simbody_scene PUBLIC lithe_simbody_physics lithe_sdk)
 lithe_target_defaults(lithe_simbody_scene)
 
+lithe_add_plugin(simulator simbody SOURCES simbody_simulator.cpp
+                 LIBS lithe_simbody_scene lithe_world)
+
 add_executable(lithe_simbody_physics_bench physics_bench.cpp)
 target_link_libraries(lithe_simbody_physics_bench PRIVATE lithe_simbody_physics)
 lithe_target_defaults(lithe_simbody_physics_bench)
 
 if(LITHE_BUILD_TESTS)
   lithe_add_test(simbody_scene_test scene_test.cpp LIBS lithe_simbody_scene)
+  lithe_add_test(simbody_simulator_test simbody_simulator_test.cpp simbody_simulator.cpp
+                 LIBS lithe_simbody_scene lithe_world lithe_activity lithe_sdk_testing)
 endif()

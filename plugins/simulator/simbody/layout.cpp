@@ -16,6 +16,7 @@ constexpr double kStand = 0.6;         // robot spot, in front of a piece
 constexpr double kClearance = 1.0;     // kept clear in front of wall furniture
 constexpr double kCenterAisle = 1.2;   // around the middle row
 constexpr double kWindowSill = 0.9;    // height of a window's bottom
+constexpr double kReachOver = 0.35;    // share of a bridging piece's width in the next room
 
 void shuffle(std::vector<int>& v, Rng& rng) {
   // Fisher-Yates with rng() % n: the same sequence on every standard library.
@@ -50,16 +51,33 @@ int Layout::room_at(V3 p) const {
 }
 
 Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
-               const std::vector<int>& floors, const std::vector<std::string>& room_names, Rng& rng) {
+               const std::vector<int>& floors, const std::vector<std::string>& room_names,
+               const std::vector<Bridge>& bridges, Rng& rng) {
   Layout out;
   out.spot.assign(bodies.size(), V3{});
   out.room_of_body.assign(bodies.size(), -1);
+  out.rooms.resize(room_names.size());
+  for (const Piece& p : pieces) out.room_of_body[static_cast<size_t>(p.body)] = p.room;
+  // Rooms go left to right in activity order, except that a bridged room follows the room
+  // of the piece that reaches into it.
+  std::vector<int> order(room_names.size());
+  for (size_t r = 0; r < order.size(); ++r) order[r] = static_cast<int>(r);
+  std::vector<int> reach(bodies.size(), 0);  // +1 / -1: the piece reaches right / left
+  for (const Bridge& b : bridges) {
+    const int from = out.room_of_body[static_cast<size_t>(b.body)];
+    auto pos = [&](int room) { return std::find(order.begin(), order.end(), room) - order.begin(); };
+    if (std::abs(pos(from) - pos(b.room)) != 1) {
+      order.erase(order.begin() + pos(b.room));
+      order.insert(order.begin() + pos(from) + 1, b.room);
+    }
+    reach[static_cast<size_t>(b.body)] = pos(b.room) > pos(from) ? 1 : -1;
+  }
   double x0 = 0;
-  for (size_t r = 0; r < room_names.size(); ++r) {
+  for (int ri : order) {
+    const size_t r = static_cast<size_t>(ri);
     std::vector<int> wall, center, in_wall, on_counter;
     for (const Piece& p : pieces) {
-      if (p.room != static_cast<int>(r)) continue;
-      out.room_of_body[static_cast<size_t>(p.body)] = p.room;
+      if (p.room != ri) continue;
       switch (placing_of(bodies[static_cast<size_t>(p.body)].shape)) {
         case Placing::Center: center.push_back(p.body); break;
         case Placing::InWall: in_wall.push_back(p.body); break;
@@ -75,27 +93,46 @@ Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
     shuffle(wall, rng);
     shuffle(center, rng);
     shuffle(in_wall, rng);
+    // Bridging pieces go to the end of their row on the side of the room they reach into.
+    for (std::vector<int>* row : {&wall, &center}) {
+      std::stable_partition(row->begin(), row->end(),
+                            [&](int id) { return reach[static_cast<size_t>(id)] >= 0; });
+      std::stable_partition(row->begin(), row->end(),
+                            [&](int id) { return reach[static_cast<size_t>(id)] <= 0; });
+    }
 
     const double back_len = row_length(wall, bodies, kGap);
     const double center_len = row_length(center, bodies, 0.6);
     const double wall_len = row_length(in_wall, bodies, 0.5);
     const double width = std::max({3.0, back_len + 2 * kMargin, center_len + 2 * kCenterAisle,
                                    wall_len + 2 * kMargin});
-    const double back_d = max_depth(wall, bodies), center_d = max_depth(center, bodies);
+    double center_d = max_depth(center, bodies);
+    const double back_d = max_depth(wall, bodies);
+    // A piece reaching in from the next room needs the middle row's depth here too.
+    for (const Bridge& b : bridges)
+      if (b.room == ri) center_d = std::max(center_d, bodies[static_cast<size_t>(b.body)].size.y);
     const double depth = std::max(3.0, kFrontZone + (center_d > 0 ? center_d + kCenterAisle : 0.8) +
                                            (back_d > 0 ? back_d + kClearance : 0));
     Room room{room_names[r], x0, 0, x0 + width, depth};
+    // The centre x of a piece, moved across the shared wall if it bridges.
+    auto across = [&](int id, double cx) {
+      const double w = bodies[static_cast<size_t>(id)].size.x;
+      if (reach[static_cast<size_t>(id)] > 0) return room.x1 - (0.5 - kReachOver) * w;
+      if (reach[static_cast<size_t>(id)] < 0) return room.x0 + (0.5 - kReachOver) * w;
+      return cx;
+    };
 
     // Back wall, facing -y (the body's own front).
     double x = x0 + (width - back_len) / 2;
     for (int id : wall) {
       Body& b = bodies[static_cast<size_t>(id)];
-      const double cx = x + b.size.x / 2, cy = depth - b.size.y / 2;
+      const double cx = across(id, x + b.size.x / 2), cy = depth - b.size.y / 2;
+      const double left = cx - b.size.x / 2;
       b.pose = Frame::at({cx, cy, 0});
       out.spot[static_cast<size_t>(id)] = {cx, depth - b.size.y - kStand, 0};
-      // The door swings out over its own width, from the left edge.
-      const double swing = std::max(b.size.x, kClearance);
-      out.keep_clear.push_back(area(x - 0.05, depth - b.size.y - swing, x + b.size.x, depth - b.size.y));
+      // A door swings out over its own width, from the left edge.
+      const double swing = b.joints.empty() ? kClearance : std::max(b.size.x, kClearance);
+      out.keep_clear.push_back(area(left - 0.05, depth - b.size.y - swing, left + b.size.x, depth - b.size.y));
       x += b.size.x + kGap;
     }
     // Microwaves on the first countertop, left to right from its left end.
@@ -115,10 +152,10 @@ Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
     x = x0 + (width - center_len) / 2;
     for (int id : center) {
       Body& b = bodies[static_cast<size_t>(id)];
-      const double cx = x + b.size.x / 2;
+      const double cx = across(id, x + b.size.x / 2), half = b.size.x / 2;
       b.pose = Frame::at({cx, row_y, 0});
       out.spot[static_cast<size_t>(id)] = {cx, row_y - b.size.y / 2 - kStand, 0};
-      out.keep_clear.push_back(area(x - 0.05, row_y - b.size.y / 2 - 0.05, x + b.size.x + 0.05,
+      out.keep_clear.push_back(area(cx - half - 0.05, row_y - b.size.y / 2 - 0.05, cx + half + 0.05,
                                     row_y + b.size.y / 2 + 0.05));
       x += b.size.x + 0.6;
     }
@@ -138,10 +175,10 @@ Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
       Body floor = build_floor(bodies[static_cast<size_t>(f)].name, width, depth);
       floor.pose = Frame::at({x0, 0, 0});
       bodies[static_cast<size_t>(f)] = floor;
-      out.room_of_body[static_cast<size_t>(f)] = static_cast<int>(r);
+      out.room_of_body[static_cast<size_t>(f)] = ri;
       out.spot[static_cast<size_t>(f)] = {x0 + width / 2, kFrontZone + kCenterAisle / 2, 0};
     }
-    out.rooms.push_back(room);
+    out.rooms[r] = room;
     x0 += width;
   }
   return out;

@@ -40,10 +40,19 @@ struct Piece {
   int room = -1;
 };
 
+// A piece of furniture that must reach over into a neighbouring room: an initial state puts
+// something under it but on that room's floor (BEHAVIOR's open-plan rooms). The rooms are
+// made neighbours and the piece stands at their shared wall, a third of it across.
+struct Bridge {
+  int body = -1;
+  int room = -1;
+};
+
 // Poses the furniture bodies of `pieces` and the floor bodies `floors` (one per room, in room
 // order); the order of pieces along a wall is shuffled by `rng`.
 Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
-               const std::vector<int>& floors, const std::vector<std::string>& room_names, Rng& rng);
+               const std::vector<int>& floors, const std::vector<std::string>& room_names,
+               const std::vector<Bridge>& bridges, Rng& rng);
 
 }  // namespace lithe::simbody
 

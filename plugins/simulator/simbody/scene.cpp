@@ -14,6 +14,8 @@ namespace {
 constexpr double kUpright = 0.985;  // cos(0.17 rad): iGibson's max angle of a support with z
 constexpr double kRegionMargin = 0.01;  // a sampled footprint stays this far inside its region
 constexpr double kHandHeight = 1.1;     // m above the floor, where the held object hangs
+// Initial poses get more tries than a primitive's placement (iGibson: 100 trials, 10 times).
+constexpr int kInitTries = 5;
 
 // A uniform draw in [0, 1) that is the same on every standard library.
 double uniform(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
@@ -92,6 +94,16 @@ void Scene::build(const ActivityData& activity, const std::vector<ObjectSpec>& s
       continue;
     }
     init_.push_back(l);
+  }
+  // under(a, f) with onfloor(a, floor of another room): f must reach into that room.
+  for (const Literal& u : init_) {
+    if (u.predicate != Predicate::Under || !objects_[static_cast<size_t>(u.b)].fixed) continue;
+    for (const Literal& f : init_) {
+      if (f.predicate != Predicate::OnFloor || f.a != u.a) continue;
+      const int room = objects_[static_cast<size_t>(f.b)].room;
+      if (room != objects_[static_cast<size_t>(u.b)].room)
+        bridges_.push_back({body_of(u.b), room});
+    }
   }
 }
 
@@ -194,7 +206,10 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
       pick -= o.weight;
     }
     const Region& reg = regions[opt->region];
-    const M3 turn = M3::rot_z(2 * M_PI * uniform(rng)) * orientations[opt->orientation];
+    // Into a cavity every other try goes square to its walls, so long things fit.
+    const double yaw = cavity && (t % 2 == 1) ? M_PI / 2 * static_cast<double>(rng() % 4) + 0.05 * (2 * uniform(rng) - 1)
+                                              : 2 * M_PI * uniform(rng);
+    const M3 turn = M3::rot_z(yaw) * orientations[opt->orientation];
     const Aabb box = group_box(turn);
     const V3 c = box.center(), e = 0.5 * box.size();
     // Footprints larger than the region stay centred on it (their centre of mass over it).
@@ -215,6 +230,28 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
       if (!clear) continue;
     }
     if (!collides(g)) return true;
+    // A full cavity floor: rest it on what is already in there, if it still fits below the
+    // ceiling (iGibson finds the support by casting rays down from above).
+    if (!cavity) continue;
+    Aabb foot;
+    for (int b : g.bodies) foot.add(bodies_[static_cast<size_t>(b)].world_aabb());
+    const double floor_z = base.apply(reg.center).z;
+    double support = -1e300;
+    for (size_t o = 0; o < bodies_.size(); ++o) {
+      if (!bodies_[o].movable || ignored_[o] || static_cast<int>(o) == owner ||
+          std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) != g.bodies.end())
+        continue;
+      const Aabb ob = bodies_[o].world_aabb();
+      if (ob.lo.x < foot.hi.x && foot.lo.x < ob.hi.x && ob.lo.y < foot.hi.y && foot.lo.y < ob.hi.y &&
+          ob.hi.z > foot.lo.z && ob.lo.z > floor_z - 0.01)
+        support = std::max(support, ob.hi.z);
+    }
+    if (support < -1e299) continue;
+    const double lift = support + config_.drop - foot.lo.z;
+    const double ceiling = floor_z + reg.height;
+    if (foot.hi.z + lift > ceiling - config_.clearance) continue;
+    pose_group(g, Frame::at({0, 0, lift}) * pose);
+    if (!collides(g)) return true;
   }
   return false;
 }
@@ -222,9 +259,29 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
 // ---------------------------------------------------------------------------------------
 // Reset
 
+std::vector<Region> Scene::beneath_in_room(int object, const Body& furniture,
+                                           const std::vector<Region>& regions) const {
+  // Only an unturned piece is clipped (bridging pieces stand square to the rooms).
+  int room = -1;
+  for (const Literal& l : init_)
+    if (l.predicate == Predicate::OnFloor && l.a == object) room = objects_[static_cast<size_t>(l.b)].room;
+  if (room < 0 || furniture.pose.R.r[0].x < 0.999) return regions;
+  const Room& r = layout_.rooms[static_cast<size_t>(room)];
+  std::vector<Region> out;
+  for (const Region& g : regions) {
+    const V3 c = furniture.pose.apply(g.center);
+    const double x0 = std::max(c.x - g.hx, r.x0), x1 = std::min(c.x + g.hx, r.x1);
+    const double y0 = std::max(c.y - g.hy, r.y0), y1 = std::min(c.y + g.hy, r.y1);
+    if (x1 <= x0 || y1 <= y0) continue;
+    const V3 mid = furniture.pose.inverse_apply({0.5 * (x0 + x1), 0.5 * (y0 + y1), c.z});
+    out.push_back({mid, 0.5 * (x1 - x0), 0.5 * (y1 - y0), g.height});
+  }
+  return out;
+}
+
 bool Scene::sample_initial(Rng& rng, std::string& failed) {
   bodies_ = pristine_;
-  layout_ = lay_out(bodies_, pieces_, floor_bodies_, room_names_, rng);
+  layout_ = lay_out(bodies_, pieces_, floor_bodies_, room_names_, bridges_, rng);
   held_ = -1;
   carried_ = Group{};
   // Movable bodies take part in contact once placed.
@@ -282,11 +339,12 @@ bool Scene::sample_initial(Rng& rng, std::string& failed) {
                                                         : PlaceHow::OnTop;
     }
     const Body& t = bodies_[static_cast<size_t>(target)];
-    const std::vector<Region>& regions =
+    std::vector<Region> regions =
         how == PlaceHow::Inside ? t.cavities : how == PlaceHow::Beneath ? t.beneath : t.tops;
+    if (how == PlaceHow::Beneath) regions = beneath_in_room(o, t, regions);
     ignored_[static_cast<size_t>(body)] = false;
     if (!sample_in(g, regions, target, how == PlaceHow::Inside || how == PlaceHow::Beneath,
-                   how == PlaceHow::OnFloor, rng, config_.place_tries)) {
+                   how == PlaceHow::OnFloor, rng, kInitTries * config_.place_tries)) {
       failed = "no free pose for " + names_[static_cast<size_t>(o)] +
                (l ? " (" + std::string(predicate_name(l->predicate)) + " " +
                         names_[static_cast<size_t>(l->b)] + ")"
@@ -352,8 +410,9 @@ void Scene::measure(SceneRelations& out) const {
     for (int b = 0; b < n; ++b) {
       const Object& ob = objects_[static_cast<size_t>(b)];
       if (b == a || ob.body < 0 || ob.body == oa.body) continue;
-      // Things in the hand relate only to each other.
-      if (carried_a != ignored_[static_cast<size_t>(ob.body)]) continue;
+      // Things in the hand relate only to each other. Two pieces of furniture never change
+      // their relation within an episode, and the world model has none: not measured.
+      if (carried_a != ignored_[static_cast<size_t>(ob.body)] || (oa.fixed && ob.fixed)) continue;
       if (oa.floor) {
         if (m.touching(oa.body, ob.body, tol)) set(Predicate::Touching, a, b);
         continue;

@@ -34,7 +34,9 @@ struct SceneConfig {
   int reset_tries = 20;         // whole-scene samples before the init is declared unrealisable
   double reach = 2.0;           // m, InReachOfRobot (iGibson's threshold)
   double robot_height = 0.7;    // m, the robot's reference point above the floor
-  double touch_tolerance = 0.002;  // m, a gap this small still counts as touching
+  // A gap this small still counts as touching, like the margin within which Bullet (iGibson's
+  // engine) reports contacts: a soap on a towel on the floor touches the floor.
+  double touch_tolerance = 0.015;  // m
   double drop = 0.005;          // m, sampled poses sit this far above their support
   double clearance = 0.003;     // m, a sampled pose keeps this far from everything else
   double grasp_headroom = 0.12;  // m, free space above an object for a grasp from above
@@ -112,6 +114,9 @@ class Scene {
 
   void build(const ActivityData& activity, const std::vector<ObjectSpec>& specs);
   bool sample_initial(Rng& rng, std::string& failed);
+  // The part of the floor beneath `furniture` in the room of the object's onfloor literal.
+  std::vector<Region> beneath_in_room(int object, const Body& furniture,
+                                      const std::vector<Region>& regions) const;
   bool initial_literals_hold(std::string& failed) const;
   // Samples a pose for group `g` (held body first) resting in one of `regions` of `owner`
   // (regions in the owner's frame, or the world when owner < 0); poses the group on success.
@@ -130,6 +135,7 @@ class Scene {
   std::vector<Object> objects_;
   std::vector<int> body_objects_;  // body -> activity object (-1: a floor of no object)
   std::vector<Piece> pieces_;
+  std::vector<Bridge> bridges_;
   std::vector<int> floor_bodies_;  // per room
   std::vector<std::string> room_names_;
   std::vector<Literal> init_;      // kinematic initial literals

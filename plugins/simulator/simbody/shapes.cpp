@@ -187,7 +187,9 @@ void build_furniture(Body& b, std::string_view shape, V3 s) {
       hinged_leaf(b, {-(w / 2 - bar), -d / 2 + kPanel, 0}, w - 2 * bar, h - bar, 0);
     } else {
       // The sash covers the lower half of the opening and slides up over the upper half.
+      // Its sill is where a cleaning tool can be laid.
       slab(b, {0, 0, bar / 2}, {w / 2 - bar, d / 2, bar / 2});
+      b.tops.push_back({{0, 0, bar}, w / 2 - bar, d / 2});
       const double opening = h - 2 * bar;
       Joint j;
       j.type = Joint::Type::Prismatic;

@@ -26,6 +26,7 @@ struct Category {
   bool floor = false;        // a room floor
   bool agent = false;        // the robot
   SourceZone source = SourceZone::None;  // heat/cold sources: where they act
+  std::string shape;  // the Simbody backend's body (plugins/simulator/simbody/shapes.h)
 
   double volume() const { return size[0] * size[1] * size[2]; }
   double longest_side() const;

@@ -1,0 +1,79 @@
+// simbody: the household world with physics, the default simulator. The shared world model
+// (core/world, docs/world.md) with a physical backend (docs/simbody.md): objects are bodies
+// with the shape and size of their category, rooms a floor plan, initial literals realised by
+// sampling poses and letting them settle in Simbody, kinematic relations measured on the
+// geometry after BEHAVIOR's definitions, and primitives that act physically (a placed object
+// can slide off, topple, or end next to its target).
+//
+// Parameters: those of every household simulator (reward_scale, max_steps, reward_option,
+// grasp_max_mass, grasp_max_size, categories; see the symbolic plugin), and
+//   grasp_success    float  probability that an unblocked GRASP holds the object (0.85)
+//   place_tries      int    poses sampled per placement before it is given up (20)
+//   reset_tries      int    scene samples before the initial state is declared unrealisable (20)
+//   accuracy         float  integrator accuracy (SemiExplicitEuler2) (0.01)
+//   max_step         float  largest integrator step, s (0.002)
+//   max_settle_time  float  simulated seconds a settle may take at most (1.5)
+//
+// Reset options:
+//   geometry  bool  add the scene's geometry to every step's metrics (scene/...), for
+//                   `lithe scene render`; off by default (docs/simbody.md "Geometry metrics")
+//
+// Same seed and actions give the same trajectory on the same build (integrator, accuracy and
+// compiler flags change the numbers; docs/simbody.md "Determinism").
+//
+// Version history: 1.0.0 first version.
+#ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_SIMBODY_SIMULATOR_H_
+#define LITHE_PLUGINS_SIMULATOR_SIMBODY_SIMBODY_SIMULATOR_H_
+
+#include <memory>
+
+#include "lithe/sdk/plugin.h"
+#include "lithe/world/kinematics.h"
+#include "lithe/world/simulator.h"
+#include "scene.h"
+
+namespace lithe::plugins {
+
+// The world model's Kinematics seam over a physical Scene.
+class SimbodyKinematics final : public world::Kinematics {
+ public:
+  SimbodyKinematics(const world::World& world, const simbody::SceneConfig& config);
+
+  void reset(world::Rng& rng) override;
+  void measure(world::Relations& out) const override;
+  int robot_room() const override { return scene_.robot_room(); }
+  void navigate(int target) override { scene_.navigate(target); }
+  bool grasp(int object, world::Rng& rng) override { return scene_.grasp(object, rng); }
+  world::PlaceOutcome place(int held, int target, world::Placement how, world::Rng& rng) override;
+  void set_open(int object, bool open) override { scene_.set_open(object, open); }
+
+  const simbody::Scene& scene() const { return scene_; }
+
+ private:
+  simbody::Scene scene_;
+};
+
+class SimbodySimulator : public world::HouseholdSimulator {
+ public:
+  static PluginInfo info();
+  SimbodySimulator(const ActivityData& activity, const Params& params);
+
+  const StepResult& reset(uint64_t seed, const Params& options = {},
+                          uint32_t obs_parts = kObsAll) override;
+  const StepResult& step(Action action, uint32_t obs_parts = kObsAll) override;
+
+  const simbody::Scene& scene();
+
+ private:
+  const StepResult& with_geometry(const StepResult& base);
+  bool geometry_ = false;
+  StepResult result_;  // the base result plus geometry metrics, when asked for
+};
+
+// The scene's geometry as metrics (docs/simbody.md "Geometry metrics").
+void geometry_metrics(const simbody::Scene& scene, const world::World& world,
+                      std::vector<Metric>& out);
+
+}  // namespace lithe::plugins
+
+#endif  // LITHE_PLUGINS_SIMULATOR_SIMBODY_SIMBODY_SIMULATOR_H_
