@@ -90,7 +90,11 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
         collide(colliders_[k], still_[j].collider, 0.0, contacts_);
         if (contacts_.empty()) continue;
         const Body& other = bodies_[static_cast<size_t>(still_[j].body)];
-        if (other.movable) (*woken_)[j] = 1;
+        // A sleeping body wakes when pushed sideways or from below; pressed down onto what
+        // already holds it, it stays asleep (so a stack does not resettle for every plate).
+        if (other.movable)
+          for (const ContactPoint& c : contacts_)
+            if (c.normal.z < config_.wake_normal) (*woken_)[j] = 1;
         const double mass = other.movable ? std::min(mass_k, other.mass) : mass_k;
         for (const ContactPoint& c : contacts_) apply(c, mass, k, -1, body_forces);
       }

@@ -2,8 +2,8 @@
 //
 // settle() simulates the given awake bodies as free rigid bodies under gravity, in contact
 // (contact.h) with every other body held where it is. A sleeping movable body that an awake
-// one touches wakes up and joins the simulation. It ends when every awake body has been at
-// rest for `rest_time`, or after `max_time` of simulated time.
+// one pushes sideways or from below wakes up and joins the simulation. It ends when every
+// awake body has been at rest for `rest_time`, or after `max_time` of simulated time.
 #ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_PHYSICS_H_
 #define LITHE_PLUGINS_SIMULATOR_SIMBODY_PHYSICS_H_
 
@@ -37,6 +37,9 @@ struct PhysicsConfig {
   double rest_time = 0.02;   // s
   double max_time = 1.5;     // s of simulated time per settle
   double check_interval = 0.005;  // s between rest and wake checks
+  // A sleeping body wakes when a contact pushes it less steeply downward than this (the z
+  // component of the direction that separates the awake body from it): cos(30 deg).
+  double wake_normal = 0.87;
 };
 
 struct SettleReport {

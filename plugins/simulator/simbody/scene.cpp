@@ -139,22 +139,26 @@ void Scene::pose_group(const Group& g, const Frame& held_pose) {
     bodies_[static_cast<size_t>(g.bodies[k])].pose = held_pose * g.offsets[k];
 }
 
-bool Scene::collides(const Group& g) const {
-  std::vector<char> member(bodies_.size(), 0);
-  for (int b : g.bodies) member[static_cast<size_t>(b)] = 1;
+std::vector<Collider> Scene::colliders_around(const Group& g) const {
+  std::vector<Collider> out;
+  for (size_t o = 0; o < bodies_.size(); ++o)
+    if (!ignored_[o] && std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) == g.bodies.end())
+      out.push_back(make_collider(bodies_[o]));
+  return out;
+}
+
+bool Scene::collides(const Group& g, const std::vector<Collider>& others) const {
   for (int b : g.bodies) {
     const Collider mine = make_collider(bodies_[static_cast<size_t>(b)]);
-    for (size_t o = 0; o < bodies_.size(); ++o) {
-      if (member[o] || ignored_[o]) continue;
-      const Collider other = make_collider(bodies_[o]);
+    for (const Collider& other : others)
       if (simbody::touching(mine, other, config_.clearance)) return true;
-    }
   }
   return false;
 }
 
-bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int owner, bool cavity,
-                      bool floor, Rng& rng, int tries) {
+bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int owner, Rules rules,
+                      Rng& rng, int tries) {
+  const bool cavity = rules.cavity;
   if (regions.empty()) return false;
   const Frame base = owner >= 0 ? bodies_[static_cast<size_t>(owner)].pose : Frame{};
   if (base.R.r[2].z < kUpright) return false;  // a toppled support holds nothing
@@ -176,6 +180,11 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
     }
     return box;
   };
+  auto footprint = [&] {
+    Aabb foot;
+    for (int b : g.bodies) foot.add(bodies_[static_cast<size_t>(b)].world_aabb());
+    return foot;
+  };
   // (region, orientation) pairs where the group fits in height.
   struct Option {
     size_t region;
@@ -195,7 +204,10 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
     }
   }
   if (options.empty() || total <= 0) return false;
-  for (int t = 0; t < tries; ++t) {
+  const std::vector<Collider> others = colliders_around(g);
+
+  // One sampled pose; `stack` lets it rest on movable things already there.
+  auto attempt = [&](int t, bool stack) {
     double pick = uniform(rng) * total;
     const Option* opt = &options.back();
     for (const Option& o : options) {
@@ -207,8 +219,9 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
     }
     const Region& reg = regions[opt->region];
     // Into a cavity every other try goes square to its walls, so long things fit.
-    const double yaw = cavity && (t % 2 == 1) ? M_PI / 2 * static_cast<double>(rng() % 4) + 0.05 * (2 * uniform(rng) - 1)
-                                              : 2 * M_PI * uniform(rng);
+    const double yaw = cavity && (t % 2 == 1)
+                           ? M_PI / 2 * static_cast<double>(rng() % 4) + 0.05 * (2 * uniform(rng) - 1)
+                           : 2 * M_PI * uniform(rng);
     const M3 turn = M3::rot_z(yaw) * orientations[opt->orientation];
     const Aabb box = group_box(turn);
     const V3 c = box.center(), e = 0.5 * box.size();
@@ -220,21 +233,16 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
                    reg.center.z - box.lo.z + config_.drop};
     const Frame pose = base * Frame{turn, local};
     pose_group(g, pose);
-    if (floor) {
-      Aabb foot;
-      for (int b : g.bodies) foot.add(bodies_[static_cast<size_t>(b)].world_aabb());
-      bool clear = true;
+    if (rules.keep_clear) {
+      const Aabb foot = footprint();
       for (const Aabb& k : layout_.keep_clear)
         if (foot.lo.x < k.hi.x && k.lo.x < foot.hi.x && foot.lo.y < k.hi.y && k.lo.y < foot.hi.y)
-          clear = false;
-      if (!clear) continue;
+          return false;
     }
-    if (!collides(g)) return true;
-    // A full cavity floor: rest it on what is already in there, if it still fits below the
-    // ceiling (iGibson finds the support by casting rays down from above).
-    if (!cavity) continue;
-    Aabb foot;
-    for (int b : g.bodies) foot.add(bodies_[static_cast<size_t>(b)].world_aabb());
+    if (!stack) return !collides(g, others);
+    // Rest it on the movable things already there (iGibson finds the support by casting rays
+    // down from above), below the cavity's ceiling.
+    const Aabb foot = footprint();
     const double floor_z = base.apply(reg.center).z;
     double support = -1e300;
     for (size_t o = 0; o < bodies_.size(); ++o) {
@@ -246,13 +254,18 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
           ob.hi.z > foot.lo.z && ob.lo.z > floor_z - 0.01)
         support = std::max(support, ob.hi.z);
     }
-    if (support < -1e299) continue;
+    if (support < -1e299) return false;
     const double lift = support + config_.drop - foot.lo.z;
-    const double ceiling = floor_z + reg.height;
-    if (foot.hi.z + lift > ceiling - config_.clearance) continue;
+    if (cavity && foot.hi.z + lift > floor_z + reg.height - config_.clearance) return false;
     pose_group(g, Frame::at({0, 0, lift}) * pose);
-    if (!collides(g)) return true;
-  }
+    return !collides(g, others);
+  };
+  // Free spots first; only then on top of what is already there.
+  for (int t = 0; t < tries; ++t)
+    if (attempt(t, false)) return true;
+  if (!rules.stack) return false;
+  for (int t = 0; t < tries; ++t)
+    if (attempt(t, true)) return true;
   return false;
 }
 
@@ -279,7 +292,22 @@ std::vector<Region> Scene::beneath_in_room(int object, const Body& furniture,
   return out;
 }
 
-bool Scene::sample_initial(Rng& rng, std::string& failed) {
+Region Scene::front_strip(int furniture, const Group& g, const Body& floor) const {
+  Aabb held_box;
+  for (int b : g.bodies) held_box.add(bodies_[static_cast<size_t>(b)].world_aabb());
+  const double depth = std::max(held_box.size().x, held_box.size().y) + 0.05;
+  const Aabb f = bodies_[static_cast<size_t>(furniture)].world_aabb();
+  const V3 spot = layout_.spot[static_cast<size_t>(furniture)];
+  // Within reach of the piece's centre rays (nextto), a little wider than the object.
+  const double x0 = std::max(f.lo.x, spot.x - 0.35 - depth / 2);
+  const double x1 = std::max(x0, std::min(f.hi.x, spot.x + 0.35 + depth / 2));
+  const double gap = 0.02;
+  const double y0 = spot.y < f.lo.y ? f.lo.y - gap - depth : f.hi.y + gap;
+  return {{0.5 * (x0 + x1) - floor.pose.p.x, y0 + depth / 2 - floor.pose.p.y, 0}, 0.5 * (x1 - x0),
+          depth / 2, 0};
+}
+
+bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& failed) {
   bodies_ = pristine_;
   layout_ = lay_out(bodies_, pieces_, floor_bodies_, room_names_, bridges_, rng);
   held_ = -1;
@@ -328,9 +356,13 @@ bool Scene::sample_initial(Rng& rng, std::string& failed) {
     const Literal* l = primary[static_cast<size_t>(o)];
     int target = -1;
     PlaceHow how = PlaceHow::OnFloor;
+    auto choice = [](const std::vector<int>& v, int o) {
+      return static_cast<size_t>(o) < v.size() ? v[static_cast<size_t>(o)] : -1;
+    };
     if (l == nullptr) {
       // Unplaced objects lie on a random floor, as in the symbolic world.
-      target = floor_bodies_[static_cast<size_t>(rng() % floor_bodies_.size())];
+      const int room = choice(choices.room, o);
+      target = floor_bodies_[room >= 0 ? static_cast<size_t>(room) : rng() % floor_bodies_.size()];
     } else {
       target = body_of(l->b);
       how = l->predicate == Predicate::Inside  ? PlaceHow::Inside
@@ -343,8 +375,14 @@ bool Scene::sample_initial(Rng& rng, std::string& failed) {
         how == PlaceHow::Inside ? t.cavities : how == PlaceHow::Beneath ? t.beneath : t.tops;
     if (how == PlaceHow::Beneath) regions = beneath_in_room(o, t, regions);
     ignored_[static_cast<size_t>(body)] = false;
-    if (!sample_in(g, regions, target, how == PlaceHow::Inside || how == PlaceHow::Beneath,
-                   how == PlaceHow::OnFloor, rng, kInitTries * config_.place_tries)) {
+    const bool floor = how == PlaceHow::OnFloor;
+    const Rules rules{how == PlaceHow::Inside || how == PlaceHow::Beneath, floor, !floor};
+    // Beside its chosen piece of furniture if it can, else anywhere on the floor.
+    const int beside = floor ? choice(choices.beside, o) : -1;
+    if (beside >= 0 && objects_[static_cast<size_t>(beside)].room == layout_.room_of_body[static_cast<size_t>(target)] &&
+        sample_in(g, {front_strip(body_of(beside), g, t)}, target, Rules{}, rng, config_.place_tries))
+      continue;
+    if (!sample_in(g, regions, target, rules, rng, kInitTries * config_.place_tries)) {
       failed = "no free pose for " + names_[static_cast<size_t>(o)] +
                (l ? " (" + std::string(predicate_name(l->predicate)) + " " +
                         names_[static_cast<size_t>(l->b)] + ")"
@@ -371,7 +409,7 @@ bool Scene::initial_literals_hold(std::string& failed) const {
   return failed.empty();
 }
 
-void Scene::reset(Rng& rng) {
+void Scene::reset(Rng& rng, const OpenChoices& choices) {
   std::string failed;
   bool ok = false;
   for (int attempt = 0; attempt < config_.reset_tries && !ok; ++attempt) {
@@ -379,17 +417,23 @@ void Scene::reset(Rng& rng) {
     // The robot stands where initial literals can be measured from (reach does not matter
     // for them); its start is chosen below.
     robot_room_ = 0;
-    ok = sample_initial(rng, failed);
+    ok = sample_initial(rng, choices, failed);
   }
   if (!ok)
     throw Error("cannot realise the initial state geometrically after " +
                 std::to_string(config_.reset_tries) + " samples; last failure: " + failed);
   // The robot starts in the room of its floor, at a random piece of furniture or mid-room.
   const int room = agent_floor_ >= 0 ? objects_[static_cast<size_t>(agent_floor_)].room : 0;
-  std::vector<V3> spots{layout_.spot[static_cast<size_t>(floor_bodies_[static_cast<size_t>(room)])]};
+  std::vector<int> places{-1};
   for (const Piece& p : pieces_)
-    if (p.room == room) spots.push_back(layout_.spot[static_cast<size_t>(p.body)]);
-  move_robot(spots[static_cast<size_t>(rng() % spots.size())]);
+    if (p.room == room) places.push_back(p.body);
+  if (choices.robot_at == OpenChoices::kAny) {
+    robot_at_ = places[static_cast<size_t>(rng() % places.size())];
+  } else {
+    const bool here = choices.robot_at >= 0 && objects_[static_cast<size_t>(choices.robot_at)].room == room;
+    robot_at_ = here ? body_of(choices.robot_at) : -1;
+  }
+  move_robot(layout_.spot[static_cast<size_t>(robot_at_ >= 0 ? robot_at_ : floor_bodies_[static_cast<size_t>(room)])]);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -457,11 +501,12 @@ void Scene::move_robot(V3 spot) {
   }
 }
 
-V3 Scene::spot_for(int object) const {
+int Scene::place_of(int object) const {
   const Object& o = objects_[static_cast<size_t>(object)];
-  if (o.fixed) return layout_.spot[static_cast<size_t>(o.body)];
+  if (o.floor) return -1;
+  if (o.fixed) return o.body;
   const V3 p = bodies_[static_cast<size_t>(o.body)].pose.p;
-  // The piece of furniture it is on or in: the smallest whose box holds its centre (x, y).
+  // The piece of furniture it is on, in or under: the smallest whose box holds its centre.
   int best = -1;
   double best_volume = 0;
   for (const Piece& piece : pieces_) {
@@ -474,19 +519,40 @@ V3 Scene::spot_for(int object) const {
       best_volume = volume;
     }
   }
-  if (best >= 0) return layout_.spot[static_cast<size_t>(best)];
-  // On a floor: stand beside it, on the side towards the middle of its room.
+  return best;
+}
+
+V3 Scene::spot_for(int object) const {
+  const Object& o = objects_[static_cast<size_t>(object)];
+  const int place = place_of(object);
+  if (place >= 0 || o.floor) return layout_.spot[static_cast<size_t>(place >= 0 ? place : o.body)];
+  // On a floor: stand beside it, clear of furniture, preferring the side towards the middle
+  // of its room.
+  const V3 p = bodies_[static_cast<size_t>(o.body)].pose.p;
   const int room = layout_.room_at(p);
-  const double mid = room >= 0 ? 0.5 * (layout_.rooms[static_cast<size_t>(room)].y0 +
-                                        layout_.rooms[static_cast<size_t>(room)].y1)
-                               : 0;
-  return {p.x, p.y + (p.y > mid ? -0.6 : 0.6), 0};
+  if (room < 0) return {p.x, p.y, 0};
+  const Room& r = layout_.rooms[static_cast<size_t>(room)];
+  const double toward = p.y > 0.5 * (r.y0 + r.y1) ? -1 : 1;
+  for (V3 d : {V3{0, toward, 0}, V3{1, 0, 0}, V3{-1, 0, 0}, V3{0, -toward, 0}}) {
+    const V3 spot = p + 0.6 * d;
+    bool clear = r.contains(spot.x, spot.y);
+    for (const Piece& piece : pieces_) {
+      const Aabb box = bodies_[static_cast<size_t>(piece.body)].world_aabb();
+      if (spot.x > box.lo.x && spot.x < box.hi.x && spot.y > box.lo.y && spot.y < box.hi.y) clear = false;
+    }
+    if (clear) return {spot.x, spot.y, 0};
+  }
+  return {p.x, p.y, 0};
 }
 
 void Scene::navigate(int target) {
+  // The robot works at the target's furniture from now on, even if it need not walk there.
+  const int place = place_of(target);
+  if (place >= 0) robot_at_ = place;
   SceneRelations rel;
   measure(rel);
   if ((rel.in_reach >> target) & 1u) return;
+  robot_at_ = place;
   move_robot(spot_for(target));
 }
 
@@ -499,7 +565,11 @@ Scene::Group Scene::group_of(int object) const {
     for (int o = 0; o < n_objects(); ++o) {
       if (objects_[static_cast<size_t>(o)].fixed || objects_[static_cast<size_t>(o)].body < 0) continue;
       if (std::find(members.begin(), members.end(), o) != members.end()) continue;
-      if (rel.holds(Predicate::OnTop, o, members[k]) || rel.holds(Predicate::Inside, o, members[k]))
+      // Resting on or in it, and lower down nothing of it: nested containers are both
+      // "inside" each other by BEHAVIOR's centre rays, but only the upper one is carried.
+      const bool rests = rel.holds(Predicate::OnTop, o, members[k]) || rel.holds(Predicate::Inside, o, members[k]);
+      if (rests && bodies_[static_cast<size_t>(body_of(o))].world_aabb().lo.z >
+                       bodies_[static_cast<size_t>(body_of(members[k]))].world_aabb().lo.z + 0.005)
         members.push_back(o);
     }
   }
@@ -569,19 +639,26 @@ PlaceResult Scene::place(int held, int target, PlaceHow how, Rng& rng) {
   const bool inside = how == PlaceHow::Inside || how == PlaceHow::Beneath;
   bool found = false;
   if (how == PlaceHow::OnFloor) {
-    // Down beside the robot first, anywhere in the room after that.
-    const Room& room = layout_.rooms[static_cast<size_t>(objects_[static_cast<size_t>(target)].room)];
-    const Frame floor = t.pose;
+    // Down in front of the furniture the robot works at (the world model puts it beside the
+    // robot's place), then anywhere near the robot, then anywhere in the room.
+    const int room_index = objects_[static_cast<size_t>(target)].room;
+    const Room& room = layout_.rooms[static_cast<size_t>(room_index)];
+    const V3 origin = t.pose.p;
+    auto area = [&](double x0, double y0, double x1, double y1) {
+      return Region{{0.5 * (x0 + x1) - origin.x, 0.5 * (y0 + y1) - origin.y, 0}, 0.5 * (x1 - x0),
+                    0.5 * (y1 - y0), 0};
+    };
+    const int tries = std::max(1, config_.place_tries / 3);
+    if (robot_at_ >= 0 && layout_.room_of_body[static_cast<size_t>(robot_at_)] == room_index)
+      found = sample_in(g, {front_strip(robot_at_, g, t)}, tb, Rules{}, rng, tries);
     const double x0 = std::max(room.x0, robot_.x - 1.0), x1 = std::min(room.x1, robot_.x + 1.0);
     const double y0 = std::max(room.y0, robot_.y - 1.0), y1 = std::min(room.y1, robot_.y + 1.0);
-    if (x1 > x0 && y1 > y0) {
-      const Region near{{0.5 * (x0 + x1) - floor.p.x, 0.5 * (y0 + y1) - floor.p.y, 0}, 0.5 * (x1 - x0),
-                        0.5 * (y1 - y0), 0};
-      found = sample_in(g, {near}, tb, false, true, rng, config_.place_tries / 2);
-    }
-    if (!found) found = sample_in(g, regions, tb, false, true, rng, config_.place_tries - config_.place_tries / 2);
+    const Rules floor_rules{false, true, false};
+    if (!found && x1 > x0 && y1 > y0)
+      found = sample_in(g, {area(x0, y0, x1, y1)}, tb, floor_rules, rng, tries);
+    if (!found) found = sample_in(g, regions, tb, floor_rules, rng, tries);
   } else {
-    found = sample_in(g, regions, tb, inside, false, rng, config_.place_tries);
+    found = sample_in(g, regions, tb, Rules{inside, false, true}, rng, config_.place_tries);
   }
   if (!found) {
     for (size_t k = 0; k < g.bodies.size(); ++k) bodies_[static_cast<size_t>(g.bodies[k])].pose = hand_poses[k];

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "body.h"
+#include "contact.h"
 #include "layout.h"
 #include "lithe/sdk/activity.h"
 #include "physics.h"
@@ -53,6 +54,18 @@ struct SceneRelations {
 };
 
 enum class PlaceHow { OnTop, OnFloor, Inside, Beneath };
+
+// Choices an activity leaves open, given so that a scene starts like another backend's start
+// for the same seed (the world model's symbolic one): which piece of furniture a thing lying
+// on a floor lies beside, which room an object without initial place lies in, and which piece
+// the robot starts at. Per activity object; -1 (or an empty vector) leaves a choice to the
+// scene.
+struct OpenChoices {
+  static constexpr int kMidRoom = -1, kAny = -2;
+  std::vector<int> beside;  // furniture object a floor-lying object lies beside
+  std::vector<int> room;    // room of an object no initial literal places
+  int robot_at = kAny;      // furniture object the robot starts at, or kMidRoom
+};
 enum class PlaceResult { Placed, Dropped, Kept };
 
 // Counters for the bench and metrics.
@@ -73,7 +86,7 @@ class Scene {
   // New episode: lays out the rooms, samples poses for the initial literals, settles, and
   // resamples until every initial kinematic literal holds as measured. Throws lithe::Error
   // naming the literals that never held after reset_tries samples.
-  void reset(Rng& rng);
+  void reset(Rng& rng, const OpenChoices& choices = {});
   void measure(SceneRelations& out) const;
   int robot_room() const { return robot_room_; }
   void navigate(int target);
@@ -113,20 +126,33 @@ class Scene {
   };
 
   void build(const ActivityData& activity, const std::vector<ObjectSpec>& specs);
-  bool sample_initial(Rng& rng, std::string& failed);
+  bool sample_initial(Rng& rng, const OpenChoices& choices, std::string& failed);
+  // The floor strip in front of a piece of furniture (the side its robot spot is on) where
+  // the group can lie beside it, in the frame of `floor`.
+  Region front_strip(int furniture, const Group& g, const Body& floor) const;
   // The part of the floor beneath `furniture` in the room of the object's onfloor literal.
   std::vector<Region> beneath_in_room(int object, const Body& furniture,
                                       const std::vector<Region>& regions) const;
   bool initial_literals_hold(std::string& failed) const;
+  struct Rules {
+    bool cavity = false;      // regions are cavities: the group must fit below their ceiling
+    bool keep_clear = false;  // stay out of the layout's kept-clear floor areas
+    bool stack = false;       // when no free spot is left, rest it on what is already there
+  };
   // Samples a pose for group `g` (held body first) resting in one of `regions` of `owner`
-  // (regions in the owner's frame, or the world when owner < 0); poses the group on success.
-  bool sample_in(const Group& g, const std::vector<Region>& regions, int owner, bool cavity,
-                 bool floor, Rng& rng, int tries);
-  bool collides(const Group& g) const;
+  // (regions in the owner's frame); poses the group on success.
+  bool sample_in(const Group& g, const std::vector<Region>& regions, int owner, Rules rules,
+                 Rng& rng, int tries);
+  // Colliders of everything the group could hit, and whether it hits any at its pose.
+  std::vector<Collider> colliders_around(const Group& g) const;
+  bool collides(const Group& g, const std::vector<Collider>& others) const;
   SettleReport settle(std::vector<int> awake);
   Group group_of(int object) const;  // the object and what rests on or in it
   void pose_group(const Group& g, const Frame& held_pose);
   int body_object(int body) const;   // activity object of a body, -1 if none
+  // The furniture body an object is at (itself, or what it is on, in or under); -1 for
+  // floors and things lying on one. The robot stands at its spot to reach the object.
+  int place_of(int object) const;
   V3 spot_for(int object) const;
   void move_robot(V3 spot);
 
@@ -147,6 +173,7 @@ class Scene {
   Layout layout_;
   V3 robot_;
   int robot_room_ = 0;
+  int robot_at_ = -1;  // the furniture the robot works at, -1 mid-room or by a floor object
   int held_ = -1;
   Group carried_;
   SceneStats stats_;

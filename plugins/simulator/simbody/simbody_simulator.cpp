@@ -43,9 +43,24 @@ std::vector<simbody::ObjectSpec> specs_of(const world::World& world) {
 }  // namespace
 
 SimbodyKinematics::SimbodyKinematics(const world::World& world, const simbody::SceneConfig& config)
-    : scene_(world.activity(), specs_of(world), config) {}
+    : scene_(world.activity(), specs_of(world), config),
+      symbolic_(world, world::SymbolicConfig{}) {}
 
-void SimbodyKinematics::reset(world::Rng& rng) { scene_.reset(rng); }
+void SimbodyKinematics::reset(world::Rng& rng) {
+  // The symbolic start for this seed, from a copy of the generator.
+  world::Rng copy = rng;
+  symbolic_.reset(copy);
+  const world::SymbolicState& s = symbolic_.state();
+  simbody::OpenChoices choices;
+  for (int o = 0; o < scene_.n_objects(); ++o) {
+    const world::Resting& r = s.rest[static_cast<size_t>(o)];
+    const bool on_floor = r.rel == world::Rest::OnFloor;
+    choices.beside.push_back(on_floor ? r.anchor : -1);
+    choices.room.push_back(on_floor ? r.room : -1);
+  }
+  choices.robot_at = s.robot_at;
+  scene_.reset(rng, choices);
+}
 
 void SimbodyKinematics::measure(world::Relations& out) const {
   simbody::SceneRelations r;

@@ -30,11 +30,14 @@
 #include "lithe/sdk/plugin.h"
 #include "lithe/world/kinematics.h"
 #include "lithe/world/simulator.h"
+#include "lithe/world/symbolic.h"
 #include "scene.h"
 
 namespace lithe::plugins {
 
-// The world model's Kinematics seam over a physical Scene.
+// The world model's Kinematics seam over a physical Scene. What the activity leaves open (who
+// lies beside what, where the robot starts) is chosen as the symbolic backend chooses it for
+// the same seed, so that plans found on the world model meet the start they expect.
 class SimbodyKinematics final : public world::Kinematics {
  public:
   SimbodyKinematics(const world::World& world, const simbody::SceneConfig& config);
@@ -51,6 +54,7 @@ class SimbodyKinematics final : public world::Kinematics {
 
  private:
   simbody::Scene scene_;
+  world::SymbolicKinematics symbolic_;  // its reset gives the open choices
 };
 
 class SimbodySimulator : public world::HouseholdSimulator {
