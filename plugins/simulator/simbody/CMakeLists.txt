@@ -27,6 +27,7 @@ target_link_libraries(lithe_simbody_physics_bench PRIVATE lithe_simbody_physics)
 lithe_target_defaults(lithe_simbody_physics_bench)
 
 if(LITHE_BUILD_TESTS)
+  lithe_add_test(simbody_physics_test physics_test.cpp LIBS lithe_simbody_physics)
   lithe_add_test(simbody_scene_test scene_test.cpp LIBS lithe_simbody_scene)
   lithe_add_test(simbody_simulator_test simbody_simulator_test.cpp simbody_simulator.cpp
                  LIBS lithe_simbody_scene lithe_world lithe_activity lithe_sdk_testing)

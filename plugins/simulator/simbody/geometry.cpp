@@ -47,13 +47,27 @@ double Aabb::gap(const Aabb& b) const {
 
 namespace {
 
-// Penetration of a point given in the solid's own frame; normal in that frame.
-bool local_penetration(const Solid& s, V3 q, double reach, double* depth, V3* normal) {
+// Penetration of a point given in the solid's own frame; normal in that frame. `up` is the
+// world's vertical in that frame: a point inside is pushed out through the face of least
+// depth, less kVerticalBias times how vertical the face is. Resting contacts are vertical,
+// and a probe that sits on a neighbour's edge (stacked plates, aligned boxes) would otherwise
+// be pushed out sideways by its near-zero depth there.
+constexpr double kVerticalBias = 0.002;  // m
+
+bool local_penetration(const Solid& s, V3 q, V3 up, double reach, double* depth, V3* normal) {
   switch (s.type) {
     case SolidType::Box: {
       V3 d{s.half.x - std::fabs(q.x), s.half.y - std::fabs(q.y), s.half.z - std::fabs(q.z)};
       if (d.x >= 0 && d.y >= 0 && d.z >= 0) {
-        int axis = d.x <= d.y ? (d.x <= d.z ? 0 : 2) : (d.y <= d.z ? 1 : 2);
+        int axis = 0;
+        double best = 1e300;
+        for (int i = 0; i < 3; ++i) {
+          const double score = d[i] - kVerticalBias * std::fabs(up[i]);
+          if (score < best) {
+            best = score;
+            axis = i;
+          }
+        }
         *depth = d[axis];
         V3 n;
         n[axis] = q[axis] >= 0 ? 1 : -1;
@@ -76,7 +90,8 @@ bool local_penetration(const Solid& s, V3 q, double reach, double* depth, V3* no
       V3 radial = r > 1e-12 ? V3{q.x / r, q.y / r, 0} : V3{1, 0, 0};
       V3 axial{0, 0, q.z >= 0 ? 1.0 : -1.0};
       if (dr >= 0 && dz >= 0) {
-        bool side = dr < dz;
+        const double vertical_side = std::fabs(dot(radial, up));
+        const bool side = dr - kVerticalBias * vertical_side < dz - kVerticalBias * std::fabs(up.z);
         *depth = side ? dr : dz;
         *normal = side ? radial : axial;
         return true;
@@ -115,7 +130,8 @@ bool point_penetration(const Solid& s, const Frame& body, V3 p, double reach, Pe
   const Frame w = body * s.local;
   double depth;
   V3 n;
-  if (!local_penetration(s, w.inverse_apply(p), reach, &depth, &n)) return false;
+  if (!local_penetration(s, w.inverse_apply(p), w.inverse_rotate({0, 0, 1}), reach, &depth, &n))
+    return false;
   out->depth = depth;
   out->normal = w.rotate(n);
   return true;

@@ -139,7 +139,10 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
     if (fn <= 0) return;
     const V3 vt = vrel - vn * c.normal;
     const double speed = norm(vt);
-    const V3 ft = (-config_.friction * fn / std::max(speed, config_.slip_speed)) * vt;
+    // Below the slip speed friction is viscous; its rate on the lighter body is capped, so a
+    // light cloth under a heavy bin does not force microsecond steps.
+    const double slip = std::max(config_.slip_speed, config_.friction * fn / (config_.friction_rate * mass));
+    const V3 ft = (-config_.friction * fn / std::max(speed, slip)) * vt;
     const V3 f = fn * c.normal + ft;
     // Rolling resistance for spheres, which would otherwise roll on forever: a couple
     // against the relative spin, at most rolling * fn * radius.
@@ -211,9 +214,22 @@ std::vector<int> run(std::vector<Body>& bodies, const std::vector<int>& awake,
     mb.setUToFitVelocity(state, SimTK::SpatialVec(to_simtk(v.angular), to_simtk(v.linear)));
   }
 
+  // The step is capped so that no probe moves more than max_travel in one: a fast body could
+  // otherwise pass the middle of a thin panel within a step and be pushed out through it.
+  std::vector<double> radius;
+  for (const auto& m : movers) radius.push_back(0.5 * norm(bodies[static_cast<size_t>(m.body)].local_aabb().size()));
+  auto step_cap = [&](const SimTK::State& st) {
+    double speed = 0;
+    for (size_t k = 0; k < movers.size(); ++k) {
+      const SimTK::SpatialVec& v = matter.getMobilizedBody(movers[k].mbx).getBodyVelocity(st);
+      speed = std::max(speed, v[1].norm() + v[0].norm() * radius[k]);
+    }
+    return std::clamp(config.max_travel / std::max(speed, 1e-9), config.min_step, config.max_step);
+  };
   SimTK::SemiExplicitEuler2Integrator integ(system);
   integ.setAccuracy(config.accuracy);
-  integ.setMaximumStepSize(config.max_step);
+  system.realize(state, SimTK::Stage::Velocity);
+  integ.setMaximumStepSize(step_cap(state));
   integ.initialize(state);
 
   std::vector<int> wake;
@@ -230,6 +246,7 @@ std::vector<int> run(std::vector<Body>& bodies, const std::vector<int>& awake,
         report.moving.push_back(m.body);
     }
     const bool resting = report.moving.empty();
+    integ.setMaximumStepSize(step_cap(now));
     rest_for = resting ? rest_for + config.check_interval : 0;
     for (size_t j = 0; j < woken.size(); ++j)
       if (woken[j]) wake.push_back(still_ids[j]);

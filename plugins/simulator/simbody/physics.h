@@ -25,12 +25,16 @@ struct PhysicsConfig {
   double sphere_damping = 200;  // N s/m per kg
   double friction = 0.6;   // Coulomb coefficient
   double slip_speed = 0.01;  // m/s: friction is viscous below this (regularized Coulomb)
+  double friction_rate = 50;  // 1/s: the most one contact's viscous friction damps per kg
   double rolling = 0.05;     // rolling resistance of spheres (couple / (normal force * radius))
   double gravity = 9.81;
-  // Integration: Simbody's SemiExplicitEuler2 with error control at `accuracy`; max_step
-  // caps the step so no probe tunnels through a thin slab.
+  // Integration: Simbody's SemiExplicitEuler2 with error control at `accuracy`. The step is
+  // at most max_step, and short enough that no probe travels more than max_travel in one
+  // (so nothing tunnels through a 2 cm panel), but not below min_step.
   double accuracy = 1e-2;
-  double max_step = 2e-3;
+  double max_step = 5e-3;     // s
+  double max_travel = 0.004;  // m
+  double min_step = 2e-4;     // s
   // At rest: every awake body slower than rest_speed (and rest_spin) for rest_time.
   double rest_speed = 0.01;  // m/s
   double rest_spin = 0.1;    // rad/s

@@ -162,12 +162,12 @@ void run(const char* label, PhysicsConfig cfg) {
 int main() {
   PhysicsConfig base;
   std::printf("%s\n", physics_description(base).c_str());
-  run("SemiExplicitEuler2 1e-2, max 2 ms", base);
+  run("default", base);
   PhysicsConfig c = base;
   c.accuracy = 1e-3;
-  run("SemiExplicitEuler2 1e-3, max 2 ms", c);
+  run("accuracy 1e-3", c);
   c = base;
-  c.max_step = 5e-3;
-  run("SemiExplicitEuler2 1e-2, max 5 ms", c);
+  c.max_step = 2e-3;
+  run("max step 2 ms", c);
   return 0;
 }

@@ -14,6 +14,7 @@ namespace {
 constexpr double kUpright = 0.985;  // cos(0.17 rad): iGibson's max angle of a support with z
 constexpr double kRegionMargin = 0.01;  // a sampled footprint stays this far inside its region
 constexpr double kHandHeight = 1.1;     // m above the floor, where the held object hangs
+constexpr double kReleaseGap = 0.001;   // m above its support, where a placed object is let go
 // Initial poses get more tries than a primitive's placement (iGibson: 100 trials, 10 times).
 constexpr int kInitTries = 5;
 
@@ -260,12 +261,19 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
     pose_group(g, Frame::at({0, 0, lift}) * pose);
     return !collides(g, others);
   };
+  // Checked clear at the drop height, it is let go just above its support: a shorter fall
+  // settles sooner.
+  auto lower = [&] {
+    const Frame down = Frame::at({0, 0, -(config_.drop - kReleaseGap)});
+    pose_group(g, down * bodies_[static_cast<size_t>(g.bodies.front())].pose);
+    return true;
+  };
   // Free spots first; only then on top of what is already there.
   for (int t = 0; t < tries; ++t)
-    if (attempt(t, false)) return true;
+    if (attempt(t, false)) return lower();
   if (!rules.stack) return false;
   for (int t = 0; t < tries; ++t)
-    if (attempt(t, true)) return true;
+    if (attempt(t, true)) return lower();
   return false;
 }
 
