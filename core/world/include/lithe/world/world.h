@@ -65,6 +65,7 @@ class World {
   int agent() const { return agent_; }
   int n_actions_objects() const { return static_cast<int>(action_objects_.size()); }
   const std::vector<int>& action_objects() const { return action_objects_; }  // -> object
+  const std::array<int32_t, kMaxObjects>& action_index() const { return action_index_; }
   int n_rooms() const { return static_cast<int>(activity_.rooms.size()); }
   // The first floor object of a room, -1 if the activity has none there.
   int floor_of(int room) const {
@@ -72,10 +73,10 @@ class World {
   }
 
   // Object sets.
-  Bits all = 0, fixed = 0, movable = 0, graspable = 0, floors = 0, surfaces = 0,
-       containers = 0, under_spaces = 0, openable = 0, toggleable = 0, heat_sources = 0,
-       cold_sources = 0, water_sources = 0, cleaning_tools = 0, soakable = 0, slicers = 0,
-       sliceable = 0, cookable = 0, freezable = 0, dustyable = 0, stainable = 0;
+  Bits all = 0, fixed = 0, movable = 0, graspable = 0, floors = 0, surfaces = 0, containers = 0,
+       under_spaces = 0, openable = 0, toggleable = 0, heat_sources = 0, cold_sources = 0,
+       water_sources = 0, cleaning_tools = 0, soakable = 0, slicers = 0, sliceable = 0,
+       cookable = 0, freezable = 0, dustyable = 0, stainable = 0;
   Bits source_inside = 0;  // heat/cold sources acting on what is inside (else on top)
   // Flat movable things (cloths, paper, tiles): what rests on one that lies on a floor is on
   // the floor too.
@@ -100,6 +101,7 @@ class World {
   Config config_;
   std::vector<ObjectModel> objects_;
   std::vector<int> action_objects_;
+  std::array<int32_t, kMaxObjects> action_index_{};  // object -> action object, -1 for the agent
   std::vector<int> room_floor_;
   int agent_ = -1;
 };
