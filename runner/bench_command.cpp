@@ -6,6 +6,7 @@
 #include "activity_loader.h"
 #include "bench_loop.h"
 #include "cli.h"
+#include "lithe/world/planner.h"
 
 namespace lithe::runner {
 
@@ -17,18 +18,40 @@ struct BenchArgs {
   uint64_t steps = 1000000;
   uint64_t seed = 0;
   bool text = false;
+  bool plan = false;
 };
+
+// Plan replay cycles through the plans of this many episode seeds.
+constexpr uint64_t kPlanSeeds = 8;
 
 int bench(Context& ctx, const BenchArgs& args) {
   const auto& registry = ctx.registry();
   const ActivityData activity = load_activity(registry, args.activity);
   auto sim = registry.make_simulator(args.simulator, {}, activity);
   const uint32_t parts = kObsFacts | kObsMask | (args.text ? kObsText : 0u);
-  const Measured m =
-      measure(*sim, random_actions(sim->spaces(), args.seed), args.steps, args.seed, parts);
+  ActionSource source = random_actions(sim->spaces(), args.seed);
+  uint64_t cycle = 0;
+  nlohmann::json lengths = nlohmann::json::array();
+  if (args.plan) {
+    // Plans on the world model for the episode seeds, found before the clock starts.
+    const world::World model(activity, world::CategoryTable::builtin(), world::Config{});
+    std::vector<std::vector<lithe::Action>> plans;
+    for (uint64_t k = 0; k < kPlanSeeds; ++k) {
+      world::PlanResult p = world::plan(model, args.seed + k);
+      if (!p.found)
+        throw std::runtime_error("no plan for " + activity.name + " seed " +
+                                 std::to_string(args.seed + k) + ": " + p.reason);
+      lengths.push_back(p.actions.size());
+      plans.push_back(std::move(p.actions));
+    }
+    source = plan_actions(sim->spaces(), std::move(plans), args.seed);
+    cycle = kPlanSeeds;
+  }
+  const Measured m = measure(*sim, source, args.steps, args.seed, parts, cycle);
+  const Distribution place = distribution(m.place_seconds);
   nlohmann::json j{{"simulator", args.simulator},
                    {"activity", activity.name},
-                   {"actions", "random"},
+                   {"actions", args.plan ? "plan" : "random"},
                    {"text", args.text},
                    {"observation", args.text ? "text+facts+mask" : "facts+mask"},
                    {"steps", m.steps},
@@ -38,7 +61,15 @@ int bench(Context& ctx, const BenchArgs& args) {
                    {"seconds", m.seconds},
                    {"cpu_seconds", m.cpu_seconds},
                    {"steps_per_second", m.steps_per_second()},
-                   {"steps_per_cpu_second", m.steps_per_cpu_second()}};
+                   {"steps_per_cpu_second", m.steps_per_cpu_second()},
+                   {"place_latency_ms",
+                    {{"count", place.count},
+                     {"mean", 1e3 * place.mean},
+                     {"p50", 1e3 * place.p50},
+                     {"p90", 1e3 * place.p90},
+                     {"p99", 1e3 * place.p99},
+                     {"max", 1e3 * place.max}}}};
+  if (args.plan) j["plan_lengths"] = lengths;
   std::cout << j.dump(2) << "\n";
   return kExitOk;
 }
@@ -49,13 +80,18 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
   auto* bench_cmd = app.add_subcommand("bench", "measure plugin performance");
   bench_cmd->require_subcommand(1);
   auto args = std::make_shared<BenchArgs>();
-  auto* sim = bench_cmd->add_subcommand("simulator",
-                                        "primitive steps per second with random actions, as JSON");
+  auto* sim = bench_cmd->add_subcommand(
+      "simulator",
+      "primitive steps per second with random actions (or plan replay) and the latency of "
+      "placements, as JSON");
   sim->add_option("--simulator", args->simulator, "simulator plugin")->capture_default_str();
   sim->add_option("--activity", args->activity, "activity name")->required();
   sim->add_option("--steps", args->steps, "steps to time")->capture_default_str();
   sim->add_option("--seed", args->seed, "seed of the episodes and actions")->capture_default_str();
   sim->add_flag("--text", args->text, "render the state text every step");
+  sim->add_flag("--plan", args->plan,
+                "replay the activity's solution plans (lithe solve) over and over instead of "
+                "random actions: every step executable, placements frequent");
   sim->callback([&ctx, &run, args] { run = [&ctx, args] { return bench(ctx, *args); }; });
 }
 

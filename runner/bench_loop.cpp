@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -38,8 +39,63 @@ ActionSource random_actions(const Spaces& s, uint64_t seed) {
   };
 }
 
+ActionSource plan_actions(const Spaces& s, std::vector<std::vector<lithe::Action>> plans,
+                          uint64_t seed) {
+  struct Replay {
+    std::vector<std::vector<lithe::Action>> plans;
+    size_t episode = 0, next = 0;  // the episode's plan, its next action
+    bool started = false, off_plan = false, has_pending = false;
+    lithe::Action last{}, grasp{}, pending{};  // the grasp before a placement; a placement to redo
+  };
+  auto st = std::make_shared<Replay>();
+  st->plans = std::move(plans);
+  ActionSource fallback = random_actions(s, seed);
+  auto is_place = [](lithe::Action a) {
+    return a.primitive == LITHE_PRIM_PLACE_ON_TOP || a.primitive == LITHE_PRIM_PLACE_INSIDE;
+  };
+  // Something is in the hand exactly when some placement is executable.
+  auto holding = [s](const StepResult& r) {
+    for (int p : {LITHE_PRIM_PLACE_ON_TOP, LITHE_PRIM_PLACE_INSIDE})
+      for (int32_t o = 0; o < s.n_objects; ++o)
+        if (r.info.action_mask[static_cast<size_t>(s.flat({p, o}))]) return true;
+    return false;
+  };
+  return [st, fallback, is_place, holding](const StepResult& r) -> lithe::Action {
+    Replay& p = *st;
+    if (r.info.episode_step == 0) {  // a reset: the next episode and its plan
+      if (p.started) ++p.episode;
+      p.started = true;
+      p.next = 0;
+      p.off_plan = p.has_pending = false;
+    } else if (!r.info.action_executable) {
+      p.off_plan = true;
+    }
+    if (p.off_plan || p.plans.empty()) return p.last = fallback(r);
+    const auto& plan = p.plans[p.episode % p.plans.size()];
+    if (r.info.episode_step > 0 && !r.info.action_succeeded) {
+      if (is_place(p.last) && !holding(r)) {  // it fell elsewhere: grasp it again first
+        p.pending = p.last;
+        p.has_pending = true;
+        return p.last = p.grasp;
+      }
+      return p.last;  // slipped, or no room: try again
+    }
+    if (p.has_pending) {
+      p.has_pending = false;
+      return p.last = p.pending;
+    }
+    if (p.next >= plan.size()) {
+      p.off_plan = true;
+      return p.last = fallback(r);
+    }
+    p.last = plan[p.next++];
+    if (p.last.primitive == LITHE_PRIM_GRASP) p.grasp = p.last;
+    return p.last;
+  };
+}
+
 Measured measure(Simulator& sim, const ActionSource& next, uint64_t steps, uint64_t seed,
-                 uint32_t parts) {
+                 uint32_t parts, uint64_t seed_cycle) {
   Measured m;
   const double cpu_start = thread_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
@@ -47,14 +103,37 @@ Measured measure(Simulator& sim, const ActionSource& next, uint64_t steps, uint6
   for (; m.steps < steps; ++m.steps) {
     if (r->terminated || r->truncated) {
       ++m.episodes;
-      r = &sim.reset(seed + m.episodes, {}, parts);
+      r = &sim.reset(seed + (seed_cycle ? m.episodes % seed_cycle : m.episodes), {}, parts);
     }
-    r = &sim.step(next(*r), parts);
+    const lithe::Action a = next(*r);
+    const auto t0 = std::chrono::steady_clock::now();
+    r = &sim.step(a, parts);
+    if (r->info.action_executable &&
+        (a.primitive == LITHE_PRIM_PLACE_ON_TOP || a.primitive == LITHE_PRIM_PLACE_INSIDE))
+      m.place_seconds.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     m.executable += r->info.action_executable ? 1 : 0;
   }
   m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   m.cpu_seconds = thread_cpu_seconds() - cpu_start;
   return m;
+}
+
+Distribution distribution(std::vector<double> v) {
+  Distribution d;
+  d.count = v.size();
+  if (v.empty()) return d;
+  std::sort(v.begin(), v.end());
+  for (double x : v) d.mean += x;
+  d.mean /= static_cast<double>(v.size());
+  auto at = [&](double q) {
+    return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+  };
+  d.p50 = at(0.5);
+  d.p90 = at(0.9);
+  d.p99 = at(0.99);
+  d.max = v.back();
+  return d;
 }
 
 }  // namespace lithe::runner

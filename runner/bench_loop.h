@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "lithe/sdk/simulator.h"
 
@@ -18,9 +19,18 @@ using ActionSource = std::function<lithe::Action(const StepResult&)>;
 // that is still exploring produces. Needs kObsMask in the observation parts.
 ActionSource random_actions(const Spaces& spaces, uint64_t seed);
 
+// Replays plans[k] in the k-th episode (modulo the number of plans), recovering as lithe
+// solve does: a failed action is tried again, and a placement that left the object elsewhere
+// is preceded by grasping it again. Once an episode leaves its plan (an action it foresaw is
+// not executable, or the plan is used up), executable actions from the mask are taken until
+// the episode ends. Needs kObsMask in the observation parts.
+ActionSource plan_actions(const Spaces& spaces, std::vector<std::vector<lithe::Action>> plans,
+                          uint64_t seed);
+
 struct Measured {
   uint64_t steps = 0, episodes = 0, executable = 0;
-  double seconds = 0;  // wall clock
+  std::vector<double> place_seconds;  // wall clock of every executable PLACE_* step
+  double seconds = 0;                 // wall clock
   double cpu_seconds =
       0;  // CPU time of the measuring thread: the per-core figure on a busy machine
   double steps_per_second() const { return seconds > 0 ? static_cast<double>(steps) / seconds : 0; }
@@ -29,9 +39,17 @@ struct Measured {
   }
 };
 
-// Runs `steps` steps from reset(seed), resetting with the next seed whenever an episode ends.
+// Runs `steps` steps from reset(seed), resetting with the next seed whenever an episode ends;
+// with seed_cycle > 0 the episode seeds repeat: seed + episodes % seed_cycle.
 Measured measure(Simulator& sim, const ActionSource& next, uint64_t steps, uint64_t seed,
-                 uint32_t obs_parts);
+                 uint32_t obs_parts, uint64_t seed_cycle = 0);
+
+// Mean, median, 90th, 99th percentile and maximum of a sample (0 when empty).
+struct Distribution {
+  size_t count = 0;
+  double mean = 0, p50 = 0, p90 = 0, p99 = 0, max = 0;
+};
+Distribution distribution(std::vector<double> sample);
 
 }  // namespace lithe::runner
 

@@ -73,7 +73,8 @@ void add_cylinder(Part& part, const Frame& local, double radius, double half_hei
   for (int s = -1; s <= 1; s += 2) {
     for (int i = 0; i < rim_points; ++i) {
       const double a = 2 * M_PI * i / rim_points;
-      part.probes.push_back(local.apply({radius * std::cos(a), radius * std::sin(a), s * half_height}));
+      part.probes.push_back(
+          local.apply({radius * std::cos(a), radius * std::sin(a), s * half_height}));
     }
     part.probes.push_back(local.apply({0, 0, s * half_height}));
   }

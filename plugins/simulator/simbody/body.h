@@ -34,8 +34,8 @@ struct Part {
 
 struct Body {
   std::string name;
-  std::string shape;  // shapes.h
-  V3 size;            // nominal size from the category table
+  std::string shape;     // shapes.h
+  V3 size;               // nominal size from the category table
   bool movable = false;  // movable objects are free rigid bodies; furniture stays put
   double mass = 0;       // kg, movable only
   Frame pose;            // base frame in the world; its origin is the centre of mass
@@ -58,7 +58,8 @@ struct Body {
 // Probes lie on corners, along edges (at most `spacing` apart) and on face centres.
 void add_box(Part& part, const Frame& local, V3 half, double spacing);
 // Upright cylinder (axis along local z): rim points on both caps and the cap centres.
-void add_cylinder(Part& part, const Frame& local, double radius, double half_height, int rim_points);
+void add_cylinder(Part& part, const Frame& local, double radius, double half_height,
+                  int rim_points);
 void add_sphere(Part& part, const Frame& local, double radius);
 
 }  // namespace lithe::simbody

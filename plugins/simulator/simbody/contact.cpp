@@ -60,8 +60,7 @@ bool sphere_pass(const Collider& a, const Collider& b, double tol, bool flip, Si
     if (!me.overlaps(b.solid_boxes[i], tol)) continue;
     Penetration pen;
     V3 at;
-    if (!sphere_penetration(b.solids[i], Frame{}, a.center, r, tol, &pen, &at) ||
-        pen.depth <= -tol)
+    if (!sphere_penetration(b.solids[i], Frame{}, a.center, r, tol, &pen, &at) || pen.depth <= -tol)
       continue;
     if (sink(ContactPoint{at, flip ? -pen.normal : pen.normal, pen.depth})) return true;
   }
@@ -90,7 +89,8 @@ void place_collider(const Body& body, const Frame& pose, Collider& out) {
   transform_into(body, pose, out);
 }
 
-void collide(const Collider& a, const Collider& b, double tolerance, std::vector<ContactPoint>& out) {
+void collide(const Collider& a, const Collider& b, double tolerance,
+             std::vector<ContactPoint>& out) {
   for_each_contact(a, b, tolerance, [&](const ContactPoint& c) {
     out.push_back(c);
     return false;

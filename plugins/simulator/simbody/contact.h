@@ -38,7 +38,8 @@ struct ContactPoint {
 };
 
 // Appends the contacts between a and b with depth > -tolerance.
-void collide(const Collider& a, const Collider& b, double tolerance, std::vector<ContactPoint>& out);
+void collide(const Collider& a, const Collider& b, double tolerance,
+             std::vector<ContactPoint>& out);
 // True if any contact between a and b has depth > -tolerance.
 bool touching(const Collider& a, const Collider& b, double tolerance);
 

@@ -41,7 +41,8 @@ M3 M3::rot_y(double a) {
 
 double Aabb::gap(const Aabb& b) const {
   V3 g;
-  for (int i = 0; i < 3; ++i) g[i] = std::fmax(0.0, std::fmax(lo[i], b.lo[i]) - std::fmin(hi[i], b.hi[i]));
+  for (int i = 0; i < 3; ++i)
+    g[i] = std::fmax(0.0, std::fmax(lo[i], b.lo[i]) - std::fmin(hi[i], b.hi[i]));
   return norm(g);
 }
 
@@ -208,9 +209,12 @@ Aabb solid_aabb(const Solid& s, const Frame& body) {
 
 double solid_volume(const Solid& s) {
   switch (s.type) {
-    case SolidType::Box: return 8 * s.half.x * s.half.y * s.half.z;
-    case SolidType::Cylinder: return M_PI * s.half.x * s.half.x * 2 * s.half.z;
-    case SolidType::Sphere: return 4.0 / 3.0 * M_PI * std::pow(s.half.x, 3);
+    case SolidType::Box:
+      return 8 * s.half.x * s.half.y * s.half.z;
+    case SolidType::Cylinder:
+      return M_PI * s.half.x * s.half.x * 2 * s.half.z;
+    case SolidType::Sphere:
+      return 4.0 / 3.0 * M_PI * std::pow(s.half.x, 3);
   }
   return 0;
 }

@@ -27,8 +27,12 @@ inline V3 cross(V3 a, V3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline double norm(V3 a) { return std::sqrt(dot(a, a)); }
-inline V3 vmin(V3 a, V3 b) { return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)}; }
-inline V3 vmax(V3 a, V3 b) { return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)}; }
+inline V3 vmin(V3 a, V3 b) {
+  return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)};
+}
+inline V3 vmax(V3 a, V3 b) {
+  return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)};
+}
 
 // Rotation matrix, rows r[0..2].
 struct M3 {
@@ -61,8 +65,14 @@ struct Frame {
 struct Aabb {
   V3 lo{1e300, 1e300, 1e300};
   V3 hi{-1e300, -1e300, -1e300};
-  void add(V3 p) { lo = vmin(lo, p); hi = vmax(hi, p); }
-  void add(const Aabb& b) { lo = vmin(lo, b.lo); hi = vmax(hi, b.hi); }
+  void add(V3 p) {
+    lo = vmin(lo, p);
+    hi = vmax(hi, p);
+  }
+  void add(const Aabb& b) {
+    lo = vmin(lo, b.lo);
+    hi = vmax(hi, b.hi);
+  }
   bool empty() const { return lo.x > hi.x; }
   V3 size() const { return hi - lo; }
   V3 center() const { return 0.5 * (lo + hi); }

@@ -9,14 +9,14 @@ namespace lithe::simbody {
 
 namespace {
 
-constexpr double kGap = 0.15;          // between neighbouring pieces along a wall
-constexpr double kMargin = 0.3;        // from a room's side walls
-constexpr double kFrontZone = 1.0;     // along the front wall: windows, doors, the robot
-constexpr double kStand = 0.6;         // robot spot, in front of a piece
-constexpr double kClearance = 1.0;     // kept clear in front of wall furniture
-constexpr double kCenterAisle = 1.2;   // around the middle row
-constexpr double kWindowSill = 0.9;    // height of a window's bottom
-constexpr double kReachOver = 0.35;    // share of a bridging piece's width in the next room
+constexpr double kGap = 0.15;         // between neighbouring pieces along a wall
+constexpr double kMargin = 0.3;       // from a room's side walls
+constexpr double kFrontZone = 1.0;    // along the front wall: windows, doors, the robot
+constexpr double kStand = 0.6;        // robot spot, in front of a piece
+constexpr double kClearance = 1.0;    // kept clear in front of wall furniture
+constexpr double kCenterAisle = 1.2;  // around the middle row
+constexpr double kWindowSill = 0.9;   // height of a window's bottom
+constexpr double kReachOver = 0.35;   // share of a bridging piece's width in the next room
 
 void shuffle(std::vector<int>& v, Rng& rng) {
   // Fisher-Yates with rng() % n: the same sequence on every standard library.
@@ -65,7 +65,9 @@ Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
   std::vector<int> reach(bodies.size(), 0);  // +1 / -1: the piece reaches right / left
   for (const Bridge& b : bridges) {
     const int from = out.room_of_body[static_cast<size_t>(b.body)];
-    auto pos = [&](int room) { return std::find(order.begin(), order.end(), room) - order.begin(); };
+    auto pos = [&](int room) {
+      return std::find(order.begin(), order.end(), room) - order.begin();
+    };
     if (std::abs(pos(from) - pos(b.room)) != 1) {
       order.erase(order.begin() + pos(b.room));
       order.insert(order.begin() + pos(from) + 1, b.room);
@@ -79,10 +81,18 @@ Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
     for (const Piece& p : pieces) {
       if (p.room != ri) continue;
       switch (placing_of(bodies[static_cast<size_t>(p.body)].shape)) {
-        case Placing::Center: center.push_back(p.body); break;
-        case Placing::InWall: in_wall.push_back(p.body); break;
-        case Placing::OnCounter: on_counter.push_back(p.body); break;
-        default: wall.push_back(p.body); break;
+        case Placing::Center:
+          center.push_back(p.body);
+          break;
+        case Placing::InWall:
+          in_wall.push_back(p.body);
+          break;
+        case Placing::OnCounter:
+          on_counter.push_back(p.body);
+          break;
+        default:
+          wall.push_back(p.body);
+          break;
       }
     }
     // A microwave needs a countertop of its room; without one it stands by the wall.
@@ -104,8 +114,8 @@ Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
     const double back_len = row_length(wall, bodies, kGap);
     const double center_len = row_length(center, bodies, 0.6);
     const double wall_len = row_length(in_wall, bodies, 0.5);
-    const double width = std::max({3.0, back_len + 2 * kMargin, center_len + 2 * kCenterAisle,
-                                   wall_len + 2 * kMargin});
+    const double width = std::max(
+        {3.0, back_len + 2 * kMargin, center_len + 2 * kCenterAisle, wall_len + 2 * kMargin});
     double center_d = max_depth(center, bodies);
     const double back_d = max_depth(wall, bodies);
     // A piece reaching in from the next room needs the middle row's depth here too.
@@ -132,7 +142,8 @@ Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
       out.spot[static_cast<size_t>(id)] = {cx, depth - b.size.y - kStand, 0};
       // A door swings out over its own width, from the left edge.
       const double swing = b.joints.empty() ? kClearance : std::max(b.size.x, kClearance);
-      out.keep_clear.push_back(area(left - 0.05, depth - b.size.y - swing, left + b.size.x, depth - b.size.y));
+      out.keep_clear.push_back(
+          area(left - 0.05, depth - b.size.y - swing, left + b.size.x, depth - b.size.y));
       x += b.size.x + kGap;
     }
     // Microwaves on the first countertop, left to right from its left end.
@@ -167,7 +178,8 @@ Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
       const double z = b.shape == "window" ? kWindowSill : 0;
       b.pose = Frame::at({cx, b.size.y / 2, z}, M_PI);
       out.spot[static_cast<size_t>(id)] = {cx, b.size.y + kStand + 0.2, 0};
-      out.keep_clear.push_back(area(x - 0.05, 0, x + b.size.x + 0.05, b.size.y + std::max(b.size.x, 0.8)));
+      out.keep_clear.push_back(
+          area(x - 0.05, 0, x + b.size.x + 0.05, b.size.y + std::max(b.size.x, 0.8)));
       x += b.size.x + 0.5;
     }
     if (r < floors.size()) {

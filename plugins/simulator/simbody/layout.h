@@ -28,8 +28,8 @@ struct Room {
 
 struct Layout {
   std::vector<Room> rooms;
-  std::vector<Aabb> keep_clear;  // floor areas (z ignored) nothing is put down on
-  std::vector<V3> spot;          // per body: where the robot stands to reach it (furniture)
+  std::vector<Aabb> keep_clear;   // floor areas (z ignored) nothing is put down on
+  std::vector<V3> spot;           // per body: where the robot stands to reach it (furniture)
   std::vector<int> room_of_body;  // per body: room of furniture and floors, -1 for movables
   // Room containing the point (x, y), -1 outside every room.
   int room_at(V3 p) const;

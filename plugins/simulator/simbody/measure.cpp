@@ -1,6 +1,7 @@
 #include "measure.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace lithe::simbody {
 
@@ -62,8 +63,11 @@ bool Measurer::under(int a, int b) const {
 bool Measurer::inside(int a, int b) const {
   const V3 o = center(a);
   if (!box(b).contains(o)) return false;
-  auto both = [&](V3 d) { return ray_hits(b, o, d, kHorizontal) && ray_hits(b, o, -d, kHorizontal); };
-  const bool vertical = ray_hits(b, o, {0, 0, 1}, kVertical) && ray_hits(b, o, {0, 0, -1}, kVertical);
+  auto both = [&](V3 d) {
+    return ray_hits(b, o, d, kHorizontal) && ray_hits(b, o, -d, kHorizontal);
+  };
+  const bool vertical =
+      ray_hits(b, o, {0, 0, 1}, kVertical) && ray_hits(b, o, {0, 0, -1}, kVertical);
   for (int k = 0; k < kPlanes; ++k) {
     V3 first, second;
     plane_axes(k, &first, &second);
@@ -89,6 +93,59 @@ bool Measurer::nextto(int a, int b) const {
     return false;
   };
   return sees(a, b) || sees(b, a);
+}
+
+double Measurer::gap(int a, int b, double reach) const {
+  std::vector<ContactPoint> contacts;
+  collide(collider(a), collider(b), reach, contacts);
+  double deepest = -reach;
+  for (const ContactPoint& c : contacts) deepest = std::max(deepest, c.depth);
+  return -deepest;
+}
+
+std::string Measurer::explain(Predicate p, int a, int b, double tolerance) const {
+  const V3 o = center(a);
+  char line[256];
+  auto yes = [](bool x) { return x ? "hits" : "misses"; };
+  const bool down = ray_hits(b, o, {0, 0, -1}, kVertical),
+             up = ray_hits(b, o, {0, 0, 1}, kVertical);
+  const double g = gap(a, b, 1.0);
+  switch (p) {
+    case Predicate::Touching:
+      std::snprintf(line, sizeof line, "contact gap %.3f m (touching within %.3f)", g, tolerance);
+      break;
+    case Predicate::OnTop:
+    case Predicate::Under:
+      std::snprintf(line, sizeof line,
+                    "contact gap %.3f m; ray down from the centre %s it, ray up %s it", g,
+                    yes(down), yes(up));
+      break;
+    case Predicate::Inside: {
+      int both_horizontal = 0;
+      for (int k = 0; k < kPlanes; ++k) {
+        V3 f, s;
+        plane_axes(k, &f, &s);
+        for (V3 d : {f, s})
+          both_horizontal += ray_hits(b, o, d, kHorizontal) && ray_hits(b, o, -d, kHorizontal);
+      }
+      std::snprintf(line, sizeof line,
+                    "centre (%.2f, %.2f, %.2f) %s its box; rays down %s and up %s it; %d of 10 "
+                    "horizontal axes have it on both sides",
+                    o.x, o.y, o.z, box(b).contains(o) ? "in" : "outside", yes(down), yes(up),
+                    both_horizontal);
+      break;
+    }
+    case Predicate::NextTo: {
+      const V3 dims = box(a).size() + box(b).size();
+      std::snprintf(line, sizeof line, "box gap %.3f m against %.3f m allowed", box(a).gap(box(b)),
+                    (dims.x + dims.y + dims.z) / 18);
+      break;
+    }
+    default:
+      std::snprintf(line, sizeof line, "contact gap %.3f m", g);
+      break;
+  }
+  return line;
 }
 
 }  // namespace lithe::simbody

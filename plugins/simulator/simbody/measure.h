@@ -15,10 +15,12 @@
 #ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_MEASURE_H_
 #define LITHE_PLUGINS_SIMULATOR_SIMBODY_MEASURE_H_
 
+#include <string>
 #include <vector>
 
 #include "body.h"
 #include "contact.h"
+#include "lithe/sdk/types.h"
 
 namespace lithe::simbody {
 
@@ -40,6 +42,12 @@ class Measurer {
   bool nextto(int a, int b) const;
   // True if the ray pierces `body` within max_t.
   bool ray_hits(int body, V3 origin, V3 dir, double max_t) const;
+  // The smallest gap between two bodies' contact geometry, up to `reach` (negative when they
+  // interpenetrate; reach when farther).
+  double gap(int a, int b, double reach) const;
+  // The parts each predicate is made of, measured, as one line ("touching: gap 0.012 m;
+  // ray down hits; ray up misses").
+  std::string explain(Predicate p, int a, int b, double tolerance) const;
 
  private:
   const std::vector<Body>& bodies_;

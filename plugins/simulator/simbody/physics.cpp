@@ -101,10 +101,8 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
       for (size_t l = k + 1; l < movers_.size(); ++l) {
         contacts_.clear();
         collide(colliders_[k], colliders_[l], 0.0, contacts_);
-        const double mass =
-            std::min(mass_k, bodies_[static_cast<size_t>(movers_[l].body)].mass);
-        for (const ContactPoint& c : contacts_)
-          apply(c, mass, k, static_cast<int>(l), body_forces);
+        const double mass = std::min(mass_k, bodies_[static_cast<size_t>(movers_[l].body)].mass);
+        for (const ContactPoint& c : contacts_) apply(c, mass, k, static_cast<int>(l), body_forces);
       }
     }
   }
@@ -132,7 +130,8 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
              SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
     V3 vrel = point_velocity(k, c.point);
     if (other >= 0) vrel -= point_velocity(static_cast<size_t>(other), c.point);
-    const double radius = std::max(sphere_radius(k), other >= 0 ? sphere_radius(static_cast<size_t>(other)) : 0.0);
+    const double radius =
+        std::max(sphere_radius(k), other >= 0 ? sphere_radius(static_cast<size_t>(other)) : 0.0);
     const double vn = dot(vrel, c.normal);
     const double damping = radius > 0 ? config_.sphere_damping : config_.damping;
     const double fn = mass * (config_.stiffness * c.depth - damping * vn);
@@ -141,7 +140,8 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
     const double speed = norm(vt);
     // Below the slip speed friction is viscous; its rate on the lighter body is capped, so a
     // light cloth under a heavy bin does not force microsecond steps.
-    const double slip = std::max(config_.slip_speed, config_.friction * fn / (config_.friction_rate * mass));
+    const double slip =
+        std::max(config_.slip_speed, config_.friction * fn / (config_.friction_rate * mass));
     const V3 ft = (-config_.friction * fn / std::max(speed, slip)) * vt;
     const V3 f = fn * c.normal + ft;
     // Rolling resistance for spheres, which would otherwise roll on forever: a couple
@@ -150,7 +150,9 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
     if (radius > 0) {
       V3 spin = from_simtk(velocities_[k][0]);
       if (other >= 0) spin -= from_simtk(velocities_[static_cast<size_t>(other)][0]);
-      couple = (-config_.rolling * fn * radius / std::max(norm(spin), config_.slip_speed / radius)) * spin;
+      couple =
+          (-config_.rolling * fn * radius / std::max(norm(spin), config_.slip_speed / radius)) *
+          spin;
     }
     add_force(k, c.point, f, couple, body_forces);
     if (other >= 0) add_force(static_cast<size_t>(other), c.point, -f, -couple, body_forces);
@@ -217,7 +219,8 @@ std::vector<int> run(std::vector<Body>& bodies, const std::vector<int>& awake,
   // The step is capped so that no probe moves more than max_travel in one: a fast body could
   // otherwise pass the middle of a thin panel within a step and be pushed out through it.
   std::vector<double> radius;
-  for (const auto& m : movers) radius.push_back(0.5 * norm(bodies[static_cast<size_t>(m.body)].local_aabb().size()));
+  for (const auto& m : movers)
+    radius.push_back(0.5 * norm(bodies[static_cast<size_t>(m.body)].local_aabb().size()));
   auto step_cap = [&](const SimTK::State& st) {
     double speed = 0;
     for (size_t k = 0; k < movers.size(); ++k) {
@@ -250,8 +253,8 @@ std::vector<int> run(std::vector<Body>& bodies, const std::vector<int>& awake,
     rest_for = resting ? rest_for + config.check_interval : 0;
     for (size_t j = 0; j < woken.size(); ++j)
       if (woken[j]) wake.push_back(still_ids[j]);
-    const bool done = rest_for >= config.rest_time - 1e-12 ||
-                      report.sim_time + t >= config.max_time - 1e-12;
+    const bool done =
+        rest_for >= config.rest_time - 1e-12 || report.sim_time + t >= config.max_time - 1e-12;
     if (done || !wake.empty()) break;
   }
   const SimTK::State& end = integ.getState();

@@ -23,10 +23,10 @@ struct PhysicsConfig {
   // A sphere rests on one contact instead of several probes, so it needs more damping per
   // contact to stop bouncing as quickly.
   double sphere_damping = 200;  // N s/m per kg
-  double friction = 0.6;   // Coulomb coefficient
-  double slip_speed = 0.01;  // m/s: friction is viscous below this (regularized Coulomb)
-  double friction_rate = 50;  // 1/s: the most one contact's viscous friction damps per kg
-  double rolling = 0.05;     // rolling resistance of spheres (couple / (normal force * radius))
+  double friction = 0.6;        // Coulomb coefficient
+  double slip_speed = 0.01;     // m/s: friction is viscous below this (regularized Coulomb)
+  double friction_rate = 50;    // 1/s: the most one contact's viscous friction damps per kg
+  double rolling = 0.05;        // rolling resistance of spheres (couple / (normal force * radius))
   double gravity = 9.81;
   // Integration: Simbody's SemiExplicitEuler2 with error control at `accuracy`. The step is
   // at most max_step, and short enough that no probe travels more than max_travel in one
@@ -36,10 +36,10 @@ struct PhysicsConfig {
   double max_travel = 0.004;  // m
   double min_step = 2e-4;     // s
   // At rest: every awake body slower than rest_speed (and rest_spin) for rest_time.
-  double rest_speed = 0.01;  // m/s
-  double rest_spin = 0.1;    // rad/s
-  double rest_time = 0.02;   // s
-  double max_time = 1.5;     // s of simulated time per settle
+  double rest_speed = 0.01;       // m/s
+  double rest_spin = 0.1;         // rad/s
+  double rest_time = 0.02;        // s
+  double max_time = 1.5;          // s of simulated time per settle
   double check_interval = 0.005;  // s between rest and wake checks
   // A sleeping body wakes when a contact pushes it less steeply downward than this (the z
   // component of the direction that separates the awake body from it): cos(30 deg).
@@ -47,10 +47,10 @@ struct PhysicsConfig {
 };
 
 struct SettleReport {
-  double sim_time = 0;     // simulated seconds
-  int64_t steps = 0;       // integrator steps taken
-  bool at_rest = false;    // false: stopped at max_time while something still moved
-  std::vector<int> awake;  // every body that was simulated (the given ones plus woken)
+  double sim_time = 0;      // simulated seconds
+  int64_t steps = 0;        // integrator steps taken
+  bool at_rest = false;     // false: stopped at max_time while something still moved
+  std::vector<int> awake;   // every body that was simulated (the given ones plus woken)
   std::vector<int> moving;  // bodies still above the rest thresholds at the end
 };
 

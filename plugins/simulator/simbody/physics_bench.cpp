@@ -68,11 +68,11 @@ std::vector<Body> scene() {
   Body cab = furniture("cabinet");
   cab.pose = Frame::at({2, 0, 0});
   const double w = 0.4, d = 0.3, h = 0.45, t = 0.01;
-  add_box(cab.parts[0], Frame::at({0, 0, t}), {w, d, t}, 0.15);                // bottom
-  add_box(cab.parts[0], Frame::at({0, 0, 2 * h - t}), {w, d, t}, 0.15);        // top
-  add_box(cab.parts[0], Frame::at({0, d - t, h}), {w, t, h}, 0.15);            // back
-  add_box(cab.parts[0], Frame::at({-w + t, 0, h}), {t, d, h}, 0.15);           // left
-  add_box(cab.parts[0], Frame::at({w - t, 0, h}), {t, d, h}, 0.15);            // right
+  add_box(cab.parts[0], Frame::at({0, 0, t}), {w, d, t}, 0.15);                  // bottom
+  add_box(cab.parts[0], Frame::at({0, 0, 2 * h - t}), {w, d, t}, 0.15);          // top
+  add_box(cab.parts[0], Frame::at({0, d - t, h}), {w, t, h}, 0.15);              // back
+  add_box(cab.parts[0], Frame::at({-w + t, 0, h}), {t, d, h}, 0.15);             // left
+  add_box(cab.parts[0], Frame::at({w - t, 0, h}), {t, d, h}, 0.15);              // right
   add_box(cab.parts[0], Frame::at({0, 0, h}), {w - 2 * t, d - 2 * t, t}, 0.15);  // shelf
   s.push_back(cab);
   return s;
@@ -82,10 +82,18 @@ std::vector<Body> objects(int n) {
   std::vector<Body> out;
   for (int i = 0; i < n; ++i) {
     switch (i % 4) {
-      case 0: out.push_back(box_object({0.04, 0.03, 0.08}, 0.4)); break;
-      case 1: out.push_back(cylinder_object(0.04, 0.06, 0.3)); break;
-      case 2: out.push_back(cylinder_object(0.12, 0.01, 0.4)); break;  // a plate
-      default: out.push_back(sphere_object(0.06, 0.5)); break;
+      case 0:
+        out.push_back(box_object({0.04, 0.03, 0.08}, 0.4));
+        break;
+      case 1:
+        out.push_back(cylinder_object(0.04, 0.06, 0.3));
+        break;
+      case 2:
+        out.push_back(cylinder_object(0.12, 0.01, 0.4));
+        break;  // a plate
+      default:
+        out.push_back(sphere_object(0.06, 0.5));
+        break;
     }
   }
   return out;
@@ -95,9 +103,12 @@ std::vector<Body> objects(int n) {
 void put(Body& b, int i, double yaw) {
   const double half_z = 0.5 * b.local_aabb().size().z;
   if (i % 2 == 0) {
-    b.pose = Frame::at({-0.35 + 0.25 * ((i / 2) % 4), -0.15 + 0.3 * ((i / 8) % 2), 0.75 + half_z + 0.002}, yaw);
+    b.pose = Frame::at(
+        {-0.35 + 0.25 * ((i / 2) % 4), -0.15 + 0.3 * ((i / 8) % 2), 0.75 + half_z + 0.002}, yaw);
   } else {
-    b.pose = Frame::at({2 - 0.25 + 0.22 * ((i / 2) % 3), -0.05, 0.02 + half_z + 0.002 + 0.45 * ((i / 6) % 2)}, yaw);
+    b.pose = Frame::at(
+        {2 - 0.25 + 0.22 * ((i / 2) % 3), -0.05, 0.02 + half_z + 0.002 + 0.45 * ((i / 6) % 2)},
+        yaw);
   }
 }
 
@@ -111,7 +122,8 @@ void run(const char* label, PhysicsConfig cfg) {
   const size_t first = bodies.size();
   for (Body& b : objects(12)) bodies.push_back(b);
   std::uniform_real_distribution<double> yaw(-3.14, 3.14);
-  for (size_t i = first; i < bodies.size(); ++i) put(bodies[i], static_cast<int>(i - first), yaw(rng));
+  for (size_t i = first; i < bodies.size(); ++i)
+    put(bodies[i], static_cast<int>(i - first), yaw(rng));
   std::vector<bool> ignored(bodies.size(), false);
 
   // Whole scene at once.
@@ -120,7 +132,8 @@ void run(const char* label, PhysicsConfig cfg) {
   auto t0 = std::chrono::steady_clock::now();
   SettleReport whole = settle(bodies, all, ignored, cfg);
   const double t_whole = seconds_since(t0);
-  for (int m : whole.moving) std::printf("  still moving: %d %s\n", m, bodies[static_cast<size_t>(m)].name.c_str());
+  for (int m : whole.moving)
+    std::printf("  still moving: %d %s\n", m, bodies[static_cast<size_t>(m)].name.c_str());
   // Where each object ended relative to where it was put: a settle should barely move it.
   int resting = 0;
   double worst = 0;
@@ -150,11 +163,13 @@ void run(const char* label, PhysicsConfig cfg) {
   double mean = 0;
   for (double x : lat) mean += x;
   mean /= static_cast<double>(lat.size());
-  std::printf("%-34s whole: %6.1f ms (%.2f s sim, %lld steps, %s, %d/12 kept, worst %.3f m)  one: mean %5.2f ms p50 %5.2f p90 %5.2f max %5.2f  (%.3f s sim, %.0f steps avg)\n",
-              label, 1e3 * t_whole, whole.sim_time, static_cast<long long>(whole.steps),
-              whole.at_rest ? "rest" : "moving", resting, worst, 1e3 * mean,
-              1e3 * lat[lat.size() / 2], 1e3 * lat[lat.size() * 9 / 10], 1e3 * lat.back(),
-              sim / static_cast<double>(lat.size()), static_cast<double>(steps) / static_cast<double>(lat.size()));
+  std::printf(
+      "%-34s whole: %6.1f ms (%.2f s sim, %lld steps, %s, %d/12 kept, worst %.3f m)  one: mean "
+      "%5.2f ms p50 %5.2f p90 %5.2f max %5.2f  (%.3f s sim, %.0f steps avg)\n",
+      label, 1e3 * t_whole, whole.sim_time, static_cast<long long>(whole.steps),
+      whole.at_rest ? "rest" : "moving", resting, worst, 1e3 * mean, 1e3 * lat[lat.size() / 2],
+      1e3 * lat[lat.size() * 9 / 10], 1e3 * lat.back(), sim / static_cast<double>(lat.size()),
+      static_cast<double>(steps) / static_cast<double>(lat.size()));
 }
 
 }  // namespace

@@ -48,7 +48,8 @@ SettleReport run(std::vector<Body>& bodies, std::vector<int> awake) {
 }  // namespace
 
 TEST_CASE("a box dropped onto a table rests on it, upright") {
-  std::vector<Body> bodies{slab({0, 0, 0.73}, {0.5, 0.3, 0.02}), box({0.04, 0.03, 0.08}, 0.4, {0, 0, 0.85})};
+  std::vector<Body> bodies{slab({0, 0, 0.73}, {0.5, 0.3, 0.02}),
+                           box({0.04, 0.03, 0.08}, 0.4, {0, 0, 0.85})};
   const SettleReport r = run(bodies, {1});
   CHECK(r.at_rest);
   CHECK(bodies[1].pose.p.z == Approx(0.75 + 0.08).margin(0.002));
@@ -58,7 +59,8 @@ TEST_CASE("a box dropped onto a table rests on it, upright") {
 TEST_CASE("a fall from three metres does not sink into a 2 cm shelf") {
   // Without the step cap (max_travel) the box ends 2 cm deep in the shelf.
   for (double mass : {0.05, 0.5, 4.0}) {
-    std::vector<Body> bodies{slab({0, 0, 0.44}, {0.4, 0.3, 0.01}), box({0.05, 0.05, 0.05}, mass, {0, 0, 3.5})};
+    std::vector<Body> bodies{slab({0, 0, 0.44}, {0.4, 0.3, 0.01}),
+                             box({0.05, 0.05, 0.05}, mass, {0, 0, 3.5})};
     const SettleReport r = run(bodies, {1});
     INFO("mass " << mass);
     CHECK(r.at_rest);
@@ -88,7 +90,8 @@ TEST_CASE("an object over the edge falls off; one over its support stays") {
 
 TEST_CASE("a push wakes a sleeping body; weight from above does not") {
   // Sideways: a box slid into another one wakes it.
-  std::vector<Body> side{slab({0, 0, -0.1}, {5, 5, 0.1}), box({0.05, 0.05, 0.05}, 0.5, {0, 0, 0.05}),
+  std::vector<Body> side{slab({0, 0, -0.1}, {5, 5, 0.1}),
+                         box({0.05, 0.05, 0.05}, 0.5, {0, 0, 0.05}),
                          box({0.05, 0.05, 0.05}, 0.5, {0.0995, 0, 0.05})};
   side[2].pose.p.x = 0.098;  // already pressing into it from the side
   const SettleReport pushed = run(side, {2});
@@ -103,7 +106,8 @@ TEST_CASE("a push wakes a sleeping body; weight from above does not") {
 
 TEST_CASE("settling is deterministic, bit for bit") {
   auto make = [] {
-    return std::vector<Body>{slab({0, 0, -0.1}, {5, 5, 0.1}), box({0.05, 0.03, 0.08}, 0.4, {0, 0, 0.2}),
+    return std::vector<Body>{slab({0, 0, -0.1}, {5, 5, 0.1}),
+                             box({0.05, 0.03, 0.08}, 0.4, {0, 0, 0.2}),
                              ball(0.05, 0.2, {0.02, 0.01, 0.5})};
   };
   std::vector<Body> a = make(), b = make();

@@ -11,7 +11,7 @@ namespace lithe::simbody {
 
 namespace {
 
-constexpr double kUpright = 0.985;  // cos(0.17 rad): iGibson's max angle of a support with z
+constexpr double kUpright = 0.985;      // cos(0.17 rad): iGibson's max angle of a support with z
 constexpr double kRegionMargin = 0.01;  // a sampled footprint stays this far inside its region
 constexpr double kHandHeight = 1.1;     // m above the floor, where the held object hangs
 constexpr double kReleaseGap = 0.001;   // m above its support, where a placed object is let go
@@ -26,11 +26,16 @@ size_t pid(Predicate p) { return static_cast<size_t>(p); }
 // Aimed predicates of the initial literals, in the order an object's primary one is chosen.
 int init_priority(Predicate p) {
   switch (p) {
-    case Predicate::Inside: return 0;
-    case Predicate::OnTop: return 1;
-    case Predicate::Under: return 2;
-    case Predicate::OnFloor: return 3;
-    default: return -1;
+    case Predicate::Inside:
+      return 0;
+    case Predicate::OnTop:
+      return 1;
+    case Predicate::Under:
+      return 2;
+    case Predicate::OnFloor:
+      return 3;
+    default:
+      return -1;
   }
 }
 
@@ -67,7 +72,8 @@ void Scene::build(const ActivityData& activity, const std::vector<ObjectSpec>& s
     const ObjectSpec& spec = specs[i];
     if (spec.shape == "floor") {
       if (!o.fixed)
-        throw InvalidArgument("object '" + names_[i] + "' is a floor but no inroom puts it in a room");
+        throw InvalidArgument("object '" + names_[i] +
+                              "' is a floor but no inroom puts it in a room");
       o.floor = true;
       o.body = floor_bodies_[static_cast<size_t>(o.room)];
       if (body_objects_[static_cast<size_t>(o.body)] < 0) {
@@ -102,8 +108,7 @@ void Scene::build(const ActivityData& activity, const std::vector<ObjectSpec>& s
     for (const Literal& f : init_) {
       if (f.predicate != Predicate::OnFloor || f.a != u.a) continue;
       const int room = objects_[static_cast<size_t>(f.b)].room;
-      if (room != objects_[static_cast<size_t>(u.b)].room)
-        bridges_.push_back({body_of(u.b), room});
+      if (room != objects_[static_cast<size_t>(u.b)].room) bridges_.push_back({body_of(u.b), room});
     }
   }
 }
@@ -121,6 +126,18 @@ int Scene::room_of(int object) const {
 V3 Scene::position(int object) const {
   const Body& b = bodies_[static_cast<size_t>(body_of(object))];
   return b.movable ? b.pose.p : b.world_aabb().center();
+}
+
+std::string Scene::explain(Predicate p, int a, int b) const {
+  const Measurer m(bodies_);
+  std::string room;
+  if (p == Predicate::OnFloor) {
+    const int r = layout_.room_at(m.box(body_of(a)).center());
+    room =
+        "; its centre is in room " + (r >= 0 ? layout_.rooms[static_cast<size_t>(r)].name : "none");
+  }
+  return names_[static_cast<size_t>(a)] + " / " + names_[static_cast<size_t>(b)] + ": " +
+         m.explain(p, body_of(a), body_of(b), config_.touch_tolerance) + room;
 }
 
 SettleReport Scene::settle(std::vector<int> awake) {
@@ -143,7 +160,8 @@ void Scene::pose_group(const Group& g, const Frame& held_pose) {
 std::vector<Collider> Scene::colliders_around(const Group& g) const {
   std::vector<Collider> out;
   for (size_t o = 0; o < bodies_.size(); ++o)
-    if (!ignored_[o] && std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) == g.bodies.end())
+    if (!ignored_[o] &&
+        std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) == g.bodies.end())
       out.push_back(make_collider(bodies_[o]));
   return out;
 }
@@ -220,9 +238,9 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
     }
     const Region& reg = regions[opt->region];
     // Into a cavity every other try goes square to its walls, so long things fit.
-    const double yaw = cavity && (t % 2 == 1)
-                           ? M_PI / 2 * static_cast<double>(rng() % 4) + 0.05 * (2 * uniform(rng) - 1)
-                           : 2 * M_PI * uniform(rng);
+    const double yaw = cavity && (t % 2 == 1) ? M_PI / 2 * static_cast<double>(rng() % 4) +
+                                                    0.05 * (2 * uniform(rng) - 1)
+                                              : 2 * M_PI * uniform(rng);
     const M3 turn = M3::rot_z(yaw) * orientations[opt->orientation];
     const Aabb box = group_box(turn);
     const V3 c = box.center(), e = 0.5 * box.size();
@@ -251,8 +269,8 @@ bool Scene::sample_in(const Group& g, const std::vector<Region>& regions, int ow
           std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) != g.bodies.end())
         continue;
       const Aabb ob = bodies_[o].world_aabb();
-      if (ob.lo.x < foot.hi.x && foot.lo.x < ob.hi.x && ob.lo.y < foot.hi.y && foot.lo.y < ob.hi.y &&
-          ob.hi.z > foot.lo.z && ob.lo.z > floor_z - 0.01)
+      if (ob.lo.x < foot.hi.x && foot.lo.x < ob.hi.x && ob.lo.y < foot.hi.y &&
+          foot.lo.y < ob.hi.y && ob.hi.z > foot.lo.z && ob.lo.z > floor_z - 0.01)
         support = std::max(support, ob.hi.z);
     }
     if (support < -1e299) return false;
@@ -285,7 +303,8 @@ std::vector<Region> Scene::beneath_in_room(int object, const Body& furniture,
   // Only an unturned piece is clipped (bridging pieces stand square to the rooms).
   int room = -1;
   for (const Literal& l : init_)
-    if (l.predicate == Predicate::OnFloor && l.a == object) room = objects_[static_cast<size_t>(l.b)].room;
+    if (l.predicate == Predicate::OnFloor && l.a == object)
+      room = objects_[static_cast<size_t>(l.b)].room;
   if (room < 0 || furniture.pose.R.r[0].x < 0.999) return regions;
   const Room& r = layout_.rooms[static_cast<size_t>(room)];
   std::vector<Region> out;
@@ -311,8 +330,10 @@ Region Scene::front_strip(int furniture, const Group& g, const Body& floor) cons
   const double x1 = std::max(x0, std::min(f.hi.x, spot.x + 0.35 + depth / 2));
   const double gap = 0.02;
   const double y0 = spot.y < f.lo.y ? f.lo.y - gap - depth : f.hi.y + gap;
-  return {{0.5 * (x0 + x1) - floor.pose.p.x, y0 + depth / 2 - floor.pose.p.y, 0}, 0.5 * (x1 - x0),
-          depth / 2, 0};
+  return {{0.5 * (x0 + x1) - floor.pose.p.x, y0 + depth / 2 - floor.pose.p.y, 0},
+          0.5 * (x1 - x0),
+          depth / 2,
+          0};
 }
 
 bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& failed) {
@@ -373,22 +394,26 @@ bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& fa
       target = floor_bodies_[room >= 0 ? static_cast<size_t>(room) : rng() % floor_bodies_.size()];
     } else {
       target = body_of(l->b);
-      how = l->predicate == Predicate::Inside  ? PlaceHow::Inside
-            : l->predicate == Predicate::Under ? PlaceHow::Beneath
+      how = l->predicate == Predicate::Inside           ? PlaceHow::Inside
+            : l->predicate == Predicate::Under          ? PlaceHow::Beneath
             : objects_[static_cast<size_t>(l->b)].floor ? PlaceHow::OnFloor
                                                         : PlaceHow::OnTop;
     }
     const Body& t = bodies_[static_cast<size_t>(target)];
-    std::vector<Region> regions =
-        how == PlaceHow::Inside ? t.cavities : how == PlaceHow::Beneath ? t.beneath : t.tops;
+    std::vector<Region> regions = how == PlaceHow::Inside    ? t.cavities
+                                  : how == PlaceHow::Beneath ? t.beneath
+                                                             : t.tops;
     if (how == PlaceHow::Beneath) regions = beneath_in_room(o, t, regions);
     ignored_[static_cast<size_t>(body)] = false;
     const bool floor = how == PlaceHow::OnFloor;
     const Rules rules{how == PlaceHow::Inside || how == PlaceHow::Beneath, floor, !floor};
     // Beside its chosen piece of furniture if it can, else anywhere on the floor.
     const int beside = floor ? choice(choices.beside, o) : -1;
-    if (beside >= 0 && objects_[static_cast<size_t>(beside)].room == layout_.room_of_body[static_cast<size_t>(target)] &&
-        sample_in(g, {front_strip(body_of(beside), g, t)}, target, Rules{}, rng, config_.place_tries))
+    if (beside >= 0 &&
+        objects_[static_cast<size_t>(beside)].room ==
+            layout_.room_of_body[static_cast<size_t>(target)] &&
+        sample_in(g, {front_strip(body_of(beside), g, t)}, target, Rules{}, rng,
+                  config_.place_tries))
       continue;
     if (!sample_in(g, regions, target, rules, rng, kInitTries * config_.place_tries)) {
       failed = "no free pose for " + names_[static_cast<size_t>(o)] +
@@ -411,8 +436,8 @@ bool Scene::initial_literals_hold(std::string& failed) const {
   for (const Literal& l : init_) {
     if (rel.holds(l.predicate, l.a, l.b)) continue;
     if (!failed.empty()) failed += ", ";
-    failed += "(" + std::string(predicate_name(l.predicate)) + " " + names_[static_cast<size_t>(l.a)] +
-              " " + names_[static_cast<size_t>(l.b)] + ")";
+    failed += "(" + std::string(predicate_name(l.predicate)) + " " +
+              names_[static_cast<size_t>(l.a)] + " " + names_[static_cast<size_t>(l.b)] + ")";
   }
   return failed.empty();
 }
@@ -438,10 +463,12 @@ void Scene::reset(Rng& rng, const OpenChoices& choices) {
   if (choices.robot_at == OpenChoices::kAny) {
     robot_at_ = places[static_cast<size_t>(rng() % places.size())];
   } else {
-    const bool here = choices.robot_at >= 0 && objects_[static_cast<size_t>(choices.robot_at)].room == room;
+    const bool here =
+        choices.robot_at >= 0 && objects_[static_cast<size_t>(choices.robot_at)].room == room;
     robot_at_ = here ? body_of(choices.robot_at) : -1;
   }
-  move_robot(layout_.spot[static_cast<size_t>(robot_at_ >= 0 ? robot_at_ : floor_bodies_[static_cast<size_t>(room)])]);
+  move_robot(layout_.spot[static_cast<size_t>(
+      robot_at_ >= 0 ? robot_at_ : floor_bodies_[static_cast<size_t>(room)])]);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -453,7 +480,9 @@ void Scene::measure(SceneRelations& out) const {
   out.in_reach = out.same_room = out.carried = 0;
   const Measurer m(bodies_);
   const double tol = config_.touch_tolerance;
-  auto set = [&](Predicate p, int a, int b) { out.rows[pid(p)][static_cast<size_t>(a)] |= uint64_t{1} << b; };
+  auto set = [&](Predicate p, int a, int b) {
+    out.rows[pid(p)][static_cast<size_t>(a)] |= uint64_t{1} << b;
+  };
   for (int a = 0; a < n; ++a) {
     const Object& oa = objects_[static_cast<size_t>(a)];
     if (oa.body < 0) continue;
@@ -519,7 +548,8 @@ int Scene::place_of(int object) const {
   double best_volume = 0;
   for (const Piece& piece : pieces_) {
     const Aabb box = bodies_[static_cast<size_t>(piece.body)].world_aabb();
-    if (p.x < box.lo.x || p.x > box.hi.x || p.y < box.lo.y || p.y > box.hi.y || p.z < box.lo.z) continue;
+    if (p.x < box.lo.x || p.x > box.hi.x || p.y < box.lo.y || p.y > box.hi.y || p.z < box.lo.z)
+      continue;
     const V3 s = box.size();
     const double volume = s.x * s.y * std::max(s.z, 0.01);
     if (best < 0 || volume < best_volume) {
@@ -546,7 +576,8 @@ V3 Scene::spot_for(int object) const {
     bool clear = r.contains(spot.x, spot.y);
     for (const Piece& piece : pieces_) {
       const Aabb box = bodies_[static_cast<size_t>(piece.body)].world_aabb();
-      if (spot.x > box.lo.x && spot.x < box.hi.x && spot.y > box.lo.y && spot.y < box.hi.y) clear = false;
+      if (spot.x > box.lo.x && spot.x < box.hi.x && spot.y > box.lo.y && spot.y < box.hi.y)
+        clear = false;
     }
     if (clear) return {spot.x, spot.y, 0};
   }
@@ -571,11 +602,13 @@ Scene::Group Scene::group_of(int object) const {
   std::vector<int> members{object};
   for (size_t k = 0; k < members.size(); ++k) {
     for (int o = 0; o < n_objects(); ++o) {
-      if (objects_[static_cast<size_t>(o)].fixed || objects_[static_cast<size_t>(o)].body < 0) continue;
+      if (objects_[static_cast<size_t>(o)].fixed || objects_[static_cast<size_t>(o)].body < 0)
+        continue;
       if (std::find(members.begin(), members.end(), o) != members.end()) continue;
       // Resting on or in it, and lower down nothing of it: nested containers are both
       // "inside" each other by BEHAVIOR's centre rays, but only the upper one is carried.
-      const bool rests = rel.holds(Predicate::OnTop, o, members[k]) || rel.holds(Predicate::Inside, o, members[k]);
+      const bool rests =
+          rel.holds(Predicate::OnTop, o, members[k]) || rel.holds(Predicate::Inside, o, members[k]);
       if (rests && bodies_[static_cast<size_t>(body_of(o))].world_aabb().lo.z >
                        bodies_[static_cast<size_t>(body_of(members[k]))].world_aabb().lo.z + 0.005)
         members.push_back(o);
@@ -606,7 +639,8 @@ bool Scene::grasp(int object, Rng& rng) {
   V3 towards{robot_.x - b.pose.p.x, robot_.y - b.pose.p.y, 0};
   const double dist = norm(towards);
   const bool from_above = !hits_other(top, {0, 0, 1}, config_.grasp_headroom);
-  const bool from_side = dist < 1e-9 || !hits_other(b.pose.p, (1.0 / dist) * towards, std::min(dist, 1.0));
+  const bool from_side =
+      dist < 1e-9 || !hits_other(b.pose.p, (1.0 / dist) * towards, std::min(dist, 1.0));
   if (!from_above && !from_side) return false;
   if (uniform(rng) >= config_.grasp_success) return false;
 
@@ -617,7 +651,8 @@ bool Scene::grasp(int object, Rng& rng) {
     const Measurer m(bodies_);
     for (size_t o = 0; o < bodies_.size(); ++o) {
       if (!bodies_[o].movable || ignored_[o]) continue;
-      if (std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) != g.bodies.end()) continue;
+      if (std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) != g.bodies.end())
+        continue;
       for (int member : g.bodies)
         if (m.touching(static_cast<int>(o), member, config_.touch_tolerance)) {
           neighbours.push_back(static_cast<int>(o));
@@ -636,8 +671,9 @@ bool Scene::grasp(int object, Rng& rng) {
 PlaceResult Scene::place(int held, int target, PlaceHow how, Rng& rng) {
   const int tb = body_of(target);
   const Body& t = bodies_[static_cast<size_t>(tb)];
-  const std::vector<Region>& regions =
-      how == PlaceHow::Inside ? t.cavities : how == PlaceHow::Beneath ? t.beneath : t.tops;
+  const std::vector<Region>& regions = how == PlaceHow::Inside    ? t.cavities
+                                       : how == PlaceHow::Beneath ? t.beneath
+                                                                  : t.tops;
   const Group g = carried_;
   const std::vector<Frame> hand_poses = [&] {
     std::vector<Frame> v;
@@ -653,8 +689,10 @@ PlaceResult Scene::place(int held, int target, PlaceHow how, Rng& rng) {
     const Room& room = layout_.rooms[static_cast<size_t>(room_index)];
     const V3 origin = t.pose.p;
     auto area = [&](double x0, double y0, double x1, double y1) {
-      return Region{{0.5 * (x0 + x1) - origin.x, 0.5 * (y0 + y1) - origin.y, 0}, 0.5 * (x1 - x0),
-                    0.5 * (y1 - y0), 0};
+      return Region{{0.5 * (x0 + x1) - origin.x, 0.5 * (y0 + y1) - origin.y, 0},
+                    0.5 * (x1 - x0),
+                    0.5 * (y1 - y0),
+                    0};
     };
     const int tries = std::max(1, config_.place_tries / 3);
     if (robot_at_ >= 0 && layout_.room_of_body[static_cast<size_t>(robot_at_)] == room_index)
@@ -669,7 +707,8 @@ PlaceResult Scene::place(int held, int target, PlaceHow how, Rng& rng) {
     found = sample_in(g, regions, tb, Rules{inside, false, true}, rng, config_.place_tries);
   }
   if (!found) {
-    for (size_t k = 0; k < g.bodies.size(); ++k) bodies_[static_cast<size_t>(g.bodies[k])].pose = hand_poses[k];
+    for (size_t k = 0; k < g.bodies.size(); ++k)
+      bodies_[static_cast<size_t>(g.bodies[k])].pose = hand_poses[k];
     return PlaceResult::Kept;
   }
   for (int b : g.bodies) ignored_[static_cast<size_t>(b)] = false;
@@ -696,7 +735,8 @@ void Scene::set_open(int object, bool open) {
   const Collider parts = make_collider(moving);
   std::vector<int> pushed;
   for (size_t o = 0; o < bodies_.size(); ++o)
-    if (bodies_[o].movable && !ignored_[o] && simbody::touching(make_collider(bodies_[o]), parts, 0.0))
+    if (bodies_[o].movable && !ignored_[o] &&
+        simbody::touching(make_collider(bodies_[o]), parts, 0.0))
       pushed.push_back(static_cast<int>(o));
   if (!pushed.empty()) settle(pushed);
 }

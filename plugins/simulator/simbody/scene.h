@@ -38,9 +38,9 @@ struct SceneConfig {
   // A gap this small still counts as touching, like the margin within which Bullet (iGibson's
   // engine) reports contacts: a soap on a towel on the floor touches the floor.
   double touch_tolerance = 0.015;  // m
-  double drop = 0.005;          // m, sampled poses sit this far above their support
-  double clearance = 0.003;     // m, a sampled pose keeps this far from everything else
-  double grasp_headroom = 0.12;  // m, free space above an object for a grasp from above
+  double drop = 0.005;             // m, sampled poses sit this far above their support
+  double clearance = 0.003;        // m, a sampled pose keeps this far from everything else
+  double grasp_headroom = 0.12;    // m, free space above an object for a grasp from above
 };
 
 // Measured relations over activity object indices (mirrors lithe::world::Relations).
@@ -71,9 +71,9 @@ enum class PlaceResult { Placed, Dropped, Kept };
 // Counters for the bench and metrics.
 struct SceneStats {
   int64_t settles = 0;
-  int64_t steps = 0;        // integrator steps
-  double sim_time = 0;      // simulated seconds
-  int64_t unsettled = 0;    // settles stopped at max_time
+  int64_t steps = 0;          // integrator steps
+  double sim_time = 0;        // simulated seconds
+  int64_t unsettled = 0;      // settles stopped at max_time
   int64_t reset_samples = 0;  // whole-scene samples used by resets
 };
 
@@ -112,6 +112,8 @@ class Scene {
   int room_of(int object) const;
   // Where an object is, for distances: its body's centre.
   V3 position(int object) const;
+  // What the geometry says about a kinematic atom p(a, b), as one line (tests, diagnostics).
+  std::string explain(Predicate p, int a, int b) const;
 
  private:
   struct Object {
@@ -149,7 +151,7 @@ class Scene {
   SettleReport settle(std::vector<int> awake);
   Group group_of(int object) const;  // the object and what rests on or in it
   void pose_group(const Group& g, const Frame& held_pose);
-  int body_object(int body) const;   // activity object of a body, -1 if none
+  int body_object(int body) const;  // activity object of a body, -1 if none
   // The furniture body an object is at (itself, or what it is on, in or under); -1 for
   // floors and things lying on one. The robot stands at its spot to reach the object.
   int place_of(int object) const;
@@ -164,12 +166,12 @@ class Scene {
   std::vector<Bridge> bridges_;
   std::vector<int> floor_bodies_;  // per room
   std::vector<std::string> room_names_;
-  std::vector<Literal> init_;      // kinematic initial literals
+  std::vector<Literal> init_;  // kinematic initial literals
   int agent_ = -1;
   int agent_floor_ = -1;
-  std::vector<Body> pristine_;     // bodies as built, before layout
+  std::vector<Body> pristine_;  // bodies as built, before layout
   std::vector<Body> bodies_;
-  std::vector<bool> ignored_;      // in the hand: no contact, no relations with the rest
+  std::vector<bool> ignored_;  // in the hand: no contact, no relations with the rest
   Layout layout_;
   V3 robot_;
   int robot_room_ = 0;

@@ -19,12 +19,15 @@ struct ShapeEntry {
 };
 
 constexpr ShapeEntry kShapes[] = {
-    {"box", Placing::Movable},      {"cylinder", Placing::Movable}, {"sphere", Placing::Movable},
-    {"open_box", Placing::Movable}, {"counter", Placing::Wall},     {"table", Placing::Center},
-    {"chair", Placing::Center},     {"sofa", Placing::Wall},        {"bed", Placing::Wall},
-    {"cabinet", Placing::Wall},     {"shelf", Placing::Wall},       {"sink", Placing::Wall},
-    {"tub", Placing::Wall},         {"shower", Placing::Wall},      {"toilet", Placing::Wall},
-    {"window", Placing::InWall},    {"door", Placing::InWall},      {"microwave", Placing::OnCounter},
+    {"box", Placing::Movable},    {"cylinder", Placing::Movable},
+    {"sphere", Placing::Movable}, {"open_box", Placing::Movable},
+    {"counter", Placing::Wall},   {"table", Placing::Center},
+    {"chair", Placing::Center},   {"sofa", Placing::Wall},
+    {"bed", Placing::Wall},       {"cabinet", Placing::Wall},
+    {"shelf", Placing::Wall},     {"sink", Placing::Wall},
+    {"tub", Placing::Wall},       {"shower", Placing::Wall},
+    {"toilet", Placing::Wall},    {"window", Placing::InWall},
+    {"door", Placing::InWall},    {"microwave", Placing::OnCounter},
     {"floor", Placing::Floor},
 };
 
@@ -52,7 +55,8 @@ void carcass(Body& b, double w, double d, double h, int boards) {
   slab(b, {0, 0, t / 2}, {w / 2, d / 2, t / 2});
   slab(b, {0, 0, h - t / 2}, {w / 2, d / 2, t / 2});
   slab(b, {0, d / 2 - t / 2, h / 2}, {w / 2 - t, t / 2, h / 2 - t});
-  for (int s = -1; s <= 1; s += 2) slab(b, {s * (w / 2 - t / 2), 0, h / 2}, {t / 2, d / 2, h / 2 - t});
+  for (int s = -1; s <= 1; s += 2)
+    slab(b, {s * (w / 2 - t / 2), 0, h / 2}, {t / 2, d / 2, h / 2 - t});
   const double inner_hy = (d - t) / 2, inner_cy = -t / 2;
   double floor_z = t;
   for (int k = 1; k <= boards + 1; ++k) {
@@ -77,8 +81,8 @@ void hinged_leaf(Body& b, V3 hinge, double width, double height, double z0) {
   b.joints.push_back(j);
   Part leaf;
   leaf.joint = static_cast<int>(b.joints.size()) - 1;
-  add_box(leaf, Frame::at({width / 2, -kPanel / 2, z0 + height / 2}), {width / 2, kPanel / 2, height / 2},
-          kFurnitureSpacing);
+  add_box(leaf, Frame::at({width / 2, -kPanel / 2, z0 + height / 2}),
+          {width / 2, kPanel / 2, height / 2}, kFurnitureSpacing);
   b.parts.push_back(leaf);
 }
 
@@ -171,7 +175,8 @@ void build_furniture(Body& b, std::string_view shape, V3 s) {
     slab(b, {0, 0, tray / 2}, {w / 2, d / 2, tray / 2});
     slab(b, {0, d / 2 - glass / 2, (h + tray) / 2}, {w / 2, glass / 2, (h - tray) / 2});
     for (int k = -1; k <= 1; k += 2)
-      slab(b, {k * (w / 2 - glass / 2), 0, (h + tray) / 2}, {glass / 2, d / 2 - glass, (h - tray) / 2});
+      slab(b, {k * (w / 2 - glass / 2), 0, (h + tray) / 2},
+           {glass / 2, d / 2 - glass, (h - tray) / 2});
     b.cavities.push_back({{0, 0, tray}, w / 2 - glass, d / 2 - glass, h - tray});
   } else if (shape == "toilet") {
     const double seat = std::min(0.42, 0.6 * h), tank = std::min(0.2, 0.3 * d);
@@ -181,7 +186,8 @@ void build_furniture(Body& b, std::string_view shape, V3 s) {
     b.tops.push_back({{0, d / 2 - tank / 2, h}, w / 2, tank / 2});
   } else if (shape == "window" || shape == "door") {
     const double bar = 0.05;
-    for (int k = -1; k <= 1; k += 2) slab(b, {k * (w / 2 - bar / 2), 0, h / 2}, {bar / 2, d / 2, h / 2});
+    for (int k = -1; k <= 1; k += 2)
+      slab(b, {k * (w / 2 - bar / 2), 0, h / 2}, {bar / 2, d / 2, h / 2});
     slab(b, {0, 0, h - bar / 2}, {w / 2 - bar, d / 2, bar / 2});
     if (shape == "door") {
       hinged_leaf(b, {-(w / 2 - bar), -d / 2 + kPanel, 0}, w - 2 * bar, h - bar, 0);
@@ -200,7 +206,8 @@ void build_furniture(Body& b, std::string_view shape, V3 s) {
       b.joints.push_back(j);
       Part sash;
       sash.joint = 0;
-      add_box(sash, Frame::at({0, 0, opening / 4}), {w / 2 - bar, 0.015, opening / 4}, kFurnitureSpacing);
+      add_box(sash, Frame::at({0, 0, opening / 4}), {w / 2 - bar, 0.015, opening / 4},
+              kFurnitureSpacing);
       b.parts.push_back(sash);
     }
   }

@@ -35,12 +35,12 @@ namespace lithe::simbody {
 
 // How the layout treats a piece of furniture.
 enum class Placing {
-  Movable,   // not furniture
-  Wall,      // stands with its back against a wall
-  Center,    // stands in the middle of the room (tables, chairs)
-  InWall,    // set into the front wall (windows, doors)
-  OnCounter, // stands on a countertop of its room if there is one (microwaves)
-  Floor,     // the room floor
+  Movable,    // not furniture
+  Wall,       // stands with its back against a wall
+  Center,     // stands in the middle of the room (tables, chairs)
+  InWall,     // set into the front wall (windows, doors)
+  OnCounter,  // stands on a countertop of its room if there is one (microwaves)
+  Floor,      // the room floor
 };
 
 // Every shape name, for error messages and the category table check.

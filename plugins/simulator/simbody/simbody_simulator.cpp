@@ -28,9 +28,11 @@ std::vector<simbody::ObjectSpec> specs_of(const world::World& world) {
     if (c.shape.empty())
       throw InvalidArgument("category '" + c.name +
                             "' has no shape in the category table; the simbody simulator needs "
-                            "one of: " + [] {
+                            "one of: " +
+                            [] {
                               std::string all;
-                              for (const auto& s : simbody::shape_names()) all += (all.empty() ? "" : ", ") + s;
+                              for (const auto& s : simbody::shape_names())
+                                all += (all.empty() ? "" : ", ") + s;
                               return all;
                             }());
     if (!simbody::is_shape(c.shape))
@@ -81,9 +83,12 @@ world::PlaceOutcome SimbodyKinematics::place(int held, int target, world::Placem
                      : how == world::Placement::Inside  ? PlaceHow::Inside
                                                         : PlaceHow::Beneath;
   switch (scene_.place(held, target, h, rng)) {
-    case simbody::PlaceResult::Placed: return world::PlaceOutcome::Placed;
-    case simbody::PlaceResult::Dropped: return world::PlaceOutcome::Dropped;
-    case simbody::PlaceResult::Kept: break;
+    case simbody::PlaceResult::Placed:
+      return world::PlaceOutcome::Placed;
+    case simbody::PlaceResult::Dropped:
+      return world::PlaceOutcome::Dropped;
+    case simbody::PlaceResult::Kept:
+      break;
   }
   return world::PlaceOutcome::Kept;
 }
@@ -100,8 +105,8 @@ PluginInfo SimbodySimulator::info() {
                              1000));
   params.push_back(param_float("accuracy", d.physics.accuracy,
                                "integrator accuracy (Simbody SemiExplicitEuler2)", 1e-6, 1.0));
-  params.push_back(param_float("max_step", d.physics.max_step, "largest integrator step, s",
-                               1e-5, 0.01));
+  params.push_back(
+      param_float("max_step", d.physics.max_step, "largest integrator step, s", 1e-5, 0.01));
   params.push_back(param_float("max_settle_time", d.physics.max_time,
                                "simulated seconds a settle may take at most", 0.01, 60.0));
   return {"simbody", "Physical household world (Simbody)", "1.0.0",
@@ -112,8 +117,8 @@ PluginInfo SimbodySimulator::info() {
 
 SimbodySimulator::SimbodySimulator(const ActivityData& activity, const Params& params)
     : HouseholdSimulator(activity, world::Config::from_params(params),
-                         [cfg = scene_config(params)](const world::World& w)
-                             -> std::unique_ptr<world::Kinematics> {
+                         [cfg = scene_config(params)](
+                             const world::World& w) -> std::unique_ptr<world::Kinematics> {
                            return std::make_unique<SimbodyKinematics>(w, cfg);
                          }) {}
 

@@ -3,19 +3,19 @@
 // plans on the paper's seven activities.
 #include "simbody_simulator.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "../../../core/world/test/fixtures.h"
-#include "lithe/activity/bddl.h"
-#include "lithe/activity/catalog.h"
-#include "lithe/activity/complete.h"
-#include "lithe/activity/taxonomy.h"
+#include "../../../core/world/test/shared_activities.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/world/planner.h"
+#include "lithe/world/symbolic.h"
 #include "shapes.h"
 
 using namespace lithe;
 using lithe::plugins::SimbodySimulator;
+using lithe::world::fixtures::shared_activity;
 
 namespace {
 
@@ -23,19 +23,21 @@ Params defaults(Params given = {}) {
   return Params::with_defaults(SimbodySimulator::info().params, given);
 }
 
-ActivityData shared_activity(const std::string& name) {
-  static const activity::Taxonomy taxonomy =
-      activity::Taxonomy::load(activity::default_taxonomy_file());
-  ActivityData a = activity::load_problem(activity::default_activities_folder() / name /
-                                          activity::kProblemFileName);
-  activity::complete_activity(a, &taxonomy);
-  return a;
+// Why a goal literal that holds in the symbolic world does not hold in simbody (or the other
+// way round), in terms of the measured geometry: kinematic literals by their parts, unary ones
+// by the contacts of the cleaning tools that act on them.
+std::string why(const SimbodySimulator& sim, const Literal& l) {
+  const world::World& w = sim.world();
+  const simbody::Scene& scene = static_cast<const plugins::SimbodyKinematics&>(
+                                    const_cast<SimbodySimulator&>(sim).kinematics())
+                                    .scene();
+  if (is_kinematic(l.predicate)) return scene.explain(l.predicate, l.a, l.b);
+  std::string out;
+  for (int t = 0; t < w.n(); ++t)
+    if (world::test(w.cleaning_tools, t))
+      out += (out.empty() ? "" : "; ") + scene.explain(Predicate::Touching, t, l.a);
+  return out.empty() ? "no geometry decides it" : out;
 }
-
-const std::vector<std::string> kPaper = {
-    "storing_food", "cleaning_kitchen_cupboard", "putting_away_Halloween_decorations",
-    "collect_misplaced_items", "putting_dishes_away_after_cleaning", "locking_every_window",
-    "cleaning_microwave_oven"};
 
 }  // namespace
 
@@ -57,15 +59,49 @@ TEST_CASE("simbody passes the simulator conformance suite", "[simulator][simbody
 TEST_CASE("every shared activity starts in a physical scene where its initial literals hold",
           "[simulator][simbody]") {
   std::vector<std::string> failures;
-  for (const auto& f : activity::find_bddl_files({activity::default_activities_folder()})) {
-    const ActivityData a = shared_activity(f.activity);
+  for (const std::string& name : world::fixtures::shared_activity_names()) {
+    const ActivityData a = shared_activity(name);
     try {
       SimbodySimulator sim(a, defaults());
       for (uint64_t seed = 1; seed <= 2; ++seed) sim.reset(seed);
     } catch (const std::exception& e) {
-      failures.push_back(f.activity + ": " + e.what());
+      failures.push_back(name + ": " + e.what());
     }
   }
   for (const auto& f : failures) UNSCOPED_INFO(f);
   CHECK(failures.empty());
+}
+
+TEST_CASE("plans found on the world model reach their goal in simbody", "[simulator][simbody]") {
+  // Three seeds per paper activity here; `lithe bench simulator --plan` and docs/simbody.md
+  // give the 20-seed figures. A literal on which the backends end up disagreeing is reported
+  // with what the geometry measured.
+  for (const std::string& name : world::fixtures::paper_activities()) {
+    const ActivityData a = shared_activity(name);
+    const world::World model(a, world::CategoryTable::builtin(), world::Config{});
+    SimbodySimulator sim(a, defaults());
+    world::HouseholdSimulator symbolic(a, world::Config{}, [](const world::World& w) {
+      return std::make_unique<world::SymbolicKinematics>(w, world::SymbolicConfig{});
+    });
+    for (uint64_t seed = 1; seed <= 3; ++seed) {
+      const world::PlanResult plan = world::plan(model, seed);
+      REQUIRE(plan.found);
+      const world::Execution physical = world::execute(sim, seed, plan.actions);
+      world::execute(symbolic, seed, plan.actions);
+      std::vector<Literal> literals;
+      for (const auto& option : a.options)
+        for (const Literal& l : option)
+          if (std::find(literals.begin(), literals.end(), l) == literals.end())
+            literals.push_back(l);
+      std::string disagreements;
+      for (const Literal& l : literals)
+        if (sim.episode().literal(l) != symbolic.episode().literal(l))
+          disagreements += "\n  " + model.literal_text(l) + " is " +
+                           (sim.episode().literal(l) ? "true" : "false") +
+                           " in simbody: " + why(sim, l);
+      INFO(name << " seed " << seed << ": " << physical.failures << " failed actions repaired"
+                << disagreements);
+      CHECK(physical.success);
+    }
+  }
 }

@@ -27,7 +27,8 @@ struct TestActivity {
       auto it = std::find(data.rooms.begin(), data.rooms.end(), room);
       if (it == data.rooms.end()) it = data.rooms.insert(data.rooms.end(), room);
       o.room = static_cast<int32_t>(it - data.rooms.begin());
-      data.init.push_back({Predicate::InRoom, static_cast<int32_t>(data.objects.size()), o.room, 0});
+      data.init.push_back(
+          {Predicate::InRoom, static_cast<int32_t>(data.objects.size()), o.room, 0});
     }
     data.objects.push_back(o);
     specs.push_back({shape, size, mass});
