@@ -5,6 +5,7 @@ add_executable(lithe
   bench_loop.cpp
   main.cpp
   plugins_command.cpp
+  scene_command.cpp
   solve_command.cpp)
 target_link_libraries(lithe PRIVATE lithe_host lithe_activity lithe_world CLI11::CLI11 nlohmann_json::nlohmann_json)
 lithe_target_defaults(lithe)

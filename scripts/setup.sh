@@ -13,6 +13,7 @@ PACKAGES=(
   catch2                                     # tests (v2)
   libcli11-dev                               # command line
   nlohmann-json3-dev                         # JSON output and fixtures
+  librsvg2-bin                               # rsvg-convert: lithe scene render --out FILE.png
 )
 
 missing=()
