@@ -5,3 +5,6 @@ lithe_add_test(symbolic_plugin_test symbolic_plugin_test.cpp
 add_dependencies(symbolic_plugin_test lithe_simulator_symbolic)
 lithe_add_test(world_cli_test world_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl)
+if(LITHE_BUILD_SIMBODY)
+  add_dependencies(world_cli_test lithe_simulator_simbody)
+endif()

@@ -58,3 +58,36 @@ TEST_CASE("lithe bench simulator prints steps per second as JSON", "[cli][bench]
   CHECK(j["executable_fraction"].get<double>() > 0.2);
   CHECK(j["executable_fraction"].get<double>() < 0.9);
 }
+
+TEST_CASE("lithe bench simulator --plan replays plans and times placements", "[cli][bench]") {
+  int status = 0;
+  const auto j = nlohmann::json::parse(capture(
+      "bench simulator --simulator simbody --activity storing_food --steps 60 --plan", status));
+  CHECK(status == 0);
+  CHECK(j["actions"] == "plan");
+  CHECK(j["executable_fraction"].get<double>() == 1.0);
+  CHECK(j["place_latency_ms"]["count"].get<int>() >= 20);
+  CHECK(j["place_latency_ms"]["p50"].get<double>() > 0);
+  CHECK(j["plan_lengths"].size() == 8);
+}
+
+TEST_CASE("lithe scene render draws the floor plan and the furniture", "[cli][scene]") {
+  const std::string svg = std::string(LITHE_BINARY_DIR) + "/scene_test.svg";
+  int status = 0;
+  capture("scene render storing_food --seed 3 --after-plan --out " + svg, status);
+  CHECK(status == 0);
+  std::string text;
+  if (FILE* f = std::fopen(svg.c_str(), "r")) {
+    char chunk[4096];
+    while (size_t got = fread(chunk, 1, sizeof chunk, f)) text.append(chunk, got);
+    std::fclose(f);
+  }
+  // The room, the pieces, and the foods inside the cabinet after the plan, as the state says.
+  CHECK_THAT(text, Catch::StartsWith("<svg") && Catch::Contains(">kitchen<") &&
+                       Catch::Contains(">cabinet_1, open<") &&
+                       Catch::Contains("oatmeal_1: inside") && Catch::Contains(">robot<"));
+  const std::string none =
+      capture("scene render storing_food --simulator symbolic --out " + svg + " 2>&1", status);
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK_THAT(none, Catch::Contains("no scene geometry"));
+}

@@ -105,3 +105,25 @@ TEST_CASE("plans found on the world model reach their goal in simbody", "[simula
     }
   }
 }
+
+TEST_CASE("every category has a shape whose geometry plays its roles", "[simulator][simbody]") {
+  const world::CategoryTable& table = world::CategoryTable::builtin();
+  for (const std::string& name : table.names()) {
+    const world::Category& c = table.at(name);
+    INFO(name);
+    if (c.agent) {
+      CHECK(c.shape.empty());
+      continue;
+    }
+    REQUIRE(simbody::is_shape(c.shape));
+    if (c.floor) continue;  // the layout sizes floors to their rooms
+    const simbody::Body b =
+        simbody::build_body(name, c.shape, {c.size[0], c.size[1], c.size[2]}, c.mass);
+    // The shape fits the category's size.
+    const simbody::V3 extent = b.local_aabb().size();
+    for (int i = 0; i < 3; ++i) CHECK(extent[i] <= c.size[static_cast<size_t>(i)] + 1e-9);
+    if (c.surface) CHECK_FALSE(b.tops.empty());
+    if (c.container) CHECK_FALSE(b.cavities.empty());
+    if (c.under_space) CHECK_FALSE(b.beneath.empty());
+  }
+}
