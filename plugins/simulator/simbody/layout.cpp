@@ -51,8 +51,9 @@ int Layout::room_at(V3 p) const {
 }
 
 Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
-               const std::vector<int>& floors, const std::vector<std::string>& room_names,
-               const std::vector<Bridge>& bridges, Rng& rng) {
+               const std::vector<int>& floors, int ground,
+               const std::vector<std::string>& room_names, const std::vector<Bridge>& bridges,
+               Rng& rng) {
   Layout out;
   out.spot.assign(bodies.size(), V3{});
   out.room_of_body.assign(bodies.size(), -1);
@@ -193,6 +194,13 @@ Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
     out.rooms[r] = room;
     x0 += width;
   }
+  double depth = 0;
+  for (const Room& r : out.rooms) depth = std::max(depth, r.y1);
+  const double apron = 10;  // m of ground around the house; no probes needed along its edges
+  Body g = build_floor(bodies[static_cast<size_t>(ground)].name, x0 + 2 * apron, depth + 2 * apron,
+                       apron);
+  g.pose = Frame::at({-apron, -apron, 0});
+  bodies[static_cast<size_t>(ground)] = g;
   return out;
 }
 

@@ -49,10 +49,12 @@ struct Bridge {
 };
 
 // Poses the furniture bodies of `pieces` and the floor bodies `floors` (one per room, in room
-// order); the order of pieces along a wall is shuffled by `rng`.
+// order), and makes body `ground` the ground around the house, so that nothing pushed out of
+// a room falls forever; the order of pieces along a wall is shuffled by `rng`.
 Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
-               const std::vector<int>& floors, const std::vector<std::string>& room_names,
-               const std::vector<Bridge>& bridges, Rng& rng);
+               const std::vector<int>& floors, int ground,
+               const std::vector<std::string>& room_names, const std::vector<Bridge>& bridges,
+               Rng& rng);
 
 }  // namespace lithe::simbody
 

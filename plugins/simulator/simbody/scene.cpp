@@ -62,6 +62,9 @@ void Scene::build(const ActivityData& activity, const std::vector<ObjectSpec>& s
     pristine_.push_back(placeholder);
     body_objects_.push_back(-1);
   }
+  ground_ = static_cast<int>(pristine_.size());
+  pristine_.emplace_back().name = "ground";
+  body_objects_.push_back(-1);
   for (size_t i = 0; i < n; ++i) {
     const ObjectInfo& info = activity.objects[i];
     names_[i] = info.display_name.empty() ? info.name : info.display_name;
@@ -323,22 +326,32 @@ Region Scene::front_strip(int furniture, const Group& g, const Body& floor) cons
   Aabb held_box;
   for (int b : g.bodies) held_box.add(bodies_[static_cast<size_t>(b)].world_aabb());
   const double depth = std::max(held_box.size().x, held_box.size().y) + 0.05;
-  const Aabb f = bodies_[static_cast<size_t>(furniture)].world_aabb();
+  // The piece without its doors, which may stand open in front of it.
+  const Body& piece = bodies_[static_cast<size_t>(furniture)];
+  Aabb f;
+  for (const Solid& s : piece.parts.front().solids) f.add(solid_aabb(s, piece.pose));
   const V3 spot = layout_.spot[static_cast<size_t>(furniture)];
-  // Within reach of the piece's centre rays (nextto), a little wider than the object.
-  const double x0 = std::max(f.lo.x, spot.x - 0.35 - depth / 2);
-  const double x1 = std::max(x0, std::min(f.hi.x, spot.x + 0.35 + depth / 2));
+  // Within reach of the piece's centre rays (nextto), a little wider than the object, and on
+  // the floor.
+  const Region& room = floor.tops.front();
+  const V3 room_lo = floor.pose.apply(room.center) - V3{room.hx, room.hy, 0};
+  const V3 room_hi = floor.pose.apply(room.center) + V3{room.hx, room.hy, 0};
+  const double x0 = std::max({f.lo.x, spot.x - 0.35 - depth / 2, room_lo.x});
+  const double x1 = std::max(x0, std::min({f.hi.x, spot.x + 0.35 + depth / 2, room_hi.x}));
   const double gap = 0.02;
-  const double y0 = spot.y < f.lo.y ? f.lo.y - gap - depth : f.hi.y + gap;
-  return {{0.5 * (x0 + x1) - floor.pose.p.x, y0 + depth / 2 - floor.pose.p.y, 0},
+  double y0 = spot.y < f.center().y ? f.lo.y - gap - depth : f.hi.y + gap;
+  double y1 = y0 + depth;
+  y0 = std::max(y0, room_lo.y);
+  y1 = std::max(y0, std::min(y1, room_hi.y));
+  return {{0.5 * (x0 + x1) - floor.pose.p.x, 0.5 * (y0 + y1) - floor.pose.p.y, 0},
           0.5 * (x1 - x0),
-          depth / 2,
+          0.5 * (y1 - y0),
           0};
 }
 
 bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& failed) {
   bodies_ = pristine_;
-  layout_ = lay_out(bodies_, pieces_, floor_bodies_, room_names_, bridges_, rng);
+  layout_ = lay_out(bodies_, pieces_, floor_bodies_, ground_, room_names_, bridges_, rng);
   held_ = -1;
   carried_ = Group{};
   // Movable bodies take part in contact once placed.

@@ -165,6 +165,7 @@ class Scene {
   std::vector<Piece> pieces_;
   std::vector<Bridge> bridges_;
   std::vector<int> floor_bodies_;  // per room
+  int ground_ = -1;                // the ground around the house, a floor of no room
   std::vector<std::string> room_names_;
   std::vector<Literal> init_;  // kinematic initial literals
   int agent_ = -1;

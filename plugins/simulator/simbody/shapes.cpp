@@ -255,14 +255,14 @@ Body build_body(const std::string& name, std::string_view shape, V3 size, double
   return b;
 }
 
-Body build_floor(const std::string& name, double w, double d) {
+Body build_floor(const std::string& name, double w, double d, double spacing) {
   Body b;
   b.name = name;
   b.shape = "floor";
   b.size = {w, d, 0};
   b.parts.emplace_back();
   // Thick enough that nothing falls through it; its top is the room's floor at z = 0.
-  add_box(b.parts.front(), Frame::at({w / 2, d / 2, -0.1}), {w / 2, d / 2, 0.1}, kFurnitureSpacing);
+  add_box(b.parts.front(), Frame::at({w / 2, d / 2, -0.1}), {w / 2, d / 2, 0.1}, spacing);
   b.tops.push_back({{w / 2, d / 2, 0}, w / 2, d / 2});
   return b;
 }

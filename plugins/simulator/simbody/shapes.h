@@ -54,8 +54,9 @@ Placing placing_of(std::string_view shape);
 // `mass`. Throws lithe::InvalidArgument for an unknown shape or a size it cannot take.
 Body build_body(const std::string& name, std::string_view shape, V3 size, double mass);
 
-// A room floor: a slab with its top at z = 0 covering [0, w] x [0, d] around its origin.
-Body build_floor(const std::string& name, double w, double d);
+// A room floor: a slab with its top at z = 0 covering [0, w] x [0, d] around its origin, with
+// contact probes at most `spacing` apart along its edges.
+Body build_floor(const std::string& name, double w, double d, double spacing = 0.15);
 
 }  // namespace lithe::simbody
 

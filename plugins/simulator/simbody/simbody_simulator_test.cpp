@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "../../../core/world/test/fixtures.h"
 #include "../../../core/world/test/shared_activities.h"
@@ -125,5 +126,30 @@ TEST_CASE("every category has a shape whose geometry plays its roles", "[simulat
     if (c.surface) CHECK_FALSE(b.tops.empty());
     if (c.container) CHECK_FALSE(b.cavities.empty());
     if (c.under_space) CHECK_FALSE(b.beneath.empty());
+  }
+}
+
+TEST_CASE("random play keeps every object above the floors and in the house",
+          "[simulator][simbody]") {
+  for (const char* name : {"storing_food", "putting_away_Halloween_decorations",
+                           "putting_dishes_away_after_cleaning"}) {
+    SimbodySimulator sim(shared_activity(name), defaults());
+    std::mt19937_64 rng(7);
+    const StepResult* r = &sim.reset(1);
+    for (int step = 0; step < 300; ++step) {
+      if (r->terminated || r->truncated) r = &sim.reset(static_cast<uint64_t>(step));
+      std::vector<int32_t> executable;
+      for (size_t i = 0; i < r->info.action_mask.size(); ++i)
+        if (r->info.action_mask[i]) executable.push_back(static_cast<int32_t>(i));
+      r = &sim.step(sim.spaces().unflat(executable[rng() % executable.size()]));
+      const simbody::Scene& scene = sim.scene();
+      for (const simbody::Body& b : scene.bodies()) {
+        if (!b.movable) continue;
+        INFO(name << " step " << step << ": " << b.name << " at " << b.pose.p.x << ", "
+                  << b.pose.p.y << ", " << b.pose.p.z);
+        REQUIRE(b.world_aabb().lo.z > -0.01);
+        REQUIRE(scene.layout().room_at(b.pose.p) >= 0);
+      }
+    }
   }
 }
