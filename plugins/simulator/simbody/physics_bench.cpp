@@ -10,62 +10,26 @@
 
 #include "body.h"
 #include "physics.h"
+#include "test_bodies.h"
 
 using namespace lithe::simbody;
+using namespace lithe::simbody::test;
 
 namespace {
 
-Body furniture(const char* name) {
-  Body b;
-  b.name = name;
-  b.parts.emplace_back();
-  return b;
-}
-
-Body box_object(V3 half, double mass) {
-  Body b;
-  b.name = "box";
-  b.movable = true;
-  b.mass = mass;
-  b.parts.emplace_back();
-  add_box(b.parts[0], Frame{}, half, 0.08);
-  return b;
-}
-
-Body cylinder_object(double r, double hh, double mass) {
-  Body b;
-  b.name = "cylinder";
-  b.movable = true;
-  b.mass = mass;
-  b.parts.emplace_back();
-  add_cylinder(b.parts[0], Frame{}, r, hh, 12);
-  return b;
-}
-
-Body sphere_object(double r, double mass) {
-  Body b;
-  b.name = "sphere";
-  b.movable = true;
-  b.mass = mass;
-  b.sphere_radius = r;
-  b.parts.emplace_back();
-  add_sphere(b.parts[0], Frame{}, r);
-  return b;
-}
-
 std::vector<Body> scene() {
   std::vector<Body> s;
-  Body floor = furniture("floor");
+  Body floor = fixed("floor");
   add_box(floor.parts[0], Frame::at({0, 0, -0.25}), {5, 5, 0.25}, 1.0);
   s.push_back(floor);
-  Body table = furniture("table");
+  Body table = fixed("table");
   table.pose = Frame::at({0, 0, 0});
   add_box(table.parts[0], Frame::at({0, 0, 0.73}), {0.5, 0.3, 0.02}, 0.15);
   for (int i = -1; i <= 1; i += 2)
     for (int j = -1; j <= 1; j += 2)
       add_box(table.parts[0], Frame::at({0.45 * i, 0.25 * j, 0.36}), {0.02, 0.02, 0.35}, 0.15);
   s.push_back(table);
-  Body cab = furniture("cabinet");
+  Body cab = fixed("cabinet");
   cab.pose = Frame::at({2, 0, 0});
   const double w = 0.4, d = 0.3, h = 0.45, t = 0.01;
   add_box(cab.parts[0], Frame::at({0, 0, t}), {w, d, t}, 0.15);                  // bottom
@@ -83,16 +47,16 @@ std::vector<Body> objects(int n) {
   for (int i = 0; i < n; ++i) {
     switch (i % 4) {
       case 0:
-        out.push_back(box_object({0.04, 0.03, 0.08}, 0.4));
+        out.push_back(box({0.04, 0.03, 0.08}, 0.4));
         break;
       case 1:
-        out.push_back(cylinder_object(0.04, 0.06, 0.3));
+        out.push_back(cylinder(0.04, 0.06, 0.3));
         break;
       case 2:
-        out.push_back(cylinder_object(0.12, 0.01, 0.4));
+        out.push_back(cylinder(0.12, 0.01, 0.4));
         break;  // a plate
       default:
-        out.push_back(sphere_object(0.06, 0.5));
+        out.push_back(ball(0.06, 0.5));
         break;
     }
   }

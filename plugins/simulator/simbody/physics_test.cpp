@@ -5,41 +5,12 @@
 #include <algorithm>
 
 #include "physics.h"
+#include "test_bodies.h"
 
 using namespace lithe::simbody;
+using namespace lithe::simbody::test;
 
 namespace {
-
-Body slab(V3 center, V3 half) {
-  Body b;
-  b.name = "slab";
-  b.parts.emplace_back();
-  add_box(b.parts[0], Frame::at(center), half, 0.15);
-  return b;
-}
-
-Body box(V3 half, double mass, V3 at) {
-  Body b;
-  b.name = "box";
-  b.movable = true;
-  b.mass = mass;
-  b.pose = Frame::at(at);
-  b.parts.emplace_back();
-  add_box(b.parts[0], Frame{}, half, 0.08);
-  return b;
-}
-
-Body ball(double r, double mass, V3 at) {
-  Body b;
-  b.name = "ball";
-  b.movable = true;
-  b.mass = mass;
-  b.sphere_radius = r;
-  b.pose = Frame::at(at);
-  b.parts.emplace_back();
-  add_sphere(b.parts[0], Frame{}, r);
-  return b;
-}
 
 SettleReport run(std::vector<Body>& bodies, std::vector<int> awake) {
   return settle(bodies, awake, std::vector<bool>(bodies.size(), false), PhysicsConfig{});
