@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <fstream>
 #include <random>
 
 #include "../../../core/world/test/fixtures.h"
 #include "../../../core/world/test/shared_activities.h"
+#include "lithe/sdk/error.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/world/planner.h"
 #include "lithe/world/symbolic.h"
@@ -151,5 +153,24 @@ TEST_CASE("random play keeps every object above the floors and in the house",
         REQUIRE(scene.layout().room_at(b.pose.p) >= 0);
       }
     }
+  }
+}
+
+TEST_CASE("a category without a shape is a clear error", "[simulator][simbody]") {
+  const std::string path = std::string(LITHE_BINARY_DIR) + "/simbody_no_shape.yaml";
+  std::ofstream(path) << "categories:\n"
+                         "  countertop.n.01: {size: [2, 0.65, 0.9], mass: 80, surface: true}\n"
+                         "  cabinet.n.01: {size: [0.8, 0.6, 0.9], mass: 40, container: true, "
+                         "shape: cabinet}\n"
+                         "  floor.n.01: {size: [5, 5, 0], mass: 0, floor: true, shape: floor}\n"
+                         "  oatmeal.n.01: {size: [0.13, 0.13, 0.2], mass: 0.5, shape: cylinder}\n"
+                         "  agent.n.01: {size: [0.6, 0.6, 1.6], mass: 60, agent: true}\n";
+  Params p;
+  p.set("categories", path);
+  try {
+    SimbodySimulator sim(world::fixtures::pantry(), defaults(p));
+    FAIL("no error");
+  } catch (const InvalidArgument& e) {
+    CHECK_THAT(e.what(), Catch::Contains("countertop.n.01") && Catch::Contains("no shape"));
   }
 }
