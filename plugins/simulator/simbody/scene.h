@@ -114,6 +114,10 @@ class Scene {
   V3 position(int object) const;
   // What the geometry says about a kinematic atom p(a, b), as one line (tests, diagnostics).
   std::string explain(Predicate p, int a, int b) const;
+  // Moves a movable object to `pose` without simulating (tests set up exact arrangements).
+  void teleport(int object, const Frame& pose) {
+    bodies_[static_cast<size_t>(body_of(object))].pose = pose;
+  }
 
  private:
   struct Object {

@@ -176,3 +176,25 @@ TEST_CASE("an unrealisable initial state is a clear error") {
     CHECK_THAT(e.what(), Catch::Contains("oatmeal_1") && Catch::Contains("3 samples"));
   }
 }
+
+TEST_CASE("a grasp is blocked with no headroom above and something in front") {
+  Kitchen k;
+  SceneConfig cfg;
+  cfg.grasp_success = 1.0;
+  Scene scene(k.act.data, k.act.specs, cfg);
+  Rng rng(6);
+  scene.reset(rng);
+  const int chip = k.items[1], oatmeal = k.items[0], plate = k.items[3];
+  scene.navigate(chip);
+  const Frame at = scene.bodies()[static_cast<size_t>(scene.body_of(chip))].pose;
+  const V3 robot = scene.robot();
+  // A plate hovering just above the chip, and the oatmeal between the chip and the robot.
+  scene.teleport(plate, Frame::at(at.p + V3{0, 0, 0.17}));
+  V3 towards{robot.x - at.p.x, robot.y - at.p.y, 0};
+  towards = (1.0 / norm(towards)) * towards;
+  scene.teleport(oatmeal, Frame::at(at.p + 0.2 * towards + V3{0, 0, -0.04}));
+  CHECK_FALSE(scene.grasp(chip, rng));
+  // With the way to the robot clear it can be taken from the side.
+  scene.teleport(oatmeal, Frame::at(at.p + V3{0, 0, 1.0}));
+  CHECK(scene.grasp(chip, rng));
+}
