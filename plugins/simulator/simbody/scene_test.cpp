@@ -13,6 +13,13 @@ using lithe::simbody::test::Kitchen;
 
 namespace {
 
+// Grasps that always hold: these tests are about the geometry, not the grasp model.
+SceneConfig sure_grasps() {
+  SceneConfig cfg;
+  cfg.grasp_success = 1.0;
+  return cfg;
+}
+
 SceneRelations measured(const Scene& s) {
   SceneRelations r;
   s.measure(r);
@@ -81,9 +88,7 @@ TEST_CASE("same seed, same scene, bit for bit") {
 
 TEST_CASE("grasp, then place inside the open cabinet") {
   Kitchen k;
-  SceneConfig cfg;
-  cfg.grasp_success = 1.0;
-  Scene scene(k.act.data, k.act.specs, cfg);
+  Scene scene(k.act.data, k.act.specs, sure_grasps());
   Rng rng(3);
   scene.reset(rng);
   scene.navigate(k.cabinet);
@@ -109,9 +114,7 @@ TEST_CASE("grasp, then place inside the open cabinet") {
 
 TEST_CASE("place on the floor beside the robot and beneath the table") {
   Kitchen k;
-  SceneConfig cfg;
-  cfg.grasp_success = 1.0;
-  Scene scene(k.act.data, k.act.specs, cfg);
+  Scene scene(k.act.data, k.act.specs, sure_grasps());
   Rng rng(4);
   scene.reset(rng);
   const int item = k.items[1];
@@ -129,9 +132,7 @@ TEST_CASE("place on the floor beside the robot and beneath the table") {
 
 TEST_CASE("a stack travels with the object under it") {
   Kitchen k;
-  SceneConfig cfg;
-  cfg.grasp_success = 1.0;
-  Scene scene(k.act.data, k.act.specs, cfg);
+  Scene scene(k.act.data, k.act.specs, sure_grasps());
   Rng rng(8);
   scene.reset(rng);
   const int plate = k.items[3], apple = k.items[2];
@@ -179,9 +180,7 @@ TEST_CASE("an unrealisable initial state is a clear error") {
 
 TEST_CASE("a grasp is blocked with no headroom above and something in front") {
   Kitchen k;
-  SceneConfig cfg;
-  cfg.grasp_success = 1.0;
-  Scene scene(k.act.data, k.act.specs, cfg);
+  Scene scene(k.act.data, k.act.specs, sure_grasps());
   Rng rng(6);
   scene.reset(rng);
   const int chip = k.items[1], oatmeal = k.items[0], plate = k.items[3];
