@@ -5,6 +5,7 @@ add_executable(lithe
   main.cpp
   plugins_command.cpp
   run_command.cpp
+  scene_command.cpp
   solve_command.cpp)
 target_link_libraries(lithe PRIVATE lithe_study lithe_host lithe_activity lithe_world CLI11::CLI11
                       nlohmann_json::nlohmann_json)
