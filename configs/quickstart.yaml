@@ -1,6 +1,8 @@
-# The quick start: the uniformly random baseline on the paper's seven activities.
-# It is the floor the paper's Table 1 should be read against: a policy that learns nothing,
-# whose actions are mostly not executable (-1 each).
+# The quick start: the uniformly random baseline on the paper's seven activities, in the
+# default physics simulator (simbody). It is the floor the paper's Table 1 should be read
+# against: a policy that learns nothing, whose actions are mostly not executable (-1 each).
+# About a minute on one core; `--set simulator.name=symbolic` runs the same study in the
+# symbolic world in under a second.
 lithe: 1
 name: quickstart
 seed: 0
@@ -13,7 +15,6 @@ activities:
   - putting_dishes_away_after_cleaning
   - locking_every_window
   - cleaning_microwave_oven
-simulator: {name: symbolic}
 encoder: {name: hashing, dim: 512}
 learner: {name: random}
 train: {episodes: 512, runs: 3}

@@ -89,6 +89,13 @@ TEST_CASE("spec: mistakes name file, line, key and choices", "[study][spec]") {
   CHECK_THAT(error_of("- just\n- a list\n"), Catch::Contains("a spec is a YAML mapping"));
 }
 
+TEST_CASE("spec: a spec that names no simulator gets simbody", "[study][spec]") {
+  std::string yaml = kGood;
+  yaml.replace(yaml.find("simulator: {name: symbolic}\n"), 28, "");
+  auto doc = host::load_yaml_string(yaml, "spec.yaml");
+  CHECK(study::load_spec(doc, registry()).simulator.name == "simbody");
+}
+
 TEST_CASE("spec: --set overrides values before they are checked", "[study][spec]") {
   REQUIRE(registry().find(Kind::Simulator, "symbolic") != nullptr);
   auto doc = host::load_yaml_string(kGood, "spec.yaml");
