@@ -9,7 +9,9 @@ add_dependencies(host_test lithe_fixture_plugins lithe_encoder_hashing lithe_lea
 # A third-party plugin, built against the installed SDK only.
 add_test(NAME install:out_of_tree_plugin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/out_of_tree_test.sh
-                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/out_of_tree)
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/out_of_tree
+                 # The third party builds with this build's flags (sanitizers in debug).
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:out_of_tree_plugin PROPERTIES TIMEOUT 300)
 
 lithe_add_test(cli_test cli/plugins_cli_test.cpp LIBS nlohmann_json::nlohmann_json)

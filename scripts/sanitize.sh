@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The whole test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (preset debug): memory errors, leaks and undefined behaviour fail the run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh debug
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --preset debug
