@@ -1,6 +1,7 @@
 # The SDK: the C ABI, the C++ interfaces plugins implement, and the bridge between them.
 # Static and position-independent: every plugin and the host carry their own copy, so nothing
-# but the C structs in abi.h crosses a library boundary. Builds as C++17 (Simbody plugin).
+# but the C structs in abi.h crosses a library boundary. Its headers need only C++17, so plugin
+# authors on C++17 can use them (examples/char_trigram_encoder builds as C++17 and checks it).
 add_library(lithe_sdk STATIC
   src/activity.cpp
   src/bridge.cpp
@@ -11,7 +12,7 @@ target_include_directories(lithe_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(lithe_sdk PUBLIC cxx_std_17)
-set_target_properties(lithe_sdk PROPERTIES CXX_STANDARD 17 EXPORT_NAME sdk)
+set_target_properties(lithe_sdk PROPERTIES EXPORT_NAME sdk)
 lithe_target_defaults(lithe_sdk)
 
 add_subdirectory(testing)

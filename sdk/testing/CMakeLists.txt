@@ -5,5 +5,5 @@ target_include_directories(lithe_sdk_testing PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lithe_sdk_testing PUBLIC lithe_sdk)
-set_target_properties(lithe_sdk_testing PROPERTIES CXX_STANDARD 17 EXPORT_NAME sdk_testing)
+set_target_properties(lithe_sdk_testing PROPERTIES EXPORT_NAME sdk_testing)
 lithe_target_defaults(lithe_sdk_testing)
