@@ -14,6 +14,7 @@ namespace {
 
 struct BenchArgs {
   std::string simulator = "symbolic";
+  std::vector<std::string> params;  // --param NAME=VALUE
   std::string activity;
   uint64_t steps = 1000000;
   uint64_t seed = 0;
@@ -27,7 +28,7 @@ constexpr uint64_t kPlanSeeds = 8;
 int bench(Context& ctx, const BenchArgs& args) {
   const auto& registry = ctx.registry();
   const ActivityData activity = study::load_activity(registry, args.activity);
-  auto sim = registry.make_simulator(args.simulator, {}, activity);
+  auto sim = make_simulator(ctx, args.simulator, args.params, activity);
   const uint32_t parts = kObsFacts | kObsMask | (args.text ? kObsText : 0u);
   ActionSource source = random_actions(sim->spaces(), args.seed);
   uint64_t cycle = 0;
@@ -85,6 +86,7 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
       "primitive steps per second with random actions (or plan replay) and the latency of "
       "placements, as JSON");
   sim->add_option("--simulator", args->simulator, "simulator plugin")->capture_default_str();
+  add_param_option(sim, args->params);
   sim->add_option("--activity", args->activity, "activity name")->required();
   sim->add_option("--steps", args->steps, "steps to time")->capture_default_str();
   sim->add_option("--seed", args->seed, "seed of the episodes and actions")->capture_default_str();

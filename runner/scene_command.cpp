@@ -27,6 +27,7 @@ namespace {
 struct SceneArgs {
   std::string activity;
   std::string simulator = "simbody";
+  std::vector<std::string> params;  // --param NAME=VALUE
   uint64_t seed = 0;
   bool after_plan = false;
   std::string out;
@@ -312,7 +313,7 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
 int render(Context& ctx, const SceneArgs& args) {
   const auto& registry = ctx.registry();
   const ActivityData activity = study::load_activity(registry, args.activity);
-  auto sim = registry.make_simulator(args.simulator, {}, activity);
+  auto sim = make_simulator(ctx, args.simulator, args.params, activity);
   std::vector<lithe::Action> actions;
   if (args.after_plan) {
     const world::World model(activity, world::CategoryTable::builtin(), world::Config{});
@@ -363,6 +364,7 @@ void add_scene_commands(CLI::App& app, Context& ctx, Action& run) {
       "a labelled picture: floor plan from above and a front view of each piece of furniture");
   r->add_option("activity", args->activity, "activity name")->required();
   r->add_option("--simulator", args->simulator, "simulator plugin")->capture_default_str();
+  add_param_option(r, args->params);
   r->add_option("--seed", args->seed, "episode seed")->capture_default_str();
   r->add_flag("--after-plan", args->after_plan,
               "run the world model's plan first (as lithe solve does), picture the end");

@@ -13,6 +13,7 @@ namespace {
 struct SolveArgs {
   std::string activity;
   std::string simulator = "symbolic";
+  std::vector<std::string> params;  // --param NAME=VALUE
   uint64_t seed = 0;
   size_t max_expansions = world::PlanOptions{}.max_expansions;
   bool json = false;
@@ -30,7 +31,7 @@ int solve(Context& ctx, const SolveArgs& args) {
   world::PlanOptions options;
   options.max_expansions = args.max_expansions;
   const world::PlanResult plan = world::plan(model, args.seed, options);
-  auto sim = registry.make_simulator(args.simulator, {}, activity);
+  auto sim = make_simulator(ctx, args.simulator, args.params, activity);
   const Spaces& s = sim->spaces();
   world::Execution run;
   if (plan.found) run = world::execute(*sim, args.seed, plan.actions);
@@ -89,6 +90,7 @@ void add_solve_command(CLI::App& app, Context& ctx, Action& run) {
   cmd->add_option("activity", args->activity, "activity name, e.g. storing_food")->required();
   cmd->add_option("--simulator", args->simulator, "simulator plugin that executes the plan")
       ->capture_default_str();
+  add_param_option(cmd, args->params);
   cmd->add_option("--seed", args->seed, "episode seed")->capture_default_str();
   cmd->add_option("--max-expansions", args->max_expansions, "give up after this many states")
       ->capture_default_str();

@@ -201,4 +201,16 @@ YAML::Node parse_override_value(const std::string& text) {
   }
 }
 
+Params params_from_assignments(const std::vector<std::string>& assignments,
+                               const std::vector<ParamSpec>& specs, const std::string& owner) {
+  YamlDoc doc{"--param", YAML::Node(YAML::NodeType::Map)};
+  for (const auto& a : assignments) {
+    const auto eq = a.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw SpecError(SourceLocation{"--param", 0, 0}, a, "expected NAME=VALUE, e.g. max_steps=32");
+    doc.root[a.substr(0, eq)] = parse_override_value(a.substr(eq + 1));
+  }
+  return params_from_yaml(doc, doc.root, "", specs, owner, {});
+}
+
 }  // namespace lithe::host

@@ -39,7 +39,7 @@ struct PhysicsConfig {
   double rest_speed = 0.01;       // m/s
   double rest_spin = 0.1;         // rad/s
   double rest_time = 0.02;        // s
-  double max_time = 1.5;          // s of simulated time per settle
+  double max_time = 1.0;          // s of simulated time per settle
   double check_interval = 0.005;  // s between rest and wake checks
   // A sleeping body wakes when a contact pushes it less steeply downward than this (the z
   // component of the direction that separates the awake body from it): cos(30 deg).

@@ -12,8 +12,9 @@ using namespace lithe::simbody::test;
 
 namespace {
 
-SettleReport run(std::vector<Body>& bodies, std::vector<int> awake) {
-  return settle(bodies, awake, std::vector<bool>(bodies.size(), false), PhysicsConfig{});
+SettleReport run(std::vector<Body>& bodies, std::vector<int> awake,
+                 PhysicsConfig config = PhysicsConfig{}) {
+  return settle(bodies, awake, std::vector<bool>(bodies.size(), false), config);
 }
 
 }  // namespace
@@ -28,11 +29,15 @@ TEST_CASE("a box dropped onto a table rests on it, upright") {
 }
 
 TEST_CASE("a fall from three metres does not sink into a 2 cm shelf") {
-  // Without the step cap (max_travel) the box ends 2 cm deep in the shelf.
+  // Without the step cap (max_travel) the box ends 2 cm deep in the shelf. The fall alone
+  // takes 0.7 s, longer than primitives ever need (they release 1 mm above the support), so
+  // this settle gets more time than the default cap.
+  PhysicsConfig config;
+  config.max_time = 3.0;
   for (double mass : {0.05, 0.5, 4.0}) {
     std::vector<Body> bodies{slab({0, 0, 0.44}, {0.4, 0.3, 0.01}),
                              box({0.05, 0.05, 0.05}, mass, {0, 0, 3.5})};
-    const SettleReport r = run(bodies, {1});
+    const SettleReport r = run(bodies, {1}, config);
     INFO("mass " << mass);
     CHECK(r.at_rest);
     CHECK(bodies[1].pose.p.z == Approx(0.45 + 0.05).margin(0.003));

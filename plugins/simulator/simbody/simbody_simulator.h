@@ -12,7 +12,7 @@
 //   reset_tries      int    scene samples before the initial state is declared unrealisable (20)
 //   accuracy         float  integrator accuracy (SemiExplicitEuler2) (0.01)
 //   max_step         float  largest integrator step, s (0.002)
-//   max_settle_time  float  simulated seconds a settle may take at most (1.5)
+//   max_settle_time  float  simulated seconds a settle may take at most (1.0)
 //
 // Reset options:
 //   geometry  bool  add the scene's geometry to every step's metrics (scene/...), for

@@ -46,6 +46,11 @@ ParamValue value_from_yaml(const YamlDoc& doc, const YAML::Node& node, const std
 // Parses the text of a command-line override (--set key=value) as a YAML value.
 YAML::Node parse_override_value(const std::string& text);
 
+// Parameters from command-line NAME=VALUE assignments (e.g. --param max_steps=32), each value
+// read as YAML under the same strict rules as a spec; errors name "--param" and the key.
+Params params_from_assignments(const std::vector<std::string>& assignments,
+                               const std::vector<ParamSpec>& specs, const std::string& owner);
+
 }  // namespace lithe::host
 
 #endif  // LITHE_HOST_YAML_PARAMS_H_
