@@ -29,10 +29,15 @@ ParamType param_type_of(const ParamValue& v) { return static_cast<ParamType>(v.i
 namespace {
 
 std::string format_double(double d) {
-  std::ostringstream os;
-  os.precision(17);
-  os << d;
-  std::string s = os.str();
+  // The shortest decimal that reads back as the same double (0.85, not 0.84999999999999998).
+  std::string s;
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::ostringstream os;
+    os.precision(precision);
+    os << d;
+    s = os.str();
+    if (std::stod(s) == d || std::isnan(d)) break;
+  }
   // Keep floats recognisable as floats when printed (3 -> 3.0).
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
