@@ -41,8 +41,7 @@ std::string unknown_message(Kind kind, const std::string& name,
                             const std::vector<std::string>& known, const std::string& other) {
   std::string msg = "unknown " + std::string(kind_name(kind)) + " '" + name + "'";
   if (!other.empty()) msg += " ('" + name + "' is the " + other + ", another kind)";
-  std::string guess = did_you_mean(name, known);
-  if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+  msg += did_you_mean_clause(name, known);
   msg += " Available " + std::string(kind_name(kind)) + "s: " + join(known);
   return msg;
 }
@@ -129,8 +128,7 @@ Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
     auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
     if (it == specs.end()) {
       std::string msg = "unknown parameter '" + name + "' for " + owner;
-      std::string guess = did_you_mean(name, valid);
-      if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+      msg += did_you_mean_clause(name, valid);
       throw InvalidArgument(msg + " Valid parameters: " + join(valid));
     }
     if (auto err = check_param(*it, value)) throw InvalidArgument(owner + ": " + *err);

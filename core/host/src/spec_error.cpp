@@ -53,6 +53,12 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   return best_d <= limit ? best : std::string();
 }
 
+std::string did_you_mean_clause(const std::string& word,
+                                const std::vector<std::string>& candidates) {
+  const std::string guess = did_you_mean(word, candidates);
+  return guess.empty() ? std::string() : "; did you mean '" + guess + "'?";
+}
+
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
   if (items.empty()) return "none";
   std::string out;

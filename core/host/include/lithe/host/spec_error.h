@@ -45,6 +45,9 @@ class LoadError : public Error {
 
 // The closest candidate to `word` if it is plausibly a typo of it, else "".
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+// The same as a clause for an error message: "; did you mean 'x'?", or "" when there is none.
+std::string did_you_mean_clause(const std::string& word,
+                                const std::vector<std::string>& candidates);
 // "a, b, c" (or "none").
 std::string join(const std::vector<std::string>& items, const std::string& sep = ", ");
 
