@@ -1,7 +1,6 @@
 // lithe validate SPEC and lithe run SPEC: experiment specs.
 #include <iomanip>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli.h"
@@ -76,16 +75,14 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
       if (!ctx.quiet) std::cerr << describe(s, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
       study::StudyOutcome o = study::run_study(s, ctx.registry(), opt);
       // The summary table on stdout.
-      auto summary = nlohmann::json::parse(std::ifstream(opt.out / "summary.json"));
       std::cout << std::left << std::setw(40) << "activity" << std::right << std::setw(6) << "runs"
                 << std::setw(14) << "mean reward" << std::setw(14) << "final reward"
                 << std::setw(10) << "success" << "\n";
-      for (const auto& row : summary) {
-        std::cout << std::left << std::setw(40) << row["activity"].get<std::string>() << std::right
-                  << std::setw(6) << row["runs"].get<int>() << std::fixed << std::setprecision(1)
-                  << std::setw(14) << row["mean_reward"].get<double>() << std::setw(14)
-                  << row["final_reward"].get<double>() << std::setw(9) << std::setprecision(0)
-                  << 100.0 * row["success_rate"].get<double>() << "%\n";
+      for (const auto& row : o.summary) {
+        std::cout << std::left << std::setw(40) << row.activity << std::right << std::setw(6)
+                  << row.runs << std::fixed << std::setprecision(1) << std::setw(14)
+                  << row.mean_reward << std::setw(14) << row.final_reward << std::setw(9)
+                  << std::setprecision(0) << 100.0 * row.success_rate << "%\n";
       }
       std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, "
                 << o.failures.size() << " failed; results in " << opt.out.string() << "\n";

@@ -1,4 +1,3 @@
-#include <map>
 #include <memory>
 
 #include "lithe/activity/catalog.h"
@@ -9,18 +8,21 @@
 
 namespace lithe::study {
 
-ActivityChoice find_activity(const host::Registry& registry, const std::string& name) {
+ActivityCatalog::ActivityCatalog(const host::Registry& registry) : registry_(registry) {
+  for (const auto& lib : registry.plugins(Kind::Activity))
+    for (const auto& served : registry.list_activities(lib->short_name(), {}))
+      served_.emplace_back(served, lib->short_name());
+}
+
+ActivityChoice ActivityCatalog::find(const std::string& name) const {
   std::vector<std::string> all, serving;
-  for (const auto& lib : registry.plugins(Kind::Activity)) {
-    for (const auto& served : registry.list_activities(lib->short_name(), {})) {
-      all.push_back(served);
-      if (served == name) serving.push_back(lib->short_name());
-    }
+  for (const auto& [activity, plugin] : served_) {
+    all.push_back(activity);
+    if (activity == name) serving.push_back(plugin);
   }
   if (serving.empty()) {
     std::string msg = "no activity plugin serves '" + name + "'";
-    std::string guess = host::did_you_mean(name, all);
-    if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+    msg += host::did_you_mean_clause(name, all);
     throw InvalidArgument(msg + " (" + std::to_string(all.size()) +
                           " activities are available: lithe activities lists them)");
   }
@@ -31,7 +33,7 @@ ActivityChoice find_activity(const host::Registry& registry, const std::string& 
   c.label = name;
   c.plugin.name = serving[0];
   // Plugins serving several activities pick one with their `activity` parameter.
-  for (const auto& p : registry.get(Kind::Activity, c.plugin.name).params())
+  for (const auto& p : registry_.get(Kind::Activity, c.plugin.name).params())
     if (p.name == "activity") c.plugin.params.set("activity", name);
   return c;
 }

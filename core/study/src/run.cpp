@@ -194,6 +194,49 @@ Params learner_params(const Spec& spec, const host::Registry& reg, uint64_t run)
   return p;
 }
 
+// Mean and sample standard deviation over runs of each run's figures.
+ActivitySummary summarize(const std::string& activity, const std::vector<RunStats>& done) {
+  auto mean_sd = [&](double RunStats::*field) {
+    double m = 0, v = 0;
+    for (const auto& s : done) m += s.*field;
+    m /= static_cast<double>(std::max<size_t>(1, done.size()));
+    for (const auto& s : done) v += (s.*field - m) * (s.*field - m);
+    const double sd = done.size() > 1 ? std::sqrt(v / static_cast<double>(done.size() - 1)) : 0.0;
+    return std::make_pair(m, sd);
+  };
+  ActivitySummary a;
+  a.activity = activity;
+  a.runs = done.size();
+  std::tie(a.mean_reward, a.mean_reward_sd) = mean_sd(&RunStats::mean_reward);
+  std::tie(a.final_reward, a.final_reward_sd) = mean_sd(&RunStats::final_reward);
+  a.success_rate = mean_sd(&RunStats::success_rate).first;
+  a.invalid_action_rate = mean_sd(&RunStats::invalid_rate).first;
+  return a;
+}
+
+void write_summary(const fs::path& out, const std::vector<ActivitySummary>& rows) {
+  std::string csv =
+      "activity,runs,mean_reward,mean_reward_sd,final_reward,final_reward_sd,success_rate,"
+      "invalid_action_rate\n";
+  nlohmann::json json = nlohmann::json::array();
+  for (const auto& r : rows) {
+    csv += r.activity + "," + std::to_string(r.runs) + "," + format_reward(r.mean_reward) + "," +
+           format_reward(r.mean_reward_sd) + "," + format_reward(r.final_reward) + "," +
+           format_reward(r.final_reward_sd) + "," + format_reward(r.success_rate) + "," +
+           format_reward(r.invalid_action_rate) + "\n";
+    json.push_back({{"activity", r.activity},
+                    {"runs", r.runs},
+                    {"mean_reward", r.mean_reward},
+                    {"mean_reward_sd", r.mean_reward_sd},
+                    {"final_reward", r.final_reward},
+                    {"final_reward_sd", r.final_reward_sd},
+                    {"success_rate", r.success_rate},
+                    {"invalid_action_rate", r.invalid_action_rate}});
+  }
+  write_text(out / "summary.csv", csv);
+  write_text(out / "summary.json", json.dump(2) + "\n");
+}
+
 }  // namespace
 
 StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOptions& opt) {
@@ -213,9 +256,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
     write_text(spec_file, resolved);
   }
 
-  auto encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
-  nlohmann::json summary = nlohmann::json::array();
-  std::vector<std::string> summary_lines;
+  std::unique_ptr<Encoder> encoder;  // made only if some run needs it
   outcome.runs_total = spec.activities.size() * spec.train.runs;
   size_t index = 0;
   for (const auto& choice : spec.activities) {
@@ -238,6 +279,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
       fs::remove(dir / "error.txt");
       try {
         if (!activity) activity = std::make_unique<ActivityData>(load_activity(reg, choice));
+        if (!encoder) encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
         RegistryEnvSource envs(reg, spec.simulator, *activity);
         const Params lp = learner_params(spec, reg, k);
         auto learner = reg.make_learner(spec.learner.name, lp);
@@ -264,39 +306,9 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
         if (opt.progress) *opt.progress << "  " << label << ": FAILED: " << e.what() << "\n";
       }
     }
-    // Per activity: mean and standard deviation over runs of each run's figures.
-    auto mean_sd = [&](auto get) {
-      double m = 0, v = 0;
-      for (const auto& s : done) m += get(s);
-      m /= std::max<size_t>(1, done.size());
-      for (const auto& s : done) v += (get(s) - m) * (get(s) - m);
-      const double sd = done.size() > 1 ? std::sqrt(v / static_cast<double>(done.size() - 1)) : 0.0;
-      return std::make_pair(m, sd);
-    };
-    auto [mr, mr_sd] = mean_sd([](const RunStats& s) { return s.mean_reward; });
-    auto [fr, fr_sd] = mean_sd([](const RunStats& s) { return s.final_reward; });
-    const double sr = mean_sd([](const RunStats& s) { return s.success_rate; }).first;
-    const double ir = mean_sd([](const RunStats& s) { return s.invalid_rate; }).first;
-    summary.push_back({{"activity", choice.label},
-                       {"runs", done.size()},
-                       {"mean_reward", mr},
-                       {"mean_reward_sd", mr_sd},
-                       {"final_reward", fr},
-                       {"final_reward_sd", fr_sd},
-                       {"success_rate", sr},
-                       {"invalid_action_rate", ir}});
-    std::ostringstream line;
-    line << choice.label << "," << done.size() << "," << format_reward(mr) << ","
-         << format_reward(mr_sd) << "," << format_reward(fr) << "," << format_reward(fr_sd) << ","
-         << format_reward(sr) << "," << format_reward(ir);
-    summary_lines.push_back(line.str());
+    outcome.summary.push_back(summarize(choice.label, done));
   }
-  std::string csv_text =
-      "activity,runs,mean_reward,mean_reward_sd,final_reward,final_reward_sd,success_rate,"
-      "invalid_action_rate\n";
-  for (const auto& l : summary_lines) csv_text += l + "\n";
-  write_text(opt.out / "summary.csv", csv_text);
-  write_text(opt.out / "summary.json", summary.dump(2) + "\n");
+  write_summary(opt.out, outcome.summary);
   return outcome;
 }
 

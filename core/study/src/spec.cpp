@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 
@@ -35,8 +36,7 @@ void check_keys(const host::YamlDoc& doc, const YAML::Node& map, const std::stri
     const std::string key = kv.first.Scalar();
     if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
     std::string msg = "unknown key";
-    std::string guess = host::did_you_mean(key, valid);
-    if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+    msg += host::did_you_mean_clause(key, valid);
     fail(doc, kv.first, path.empty() ? key : path + "." + key,
          msg + " Valid keys: " + host::join(valid));
   }
@@ -75,8 +75,10 @@ PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const st
   return c;
 }
 
+// `catalog` is made on the first bare name and then reused for the others.
 ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n,
-                             const std::string& key, const host::Registry& reg) {
+                             const std::string& key, const host::Registry& reg,
+                             std::optional<ActivityCatalog>& catalog) {
   ActivityChoice a;
   if (n.IsMap()) {
     a.plugin = read_plugin(doc, n, key, Kind::Activity, reg);
@@ -85,8 +87,7 @@ ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n,
       a.label = a.plugin.params.get_string("activity");
       if (std::find(names.begin(), names.end(), a.label) == names.end()) {
         std::string msg = "activity plugin '" + a.plugin.name + "' does not serve '" + a.label + "'";
-        std::string guess = host::did_you_mean(a.label, names);
-        if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+        msg += host::did_you_mean_clause(a.label, names);
         fail(doc, n["activity"], key + ".activity", msg);
       }
     } else if (names.size() == 1) {
@@ -98,8 +99,9 @@ ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n,
     return a;
   }
   const std::string name = read_string(doc, n, key);
+  if (!catalog) catalog.emplace(reg);
   try {
-    a = find_activity(reg, name);
+    a = catalog->find(name);
   } catch (const InvalidArgument& e) {
     fail(doc, n, key, e.what());
   }
@@ -169,8 +171,9 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
 
   if (root["activity"] && root["activities"])
     fail(doc, root["activity"], "activity", "give either 'activity' or 'activities', not both");
+  std::optional<ActivityCatalog> catalog;
   if (root["activity"]) {
-    s.activities.push_back(read_activity(doc, root["activity"], "activity", reg));
+    s.activities.push_back(read_activity(doc, root["activity"], "activity", reg, catalog));
   } else if (root["activities"]) {
     const YAML::Node& list = root["activities"];
     if (!list.IsSequence() || list.size() == 0)
@@ -178,7 +181,7 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
     std::set<std::string> seen;
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string key = "activities[" + std::to_string(i) + "]";
-      ActivityChoice a = read_activity(doc, list[i], key, reg);
+      ActivityChoice a = read_activity(doc, list[i], key, reg, catalog);
       if (!seen.insert(a.label).second) fail(doc, list[i], key, "'" + a.label + "' is listed twice");
       s.activities.push_back(std::move(a));
     }

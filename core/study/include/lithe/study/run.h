@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lithe/host/registry.h"
@@ -22,9 +23,23 @@
 
 namespace lithe::study {
 
-// The activity plugin (with its default parameters) serving `name`. Throws InvalidArgument
-// with a did-you-mean when none does, or when several do.
-ActivityChoice find_activity(const host::Registry& registry, const std::string& name);
+// Which activity plugin serves which activity name. Each plugin's list() (which may scan
+// folders) runs once, when the catalogue is made.
+class ActivityCatalog {
+ public:
+  explicit ActivityCatalog(const host::Registry& registry);
+  // The plugin serving `name`, with the parameters that select it. Throws InvalidArgument with
+  // a did-you-mean when none does, or when several do.
+  ActivityChoice find(const std::string& name) const;
+
+ private:
+  const host::Registry& registry_;
+  std::vector<std::pair<std::string, std::string>> served_;  // (activity, plugin)
+};
+
+inline ActivityChoice find_activity(const host::Registry& registry, const std::string& name) {
+  return ActivityCatalog(registry).find(name);
+}
 
 // The activity a choice names, completed (options, texts, display names, abilities) the way
 // every simulator receives it.
@@ -38,7 +53,17 @@ struct RunOptions {
   std::ostream* progress = nullptr;  // progress lines (nullptr = silent)
 };
 
+// One activity's figures over its complete runs (the rows of summary.csv).
+struct ActivitySummary {
+  std::string activity;
+  size_t runs = 0;
+  double mean_reward = 0, mean_reward_sd = 0;    // per-run mean episode reward
+  double final_reward = 0, final_reward_sd = 0;  // per-run mean over the last 10% of episodes
+  double success_rate = 0, invalid_action_rate = 0;
+};
+
 struct StudyOutcome {
+  std::vector<ActivitySummary> summary;  // one per activity, spec order
   size_t runs_total = 0;
   size_t runs_done = 0;     // run now
   size_t runs_resumed = 0;  // complete from an earlier invocation, skipped
