@@ -150,9 +150,8 @@ ParamSpec param_string_list(std::string name, std::vector<std::string> value, st
 
 std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& value) {
   if (param_type_of(value) != spec.type) {
- return "parameter '" + spec.name + "' must be " + param_type_phrase(spec.type) +
-           ", got " + std::string(param_type_name(param_type_of(value))) + " " +
-           param_to_string(value);
+    return "parameter '" + spec.name + "' must be " + param_type_phrase(spec.type) + ", got " +
+           std::string(param_type_name(param_type_of(value))) + " " + param_to_string(value);
   }
   switch (spec.type) {
     case ParamType::Int: {

@@ -33,7 +33,7 @@ enum class ParamType : uint32_t {
   StringList = LITHE_PARAM_STRING_LIST,
 };
 std::string_view param_type_name(ParamType t);  // "bool", "int", "float", "string", "list of int"
-std::string param_type_phrase(ParamType t);     // with its article: "an int", "a list of float" 
+std::string param_type_phrase(ParamType t);     // with its article: "an int", "a list of float"
 
 // Alternative index + 1 == ParamType value.
 using ParamValue = std::variant<bool, int64_t, double, std::string, std::vector<int64_t>,

@@ -1,18 +1,18 @@
 // Switches: a tiny simulator with a known optimum, for testing learners and the SDK machinery
 // without a household world (like SB3's identity environments). n lights; TOGGLE_ON / TOGGLE_OFF
 // switch one; every other action is not executable; the goal is all lights on. Seeds vary which
-// lights start on. The optimal return is 200 minus nothing: one TOGGLE_ON per light that is off.
+// lights start on. The optimal policy switches on each light that is off, once, and gets 200 for
+// the episode minus nothing.
 //
 // A `Fault` breaks one rule of the simulator contract on purpose, so tests can show that the
 // conformance suite catches it.
 #ifndef LITHE_TESTING_SWITCHES_H_
 #define LITHE_TESTING_SWITCHES_H_
 
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <algorithm>
 
 #include "lithe/sdk/encoder.h"
 #include "lithe/sdk/error.h"
