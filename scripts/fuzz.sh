@@ -11,11 +11,8 @@ set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build/fuzz"
-launcher=()
-command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
-cmake --preset fuzz -S "$root" "${launcher[@]}" >/dev/null
-cmake --build "$build" --target bddl_parser_fuzz -j2
+"$root/scripts/build.sh" fuzz bddl_parser_fuzz
 
 # Seeds: every shared definition and every malformed case, one file each.
 seeds="$build/seeds"
