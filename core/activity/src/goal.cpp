@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "bindings.h"
 #include "lithe/activity/errors.h"
 
 namespace lithe::activity {
@@ -13,7 +14,7 @@ class GoalCompiler {
   using Node = GroundGoal::Node;
 
   GoalCompiler(const ActivityData& activity, size_t max_nodes)
-      : a_(activity), max_nodes_(max_nodes), binding_(activity.variables.size(), -1) {}
+      : a_(activity), max_nodes_(max_nodes), bindings_(activity) {}
 
   GroundGoal run() {
     for (const Formula* c : a_.conjuncts()) g_.conjuncts_.push_back(build(*c));
@@ -38,10 +39,6 @@ class GoalCompiler {
     g_.children_.insert(g_.children_.end(), kids.begin(), kids.end());
     g_.nodes_.push_back(n);
     return static_cast<uint32_t>(g_.nodes_.size() - 1);
-  }
-
-  int32_t resolve(int32_t term) const {
-    return is_variable_term(term) ? binding_[static_cast<size_t>(term_variable(term))] : term;
   }
 
   // not x, folding nots into atoms: nodes returned by build() are referenced by nobody else,
@@ -76,15 +73,9 @@ class GoalCompiler {
     return add(at, n, flat);
   }
 
-  // The body once per instance of the quantified category, in declaration order.
+  // The body once per instance of the quantified category.
   std::vector<uint32_t> instances(const Formula& f) {
-    std::vector<uint32_t> kids;
-    const auto var = static_cast<size_t>(f.vars[0]);
-    for (int32_t obj : a_.objects_of(f.categories[0])) {
-      binding_[var] = obj;
-      kids.push_back(build(f.children[0]));
-    }
-    return kids;
+    return bindings_.per_instance(f, [&] { return build(f.children[0]); });
   }
 
   uint32_t build(const Formula& f) {
@@ -93,8 +84,8 @@ class GoalCompiler {
         Node n;
         n.kind = Kind::Atom;
         n.predicate = f.predicate;
-        n.a = resolve(f.args[0]);
-        n.b = f.arity == 2 ? resolve(f.args[1]) : -1;
+        n.a = bindings_.resolve(f.args[0]);
+        n.b = f.arity == 2 ? bindings_.resolve(f.args[1]) : -1;
         return add(f, n, {});
       }
       case Op::And:
@@ -127,33 +118,20 @@ class GoalCompiler {
   }
 
   uint32_t pairs(const Formula& f) {
-    const std::vector<int32_t> rows = a_.objects_of(f.categories[0]);
-    const std::vector<int32_t> cols = a_.objects_of(f.categories[1]);
-    std::vector<uint32_t> kids;
-    uint32_t width = 0;
-    for (size_t i = 0; i < rows.size(); ++i) {
-      binding_[static_cast<size_t>(f.vars[0])] = rows[i];
-      uint32_t w = 0;
-      for (int32_t c : cols) {
-        if (c == rows[i]) continue;  // upstream skips an object paired with itself
-        binding_[static_cast<size_t>(f.vars[1])] = c;
-        kids.push_back(build(f.children[0]));
-        ++w;
-      }
-      if (i == 0) width = w;
-    }
+    const auto grid = bindings_.per_pair(f, [&] { return build(f.children[0]); });
+    std::vector<uint32_t> kids;  // row-major
+    for (const auto& row : grid) kids.insert(kids.end(), row.begin(), row.end());
     Node n;
     n.kind = Kind::Pairs;
-    n.rows = static_cast<uint32_t>(rows.size());
-    n.cols = width;
-    n.count =
-        f.op == Op::ForPairs ? static_cast<int32_t>(std::min<size_t>(rows.size(), width)) : f.count;
+    n.rows = static_cast<uint32_t>(grid.size());
+    n.cols = grid.empty() ? 0 : static_cast<uint32_t>(grid[0].size());
+    n.count = f.op == Op::ForPairs ? static_cast<int32_t>(std::min(n.rows, n.cols)) : f.count;
     return add(f, n, kids);
   }
 
   const ActivityData& a_;
   size_t max_nodes_;
-  std::vector<int32_t> binding_;  // variable id -> object while its quantifier expands
+  Bindings bindings_;
   GroundGoal g_;
 };
 

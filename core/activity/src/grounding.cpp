@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "bindings.h"
 #include "lithe/activity/errors.h"
 
 namespace lithe::activity {
@@ -111,7 +112,7 @@ bool consistent(const Option& option) {
 class Grounder {
  public:
   Grounder(const ActivityData& activity, const GroundingLimits& limits)
-      : a_(activity), limits_(limits), binding_(activity.variables.size(), -1) {}
+      : a_(activity), limits_(limits), bindings_(activity) {}
 
   Options run() {
     std::vector<Options> parts;
@@ -154,10 +155,6 @@ class Grounder {
 
   std::string label(const Formula& f) const {
     return "this (" + std::string(op_name(f.op)) + " ...)";
-  }
-
-  int32_t resolve(int32_t term) const {
-    return is_variable_term(term) ? binding_[static_cast<size_t>(term_variable(term))] : term;
   }
 
   // itertools.product over parts (last varying fastest), each combination concatenated.
@@ -237,13 +234,7 @@ class Grounder {
   }
 
   std::vector<Options> per_instance(const Formula& f) {
-    std::vector<Options> kids;
-    const auto var = static_cast<size_t>(f.vars[0]);
-    for (int32_t obj : a_.objects_of(f.categories[0])) {
-      binding_[var] = obj;
-      kids.push_back(ground(f.children[0]));
-    }
-    return kids;
+    return bindings_.per_instance(f, [&] { return ground(f.children[0]); });
   }
 
   static std::vector<const Options*> pointers(const std::vector<Options>& v) {
@@ -286,17 +277,7 @@ class Grounder {
   }
 
   Options pairs(const Formula& f) {
-    const std::vector<int32_t> rows = a_.objects_of(f.categories[0]);
-    const std::vector<int32_t> cols = a_.objects_of(f.categories[1]);
-    std::vector<std::vector<Options>> grid(rows.size());
-    for (size_t i = 0; i < rows.size(); ++i) {
-      binding_[static_cast<size_t>(f.vars[0])] = rows[i];
-      for (int32_t c : cols) {
-        if (c == rows[i]) continue;  // upstream skips an object paired with itself
-        binding_[static_cast<size_t>(f.vars[1])] = c;
-        grid[i].push_back(ground(f.children[0]));
-      }
-    }
+    const auto grid = bindings_.per_pair(f, [&] { return ground(f.children[0]); });
     const size_t m = grid.size(), n = grid.empty() ? 0 : grid[0].size();
     std::vector<std::vector<size_t>> choices;  // (row, column) per picked pair, per option group
     if (f.op == Op::ForPairs) {
@@ -342,7 +323,8 @@ class Grounder {
   Options ground(const Formula& f) {
     switch (f.op) {
       case Op::Atom: {
-        Literal l{f.predicate, resolve(f.args[0]), f.arity == 2 ? resolve(f.args[1]) : -1, 0};
+        Literal l{f.predicate, bindings_.resolve(f.args[0]),
+                  f.arity == 2 ? bindings_.resolve(f.args[1]) : -1, 0};
         return {{l}};
       }
       case Op::And: {
@@ -385,7 +367,7 @@ class Grounder {
 
   const ActivityData& a_;
   const GroundingLimits& limits_;
-  std::vector<int32_t> binding_;
+  Bindings bindings_;
 };
 
 }  // namespace
