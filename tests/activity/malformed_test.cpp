@@ -60,6 +60,11 @@ TEST_CASE("malformed: a huge file is refused before it is read", "[activity][mal
   REQUIRE(error_of(file) == file.string() +
                                 ":1:1: expected a BDDL file of at most 4194304 bytes, found "
                                 "5242880 bytes");
+  // read_sexpr would refuse the text too, with the same message: ask the file reader itself.
+  REQUIRE_THROWS_WITH(act::read_text_file(file, act::ReadLimits{}.max_bytes),
+                      file.string() +
+                          ":1:1: expected a BDDL file of at most 4194304 bytes, found "
+                          "5242880 bytes");
   // The same limit holds for text handed over in memory.
   const std::string text(act::ReadLimits{}.max_bytes + 1, ' ');
   REQUIRE_THROWS_WITH(act::read_sexpr(text, "mem.bddl"),
