@@ -48,6 +48,7 @@ categories:
   chicken.n.01: {size: [0.25, 0.2, 0.12], mass: 1.5, shape: box}
   chip.n.04: {size: [0.2, 0.08, 0.28], mass: 0.2, shape: box}
   cleansing_agent.n.01: {size: [0.08, 0.05, 0.22], mass: 0.5, shape: box}
+  coffee_maker.n.01: {size: [0.25, 0.3, 0.35], mass: 4, shape: box}
   cookie.n.01: {size: [0.06, 0.06, 0.01], mass: 0.02, shape: cylinder}
   countertop.n.01: {size: [2, 0.65, 0.9], mass: 80, surface: true, shape: counter}
   cup.n.01: {size: [0.08, 0.08, 0.1], mass: 0.25, container: true, shape: open_box}

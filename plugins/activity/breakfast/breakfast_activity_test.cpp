@@ -6,6 +6,9 @@
 #include "lithe/activity/complete.h"
 #include "lithe/activity/goal.h"
 #include "lithe/testing/conformance.h"
+#include "lithe/world/planner.h"
+#include "lithe/world/simulator.h"
+#include "lithe/world/symbolic.h"
 
 using lithe::ActivityData;
 using lithe::Literal;
@@ -75,4 +78,27 @@ TEST_CASE("breakfast: the goal fails at the start and holds once the table is se
   done.pop_back();  // one mug left in the cabinet
   REQUIRE_FALSE(goal.holds(act::AtomSet(done)));
   REQUIRE(goal.satisfied_conjuncts(act::AtomSet(done)) == 3);
+}
+
+TEST_CASE("breakfast: the built-in household simulator runs it and a plan sets the table",
+          "[activity][breakfast]") {
+  namespace world = lithe::world;
+  for (int64_t settings = 1; settings <= 4; ++settings) {
+    INFO("place_settings " << settings);
+    const ActivityData a = completed(settings);
+    auto make = [&] {
+      return std::make_unique<world::HouseholdSimulator>(
+          a, world::Config{}, [](const world::World& w) -> std::unique_ptr<world::Kinematics> {
+            return std::make_unique<world::SymbolicKinematics>(w, world::SymbolicConfig{});
+          });
+    };
+    const auto report = lithe::testing::check_simulator(make);
+    INFO(report.text());
+    REQUIRE(report.ok());
+    auto sim = make();
+    const world::PlanResult plan = world::plan(sim->world(), /*seed=*/1);
+    INFO(plan.reason);
+    REQUIRE(plan.found);
+    REQUIRE(world::execute(*sim, /*seed=*/1, plan.actions).success);
+  }
 }
