@@ -1,6 +1,7 @@
 #include "lithe/activity/taxonomy.h"
 
 #include <algorithm>
+#include <bit>
 #include <deque>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -126,9 +127,7 @@ const std::map<std::string, double>* Taxonomy::ability_parameters(std::string_vi
                                                                   lithe_ability ability) const {
   const Synset* s = find(synset);
   if (!s || !(s->abilities & ability)) return nullptr;
-  int bit = 0;
-  while ((Abilities{1} << bit) != static_cast<Abilities>(ability)) ++bit;
-  auto it = s->parameters.find(bit);
+  auto it = s->parameters.find(std::countr_zero(static_cast<Abilities>(ability)));
   return it == s->parameters.end() ? nullptr : &it->second;
 }
 
