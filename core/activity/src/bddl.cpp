@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace lithe::activity {
 
@@ -396,7 +397,7 @@ class Resolver {
   void run() {
     for (const auto& o : p_.objects) {
       index_.emplace(o.name, static_cast<int32_t>(out_.objects.size()));
-      categories_.emplace(o.category, 0);
+      categories_.insert(o.category);
       ObjectInfo info;
       info.name = o.name;
       info.category = o.category;
@@ -489,7 +490,7 @@ class Resolver {
   const ProblemAst& p_;
   ActivityData& out_;
   std::unordered_map<std::string, int32_t> index_;
-  std::unordered_map<std::string, int> categories_;
+  std::unordered_set<std::string> categories_;
   std::vector<std::pair<std::string, int32_t>> scope_;  // label -> variable id, innermost last
 };
 

@@ -152,9 +152,6 @@ void append_sentence(std::string& text, std::string sentence, bool capitalize) {
   text += '.';
 }
 
-}  // namespace
-
-namespace {
 // `base` followed by what the instance name adds to its category ("_1").
 std::string named(std::string_view instance, std::string_view category, std::string_view base) {
   if (instance.size() >= category.size() && instance.substr(0, category.size()) == category &&
@@ -163,6 +160,7 @@ std::string named(std::string_view instance, std::string_view category, std::str
   }
   return underscores(instance);
 }
+
 }  // namespace
 
 std::string display_name(std::string_view instance, std::string_view category) {
