@@ -57,6 +57,16 @@ void report(const Error& err, int& code) {
   code = std::max(code, usage ? kExitUsage : kExitRunFailure);
 }
 
+// Prints that no entry is named `wanted`, with a did-you-mean among them; the exit code for it.
+int unknown_activity(const std::string& wanted, const std::vector<Entry>& entries) {
+  std::vector<std::string> known;
+  for (const auto& e : entries) known.push_back(e.name);
+  const std::string guess = host::did_you_mean(wanted, known);
+  std::cerr << "error: unknown activity '" << wanted << "'"
+            << (guess.empty() ? "" : "; did you mean '" + guess + "'?") << "\n";
+  return kExitUsage;
+}
+
 std::vector<Entry> collect(Context& ctx, const Sources& src, int& code) {
   std::vector<Entry> out;
   if (!src.bddl.empty()) {
@@ -185,14 +195,7 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
       for (const auto& wanted : *names) {
         bool found = false;
         for (const auto& e : entries) found = found || e.name == wanted;
-        if (!found) {
-          std::vector<std::string> known;
-          for (const auto& e : entries) known.push_back(e.name);
-          const std::string guess = host::did_you_mean(wanted, known);
-          std::cerr << "error: unknown activity '" << wanted << "'"
-                    << (guess.empty() ? "" : "; did you mean '" + guess + "'?") << "\n";
-          code = kExitUsage;
-        }
+        if (!found) code = unknown_activity(wanted, entries);
       }
       const auto taxonomy = taxonomy_of(*src);
       std::vector<ActivityData> acts;
@@ -234,21 +237,14 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
       Sources plugins = *show_src;
       plugins.bddl.clear();
       for (auto& e : collect(ctx, plugins, code)) entries.push_back(std::move(e));
-      std::vector<std::string> known;
       for (const auto& e : entries) {
-        if (e.name != *name) {
-          known.push_back(e.name);
-          continue;
-        }
+        if (e.name != *name) continue;
         const auto taxonomy = taxonomy_of(*show_src);
         auto a = load(e, taxonomy ? &*taxonomy : nullptr, *show_src, code);
         if (a) show(*a, e.origin, *max_options);
         return code;
       }
-      const std::string guess = host::did_you_mean(*name, known);
-      std::cerr << "error: unknown activity '" << *name << "'"
-                << (guess.empty() ? "" : "; did you mean '" + guess + "'?") << "\n";
-      return std::max(code, kExitUsage);
+      return std::max(code, unknown_activity(*name, entries));
     };
   });
 }
