@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -98,6 +99,11 @@ TEST_CASE("parity: `lithe activities --bddl DIR --jsonl` prints the fixture, lin
     got.push_back(json::parse(out.substr(start, end - start)));
   REQUIRE(got.size() == want.size());
   for (size_t i = 0; i < want.size(); ++i) require_same(got[i], want[i]);
+  // Beyond equal values: the fixture's very bytes (keys in its order, spaced like Python's
+  // json.dumps), as docs/bddl.md states.
+  std::ifstream in(lithe::test::shared("bddl/oracle_ground_options.jsonl"), std::ios::binary);
+  const std::string fixture{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  REQUIRE(out == fixture);
 }
 
 TEST_CASE("cli: activity show prints the three texts and unknown names exit with 2",
