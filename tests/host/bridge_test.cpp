@@ -117,3 +117,19 @@ TEST_CASE("the random learner plugin trains on a host simulator through the C bo
   CHECK(report.ok());
 }
 
+
+TEST_CASE("conformance: check_activity catches unknown ids and deep goals without crashing",
+          "[conformance]") {
+  ActivityData a;
+  a.name = "deep";
+  a.objects = {{"lamp.n.02_1", "lamp.n.02", "lamp_1", -1, 0}};
+  a.goal = Formula::atom(Predicate::ToggledOn, 0);
+  for (int i = 0; i < 1000; ++i) a.goal = Formula::negate(std::move(a.goal));
+  auto deep = lithe::testing::check_activity(a, false);
+  CHECK_THAT(deep.text(), Catch::Contains("nested deeper than 512 levels"));
+  a.goal = Formula::atom(static_cast<Predicate>(77), 0);
+  a.init = {{static_cast<Predicate>(-3), 0, -1, 0}};
+  auto ids = lithe::testing::check_activity(a, false);
+  CHECK_THAT(ids.text(), Catch::Contains("init literal with an unknown predicate") &&
+                             Catch::Contains("goal atom whose predicate is not a goal predicate"));
+}

@@ -49,8 +49,7 @@ bool same_result(const StepResult& x, const StepResult& y) {
          x.terminated == y.terminated && x.truncated == y.truncated &&
          x.info.action_mask == y.info.action_mask &&
          x.info.action_executable == y.info.action_executable &&
-         x.info.action_succeeded == y.info.action_succeeded &&
-         x.info.feedback == y.info.feedback &&
+         x.info.action_succeeded == y.info.action_succeeded && x.info.feedback == y.info.feedback &&
          x.info.subgoals_satisfied == y.info.subgoals_satisfied && x.info.success == y.info.success;
 }
 
@@ -90,12 +89,12 @@ void check_result(Report& r, const Spaces& s, const StepResult& res, uint32_t pa
   }
   for (const auto& f : res.observation.facts) {
     bool ok = f.a >= 0 && f.a < s.n_objects && f.b >= -1 && f.b < s.n_objects &&
-              static_cast<int>(f.predicate) >= 0 &&
-              static_cast<int>(f.predicate) < kNumPredicates;
+              static_cast<int>(f.predicate) >= 0 && static_cast<int>(f.predicate) < kNumPredicates;
     if (!r.expect(ok, where + ": fact with an index out of range")) break;
   }
-  r.expect(res.info.subgoals_satisfied >= 0 && res.info.subgoals_satisfied <= res.info.subgoals_total,
-           where + ": subgoals_satisfied outside [0, subgoals_total]");
+  r.expect(
+      res.info.subgoals_satisfied >= 0 && res.info.subgoals_satisfied <= res.info.subgoals_total,
+      where + ": subgoals_satisfied outside [0, subgoals_total]");
 }
 
 }  // namespace
@@ -126,7 +125,9 @@ Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
            "object names are not unique");
   if (!r.ok()) return r;
 
-  r.expect(throws<StateError>([&] { sim->step(Action{0, 0}); }),
+  r.expect(throws<StateError>([&] {
+             sim->step(Action{0, 0});
+           }),
            "step before reset must throw StateError");
 
   std::mt19937_64 rng(opt.seed);
@@ -155,8 +156,8 @@ Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
       }
       const bool masked_ok = res.info.action_mask[static_cast<size_t>(s.flat(a))] != 0;
       const auto facts_before = res.observation.facts;
-      where = "episode " + std::to_string(ep) + " step " + std::to_string(t) + " " +
-              action_str(s, a);
+      where =
+          "episode " + std::to_string(ep) + " step " + std::to_string(t) + " " + action_str(s, a);
       res = sim->step(a, kObsAll);
       actions.push_back(a);
       results.push_back(res);
@@ -172,8 +173,7 @@ Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
       r.expect(res.info.episode_step == t + 1, where + ": episode_step did not advance by one");
       r.expect(!(res.terminated && !res.info.success), where + ": terminated without success");
       if (res.terminated || res.truncated) break;
-      if (!r.expect(t + 1 < s.max_episode_steps,
-                    where + ": not truncated at max_episode_steps"))
+      if (!r.expect(t + 1 < s.max_episode_steps, where + ": not truncated at max_episode_steps"))
         break;
     }
     if (res.terminated || res.truncated) {
@@ -186,11 +186,17 @@ Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
 
   // Bad actions.
   sim->reset(opt.seed, {}, kObsAll);
-  r.expect(throws<InvalidArgument>([&] { sim->step(Action{s.n_primitives, 0}); }),
+  r.expect(throws<InvalidArgument>([&] {
+             sim->step(Action{s.n_primitives, 0});
+           }),
            "a primitive outside the space must throw InvalidArgument");
-  r.expect(throws<InvalidArgument>([&] { sim->step(Action{0, s.n_objects}); }),
+  r.expect(throws<InvalidArgument>([&] {
+             sim->step(Action{0, s.n_objects});
+           }),
            "an object outside the space must throw InvalidArgument");
-  r.expect(throws<InvalidArgument>([&] { sim->step(Action{-1, 0}); }),
+  r.expect(throws<InvalidArgument>([&] {
+             sim->step(Action{-1, 0});
+           }),
            "a negative primitive must throw InvalidArgument");
 
   // Observation parts: facts alone equal the facts of a full request.
@@ -229,8 +235,46 @@ Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
   return r;
 }
 
+namespace {
+
+constexpr size_t kMaxGoalDepth = 512;
+
+// What the checks below cannot survive: ids outside the enums (they index name tables) and
+// goals nested deep enough to overflow their recursion. Iterative, and run first.
+bool check_shape(Report& r, const ActivityData& a) {
+  auto known = [](Predicate p) {
+    return static_cast<int32_t>(p) >= 0 && static_cast<int32_t>(p) < kNumPredicates;
+  };
+  bool ok = true;
+  for (const auto& l : a.init)
+    ok &= r.expect(known(l.predicate), "an init literal with an unknown predicate");
+  for (const auto& option : a.options)
+    for (const auto& l : option)
+      ok &= r.expect(known(l.predicate), "a ground option literal with an unknown predicate");
+  std::vector<std::pair<const Formula*, size_t>> todo{{&a.goal, 1}};
+  while (!todo.empty()) {
+    auto [f, depth] = todo.back();
+    todo.pop_back();
+    if (!r.expect(depth <= kMaxGoalDepth,
+                  "the goal is nested deeper than " + std::to_string(kMaxGoalDepth) + " levels"))
+      return false;
+    const auto op = static_cast<int32_t>(f->op);
+    ok &=
+        r.expect(op >= static_cast<int32_t>(Op::Atom) && op <= static_cast<int32_t>(Op::ForNPairs),
+                 "a goal node with an unknown operator");
+    if (f->op == Op::Atom)
+      ok &= r.expect(known(f->predicate) && f->predicate != Predicate::InRoom,
+                     "a goal atom whose predicate is not a goal predicate");
+    for (const auto& c : f->children) todo.emplace_back(&c, depth + 1);
+  }
+  return ok;
+}
+
+}  // namespace
+
 Report check_activity(const ActivityData& a, bool expect_completed) {
   Report r("activity '" + a.name + "'");
+  if (!check_shape(r, a)) return r;
   r.expect(!a.name.empty(), "no name");
   r.expect(!a.objects.empty(), "no objects");
   const auto n = static_cast<int32_t>(a.objects.size());
@@ -300,8 +344,7 @@ Report check_activity(const ActivityData& a, bool expect_completed) {
         for (int i = 0; i < nv; ++i) {
           const auto& cat = f.categories[static_cast<size_t>(i)];
           r.expect(std::find(cats.begin(), cats.end(), cat) != cats.end(),
-                   std::string(op_name(f.op)) + " over category '" + cat +
-                       "' that no object has");
+                   std::string(op_name(f.op)) + " over category '" + cat + "' that no object has");
           const int32_t v = f.vars[static_cast<size_t>(i)];
           r.expect(v >= 0 && v < static_cast<int32_t>(a.variables.size()),
                    "quantifier variable id out of range");
@@ -335,8 +378,8 @@ Report check_encoder(Encoder& enc, const std::vector<std::string>& corpus_in) {
   if (corpus.empty()) {
     corpus = {"cabinet_1 is dusty. bowl_1 is inside cabinet_2.",
               "countertop_1 is in reach of robot.",
-              "For every cabinet, the following is NOT true: the cabinet is dusty.",
-              "", "window_1 is open. window_2 is open."};
+              "For every cabinet, the following is NOT true: the cabinet is dusty.", "",
+              "window_1 is open. window_2 is open."};
   }
   std::vector<std::string_view> views(corpus.begin(), corpus.end());
   try {
@@ -394,9 +437,9 @@ Report check_learner(const std::function<std::unique_ptr<Learner>()>& make, EnvS
     auto learner = make();
     RecordingCallbacks cb;
     learner->train(envs, encoder, Budget{0, opt.episodes}, cb);
-    r.expect(cb.episodes.size() == opt.episodes,
-             "trained " + std::to_string(cb.episodes.size()) + " episodes for a budget of " +
-                 std::to_string(opt.episodes));
+    r.expect(cb.episodes.size() == opt.episodes, "trained " + std::to_string(cb.episodes.size()) +
+                                                     " episodes for a budget of " +
+                                                     std::to_string(opt.episodes));
     for (size_t i = 0; i < cb.episodes.size(); ++i) {
       const auto& e = cb.episodes[i];
       r.expect(e.episode == i, "episode indices are not 0, 1, 2, ...");
@@ -416,9 +459,9 @@ Report check_learner(const std::function<std::unique_ptr<Learner>()>& make, EnvS
     const Spaces& s = sim->spaces();
     StepResult first = sim->reset(7, {}, kObsAll);
     Action a = learner->act(s, first.observation, first.info, encoder, true);
-    r.expect(a.primitive >= 0 && a.primitive < s.n_primitives && a.object >= 0 &&
-                 a.object < s.n_objects,
-             "act returned an action outside the space");
+    r.expect(
+        a.primitive >= 0 && a.primitive < s.n_primitives && a.object >= 0 && a.object < s.n_objects,
+        "act returned an action outside the space");
     Action a2 = learner->act(s, first.observation, first.info, encoder, true);
     r.expect(a == a2, "deterministic act differs between two calls");
 

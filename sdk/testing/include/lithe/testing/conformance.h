@@ -54,8 +54,9 @@ struct SimulatorCheck {
 Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
                        const SimulatorCheck& options = {});
 
-// Structural checks of an activity as simulators receive it: unique names, indices in range,
-// arities, bound variables, quantified categories that exist, options, texts.
+// Structural checks of an activity as simulators receive it: known predicates and operators,
+// goal depth (at most 512), unique names, indices in range, arities, bound variables,
+// quantified categories that exist, options, texts.
 Report check_activity(const ActivityData& activity, bool expect_completed = true);
 
 // Dimension, determinism, batch equals single calls, finite values, different texts differ,
