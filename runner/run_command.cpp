@@ -1,6 +1,7 @@
 // lithe validate SPEC and lithe run SPEC: experiment specs.
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli.h"
@@ -54,7 +55,10 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
     run = [&ctx, vargs] {
       study::Spec s = read_spec(ctx, *vargs);
       // Loading every activity checks that it can really be built, not just named.
-      for (const auto& a : s.activities) study::load_activity(ctx.registry(), a);
+      std::optional<activity::Taxonomy> taxonomy;
+      if (!s.taxonomy.empty()) taxonomy = activity::Taxonomy::load(s.taxonomy);
+      for (const auto& a : s.activities)
+        study::load_activity(ctx.registry(), a, taxonomy ? &*taxonomy : nullptr);
       std::cout << vargs->file << ": OK\n" << describe(s, ctx.registry()) << "\n";
       return kExitOk;
     };

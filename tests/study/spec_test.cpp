@@ -1,7 +1,10 @@
 // Experiment specs: every mistake is an error that points at the file, line and key.
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 
 #include "lithe/host/spec_error.h"
+#include "lithe/study/run.h"
 #include "lithe/study/spec.h"
 
 using namespace lithe;
@@ -109,4 +112,32 @@ TEST_CASE("spec: --set overrides values before they are checked", "[study][spec]
                              "mean 'use_mask'?"));
   CHECK_THAT(error_of(kGood, {"train"}), Catch::Contains("expected KEY.PATH=VALUE"));
   CHECK_THAT(error_of(kGood, {"name.x=1"}), Catch::Contains("'name' is not a mapping"));
+}
+
+TEST_CASE("spec: taxonomy names the file host-completed activities take abilities from",
+          "[study][spec]") {
+  namespace fs = std::filesystem;
+  const fs::path tax = fs::temp_directory_path() / "lithe_spec_test_taxonomy.json";
+  {
+    // Only the coffee maker has abilities here, and not the ones the shared taxonomy gives.
+    std::ofstream out(tax);
+    out << R"({"name": "entity.n.01", "abilities": {}, "children": [
+             {"name": "coffee_maker.n.01", "abilities": {"openable": {}}, "children": []}]})";
+  }
+  const std::string yaml = std::string(
+      "lithe: 1\nname: t\nactivities: [setting_the_breakfast_table]\n"
+      "simulator: {name: symbolic}\nencoder: {name: hashing}\nlearner: {name: random}\n"
+      "train: {episodes: 1}\ntaxonomy: ") + tax.string() + "\n";
+  auto doc = host::load_yaml_string(yaml, "spec.yaml");
+  study::Spec s = study::load_spec(doc, registry());
+  CHECK(s.taxonomy == tax.string());
+  const auto taxonomy = activity::Taxonomy::load(s.taxonomy);
+  ActivityData own = study::load_activity(registry(), s.activities[0], &taxonomy);
+  ActivityData shared = study::load_activity(registry(), s.activities[0]);
+  const int32_t maker = own.find_object("coffee_maker.n.01_1");
+  REQUIRE(maker >= 0);
+  CHECK(own.objects[static_cast<size_t>(maker)].abilities == LITHE_ABILITY_OPENABLE);
+  CHECK(shared.objects[static_cast<size_t>(maker)].abilities & LITHE_ABILITY_TOGGLEABLE);
+  fs::remove(tax);
+  CHECK_THAT(error_of(yaml), Catch::Contains("spec.yaml:8:11: taxonomy: no such file"));
 }

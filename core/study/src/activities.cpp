@@ -1,4 +1,3 @@
-#include <memory>
 
 #include "lithe/activity/catalog.h"
 #include "lithe/activity/complete.h"
@@ -38,14 +37,18 @@ ActivityChoice ActivityCatalog::find(const std::string& name) const {
   return c;
 }
 
-ActivityData load_activity(const host::Registry& registry, const ActivityChoice& choice) {
+ActivityData load_activity(const host::Registry& registry, const ActivityChoice& choice,
+                           const activity::Taxonomy* taxonomy) {
   auto act = registry.make_activity(choice.plugin.name, choice.plugin.params);
   ActivityData data = act->data();
-  // Plugins may leave abilities, options and texts to the host; the taxonomy is read once.
-  static const std::shared_ptr<const activity::Taxonomy> taxonomy =
-      std::make_shared<const activity::Taxonomy>(
-          activity::Taxonomy::load(activity::default_taxonomy_file()));
-  activity::complete_activity(data, taxonomy.get());
+  // Plugins may leave abilities, options and texts to the host; the default taxonomy is read
+  // once, and only when no other is given.
+  if (taxonomy == nullptr) {
+    static const activity::Taxonomy shared =
+        activity::Taxonomy::load(activity::default_taxonomy_file());
+    taxonomy = &shared;
+  }
+  activity::complete_activity(data, taxonomy);
   return data;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
@@ -257,6 +258,8 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
   }
 
   std::unique_ptr<Encoder> encoder;  // made only if some run needs it
+  std::optional<activity::Taxonomy> taxonomy;
+  if (!spec.taxonomy.empty()) taxonomy = activity::Taxonomy::load(spec.taxonomy);
   outcome.runs_total = spec.activities.size() * spec.train.runs;
   size_t index = 0;
   for (const auto& choice : spec.activities) {
@@ -278,7 +281,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
       fs::create_directories(dir);
       fs::remove(dir / "error.txt");
       try {
-        if (!activity) activity = std::make_unique<ActivityData>(load_activity(reg, choice));
+        if (!activity) activity = std::make_unique<ActivityData>(load_activity(reg, choice, taxonomy ? &*taxonomy : nullptr));
         if (!encoder) encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
         RegistryEnvSource envs(reg, spec.simulator, *activity);
         const Params lp = learner_params(spec, reg, k);

@@ -1,6 +1,7 @@
 #include "lithe/study/spec.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <regex>
@@ -22,7 +23,7 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {"lithe",     "name",    "seed",    "study",
                                            "activity",  "activities", "simulator", "encoder",
-                                           "learner",   "train"};
+                                           "learner",   "train",   "taxonomy"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
 
 [[noreturn]] void fail(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
@@ -205,6 +206,12 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
                                                         host::join(reg.names(Kind::Learner)));
   s.learner = read_plugin(doc, root["learner"], "learner", Kind::Learner, reg);
 
+  if (root["taxonomy"]) {
+    s.taxonomy = read_string(doc, root["taxonomy"], "taxonomy");
+    if (!std::filesystem::is_regular_file(s.taxonomy))
+      fail(doc, root["taxonomy"], "taxonomy",
+           "no such file '" + s.taxonomy + "' (a bddl hierarchy JSON such as hierarchy_all.json)");
+  }
   if (!root["train"]) fail(doc, root, "train", "missing the budget, e.g. train: {episodes: 64, runs: 3}");
   const YAML::Node& t = root["train"];
   if (!t.IsMap()) fail(doc, t, "train", "expected a mapping like {episodes: 64, runs: 3}");
@@ -254,6 +261,7 @@ YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
   n["train"]["episodes"] = s.train.episodes;
   n["train"]["steps"] = s.train.steps;
   n["train"]["runs"] = s.train.runs;
+  if (!s.taxonomy.empty()) n["taxonomy"] = s.taxonomy;
   return n;
 }
 

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "lithe/activity/taxonomy.h"
 #include "lithe/host/registry.h"
 #include "lithe/sdk/activity.h"
 #include "lithe/study/spec.h"
@@ -42,8 +43,10 @@ inline ActivityChoice find_activity(const host::Registry& registry, const std::s
 }
 
 // The activity a choice names, completed (options, texts, display names, abilities) the way
-// every simulator receives it.
-ActivityData load_activity(const host::Registry& registry, const ActivityChoice& choice);
+// every simulator receives it. Abilities come from `taxonomy` (nullptr: the shared
+// hierarchy_owned.json, read once).
+ActivityData load_activity(const host::Registry& registry, const ActivityChoice& choice,
+                           const activity::Taxonomy* taxonomy = nullptr);
 inline ActivityData load_activity(const host::Registry& registry, const std::string& name) {
   return load_activity(registry, find_activity(registry, name));
 }

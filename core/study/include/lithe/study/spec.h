@@ -9,6 +9,7 @@
 //   encoder: {name: hashing, dim: 512}
 //   learner: {name: random}
 //   train: {episodes: 64, runs: 3} # budget per run (episodes and/or steps)
+//   taxonomy: path/hierarchy.json  # optional: abilities for activities the host completes
 //
 // Every key is checked: unknown keys, plugin names and parameters are SpecErrors naming the
 // file, line, key path and the valid choices.
@@ -55,6 +56,7 @@ struct Spec {
   std::vector<ActivityChoice> activities;
   PluginChoice simulator, encoder, learner;
   TrainBudget train;
+  std::string taxonomy;  // "" = the shared hierarchy_owned.json
 };
 
 // The study kinds this lithe runs.
