@@ -13,7 +13,8 @@
 //   sofa       seat, back and arms on short legs
 //   bed        a mattress on a frame with legs
 //   cabinet    carcass with shelves every ~0.45 m and one hinged door (cabinets, fridges,
-//              ovens, microwaves, dishwashers, washers, dryers)
+//              ovens, dishwashers, washers, dryers)
+//   microwave  the cabinet body, standing on a countertop of its room (layout.h)
 //   shelf      open-front carcass with boards every ~0.4 m (bookcases)
 //   sink       a basin with a back ledge
 //   tub        a basin with wide rims (bathtubs)

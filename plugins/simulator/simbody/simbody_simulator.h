@@ -11,7 +11,7 @@
 //   place_tries      int    poses sampled per placement before it is given up (20)
 //   reset_tries      int    scene samples before the initial state is declared unrealisable (20)
 //   accuracy         float  integrator accuracy (SemiExplicitEuler2) (0.01)
-//   max_step         float  largest integrator step, s (0.002)
+//   max_step         float  largest integrator step, s (0.005)
 //   max_settle_time  float  simulated seconds a settle may take at most (1.0)
 //
 // Reset options:
