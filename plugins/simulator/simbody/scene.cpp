@@ -9,6 +9,9 @@
 
 namespace lithe::simbody {
 
+using world::Placement;
+using world::PlaceOutcome;
+
 namespace {
 
 constexpr double kUpright = 0.985;      // cos(0.17 rad): iGibson's max angle of a support with z
@@ -20,8 +23,6 @@ constexpr int kInitTries = 5;
 
 // A uniform draw in [0, 1) that is the same on every standard library.
 double uniform(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-size_t pid(Predicate p) { return static_cast<size_t>(p); }
 
 // Aimed predicates of the initial literals, in the order an object's primary one is chosen.
 int init_priority(Predicate p) {
@@ -397,7 +398,7 @@ bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& fa
     const Group g{{body}, {Frame{}}};
     const Literal* l = primary[static_cast<size_t>(o)];
     int target = -1;
-    PlaceHow how = PlaceHow::OnFloor;
+    Placement how = Placement::OnFloor;
     auto choice = [](const std::vector<int>& v, int o) {
       return static_cast<size_t>(o) < v.size() ? v[static_cast<size_t>(o)] : -1;
     };
@@ -407,19 +408,19 @@ bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& fa
       target = floor_bodies_[room >= 0 ? static_cast<size_t>(room) : rng() % floor_bodies_.size()];
     } else {
       target = body_of(l->b);
-      how = l->predicate == Predicate::Inside           ? PlaceHow::Inside
-            : l->predicate == Predicate::Under          ? PlaceHow::Beneath
-            : objects_[static_cast<size_t>(l->b)].floor ? PlaceHow::OnFloor
-                                                        : PlaceHow::OnTop;
+      how = l->predicate == Predicate::Inside           ? Placement::Inside
+            : l->predicate == Predicate::Under          ? Placement::Beneath
+            : objects_[static_cast<size_t>(l->b)].floor ? Placement::OnFloor
+                                                        : Placement::OnTop;
     }
     const Body& t = bodies_[static_cast<size_t>(target)];
-    std::vector<Region> regions = how == PlaceHow::Inside    ? t.cavities
-                                  : how == PlaceHow::Beneath ? t.beneath
-                                                             : t.tops;
-    if (how == PlaceHow::Beneath) regions = beneath_in_room(o, t, regions);
+    std::vector<Region> regions = how == Placement::Inside    ? t.cavities
+                                  : how == Placement::Beneath ? t.beneath
+                                                              : t.tops;
+    if (how == Placement::Beneath) regions = beneath_in_room(o, t, regions);
     ignored_[static_cast<size_t>(body)] = false;
-    const bool floor = how == PlaceHow::OnFloor;
-    const Rules rules{how == PlaceHow::Inside || how == PlaceHow::Beneath, floor, !floor};
+    const bool floor = how == Placement::OnFloor;
+    const Rules rules{how == Placement::Inside || how == Placement::Beneath, floor, !floor};
     // Beside its chosen piece of furniture if it can, else anywhere on the floor.
     const int beside = floor ? choice(choices.beside, o) : -1;
     if (beside >= 0 &&
@@ -443,7 +444,7 @@ bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& fa
 }
 
 bool Scene::initial_literals_hold(std::string& failed) const {
-  SceneRelations rel;
+  world::Relations rel;
   measure(rel);
   failed.clear();
   for (const Literal& l : init_) {
@@ -487,20 +488,16 @@ void Scene::reset(Rng& rng, const OpenChoices& choices) {
 // ---------------------------------------------------------------------------------------
 // Measuring
 
-void Scene::measure(SceneRelations& out) const {
+void Scene::measure(world::Relations& out) const {
   const int n = n_objects();
-  for (auto& row : out.rows) row.assign(static_cast<size_t>(n), 0);
-  out.in_reach = out.same_room = out.carried = 0;
+  out.clear(n);
   const Measurer m(bodies_);
   const double tol = config_.touch_tolerance;
-  auto set = [&](Predicate p, int a, int b) {
-    out.rows[pid(p)][static_cast<size_t>(a)] |= uint64_t{1} << b;
-  };
   for (int a = 0; a < n; ++a) {
     const Object& oa = objects_[static_cast<size_t>(a)];
     if (oa.body < 0) continue;
     const bool carried_a = ignored_[static_cast<size_t>(oa.body)];
-    if (carried_a) out.carried |= uint64_t{1} << a;
+    if (carried_a) out.carried |= world::bit(a);
     for (int b = 0; b < n; ++b) {
       const Object& ob = objects_[static_cast<size_t>(b)];
       if (b == a || ob.body < 0 || ob.body == oa.body) continue;
@@ -508,21 +505,21 @@ void Scene::measure(SceneRelations& out) const {
       // their relation within an episode, and the world model has none: not measured.
       if (carried_a != ignored_[static_cast<size_t>(ob.body)] || (oa.fixed && ob.fixed)) continue;
       if (oa.floor) {
-        if (m.touching(oa.body, ob.body, tol)) set(Predicate::Touching, a, b);
+        if (m.touching(oa.body, ob.body, tol)) out.set(Predicate::Touching, a, b);
         continue;
       }
       if (!m.box(oa.body).overlaps(m.box(ob.body), 1.0)) continue;
       const bool touch = m.touching(oa.body, ob.body, tol);
-      if (touch) set(Predicate::Touching, a, b);
+      if (touch) out.set(Predicate::Touching, a, b);
       if (ob.floor) {
         const int room = layout_.room_at(m.box(oa.body).center());
-        if (touch && room == ob.room) set(Predicate::OnFloor, a, b);
+        if (touch && room == ob.room) out.set(Predicate::OnFloor, a, b);
         continue;
       }
-      if (touch && m.ontop(oa.body, ob.body, tol)) set(Predicate::OnTop, a, b);
-      if (m.under(oa.body, ob.body)) set(Predicate::Under, a, b);
-      if (m.inside(oa.body, ob.body)) set(Predicate::Inside, a, b);
-      if (m.nextto(oa.body, ob.body)) set(Predicate::NextTo, a, b);
+      if (touch && m.ontop(oa.body, ob.body, tol)) out.set(Predicate::OnTop, a, b);
+      if (m.under(oa.body, ob.body)) out.set(Predicate::Under, a, b);
+      if (m.inside(oa.body, ob.body)) out.set(Predicate::Inside, a, b);
+      if (m.nextto(oa.body, ob.body)) out.set(Predicate::NextTo, a, b);
     }
   }
   const V3 eye{robot_.x, robot_.y, config_.robot_height};
@@ -532,8 +529,8 @@ void Scene::measure(SceneRelations& out) const {
     const bool carried = ignored_[static_cast<size_t>(ob.body)];
     const bool reach = carried || (ob.floor ? ob.room == robot_room_
                                             : norm(m.center(ob.body) - eye) < config_.reach);
-    if (reach) out.in_reach |= uint64_t{1} << o;
-    if (room_of(o) == robot_room_) out.same_room |= uint64_t{1} << o;
+    if (reach) out.in_reach |= world::bit(o);
+    if (room_of(o) == robot_room_) out.same_room |= world::bit(o);
   }
 }
 
@@ -601,7 +598,7 @@ void Scene::navigate(int target) {
   // The robot works at the target's furniture from now on, even if it need not walk there.
   const int place = place_of(target);
   if (place >= 0) robot_at_ = place;
-  SceneRelations rel;
+  world::Relations rel;
   measure(rel);
   if ((rel.in_reach >> target) & 1u) return;
   robot_at_ = place;
@@ -609,7 +606,7 @@ void Scene::navigate(int target) {
 }
 
 Scene::Group Scene::group_of(int object) const {
-  SceneRelations rel;
+  world::Relations rel;
   measure(rel);
   Group g;
   std::vector<int> members{object};
@@ -681,21 +678,21 @@ bool Scene::grasp(int object, Rng& rng) {
   return true;
 }
 
-PlaceResult Scene::place(int held, int target, PlaceHow how, Rng& rng) {
+PlaceOutcome Scene::place(int held, int target, Placement how, Rng& rng) {
   const int tb = body_of(target);
   const Body& t = bodies_[static_cast<size_t>(tb)];
-  const std::vector<Region>& regions = how == PlaceHow::Inside    ? t.cavities
-                                       : how == PlaceHow::Beneath ? t.beneath
-                                                                  : t.tops;
+  const std::vector<Region>& regions = how == Placement::Inside    ? t.cavities
+                                       : how == Placement::Beneath ? t.beneath
+                                                                   : t.tops;
   const Group g = carried_;
   const std::vector<Frame> hand_poses = [&] {
     std::vector<Frame> v;
     for (int b : g.bodies) v.push_back(bodies_[static_cast<size_t>(b)].pose);
     return v;
   }();
-  const bool inside = how == PlaceHow::Inside || how == PlaceHow::Beneath;
+  const bool inside = how == Placement::Inside || how == Placement::Beneath;
   bool found = false;
-  if (how == PlaceHow::OnFloor) {
+  if (how == Placement::OnFloor) {
     // Down in front of the furniture the robot works at (the world model puts it beside the
     // robot's place), then anywhere near the robot, then anywhere in the room.
     const int room_index = objects_[static_cast<size_t>(target)].room;
@@ -722,19 +719,19 @@ PlaceResult Scene::place(int held, int target, PlaceHow how, Rng& rng) {
   if (!found) {
     for (size_t k = 0; k < g.bodies.size(); ++k)
       bodies_[static_cast<size_t>(g.bodies[k])].pose = hand_poses[k];
-    return PlaceResult::Kept;
+    return PlaceOutcome::Kept;
   }
   for (int b : g.bodies) ignored_[static_cast<size_t>(b)] = false;
   held_ = -1;
   carried_ = Group{};
   settle(g.bodies);
-  SceneRelations rel;
+  world::Relations rel;
   measure(rel);
-  const Predicate aim = how == PlaceHow::OnTop     ? Predicate::OnTop
-                        : how == PlaceHow::OnFloor ? Predicate::OnFloor
-                        : how == PlaceHow::Inside  ? Predicate::Inside
-                                                   : Predicate::Under;
-  return rel.holds(aim, held, target) ? PlaceResult::Placed : PlaceResult::Dropped;
+  const Predicate aim = how == Placement::OnTop     ? Predicate::OnTop
+                        : how == Placement::OnFloor ? Predicate::OnFloor
+                        : how == Placement::Inside  ? Predicate::Inside
+                                                    : Predicate::Under;
+  return rel.holds(aim, held, target) ? PlaceOutcome::Placed : PlaceOutcome::Dropped;
 }
 
 void Scene::set_open(int object, bool open) {

@@ -1,14 +1,14 @@
 // A physical household scene: the activity's objects as bodies in a floor plan, with the
 // robot, its hand, and the primitives acting on them by sampling poses and simulating.
 //
-// The interface follows the world model's Kinematics seam (lithe/world/kinematics.h): reset
-// realises the initial kinematic literals, measure reports the kinematic and robot relations
-// as measured on the geometry, and navigate / grasp / place / set_open carry out primitives
-// whose shared preconditions held. Outcomes are decided by the geometry after settling.
+// The interface is the world model's Kinematics seam (lithe/world/kinematics.h), in its types:
+// reset realises the initial kinematic literals, measure reports the kinematic and robot
+// relations as measured on the geometry, and navigate / grasp / place / set_open carry out
+// primitives whose shared preconditions held. Outcomes are decided by the geometry after
+// settling.
 #ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_SCENE_H_
 #define LITHE_PLUGINS_SIMULATOR_SIMBODY_SCENE_H_
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,6 +17,7 @@
 #include "contact.h"
 #include "layout.h"
 #include "lithe/sdk/activity.h"
+#include "lithe/world/kinematics.h"
 #include "physics.h"
 
 namespace lithe::simbody {
@@ -43,18 +44,6 @@ struct SceneConfig {
   double grasp_headroom = 0.12;    // m, free space above an object for a grasp from above
 };
 
-// Measured relations over activity object indices (mirrors lithe::world::Relations).
-constexpr int kKinematic = 6;  // Inside, NextTo, OnTop, Under, OnFloor, Touching
-struct SceneRelations {
-  std::array<std::vector<uint64_t>, kKinematic> rows;  // rows[p][a] has bit b when p(a, b)
-  uint64_t in_reach = 0, same_room = 0, carried = 0;
-  bool holds(Predicate p, int a, int b) const {
-    return (rows[static_cast<size_t>(p)][static_cast<size_t>(a)] >> b) & 1u;
-  }
-};
-
-enum class PlaceHow { OnTop, OnFloor, Inside, Beneath };
-
 // Choices an activity leaves open, given so that a scene starts like another backend's start
 // for the same seed (the world model's symbolic one): which piece of furniture a thing lying
 // on a floor lies beside, which room an object without initial place lies in, and which piece
@@ -66,7 +55,6 @@ struct OpenChoices {
   std::vector<int> room;    // room of an object no initial literal places
   int robot_at = kAny;      // furniture object the robot starts at, or kMidRoom
 };
-enum class PlaceResult { Placed, Dropped, Kept };
 
 // Counters for the bench and metrics.
 struct SceneStats {
@@ -87,14 +75,16 @@ class Scene {
   // resamples until every initial kinematic literal holds as measured. Throws lithe::Error
   // naming the literals that never held after reset_tries samples.
   void reset(Rng& rng, const OpenChoices& choices = {});
-  void measure(SceneRelations& out) const;
+  // The kinematic and robot relations over activity object indices, as the world model reads
+  // them.
+  void measure(world::Relations& out) const;
   int robot_room() const { return robot_room_; }
   void navigate(int target);
   // True if the object (and what rests on or in it) is now in the hand. Fails when the
   // object is blocked (no headroom above it and something between it and the robot) or by
   // the grasp model.
   bool grasp(int object, Rng& rng);
-  PlaceResult place(int held, int target, PlaceHow how, Rng& rng);
+  world::PlaceOutcome place(int held, int target, world::Placement how, Rng& rng);
   // Moves every joint of the object to its open end or its closed end; whatever the moving
   // parts now push is settled.
   void set_open(int object, bool open);

@@ -10,6 +10,9 @@
 using namespace lithe;
 using namespace lithe::simbody;
 using lithe::simbody::test::Kitchen;
+using lithe::world::Placement;
+using lithe::world::PlaceOutcome;
+using lithe::world::Relations;
 
 namespace {
 
@@ -20,8 +23,8 @@ SceneConfig sure_grasps() {
   return cfg;
 }
 
-SceneRelations measured(const Scene& s) {
-  SceneRelations r;
+Relations measured(const Scene& s) {
+  Relations r;
   s.measure(r);
   return r;
 }
@@ -34,7 +37,7 @@ TEST_CASE("reset realises the initial literals as measured") {
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     Rng rng(seed);
     scene.reset(rng);
-    const SceneRelations r = measured(scene);
+    const Relations r = measured(scene);
     for (int i : k.items) {
       CHECK(r.holds(Predicate::OnTop, i, k.counter));
       CHECK(r.holds(Predicate::Touching, i, k.counter));
@@ -96,19 +99,19 @@ TEST_CASE("grasp, then place inside the open cabinet") {
   for (int item : k.items) {
     scene.navigate(item);
     REQUIRE(scene.grasp(item, rng));
-    SceneRelations r = measured(scene);
+    Relations r = measured(scene);
     CHECK((r.carried >> item) & 1u);
     CHECK((r.in_reach >> item) & 1u);
     CHECK_FALSE(r.holds(Predicate::OnTop, item, k.counter));
     scene.navigate(k.cabinet);
-    CHECK(scene.place(item, k.cabinet, PlaceHow::Inside, rng) == PlaceResult::Placed);
+    CHECK(scene.place(item, k.cabinet, Placement::Inside, rng) == PlaceOutcome::Placed);
     r = measured(scene);
     CHECK(r.holds(Predicate::Inside, item, k.cabinet));
     CHECK_FALSE(r.holds(Predicate::OnTop, item, k.cabinet));
   }
   // Closing the door leaves everything inside.
   scene.set_open(k.cabinet, false);
-  const SceneRelations r = measured(scene);
+  const Relations r = measured(scene);
   for (int item : k.items) CHECK(r.holds(Predicate::Inside, item, k.cabinet));
 }
 
@@ -120,12 +123,12 @@ TEST_CASE("place on the floor beside the robot and beneath the table") {
   const int item = k.items[1];
   scene.navigate(item);
   REQUIRE(scene.grasp(item, rng));
-  CHECK(scene.place(item, k.floor, PlaceHow::OnFloor, rng) == PlaceResult::Placed);
-  SceneRelations r = measured(scene);
+  CHECK(scene.place(item, k.floor, Placement::OnFloor, rng) == PlaceOutcome::Placed);
+  Relations r = measured(scene);
   CHECK(r.holds(Predicate::OnFloor, item, k.floor));
   REQUIRE(scene.grasp(item, rng));
   scene.navigate(k.table);
-  CHECK(scene.place(item, k.table, PlaceHow::Beneath, rng) == PlaceResult::Placed);
+  CHECK(scene.place(item, k.table, Placement::Beneath, rng) == PlaceOutcome::Placed);
   r = measured(scene);
   CHECK(r.holds(Predicate::Under, item, k.table));
 }
@@ -139,13 +142,13 @@ TEST_CASE("a stack travels with the object under it") {
   scene.navigate(apple);
   REQUIRE(scene.grasp(apple, rng));
   scene.navigate(plate);
-  REQUIRE(scene.place(apple, plate, PlaceHow::OnTop, rng) == PlaceResult::Placed);
+  REQUIRE(scene.place(apple, plate, Placement::OnTop, rng) == PlaceOutcome::Placed);
   REQUIRE(scene.grasp(plate, rng));
-  SceneRelations r = measured(scene);
+  Relations r = measured(scene);
   CHECK((r.carried >> apple) & 1u);
   CHECK(r.holds(Predicate::OnTop, apple, plate));
   scene.navigate(k.table);
-  CHECK(scene.place(plate, k.table, PlaceHow::OnTop, rng) == PlaceResult::Placed);
+  CHECK(scene.place(plate, k.table, Placement::OnTop, rng) == PlaceOutcome::Placed);
   r = measured(scene);
   CHECK(r.holds(Predicate::OnTop, plate, k.table));
   CHECK(r.holds(Predicate::OnTop, apple, plate));

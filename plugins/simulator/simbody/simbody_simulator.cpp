@@ -64,35 +64,6 @@ void SimbodyKinematics::reset(world::Rng& rng) {
   scene_.reset(rng, choices);
 }
 
-void SimbodyKinematics::measure(world::Relations& out) const {
-  simbody::SceneRelations r;
-  scene_.measure(r);
-  out.clear(scene_.n_objects());
-  for (size_t p = 0; p < static_cast<size_t>(world::kNumKinematic); ++p)
-    for (size_t a = 0; a < r.rows[p].size(); ++a) out.rows[p][a] = r.rows[p][a];
-  out.in_reach = r.in_reach;
-  out.same_room = r.same_room;
-  out.carried = r.carried;
-}
-
-world::PlaceOutcome SimbodyKinematics::place(int held, int target, world::Placement how,
-                                             world::Rng& rng) {
-  using simbody::PlaceHow;
-  const PlaceHow h = how == world::Placement::OnTop     ? PlaceHow::OnTop
-                     : how == world::Placement::OnFloor ? PlaceHow::OnFloor
-                     : how == world::Placement::Inside  ? PlaceHow::Inside
-                                                        : PlaceHow::Beneath;
-  switch (scene_.place(held, target, h, rng)) {
-    case simbody::PlaceResult::Placed:
-      return world::PlaceOutcome::Placed;
-    case simbody::PlaceResult::Dropped:
-      return world::PlaceOutcome::Dropped;
-    case simbody::PlaceResult::Kept:
-      break;
-  }
-  return world::PlaceOutcome::Kept;
-}
-
 PluginInfo SimbodySimulator::info() {
   std::vector<ParamSpec> params = world::Config::param_specs();
   const simbody::SceneConfig d;

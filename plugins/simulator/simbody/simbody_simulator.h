@@ -43,11 +43,13 @@ class SimbodyKinematics final : public world::Kinematics {
   SimbodyKinematics(const world::World& world, const simbody::SceneConfig& config);
 
   void reset(world::Rng& rng) override;
-  void measure(world::Relations& out) const override;
+  void measure(world::Relations& out) const override { scene_.measure(out); }
   int robot_room() const override { return scene_.robot_room(); }
   void navigate(int target) override { scene_.navigate(target); }
   bool grasp(int object, world::Rng& rng) override { return scene_.grasp(object, rng); }
-  world::PlaceOutcome place(int held, int target, world::Placement how, world::Rng& rng) override;
+  world::PlaceOutcome place(int held, int target, world::Placement how, world::Rng& rng) override {
+    return scene_.place(held, target, how, rng);
+  }
   void set_open(int object, bool open) override { scene_.set_open(object, open); }
 
   const simbody::Scene& scene() const { return scene_; }
