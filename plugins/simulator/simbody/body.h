@@ -50,6 +50,10 @@ struct Body {
   Frame part_frame(size_t part) const;
   // World bounding box of every part.
   Aabb world_aabb() const;
+  // Where the body is, for distances and BEHAVIOR's rays: its pose origin (the centre of
+  // mass) for movable bodies, its bounding-box centre for furniture (whose origin is on the
+  // floor).
+  V3 center() const { return movable ? pose.p : world_aabb().center(); }
   // Bounding box of the base part in the base frame (the object's size when upright).
   Aabb local_aabb() const;
 };

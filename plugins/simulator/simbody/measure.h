@@ -31,8 +31,7 @@ class Measurer {
 
   const Collider& collider(int body) const { return colliders_[static_cast<size_t>(body)]; }
   const Aabb& box(int body) const { return colliders_[static_cast<size_t>(body)].box; }
-  // A body's centre: its pose origin for movable bodies, its bounding-box centre for
-  // furniture (whose origin is on the floor).
+  // Body::center(), from the collider's bounding box.
   V3 center(int body) const;
 
   bool touching(int a, int b, double tolerance) const;

@@ -127,11 +127,6 @@ int Scene::room_of(int object) const {
   return layout_.room_at(bodies_[static_cast<size_t>(o.body)].pose.p);
 }
 
-V3 Scene::position(int object) const {
-  const Body& b = bodies_[static_cast<size_t>(body_of(object))];
-  return b.movable ? b.pose.p : b.world_aabb().center();
-}
-
 std::string Scene::explain(Predicate p, int a, int b) const {
   const Measurer m(bodies_);
   std::string room;
@@ -492,46 +487,50 @@ void Scene::measure(world::Relations& out) const {
   const int n = n_objects();
   out.clear(n);
   const Measurer m(bodies_);
-  const double tol = config_.touch_tolerance;
   for (int a = 0; a < n; ++a) {
     const Object& oa = objects_[static_cast<size_t>(a)];
     if (oa.body < 0) continue;
-    const bool carried_a = ignored_[static_cast<size_t>(oa.body)];
-    if (carried_a) out.carried |= world::bit(a);
-    for (int b = 0; b < n; ++b) {
-      const Object& ob = objects_[static_cast<size_t>(b)];
-      if (b == a || ob.body < 0 || ob.body == oa.body) continue;
-      // Things in the hand relate only to each other. Two pieces of furniture never change
-      // their relation within an episode, and the world model has none: not measured.
-      if (carried_a != ignored_[static_cast<size_t>(ob.body)] || (oa.fixed && ob.fixed)) continue;
-      if (oa.floor) {
-        if (m.touching(oa.body, ob.body, tol)) out.set(Predicate::Touching, a, b);
-        continue;
-      }
-      if (!m.box(oa.body).overlaps(m.box(ob.body), 1.0)) continue;
-      const bool touch = m.touching(oa.body, ob.body, tol);
-      if (touch) out.set(Predicate::Touching, a, b);
-      if (ob.floor) {
-        const int room = layout_.room_at(m.box(oa.body).center());
-        if (touch && room == ob.room) out.set(Predicate::OnFloor, a, b);
-        continue;
-      }
-      if (touch && m.ontop(oa.body, ob.body, tol)) out.set(Predicate::OnTop, a, b);
-      if (m.under(oa.body, ob.body)) out.set(Predicate::Under, a, b);
-      if (m.inside(oa.body, ob.body)) out.set(Predicate::Inside, a, b);
-      if (m.nextto(oa.body, ob.body)) out.set(Predicate::NextTo, a, b);
-    }
+    if (ignored_[static_cast<size_t>(oa.body)]) out.carried |= world::bit(a);
+    if (in_reach(a)) out.in_reach |= world::bit(a);
+    if (room_of(a) == robot_room_) out.same_room |= world::bit(a);
+    for (int b = 0; b < n; ++b) relate(m, a, b, out);
   }
+}
+
+bool Scene::in_reach(int o) const {
+  const Object& ob = objects_[static_cast<size_t>(o)];
+  if (ignored_[static_cast<size_t>(ob.body)]) return true;
+  if (ob.floor) return ob.room == robot_room_;
   const V3 eye{robot_.x, robot_.y, config_.robot_height};
-  for (int o = 0; o < n; ++o) {
-    const Object& ob = objects_[static_cast<size_t>(o)];
-    if (ob.body < 0) continue;
-    const bool carried = ignored_[static_cast<size_t>(ob.body)];
-    const bool reach = carried || (ob.floor ? ob.room == robot_room_
-                                            : norm(m.center(ob.body) - eye) < config_.reach);
-    if (reach) out.in_reach |= world::bit(o);
-    if (room_of(o) == robot_room_) out.same_room |= world::bit(o);
+  return norm(bodies_[static_cast<size_t>(ob.body)].center() - eye) < config_.reach;
+}
+
+void Scene::relate(const Measurer& m, int a, int b, world::Relations& out) const {
+  const Object& oa = objects_[static_cast<size_t>(a)];
+  const Object& ob = objects_[static_cast<size_t>(b)];
+  if (b == a || oa.body < 0 || ob.body < 0 || ob.body == oa.body) return;
+  // Things in the hand relate only to each other. Two pieces of furniture never change their
+  // relation within an episode, and the world model has none: not measured.
+  if (ignored_[static_cast<size_t>(oa.body)] != ignored_[static_cast<size_t>(ob.body)] ||
+      (oa.fixed && ob.fixed))
+    return;
+  const double tol = config_.touch_tolerance;
+  if (oa.floor) {
+    if (m.touching(oa.body, ob.body, tol)) out.set(Predicate::Touching, a, b);
+    return;
   }
+  if (!m.box(oa.body).overlaps(m.box(ob.body), 1.0)) return;
+  const bool touch = m.touching(oa.body, ob.body, tol);
+  if (touch) out.set(Predicate::Touching, a, b);
+  if (ob.floor) {
+    const int room = layout_.room_at(m.box(oa.body).center());
+    if (touch && room == ob.room) out.set(Predicate::OnFloor, a, b);
+    return;
+  }
+  if (touch && m.ontop(oa.body, ob.body, tol)) out.set(Predicate::OnTop, a, b);
+  if (m.under(oa.body, ob.body)) out.set(Predicate::Under, a, b);
+  if (m.inside(oa.body, ob.body)) out.set(Predicate::Inside, a, b);
+  if (m.nextto(oa.body, ob.body)) out.set(Predicate::NextTo, a, b);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -598,9 +597,7 @@ void Scene::navigate(int target) {
   // The robot works at the target's furniture from now on, even if it need not walk there.
   const int place = place_of(target);
   if (place >= 0) robot_at_ = place;
-  world::Relations rel;
-  measure(rel);
-  if ((rel.in_reach >> target) & 1u) return;
+  if (in_reach(target)) return;
   robot_at_ = place;
   move_robot(spot_for(target));
 }
@@ -725,8 +722,9 @@ PlaceOutcome Scene::place(int held, int target, Placement how, Rng& rng) {
   held_ = -1;
   carried_ = Group{};
   settle(g.bodies);
+  // The outcome is the one relation aimed for (the episode measures the rest next).
   world::Relations rel;
-  measure(rel);
+  relate(Measurer(bodies_), held, target, rel);
   const Predicate aim = how == Placement::OnTop     ? Predicate::OnTop
                         : how == Placement::OnFloor ? Predicate::OnFloor
                         : how == Placement::Inside  ? Predicate::Inside

@@ -22,6 +22,8 @@
 
 namespace lithe::simbody {
 
+class Measurer;
+
 // What the category table says about an object's body.
 struct ObjectSpec {
   std::string shape;  // shapes.h
@@ -100,8 +102,6 @@ class Scene {
   // The room an object is in: its inroom room (furniture, floors), the robot's when carried,
   // else the room under its centre.
   int room_of(int object) const;
-  // Where an object is, for distances: its body's centre.
-  V3 position(int object) const;
   // What the geometry says about a kinematic atom p(a, b), as one line (tests, diagnostics).
   std::string explain(Predicate p, int a, int b) const;
   // Moves a movable object to `pose` without simulating (tests set up exact arrangements).
@@ -130,6 +130,10 @@ class Scene {
   std::vector<Region> beneath_in_room(int object, const Body& furniture,
                                       const std::vector<Region>& regions) const;
   bool initial_literals_hold(std::string& failed) const;
+  // What measure() reports about object o alone (in reach of the robot), and about the pair
+  // (a, b): the bits of p(a, b) for every kinematic p.
+  bool in_reach(int o) const;
+  void relate(const Measurer& m, int a, int b, world::Relations& out) const;
   struct Rules {
     bool cavity = false;      // regions are cavities: the group must fit below their ceiling
     bool keep_clear = false;  // stay out of the layout's kept-clear floor areas
