@@ -21,6 +21,8 @@ constexpr double kReleaseGap = 0.001;   // m above its support, where a placed o
 // Initial poses get more tries than a primitive's placement (iGibson: 100 trials, 10 times).
 constexpr int kInitTries = 5;
 
+uint32_t bit_of(Predicate p) { return uint32_t{1} << static_cast<int>(p); }
+
 // A uniform draw in [0, 1) that is the same on every standard library.
 double uniform(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
@@ -493,7 +495,11 @@ void Scene::measure(world::Relations& out) const {
     if (ignored_[static_cast<size_t>(oa.body)]) out.carried |= world::bit(a);
     if (in_reach(a)) out.in_reach |= world::bit(a);
     if (room_of(a) == robot_room_) out.same_room |= world::bit(a);
-    for (int b = 0; b < n; ++b) relate(m, a, b, out);
+    for (int b = 0; b < n; ++b) {
+      const uint32_t r = relate(m, a, b);
+      for (int p = 0; p < world::kNumKinematic; ++p)
+        if ((r >> p) & 1u) out.set(static_cast<Predicate>(p), a, b);
+    }
   }
 }
 
@@ -505,32 +511,30 @@ bool Scene::in_reach(int o) const {
   return norm(bodies_[static_cast<size_t>(ob.body)].center() - eye) < config_.reach;
 }
 
-void Scene::relate(const Measurer& m, int a, int b, world::Relations& out) const {
+uint32_t Scene::relate(const Measurer& m, int a, int b) const {
   const Object& oa = objects_[static_cast<size_t>(a)];
   const Object& ob = objects_[static_cast<size_t>(b)];
-  if (b == a || oa.body < 0 || ob.body < 0 || ob.body == oa.body) return;
+  if (b == a || oa.body < 0 || ob.body < 0 || ob.body == oa.body) return 0;
   // Things in the hand relate only to each other. Two pieces of furniture never change their
   // relation within an episode, and the world model has none: not measured.
   if (ignored_[static_cast<size_t>(oa.body)] != ignored_[static_cast<size_t>(ob.body)] ||
       (oa.fixed && ob.fixed))
-    return;
+    return 0;
   const double tol = config_.touch_tolerance;
-  if (oa.floor) {
-    if (m.touching(oa.body, ob.body, tol)) out.set(Predicate::Touching, a, b);
-    return;
-  }
-  if (!m.box(oa.body).overlaps(m.box(ob.body), 1.0)) return;
+  if (oa.floor) return m.touching(oa.body, ob.body, tol) ? bit_of(Predicate::Touching) : 0;
+  if (!m.box(oa.body).overlaps(m.box(ob.body), 1.0)) return 0;
   const bool touch = m.touching(oa.body, ob.body, tol);
-  if (touch) out.set(Predicate::Touching, a, b);
+  uint32_t r = touch ? bit_of(Predicate::Touching) : 0;
   if (ob.floor) {
     const int room = layout_.room_at(m.box(oa.body).center());
-    if (touch && room == ob.room) out.set(Predicate::OnFloor, a, b);
-    return;
+    if (touch && room == ob.room) r |= bit_of(Predicate::OnFloor);
+    return r;
   }
-  if (touch && m.ontop(oa.body, ob.body, tol)) out.set(Predicate::OnTop, a, b);
-  if (m.under(oa.body, ob.body)) out.set(Predicate::Under, a, b);
-  if (m.inside(oa.body, ob.body)) out.set(Predicate::Inside, a, b);
-  if (m.nextto(oa.body, ob.body)) out.set(Predicate::NextTo, a, b);
+  if (touch && m.ontop(oa.body, ob.body, tol)) r |= bit_of(Predicate::OnTop);
+  if (m.under(oa.body, ob.body)) r |= bit_of(Predicate::Under);
+  if (m.inside(oa.body, ob.body)) r |= bit_of(Predicate::Inside);
+  if (m.nextto(oa.body, ob.body)) r |= bit_of(Predicate::NextTo);
+  return r;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -602,9 +606,7 @@ void Scene::navigate(int target) {
   move_robot(spot_for(target));
 }
 
-Scene::Group Scene::group_of(int object) const {
-  world::Relations rel;
-  measure(rel);
+Scene::Group Scene::group_of(int object, const Measurer& m) const {
   Group g;
   std::vector<int> members{object};
   for (size_t k = 0; k < members.size(); ++k) {
@@ -615,7 +617,7 @@ Scene::Group Scene::group_of(int object) const {
       // Resting on or in it, and lower down nothing of it: nested containers are both
       // "inside" each other by BEHAVIOR's centre rays, but only the upper one is carried.
       const bool rests =
-          rel.holds(Predicate::OnTop, o, members[k]) || rel.holds(Predicate::Inside, o, members[k]);
+          relate(m, o, members[k]) & (bit_of(Predicate::OnTop) | bit_of(Predicate::Inside));
       if (rests && bodies_[static_cast<size_t>(body_of(o))].world_aabb().lo.z >
                        bodies_[static_cast<size_t>(body_of(members[k]))].world_aabb().lo.z + 0.005)
         members.push_back(o);
@@ -632,10 +634,11 @@ Scene::Group Scene::group_of(int object) const {
 bool Scene::grasp(int object, Rng& rng) {
   const int body = body_of(object);
   const Body& b = bodies_[static_cast<size_t>(body)];
+  // Everything below is measured on the poses before the grasp.
+  const Measurer m(bodies_);
   // Blocked: no headroom to reach in from above, and something between it and the robot.
   const Aabb box = b.world_aabb();
   auto hits_other = [&](V3 origin, V3 dir, double length) {
-    const Measurer m(bodies_);
     for (size_t o = 0; o < bodies_.size(); ++o) {
       if (static_cast<int>(o) == body || ignored_[o]) continue;
       if (m.ray_hits(static_cast<int>(o), origin, dir, length)) return true;
@@ -651,21 +654,18 @@ bool Scene::grasp(int object, Rng& rng) {
   if (!from_above && !from_side) return false;
   if (uniform(rng) >= config_.grasp_success) return false;
 
-  const Group g = group_of(object);
+  const Group g = group_of(object, m);
   // What leaned on the group but does not travel with it is left to settle.
   std::vector<int> neighbours;
-  {
-    const Measurer m(bodies_);
-    for (size_t o = 0; o < bodies_.size(); ++o) {
-      if (!bodies_[o].movable || ignored_[o]) continue;
-      if (std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) != g.bodies.end())
-        continue;
-      for (int member : g.bodies)
-        if (m.touching(static_cast<int>(o), member, config_.touch_tolerance)) {
-          neighbours.push_back(static_cast<int>(o));
-          break;
-        }
-    }
+  for (size_t o = 0; o < bodies_.size(); ++o) {
+    if (!bodies_[o].movable || ignored_[o]) continue;
+    if (std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) != g.bodies.end())
+      continue;
+    for (int member : g.bodies)
+      if (m.touching(static_cast<int>(o), member, config_.touch_tolerance)) {
+        neighbours.push_back(static_cast<int>(o));
+        break;
+      }
   }
   for (int member : g.bodies) ignored_[static_cast<size_t>(member)] = true;
   held_ = object;
@@ -723,13 +723,12 @@ PlaceOutcome Scene::place(int held, int target, Placement how, Rng& rng) {
   carried_ = Group{};
   settle(g.bodies);
   // The outcome is the one relation aimed for (the episode measures the rest next).
-  world::Relations rel;
-  relate(Measurer(bodies_), held, target, rel);
   const Predicate aim = how == Placement::OnTop     ? Predicate::OnTop
                         : how == Placement::OnFloor ? Predicate::OnFloor
                         : how == Placement::Inside  ? Predicate::Inside
                                                     : Predicate::Under;
-  return rel.holds(aim, held, target) ? PlaceOutcome::Placed : PlaceOutcome::Dropped;
+  return relate(Measurer(bodies_), held, target) & bit_of(aim) ? PlaceOutcome::Placed
+                                                               : PlaceOutcome::Dropped;
 }
 
 void Scene::set_open(int object, bool open) {

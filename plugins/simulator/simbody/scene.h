@@ -131,9 +131,9 @@ class Scene {
                                       const std::vector<Region>& regions) const;
   bool initial_literals_hold(std::string& failed) const;
   // What measure() reports about object o alone (in reach of the robot), and about the pair
-  // (a, b): the bits of p(a, b) for every kinematic p.
+  // (a, b): which kinematic p(a, b) hold, bit p.
   bool in_reach(int o) const;
-  void relate(const Measurer& m, int a, int b, world::Relations& out) const;
+  uint32_t relate(const Measurer& m, int a, int b) const;
   struct Rules {
     bool cavity = false;      // regions are cavities: the group must fit below their ceiling
     bool keep_clear = false;  // stay out of the layout's kept-clear floor areas
@@ -147,7 +147,7 @@ class Scene {
   std::vector<Collider> colliders_around(const Group& g) const;
   bool collides(const Group& g, const std::vector<Collider>& others) const;
   SettleReport settle(std::vector<int> awake);
-  Group group_of(int object) const;  // the object and what rests on or in it
+  Group group_of(int object, const Measurer& m) const;  // the object and what rests on or in it
   void pose_group(const Group& g, const Frame& held_pose);
   int body_object(int body) const;  // activity object of a body, -1 if none
   // The furniture body an object is at (itself, or what it is on, in or under); -1 for
