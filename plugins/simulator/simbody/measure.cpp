@@ -45,20 +45,16 @@ bool Measurer::touching(int a, int b, double tolerance) const {
   return simbody::touching(collider(a), collider(b), tolerance);
 }
 
-bool Measurer::ontop(int a, int b, double tolerance) const {
+bool Measurer::vertical(int a, int b, double dir) const {
   const V3 o = center(a);
   const Aabb& bb = box(b);
   if (o.x < bb.lo.x || o.x > bb.hi.x || o.y < bb.lo.y || o.y > bb.hi.y) return false;
-  return ray_hits(b, o, {0, 0, -1}, kVertical) && !ray_hits(b, o, {0, 0, 1}, kVertical) &&
-         touching(a, b, tolerance);
+  return ray_hits(b, o, {0, 0, dir}, kVertical) && !ray_hits(b, o, {0, 0, -dir}, kVertical);
 }
 
-bool Measurer::under(int a, int b) const {
-  const V3 o = center(a);
-  const Aabb& bb = box(b);
-  if (o.x < bb.lo.x || o.x > bb.hi.x || o.y < bb.lo.y || o.y > bb.hi.y) return false;
-  return ray_hits(b, o, {0, 0, 1}, kVertical) && !ray_hits(b, o, {0, 0, -1}, kVertical);
-}
+bool Measurer::above(int a, int b) const { return vertical(a, b, -1); }
+
+bool Measurer::under(int a, int b) const { return vertical(a, b, 1); }
 
 bool Measurer::inside(int a, int b) const {
   const V3 o = center(a);

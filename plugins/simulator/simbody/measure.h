@@ -2,8 +2,8 @@
 // (research/igibson.md section 3.2; docs/simbody.md "Predicates"):
 //
 //   touching(a, b)  the contact model finds a contact between them (gap <= tolerance)
-//   ontop(a, b)     touching, b is pierced by the ray down from a's centre and not by the
-//                   ray up
+//   ontop(a, b)     touching and above(a, b): b is pierced by the ray down from a's centre
+//                   and not by the ray up
 //   under(a, b)     b is pierced by the ray up from a's centre and not by the ray down
 //   inside(a, b)    a's centre is in b's bounding box, and b is on both sides of it along z
 //                   and along one of 10 horizontal axes, or on both sides of both axes of
@@ -35,7 +35,7 @@ class Measurer {
   V3 center(int body) const;
 
   bool touching(int a, int b, double tolerance) const;
-  bool ontop(int a, int b, double tolerance) const;
+  bool above(int a, int b) const;  // ontop without its touching, which the caller has
   bool under(int a, int b) const;
   bool inside(int a, int b) const;
   bool nextto(int a, int b) const;
@@ -49,6 +49,10 @@ class Measurer {
   std::string explain(Predicate p, int a, int b, double tolerance) const;
 
  private:
+  // a's centre over b's box, and b pierced by the vertical ray from it along `dir` (+1 up,
+  // -1 down) but not by the opposite one.
+  bool vertical(int a, int b, double dir) const;
+
   const std::vector<Body>& bodies_;
   std::vector<Collider> colliders_;
 };

@@ -530,7 +530,7 @@ uint32_t Scene::relate(const Measurer& m, int a, int b) const {
     if (touch && room == ob.room) r |= bit_of(Predicate::OnFloor);
     return r;
   }
-  if (touch && m.ontop(oa.body, ob.body, tol)) r |= bit_of(Predicate::OnTop);
+  if (touch && m.above(oa.body, ob.body)) r |= bit_of(Predicate::OnTop);
   if (m.under(oa.body, ob.body)) r |= bit_of(Predicate::Under);
   if (m.inside(oa.body, ob.body)) r |= bit_of(Predicate::Inside);
   if (m.nextto(oa.body, ob.body)) r |= bit_of(Predicate::NextTo);
