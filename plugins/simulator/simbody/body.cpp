@@ -15,11 +15,11 @@ bool Joint::is_open() const {
   return open > closed ? q > threshold : q < threshold;
 }
 
-Frame Body::part_frame(size_t part) const {
+Frame Body::part_frame(size_t part, const Frame& base) const {
   const int j = parts[part].joint;
-  if (j < 0) return pose;
+  if (j < 0) return base;
   const Joint& joint = joints[static_cast<size_t>(j)];
-  return pose * joint.origin * joint.motion();
+  return base * joint.origin * joint.motion();
 }
 
 Aabb Body::world_aabb() const {

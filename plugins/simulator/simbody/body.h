@@ -47,7 +47,9 @@ struct Body {
   // legs (PLACE_INSIDE on a table puts things under it), in the base frame.
   std::vector<Region> tops, cavities, beneath;
 
-  Frame part_frame(size_t part) const;
+  // A part's frame in the world, with the base at its pose or at `base`.
+  Frame part_frame(size_t part) const { return part_frame(part, pose); }
+  Frame part_frame(size_t part, const Frame& base) const;
   // World bounding box of every part.
   Aabb world_aabb() const;
   // Where the body is, for distances and BEHAVIOR's rays: its pose origin (the centre of

@@ -4,31 +4,6 @@ namespace lithe::simbody {
 
 namespace {
 
-void transform_into(const Body& body, const Frame& pose, Collider& out) {
-  out.solids.clear();
-  out.solid_boxes.clear();
-  out.probes.clear();
-  out.box = Aabb{};
-  for (size_t k = 0; k < body.parts.size(); ++k) {
-    const Part& part = body.parts[k];
-    Frame f = pose;
-    if (part.joint >= 0) {
-      const Joint& j = body.joints[static_cast<size_t>(part.joint)];
-      f = pose * j.origin * j.motion();
-    }
-    for (const Solid& s : part.solids) {
-      Solid w = s;
-      w.local = f * s.local;
-      out.solid_boxes.push_back(solid_aabb(w, Frame{}));
-      out.box.add(out.solid_boxes.back());
-      out.solids.push_back(w);
-    }
-    for (const V3& p : part.probes) out.probes.push_back(f.apply(p));
-  }
-  out.sphere_radius = body.sphere_radius;
-  out.center = pose.p;
-}
-
 // Probes of `a` inside solids of `b`; normals separate a from b. flip: report for (b, a).
 template <class Sink>
 bool probe_pass(const Collider& a, const Collider& b, double tol, bool flip, Sink&& sink) {
@@ -81,12 +56,29 @@ bool for_each_contact(const Collider& a, const Collider& b, double tol, Sink&& s
 
 Collider make_collider(const Body& body) {
   Collider c;
-  transform_into(body, body.pose, c);
+  place_collider(body, body.pose, c);
   return c;
 }
 
 void place_collider(const Body& body, const Frame& pose, Collider& out) {
-  transform_into(body, pose, out);
+  out.solids.clear();
+  out.solid_boxes.clear();
+  out.probes.clear();
+  out.box = Aabb{};
+  for (size_t k = 0; k < body.parts.size(); ++k) {
+    const Part& part = body.parts[k];
+    const Frame f = body.part_frame(k, pose);
+    for (const Solid& s : part.solids) {
+      Solid w = s;
+      w.local = f * s.local;
+      out.solid_boxes.push_back(solid_aabb(w, Frame{}));
+      out.box.add(out.solid_boxes.back());
+      out.solids.push_back(w);
+    }
+    for (const V3& p : part.probes) out.probes.push_back(f.apply(p));
+  }
+  out.sphere_radius = body.sphere_radius;
+  out.center = pose.p;
 }
 
 void collide(const Collider& a, const Collider& b, double tolerance,

@@ -28,7 +28,7 @@ struct Collider {
 
 // The collider of a body at its current pose (and joint positions).
 Collider make_collider(const Body& body);
-// Refreshes a movable body's collider for a new pose (one part, no joints).
+// Refreshes a body's collider for its base at `pose`, reusing the collider's storage.
 void place_collider(const Body& body, const Frame& pose, Collider& out);
 
 struct ContactPoint {
