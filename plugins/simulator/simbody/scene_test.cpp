@@ -159,10 +159,18 @@ TEST_CASE("the window's sash opens and closes its 5% band") {
   Scene scene(k.act.data, k.act.specs, SceneConfig{});
   Rng rng(2);
   scene.reset(rng);
-  const Body& w = scene.bodies()[static_cast<size_t>(scene.body_of(k.window))];
-  CHECK_FALSE(w.joints[0].is_open());
+  auto window = [&]() -> const Body& {
+    return scene.bodies()[static_cast<size_t>(scene.body_of(k.window))];
+  };
+  CHECK_FALSE(window().joints[0].is_open());
+  const double closed_z = window().part_frame(1).p.z;
   scene.set_open(k.window, true);
-  CHECK(scene.bodies()[static_cast<size_t>(scene.body_of(k.window))].joints[0].is_open());
+  CHECK(window().joints[0].is_open());
+  // The sash (part 1) slides up with its joint.
+  CHECK(window().part_frame(1).p.z > closed_z + 0.1);
+  scene.set_open(k.window, false);
+  CHECK_FALSE(window().joints[0].is_open());
+  CHECK(window().part_frame(1).p.z == Approx(closed_z));
 }
 
 TEST_CASE("an unrealisable initial state is a clear error") {
