@@ -8,6 +8,7 @@
 // replayed with geometry on: same seed and actions give the same trajectory. PNG output goes
 // through `rsvg-convert` (Debian package librsvg2-bin).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,8 +17,8 @@
 #include <map>
 #include <sstream>
 
-#include "lithe/study/run.h"
 #include "cli.h"
+#include "lithe/study/run.h"
 #include "lithe/world/planner.h"
 
 namespace lithe::runner {
@@ -67,34 +68,6 @@ std::vector<std::string> parts_of(const std::string& key) {
   return out;
 }
 
-Picture read_metrics(const std::vector<Metric>& metrics) {
-  Picture pic;
-  for (const Metric& m : metrics) {
-    const auto k = parts_of(m.key);
-    if (k.size() < 3 || k[0] != "scene") continue;
-    if (k[1] == "robot") {
-      (k[2] == "x" ? pic.robot.x : pic.robot.y) = m.value;
-    } else if (k[1] == "room" && k.size() == 5) {
-      Room& r = pic.rooms[std::stoi(k[2])];
-      r.name = k[3];
-      (k[4] == "x0" ? r.x0 : k[4] == "y0" ? r.y0 : k[4] == "x1" ? r.x1 : r.y1) = m.value;
-    } else if (k[1] == "object" && k.size() == 4 && k[3] == "fixed") {
-      pic.things[std::stoi(k[2])].fixed = m.value != 0;
-    } else if (k[1] == "object" && k.size() == 5) {
-      auto& solids = pic.things[std::stoi(k[2])].solids;
-      const size_t s = static_cast<size_t>(std::stoi(k[3]));
-      if (solids.size() <= s) solids.resize(s + 1);
-      Solid& d = solids[s];
-      const std::string& f = k[4];
-      if (f == "type") d.type = static_cast<int>(m.value);
-      if (f.size() == 2 && f[0] == 'p') d.p[f[1] - '0'] = m.value;
-      if (f.size() == 2 && f[0] == 'h') d.h[f[1] - '0'] = m.value;
-      if (f.size() == 3 && f[0] == 'r') d.r[f[1] - '0'][f[2] - '0'] = m.value;
-    }
-  }
-  return pic;
-}
-
 // Points on a solid's surface that outline it from any side.
 std::vector<std::array<double, 3>> outline(const Solid& s) {
   std::vector<std::array<double, 3>> local;
@@ -123,6 +96,41 @@ std::vector<std::array<double, 3>> outline(const Solid& s) {
     world.push_back(w);
   }
   return world;
+}
+
+Picture read_metrics(const std::vector<Metric>& metrics) {
+  Picture pic;
+  for (const Metric& m : metrics) {
+    const auto k = parts_of(m.key);
+    if (k.size() < 3 || k[0] != "scene") continue;
+    if (k[1] == "robot") {
+      (k[2] == "x" ? pic.robot.x : pic.robot.y) = m.value;
+    } else if (k[1] == "room" && k.size() == 5) {
+      Room& r = pic.rooms[std::stoi(k[2])];
+      r.name = k[3];
+      (k[4] == "x0" ? r.x0 : k[4] == "y0" ? r.y0 : k[4] == "x1" ? r.x1 : r.y1) = m.value;
+    } else if (k[1] == "object" && k.size() == 4 && k[3] == "fixed") {
+      pic.things[std::stoi(k[2])].fixed = m.value != 0;
+    } else if (k[1] == "object" && k.size() == 5) {
+      auto& solids = pic.things[std::stoi(k[2])].solids;
+      const size_t s = static_cast<size_t>(std::stoi(k[3]));
+      if (solids.size() <= s) solids.resize(s + 1);
+      Solid& d = solids[s];
+      const std::string& f = k[4];
+      if (f == "type") d.type = static_cast<int>(m.value);
+      if (f.size() == 2 && f[0] == 'p') d.p[f[1] - '0'] = m.value;
+      if (f.size() == 2 && f[0] == 'h') d.h[f[1] - '0'] = m.value;
+      if (f.size() == 3 && f[0] == 'r') d.r[f[1] - '0'][f[2] - '0'] = m.value;
+    }
+  }
+  for (auto& [i, t] : pic.things)
+    for (const Solid& s : t.solids)
+      for (const auto& w : outline(s))
+        for (size_t a = 0; a < 3; ++a) {
+          t.lo[a] = std::min(t.lo[a], w[a]);
+          t.hi[a] = std::max(t.hi[a], w[a]);
+        }
+  return pic;
 }
 
 double cross(P2 o, P2 a, P2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
@@ -186,23 +194,43 @@ class Svg {
   std::ostringstream out_;
 };
 
-// The relations an object has to others and its unary states, from the facts, as short labels.
-std::map<int, std::vector<std::pair<Predicate, int>>> relations(const std::vector<Fact>& facts) {
-  std::map<int, std::vector<std::pair<Predicate, int>>> out;
-  for (const Fact& f : facts) out[f.a].push_back({f.predicate, f.b});
-  return out;
+// What the state says about one object: (predicate, other object), other -1 for its unary
+// states and the robot's relations.
+using Said = std::vector<std::pair<Predicate, int>>;
+
+// The facts by the object they are about.
+class FactIndex {
+ public:
+  explicit FactIndex(const std::vector<Fact>& facts) {
+    for (const Fact& f : facts) by_object_[f.a].push_back({f.predicate, f.b});
+  }
+  const Said& of(int object) const {
+    static const Said nothing;
+    const auto it = by_object_.find(object);
+    return it == by_object_.end() ? nothing : it->second;
+  }
+
+ private:
+  std::map<int, Said> by_object_;
+};
+
+std::string color(int i) { return kPalette[static_cast<size_t>(i) % 10]; }
+
+// Each solid of a thing as the hull of its outline, projected by `to_2d` (world point to
+// picture point); furniture in wood colours with `fixed_opacity`, movable things in their own.
+template <class Project>
+void draw_thing(Svg& svg, const Thing& t, int i, double fixed_opacity, Project&& to_2d) {
+  for (const Solid& s : t.solids) {
+    std::vector<P2> pts;
+    for (const auto& w : outline(s)) pts.push_back(to_2d(w));
+    svg.polygon(hull(pts), t.fixed ? "#d9c7a7" : color(i), t.fixed ? "#8b6f47" : "#333",
+                t.fixed ? fixed_opacity : 0.85);
+  }
 }
 
 std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
                  const std::string& title) {
   Svg svg;
-  for (auto& [i, t] : const_cast<Picture&>(pic).things)
-    for (const Solid& s : t.solids)
-      for (const auto& w : outline(s))
-        for (size_t a = 0; a < 3; ++a) {
-          t.lo[a] = std::min(t.lo[a], w[a]);
-          t.hi[a] = std::max(t.hi[a], w[a]);
-        }
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& [i, room] : pic.rooms) {
     x0 = std::min(x0, room.x0), y0 = std::min(y0, room.y0);
@@ -214,7 +242,7 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
     return P2{margin + (x - x0) * scale, margin + 20 + (y1 - y) * scale};
   };
   svg.text({margin, 22}, title, 15, "start", true);
-  const auto rel = relations(r.observation.facts);
+  const FactIndex rel(r.observation.facts);
 
   // Floor plan from above.
   for (const auto& [i, room] : pic.rooms) {
@@ -222,17 +250,11 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
     svg.rect(a.x, a.y, (room.x1 - room.x0) * scale, (room.y1 - room.y0) * scale, "#f7f3ea", "#555");
     svg.text({a.x + 6, a.y + 14}, room.name, 12, "start", true);
   }
-  auto color = [](int i) { return std::string(kPalette[static_cast<size_t>(i) % 10]); };
   for (int pass = 0; pass < 2; ++pass)  // furniture first, movable things over it
     for (const auto& [i, t] : pic.things) {
       if (t.fixed != (pass == 0) || t.solids.empty()) continue;
       if (t.hi[2] < 1e-3) continue;  // floors are the rooms
-      for (const Solid& s : t.solids) {
-        std::vector<P2> pts;
-        for (const auto& w : outline(s)) pts.push_back(top(w[0], w[1]));
-        svg.polygon(hull(pts), t.fixed ? "#d9c7a7" : color(i), t.fixed ? "#8b6f47" : "#333",
-                    t.fixed ? 0.6 : 0.85);
-      }
+      draw_thing(svg, t, i, 0.6, [&](const std::array<double, 3>& w) { return top(w[0], w[1]); });
       const P2 c = top(0.5 * (t.lo[0] + t.hi[0]), 0.5 * (t.lo[1] + t.hi[1]));
       svg.text({c.x, c.y + (t.fixed ? 4 : -6)}, spaces.object_names[static_cast<size_t>(i)],
                t.fixed ? 10 : 8);
@@ -254,8 +276,7 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
       if (t.fixed || t.solids.empty()) continue;
       const double cx = 0.5 * (t.lo[0] + t.hi[0]), cy = 0.5 * (t.lo[1] + t.hi[1]);
       bool related = false;
-      if (rel.count(i))
-        for (const auto& [p, b] : rel.at(i)) related |= b == f;
+      for (const auto& [p, b] : rel.of(i)) related |= b == f;
       if (related || (cx > furniture.lo[0] && cx < furniture.hi[0] && cy > furniture.lo[1] &&
                       cy < furniture.hi[1] && t.lo[2] < furniture.hi[2] + 0.6))
         shown.push_back(i);
@@ -275,7 +296,7 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
     ++panel;
     svg.rect(px, py, panel_w, panel_h, "#fcfcfc", "#aaa");
     std::string heading = spaces.object_names[static_cast<size_t>(f)];
-    for (const auto& [p, b] : rel.count(f) ? rel.at(f) : std::vector<std::pair<Predicate, int>>{})
+    for (const auto& [p, b] : rel.of(f))
       if (b < 0 && (p == Predicate::Open || p == Predicate::Dusty || p == Predicate::Stained ||
                     p == Predicate::ToggledOn))
         heading += std::string(", ") + std::string(predicate_name(p));
@@ -288,16 +309,11 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
     int label = 0;
     for (int i : shown) {
       const Thing& t = pic.things.at(i);
-      for (const Solid& solid : t.solids) {
-        std::vector<P2> pts;
-        for (const auto& w : outline(solid)) pts.push_back(front(w[0], w[2]));
-        svg.polygon(hull(pts), t.fixed ? "#d9c7a7" : color(i), t.fixed ? "#8b6f47" : "#333",
-                    t.fixed ? 0.5 : 0.85);
-      }
+      draw_thing(svg, t, i, 0.5, [&](const std::array<double, 3>& w) { return front(w[0], w[2]); });
       if (i == f) continue;
       // Where it is relative to this piece, as the state says.
       std::string where;
-      for (const auto& [p, b] : rel.count(i) ? rel.at(i) : std::vector<std::pair<Predicate, int>>{})
+      for (const auto& [p, b] : rel.of(i))
         if (b == f) where += (where.empty() ? ": " : ", ") + std::string(predicate_name(p));
       const P2 c = front(0.5 * (t.lo[0] + t.hi[0]), t.hi[2]);
       svg.text({c.x, c.y - 3}, std::to_string(++label), 9);
@@ -311,6 +327,9 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
 }
 
 int render(Context& ctx, const SceneArgs& args) {
+  const std::filesystem::path out(args.out);
+  const bool png = out.extension() == ".png";
+  if (!png && out.extension() != ".svg") throw InvalidArgument("--out must end in .svg or .png");
   const auto& registry = ctx.registry();
   const ActivityData activity = study::load_activity(registry, args.activity);
   auto sim = make_simulator(ctx, args.simulator, args.params, activity);
@@ -334,9 +353,6 @@ int render(Context& ctx, const SceneArgs& args) {
                             std::to_string(args.seed) +
                             (args.after_plan ? ", after the plan" : "") + ")";
   const std::string svg = draw(pic, sim->spaces(), *r, title);
-  const std::filesystem::path out(args.out);
-  const bool png = out.extension() == ".png";
-  if (!png && out.extension() != ".svg") throw InvalidArgument("--out must end in .svg or .png");
   const std::filesystem::path svg_path = png ? std::filesystem::path(out.string() + ".svg") : out;
   std::ofstream(svg_path) << svg;
   if (png) {
