@@ -53,7 +53,10 @@ void Scene::build(const ActivityData& activity, const std::vector<ObjectSpec>& s
   agent_ = activity.agent();
   room_names_ = activity.rooms;
   const size_t n = activity.objects.size();
-  if (n > 64) throw InvalidArgument("activity '" + activity.name + "' has more than 64 objects");
+  // Relations are bit rows of world::kMaxObjects bits.
+  if (n > static_cast<size_t>(world::kMaxObjects))
+    throw InvalidArgument("activity '" + activity.name + "' has more than " +
+                          std::to_string(world::kMaxObjects) + " objects");
   objects_.assign(n, Object{});
   names_.assign(n, std::string());
   // One floor body per room, named after the room's first floor object.
@@ -88,7 +91,7 @@ void Scene::build(const ActivityData& activity, const std::vector<ObjectSpec>& s
       }
       continue;
     }
-    if (!o.fixed && !is_movable_shape(spec.shape) && placing_of(spec.shape) == Placing::InWall)
+    if (!o.fixed && placing_of(spec.shape) == Placing::InWall)
       throw InvalidArgument("object '" + names_[i] + "' has shape '" + spec.shape +
                             "', which is set into a wall, but no inroom puts it in a room");
     Body b = build_body(names_[i], spec.shape, spec.size, spec.mass);
