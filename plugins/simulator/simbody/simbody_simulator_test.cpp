@@ -29,11 +29,9 @@ Params defaults(Params given = {}) {
 // Why a goal literal that holds in the symbolic world does not hold in simbody (or the other
 // way round), in terms of the measured geometry: kinematic literals by their parts, unary ones
 // by the contacts of the cleaning tools that act on them.
-std::string why(const SimbodySimulator& sim, const Literal& l) {
+std::string why(SimbodySimulator& sim, const Literal& l) {
   const world::World& w = sim.world();
-  const simbody::Scene& scene = static_cast<const plugins::SimbodyKinematics&>(
-                                    const_cast<SimbodySimulator&>(sim).kinematics())
-                                    .scene();
+  const simbody::Scene& scene = sim.scene();
   if (is_kinematic(l.predicate)) return scene.explain(l.predicate, l.a, l.b);
   std::string out;
   for (int t = 0; t < w.n(); ++t)
