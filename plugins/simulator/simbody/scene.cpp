@@ -9,6 +9,9 @@
 
 namespace lithe::simbody {
 
+using world::Placement;
+using world::PlaceOutcome;
+
 namespace {
 
 constexpr double kUpright = 0.985;      // cos(0.17 rad): iGibson's max angle of a support with z
@@ -18,10 +21,10 @@ constexpr double kReleaseGap = 0.001;   // m above its support, where a placed o
 // Initial poses get more tries than a primitive's placement (iGibson: 100 trials, 10 times).
 constexpr int kInitTries = 5;
 
+uint32_t bit_of(Predicate p) { return uint32_t{1} << static_cast<int>(p); }
+
 // A uniform draw in [0, 1) that is the same on every standard library.
 double uniform(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-size_t pid(Predicate p) { return static_cast<size_t>(p); }
 
 // Aimed predicates of the initial literals, in the order an object's primary one is chosen.
 int init_priority(Predicate p) {
@@ -50,7 +53,10 @@ void Scene::build(const ActivityData& activity, const std::vector<ObjectSpec>& s
   agent_ = activity.agent();
   room_names_ = activity.rooms;
   const size_t n = activity.objects.size();
-  if (n > 64) throw InvalidArgument("activity '" + activity.name + "' has more than 64 objects");
+  // Relations are bit rows of world::kMaxObjects bits.
+  if (n > static_cast<size_t>(world::kMaxObjects))
+    throw InvalidArgument("activity '" + activity.name + "' has more than " +
+                          std::to_string(world::kMaxObjects) + " objects");
   objects_.assign(n, Object{});
   names_.assign(n, std::string());
   // One floor body per room, named after the room's first floor object.
@@ -85,7 +91,7 @@ void Scene::build(const ActivityData& activity, const std::vector<ObjectSpec>& s
       }
       continue;
     }
-    if (!o.fixed && !is_movable_shape(spec.shape) && placing_of(spec.shape) == Placing::InWall)
+    if (!o.fixed && placing_of(spec.shape) == Placing::InWall)
       throw InvalidArgument("object '" + names_[i] + "' has shape '" + spec.shape +
                             "', which is set into a wall, but no inroom puts it in a room");
     Body b = build_body(names_[i], spec.shape, spec.size, spec.mass);
@@ -124,11 +130,6 @@ int Scene::room_of(int object) const {
   if (o.body < 0) return robot_room_;
   if (ignored_[static_cast<size_t>(o.body)]) return robot_room_;
   return layout_.room_at(bodies_[static_cast<size_t>(o.body)].pose.p);
-}
-
-V3 Scene::position(int object) const {
-  const Body& b = bodies_[static_cast<size_t>(body_of(object))];
-  return b.movable ? b.pose.p : b.world_aabb().center();
 }
 
 std::string Scene::explain(Predicate p, int a, int b) const {
@@ -397,7 +398,7 @@ bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& fa
     const Group g{{body}, {Frame{}}};
     const Literal* l = primary[static_cast<size_t>(o)];
     int target = -1;
-    PlaceHow how = PlaceHow::OnFloor;
+    Placement how = Placement::OnFloor;
     auto choice = [](const std::vector<int>& v, int o) {
       return static_cast<size_t>(o) < v.size() ? v[static_cast<size_t>(o)] : -1;
     };
@@ -407,19 +408,19 @@ bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& fa
       target = floor_bodies_[room >= 0 ? static_cast<size_t>(room) : rng() % floor_bodies_.size()];
     } else {
       target = body_of(l->b);
-      how = l->predicate == Predicate::Inside           ? PlaceHow::Inside
-            : l->predicate == Predicate::Under          ? PlaceHow::Beneath
-            : objects_[static_cast<size_t>(l->b)].floor ? PlaceHow::OnFloor
-                                                        : PlaceHow::OnTop;
+      how = l->predicate == Predicate::Inside           ? Placement::Inside
+            : l->predicate == Predicate::Under          ? Placement::Beneath
+            : objects_[static_cast<size_t>(l->b)].floor ? Placement::OnFloor
+                                                        : Placement::OnTop;
     }
     const Body& t = bodies_[static_cast<size_t>(target)];
-    std::vector<Region> regions = how == PlaceHow::Inside    ? t.cavities
-                                  : how == PlaceHow::Beneath ? t.beneath
-                                                             : t.tops;
-    if (how == PlaceHow::Beneath) regions = beneath_in_room(o, t, regions);
+    std::vector<Region> regions = how == Placement::Inside    ? t.cavities
+                                  : how == Placement::Beneath ? t.beneath
+                                                              : t.tops;
+    if (how == Placement::Beneath) regions = beneath_in_room(o, t, regions);
     ignored_[static_cast<size_t>(body)] = false;
-    const bool floor = how == PlaceHow::OnFloor;
-    const Rules rules{how == PlaceHow::Inside || how == PlaceHow::Beneath, floor, !floor};
+    const bool floor = how == Placement::OnFloor;
+    const Rules rules{how == Placement::Inside || how == Placement::Beneath, floor, !floor};
     // Beside its chosen piece of furniture if it can, else anywhere on the floor.
     const int beside = floor ? choice(choices.beside, o) : -1;
     if (beside >= 0 &&
@@ -443,7 +444,7 @@ bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& fa
 }
 
 bool Scene::initial_literals_hold(std::string& failed) const {
-  SceneRelations rel;
+  world::Relations rel;
   measure(rel);
   failed.clear();
   for (const Literal& l : init_) {
@@ -487,54 +488,56 @@ void Scene::reset(Rng& rng, const OpenChoices& choices) {
 // ---------------------------------------------------------------------------------------
 // Measuring
 
-void Scene::measure(SceneRelations& out) const {
+void Scene::measure(world::Relations& out) const {
   const int n = n_objects();
-  for (auto& row : out.rows) row.assign(static_cast<size_t>(n), 0);
-  out.in_reach = out.same_room = out.carried = 0;
+  out.clear(n);
   const Measurer m(bodies_);
-  const double tol = config_.touch_tolerance;
-  auto set = [&](Predicate p, int a, int b) {
-    out.rows[pid(p)][static_cast<size_t>(a)] |= uint64_t{1} << b;
-  };
   for (int a = 0; a < n; ++a) {
     const Object& oa = objects_[static_cast<size_t>(a)];
     if (oa.body < 0) continue;
-    const bool carried_a = ignored_[static_cast<size_t>(oa.body)];
-    if (carried_a) out.carried |= uint64_t{1} << a;
+    if (ignored_[static_cast<size_t>(oa.body)]) out.carried |= world::bit(a);
+    if (in_reach(a)) out.in_reach |= world::bit(a);
+    if (room_of(a) == robot_room_) out.same_room |= world::bit(a);
     for (int b = 0; b < n; ++b) {
-      const Object& ob = objects_[static_cast<size_t>(b)];
-      if (b == a || ob.body < 0 || ob.body == oa.body) continue;
-      // Things in the hand relate only to each other. Two pieces of furniture never change
-      // their relation within an episode, and the world model has none: not measured.
-      if (carried_a != ignored_[static_cast<size_t>(ob.body)] || (oa.fixed && ob.fixed)) continue;
-      if (oa.floor) {
-        if (m.touching(oa.body, ob.body, tol)) set(Predicate::Touching, a, b);
-        continue;
-      }
-      if (!m.box(oa.body).overlaps(m.box(ob.body), 1.0)) continue;
-      const bool touch = m.touching(oa.body, ob.body, tol);
-      if (touch) set(Predicate::Touching, a, b);
-      if (ob.floor) {
-        const int room = layout_.room_at(m.box(oa.body).center());
-        if (touch && room == ob.room) set(Predicate::OnFloor, a, b);
-        continue;
-      }
-      if (touch && m.ontop(oa.body, ob.body, tol)) set(Predicate::OnTop, a, b);
-      if (m.under(oa.body, ob.body)) set(Predicate::Under, a, b);
-      if (m.inside(oa.body, ob.body)) set(Predicate::Inside, a, b);
-      if (m.nextto(oa.body, ob.body)) set(Predicate::NextTo, a, b);
+      const uint32_t r = relate(m, a, b);
+      for (int p = 0; p < world::kNumKinematic; ++p)
+        if ((r >> p) & 1u) out.set(static_cast<Predicate>(p), a, b);
     }
   }
+}
+
+bool Scene::in_reach(int o) const {
+  const Object& ob = objects_[static_cast<size_t>(o)];
+  if (ignored_[static_cast<size_t>(ob.body)]) return true;
+  if (ob.floor) return ob.room == robot_room_;
   const V3 eye{robot_.x, robot_.y, config_.robot_height};
-  for (int o = 0; o < n; ++o) {
-    const Object& ob = objects_[static_cast<size_t>(o)];
-    if (ob.body < 0) continue;
-    const bool carried = ignored_[static_cast<size_t>(ob.body)];
-    const bool reach = carried || (ob.floor ? ob.room == robot_room_
-                                            : norm(m.center(ob.body) - eye) < config_.reach);
-    if (reach) out.in_reach |= uint64_t{1} << o;
-    if (room_of(o) == robot_room_) out.same_room |= uint64_t{1} << o;
+  return norm(bodies_[static_cast<size_t>(ob.body)].center() - eye) < config_.reach;
+}
+
+uint32_t Scene::relate(const Measurer& m, int a, int b) const {
+  const Object& oa = objects_[static_cast<size_t>(a)];
+  const Object& ob = objects_[static_cast<size_t>(b)];
+  if (b == a || oa.body < 0 || ob.body < 0 || ob.body == oa.body) return 0;
+  // Things in the hand relate only to each other. Two pieces of furniture never change their
+  // relation within an episode, and the world model has none: not measured.
+  if (ignored_[static_cast<size_t>(oa.body)] != ignored_[static_cast<size_t>(ob.body)] ||
+      (oa.fixed && ob.fixed))
+    return 0;
+  const double tol = config_.touch_tolerance;
+  if (oa.floor) return m.touching(oa.body, ob.body, tol) ? bit_of(Predicate::Touching) : 0;
+  if (!m.box(oa.body).overlaps(m.box(ob.body), 1.0)) return 0;
+  const bool touch = m.touching(oa.body, ob.body, tol);
+  uint32_t r = touch ? bit_of(Predicate::Touching) : 0;
+  if (ob.floor) {
+    const int room = layout_.room_at(m.box(oa.body).center());
+    if (touch && room == ob.room) r |= bit_of(Predicate::OnFloor);
+    return r;
   }
+  if (touch && m.above(oa.body, ob.body)) r |= bit_of(Predicate::OnTop);
+  if (m.under(oa.body, ob.body)) r |= bit_of(Predicate::Under);
+  if (m.inside(oa.body, ob.body)) r |= bit_of(Predicate::Inside);
+  if (m.nextto(oa.body, ob.body)) r |= bit_of(Predicate::NextTo);
+  return r;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -601,16 +604,12 @@ void Scene::navigate(int target) {
   // The robot works at the target's furniture from now on, even if it need not walk there.
   const int place = place_of(target);
   if (place >= 0) robot_at_ = place;
-  SceneRelations rel;
-  measure(rel);
-  if ((rel.in_reach >> target) & 1u) return;
+  if (in_reach(target)) return;
   robot_at_ = place;
   move_robot(spot_for(target));
 }
 
-Scene::Group Scene::group_of(int object) const {
-  SceneRelations rel;
-  measure(rel);
+Scene::Group Scene::group_of(int object, const Measurer& m) const {
   Group g;
   std::vector<int> members{object};
   for (size_t k = 0; k < members.size(); ++k) {
@@ -621,7 +620,7 @@ Scene::Group Scene::group_of(int object) const {
       // Resting on or in it, and lower down nothing of it: nested containers are both
       // "inside" each other by BEHAVIOR's centre rays, but only the upper one is carried.
       const bool rests =
-          rel.holds(Predicate::OnTop, o, members[k]) || rel.holds(Predicate::Inside, o, members[k]);
+          relate(m, o, members[k]) & (bit_of(Predicate::OnTop) | bit_of(Predicate::Inside));
       if (rests && bodies_[static_cast<size_t>(body_of(o))].world_aabb().lo.z >
                        bodies_[static_cast<size_t>(body_of(members[k]))].world_aabb().lo.z + 0.005)
         members.push_back(o);
@@ -638,10 +637,11 @@ Scene::Group Scene::group_of(int object) const {
 bool Scene::grasp(int object, Rng& rng) {
   const int body = body_of(object);
   const Body& b = bodies_[static_cast<size_t>(body)];
+  // Everything below is measured on the poses before the grasp.
+  const Measurer m(bodies_);
   // Blocked: no headroom to reach in from above, and something between it and the robot.
   const Aabb box = b.world_aabb();
   auto hits_other = [&](V3 origin, V3 dir, double length) {
-    const Measurer m(bodies_);
     for (size_t o = 0; o < bodies_.size(); ++o) {
       if (static_cast<int>(o) == body || ignored_[o]) continue;
       if (m.ray_hits(static_cast<int>(o), origin, dir, length)) return true;
@@ -657,21 +657,18 @@ bool Scene::grasp(int object, Rng& rng) {
   if (!from_above && !from_side) return false;
   if (uniform(rng) >= config_.grasp_success) return false;
 
-  const Group g = group_of(object);
+  const Group g = group_of(object, m);
   // What leaned on the group but does not travel with it is left to settle.
   std::vector<int> neighbours;
-  {
-    const Measurer m(bodies_);
-    for (size_t o = 0; o < bodies_.size(); ++o) {
-      if (!bodies_[o].movable || ignored_[o]) continue;
-      if (std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) != g.bodies.end())
-        continue;
-      for (int member : g.bodies)
-        if (m.touching(static_cast<int>(o), member, config_.touch_tolerance)) {
-          neighbours.push_back(static_cast<int>(o));
-          break;
-        }
-    }
+  for (size_t o = 0; o < bodies_.size(); ++o) {
+    if (!bodies_[o].movable || ignored_[o]) continue;
+    if (std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(o)) != g.bodies.end())
+      continue;
+    for (int member : g.bodies)
+      if (m.touching(static_cast<int>(o), member, config_.touch_tolerance)) {
+        neighbours.push_back(static_cast<int>(o));
+        break;
+      }
   }
   for (int member : g.bodies) ignored_[static_cast<size_t>(member)] = true;
   held_ = object;
@@ -681,21 +678,21 @@ bool Scene::grasp(int object, Rng& rng) {
   return true;
 }
 
-PlaceResult Scene::place(int held, int target, PlaceHow how, Rng& rng) {
+PlaceOutcome Scene::place(int held, int target, Placement how, Rng& rng) {
   const int tb = body_of(target);
   const Body& t = bodies_[static_cast<size_t>(tb)];
-  const std::vector<Region>& regions = how == PlaceHow::Inside    ? t.cavities
-                                       : how == PlaceHow::Beneath ? t.beneath
-                                                                  : t.tops;
+  const std::vector<Region>& regions = how == Placement::Inside    ? t.cavities
+                                       : how == Placement::Beneath ? t.beneath
+                                                                   : t.tops;
   const Group g = carried_;
   const std::vector<Frame> hand_poses = [&] {
     std::vector<Frame> v;
     for (int b : g.bodies) v.push_back(bodies_[static_cast<size_t>(b)].pose);
     return v;
   }();
-  const bool inside = how == PlaceHow::Inside || how == PlaceHow::Beneath;
+  const bool inside = how == Placement::Inside || how == Placement::Beneath;
   bool found = false;
-  if (how == PlaceHow::OnFloor) {
+  if (how == Placement::OnFloor) {
     // Down in front of the furniture the robot works at (the world model puts it beside the
     // robot's place), then anywhere near the robot, then anywhere in the room.
     const int room_index = objects_[static_cast<size_t>(target)].room;
@@ -722,19 +719,19 @@ PlaceResult Scene::place(int held, int target, PlaceHow how, Rng& rng) {
   if (!found) {
     for (size_t k = 0; k < g.bodies.size(); ++k)
       bodies_[static_cast<size_t>(g.bodies[k])].pose = hand_poses[k];
-    return PlaceResult::Kept;
+    return PlaceOutcome::Kept;
   }
   for (int b : g.bodies) ignored_[static_cast<size_t>(b)] = false;
   held_ = -1;
   carried_ = Group{};
   settle(g.bodies);
-  SceneRelations rel;
-  measure(rel);
-  const Predicate aim = how == PlaceHow::OnTop     ? Predicate::OnTop
-                        : how == PlaceHow::OnFloor ? Predicate::OnFloor
-                        : how == PlaceHow::Inside  ? Predicate::Inside
-                                                   : Predicate::Under;
-  return rel.holds(aim, held, target) ? PlaceResult::Placed : PlaceResult::Dropped;
+  // The outcome is the one relation aimed for (the episode measures the rest next).
+  const Predicate aim = how == Placement::OnTop     ? Predicate::OnTop
+                        : how == Placement::OnFloor ? Predicate::OnFloor
+                        : how == Placement::Inside  ? Predicate::Inside
+                                                    : Predicate::Under;
+  return relate(Measurer(bodies_), held, target) & bit_of(aim) ? PlaceOutcome::Placed
+                                                               : PlaceOutcome::Dropped;
 }
 
 void Scene::set_open(int object, bool open) {

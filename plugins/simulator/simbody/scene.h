@@ -1,14 +1,14 @@
 // A physical household scene: the activity's objects as bodies in a floor plan, with the
 // robot, its hand, and the primitives acting on them by sampling poses and simulating.
 //
-// The interface follows the world model's Kinematics seam (lithe/world/kinematics.h): reset
-// realises the initial kinematic literals, measure reports the kinematic and robot relations
-// as measured on the geometry, and navigate / grasp / place / set_open carry out primitives
-// whose shared preconditions held. Outcomes are decided by the geometry after settling.
+// The interface is the world model's Kinematics seam (lithe/world/kinematics.h), in its types:
+// reset realises the initial kinematic literals, measure reports the kinematic and robot
+// relations as measured on the geometry, and navigate / grasp / place / set_open carry out
+// primitives whose shared preconditions held. Outcomes are decided by the geometry after
+// settling.
 #ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_SCENE_H_
 #define LITHE_PLUGINS_SIMULATOR_SIMBODY_SCENE_H_
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,9 +17,12 @@
 #include "contact.h"
 #include "layout.h"
 #include "lithe/sdk/activity.h"
+#include "lithe/world/kinematics.h"
 #include "physics.h"
 
 namespace lithe::simbody {
+
+class Measurer;
 
 // What the category table says about an object's body.
 struct ObjectSpec {
@@ -43,18 +46,6 @@ struct SceneConfig {
   double grasp_headroom = 0.12;    // m, free space above an object for a grasp from above
 };
 
-// Measured relations over activity object indices (mirrors lithe::world::Relations).
-constexpr int kKinematic = 6;  // Inside, NextTo, OnTop, Under, OnFloor, Touching
-struct SceneRelations {
-  std::array<std::vector<uint64_t>, kKinematic> rows;  // rows[p][a] has bit b when p(a, b)
-  uint64_t in_reach = 0, same_room = 0, carried = 0;
-  bool holds(Predicate p, int a, int b) const {
-    return (rows[static_cast<size_t>(p)][static_cast<size_t>(a)] >> b) & 1u;
-  }
-};
-
-enum class PlaceHow { OnTop, OnFloor, Inside, Beneath };
-
 // Choices an activity leaves open, given so that a scene starts like another backend's start
 // for the same seed (the world model's symbolic one): which piece of furniture a thing lying
 // on a floor lies beside, which room an object without initial place lies in, and which piece
@@ -66,7 +57,6 @@ struct OpenChoices {
   std::vector<int> room;    // room of an object no initial literal places
   int robot_at = kAny;      // furniture object the robot starts at, or kMidRoom
 };
-enum class PlaceResult { Placed, Dropped, Kept };
 
 // Counters for the bench and metrics.
 struct SceneStats {
@@ -87,14 +77,16 @@ class Scene {
   // resamples until every initial kinematic literal holds as measured. Throws lithe::Error
   // naming the literals that never held after reset_tries samples.
   void reset(Rng& rng, const OpenChoices& choices = {});
-  void measure(SceneRelations& out) const;
+  // The kinematic and robot relations over activity object indices, as the world model reads
+  // them.
+  void measure(world::Relations& out) const;
   int robot_room() const { return robot_room_; }
   void navigate(int target);
   // True if the object (and what rests on or in it) is now in the hand. Fails when the
   // object is blocked (no headroom above it and something between it and the robot) or by
   // the grasp model.
   bool grasp(int object, Rng& rng);
-  PlaceResult place(int held, int target, PlaceHow how, Rng& rng);
+  world::PlaceOutcome place(int held, int target, world::Placement how, Rng& rng);
   // Moves every joint of the object to its open end or its closed end; whatever the moving
   // parts now push is settled.
   void set_open(int object, bool open);
@@ -110,8 +102,6 @@ class Scene {
   // The room an object is in: its inroom room (furniture, floors), the robot's when carried,
   // else the room under its centre.
   int room_of(int object) const;
-  // Where an object is, for distances: its body's centre.
-  V3 position(int object) const;
   // What the geometry says about a kinematic atom p(a, b), as one line (tests, diagnostics).
   std::string explain(Predicate p, int a, int b) const;
   // Moves a movable object to `pose` without simulating (tests set up exact arrangements).
@@ -140,6 +130,10 @@ class Scene {
   std::vector<Region> beneath_in_room(int object, const Body& furniture,
                                       const std::vector<Region>& regions) const;
   bool initial_literals_hold(std::string& failed) const;
+  // What measure() reports about object o alone (in reach of the robot), and about the pair
+  // (a, b): which kinematic p(a, b) hold, bit p.
+  bool in_reach(int o) const;
+  uint32_t relate(const Measurer& m, int a, int b) const;
   struct Rules {
     bool cavity = false;      // regions are cavities: the group must fit below their ceiling
     bool keep_clear = false;  // stay out of the layout's kept-clear floor areas
@@ -153,7 +147,7 @@ class Scene {
   std::vector<Collider> colliders_around(const Group& g) const;
   bool collides(const Group& g, const std::vector<Collider>& others) const;
   SettleReport settle(std::vector<int> awake);
-  Group group_of(int object) const;  // the object and what rests on or in it
+  Group group_of(int object, const Measurer& m) const;  // the object and what rests on or in it
   void pose_group(const Group& g, const Frame& held_pose);
   int body_object(int body) const;  // activity object of a body, -1 if none
   // The furniture body an object is at (itself, or what it is on, in or under); -1 for
