@@ -358,39 +358,29 @@ void Episode::run_processes() {
 }
 
 void Episode::facts(std::vector<Fact>& out, std::vector<Fact>* text) const {
-  // Written through a pointer into a buffer sized for the worst case: this runs every step.
-  const auto& objects = world_.action_objects();
-  size_t bound = objects.size() * (std::size(kUnary) + 4);
-  for (int o : objects)
-    for (Predicate p : kRelations)
-      bound += static_cast<size_t>(
-          __builtin_popcountll(rel_.rows[pid(p)][static_cast<size_t>(o)] & world_.all));
-  if (out.size() < bound) out.resize(bound);
-  Fact* f = out.data();
+  // This runs every step: the vectors keep their capacity, so once they have grown nothing is
+  // allocated.
+  out.clear();
   const Bits fov = in_fov();
   const Bits fixed_same_room = rel_.same_room & world_.fixed;
   const auto& action = world_.action_index();
-  for (int o : objects) {
+  for (int o : world_.action_objects()) {
     const auto i = static_cast<size_t>(o);
     const int32_t a = action[i];
     for (Predicate p : kUnary)
-      if (test(state_.unary[pid(p)], o)) *f++ = Fact{p, a, -1};
+      if (test(state_.unary[pid(p)], o)) out.push_back(Fact{p, a, -1});
     for (Predicate p : kRelations)
-      for_bits(rel_.rows[pid(p)][i] & world_.all, [&](int b) {
-        *f++ = Fact{p, a, action[static_cast<size_t>(b)]};
-      });
-    if (state_.holding == o) *f++ = Fact{Predicate::InHandOfRobot, a, -1};
-    if (test(rel_.in_reach, o)) *f++ = Fact{Predicate::InReachOfRobot, a, -1};
-    if (test(fixed_same_room, o)) *f++ = Fact{Predicate::InSameRoomAsRobot, a, -1};
-    if (test(fov, o)) *f++ = Fact{Predicate::InFovOfRobot, a, -1};
+      for_bits(rel_.rows[pid(p)][i] & world_.all,
+               [&](int b) { out.push_back(Fact{p, a, action[static_cast<size_t>(b)]}); });
+    if (state_.holding == o) out.push_back(Fact{Predicate::InHandOfRobot, a, -1});
+    if (test(rel_.in_reach, o)) out.push_back(Fact{Predicate::InReachOfRobot, a, -1});
+    if (test(fixed_same_room, o)) out.push_back(Fact{Predicate::InSameRoomAsRobot, a, -1});
+    if (test(fov, o)) out.push_back(Fact{Predicate::InFovOfRobot, a, -1});
   }
-  out.resize(static_cast<size_t>(f - out.data()));
   if (text) {
-    if (text->size() < out.size()) text->resize(out.size());
-    Fact* t = text->data();
+    text->clear();
     for (const Fact& x : out)
-      if (x.predicate != Predicate::Touching) *t++ = x;
-    text->resize(static_cast<size_t>(t - text->data()));
+      if (x.predicate != Predicate::Touching) text->push_back(x);
   }
 }
 
