@@ -122,7 +122,6 @@ ActionSets Episode::executable() const {
 }
 
 void Episode::why_not(Primitive p, int o, std::string& out) const {
-  out.clear();
   const ObjectModel& m = world_.object(o);
   const Category& c = *m.category;
   auto enclosure = [&]() -> const std::string& {
@@ -135,44 +134,46 @@ void Episode::why_not(Primitive p, int o, std::string& out) const {
   switch (p) {
     case Primitive::Grasp:
       if (h == o) {
-        out = "it is already in the hand";
+        out += "it is already in the hand";
       } else if (h >= 0) {
-        out = "the hand already holds " + world_.object(h).display;
+        out.append("the hand already holds ").append(world_.object(h).display);
       } else if (test(world_.floors, o)) {
-        out = "it is a floor";
+        out += "it is a floor";
       } else if (m.fixed) {
-        out = "it is fixed furniture";
+        out += "it is fixed furniture";
       } else if (c.mass > world_.config().grasp_max_mass) {
-        out = "it is too heavy to carry";
+        out += "it is too heavy to carry";
       } else if (!m.graspable) {
-        out = "it is too large to carry";
+        out += "it is too large to carry";
       } else if (is_hidden) {
-        out = "it is inside closed " + enclosure();
+        out.append("it is inside closed ").append(enclosure());
       }
       return;
     case Primitive::PlaceOnTop:
     case Primitive::PlaceInside: {
       const bool inside = p == Primitive::PlaceInside;
       if (h < 0) {
-        out = "the hand is empty";
+        out += "the hand is empty";
       } else if (h == o) {
-        out = "it is the object in the hand";
+        out += "it is the object in the hand";
       } else if (test(rel_.carried, o)) {
-        out = "it rests on or in " + world_.object(h).display + ", which is in the hand";
+        out.append("it rests on or in ")
+            .append(world_.object(h).display)
+            .append(", which is in the hand");
       } else if (is_hidden) {
-        out = "it is inside closed " + enclosure();
+        out.append("it is inside closed ").append(enclosure());
       } else if (!inside && !test(world_.on_top_targets[static_cast<size_t>(h)], o)) {
-        out = "it is not a surface";
+        out += "it is not a surface";
       } else if (inside && !test(world_.containers | world_.under_spaces, o)) {
-        out = "it is not a container";
+        out += "it is not a container";
       } else if (inside && test(world_.containers, o) &&
                  !test(world_.fits_inside[static_cast<size_t>(h)], o)) {
-        out = world_.object(h).display + " does not fit inside it";
+        out.append(world_.object(h).display).append(" does not fit inside it");
       } else if (inside && test(world_.under_spaces, o) &&
                  !test(world_.fits_under[static_cast<size_t>(h)], o)) {
-        out = world_.object(h).display + " does not fit beneath it";
+        out.append(world_.object(h).display).append(" does not fit beneath it");
       } else if (inside && test(world_.openable & ~state_.unary[pid(Predicate::Open)], o)) {
-        out = "it is closed";
+        out += "it is closed";
       }
       return;
     }
@@ -180,13 +181,13 @@ void Episode::why_not(Primitive p, int o, std::string& out) const {
     case Primitive::Close: {
       const bool is_open = test(state_.unary[pid(Predicate::Open)], o);
       if (!test(world_.openable, o)) {
-        out = "it cannot be opened or closed";
+        out += "it cannot be opened or closed";
       } else if (is_hidden) {
-        out = "it is inside closed " + enclosure();
+        out.append("it is inside closed ").append(enclosure());
       } else if (p == Primitive::Open && is_open) {
-        out = "it is already open";
+        out += "it is already open";
       } else if (p == Primitive::Close && !is_open) {
-        out = "it is already closed";
+        out += "it is already closed";
       }
       return;
     }
@@ -194,13 +195,13 @@ void Episode::why_not(Primitive p, int o, std::string& out) const {
     case Primitive::ToggleOff: {
       const bool is_on = test(state_.unary[pid(Predicate::ToggledOn)], o);
       if (!test(world_.toggleable, o)) {
-        out = "it has no switch";
+        out += "it has no switch";
       } else if (is_hidden) {
-        out = "it is inside closed " + enclosure();
+        out.append("it is inside closed ").append(enclosure());
       } else if (p == Primitive::ToggleOn && is_on) {
-        out = "it is already on";
+        out += "it is already on";
       } else if (p == Primitive::ToggleOff && !is_on) {
-        out = "it is already off";
+        out += "it is already off";
       }
       return;
     }
@@ -211,8 +212,6 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
   const ActionSets can = executable();
   const std::string& name = world_.object(o).display;
   if (!test(can[static_cast<size_t>(p)], o)) {
-    std::string why;
-    why_not(p, o, why);
     feedback.assign("cannot ");
     switch (p) {
       case Primitive::Grasp:
@@ -237,9 +236,8 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
         feedback += "place anything on top of ";
         break;
     }
-    feedback += name;
-    feedback += ": ";
-    feedback += why;
+    feedback.append(name).append(": ");
+    why_not(p, o, feedback);
     return {false, false};
   }
   Outcome out{true, true};

@@ -33,8 +33,9 @@ class Episode {
   // lithe::Error naming the literal otherwise). `seed` fixes every random choice.
   void reset(uint64_t seed);
 
-  // Why `p` on activity object `o` is not executable now, as the end of a sentence
-  // ("it is fixed furniture"); empty when it is executable.
+  // Appends to `out` why `p` on activity object `o` is not executable now, as the end of a
+  // sentence ("it is fixed furniture"); nothing when it is executable. Appending lets a step
+  // write its feedback line without a temporary string.
   void why_not(Primitive p, int o, std::string& out) const;
   ActionSets executable() const;
 
