@@ -30,6 +30,19 @@ constexpr Predicate kUnary[] = {Predicate::Open,    Predicate::ToggledOn, Predic
 constexpr Predicate kRelations[] = {Predicate::Inside, Predicate::OnTop,   Predicate::NextTo,
                                     Predicate::Under,  Predicate::OnFloor, Predicate::Touching};
 
+// What a refusal says a primitive cannot do ("cannot <this><object>: <why>"), by primitive id.
+constexpr const char* kRefused[] = {"grasp ",
+                                    "toggle on ",
+                                    "toggle off ",
+                                    "open ",
+                                    "close ",
+                                    "place anything inside ",
+                                    "place anything on top of "};
+static_assert(std::size(kRefused) == kNumPrimitives && LITHE_PRIM_GRASP == 0 &&
+              LITHE_PRIM_TOGGLE_ON == 1 && LITHE_PRIM_TOGGLE_OFF == 2 && LITHE_PRIM_OPEN == 3 &&
+              LITHE_PRIM_CLOSE == 4 && LITHE_PRIM_PLACE_INSIDE == 5 &&
+              LITHE_PRIM_PLACE_ON_TOP == 6);
+
 }  // namespace
 
 Episode::Episode(const World& world, Kinematics& kinematics) : world_(world), kin_(kinematics) {}
@@ -178,30 +191,20 @@ void Episode::why_not(Primitive p, int o, std::string& out) const {
       return;
     }
     case Primitive::Open:
-    case Primitive::Close: {
-      const bool is_open = test(state_.unary[pid(Predicate::Open)], o);
-      if (!test(world_.openable, o)) {
-        out += "it cannot be opened or closed";
-      } else if (is_hidden) {
-        out.append("it is inside closed ").append(enclosure());
-      } else if (p == Primitive::Open && is_open) {
-        out += "it is already open";
-      } else if (p == Primitive::Close && !is_open) {
-        out += "it is already closed";
-      }
-      return;
-    }
+    case Primitive::Close:
     case Primitive::ToggleOn:
     case Primitive::ToggleOff: {
-      const bool is_on = test(state_.unary[pid(Predicate::ToggledOn)], o);
-      if (!test(world_.toggleable, o)) {
-        out += "it has no switch";
+      // Two switches with the same rules: doors and lids (open), and power (toggled_on).
+      const bool door = p == Primitive::Open || p == Primitive::Close;
+      const bool wanted = p == Primitive::Open || p == Primitive::ToggleOn;
+      const bool now = test(state_.unary[pid(door ? Predicate::Open : Predicate::ToggledOn)], o);
+      if (!test(door ? world_.openable : world_.toggleable, o)) {
+        out += door ? "it cannot be opened or closed" : "it has no switch";
       } else if (is_hidden) {
         out.append("it is inside closed ").append(enclosure());
-      } else if (p == Primitive::ToggleOn && is_on) {
-        out += "it is already on";
-      } else if (p == Primitive::ToggleOff && !is_on) {
-        out += "it is already off";
+      } else if (now == wanted) {
+        out.append("it is already ")
+            .append(door ? (now ? "open" : "closed") : (now ? "on" : "off"));
       }
       return;
     }
@@ -212,30 +215,7 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
   const ActionSets can = executable();
   const std::string& name = world_.object(o).display;
   if (!test(can[static_cast<size_t>(p)], o)) {
-    feedback.assign("cannot ");
-    switch (p) {
-      case Primitive::Grasp:
-        feedback += "grasp ";
-        break;
-      case Primitive::ToggleOn:
-        feedback += "toggle on ";
-        break;
-      case Primitive::ToggleOff:
-        feedback += "toggle off ";
-        break;
-      case Primitive::Open:
-        feedback += "open ";
-        break;
-      case Primitive::Close:
-        feedback += "close ";
-        break;
-      case Primitive::PlaceInside:
-        feedback += "place anything inside ";
-        break;
-      case Primitive::PlaceOnTop:
-        feedback += "place anything on top of ";
-        break;
-    }
+    feedback.assign("cannot ").append(kRefused[static_cast<size_t>(p)]);
     feedback.append(name).append(": ");
     why_not(p, o, feedback);
     return {false, false};
@@ -368,8 +348,9 @@ void Episode::facts(std::vector<Fact>& out, std::vector<Fact>* text) const {
     for (Predicate p : kUnary)
       if (test(state_.unary[pid(p)], o)) out.push_back(Fact{p, a, -1});
     for (Predicate p : kRelations)
-      for_bits(rel_.rows[pid(p)][i] & world_.all,
-               [&](int b) { out.push_back(Fact{p, a, action[static_cast<size_t>(b)]}); });
+      for_bits(rel_.rows[pid(p)][i] & world_.all, [&](int b) {
+        out.push_back(Fact{p, a, action[static_cast<size_t>(b)]});
+      });
     if (state_.holding == o) out.push_back(Fact{Predicate::InHandOfRobot, a, -1});
     if (test(rel_.in_reach, o)) out.push_back(Fact{Predicate::InReachOfRobot, a, -1});
     if (test(fixed_same_room, o)) out.push_back(Fact{Predicate::InSameRoomAsRobot, a, -1});

@@ -86,6 +86,16 @@ TEST_CASE("non-executable actions cost -1, change nothing and say why", "[world]
         "cannot toggle off sink_1: it is already off");
   CHECK(sim->step(act(*sim, Primitive::Open, "rag_1")).info.feedback ==
         "cannot open rag_1: it cannot be opened or closed");
+  CHECK(sim->step(act(*sim, Primitive::ToggleOn, "rag_1")).info.feedback ==
+        "cannot toggle on rag_1: it has no switch");
+  CHECK(sim->step(act(*sim, Primitive::Close, "cabinet_1")).info.feedback ==
+        "cannot close cabinet_1: it is already closed");
+  CHECK(sim->step(act(*sim, Primitive::Open, "cabinet_1")).info.action_executable);
+  CHECK(sim->step(act(*sim, Primitive::Open, "cabinet_1")).info.feedback ==
+        "cannot open cabinet_1: it is already open");
+  CHECK(sim->step(act(*sim, Primitive::ToggleOn, "sink_1")).info.action_executable);
+  CHECK(sim->step(act(*sim, Primitive::ToggleOn, "sink_1")).info.feedback ==
+        "cannot toggle on sink_1: it is already on");
 }
 
 TEST_CASE("cleaning the microwave: soak the rag under the running sink, then wipe", "[world]") {
