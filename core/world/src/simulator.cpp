@@ -100,11 +100,14 @@ void HouseholdSimulator::observe(uint32_t parts) {
     obs.state_text.clear();
     obs.goal_text.clear();
     text_fresh_ = false;
-  } else if (!text_fresh_) {
-    activity::render_facts(text_facts_.data(), text_facts_.size(), spaces_.object_names,
-                           obs.state_text);
-    obs.goal_text = world_.activity().goal_text;
-    text_fresh_ = true;
+  } else {
+    if (!text_fresh_) {
+      activity::render_facts(text_facts_.data(), text_facts_.size(), spaces_.object_names,
+                             obs.state_text);
+      text_fresh_ = true;
+    }
+    // The goal text never changes: copied when text is asked for after it was not.
+    if (obs.goal_text.empty()) obs.goal_text = world_.activity().goal_text;
   }
   std::vector<uint8_t>& mask = result_.info.action_mask;
   if (!(parts & kObsMask)) {
