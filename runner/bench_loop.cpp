@@ -106,10 +106,13 @@ Measured measure(Simulator& sim, const ActionSource& next, uint64_t steps, uint6
       r = &sim.reset(seed + (seed_cycle ? m.episodes % seed_cycle : m.episodes), {}, parts);
     }
     const lithe::Action a = next(*r);
-    const auto t0 = std::chrono::steady_clock::now();
+    // Only placements are timed: a clock read costs a few percent of a symbolic step.
+    const bool place =
+        a.primitive == LITHE_PRIM_PLACE_ON_TOP || a.primitive == LITHE_PRIM_PLACE_INSIDE;
+    const auto t0 =
+        place ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     r = &sim.step(a, parts);
-    if (r->info.action_executable &&
-        (a.primitive == LITHE_PRIM_PLACE_ON_TOP || a.primitive == LITHE_PRIM_PLACE_INSIDE))
+    if (place && r->info.action_executable)
       m.place_seconds.push_back(
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     m.executable += r->info.action_executable ? 1 : 0;
