@@ -24,9 +24,10 @@ std::string capture(const std::string& args, int& status) {
 
 TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]") {
   for (const char* name : {"putting_away_Halloween_decorations", "locking_every_window"}) {
+    // Truncation far beyond 64 steps, so that the step bound below is checked, not enforced.
     int status = 0;
-    const auto j =
-        nlohmann::json::parse(capture(std::string("solve ") + name + " --seed 2 --json", status));
+    const auto j = nlohmann::json::parse(
+        capture(std::string("solve ") + name + " --seed 2 --json --param max_steps=1000", status));
     INFO(j.dump(2));
     CHECK(status == 0);
     CHECK(j["plan_found"] == true);

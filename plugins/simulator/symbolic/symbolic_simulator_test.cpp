@@ -50,6 +50,8 @@ TEST_CASE("the paper's seven activities are solved within 64 steps", "[simulator
     // (cleaning_kitchen_cupboard with the cabinets swapped) still earns its reward.
     Params best;
     best.set("reward_option", std::string("best"));
+    // Truncation far beyond 64 steps, so that the step bound below is checked, not enforced.
+    best.set("max_steps", int64_t{1000});
     SymbolicSimulator sim(activity, defaults(best));
     for (uint64_t seed = 0; seed < 3; ++seed) {
       const auto plan = lithe::world::plan(sim.world(), seed);
