@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <vector>
+
+#include "lithe/world/planner.h"
 
 namespace lithe::runner {
 
@@ -43,54 +46,25 @@ ActionSource plan_actions(const Spaces& s, std::vector<std::vector<lithe::Action
                           uint64_t seed) {
   struct Replay {
     std::vector<std::vector<lithe::Action>> plans;
-    size_t episode = 0, next = 0;  // the episode's plan, its next action
-    bool started = false, off_plan = false, has_pending = false;
-    lithe::Action last{}, grasp{}, pending{};  // the grasp before a placement; a placement to redo
+    size_t episode = 0;  // the episode's plan
+    bool started = false;
+    std::optional<world::PlanFollower> follow;  // empty once the episode left its plan
   };
   auto st = std::make_shared<Replay>();
   st->plans = std::move(plans);
   ActionSource fallback = random_actions(s, seed);
-  auto is_place = [](lithe::Action a) {
-    return a.primitive == LITHE_PRIM_PLACE_ON_TOP || a.primitive == LITHE_PRIM_PLACE_INSIDE;
-  };
-  // Something is in the hand exactly when some placement is executable.
-  auto holding = [s](const StepResult& r) {
-    for (int p : {LITHE_PRIM_PLACE_ON_TOP, LITHE_PRIM_PLACE_INSIDE})
-      for (int32_t o = 0; o < s.n_objects; ++o)
-        if (r.info.action_mask[static_cast<size_t>(s.flat({p, o}))]) return true;
-    return false;
-  };
-  return [st, fallback, is_place, holding](const StepResult& r) -> lithe::Action {
+  return [st, fallback](const StepResult& r) -> lithe::Action {
     Replay& p = *st;
-    if (r.info.episode_step == 0) {  // a reset: the next episode and its plan
+    if (r.info.episode_step == 0 && !p.plans.empty()) {  // a reset: the next episode's plan
       if (p.started) ++p.episode;
       p.started = true;
-      p.next = 0;
-      p.off_plan = p.has_pending = false;
-    } else if (!r.info.action_executable) {
-      p.off_plan = true;
+      p.follow.emplace(p.plans[p.episode % p.plans.size()]);
     }
-    if (p.off_plan || p.plans.empty()) return p.last = fallback(r);
-    const auto& plan = p.plans[p.episode % p.plans.size()];
-    if (r.info.episode_step > 0 && !r.info.action_succeeded) {
-      if (is_place(p.last) && !holding(r)) {  // it fell elsewhere: grasp it again first
-        p.pending = p.last;
-        p.has_pending = true;
-        return p.last = p.grasp;
-      }
-      return p.last;  // slipped, or no room: try again
+    if (p.follow) {
+      if (const std::optional<lithe::Action> a = p.follow->next(r)) return *a;
+      p.follow.reset();
     }
-    if (p.has_pending) {
-      p.has_pending = false;
-      return p.last = p.pending;
-    }
-    if (p.next >= plan.size()) {
-      p.off_plan = true;
-      return p.last = fallback(r);
-    }
-    p.last = plan[p.next++];
-    if (p.last.primitive == LITHE_PRIM_GRASP) p.grasp = p.last;
-    return p.last;
+    return fallback(r);
   };
 }
 

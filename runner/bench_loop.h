@@ -19,11 +19,10 @@ using ActionSource = std::function<lithe::Action(const StepResult&)>;
 // that is still exploring produces. Needs kObsMask in the observation parts.
 ActionSource random_actions(const Spaces& spaces, uint64_t seed);
 
-// Replays plans[k] in the k-th episode (modulo the number of plans), recovering as lithe
-// solve does: a failed action is tried again, and a placement that left the object elsewhere
-// is preceded by grasping it again. Once an episode leaves its plan (an action it foresaw is
-// not executable, or the plan is used up), executable actions from the mask are taken until
-// the episode ends. Needs kObsMask in the observation parts.
+// Replays plans[k] in the k-th episode (modulo the number of plans), repairing failures as
+// lithe solve does (world::PlanFollower). Once an episode leaves its plan (an action it
+// foresaw is not executable, or the plan is used up), random actions (random_actions) are
+// taken until the episode ends. Needs kObsFacts and kObsMask in the observation parts.
 ActionSource plan_actions(const Spaces& spaces, std::vector<std::vector<lithe::Action>> plans,
                           uint64_t seed);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <deque>
 #include <queue>
 #include <unordered_map>
 
@@ -222,40 +221,62 @@ PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options) {
   return second;
 }
 
+namespace {
+bool in_hand(const StepResult& r, int32_t object) {
+  for (const Fact& f : r.observation.facts)
+    if (f.predicate == Predicate::InHandOfRobot && f.a == object) return true;
+  return false;
+}
+}  // namespace
+
+Action PlanFollower::current() const {
+  return regrasp_ >= 0 ? Action{static_cast<int32_t>(Primitive::Grasp), regrasp_} : (*plan_)[next_];
+}
+
+std::optional<Action> PlanFollower::next(const StepResult& last) {
+  if (started_) {
+    if (!last.info.action_executable) {
+      diverged_ = true;
+      return std::nullopt;
+    }
+    const Action a = current();
+    const auto p = Primitive(a.primitive);
+    const bool place = p == Primitive::PlaceOnTop || p == Primitive::PlaceInside;
+    if (last.info.action_succeeded) {
+      if (regrasp_ >= 0) {
+        regrasp_ = -1;
+      } else {
+        ++next_;
+      }
+      if (p == Primitive::Grasp) held_ = a.object;
+      if (place) held_ = -1;
+    } else {
+      ++failures_;
+      if (place && !in_hand(last, held_)) {
+        regrasp_ = held_;
+        held_ = -1;
+      }
+    }
+  }
+  started_ = true;
+  if (regrasp_ < 0 && next_ >= plan_->size()) return std::nullopt;
+  return current();
+}
+
 Execution execute(Simulator& sim, uint64_t seed, const std::vector<Action>& plan) {
   Execution out;
   constexpr uint32_t kParts = kObsFacts;
   const StepResult* r = &sim.reset(seed, {}, kParts);
-  std::deque<Action> todo(plan.begin(), plan.end());
-  int32_t held = -1;
-  while (!todo.empty() && !r->terminated && !r->truncated) {
-    const Action a = todo.front();
-    r = &sim.step(a, kParts);
-    out.actions.push_back(a);
+  PlanFollower follow(plan);
+  for (;;) {
+    const std::optional<Action> a = follow.next(*r);
+    if (!a || r->terminated || r->truncated) break;
+    r = &sim.step(*a, kParts);
+    out.actions.push_back(*a);
     out.reward += r->reward;
-    if (!r->info.action_executable) {
-      out.diverged = true;
-      break;
-    }
-    const auto p = Primitive(a.primitive);
-    const bool place = p == Primitive::PlaceOnTop || p == Primitive::PlaceInside;
-    if (r->info.action_succeeded) {
-      todo.pop_front();
-      if (p == Primitive::Grasp) held = a.object;
-      if (place) held = -1;
-      continue;
-    }
-    ++out.failures;
-    if (place) {
-      bool in_hand = false;
-      for (const Fact& f : r->observation.facts)
-        in_hand = in_hand || (f.predicate == Predicate::InHandOfRobot && f.a == held);
-      if (!in_hand) {
-        todo.push_front(Action{static_cast<int32_t>(Primitive::Grasp), held});
-        held = -1;
-      }
-    }
   }
+  out.failures = follow.failures();
+  out.diverged = follow.diverged();
   out.success = r->info.success;
   out.truncated = r->truncated;
   return out;

@@ -160,6 +160,33 @@ TEST_CASE("the planner finds a shortest plan, and it reaches the goal", "[world]
   CHECK(plan(w, 1).actions.size() == 5);  // toggle on, grasp, place in sink, grasp, wipe
 }
 
+TEST_CASE("execute repairs slipped grasps and dropped placements, and stops on divergence",
+          "[world][planner]") {
+  const ActivityData a = fixtures::pantry();
+  const World w(a, CategoryTable::builtin(), Config{});
+  Config long_episodes;
+  long_episodes.max_steps = 1000;
+  auto sim = make(a, SymbolicConfig{0.5, 0.5}, long_episodes);
+  int failures = 0;
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    const PlanResult p = plan(w, seed);
+    REQUIRE(p.found);
+    const Execution run = execute(*sim, seed, p.actions);
+    INFO("seed " << seed);
+    CHECK(run.success);
+    CHECK_FALSE(run.diverged);
+    CHECK(run.actions.size() >= p.actions.size() + static_cast<size_t>(run.failures));
+    failures += run.failures;
+  }
+  CHECK(failures > 0);
+  // A placement with an empty hand is not executable: the plan met a state it did not foresee.
+  const Execution off = execute(*sim, 0, {act(*sim, Primitive::PlaceOnTop, "countertop_1")});
+  CHECK(off.diverged);
+  CHECK(off.actions.size() == 1);
+  CHECK(off.reward == -1.0);
+  CHECK_FALSE(off.success);
+}
+
 TEST_CASE("different seeds start differently, every initial literal holding", "[world]") {
   auto sim = make(fixtures::pantry());
   std::set<std::string> starts;

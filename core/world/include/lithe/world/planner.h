@@ -13,6 +13,7 @@
 #define LITHE_WORLD_PLANNER_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,30 @@ constexpr int kFallbackWeight = 4;
 // that seed and world).
 PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options = {});
 
+// Follows a plan through a simulator's step results, repairing the failures the planner
+// assumed away: a grasp that slipped is tried again; when a placement leaves the object
+// elsewhere, the object is grasped again before the placement is repeated. One per episode;
+// the results must carry facts (kObsFacts: whether the object is still in the hand).
+class PlanFollower {
+ public:
+  explicit PlanFollower(const std::vector<Action>& plan) : plan_(&plan) {}
+  // The action to take after `last`, the result of reset (first call) or of the action this
+  // returned before; nothing when the plan is done or the last action was not executable
+  // (the simulator is in a state the plan did not foresee: diverged()).
+  std::optional<Action> next(const StepResult& last);
+  bool diverged() const { return diverged_; }
+  int failures() const { return failures_; }  // executable actions without their effect
+
+ private:
+  Action current() const;
+  const std::vector<Action>* plan_;
+  size_t next_ = 0;       // the plan's action being carried out
+  int32_t held_ = -1;     // what the plan's last grasp put in the hand
+  int32_t regrasp_ = -1;  // an object to grasp again before the plan goes on
+  bool started_ = false, diverged_ = false;
+  int failures_ = 0;
+};
+
 struct Execution {
   std::vector<Action> actions;  // what was executed, repairs included
   double reward = 0;            // episode return
@@ -53,11 +78,9 @@ struct Execution {
   bool truncated = false;
 };
 
-// Runs `plan` in any simulator from reset(seed), recovering from the failures the planner
-// assumed away: a grasp that slipped is tried again; when a placement leaves the object
-// elsewhere, the object is grasped again before the placement is repeated. An action that is
-// not executable means the simulator is in a state the plan did not foresee: execution stops
-// there (diverged). Stops at termination or truncation.
+// Runs `plan` in any simulator from reset(seed) with a PlanFollower: failures repaired, and
+// an action that is not executable stops execution there (diverged). Stops at termination or
+// truncation.
 Execution execute(Simulator& sim, uint64_t seed, const std::vector<Action>& plan);
 
 }  // namespace lithe::world
