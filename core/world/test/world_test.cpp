@@ -309,6 +309,14 @@ TEST_CASE("activities no primitive sequence can solve are reported with the reas
   CHECK(World(fixtures::shared_activity("storing_food"), CategoryTable::builtin(), Config{})
             .unsupported_reason()
             .empty());
+  // The solvability table of docs/world.md: of the 53, exactly these two are unsupported.
+  std::set<std::string> unsupported;
+  for (const auto& name : fixtures::shared_activity_names())
+    if (!World(fixtures::shared_activity(name), CategoryTable::builtin(), Config{})
+             .unsupported_reason()
+             .empty())
+      unsupported.insert(name);
+  CHECK(unsupported == std::set<std::string>{"cleaning_up_after_a_meal", "making_tea"});
 }
 
 TEST_CASE("every shared activity starts with its initial literals holding", "[world]") {
