@@ -29,10 +29,7 @@ int main(int argc, char** argv) {
   registry.scan(host::plugin_search_path());
   for (const auto& name : names) {
     const ActivityData activity = world::fixtures::shared_activity(name);
-    world::HouseholdSimulator direct(
-        activity, world::Config{}, [](const world::World& w) -> std::unique_ptr<world::Kinematics> {
-          return std::make_unique<world::SymbolicKinematics>(w, world::SymbolicConfig{});
-        });
+    world::HouseholdSimulator direct(activity, world::Config{}, world::symbolic_kinematics());
     auto plugin = registry.make_simulator("symbolic", {}, activity);
     for (bool text : {false, true}) {
       const uint32_t parts = kObsFacts | kObsMask | (text ? kObsText : 0u);

@@ -41,6 +41,12 @@ bool in_row(Rest r) { return r == Rest::OnTop || rests_on_floor(r); }
 SymbolicKinematics::SymbolicKinematics(const World& world, const SymbolicConfig& config)
     : world_(world), config_(config) {}
 
+KinematicsFactory symbolic_kinematics(const SymbolicConfig& config) {
+  return [config](const World& w) -> std::unique_ptr<Kinematics> {
+    return std::make_unique<SymbolicKinematics>(w, config);
+  };
+}
+
 int SymbolicKinematics::room_of(int o) const {
   for (int x = o, guard = 0; x >= 0 && guard <= kMaxObjects; ++guard) {
     const Resting& r = s_.rest[static_cast<size_t>(x)];

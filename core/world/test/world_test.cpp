@@ -19,10 +19,7 @@ namespace {
 
 std::unique_ptr<HouseholdSimulator> make(const ActivityData& a, SymbolicConfig sym = {},
                                          Config cfg = {}) {
-  return std::make_unique<HouseholdSimulator>(a, cfg,
-                                              [sym](const World& w) -> std::unique_ptr<Kinematics> {
-                                                return std::make_unique<SymbolicKinematics>(w, sym);
-                                              });
+  return std::make_unique<HouseholdSimulator>(a, cfg, symbolic_kinematics(sym));
 }
 
 Action act(const HouseholdSimulator& sim, Primitive p, const std::string& display) {

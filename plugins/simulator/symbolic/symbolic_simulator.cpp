@@ -15,10 +15,7 @@ PluginInfo SymbolicSimulator::info() {
 
 SymbolicSimulator::SymbolicSimulator(const ActivityData& activity, const Params& params)
     : HouseholdSimulator(activity, world::Config::from_params(params),
-                         [sym = world::SymbolicConfig::from_params(params)](
-                             const world::World& w) -> std::unique_ptr<world::Kinematics> {
-                           return std::make_unique<world::SymbolicKinematics>(w, sym);
-                         }) {}
+                         world::symbolic_kinematics(world::SymbolicConfig::from_params(params))) {}
 
 }  // namespace lithe::plugins
 

@@ -18,11 +18,15 @@
 // with bodies, contacts and sampling. Both plug into HouseholdSimulator (simulator.h):
 //
 //   class PhysicsKinematics : public lithe::world::Kinematics { ... };
-//   HouseholdSimulator sim(activity, params, std::make_unique<PhysicsKinematics>(...));
+//   HouseholdSimulator sim(activity, config, [](const World& w) -> std::unique_ptr<Kinematics> {
+//     return std::make_unique<PhysicsKinematics>(w);
+//   });   // the symbolic backend's factory is symbolic_kinematics() (symbolic.h)
 #ifndef LITHE_WORLD_KINEMATICS_H_
 #define LITHE_WORLD_KINEMATICS_H_
 
 #include <array>
+#include <functional>
+#include <memory>
 #include <random>
 
 #include "lithe/sdk/types.h"
@@ -81,6 +85,9 @@ class Kinematics {
   // An openable object's doors or lid move (the shared logic keeps the Open state).
   virtual void set_open(int object, bool open) = 0;
 };
+
+// Makes a simulator's backend for its world (HouseholdSimulator, simulator.h).
+using KinematicsFactory = std::function<std::unique_ptr<Kinematics>(const World&)>;
 
 }  // namespace lithe::world
 

@@ -10,7 +10,6 @@
 #ifndef LITHE_WORLD_SIMULATOR_H_
 #define LITHE_WORLD_SIMULATOR_H_
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,8 +21,6 @@
 #include "lithe/world/world.h"
 
 namespace lithe::world {
-
-using KinematicsFactory = std::function<std::unique_ptr<Kinematics>(const World&)>;
 
 class HouseholdSimulator : public Simulator {
  public:

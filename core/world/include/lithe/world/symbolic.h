@@ -81,6 +81,10 @@ class SymbolicKinematics final : public Kinematics {
   SymbolicState s_;
 };
 
+// The symbolic backend as HouseholdSimulator's factory: HouseholdSimulator(activity, config,
+// symbolic_kinematics()) is the symbolic simulator.
+KinematicsFactory symbolic_kinematics(const SymbolicConfig& config = {});
+
 }  // namespace lithe::world
 
 #endif  // LITHE_WORLD_SYMBOLIC_H_
