@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "lithe/activity/goal.h"
 #include "lithe/sdk/types.h"
 #include "lithe/world/kinematics.h"
 #include "lithe/world/world.h"
@@ -60,7 +61,11 @@ class Episode {
   Bits hidden() const { return hidden_; }
   Bits in_fov() const { return rel_.in_reach & ~hidden_; }
   bool atom(Predicate p, int a, int b) const;
-  bool literal(const Literal& l) const { return atom(l.predicate, l.a, l.b) != (l.negations & 1); }
+  // A literal under its nots, by lithe_activity's goal semantics.
+  bool literal(const Literal& l) const {
+    return activity::literal_holds(
+        l, [this](Predicate p, int32_t a, int32_t b) { return atom(p, a, b); });
+  }
 
   // True facts over action-object indices, grouped by object: unary states, relations,
   // robot relations (the order of the state text). `text` gets those the state text says:
