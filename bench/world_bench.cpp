@@ -1,7 +1,8 @@
 // world_bench [--steps N] [ACTIVITY...]: random-action steps per second of the symbolic
 // household world, in process (HouseholdSimulator called directly) and through the plugin
 // boundary (the symbolic plugin loaded by the host, as learners use it), with and without
-// state text. One JSON object per line. Default activities: the paper's seven.
+// state text. One JSON object per line. Default activities: the paper's seven. Activities are
+// loaded by name as every command loads them (study::load_activity: the activity plugins).
 #include <cstring>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "../core/world/test/shared_activities.h"
 #include "../runner/bench_loop.h"
 #include "lithe/host/registry.h"
+#include "lithe/study/run.h"
 #include "lithe/world/simulator.h"
 #include "lithe/world/symbolic.h"
 
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
   host::Registry registry;
   registry.scan(host::plugin_search_path());
   for (const auto& name : names) {
-    const ActivityData activity = world::fixtures::shared_activity(name);
+    const ActivityData activity = study::load_activity(registry, name);
     world::HouseholdSimulator direct(activity, world::Config{}, world::symbolic_kinematics());
     auto plugin = registry.make_simulator("symbolic", {}, activity);
     for (bool text : {false, true}) {
