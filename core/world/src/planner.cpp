@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <deque>
 #include <queue>
 #include <unordered_map>
 
@@ -19,21 +20,22 @@ struct Node {
   int32_t parent = -1;
   Action action{};
   int32_t g = 0;
+  const int32_t* best = nullptr;  // its state's entry in the search's map: the node with least g
 };
 
 // The bytes that identify a state: the first n resting places, the robot, the unary states
 // and the hand.
-std::string key_of(const Node& node, int n) {
+std::string key_of(const SymbolicState& kin, const SharedState& shared, int n) {
   std::string k;
-  k.resize(static_cast<size_t>(n) * sizeof(Resting) + 2 + sizeof(node.shared.unary) + 1);
+  k.resize(static_cast<size_t>(n) * sizeof(Resting) + 2 + sizeof(shared.unary) + 1);
   char* p = k.data();
   for (int i = 0; i < n; ++i, p += sizeof(Resting))
-    std::memcpy(p, &node.kin.rest[static_cast<size_t>(i)], sizeof(Resting));
-  *p++ = static_cast<char>(node.kin.robot_at);
-  *p++ = static_cast<char>(node.kin.robot_room);
-  std::memcpy(p, node.shared.unary.data(), sizeof(node.shared.unary));
-  p += sizeof(node.shared.unary);
-  *p = static_cast<char>(node.shared.holding);
+    std::memcpy(p, &kin.rest[static_cast<size_t>(i)], sizeof(Resting));
+  *p++ = static_cast<char>(kin.robot_at);
+  *p++ = static_cast<char>(kin.robot_room);
+  std::memcpy(p, shared.unary.data(), sizeof(shared.unary));
+  p += sizeof(shared.unary);
+  *p = static_cast<char>(shared.holding);
   return k;
 }
 
@@ -145,23 +147,29 @@ static PlanResult search(const World& world, uint64_t seed, const PlanOptions& o
   e.reset(seed);
   const int n = world.n();
 
-  std::vector<Node> nodes;
+  // A deque: nodes stay where they are as it grows, so a node is used in place while its
+  // children are added. Map entries stay put too (Node::best points at its state's).
+  std::deque<Node> nodes;
   std::unordered_map<std::string, int32_t> best_g;      // key -> node index with the smallest g
   using Entry = std::tuple<int32_t, int32_t, int32_t>;  // f, -g, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   Guide guide(world, goal);
   auto h_of = [&] { return options.breadth_first ? 0 : options.weight * guide(e); };
 
-  nodes.push_back(Node{kin.state(), e.state(), -1, {}, 0});
-  best_g.emplace(key_of(nodes[0], n), 0);
+  nodes.push_back(Node{kin.state(),
+                       e.state(),
+                       -1,
+                       {},
+                       0,
+                       &best_g.emplace(key_of(kin.state(), e.state(), n), 0).first->second});
   open.emplace(h_of(), 0, 0);
   std::string feedback;
   const auto& act = world.action_objects();
   while (!open.empty()) {
     const int32_t id = std::get<2>(open.top());
     open.pop();
-    const Node node = nodes[static_cast<size_t>(id)];
-    if (best_g[key_of(node, n)] != id) continue;  // a shorter path to this state came later
+    const Node& node = nodes[static_cast<size_t>(id)];
+    if (*node.best != id) continue;  // a shorter path to this state came later
     kin.set_state(node.kin);
     e.restore(node.shared);
     if (goal.holds(e)) {
@@ -183,19 +191,20 @@ static PlanResult search(const World& world, uint64_t seed, const PlanOptions& o
         kin.set_state(node.kin);
         e.restore(node.shared);
         e.apply(Primitive(p), act[j], feedback);
-        Node child{kin.state(), e.state(), id, Action{p, static_cast<int32_t>(j)}, node.g + 1};
-        std::string key = key_of(child, n);
+        const int32_t g = node.g + 1;
+        std::string key = key_of(kin.state(), e.state(), n);
         auto it = best_g.find(key);
-        if (it != best_g.end() && nodes[static_cast<size_t>(it->second)].g <= child.g) continue;
+        if (it != best_g.end() && nodes[static_cast<size_t>(it->second)].g <= g) continue;
         const int32_t cid = static_cast<int32_t>(nodes.size());
         const int h = h_of();
-        nodes.push_back(child);
         if (it != best_g.end()) {
           it->second = cid;
         } else {
-          best_g.emplace(std::move(key), cid);
+          it = best_g.emplace(std::move(key), cid).first;
         }
-        open.emplace(child.g + h, -child.g, cid);
+        nodes.push_back(
+            Node{kin.state(), e.state(), id, Action{p, static_cast<int32_t>(j)}, g, &it->second});
+        open.emplace(g + h, -g, cid);
       }
     }
   }
