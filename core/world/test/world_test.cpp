@@ -1,9 +1,5 @@
 #include <catch2/catch.hpp>
-#include <filesystem>
-#include <fstream>
-#include <regex>
 #include <set>
-#include <sstream>
 
 #include "fixtures.h"
 #include "lithe/sdk/error.h"
@@ -36,21 +32,13 @@ bool has(const std::string& text, const std::string& part) {
 }  // namespace
 
 TEST_CASE("the category table covers every category of the shared activities", "[world]") {
-  const std::filesystem::path dir = std::filesystem::path(LITHE_SHARED_DIR) / "bddl/activities";
-  REQUIRE(std::filesystem::is_directory(dir));
-  const std::regex typed(R"(-\s+([a-z_]+\.n\.\d+))");
+  // The categories of the activities' objects, as lithe_activity parses them.
+  const auto names = fixtures::shared_activity_names();
+  CHECK(names.size() == 53);
   std::set<std::string> used;
-  int activities = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    std::ifstream in(entry.path() / "problem0.bddl");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
-    for (std::sregex_iterator it(text.begin(), text.end(), typed), end; it != end; ++it)
-      used.insert((*it)[1]);
-    ++activities;
-  }
-  CHECK(activities == 53);
+  for (const auto& name : names)
+    for (const ObjectInfo& o : fixtures::shared_activity(name).objects) used.insert(o.category);
+  CHECK(used.size() == 139);
   const CategoryTable& table = CategoryTable::builtin();
   for (const auto& c : used) {
     INFO(c);
