@@ -177,15 +177,16 @@ std::vector<std::string> World::unreachable_literals(const std::vector<Literal>&
     std::string why;
     switch (l.predicate) {
       case Predicate::OnTop:
-        if (positive && !(gx && test(on_top_targets[static_cast<size_t>(x)], y)))
-          why = gx ? "nothing can be put on top of it" : "the object cannot be grasped";
-        if (!positive && !gx) why = "the object cannot be grasped";
+      case Predicate::Inside: {
+        const bool on = l.predicate == Predicate::OnTop;
+        const Bits targets = (on ? on_top_targets : fits_inside)[static_cast<size_t>(x)];
+        if (!gx) {
+          why = "the object cannot be grasped";
+        } else if (positive && !test(targets, y)) {
+          why = on ? "nothing can be put on top of it" : "it does not fit inside";
+        }
         break;
-      case Predicate::Inside:
-        if (positive && !(gx && test(fits_inside[static_cast<size_t>(x)], y)))
-          why = gx ? "it does not fit inside" : "the object cannot be grasped";
-        if (!positive && !gx) why = "the object cannot be grasped";
-        break;
+      }
       case Predicate::OnFloor:
         if (!gx) why = "the object cannot be grasped";
         if (positive && !test(floors, y)) why = "the second object is not a floor";
