@@ -55,7 +55,6 @@ class Episode {
   // Puts back a state saved with state(); the caller restores the backend's configuration
   // first (the planner does this with the symbolic backend).
   void restore(const SharedState& state);
-  Rng& rng() { return rng_; }
 
   // Objects hidden inside a closed container: not reachable, not visible.
   Bits hidden() const { return hidden_; }
