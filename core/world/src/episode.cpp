@@ -86,6 +86,8 @@ bool Episode::initial_literals_hold(std::string& failed) const {
 
 void Episode::measure() {
   kin_.measure(rel_);
+  // InSameRoomAsRobot holds for furniture and floors only (docs/world.md "The robot").
+  rel_.same_room &= world_.fixed;
   const Bits closed = world_.openable & ~state_.unary[pid(Predicate::Open)];
   hidden_ = 0;
   const auto& inside = rel_.rows[pid(Predicate::Inside)];
@@ -340,7 +342,6 @@ void Episode::facts(std::vector<Fact>& out, std::vector<Fact>* text) const {
   // allocated.
   out.clear();
   const Bits fov = in_fov();
-  const Bits fixed_same_room = rel_.same_room & world_.fixed;
   const auto& action = world_.action_index();
   for (int o : world_.action_objects()) {
     const auto i = static_cast<size_t>(o);
@@ -353,7 +354,7 @@ void Episode::facts(std::vector<Fact>& out, std::vector<Fact>* text) const {
       });
     if (state_.holding == o) out.push_back(Fact{Predicate::InHandOfRobot, a, -1});
     if (test(rel_.in_reach, o)) out.push_back(Fact{Predicate::InReachOfRobot, a, -1});
-    if (test(fixed_same_room, o)) out.push_back(Fact{Predicate::InSameRoomAsRobot, a, -1});
+    if (test(rel_.same_room, o)) out.push_back(Fact{Predicate::InSameRoomAsRobot, a, -1});
     if (test(fov, o)) out.push_back(Fact{Predicate::InFovOfRobot, a, -1});
   }
   if (text) {

@@ -83,6 +83,35 @@ TEST_CASE("non-executable actions cost -1, change nothing and say why", "[world]
         "cannot toggle on sink_1: it is already on");
 }
 
+TEST_CASE("the episode's atoms say what its facts say", "[world]") {
+  for (const ActivityData& a : {fixtures::microwave(), fixtures::pantry()}) {
+    INFO(a.name);
+    auto sim = make(a);
+    const Spaces& s = sim->spaces();
+    const StepResult* r = &sim->reset(7);
+    for (int step = 0; step < 300; ++step) {
+      if (r->terminated || r->truncated) r = &sim->reset(static_cast<uint64_t>(step));
+      std::set<std::tuple<Predicate, int32_t, int32_t>> facts;
+      for (const Fact& f : r->observation.facts) facts.emplace(f.predicate, f.a, f.b);
+      for (int32_t x = 0; x < s.n_objects; ++x) {
+        const int ox = s.activity_object[static_cast<size_t>(x)];
+        for (Predicate p :
+             {Predicate::InReachOfRobot, Predicate::InSameRoomAsRobot, Predicate::InFovOfRobot,
+              Predicate::InHandOfRobot, Predicate::Open, Predicate::Dusty, Predicate::Soaked}) {
+          INFO(predicate_name(p) << " " << s.object_names[static_cast<size_t>(x)]);
+          CHECK(sim->episode().atom(p, ox, -1) == (facts.count({p, x, -1}) > 0));
+        }
+      }
+      // Executable actions, from the mask, so that the state moves.
+      std::vector<int32_t> can;
+      for (size_t i = 0; i < r->info.action_mask.size(); ++i)
+        if (r->info.action_mask[i]) can.push_back(static_cast<int32_t>(i));
+      REQUIRE_FALSE(can.empty());
+      r = &sim->step(s.unflat(can[static_cast<size_t>(step * 7919) % can.size()]));
+    }
+  }
+}
+
 TEST_CASE("cleaning the microwave: soak the rag under the running sink, then wipe", "[world]") {
   auto sim = make(fixtures::microwave(), SymbolicConfig{1.0, 1.0});
   StepResult r = sim->reset(1);
