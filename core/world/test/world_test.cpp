@@ -342,7 +342,7 @@ TEST_CASE("every shared activity starts with its initial literals holding", "[wo
   }
 }
 
-// On demand (about ten minutes): the solvability table of docs/world.md.
+// On demand (about two minutes): the solvability table of docs/world.md.
 TEST_CASE("solvability of the shared activities", "[.planner53]") {
   int solved = 0, shortest = 0;
   for (const auto& name : fixtures::shared_activity_names()) {
