@@ -30,6 +30,19 @@ constexpr Predicate kUnary[] = {Predicate::Open,    Predicate::ToggledOn, Predic
 constexpr Predicate kRelations[] = {Predicate::Inside, Predicate::OnTop,   Predicate::NextTo,
                                     Predicate::Under,  Predicate::OnFloor, Predicate::Touching};
 
+// What a refusal says a primitive cannot do ("cannot <this><object>: <why>"), by primitive id.
+constexpr const char* kRefused[] = {"grasp ",
+                                    "toggle on ",
+                                    "toggle off ",
+                                    "open ",
+                                    "close ",
+                                    "place anything inside ",
+                                    "place anything on top of "};
+static_assert(std::size(kRefused) == kNumPrimitives && LITHE_PRIM_GRASP == 0 &&
+              LITHE_PRIM_TOGGLE_ON == 1 && LITHE_PRIM_TOGGLE_OFF == 2 && LITHE_PRIM_OPEN == 3 &&
+              LITHE_PRIM_CLOSE == 4 && LITHE_PRIM_PLACE_INSIDE == 5 &&
+              LITHE_PRIM_PLACE_ON_TOP == 6);
+
 }  // namespace
 
 Episode::Episode(const World& world, Kinematics& kinematics) : world_(world), kin_(kinematics) {}
@@ -73,6 +86,8 @@ bool Episode::initial_literals_hold(std::string& failed) const {
 
 void Episode::measure() {
   kin_.measure(rel_);
+  // InSameRoomAsRobot holds for furniture and floors only (docs/world.md "The robot").
+  rel_.same_room &= world_.fixed;
   const Bits closed = world_.openable & ~state_.unary[pid(Predicate::Open)];
   hidden_ = 0;
   const auto& inside = rel_.rows[pid(Predicate::Inside)];
@@ -122,7 +137,6 @@ ActionSets Episode::executable() const {
 }
 
 void Episode::why_not(Primitive p, int o, std::string& out) const {
-  out.clear();
   const ObjectModel& m = world_.object(o);
   const Category& c = *m.category;
   auto enclosure = [&]() -> const std::string& {
@@ -135,72 +149,64 @@ void Episode::why_not(Primitive p, int o, std::string& out) const {
   switch (p) {
     case Primitive::Grasp:
       if (h == o) {
-        out = "it is already in the hand";
+        out += "it is already in the hand";
       } else if (h >= 0) {
-        out = "the hand already holds " + world_.object(h).display;
+        out.append("the hand already holds ").append(world_.object(h).display);
       } else if (test(world_.floors, o)) {
-        out = "it is a floor";
+        out += "it is a floor";
       } else if (m.fixed) {
-        out = "it is fixed furniture";
+        out += "it is fixed furniture";
       } else if (c.mass > world_.config().grasp_max_mass) {
-        out = "it is too heavy to carry";
+        out += "it is too heavy to carry";
       } else if (!m.graspable) {
-        out = "it is too large to carry";
+        out += "it is too large to carry";
       } else if (is_hidden) {
-        out = "it is inside closed " + enclosure();
+        out.append("it is inside closed ").append(enclosure());
       }
       return;
     case Primitive::PlaceOnTop:
     case Primitive::PlaceInside: {
       const bool inside = p == Primitive::PlaceInside;
       if (h < 0) {
-        out = "the hand is empty";
+        out += "the hand is empty";
       } else if (h == o) {
-        out = "it is the object in the hand";
+        out += "it is the object in the hand";
       } else if (test(rel_.carried, o)) {
-        out = "it rests on or in " + world_.object(h).display + ", which is in the hand";
+        out.append("it rests on or in ")
+            .append(world_.object(h).display)
+            .append(", which is in the hand");
       } else if (is_hidden) {
-        out = "it is inside closed " + enclosure();
+        out.append("it is inside closed ").append(enclosure());
       } else if (!inside && !test(world_.on_top_targets[static_cast<size_t>(h)], o)) {
-        out = "it is not a surface";
+        out += "it is not a surface";
       } else if (inside && !test(world_.containers | world_.under_spaces, o)) {
-        out = "it is not a container";
+        out += "it is not a container";
       } else if (inside && test(world_.containers, o) &&
                  !test(world_.fits_inside[static_cast<size_t>(h)], o)) {
-        out = world_.object(h).display + " does not fit inside it";
+        out.append(world_.object(h).display).append(" does not fit inside it");
       } else if (inside && test(world_.under_spaces, o) &&
                  !test(world_.fits_under[static_cast<size_t>(h)], o)) {
-        out = world_.object(h).display + " does not fit beneath it";
+        out.append(world_.object(h).display).append(" does not fit beneath it");
       } else if (inside && test(world_.openable & ~state_.unary[pid(Predicate::Open)], o)) {
-        out = "it is closed";
+        out += "it is closed";
       }
       return;
     }
     case Primitive::Open:
-    case Primitive::Close: {
-      const bool is_open = test(state_.unary[pid(Predicate::Open)], o);
-      if (!test(world_.openable, o)) {
-        out = "it cannot be opened or closed";
-      } else if (is_hidden) {
-        out = "it is inside closed " + enclosure();
-      } else if (p == Primitive::Open && is_open) {
-        out = "it is already open";
-      } else if (p == Primitive::Close && !is_open) {
-        out = "it is already closed";
-      }
-      return;
-    }
+    case Primitive::Close:
     case Primitive::ToggleOn:
     case Primitive::ToggleOff: {
-      const bool is_on = test(state_.unary[pid(Predicate::ToggledOn)], o);
-      if (!test(world_.toggleable, o)) {
-        out = "it has no switch";
+      // Two switches with the same rules: doors and lids (open), and power (toggled_on).
+      const bool door = p == Primitive::Open || p == Primitive::Close;
+      const bool wanted = p == Primitive::Open || p == Primitive::ToggleOn;
+      const bool now = test(state_.unary[pid(door ? Predicate::Open : Predicate::ToggledOn)], o);
+      if (!test(door ? world_.openable : world_.toggleable, o)) {
+        out += door ? "it cannot be opened or closed" : "it has no switch";
       } else if (is_hidden) {
-        out = "it is inside closed " + enclosure();
-      } else if (p == Primitive::ToggleOn && is_on) {
-        out = "it is already on";
-      } else if (p == Primitive::ToggleOff && !is_on) {
-        out = "it is already off";
+        out.append("it is inside closed ").append(enclosure());
+      } else if (now == wanted) {
+        out.append("it is already ")
+            .append(door ? (now ? "open" : "closed") : (now ? "on" : "off"));
       }
       return;
     }
@@ -211,35 +217,9 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
   const ActionSets can = executable();
   const std::string& name = world_.object(o).display;
   if (!test(can[static_cast<size_t>(p)], o)) {
-    std::string why;
-    why_not(p, o, why);
-    feedback.assign("cannot ");
-    switch (p) {
-      case Primitive::Grasp:
-        feedback += "grasp ";
-        break;
-      case Primitive::ToggleOn:
-        feedback += "toggle on ";
-        break;
-      case Primitive::ToggleOff:
-        feedback += "toggle off ";
-        break;
-      case Primitive::Open:
-        feedback += "open ";
-        break;
-      case Primitive::Close:
-        feedback += "close ";
-        break;
-      case Primitive::PlaceInside:
-        feedback += "place anything inside ";
-        break;
-      case Primitive::PlaceOnTop:
-        feedback += "place anything on top of ";
-        break;
-    }
-    feedback += name;
-    feedback += ": ";
-    feedback += why;
+    feedback.assign("cannot ").append(kRefused[static_cast<size_t>(p)]);
+    feedback.append(name).append(": ");
+    why_not(p, o, feedback);
     return {false, false};
   }
   Outcome out{true, true};
@@ -358,39 +338,29 @@ void Episode::run_processes() {
 }
 
 void Episode::facts(std::vector<Fact>& out, std::vector<Fact>* text) const {
-  // Written through a pointer into a buffer sized for the worst case: this runs every step.
-  const auto& objects = world_.action_objects();
-  size_t bound = objects.size() * (std::size(kUnary) + 4);
-  for (int o : objects)
-    for (Predicate p : kRelations)
-      bound += static_cast<size_t>(
-          __builtin_popcountll(rel_.rows[pid(p)][static_cast<size_t>(o)] & world_.all));
-  if (out.size() < bound) out.resize(bound);
-  Fact* f = out.data();
+  // This runs every step: the vectors keep their capacity, so once they have grown nothing is
+  // allocated.
+  out.clear();
   const Bits fov = in_fov();
-  const Bits fixed_same_room = rel_.same_room & world_.fixed;
   const auto& action = world_.action_index();
-  for (int o : objects) {
+  for (int o : world_.action_objects()) {
     const auto i = static_cast<size_t>(o);
     const int32_t a = action[i];
     for (Predicate p : kUnary)
-      if (test(state_.unary[pid(p)], o)) *f++ = Fact{p, a, -1};
+      if (test(state_.unary[pid(p)], o)) out.push_back(Fact{p, a, -1});
     for (Predicate p : kRelations)
       for_bits(rel_.rows[pid(p)][i] & world_.all, [&](int b) {
-        *f++ = Fact{p, a, action[static_cast<size_t>(b)]};
+        out.push_back(Fact{p, a, action[static_cast<size_t>(b)]});
       });
-    if (state_.holding == o) *f++ = Fact{Predicate::InHandOfRobot, a, -1};
-    if (test(rel_.in_reach, o)) *f++ = Fact{Predicate::InReachOfRobot, a, -1};
-    if (test(fixed_same_room, o)) *f++ = Fact{Predicate::InSameRoomAsRobot, a, -1};
-    if (test(fov, o)) *f++ = Fact{Predicate::InFovOfRobot, a, -1};
+    if (state_.holding == o) out.push_back(Fact{Predicate::InHandOfRobot, a, -1});
+    if (test(rel_.in_reach, o)) out.push_back(Fact{Predicate::InReachOfRobot, a, -1});
+    if (test(rel_.same_room, o)) out.push_back(Fact{Predicate::InSameRoomAsRobot, a, -1});
+    if (test(fov, o)) out.push_back(Fact{Predicate::InFovOfRobot, a, -1});
   }
-  out.resize(static_cast<size_t>(f - out.data()));
   if (text) {
-    if (text->size() < out.size()) text->resize(out.size());
-    Fact* t = text->data();
+    text->clear();
     for (const Fact& x : out)
-      if (x.predicate != Predicate::Touching) *t++ = x;
-    text->resize(static_cast<size_t>(t - text->data()));
+      if (x.predicate != Predicate::Touching) text->push_back(x);
   }
 }
 

@@ -1,9 +1,5 @@
 #include <catch2/catch.hpp>
-#include <filesystem>
-#include <fstream>
-#include <regex>
 #include <set>
-#include <sstream>
 
 #include "fixtures.h"
 #include "lithe/sdk/error.h"
@@ -19,10 +15,7 @@ namespace {
 
 std::unique_ptr<HouseholdSimulator> make(const ActivityData& a, SymbolicConfig sym = {},
                                          Config cfg = {}) {
-  return std::make_unique<HouseholdSimulator>(a, cfg,
-                                              [sym](const World& w) -> std::unique_ptr<Kinematics> {
-                                                return std::make_unique<SymbolicKinematics>(w, sym);
-                                              });
+  return std::make_unique<HouseholdSimulator>(a, cfg, symbolic_kinematics(sym));
 }
 
 Action act(const HouseholdSimulator& sim, Primitive p, const std::string& display) {
@@ -39,21 +32,13 @@ bool has(const std::string& text, const std::string& part) {
 }  // namespace
 
 TEST_CASE("the category table covers every category of the shared activities", "[world]") {
-  const std::filesystem::path dir = std::filesystem::path(LITHE_SHARED_DIR) / "bddl/activities";
-  REQUIRE(std::filesystem::is_directory(dir));
-  const std::regex typed(R"(-\s+([a-z_]+\.n\.\d+))");
+  // The categories of the activities' objects, as lithe_activity parses them.
+  const auto names = fixtures::shared_activity_names();
+  CHECK(names.size() == 53);
   std::set<std::string> used;
-  int activities = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    std::ifstream in(entry.path() / "problem0.bddl");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
-    for (std::sregex_iterator it(text.begin(), text.end(), typed), end; it != end; ++it)
-      used.insert((*it)[1]);
-    ++activities;
-  }
-  CHECK(activities == 53);
+  for (const auto& name : names)
+    for (const ObjectInfo& o : fixtures::shared_activity(name).objects) used.insert(o.category);
+  CHECK(used.size() == 139);
   const CategoryTable& table = CategoryTable::builtin();
   for (const auto& c : used) {
     INFO(c);
@@ -86,6 +71,45 @@ TEST_CASE("non-executable actions cost -1, change nothing and say why", "[world]
         "cannot toggle off sink_1: it is already off");
   CHECK(sim->step(act(*sim, Primitive::Open, "rag_1")).info.feedback ==
         "cannot open rag_1: it cannot be opened or closed");
+  CHECK(sim->step(act(*sim, Primitive::ToggleOn, "rag_1")).info.feedback ==
+        "cannot toggle on rag_1: it has no switch");
+  CHECK(sim->step(act(*sim, Primitive::Close, "cabinet_1")).info.feedback ==
+        "cannot close cabinet_1: it is already closed");
+  CHECK(sim->step(act(*sim, Primitive::Open, "cabinet_1")).info.action_executable);
+  CHECK(sim->step(act(*sim, Primitive::Open, "cabinet_1")).info.feedback ==
+        "cannot open cabinet_1: it is already open");
+  CHECK(sim->step(act(*sim, Primitive::ToggleOn, "sink_1")).info.action_executable);
+  CHECK(sim->step(act(*sim, Primitive::ToggleOn, "sink_1")).info.feedback ==
+        "cannot toggle on sink_1: it is already on");
+}
+
+TEST_CASE("the episode's atoms say what its facts say", "[world]") {
+  for (const ActivityData& a : {fixtures::microwave(), fixtures::pantry()}) {
+    INFO(a.name);
+    auto sim = make(a);
+    const Spaces& s = sim->spaces();
+    const StepResult* r = &sim->reset(7);
+    for (int step = 0; step < 300; ++step) {
+      if (r->terminated || r->truncated) r = &sim->reset(static_cast<uint64_t>(step));
+      std::set<std::tuple<Predicate, int32_t, int32_t>> facts;
+      for (const Fact& f : r->observation.facts) facts.emplace(f.predicate, f.a, f.b);
+      for (int32_t x = 0; x < s.n_objects; ++x) {
+        const int ox = s.activity_object[static_cast<size_t>(x)];
+        for (Predicate p :
+             {Predicate::InReachOfRobot, Predicate::InSameRoomAsRobot, Predicate::InFovOfRobot,
+              Predicate::InHandOfRobot, Predicate::Open, Predicate::Dusty, Predicate::Soaked}) {
+          INFO(predicate_name(p) << " " << s.object_names[static_cast<size_t>(x)]);
+          CHECK(sim->episode().atom(p, ox, -1) == (facts.count({p, x, -1}) > 0));
+        }
+      }
+      // Executable actions, from the mask, so that the state moves.
+      std::vector<int32_t> can;
+      for (size_t i = 0; i < r->info.action_mask.size(); ++i)
+        if (r->info.action_mask[i]) can.push_back(static_cast<int32_t>(i));
+      REQUIRE_FALSE(can.empty());
+      r = &sim->step(s.unflat(can[static_cast<size_t>(step * 7919) % can.size()]));
+    }
+  }
 }
 
 TEST_CASE("cleaning the microwave: soak the rag under the running sink, then wipe", "[world]") {
@@ -148,6 +172,33 @@ TEST_CASE("the planner finds a shortest plan, and it reaches the goal", "[world]
   }
   World w(fixtures::microwave(), CategoryTable::builtin(), Config{});
   CHECK(plan(w, 1).actions.size() == 5);  // toggle on, grasp, place in sink, grasp, wipe
+}
+
+TEST_CASE("execute repairs slipped grasps and dropped placements, and stops on divergence",
+          "[world][planner]") {
+  const ActivityData a = fixtures::pantry();
+  const World w(a, CategoryTable::builtin(), Config{});
+  Config long_episodes;
+  long_episodes.max_steps = 1000;
+  auto sim = make(a, SymbolicConfig{0.5, 0.5}, long_episodes);
+  int failures = 0;
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    const PlanResult p = plan(w, seed);
+    REQUIRE(p.found);
+    const Execution run = execute(*sim, seed, p.actions);
+    INFO("seed " << seed);
+    CHECK(run.success);
+    CHECK_FALSE(run.diverged);
+    CHECK(run.actions.size() >= p.actions.size() + static_cast<size_t>(run.failures));
+    failures += run.failures;
+  }
+  CHECK(failures > 0);
+  // A placement with an empty hand is not executable: the plan met a state it did not foresee.
+  const Execution off = execute(*sim, 0, {act(*sim, Primitive::PlaceOnTop, "countertop_1")});
+  CHECK(off.diverged);
+  CHECK(off.actions.size() == 1);
+  CHECK(off.reward == -1.0);
+  CHECK_FALSE(off.success);
 }
 
 TEST_CASE("different seeds start differently, every initial literal holding", "[world]") {
@@ -272,6 +323,14 @@ TEST_CASE("activities no primitive sequence can solve are reported with the reas
   CHECK(World(fixtures::shared_activity("storing_food"), CategoryTable::builtin(), Config{})
             .unsupported_reason()
             .empty());
+  // The solvability table of docs/world.md: of the 53, exactly these two are unsupported.
+  std::set<std::string> unsupported;
+  for (const auto& name : fixtures::shared_activity_names())
+    if (!World(fixtures::shared_activity(name), CategoryTable::builtin(), Config{})
+             .unsupported_reason()
+             .empty())
+      unsupported.insert(name);
+  CHECK(unsupported == std::set<std::string>{"cleaning_up_after_a_meal", "making_tea"});
 }
 
 TEST_CASE("every shared activity starts with its initial literals holding", "[world]") {
@@ -283,7 +342,7 @@ TEST_CASE("every shared activity starts with its initial literals holding", "[wo
   }
 }
 
-// On demand (about ten minutes): the solvability table of docs/world.md.
+// On demand (about two minutes): the solvability table of docs/world.md.
 TEST_CASE("solvability of the shared activities", "[.planner53]") {
   int solved = 0, shortest = 0;
   for (const auto& name : fixtures::shared_activity_names()) {

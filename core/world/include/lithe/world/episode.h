@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "lithe/activity/goal.h"
 #include "lithe/sdk/types.h"
 #include "lithe/world/kinematics.h"
 #include "lithe/world/world.h"
@@ -33,8 +34,9 @@ class Episode {
   // lithe::Error naming the literal otherwise). `seed` fixes every random choice.
   void reset(uint64_t seed);
 
-  // Why `p` on activity object `o` is not executable now, as the end of a sentence
-  // ("it is fixed furniture"); empty when it is executable.
+  // Appends to `out` why `p` on activity object `o` is not executable now, as the end of a
+  // sentence ("it is fixed furniture"); nothing when it is executable. Appending lets a step
+  // write its feedback line without a temporary string.
   void why_not(Primitive p, int o, std::string& out) const;
   ActionSets executable() const;
 
@@ -53,13 +55,16 @@ class Episode {
   // Puts back a state saved with state(); the caller restores the backend's configuration
   // first (the planner does this with the symbolic backend).
   void restore(const SharedState& state);
-  Rng& rng() { return rng_; }
 
   // Objects hidden inside a closed container: not reachable, not visible.
   Bits hidden() const { return hidden_; }
   Bits in_fov() const { return rel_.in_reach & ~hidden_; }
   bool atom(Predicate p, int a, int b) const;
-  bool literal(const Literal& l) const { return atom(l.predicate, l.a, l.b) != (l.negations & 1); }
+  // A literal under its nots, by lithe_activity's goal semantics.
+  bool literal(const Literal& l) const {
+    return activity::literal_holds(
+        l, [this](Predicate p, int32_t a, int32_t b) { return atom(p, a, b); });
+  }
 
   // True facts over action-object indices, grouped by object: unary states, relations,
   // robot relations (the order of the state text). `text` gets those the state text says:
