@@ -7,10 +7,7 @@ namespace lithe::world {
 
 HouseholdSimulator::HouseholdSimulator(const ActivityData& activity, const Config& config,
                                        const KinematicsFactory& make_kinematics)
-    : custom_categories_(config.categories.empty() ? CategoryTable()
-                                                   : CategoryTable::load(config.categories)),
-      world_(activity, config.categories.empty() ? CategoryTable::builtin() : custom_categories_,
-             config),
+    : model_(activity, config),
       kinematics_(make_kinematics(world_)),
       episode_(world_, *kinematics_),
       goal_(world_.activity(), config.reward_option) {

@@ -260,4 +260,8 @@ std::string World::unsupported_reason() const {
   return s;
 }
 
+ConfiguredWorld::ConfiguredWorld(const ActivityData& activity, const Config& config)
+    : custom_(config.categories.empty() ? CategoryTable() : CategoryTable::load(config.categories)),
+      world_(activity, config.categories.empty() ? CategoryTable::builtin() : custom_, config) {}
+
 }  // namespace lithe::world

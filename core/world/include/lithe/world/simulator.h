@@ -40,8 +40,8 @@ class HouseholdSimulator : public Simulator {
  private:
   void observe(uint32_t parts);
   void changed();                    // the state changed: every observation part is stale
-  CategoryTable custom_categories_;  // when config.categories names a file
-  World world_;
+  ConfiguredWorld model_;
+  const World& world_ = model_.world();
   std::unique_ptr<Kinematics> kinematics_;
   Episode episode_;
   GoalModel goal_;

@@ -106,6 +106,20 @@ class World {
   int agent_ = -1;
 };
 
+// A World with the category table its config names (config.categories), or the built-in one.
+// The world points into the table, so the pair is neither copied nor moved.
+class ConfiguredWorld {
+ public:
+  ConfiguredWorld(const ActivityData& activity, const Config& config);
+  ConfiguredWorld(const ConfiguredWorld&) = delete;
+  ConfiguredWorld& operator=(const ConfiguredWorld&) = delete;
+  const World& world() const { return world_; }
+
+ private:
+  CategoryTable custom_;  // when config.categories names a file
+  World world_;
+};
+
 }  // namespace lithe::world
 
 #endif  // LITHE_WORLD_WORLD_H_
