@@ -6,6 +6,7 @@ add_executable(lithe
   plugins_command.cpp
   run_command.cpp
   scene_command.cpp
+  simulator_choice.cpp
   solve_command.cpp)
 target_link_libraries(lithe PRIVATE lithe_study lithe_host lithe_activity lithe_world CLI11::CLI11
                       nlohmann_json::nlohmann_json)

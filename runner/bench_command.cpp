@@ -6,6 +6,7 @@
 #include "lithe/study/run.h"
 #include "bench_loop.h"
 #include "cli.h"
+#include "simulator_choice.h"
 #include "lithe/world/planner.h"
 
 namespace lithe::runner {
@@ -13,8 +14,7 @@ namespace lithe::runner {
 namespace {
 
 struct BenchArgs {
-  std::string simulator = "symbolic";
-  std::vector<std::string> params;  // --param NAME=VALUE
+  SimulatorChoice simulator{"symbolic", {}};
   std::string activity;
   uint64_t steps = 1000000;
   uint64_t seed = 0;
@@ -28,14 +28,15 @@ constexpr uint64_t kPlanSeeds = 8;
 int bench(Context& ctx, const BenchArgs& args) {
   const auto& registry = ctx.registry();
   const ActivityData activity = study::load_activity(registry, args.activity);
-  auto sim = make_simulator(ctx, args.simulator, args.params, activity);
+  auto sim = make_simulator(ctx, args.simulator, activity);
   const uint32_t parts = kObsFacts | kObsMask | (args.text ? kObsText : 0u);
   ActionSource source = random_actions(sim->spaces(), args.seed);
   uint64_t cycle = 0;
   nlohmann::json lengths = nlohmann::json::array();
   if (args.plan) {
     // Plans on the world model for the episode seeds, found before the clock starts.
-    const world::World model(activity, world::CategoryTable::builtin(), world::Config{});
+    const PlanningWorld planning(ctx, args.simulator, activity);
+    const world::World& model = planning.world();
     std::vector<std::vector<lithe::Action>> plans;
     for (uint64_t k = 0; k < kPlanSeeds; ++k) {
       world::PlanResult p = world::plan(model, args.seed + k);
@@ -50,7 +51,7 @@ int bench(Context& ctx, const BenchArgs& args) {
   }
   const Measured m = measure(*sim, source, args.steps, args.seed, parts, cycle);
   const Distribution place = distribution(m.place_seconds);
-  nlohmann::json j{{"simulator", args.simulator},
+  nlohmann::json j{{"simulator", args.simulator.name},
                    {"activity", activity.name},
                    {"actions", args.plan ? "plan" : "random"},
                    {"text", args.text},
@@ -85,8 +86,7 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
       "simulator",
       "primitive steps per second with random actions (or plan replay) and the latency of "
       "placements, as JSON");
-  sim->add_option("--simulator", args->simulator, "simulator plugin")->capture_default_str();
-  add_param_option(sim, args->params);
+  add_simulator_options(sim, args->simulator, "simulator plugin");
   sim->add_option("--activity", args->activity, "activity name")->required();
   sim->add_option("--steps", args->steps, "steps to time")->capture_default_str();
   sim->add_option("--seed", args->seed, "seed of the episodes and actions")->capture_default_str();

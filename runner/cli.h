@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "lithe/host/registry.h"
-#include "lithe/sdk/simulator.h"
 
 namespace lithe::runner {
 
@@ -31,14 +30,6 @@ struct Context {
   std::unique_ptr<host::Registry> registry_;
   bool warned_ = false;
 };
-
-// `--param NAME=VALUE` (repeatable) for a command that makes a simulator.
-void add_param_option(CLI::App* cmd, std::vector<std::string>& params);
-// The simulator plugin `name` for `activity`, with --param assignments read strictly against
-// its specification.
-std::unique_ptr<Simulator> make_simulator(Context& ctx, const std::string& name,
-                                          const std::vector<std::string>& params,
-                                          const ActivityData& activity);
 
 // Each subcommand registers itself and sets `run` when it was chosen.
 using Action = std::function<int()>;

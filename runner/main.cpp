@@ -3,7 +3,6 @@
 
 #include "cli.h"
 #include "lithe/host/spec_error.h"
-#include "lithe/host/yaml_params.h"
 #include "lithe/sdk/error.h"
 
 namespace lithe::runner {
@@ -22,21 +21,6 @@ void Context::warn_problems() {
   warned_ = true;
   for (const auto& p : registry_->problems())
     std::cerr << "warning: skipped plugin " << p.path.string() << ": " << p.message << "\n";
-}
-
-void add_param_option(CLI::App* cmd, std::vector<std::string>& params) {
-  cmd->add_option("--param", params,
-                  "a simulator parameter, e.g. --param max_steps=32 (lithe plugins lists them); "
-                  "repeatable")
-      ->type_name("NAME=VALUE");
-}
-
-std::unique_ptr<Simulator> make_simulator(Context& ctx, const std::string& name,
-                                          const std::vector<std::string>& params,
-                                          const ActivityData& activity) {
-  const auto& lib = ctx.registry().get(Kind::Simulator, name);
-  return ctx.registry().make_simulator(
-      name, host::params_from_assignments(params, lib.params(), lib.label()), activity);
 }
 
 }  // namespace lithe::runner

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "simulator_choice.h"
 #include "lithe/study/run.h"
 #include "lithe/world/planner.h"
 
@@ -27,8 +28,7 @@ namespace {
 
 struct SceneArgs {
   std::string activity;
-  std::string simulator = "simbody";
-  std::vector<std::string> params;  // --param NAME=VALUE
+  SimulatorChoice simulator{"simbody", {}};
   uint64_t seed = 0;
   bool after_plan = false;
   std::string out;
@@ -332,10 +332,11 @@ int render(Context& ctx, const SceneArgs& args) {
   if (!png && out.extension() != ".svg") throw InvalidArgument("--out must end in .svg or .png");
   const auto& registry = ctx.registry();
   const ActivityData activity = study::load_activity(registry, args.activity);
-  auto sim = make_simulator(ctx, args.simulator, args.params, activity);
+  auto sim = make_simulator(ctx, args.simulator, activity);
   std::vector<lithe::Action> actions;
   if (args.after_plan) {
-    const world::World model(activity, world::CategoryTable::builtin(), world::Config{});
+    const PlanningWorld planning(ctx, args.simulator, activity);
+    const world::World& model = planning.world();
     const world::PlanResult plan = world::plan(model, args.seed);
     if (!plan.found) throw std::runtime_error("no plan for " + activity.name + ": " + plan.reason);
     actions = world::execute(*sim, args.seed, plan.actions).actions;
@@ -346,10 +347,10 @@ int render(Context& ctx, const SceneArgs& args) {
   for (const lithe::Action& a : actions) r = &sim->step(a);
   const Picture pic = read_metrics(r->info.metrics);
   if (pic.rooms.empty())
-    throw InvalidArgument("simulator '" + args.simulator +
+    throw InvalidArgument("simulator '" + args.simulator.name +
                           "' reports no scene geometry (reset option 'geometry'); render a "
                           "physical simulator such as simbody");
-  const std::string title = activity.name + " (" + args.simulator + ", seed " +
+  const std::string title = activity.name + " (" + args.simulator.name + ", seed " +
                             std::to_string(args.seed) +
                             (args.after_plan ? ", after the plan" : "") + ")";
   const std::string svg = draw(pic, sim->spaces(), *r, title);
@@ -379,8 +380,7 @@ void add_scene_commands(CLI::App& app, Context& ctx, Action& run) {
       "render",
       "a labelled picture: floor plan from above and a front view of each piece of furniture");
   r->add_option("activity", args->activity, "activity name")->required();
-  r->add_option("--simulator", args->simulator, "simulator plugin")->capture_default_str();
-  add_param_option(r, args->params);
+  add_simulator_options(r, args->simulator, "simulator plugin");
   r->add_option("--seed", args->seed, "episode seed")->capture_default_str();
   r->add_flag("--after-plan", args->after_plan,
               "run the world model's plan first (as lithe solve does), picture the end");

@@ -4,6 +4,7 @@
 
 #include "lithe/study/run.h"
 #include "cli.h"
+#include "simulator_choice.h"
 #include "lithe/world/planner.h"
 
 namespace lithe::runner {
@@ -12,8 +13,7 @@ namespace {
 
 struct SolveArgs {
   std::string activity;
-  std::string simulator = "symbolic";
-  std::vector<std::string> params;  // --param NAME=VALUE
+  SimulatorChoice simulator{"symbolic", {}};
   uint64_t seed = 0;
   size_t max_expansions = world::PlanOptions{}.max_expansions;
   bool json = false;
@@ -27,18 +27,19 @@ std::string action_text(const Spaces& s, lithe::Action a) {
 int solve(Context& ctx, const SolveArgs& args) {
   const auto& registry = ctx.registry();
   const ActivityData activity = study::load_activity(registry, args.activity);
-  const world::World model(activity, world::CategoryTable::builtin(), world::Config{});
+  const PlanningWorld planning(ctx, args.simulator, activity);
+    const world::World& model = planning.world();
   world::PlanOptions options;
   options.max_expansions = args.max_expansions;
   const world::PlanResult plan = world::plan(model, args.seed, options);
-  auto sim = make_simulator(ctx, args.simulator, args.params, activity);
+  auto sim = make_simulator(ctx, args.simulator, activity);
   const Spaces& s = sim->spaces();
   world::Execution run;
   if (plan.found) run = world::execute(*sim, args.seed, plan.actions);
 
   if (args.json) {
     nlohmann::json j{{"activity", activity.name},
-                     {"simulator", args.simulator},
+                     {"simulator", args.simulator.name},
                      {"seed", args.seed},
                      {"plan_found", plan.found},
                      {"plan_optimal", plan.optimal},
@@ -61,7 +62,7 @@ int solve(Context& ctx, const SolveArgs& args) {
     }
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "activity: " << activity.name << "  simulator: " << args.simulator
+    std::cout << "activity: " << activity.name << "  simulator: " << args.simulator.name
               << "  seed: " << args.seed << "\n";
     if (!plan.found) {
       std::cout << "no plan: " << plan.reason << " (" << plan.expanded << " states)\n";
@@ -88,9 +89,7 @@ void add_solve_command(CLI::App& app, Context& ctx, Action& run) {
   auto* cmd = app.add_subcommand(
       "solve", "find a shortest plan for an activity on the world model and execute it");
   cmd->add_option("activity", args->activity, "activity name, e.g. storing_food")->required();
-  cmd->add_option("--simulator", args->simulator, "simulator plugin that executes the plan")
-      ->capture_default_str();
-  add_param_option(cmd, args->params);
+  add_simulator_options(cmd, args->simulator, "simulator plugin that executes the plan");
   cmd->add_option("--seed", args->seed, "episode seed")->capture_default_str();
   cmd->add_option("--max-expansions", args->max_expansions, "give up after this many states")
       ->capture_default_str();

@@ -33,6 +33,17 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
   CHECK(run_lithe("solve no_such_activity").exit_code == 2);
 }
 
+TEST_CASE("lithe solve plans with the --param values the simulator gets", "[cli][solve]") {
+  // Nothing in storing_food weighs under 100 g, so nothing can be grasped and no plan exists.
+  const auto light = run_lithe("solve storing_food --json --param grasp_max_mass=0.1");
+  const auto j = nlohmann::json::parse(light.out);
+  CHECK(j["plan_found"] == false);
+  CHECK_THAT(j["reason"].get<std::string>(), Catch::Contains("cannot be grasped"));
+  const auto bad = run_lithe("solve storing_food --param grasp_max_mas=1");
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("did you mean 'grasp_max_mass'?"));
+}
+
 TEST_CASE("lithe bench simulator prints steps per second as JSON", "[cli][bench]") {
   const auto r = run_lithe(
       "bench simulator --simulator symbolic --activity storing_food --steps 20000 --text");

@@ -1,0 +1,40 @@
+#include "simulator_choice.h"
+
+#include "lithe/host/yaml_params.h"
+
+namespace lithe::runner {
+
+namespace {
+Params checked_params(Context& ctx, const SimulatorChoice& choice) {
+  const auto& lib = ctx.registry().get(Kind::Simulator, choice.name);
+  return host::params_from_assignments(choice.params, lib.params(), lib.label());
+}
+}  // namespace
+
+void add_simulator_options(CLI::App* cmd, SimulatorChoice& choice, const std::string& what) {
+  cmd->add_option("--simulator", choice.name, what)->capture_default_str();
+  cmd->add_option("--param", choice.params,
+                  "a simulator parameter, e.g. --param max_steps=32 (lithe plugins lists them); "
+                  "repeatable")
+      ->type_name("NAME=VALUE");
+}
+
+std::unique_ptr<Simulator> make_simulator(Context& ctx, const SimulatorChoice& choice,
+                                          const ActivityData& activity) {
+  return ctx.registry().make_simulator(choice.name, checked_params(ctx, choice), activity);
+}
+
+PlanningWorld::PlanningWorld(Context& ctx, const SimulatorChoice& choice,
+                             const ActivityData& activity) {
+  const auto& lib = ctx.registry().get(Kind::Simulator, choice.name);
+  const Params full = host::complete_params(lib.params(), checked_params(ctx, choice), lib.label());
+  // The shared world parameters the simulator declares; defaults for the rest.
+  Params shared;
+  for (const auto& spec : world::Config::param_specs())
+    if (full.has(spec.name)) shared.set(spec.name, full.at(spec.name));
+  model_ = std::make_unique<world::ConfiguredWorld>(
+      activity,
+      world::Config::from_params(Params::with_defaults(world::Config::param_specs(), shared)));
+}
+
+}  // namespace lithe::runner
