@@ -44,7 +44,6 @@ class SimbodyKinematics final : public world::Kinematics {
 
   void reset(world::Rng& rng) override;
   void measure(world::Relations& out) const override { scene_.measure(out); }
-  int robot_room() const override { return scene_.robot_room(); }
   void navigate(int target) override { scene_.navigate(target); }
   bool grasp(int object, world::Rng& rng) override { return scene_.grasp(object, rng); }
   world::PlaceOutcome place(int held, int target, world::Placement how, world::Rng& rng) override {

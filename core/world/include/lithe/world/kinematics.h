@@ -75,7 +75,6 @@ class Kinematics {
   // New episode; throws lithe::Error if the initial literals cannot be realised.
   virtual void reset(Rng& rng) = 0;
   virtual void measure(Relations& out) const = 0;
-  virtual int robot_room() const = 0;
   // Moves the robot so that `target` is in reach, if it is not.
   virtual void navigate(int target) = 0;
   // The hand is empty and `object` graspable and not enclosed; true if it is now held.

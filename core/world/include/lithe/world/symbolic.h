@@ -60,7 +60,6 @@ class SymbolicKinematics final : public Kinematics {
 
   void reset(Rng& rng) override;
   void measure(Relations& out) const override;
-  int robot_room() const override { return s_.robot_room; }
   void navigate(int target) override;
   bool grasp(int object, Rng& rng) override;
   PlaceOutcome place(int held, int target, Placement how, Rng& rng) override;
