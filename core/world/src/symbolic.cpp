@@ -29,8 +29,6 @@ SymbolicConfig SymbolicConfig::from_params(const Params& p) {
 
 namespace {
 
-// A uniform draw in [0, 1) that is the same on every standard library.
-double uniform(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 int pick(Rng& rng, size_t n) { return static_cast<int>(rng() % n); }
 
 bool rests_on_floor(Rest r) { return r == Rest::OnFloor || r == Rest::Beneath; }

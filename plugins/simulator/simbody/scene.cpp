@@ -11,6 +11,7 @@ namespace lithe::simbody {
 
 using world::Placement;
 using world::PlaceOutcome;
+using world::uniform;
 
 namespace {
 
@@ -23,8 +24,6 @@ constexpr int kInitTries = 5;
 
 uint32_t bit_of(Predicate p) { return uint32_t{1} << static_cast<int>(p); }
 
-// A uniform draw in [0, 1) that is the same on every standard library.
-double uniform(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 // Aimed predicates of the initial literals, in the order an object's primary one is chosen.
 int init_priority(Predicate p) {

@@ -36,6 +36,10 @@ namespace lithe::world {
 
 using Rng = std::mt19937_64;
 
+// A uniform draw in [0, 1) that is the same on every standard library (unlike <random>'s
+// distributions), so trajectories match across machines.
+inline double uniform(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
 constexpr int kNumKinematic = 6;  // Predicate::Inside .. Predicate::Touching (ids 0..5)
 
 // Relations of one configuration over activity object indices.
