@@ -16,12 +16,17 @@
 
 using namespace lithe;
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   uint64_t steps = 2000000;
   std::vector<std::string> names;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--steps") == 0 && i + 1 < argc) {
       steps = std::stoull(argv[++i]);
+    } else if (argv[i][0] == '-') {
+      std::cerr << "usage: world_bench [--steps N] [ACTIVITY...]\n";
+      return 2;
     } else {
       names.emplace_back(argv[i]);
     }
@@ -51,5 +56,17 @@ int main(int argc, char** argv) {
                   << std::endl;
       }
     }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "world_bench: error: " << e.what() << "\n";
+    return 2;
   }
 }
