@@ -19,6 +19,13 @@ endif()
 option(LITHE_BUILD_TESTS "Build the test suite" ON)
 option(LITHE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(LITHE_BUILD_SIMBODY "Build the Simbody simulator plugin" ON)
+# x86-64 levels numeric plugins are built for (lithe_add_plugin ... ISA_VARIANTS); the best one
+# the CPU runs is chosen at load time. Empty: one portable build (the sanitizer and fuzz presets,
+# other architectures).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  set(default_isa_levels "x86-64;x86-64-v3;x86-64-v4")
+endif()
+set(LITHE_ISA_LEVELS "${default_isa_levels}" CACHE STRING "x86-64 levels of ISA_VARIANTS plugins")
 
 include(GNUInstallDirs)
 # One layout for the build tree and the install tree: bin/lithe finds its plugins in

@@ -5,6 +5,11 @@ lithe_add_test(host_test host/loader_test.cpp host/yaml_params_test.cpp host/bri
                LIBS lithe_host lithe_sdk_testing)
 target_compile_definitions(host_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(host_test lithe_fixture_plugins lithe_encoder_hashing lithe_learner_random)
+if(LITHE_ISA_LEVELS)
+  lithe_add_test(isa_variants_test host/isa_variants_test.cpp LIBS lithe_host)
+  target_compile_definitions(isa_variants_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
+  add_dependencies(isa_variants_test lithe_fixture_plugins)
+endif()
 
 # A third-party plugin, built against the installed SDK only.
 add_test(NAME install:out_of_tree_plugin
