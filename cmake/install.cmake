@@ -1,5 +1,5 @@
 # cmake --install: the runner, the in-tree plugins, and the SDK for third-party plugins
-# (find_package(lithe) -> lithe::sdk, lithe::sdk_testing).
+# (find_package(lithe) -> lithe::sdk, lithe::sdk_testing, lithe::lithe, LITHE_PLUGIN_DIR, ...).
 include(CMakePackageConfigHelpers)
 install(DIRECTORY sdk/include/ sdk/testing/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         COMPONENT sdk)
@@ -7,8 +7,13 @@ install(TARGETS lithe_sdk lithe_sdk_testing EXPORT litheTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk)
 install(EXPORT litheTargets NAMESPACE lithe:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe
         COMPONENT sdk)
+# The category table, for authors to read which categories lithe knows (docs/world.md).
+set(LITHE_CATEGORIES_INSTALL_FILE "${CMAKE_INSTALL_DATADIR}/lithe/categories.yaml")
+install(FILES core/world/data/categories.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/lithe
+        COMPONENT sdk)
 configure_package_config_file(cmake/litheConfig.cmake.in
-  "${CMAKE_BINARY_DIR}/litheConfig.cmake" INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe)
+  "${CMAKE_BINARY_DIR}/litheConfig.cmake" INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe
+  PATH_VARS LITHE_CATEGORIES_INSTALL_FILE LITHE_PLUGIN_SUBDIR CMAKE_INSTALL_BINDIR)
 write_basic_package_version_file("${CMAKE_BINARY_DIR}/litheConfigVersion.cmake"
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_BINARY_DIR}/litheConfig.cmake" "${CMAKE_BINARY_DIR}/litheConfigVersion.cmake"

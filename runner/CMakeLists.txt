@@ -2,13 +2,14 @@ add_executable(lithe
   activities_command.cpp
   bench_command.cpp
   bench_loop.cpp
+  activity_source.cpp
   main.cpp
   plugins_command.cpp
   run_command.cpp
   scene_command.cpp
   simulator_choice.cpp
   solve_command.cpp)
-target_link_libraries(lithe PRIVATE lithe_study lithe_host lithe_activity lithe_world CLI11::CLI11
+target_link_libraries(lithe PRIVATE lithe_study lithe_host lithe_activity lithe_world lithe_sdk_testing CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 lithe_target_defaults(lithe)
 install(TARGETS lithe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -1,9 +1,11 @@
-// lithe activities [--bddl DIR]... [--activity NAME]... [--jsonl] and lithe activity show NAME:
-// the activities lithe can run, from BDDL folders or from the activity plugins.
+// lithe activities [--bddl DIR]... [--activity NAME]... [--jsonl], lithe activity show NAME and
+// lithe activity check NAME: the activities lithe can run, from BDDL folders or from the
+// activity plugins, and the conformance check of one.
 #include <iomanip>
 #include <iostream>
 #include <optional>
 
+#include "activity_source.h"
 #include "cli.h"
 #include "lithe/activity/bddl.h"
 #include "lithe/activity/catalog.h"
@@ -12,6 +14,11 @@
 #include "lithe/activity/summary.h"
 #include "lithe/activity/text.h"
 #include "lithe/host/spec_error.h"
+#include "lithe/study/run.h"
+#include "lithe/testing/conformance.h"
+#include "lithe/world/categories.h"
+#include "lithe/world/planner.h"
+#include "simulator_choice.h"
 
 namespace lithe::runner {
 
@@ -25,11 +32,12 @@ struct Sources {
   std::string taxonomy = act::default_taxonomy_file().string();
   size_t option_cap = act::GroundingLimits{}.max_options;
 
-  void add_to(CLI::App* cmd) {
-    cmd->add_option("--bddl", bddl,
-                    "read BDDL activities from this folder (of <activity>/problem0.bddl "
-                    "folders) instead of the activity plugins; repeatable")
-        ->type_name("DIR");
+  void add_to(CLI::App* cmd, bool with_bddl = true) {
+    if (with_bddl)
+      cmd->add_option("--bddl", bddl,
+                      "read BDDL activities from this folder (of <activity>/problem0.bddl "
+                      "folders) instead of the activity plugins; repeatable")
+          ->type_name("DIR");
     cmd->add_option("--taxonomy", taxonomy, "object taxonomy JSON for abilities (\"\" = none)")
         ->capture_default_str()
         ->type_name("FILE");
@@ -67,6 +75,16 @@ int unknown_activity(const std::string& wanted, const std::vector<Entry>& entrie
   return kExitUsage;
 }
 
+// `params` with the command's options added for a plugin that declares parameters of the same
+// meaning.
+Params shared_params(const host::PluginLibrary& lib, const Sources& src, Params params) {
+  for (const auto& p : lib.params()) {
+    if (p.name == "option_cap") params.set("option_cap", static_cast<int64_t>(src.option_cap));
+    if (p.name == "taxonomy") params.set("taxonomy", src.taxonomy);
+  }
+  return params;
+}
+
 std::vector<Entry> collect(Context& ctx, const Sources& src, int& code) {
   std::vector<Entry> out;
   if (!src.bddl.empty()) {
@@ -80,12 +98,7 @@ std::vector<Entry> collect(Context& ctx, const Sources& src, int& code) {
   const auto& reg = ctx.registry();
   for (const auto& lib : reg.plugins(Kind::Activity)) {
     const std::string plugin = lib->short_name();
-    // The command's options reach the plugins that declare parameters of the same meaning.
-    Params shared;
-    for (const auto& p : lib->params()) {
-      if (p.name == "option_cap") shared.set("option_cap", static_cast<int64_t>(src.option_cap));
-      if (p.name == "taxonomy") shared.set("taxonomy", src.taxonomy);
-    }
+    const Params shared = shared_params(*lib, src, {});
     const bool takes_name = std::any_of(lib->params().begin(), lib->params().end(),
                                         [](const ParamSpec& p) { return p.name == "activity"; });
     std::vector<std::string> names;
@@ -176,6 +189,84 @@ void show(const ActivityData& a, const std::string& origin, size_t max_options) 
             << "\n\ndescription:\n  " << indented(a.description_text) << "\n";
 }
 
+struct CheckArgs {
+  std::string name;
+  ActivitySource source;
+  SimulatorChoice simulator{"symbolic", {}};
+  uint64_t seed = 0;
+};
+
+// After a reset every movable object rests somewhere: some kinematic fact relates it.
+testing::Report check_placed(Simulator& sim, const ActivityData& activity, uint64_t seed) {
+  testing::Report r("reset of '" + activity.name + "'");
+  const StepResult& reset = sim.reset(seed, {}, kObsFacts);
+  const Spaces& spaces = sim.spaces();
+  std::vector<bool> placed(static_cast<size_t>(spaces.n_objects), false);
+  for (const Fact& f : reset.observation.facts) {
+    const bool kinematic = f.predicate == Predicate::Inside || f.predicate == Predicate::OnTop ||
+                           f.predicate == Predicate::Under || f.predicate == Predicate::OnFloor ||
+                           f.predicate == Predicate::NextTo;
+    if (kinematic && f.a >= 0 && f.a < spaces.n_objects) placed[static_cast<size_t>(f.a)] = true;
+  }
+  for (int32_t i = 0; i < spaces.n_objects; ++i) {
+    const ObjectInfo& o = activity.objects[static_cast<size_t>(spaces.activity_object[i])];
+    r.expect(o.fixed() || placed[static_cast<size_t>(i)],
+             "object '" + o.name +
+                 "' rests nowhere after reset (no inside, ontop, under, "
+                 "onfloor or nextto fact)");
+  }
+  return r;
+}
+
+// A plan on the world model reaches the goal when executed in the simulator.
+testing::Report check_solvable(Context& ctx, const CheckArgs& args, Simulator& sim,
+                               const ActivityData& activity) {
+  testing::Report r("plan for '" + activity.name + "'");
+  const PlanningWorld planning(ctx, args.simulator, activity);
+  const world::PlanResult plan = world::plan(planning.world(), args.seed);
+  if (!r.expect(plan.found, "no plan: " + plan.reason)) return r;
+  const world::Execution run = world::execute(sim, args.seed, plan.actions);
+  r.expect(run.success, "the plan of " + std::to_string(plan.actions.size()) +
+                            " actions did not reach the goal in simulator '" + args.simulator.name +
+                            "'");
+  return r;
+}
+
+int check(Context& ctx, const CheckArgs& args) {
+  const auto& reg = ctx.registry();
+  const study::ActivityChoice choice = args.source.choose(ctx, args.name);
+  std::vector<std::pair<std::string, testing::Report>> reports;
+  const ActivityData raw = reg.make_activity(choice.plugin.name, choice.plugin.params)->data();
+  reports.emplace_back("as plugin '" + choice.plugin.name + "' gives it",
+                       testing::check_activity(raw, /*expect_completed=*/false));
+  const ActivityData completed = study::load_activity(reg, choice);
+  const std::string categories = world_config(ctx, args.simulator).categories;
+  const act::Taxonomy taxonomy = act::Taxonomy::load(act::default_taxonomy_file());
+  const ActivityDiagnosis diagnosis = diagnose(completed, categories, &taxonomy);
+  const bool categories_ok = print_diagnosis(diagnosis);
+  testing::ActivityCheck full;
+  if (categories_ok)
+    full.known_categories = world::CategoryTable::for_activity(completed, categories).names();
+  reports.emplace_back("completed", testing::check_activity(completed, full));
+  if (categories_ok) {
+    const auto make = [&] { return make_simulator(ctx, args.simulator, completed); };
+    testing::SimulatorCheck sim_check;
+    sim_check.seed = args.seed;
+    reports.emplace_back("in simulator '" + args.simulator.name + "'",
+                         testing::check_simulator(make, sim_check));
+    auto sim = make();
+    reports.emplace_back("placement", check_placed(*sim, completed, args.seed));
+    reports.emplace_back("solvable", check_solvable(ctx, args, *sim, completed));
+  }
+  bool ok = categories_ok;
+  for (const auto& [what, report] : reports) {
+    std::cout << what << ": " << report.text() << "\n";
+    ok = ok && report.ok();
+  }
+  std::cout << "activity '" << args.name << "': " << (ok ? "OK" : "FAILED") << "\n";
+  return ok ? kExitOk : kExitRunFailure;
+}
+
 }  // namespace
 
 void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
@@ -222,31 +313,48 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
   auto* show_cmd = activity->add_subcommand(
       "show", "objects, initial state, goal, ground goal options and the three texts");
   auto show_src = std::make_shared<Sources>();
+  auto show_from = std::make_shared<ActivitySource>();
   auto name = std::make_shared<std::string>();
   auto max_options = std::make_shared<size_t>(20);
   show_cmd->add_option("NAME", *name, "the activity, e.g. storing_food")->required();
-  show_src->add_to(show_cmd);
+  show_from->add_to(show_cmd);
+  show_src->add_to(show_cmd, /*with_bddl=*/false);
   show_cmd->add_option("--max-options", *max_options, "ground goal options to print")
       ->capture_default_str();
-  show_cmd->callback([&ctx, &run, show_src, name, max_options] {
-    run = [&ctx, show_src, name, max_options] {
-      // --bddl folders first, then the activity plugins.
+  show_cmd->callback([&ctx, &run, show_src, show_from, name, max_options] {
+    run = [&ctx, show_src, show_from, name, max_options] {
       int code = kExitOk;
-      std::vector<Entry> entries;
-      if (!show_src->bddl.empty()) entries = collect(ctx, *show_src, code);
-      Sources plugins = *show_src;
-      plugins.bddl.clear();
-      for (auto& e : collect(ctx, plugins, code)) entries.push_back(std::move(e));
-      for (const auto& e : entries) {
-        if (e.name != *name) continue;
-        const auto taxonomy = taxonomy_of(*show_src);
-        auto a = load(e, taxonomy ? &*taxonomy : nullptr, *show_src, code);
-        if (a) show(*a, e.origin, *max_options);
-        return code;
-      }
-      return std::max(code, unknown_activity(*name, entries));
+      const study::ActivityChoice choice = show_from->choose(ctx, *name);
+      const auto& reg = ctx.registry();
+      const auto& lib = reg.get(Kind::Activity, choice.plugin.name);
+      const Entry e{*name, "plugin '" + choice.plugin.name + "'", [&] {
+                      return reg
+                          .make_activity(choice.plugin.name,
+                                         shared_params(lib, *show_src, choice.plugin.params))
+                          ->data();
+                    }};
+      const auto taxonomy = taxonomy_of(*show_src);
+      auto a = load(e, taxonomy ? &*taxonomy : nullptr, *show_src, code);
+      if (!a) return code;
+      if (!print_diagnosis(diagnose(*a, "", taxonomy ? &*taxonomy : nullptr)))
+        code = std::max(code, kExitUsage);
+      show(*a, a->source.empty() ? e.origin : a->source, *max_options);
+      return code;
     };
   });
+
+  auto* check_cmd = activity->add_subcommand(
+      "check",
+      "the activity conformance suite on the activity as its plugin gives it and as simulators "
+      "receive it (completed), its categories, then the simulator conformance suite, a reset "
+      "placing every object, and a plan reaching the goal in a simulator");
+  auto check_args = std::make_shared<CheckArgs>();
+  check_cmd->add_option("NAME", check_args->name, "the activity")->required();
+  check_args->source.add_to(check_cmd);
+  add_simulator_options(check_cmd, check_args->simulator, "simulator plugin to play it in");
+  check_cmd->add_option("--seed", check_args->seed, "episode seed")->capture_default_str();
+  check_cmd->callback(
+      [&ctx, &run, check_args] { run = [&ctx, check_args] { return check(ctx, *check_args); }; });
 }
 
 }  // namespace lithe::runner

@@ -3,17 +3,19 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "lithe/study/run.h"
+#include "activity_source.h"
 #include "bench_loop.h"
 #include "cli.h"
-#include "simulator_choice.h"
+#include "lithe/study/run.h"
 #include "lithe/world/planner.h"
+#include "simulator_choice.h"
 
 namespace lithe::runner {
 
 namespace {
 
 struct BenchArgs {
+  ActivitySource source;
   SimulatorChoice simulator{"symbolic", {}};
   std::string activity;
   uint64_t steps = 1000000;
@@ -26,8 +28,8 @@ struct BenchArgs {
 constexpr uint64_t kPlanSeeds = 8;
 
 int bench(Context& ctx, const BenchArgs& args) {
-  const auto& registry = ctx.registry();
-  const ActivityData activity = study::load_activity(registry, args.activity);
+  const ActivityData activity = args.source.load(ctx, args.activity);
+  check_categories(ctx, args.simulator, activity);
   auto sim = make_simulator(ctx, args.simulator, activity);
   const uint32_t parts = kObsFacts | kObsMask | (args.text ? kObsText : 0u);
   ActionSource source = random_actions(sim->spaces(), args.seed);
@@ -87,6 +89,7 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
       "primitive steps per second with random actions (or plan replay) and the latency of "
       "placements, as JSON");
   add_simulator_options(sim, args->simulator, "simulator plugin");
+  args->source.add_to(sim);
   sim->add_option("--activity", args->activity, "activity name")->required();
   sim->add_option("--steps", args->steps, "steps to time")->capture_default_str();
   sim->add_option("--seed", args->seed, "seed of the episodes and actions")->capture_default_str();

@@ -29,13 +29,16 @@ int main(int argc, char** argv) {
   using namespace lithe::runner;
   CLI::App app{"lithe: language-informed transfer for household embodied activities"};
   app.require_subcommand(1);
+  // Global options (--plugin-path, --quiet) are accepted after the subcommand too.
+  app.fallthrough();
   app.set_version_flag("--version",
                        "lithe 0.1.0 (SDK ABI " + std::to_string(LITHE_SDK_ABI_VERSION) + ")");
   Context ctx;
   app.add_option("--plugin-path", ctx.plugin_paths,
                  "extra folder to load plugins from (after the built-in one, before "
                  "LITHE_PLUGIN_PATH); repeatable")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->allow_extra_args(false);  // one folder each, so a positional may follow
   app.add_flag("-q,--quiet", ctx.quiet, "print only results and errors");
 
   Action run;

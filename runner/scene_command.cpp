@@ -17,16 +17,18 @@
 #include <map>
 #include <sstream>
 
+#include "activity_source.h"
 #include "cli.h"
-#include "simulator_choice.h"
 #include "lithe/study/run.h"
 #include "lithe/world/planner.h"
+#include "simulator_choice.h"
 
 namespace lithe::runner {
 
 namespace {
 
 struct SceneArgs {
+  ActivitySource source;
   std::string activity;
   SimulatorChoice simulator{"simbody", {}};
   uint64_t seed = 0;
@@ -330,8 +332,8 @@ int render(Context& ctx, const SceneArgs& args) {
   const std::filesystem::path out(args.out);
   const bool png = out.extension() == ".png";
   if (!png && out.extension() != ".svg") throw InvalidArgument("--out must end in .svg or .png");
-  const auto& registry = ctx.registry();
-  const ActivityData activity = study::load_activity(registry, args.activity);
+  const ActivityData activity = args.source.load(ctx, args.activity);
+  check_categories(ctx, args.simulator, activity);
   auto sim = make_simulator(ctx, args.simulator, activity);
   std::vector<lithe::Action> actions;
   if (args.after_plan) {
@@ -381,6 +383,7 @@ void add_scene_commands(CLI::App& app, Context& ctx, Action& run) {
       "a labelled picture: floor plan from above and a front view of each piece of furniture");
   r->add_option("activity", args->activity, "activity name")->required();
   add_simulator_options(r, args->simulator, "simulator plugin");
+  args->source.add_to(r);
   r->add_option("--seed", args->seed, "episode seed")->capture_default_str();
   r->add_flag("--after-plan", args->after_plan,
               "run the world model's plan first (as lithe solve does), picture the end");

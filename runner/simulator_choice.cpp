@@ -1,5 +1,9 @@
 #include "simulator_choice.h"
 
+#include <iostream>
+
+#include "activity_source.h"
+#include "lithe/host/spec_error.h"
 #include "lithe/host/yaml_params.h"
 
 namespace lithe::runner {
@@ -24,17 +28,23 @@ std::unique_ptr<Simulator> make_simulator(Context& ctx, const SimulatorChoice& c
   return ctx.registry().make_simulator(choice.name, checked_params(ctx, choice), activity);
 }
 
-PlanningWorld::PlanningWorld(Context& ctx, const SimulatorChoice& choice,
-                             const ActivityData& activity) {
+world::Config world_config(Context& ctx, const SimulatorChoice& choice) {
   const auto& lib = ctx.registry().get(Kind::Simulator, choice.name);
   const Params full = host::complete_params(lib.params(), checked_params(ctx, choice), lib.label());
-  // The shared world parameters the simulator declares; defaults for the rest.
   Params shared;
   for (const auto& spec : world::Config::param_specs())
     if (full.has(spec.name)) shared.set(spec.name, full.at(spec.name));
-  model_ = std::make_unique<world::ConfiguredWorld>(
-      activity,
-      world::Config::from_params(Params::with_defaults(world::Config::param_specs(), shared)));
+  return world::Config::from_params(Params::with_defaults(world::Config::param_specs(), shared));
 }
+
+void check_categories(Context& ctx, const SimulatorChoice& choice, const ActivityData& activity) {
+  const ActivityDiagnosis d = diagnose(activity, world_config(ctx, choice).categories, nullptr);
+  for (const auto& n : d.notes) std::cerr << "note: " << n << "\n";
+  if (!d.errors.empty()) throw InvalidArgument(host::join(d.errors, "\n"));
+}
+
+PlanningWorld::PlanningWorld(Context& ctx, const SimulatorChoice& choice,
+                             const ActivityData& activity)
+    : model_(std::make_unique<world::ConfiguredWorld>(activity, world_config(ctx, choice))) {}
 
 }  // namespace lithe::runner

@@ -27,6 +27,14 @@ void add_simulator_options(CLI::App* cmd, SimulatorChoice& choice, const std::st
 std::unique_ptr<Simulator> make_simulator(Context& ctx, const SimulatorChoice& choice,
                                           const ActivityData& activity);
 
+// The shared world parameters (max_steps, grasp limits, category table, ...) the chosen
+// simulator gets; defaults for those it does not declare.
+world::Config world_config(Context& ctx, const SimulatorChoice& choice);
+
+// Before anything runs: prints the notes on the activity's categories (overridden entries)
+// and throws InvalidArgument naming every category the chosen simulator's table lacks.
+void check_categories(Context& ctx, const SimulatorChoice& choice, const ActivityData& activity);
+
 // The world model with the shared world parameters (max_steps, grasp limits, category table,
 // ...) the chosen simulator got, so plans respect them; defaults for a simulator that does not
 // declare them.

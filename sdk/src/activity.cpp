@@ -1,5 +1,7 @@
 #include "lithe/sdk/activity.h"
 
+#include <algorithm>
+
 #include <array>
 #include <tuple>
 
@@ -39,8 +41,7 @@ Formula Formula::negate(Formula child) {
   return make(Op::Not, std::move(c));
 }
 
-Formula Formula::quantifier(Op op, int32_t var, std::string category, Formula body,
-                            int32_t count) {
+Formula Formula::quantifier(Op op, int32_t var, std::string category, Formula body, int32_t count) {
   Formula f;
   f.op = op;
   f.vars = {var, -1};
@@ -61,11 +62,21 @@ Formula Formula::pair_quantifier(Op op, int32_t var0, std::string category0, int
   return f;
 }
 
+double CategoryInfo::longest_side() const { return std::max({size[0], size[1], size[2]}); }
+
+std::string CategoryInfo::problem() const {
+  if (name.empty()) return "a category needs a name";
+  for (double d : size)
+    if (!(d >= 0)) return "size entries must be >= 0";
+  if (!floor && !agent && (!(volume() > 0) || !(mass > 0)))
+    return "needs a positive size and mass (size: [x, y, z] in m, mass in kg)";
+  return "";
+}
+
 bool Formula::operator==(const Formula& o) const {
   // Source locations are not part of a formula's meaning.
   return op == o.op && predicate == o.predicate && arity == o.arity && args == o.args &&
-         vars == o.vars && categories == o.categories && count == o.count &&
-         children == o.children;
+         vars == o.vars && categories == o.categories && count == o.count && children == o.children;
 }
 
 int32_t ActivityData::find_object(std::string_view instance_name) const {

@@ -25,4 +25,20 @@ void complete_activity(ActivityData& activity, const Taxonomy* taxonomy,
   if (activity.description_text.empty()) activity.description_text = description_text(activity);
 }
 
+std::vector<std::string> categories_without_abilities(const ActivityData& activity,
+                                                      const Taxonomy& taxonomy) {
+  std::vector<std::string> out;
+  for (const std::string& category : activity.categories()) {
+    if (taxonomy.contains(category) || category == "agent.n.01") continue;
+    bool given = false;  // by the plugin, which then knows what it wants
+    for (int32_t i : activity.objects_of(category))
+      given = given || activity.objects[static_cast<size_t>(i)].abilities != 0;
+    if (given) continue;
+    out.push_back("category '" + category + "' is not in the taxonomy (" + taxonomy.source() +
+                  "): its objects get no abilities (they cannot be opened, toggled, cooked, "
+                  "soaked, ...); set ObjectInfo::abilities in the activity to give them some");
+  }
+  return out;
+}
+
 }  // namespace lithe::activity

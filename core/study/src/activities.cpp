@@ -1,4 +1,6 @@
 
+#include <algorithm>
+
 #include "lithe/activity/catalog.h"
 #include "lithe/activity/complete.h"
 #include "lithe/activity/taxonomy.h"
@@ -13,26 +15,40 @@ ActivityCatalog::ActivityCatalog(const host::Registry& registry) : registry_(reg
       served_.emplace_back(served, lib->short_name());
 }
 
+std::vector<std::string> ActivityCatalog::serving(const std::string& name) const {
+  std::vector<std::string> out;
+  for (const auto& [activity, plugin] : served_)
+    if (activity == name) out.push_back(plugin);
+  return out;
+}
+
 ActivityChoice ActivityCatalog::find(const std::string& name) const {
-  std::vector<std::string> all, serving;
-  for (const auto& [activity, plugin] : served_) {
-    all.push_back(activity);
-    if (activity == name) serving.push_back(plugin);
-  }
-  if (serving.empty()) {
+  const std::vector<std::string> plugins = serving(name);
+  if (plugins.empty()) {
+    std::vector<std::string> all;
+    for (const auto& served : served_) all.push_back(served.first);
     std::string msg = "no activity plugin serves '" + name + "'";
     msg += host::did_you_mean_clause(name, all);
     throw InvalidArgument(msg + " (" + std::to_string(all.size()) +
                           " activities are available: lithe activities lists them)");
   }
-  if (serving.size() > 1)
+  if (plugins.size() > 1)
     throw InvalidArgument("'" + name + "' is served by several activity plugins (" +
-                          host::join(serving) + "); write {name: PLUGIN, activity: " + name + "}");
+                          host::join(plugins) + "); write {name: PLUGIN, activity: " + name +
+                          "} in a spec, or --activity-plugin PLUGIN on the command line");
+  return find(name, plugins[0]);
+}
+
+ActivityChoice ActivityCatalog::find(const std::string& name, const std::string& plugin) const {
+  const std::vector<std::string> plugins = serving(name);
+  if (std::find(plugins.begin(), plugins.end(), plugin) == plugins.end())
+    throw InvalidArgument("activity plugin '" + plugin + "' does not serve '" + name + "'" +
+                          (plugins.empty() ? std::string() : "; " + host::join(plugins) + " does"));
   ActivityChoice c;
   c.label = name;
-  c.plugin.name = serving[0];
+  c.plugin.name = plugin;
   // Plugins serving several activities pick one with their `activity` parameter.
-  for (const auto& p : registry_.get(Kind::Activity, c.plugin.name).params())
+  for (const auto& p : registry_.get(Kind::Activity, plugin).params())
     if (p.name == "activity") c.plugin.params.set("activity", name);
   return c;
 }

@@ -12,8 +12,6 @@ namespace lithe::world {
 
 extern const char* const kBuiltinCategoriesYaml;  // generated from data/categories.yaml
 
-double Category::longest_side() const { return std::max({size[0], size[1], size[2]}); }
-
 namespace {
 
 Category parse_entry(const std::string& name, const YAML::Node& node, const std::string& origin) {
@@ -59,10 +57,7 @@ Category parse_entry(const std::string& name, const YAML::Node& node, const std:
       throw fail("key '" + key + "': " + e.what());
     }
   }
-  for (double d : c.size)
-    if (!(d >= 0)) throw fail("size entries must be >= 0");
-  if (!c.floor && !c.agent && (c.volume() <= 0 || !(c.mass > 0)))
-    throw fail("needs a positive size and mass");
+  if (const std::string problem = c.problem(); !problem.empty()) throw fail(problem);
   return c;
 }
 
@@ -77,12 +72,43 @@ CategoryTable CategoryTable::parse(std::string_view text, const std::string& ori
   }
   const YAML::Node cats = root["categories"];
   if (!cats || !cats.IsMap()) throw InvalidArgument(origin + ": no 'categories' mapping");
-  CategoryTable t;
-  t.origin_ = origin;
+  std::vector<Category> entries;
   for (const auto& kv : cats) {
     const auto name = kv.first.as<std::string>();
-    t.entries_.emplace(name, parse_entry(name, kv.second, origin));
+    entries.push_back(parse_entry(name, kv.second, origin));
   }
+  CategoryTable t;
+  t.add(entries, origin);
+  return t;
+}
+
+void CategoryTable::add(const std::vector<Category>& entries, const std::string& origin) {
+  for (const Category& c : entries) {
+    if (const std::string problem = c.problem(); !problem.empty())
+      throw InvalidArgument(origin + ": category '" + c.name + "': " + problem);
+    if (auto it = entry_origin_.find(c.name); it != entry_origin_.end()) {
+      // Within one source a repeated name is a mistake; across sources it is an override.
+      if (it->second == origin)
+        throw InvalidArgument(origin + ": category '" + c.name + "' is listed twice");
+      overrides_.push_back("category '" + c.name + "' of " + origin + " overrides the one of " +
+                           it->second);
+    }
+    entries_.insert_or_assign(c.name, c);
+    entry_origin_.insert_or_assign(c.name, origin);
+  }
+  origin_ += (origin_.empty() ? "" : " + ") + origin;
+}
+
+CategoryTable CategoryTable::for_activity(const ActivityData& activity, const std::string& file) {
+  CategoryTable t = builtin();
+  if (!file.empty()) {
+    const CategoryTable extra = load(file);
+    std::vector<Category> entries;
+    for (const auto& [name, c] : extra.entries_) entries.push_back(c);
+    t.add(entries, file);
+  }
+  if (!activity.introduced_categories.empty())
+    t.add(activity.introduced_categories, "activity '" + activity.name + "'");
   return t;
 }
 
@@ -96,7 +122,7 @@ CategoryTable CategoryTable::load(const std::filesystem::path& path) {
 
 const CategoryTable& CategoryTable::builtin() {
   static const CategoryTable table =
-      parse(kBuiltinCategoriesYaml, "core/world/data/categories.yaml");
+      parse(kBuiltinCategoriesYaml, "lithe's built-in table (share/lithe/categories.yaml)");
   return table;
 }
 
@@ -105,15 +131,41 @@ const Category* CategoryTable::find(std::string_view name) const {
   return it == entries_.end() ? nullptr : &it->second;
 }
 
+namespace {
+
+std::string missing_message(std::string_view category, const std::string& objects,
+                            const std::string& origin) {
+  return "category '" + std::string(category) + "'" + objects + " is not in the category table (" +
+         origin +
+         "); declare it in the activity (ActivityData::introduced_categories) or in a simulator's "
+         "`categories` file with size: [x, y, z] (m), mass (kg) and the roles that apply "
+         "(surface, container, under_space, floor, source: inside|ontop, shape); docs/world.md";
+}
+
+}  // namespace
+
 const Category& CategoryTable::at(std::string_view name) const {
   if (const Category* c = find(name)) return *c;
-  throw InvalidArgument("category '" + std::string(name) + "' is not in the category table (" +
-                        origin_ + "); add it with its size and mass");
+  throw InvalidArgument(missing_message(name, "", origin_));
 }
 
 std::vector<std::string> CategoryTable::names() const {
   std::vector<std::string> out;
   for (const auto& [k, v] : entries_) out.push_back(k);
+  return out;
+}
+
+std::vector<std::string> missing_categories(const ActivityData& activity,
+                                            const CategoryTable& table) {
+  std::vector<std::string> out;
+  for (const std::string& category : activity.categories()) {
+    if (table.find(category)) continue;
+    std::string objects;
+    for (int32_t i : activity.objects_of(category))
+      objects +=
+          (objects.empty() ? " (objects " : ", ") + activity.objects[static_cast<size_t>(i)].name;
+    out.push_back(missing_message(category, objects + ")", table.origin()));
+  }
   return out;
 }
 

@@ -20,8 +20,9 @@ std::vector<ParamSpec> Config::param_specs() {
       param_float("grasp_max_mass", d.grasp_max_mass, "heaviest graspable object, kg", 0.0),
       param_float("grasp_max_size", d.grasp_max_size, "longest side of a graspable object, m", 0.0),
       param_string("categories", "",
-                   "category table (YAML, as core/world/data/categories.yaml); empty = the "
-                   "built-in table"),
+                   "category table (YAML, as share/lithe/categories.yaml) whose entries are "
+                   "added over the built-in table (and the activity's own categories over "
+                   "both); empty = none"),
   };
 }
 
@@ -261,7 +262,7 @@ std::string World::unsupported_reason() const {
 }
 
 ConfiguredWorld::ConfiguredWorld(const ActivityData& activity, const Config& config)
-    : custom_(config.categories.empty() ? CategoryTable() : CategoryTable::load(config.categories)),
-      world_(activity, config.categories.empty() ? CategoryTable::builtin() : custom_, config) {}
+    : table_(CategoryTable::for_activity(activity, config.categories)),
+      world_(activity, table_, config) {}
 
 }  // namespace lithe::world

@@ -273,6 +273,13 @@ bool check_shape(Report& r, const ActivityData& a) {
 }  // namespace
 
 Report check_activity(const ActivityData& a, bool expect_completed) {
+  ActivityCheck options;
+  options.expect_completed = expect_completed;
+  return check_activity(a, options);
+}
+
+Report check_activity(const ActivityData& a, const ActivityCheck& options) {
+  const bool expect_completed = options.expect_completed;
   Report r("activity '" + a.name + "'");
   if (!check_shape(r, a)) return r;
   r.expect(!a.name.empty(), "no name");
@@ -358,6 +365,23 @@ Report check_activity(const ActivityData& a, bool expect_completed) {
   };
   std::set<int32_t> none;
   walk(a.goal, none);
+
+  std::set<std::string> introduced;
+  for (const auto& c : a.introduced_categories) {
+    r.expect(introduced.insert(c.name).second,
+             "introduced category '" + c.name + "' is listed twice");
+    const std::string problem = c.problem();
+    r.expect(problem.empty(), "introduced category '" + c.name + "': " + problem);
+  }
+  if (!options.known_categories.empty()) {
+    const std::set<std::string> known(options.known_categories.begin(),
+                                      options.known_categories.end());
+    for (const auto& cat : cats)
+      r.expect(known.count(cat) > 0 || introduced.count(cat) > 0,
+               "category '" + cat +
+                   "' is neither in lithe's category table nor introduced by the activity "
+                   "(it needs size: [x, y, z] (m), mass (kg) and its roles; docs/world.md)");
+  }
 
   if (expect_completed) {
     r.expect(!a.options.empty(), "no ground goal options");

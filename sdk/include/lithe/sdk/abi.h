@@ -28,7 +28,7 @@
 extern "C" {
 #endif
 
-#define LITHE_SDK_ABI_VERSION 1u
+#define LITHE_SDK_ABI_VERSION 2u
 
 /* The one symbol every plugin library exports. */
 #define LITHE_PLUGIN_ENTRY_SYMBOL "lithe_plugin_entry"
@@ -254,6 +254,31 @@ typedef struct lithe_option {
   uint64_t count;
 } lithe_option;
 
+/* Roles of a category in the household world (bits of lithe_category_desc.roles). */
+#define LITHE_ROLE_SURFACE 1u     /* things can rest on top of it */
+#define LITHE_ROLE_CONTAINER 2u   /* a cavity with an opening */
+#define LITHE_ROLE_UNDER_SPACE 4u /* stands on legs: things can be put beneath it */
+#define LITHE_ROLE_FLOOR 8u       /* a room floor */
+#define LITHE_ROLE_AGENT 16u      /* the robot */
+
+/* Where a heat or cold source acts on objects. */
+typedef enum lithe_source_zone {
+  LITHE_SOURCE_NONE = 0,
+  LITHE_SOURCE_INSIDE = 1,
+  LITHE_SOURCE_ONTOP = 2
+} lithe_source_zone;
+
+/* An object category an activity introduces, with the fields of lithe's category table
+ * (docs/world.md). Simulators merge these over their table for this activity. */
+typedef struct lithe_category_desc {
+  const char* name; /* WordNet-style synset, e.g. "watering_can.n.01" */
+  double size[3];   /* upright bounding box x, y, z in metres */
+  double mass;      /* kg */
+  uint32_t roles;   /* LITHE_ROLE_* bits */
+  int32_t source;   /* lithe_source_zone */
+  const char* shape; /* the Simbody backend's body, "" for none */
+} lithe_category_desc;
+
 typedef struct lithe_activity_desc {
   uint32_t struct_size;
   uint32_t reserved;
@@ -278,6 +303,9 @@ typedef struct lithe_activity_desc {
   lithe_str goal_text;
   lithe_str init_text;
   lithe_str description_text;
+  /* Categories the activity introduces (ABI 2); may also override built-in entries. */
+  const lithe_category_desc* categories;
+  uint64_t n_categories;
 } lithe_activity_desc;
 
 typedef struct lithe_activity lithe_activity; /* opaque instance */

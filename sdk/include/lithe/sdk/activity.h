@@ -9,7 +9,9 @@
 // Writing an activity plugin: derive from lithe::Activity, build an ActivityData in the
 // constructor and register with LITHE_ACTIVITY_PLUGIN (plugin.h). Leave `options` and the
 // texts empty and the host fills them with lithe's upstream-exact bddl semantics before any
-// simulator sees the activity. plugins/activity/ has a worked example.
+// simulator sees the activity. Categories missing from lithe's table (docs/world.md) go into
+// `introduced_categories` with their size, mass and roles. plugins/activity/breakfast is a
+// worked example.
 #ifndef LITHE_SDK_ACTIVITY_H_
 #define LITHE_SDK_ACTIVITY_H_
 
@@ -33,6 +35,35 @@ struct ObjectInfo {
 
   // Furniture (and floors) are anchored to a room by inroom; everything else can move.
   bool fixed() const { return room >= 0; }
+};
+
+// Where a heat or cold source acts on objects.
+enum class SourceZone : int32_t {
+  None = LITHE_SOURCE_NONE,
+  Inside = LITHE_SOURCE_INSIDE,  // a closed cavity (oven, fridge)
+  OnTop = LITHE_SOURCE_ONTOP,    // a hob or grill
+};
+
+// An object category with the fields of lithe's category table (docs/world.md): what the
+// household world needs to know about things of this kind. An activity lists the categories it
+// introduces (ActivityData::introduced_categories); they are merged over the built-in table.
+struct CategoryInfo {
+  std::string name;                       // WordNet-style synset, e.g. "watering_can.n.01"
+  std::array<double, 3> size{{0, 0, 0}};  // upright bounding box x, y, z in metres
+  double mass = 0;                        // kg
+  bool surface = false;                   // things can rest on top of it
+  bool container = false;                 // a cavity with an opening
+  bool under_space = false;               // stands on legs: things can be put beneath it
+  bool floor = false;                     // a room floor
+  bool agent = false;                     // the robot
+  SourceZone source = SourceZone::None;   // heat/cold sources: where they act
+  std::string shape;  // the Simbody backend's body: box, cylinder, sphere, open_box, ...
+
+  double volume() const { return size[0] * size[1] * size[2]; }
+  double longest_side() const;
+  // What is wrong with the entry ("" if nothing): sizes >= 0, and a positive size and mass
+  // for everything but floors and the agent.
+  std::string problem() const;
 };
 
 // A ground literal predicate(a[, b]) under `negations` nots. For InRoom, b indexes rooms.
@@ -79,7 +110,7 @@ struct Formula {
   // Quantifiers: var[i] ranges over the objects declared with exactly category[i].
   std::array<int32_t, 2> vars{{-1, -1}};
   std::array<std::string, 2> categories;
-  int32_t count = 0;  // ForN / ForNPairs
+  int32_t count = 0;              // ForN / ForNPairs
   uint32_t line = 0, column = 0;  // where it was written, 0 if unknown
   std::vector<Formula> children;
 
@@ -95,18 +126,20 @@ struct Formula {
 };
 
 struct ActivityData {
-  std::string name;          // e.g. "storing_food"
-  std::string problem_name;  // e.g. "storing_food_0"
-  std::string source;        // file it came from, or "plugin:<short_name>"
+  std::string name;           // e.g. "storing_food"
+  std::string problem_name;   // e.g. "storing_food_0"
+  std::string source;         // file it came from, or "plugin:<short_name>"
   std::string version = "1";  // bump when objects, init or goal change (results record it)
   std::vector<ObjectInfo> objects;
-  std::vector<std::string> rooms;  // room types used by inroom, e.g. "kitchen"
-  std::vector<Literal> init;       // every :init literal, inroom included, in file order
-  Formula goal;                    // the whole goal; a top-level And lists the conjuncts
+  std::vector<std::string> rooms;      // room types used by inroom, e.g. "kitchen"
+  std::vector<Literal> init;           // every :init literal, inroom included, in file order
+  Formula goal;                        // the whole goal; a top-level And lists the conjuncts
   std::vector<std::string> variables;  // bound variable names by id, e.g. "?cabinet.n.01"
   // Ground goal options (DNF alternatives, upstream order); filled by the host when empty.
   std::vector<std::vector<Literal>> options;
   std::string goal_text, init_text, description_text;  // filled by the host when empty
+  // Categories this activity introduces (or overrides), merged over the built-in table.
+  std::vector<CategoryInfo> introduced_categories;
 
   int32_t find_object(std::string_view instance_name) const;  // -1 if absent
   // Objects declared with exactly this category, in declaration order.

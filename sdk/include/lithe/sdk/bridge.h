@@ -129,6 +129,7 @@ class CActivity {
   std::vector<lithe_str> variables_;
   std::vector<lithe_formula_node> nodes_;
   std::vector<lithe_option> options_;
+  std::vector<lithe_category_desc> categories_;
   lithe_activity_desc c_{};
 };
 ActivityData from_c(const lithe_activity_desc& desc);

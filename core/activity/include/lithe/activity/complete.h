@@ -4,6 +4,9 @@
 #ifndef LITHE_ACTIVITY_COMPLETE_H_
 #define LITHE_ACTIVITY_COMPLETE_H_
 
+#include <string>
+#include <vector>
+
 #include "lithe/activity/grounding.h"
 #include "lithe/activity/taxonomy.h"
 #include "lithe/sdk/activity.h"
@@ -26,6 +29,12 @@ void validate_activity(const ActivityData& activity);
 // what validate_activity and ground_options throw.
 void complete_activity(ActivityData& activity, const Taxonomy* taxonomy,
                        const CompleteOptions& options = {});
+
+// One note per category whose objects get no abilities because `taxonomy` does not know it
+// (objects the plugin gave abilities and the agent aside): such objects cannot be opened,
+// toggled, cooked, ... unless the activity sets ObjectInfo::abilities itself.
+std::vector<std::string> categories_without_abilities(const ActivityData& activity,
+                                                      const Taxonomy& taxonomy);
 
 }  // namespace lithe::activity
 

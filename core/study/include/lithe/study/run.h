@@ -32,6 +32,10 @@ class ActivityCatalog {
   // The plugin serving `name`, with the parameters that select it. Throws InvalidArgument with
   // a did-you-mean when none does, or when several do.
   ActivityChoice find(const std::string& name) const;
+  // The plugins serving `name`, in registry order (several: find refuses to pick one).
+  std::vector<std::string> serving(const std::string& name) const;
+  // `name` as `plugin` serves it (InvalidArgument if it does not).
+  ActivityChoice find(const std::string& name, const std::string& plugin) const;
 
  private:
   const host::Registry& registry_;
@@ -52,7 +56,7 @@ inline ActivityData load_activity(const host::Registry& registry, const std::str
 }
 
 struct RunOptions {
-  std::filesystem::path out;       // output folder
+  std::filesystem::path out;         // output folder
   std::ostream* progress = nullptr;  // progress lines (nullptr = silent)
 };
 
@@ -68,8 +72,8 @@ struct ActivitySummary {
 struct StudyOutcome {
   std::vector<ActivitySummary> summary;  // one per activity, spec order
   size_t runs_total = 0;
-  size_t runs_done = 0;     // run now
-  size_t runs_resumed = 0;  // complete from an earlier invocation, skipped
+  size_t runs_done = 0;               // run now
+  size_t runs_resumed = 0;            // complete from an earlier invocation, skipped
   std::vector<std::string> failures;  // "<activity> run <k>: <error>"
 };
 

@@ -1,36 +1,23 @@
 // The category table of the household world: size, mass and roles of every object category
-// (core/world/data/categories.yaml, compiled into the library). The world model reads the
-// roles (surface, container, floor, ...); the Simbody backend extends entries with shapes.
+// (core/world/data/categories.yaml, compiled into the library), with what a simulator's
+// `categories` file and the activity itself add over it. The world model reads the roles
+// (surface, container, floor, ...); the Simbody backend reads the shapes.
 #ifndef LITHE_WORLD_CATEGORIES_H_
 #define LITHE_WORLD_CATEGORIES_H_
 
-#include <array>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "lithe/sdk/activity.h"
+
 namespace lithe::world {
 
-// Where a heat or cold source acts on objects.
-enum class SourceZone { None, Inside, OnTop };
-
-struct Category {
-  std::string name;                       // WordNet synset, e.g. "cabinet.n.01"
-  std::array<double, 3> size{{0, 0, 0}};  // upright bounding box x, y, z in metres
-  double mass = 0;                        // kg
-  bool surface = false;                   // things can rest on top of it
-  bool container = false;                 // a cavity with an opening
-  bool under_space = false;               // stands on legs: things can be put beneath it
-  bool floor = false;                     // a room floor
-  bool agent = false;                     // the robot
-  SourceZone source = SourceZone::None;   // heat/cold sources: where they act
-  std::string shape;  // the Simbody backend's body (plugins/simulator/simbody/shapes.h)
-
-  double volume() const { return size[0] * size[1] * size[2]; }
-  double longest_side() const;
-};
+// The SDK's category record: activities declare new categories with the same fields.
+using Category = lithe::CategoryInfo;
+using lithe::SourceZone;
 
 class CategoryTable {
  public:
@@ -38,20 +25,38 @@ class CategoryTable {
   // `origin`, the category and the key.
   static CategoryTable parse(std::string_view yaml_text, const std::string& origin);
   static CategoryTable load(const std::filesystem::path& path);
-  // The table shipped in the repository (core/world/data/categories.yaml).
+  // The table shipped with lithe (core/world/data/categories.yaml, installed as
+  // share/lithe/categories.yaml).
   static const CategoryTable& builtin();
+  // The table a simulator uses for `activity`: the built-in one, then the entries of
+  // `file` (a simulator's `categories` parameter; "" = none), then the categories the
+  // activity introduces, each added over what came before. Entries replaced on the way are
+  // listed in overrides(). Throws InvalidArgument for an unreadable file or a bad entry.
+  static CategoryTable for_activity(const ActivityData& activity, const std::string& file);
 
-  // The entry, or InvalidArgument "category 'x' is not in the category table (<origin>)".
+  // This table with `entries` added over it, `origin` naming where they come from.
+  void add(const std::vector<Category>& entries, const std::string& origin);
+
+  // The entry, or InvalidArgument saying the category is missing and the fields it needs.
   const Category& at(std::string_view name) const;
   const Category* find(std::string_view name) const;
   std::vector<std::string> names() const;
   size_t size() const { return entries_.size(); }
   const std::string& origin() const { return origin_; }
+  // One line per replaced entry: "category 'x' of <origin> overrides the one of <origin>".
+  const std::vector<std::string>& overrides() const { return overrides_; }
 
  private:
   std::map<std::string, Category, std::less<>> entries_;
-  std::string origin_;
+  std::map<std::string, std::string, std::less<>> entry_origin_;
+  std::string origin_;  // every source, "a + b + c"
+  std::vector<std::string> overrides_;
 };
+
+// The activity's object categories missing from `table`, one message each naming the
+// objects and the fields the entry needs (empty: every category is known).
+std::vector<std::string> missing_categories(const ActivityData& activity,
+                                            const CategoryTable& table);
 
 }  // namespace lithe::world
 

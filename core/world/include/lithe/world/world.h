@@ -33,7 +33,7 @@ struct Config {
   RewardOption reward_option = RewardOption::First;
   double grasp_max_mass = 10.0;  // kg; heavier objects cannot be grasped
   double grasp_max_size = 2.0;   // m; longest side of a graspable object
-  std::string categories;        // category table YAML file; empty = the built-in table
+  std::string categories;        // category table YAML file added over the built-in one; "" = none
 
   // The shared parameters as plugin parameter specs, and back.
   static std::vector<ParamSpec> param_specs();
@@ -106,7 +106,8 @@ class World {
   int agent_ = -1;
 };
 
-// A World with the category table its config names (config.categories), or the built-in one.
+// A World with its category table: the built-in one, config.categories added over it, and the
+// activity's introduced categories over both (CategoryTable::for_activity).
 // The world points into the table, so the pair is neither copied nor moved.
 class ConfiguredWorld {
  public:
@@ -116,7 +117,7 @@ class ConfiguredWorld {
   const World& world() const { return world_; }
 
  private:
-  CategoryTable custom_;  // when config.categories names a file
+  CategoryTable table_;  // built-in + config.categories + the activity's categories
   World world_;
 };
 

@@ -41,10 +41,10 @@ class Report {
 };
 
 struct SimulatorCheck {
-  int episodes = 4;                 // random episodes played
-  uint64_t seed = 1;                // base seed
+  int episodes = 4;                    // random episodes played
+  uint64_t seed = 1;                   // base seed
   bool expect_seed_variation = false;  // different seeds must give different first states
-  bool expect_text = true;          // state and goal text must be non-empty when asked for
+  bool expect_text = true;             // state and goal text must be non-empty when asked for
 };
 
 // Plays random episodes (executable and non-executable actions) and checks the contract:
@@ -54,9 +54,22 @@ struct SimulatorCheck {
 Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
                        const SimulatorCheck& options = {});
 
+struct ActivityCheck {
+  // Display names, ground goal options and texts must be present, as they are once the host
+  // has completed the activity. A plugin's own data, before completion, passes only with
+  // false: check it raw here, and completed with `lithe activity check NAME` (which runs this
+  // suite on the completed activity and plays it in a simulator; lithe_add_plugin_test).
+  bool expect_completed = true;
+  // The categories the household world knows (lithe's table; `lithe activity check` passes
+  // it). When non-empty, every object's category must be in it or introduced by the activity.
+  std::vector<std::string> known_categories;
+};
+
 // Structural checks of an activity as simulators receive it: known predicates and operators,
 // goal depth (at most 512), unique names, indices in range, arities, bound variables,
-// quantified categories that exist, options, texts.
+// quantified categories that exist, introduced categories with valid fields, known categories,
+// options, texts.
+Report check_activity(const ActivityData& activity, const ActivityCheck& options);
 Report check_activity(const ActivityData& activity, bool expect_completed = true);
 
 // Dimension, determinism, batch equals single calls, finite values, different texts differ,
@@ -64,7 +77,7 @@ Report check_activity(const ActivityData& activity, bool expect_completed = true
 Report check_encoder(Encoder& encoder, const std::vector<std::string>& corpus = {});
 
 struct LearnerCheck {
-  uint64_t episodes = 3;  // training budget for the check
+  uint64_t episodes = 3;          // training budget for the check
   std::string scratch_dir = ".";  // where save/load writes its file
 };
 
