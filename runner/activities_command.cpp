@@ -245,7 +245,8 @@ int check(Context& ctx, const CheckArgs& args) {
   const ActivityDiagnosis diagnosis = diagnose(completed, categories, &taxonomy);
   const bool categories_ok = print_diagnosis(diagnosis);
   testing::ActivityCheck full;
-  if (categories_ok)
+  full.known_categories = world::CategoryTable::builtin().names();
+  if (categories_ok)  // the file loads
     full.known_categories = world::CategoryTable::for_activity(completed, categories).names();
   reports.emplace_back("completed", testing::check_activity(completed, full));
   if (categories_ok) {

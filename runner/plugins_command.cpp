@@ -47,6 +47,13 @@ void print_plugin(std::ostream& os, const host::PluginLibrary& p, bool with_path
       for (size_t i = 0; i < s.choices.size(); ++i) os << (i ? ", " : "") << s.choices[i];
       os << "}";
     }
+    if (s.min || s.max) {  // inclusive bounds, as check_param applies them
+      os << "  in [";
+      s.min ? os << *s.min : os << "-inf";
+      os << ", ";
+      s.max ? os << *s.max : os << "inf";
+      os << "]";
+    }
     os << "\n        " << s.doc << "\n";
   }
 }

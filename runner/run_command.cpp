@@ -4,7 +4,9 @@
 #include <optional>
 #include <sstream>
 
+#include "activity_source.h"
 #include "cli.h"
+#include "lithe/activity/catalog.h"
 #include "lithe/study/run.h"
 #include "lithe/study/spec.h"
 
@@ -55,10 +57,18 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
     run = [&ctx, vargs] {
       study::Spec s = read_spec(ctx, *vargs);
       // Loading every activity checks that it can really be built, not just named.
-      std::optional<activity::Taxonomy> taxonomy;
-      if (!s.taxonomy.empty()) taxonomy = activity::Taxonomy::load(s.taxonomy);
-      for (const auto& a : s.activities)
-        study::load_activity(ctx.registry(), a, taxonomy ? &*taxonomy : nullptr);
+      const activity::Taxonomy taxonomy = activity::Taxonomy::load(
+          s.taxonomy.empty() ? activity::default_taxonomy_file().string() : s.taxonomy);
+      const std::string categories = s.simulator.params.has("categories")
+                                         ? s.simulator.params.get_string("categories")
+                                         : "";
+      bool ok = true;
+      for (const auto& a : s.activities) {
+        const ActivityData data = study::load_activity(ctx.registry(), a, &taxonomy);
+        // Categories the simulator's table lacks fail here, not in error.txt after a run.
+        ok = print_diagnosis(diagnose(data, categories, &taxonomy)) && ok;
+      }
+      if (!ok) return kExitUsage;
       std::cout << vargs->file << ": OK\n" << describe(s, ctx.registry()) << "\n";
       return kExitOk;
     };

@@ -26,8 +26,10 @@ add_subdirectory(activity)
 lithe_add_test(symbolic_plugin_test world/symbolic_plugin_test.cpp
                LIBS lithe_host lithe_world lithe_sdk_testing)
 add_dependencies(symbolic_plugin_test lithe_simulator_symbolic)
-lithe_add_test(world_cli_test cli/world_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
-add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl)
+lithe_add_test(world_cli_test cli/world_cli_test.cpp cli/activity_cli_test.cpp
+               LIBS nlohmann_json::nlohmann_json)
+add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl
+                 lithe_activity_breakfast lithe_encoder_hashing lithe_learner_random)
 if(LITHE_BUILD_SIMBODY)
   add_dependencies(world_cli_test lithe_simulator_simbody)
 endif()

@@ -58,6 +58,67 @@ TEST_CASE("bridge: an activity round-trips through the C description", "[bridge]
   CHECK(back.description_text == "both");
 }
 
+TEST_CASE("bridge: an activity's own categories cross the C description with every field",
+          "[bridge]") {
+  ActivityData a;
+  a.name = "watering";
+  CategoryInfo can;
+  can.name = "watering_can.n.01";
+  can.size = {0.4, 0.15, 0.3};
+  can.mass = 0.8;
+  can.container = true;
+  can.shape = "open_box";
+  CategoryInfo stove;
+  stove.name = "camp_stove.n.01";
+  stove.size = {0.5, 0.3, 0.2};
+  stove.mass = 4;
+  stove.surface = stove.under_space = stove.floor = stove.agent = true;
+  stove.source = SourceZone::OnTop;
+  a.introduced_categories = {can, stove};
+  bridge::CActivity c(a);
+  const ActivityData back = bridge::from_c(*c.get());
+  REQUIRE(back.introduced_categories.size() == 2);
+  const CategoryInfo& b0 = back.introduced_categories[0];
+  const CategoryInfo& b1 = back.introduced_categories[1];
+  CHECK(b0.name == "watering_can.n.01");
+  CHECK(b0.size == can.size);
+  CHECK(b0.mass == 0.8);
+  CHECK(b0.container);
+  CHECK_FALSE(b0.surface);
+  CHECK(b0.source == SourceZone::None);
+  CHECK(b0.shape == "open_box");
+  CHECK((b1.surface && b1.under_space && b1.floor && b1.agent && !b1.container));
+  CHECK(b1.source == SourceZone::OnTop);
+  CHECK(b1.shape.empty());
+}
+
+TEST_CASE("conformance: check_activity checks introduced and unknown categories", "[conformance]") {
+  ActivityData a;
+  a.name = "watering";
+  a.objects = {{"watering_can.n.01_1", "watering_can.n.01", "", -1, 0},
+               {"sink.n.01_1", "sink.n.01", "", -1, 0}};
+  a.goal = Formula::make(Op::And, {Formula::atom(Predicate::Inside, 0, 1)});
+  CHECK(lithe::testing::check_activity(a, false).ok());
+  lithe::testing::ActivityCheck known;
+  known.expect_completed = false;
+  known.known_categories = {"sink.n.01"};
+  const auto unknown = lithe::testing::check_activity(a, known);
+  CHECK_FALSE(unknown.ok());
+  CHECK_THAT(unknown.text(),
+             Catch::Contains("'watering_can.n.01' is neither") && Catch::Contains("mass (kg)"));
+  CategoryInfo can;
+  can.name = "watering_can.n.01";
+  can.size = {0.4, 0.15, 0.3};
+  a.introduced_categories = {can};  // no mass
+  const auto massless = lithe::testing::check_activity(a, known);
+  CHECK_FALSE(massless.ok());
+  CHECK_THAT(massless.text(), Catch::Contains("positive size and mass"));
+  a.introduced_categories[0].mass = 0.8;
+  CHECK(lithe::testing::check_activity(a, known).ok());
+  a.introduced_categories.push_back(a.introduced_categories[0]);
+  CHECK_THAT(lithe::testing::check_activity(a, known).text(), Catch::Contains("listed twice"));
+}
+
 TEST_CASE("bridge: malformed formula node lists are refused, not trusted", "[bridge]") {
   ActivityData a;
   a.name = "x";

@@ -79,6 +79,11 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
   try {
     self->impl_->lib.load(path, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
+    // glibc refuses to dlopen a program; say so in the author's terms.
+    if (std::string(e.what()).find("position-independent executable") != std::string::npos)
+      throw LoadError(file,
+                      "is a program, not a plugin library: build plugins as MODULE libraries "
+                      "(lithe_add_plugin_library) and load the .so");
     throw LoadError(file, std::string("cannot be loaded: ") + e.what());
   }
   if (!self->impl_->lib.has(LITHE_PLUGIN_ENTRY_SYMBOL))

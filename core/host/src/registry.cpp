@@ -128,7 +128,8 @@ Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
     auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
     if (it == specs.end()) {
       std::string msg = "unknown parameter '" + name + "' for " + owner;
-      msg += did_you_mean_clause(name, valid);
+      const std::string guess = did_you_mean_clause(name, valid);
+      msg += guess.empty() ? "." : guess;  // the guess ends in '?'
       throw InvalidArgument(msg + " Valid parameters: " + join(valid));
     }
     if (auto err = check_param(*it, value)) throw InvalidArgument(owner + ": " + *err);

@@ -184,7 +184,8 @@ Params params_from_yaml(const YamlDoc& doc, const YAML::Node& node, const std::s
     auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
     if (it == specs.end()) {
       std::string msg = "unknown parameter of " + owner;
-      msg += did_you_mean_clause(key, valid);
+      const std::string guess = did_you_mean_clause(key, valid);
+      msg += guess.empty() ? "." : guess;  // the guess ends in '?'
       fail(doc, kv.first, path, msg + " Valid parameters: " + join(valid));
     }
     out.set(key, value_from_yaml(doc, kv.second, path, *it));

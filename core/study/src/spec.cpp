@@ -55,6 +55,43 @@ std::string read_string(const host::YamlDoc& doc, const YAML::Node& n, const std
   return std::get<std::string>(host::value_from_yaml(doc, n, key, spec));
 }
 
+// Parameters that name files or folders: a relative value is relative to the spec's folder.
+const std::vector<std::string>& path_params() {
+  static const std::vector<std::string> names{"categories", "folders", "taxonomy"};
+  return names;
+}
+
+// `path` against the spec's folder, and a SpecError at `n` when nothing is there.
+std::string resolved_path(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
+                          const std::string& path) {
+  if (path.empty()) return path;
+  std::filesystem::path p(path);
+  if (p.is_relative() && !doc.file.empty())
+    p = (std::filesystem::path(doc.file).parent_path() / p).lexically_normal();
+  if (!std::filesystem::exists(p))
+    fail(doc, n, key,
+         "no such file or folder '" + p.string() + "'" +
+             (p.string() != path ? " ('" + path + "' relative to the spec's folder)" : ""));
+  return p.string();
+}
+
+void resolve_path_params(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
+                         Params& params) {
+  for (const std::string& name : path_params()) {
+    if (!params.has(name) || !n[name]) continue;
+    const std::string where = key + "." + name;
+    if (const auto* one = std::get_if<std::string>(&params.at(name))) {
+      params.set(name, resolved_path(doc, n[name], where, *one));
+    } else if (const auto* many = std::get_if<std::vector<std::string>>(&params.at(name))) {
+      std::vector<std::string> out;
+      for (size_t i = 0; i < many->size(); ++i)
+        out.push_back(resolved_path(doc, n[name].IsSequence() ? n[name][i] : n[name], where,
+                                    (*many)[i]));
+      params.set(name, out);
+    }
+  }
+}
+
 // `{name: X, ...}` for a plugin of `kind`; parameters checked against X's specification.
 PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
                          Kind kind, const host::Registry& reg) {
@@ -70,6 +107,7 @@ PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const st
   try {
     const auto& lib = reg.get(kind, c.name);
     c.params = host::params_from_yaml(doc, n, key, lib.params(), lib.label());
+    resolve_path_params(doc, n, key, c.params);
   } catch (const host::UnknownPlugin& e) {
     fail(doc, n["name"], key + ".name", e.what());
   }
@@ -207,7 +245,8 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
   s.learner = read_plugin(doc, root["learner"], "learner", Kind::Learner, reg);
 
   if (root["taxonomy"]) {
-    s.taxonomy = read_string(doc, root["taxonomy"], "taxonomy");
+    s.taxonomy = resolved_path(doc, root["taxonomy"], "taxonomy",
+                               read_string(doc, root["taxonomy"], "taxonomy"));
     if (!std::filesystem::is_regular_file(s.taxonomy))
       fail(doc, root["taxonomy"], "taxonomy",
            "no such file '" + s.taxonomy + "' (a bddl hierarchy JSON such as hierarchy_all.json)");

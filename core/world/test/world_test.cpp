@@ -1,4 +1,6 @@
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "fixtures.h"
@@ -54,6 +56,67 @@ TEST_CASE("a category table with a bad entry names it", "[world]") {
                     Catch::Contains("cup.n.01") && Catch::Contains("size"));
   CHECK_THROWS_WITH(CategoryTable::parse("categories:\n  cup.n.01: {size: [1, 1, 1]}\n", "t"),
                     Catch::Contains("positive size and mass"));
+}
+
+TEST_CASE("a simulator's categories file and the activity's categories add to the table",
+          "[world]") {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "lithe_world_test_categories.yaml";
+  std::ofstream(file)
+      << "categories:\n"
+         "  watering_can.n.01: {size: [0.4, 0.15, 0.3], mass: 0.8, container: true}\n"
+         "  sink.n.01: {size: [0.8, 0.6, 0.4], mass: 25, container: true}\n";
+  ActivityData a = fixtures::microwave();
+  const size_t builtin = CategoryTable::builtin().size();
+  const CategoryTable from_file = CategoryTable::for_activity(a, file.string());
+  CHECK(from_file.size() == builtin + 1);  // watering can added, sink replaced
+  CHECK(from_file.at("sink.n.01").mass == 25);
+  CHECK(from_file.find("microwave.n.02") != nullptr);  // the built-in entries stay
+  REQUIRE(from_file.overrides().size() == 1);
+  CHECK_THAT(from_file.overrides()[0], Catch::Contains("'sink.n.01'") &&
+                                           Catch::Contains(file.string()) &&
+                                           Catch::Contains("built-in"));
+
+  Category stand;
+  stand.name = "plant_stand.n.01";
+  stand.size = {1.2, 0.4, 0.7};
+  stand.mass = 12;
+  stand.surface = true;
+  Category can = from_file.at("watering_can.n.01");
+  can.mass = 1.1;
+  a.introduced_categories = {stand, can};
+  const CategoryTable both = CategoryTable::for_activity(a, file.string());
+  CHECK(both.size() == builtin + 2);
+  CHECK(both.at("watering_can.n.01").mass == 1.1);  // the activity's entry wins
+  CHECK(both.at("plant_stand.n.01").surface);
+  CHECK(both.overrides().size() == 2);
+  CHECK_THAT(both.overrides()[1], Catch::Contains("activity 'cleaning_microwave_oven'"));
+
+  a.introduced_categories[0].mass = 0;
+  CHECK_THROWS_WITH(CategoryTable::for_activity(a, ""),
+                    Catch::Contains("plant_stand.n.01") && Catch::Contains("positive size"));
+  std::filesystem::remove(file);
+}
+
+TEST_CASE("a category missing from the table is named with its objects and the fields it needs",
+          "[world]") {
+  ActivityData a = fixtures::microwave();
+  CHECK(missing_categories(a, CategoryTable::builtin()).empty());
+  a.objects.push_back({"watering_can.n.01_1", "watering_can.n.01", "watering_can_1", -1, 0});
+  const auto missing = missing_categories(a, CategoryTable::builtin());
+  REQUIRE(missing.size() == 1);
+  CHECK_THAT(missing[0], Catch::Contains("'watering_can.n.01' (objects watering_can.n.01_1)") &&
+                             Catch::Contains("size: [x, y, z]") &&
+                             Catch::Contains("introduced_categories"));
+  CHECK_THROWS_WITH(World(a, CategoryTable::builtin(), Config{}),
+                    Catch::Contains("watering_can.n.01") && Catch::Contains("mass (kg)"));
+  Category can;
+  can.name = "watering_can.n.01";
+  can.size = {0.4, 0.15, 0.3};
+  can.mass = 0.8;
+  a.introduced_categories = {can};
+  CHECK(missing_categories(a, CategoryTable::for_activity(a, "")).empty());
+  CHECK_NOTHROW(ConfiguredWorld(a, Config{}));
 }
 
 TEST_CASE("non-executable actions cost -1, change nothing and say why", "[world]") {
