@@ -13,6 +13,12 @@ add_test(NAME install:out_of_tree_plugin
                  # The third party builds with this build's flags (sanitizers in debug).
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:out_of_tree_plugin PROPERTIES TIMEOUT 300)
+# What a third-party author does, from the full installed prefix only (docs/new_plugin.md).
+add_test(NAME install:third_party_author
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/third_party_test.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/third_party
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
+set_tests_properties(install:third_party_author PROPERTIES TIMEOUT 300)
 
 lithe_add_test(cli_test cli/plugins_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
