@@ -21,7 +21,8 @@
 // Same seed and actions give the same trajectory on the same build (integrator, accuracy and
 // compiler flags change the numbers; docs/simbody.md "Determinism").
 //
-// Version history: 1.0.0 first version.
+// Version history: 1.0.0 first version. 1.1.0: the `categories` file adds to the built-in
+// table instead of replacing it, and an activity's introduced categories are merged over both.
 #ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_SIMBODY_SIMULATOR_H_
 #define LITHE_PLUGINS_SIMULATOR_SIMBODY_SIMBODY_SIMULATOR_H_
 

@@ -9,7 +9,7 @@
 //                           (the option with the largest satisfied fraction) (default first)
 //   grasp_max_mass  float   heaviest graspable object in kg (default 10)
 //   grasp_max_size  float   longest side of a graspable object in m (default 2)
-//   categories      string  category table YAML; empty = the built-in one (default "")
+//   categories      string  category table YAML added over the built-in one (default "": none)
 //   grasp_success   float   probability that an executable GRASP holds the object (0.85)
 //   place_success   float   probability that an executable placement lands; otherwise the
 //                           object falls to the floor beside the robot (0.95)
@@ -17,7 +17,8 @@
 // Reset options: none. Observation parts are honoured: without kObsText no text is rendered,
 // without kObsFacts no facts are copied, without kObsMask no mask is computed.
 //
-// Version history: 1.0.0 first version.
+// Version history: 1.0.0 first version. 1.1.0: the `categories` file adds to the built-in
+// table instead of replacing it, and an activity's introduced categories are merged over both.
 #ifndef LITHE_PLUGINS_SIMULATOR_SYMBOLIC_SYMBOLIC_SIMULATOR_H_
 #define LITHE_PLUGINS_SIMULATOR_SYMBOLIC_SYMBOLIC_SIMULATOR_H_
 
