@@ -67,6 +67,9 @@ fi
 grep -q "mass (kg)" "$work/solve.err"
 $lithe solve filling_the_watering_can $bddl --param "categories=$work/author/categories.yaml" |
   grep -q "goal reached: yes"
+# Or shipped with the activity, beside its problem0.bddl: the full check in the physical world.
+cp "$work/author/categories.yaml" "$work/author/activities/filling_the_watering_can/"
+$lithe activity check filling_the_watering_can $bddl --simulator simbody | tail -n 1 | grep -q ": OK"
 
 # A spec with paths relative to its own folder, from another working directory.
 cat >"$work/author/specs/watering.yaml" <<'YAML'

@@ -102,10 +102,7 @@ void CategoryTable::add(const std::vector<Category>& entries, const std::string&
 CategoryTable CategoryTable::for_activity(const ActivityData& activity, const std::string& file) {
   CategoryTable t = builtin();
   if (!file.empty()) {
-    const CategoryTable extra = load(file);
-    std::vector<Category> entries;
-    for (const auto& [name, c] : extra.entries_) entries.push_back(c);
-    t.add(entries, file);
+    t.add(load(file).entries(), file);
   }
   if (!activity.introduced_categories.empty())
     t.add(activity.introduced_categories, "activity '" + activity.name + "'");
@@ -152,6 +149,12 @@ const Category& CategoryTable::at(std::string_view name) const {
 std::vector<std::string> CategoryTable::names() const {
   std::vector<std::string> out;
   for (const auto& [k, v] : entries_) out.push_back(k);
+  return out;
+}
+
+std::vector<Category> CategoryTable::entries() const {
+  std::vector<Category> out;
+  for (const auto& [k, v] : entries_) out.push_back(v);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "bddl_activity.h"
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -9,6 +10,7 @@
 #include "lithe/activity/complete.h"
 #include "lithe/activity/taxonomy.h"
 #include "lithe/sdk/error.h"
+#include "lithe/world/categories.h"
 
 namespace lithe::plugins {
 
@@ -37,7 +39,7 @@ std::shared_ptr<const act::Taxonomy> taxonomy(const std::string& file) {
 PluginInfo BddlActivity::info() {
   return {"bddl",
           "BDDL activities (BEHAVIOR-100)",
-          "1.0.0",
+          "1.1.0",
           "Serves every <activity>/problem0.bddl in its folders, with upstream bddl's semantics.",
           {param_string("activity", "storing_food",
                         "the activity to serve: its folder name, capitals kept"),
@@ -69,6 +71,10 @@ BddlActivity::BddlActivity(const Params& params) {
     throw InvalidArgument("no activity '" + name + "' in the BDDL folders; they hold: " + known);
   }
   data_ = act::load_problem(file->file, file->activity);
+  // BDDL has no place for sizes and masses; a categories.yaml beside the problem brings them.
+  const auto categories = file->file.parent_path() / act::kCategoriesFileName;
+  if (std::filesystem::exists(categories))
+    data_.introduced_categories = world::CategoryTable::load(categories).entries();
   const std::string& taxonomy_file = params.get_string("taxonomy");
   const auto tax = taxonomy_file.empty() ? nullptr : taxonomy(taxonomy_file);
   act::CompleteOptions options;

@@ -3,7 +3,8 @@
 // BEHAVIOR-100 set; each activity is <folder>/<activity>/problem0.bddl. The plugin parses the
 // definition with lithe_activity and completes it (display names, abilities from the
 // taxonomy, ground goal options, texts) with upstream bddl 1.0.1's semantics, so what it
-// serves equals bddl's own output (docs/bddl.md).
+// serves equals bddl's own output (docs/bddl.md). A `categories.yaml` beside a problem0.bddl
+// (the category table's format, docs/world.md) lists the categories that activity introduces.
 //
 // Parameters:
 //   activity    string       the activity (folder name, capitals kept); default storing_food
@@ -11,7 +12,7 @@
 //   taxonomy    string       hierarchy JSON for abilities ("" = none); default hierarchy_owned
 //   option_cap  int          most ground goal options any part of a goal may have
 //
-// Version history: 1.0.0 first version.
+// Version history: 1.0.0 first version. 1.1.0: categories.yaml beside the problem.
 #ifndef LITHE_PLUGINS_ACTIVITY_BDDL_BDDL_ACTIVITY_H_
 #define LITHE_PLUGINS_ACTIVITY_BDDL_BDDL_ACTIVITY_H_
 

@@ -100,3 +100,26 @@ TEST_CASE("bddl plugin: folders are searched in order, the first holding a name 
   REQUIRE_THROWS_WITH(BddlActivity::list(params(p)), Catch::Contains("does not exist"));
   fs::remove_all(root);
 }
+
+TEST_CASE("bddl plugin: a categories.yaml beside the problem lists the categories it introduces",
+          "[activity][bddl]") {
+  const fs::path root = fs::temp_directory_path() / "lithe_bddl_plugin_categories_test";
+  fs::remove_all(root);
+  write_activity(root, "tiny", kTiny);
+  Params p;
+  p.set("folders", std::vector<std::string>{root.string()});
+  p.set("activity", std::string("tiny"));
+  CHECK(BddlActivity(params(p)).data().introduced_categories.empty());
+  std::ofstream(root / "tiny" / act::kCategoriesFileName)
+      << "categories:\n  bowl.n.01: {size: [0.2, 0.2, 0.1], mass: 0.5, container: true}\n";
+  const BddlActivity tiny(params(p));
+  REQUIRE(tiny.data().introduced_categories.size() == 1);
+  CHECK(tiny.data().introduced_categories[0].name == "bowl.n.01");
+  CHECK(tiny.data().introduced_categories[0].container);
+  CHECK(lithe::testing::check_activity(tiny.data()).ok());
+  std::ofstream(root / "tiny" / act::kCategoriesFileName)
+      << "categories:\n  bowl.n.01: {size: [0.2, 0.2, 0.1]}\n";
+  CHECK_THROWS_WITH(BddlActivity(params(p)), Catch::Contains("categories.yaml") &&
+                                                 Catch::Contains("positive size and mass"));
+  fs::remove_all(root);
+}

@@ -13,6 +13,9 @@
 namespace lithe::activity {
 
 inline constexpr const char* kProblemFileName = "problem0.bddl";
+// Beside it, optionally: the categories the activity introduces, in the category table's
+// format (docs/world.md); the bddl plugin serves them as ActivityData::introduced_categories.
+inline constexpr const char* kCategoriesFileName = "categories.yaml";
 
 struct BddlFile {
   std::string activity;        // the folder's name, capitals kept

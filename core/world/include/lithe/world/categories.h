@@ -41,6 +41,7 @@ class CategoryTable {
   const Category& at(std::string_view name) const;
   const Category* find(std::string_view name) const;
   std::vector<std::string> names() const;
+  std::vector<Category> entries() const;  // by name
   size_t size() const { return entries_.size(); }
   const std::string& origin() const { return origin_; }
   // One line per replaced entry: "category 'x' of <origin> overrides the one of <origin>".
