@@ -134,11 +134,14 @@ TEST_CASE("a spec's relative paths are the spec folder's, and validate checks th
 }
 
 TEST_CASE("--plugin-path comes after the subcommand too, and lithe plugins shows bounds", "[cli]") {
-  const auto after = run_lithe("plugins --plugin-path " + fs::temp_directory_path().string());
+  // An empty folder of its own: the temporary folder holds other tests' files while they run.
+  const AuthorFolder f;
+  const auto after = run_lithe("plugins --plugin-path " + f.bddl.string());
+  INFO(after.err);
   CHECK(after.exit_code == 0);
   CHECK_THAT(after.out, Catch::Contains("max_steps              int            = 64  in [1, inf]"));
-  const auto show = run_lithe("activity show --plugin-path " + fs::temp_directory_path().string() +
-                              " setting_the_breakfast_table");
+  const auto show =
+      run_lithe("activity show --plugin-path " + f.bddl.string() + " setting_the_breakfast_table");
   CHECK(show.exit_code == 0);
   const auto message = run_lithe("solve storing_food --param bogus=1");
   CHECK_THAT(message.err, Catch::Contains("'symbolic'. Valid parameters:"));
