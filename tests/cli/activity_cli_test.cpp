@@ -133,7 +133,7 @@ TEST_CASE("a spec's relative paths are the spec folder's, and validate checks th
   CHECK_THAT(unknown.err, Catch::Contains("'watering_can.n.01'"));
 }
 
-TEST_CASE("--plugin-path comes after the subcommand too, and lithe plugins shows bounds", "[cli]") {
+TEST_CASE("global options come after the subcommand too, and lithe plugins shows bounds", "[cli]") {
   // An empty folder of its own: the temporary folder holds other tests' files while they run.
   const AuthorFolder f;
   const auto after = run_lithe("plugins --plugin-path " + f.bddl.string());
