@@ -51,7 +51,15 @@ study::ActivityChoice ActivitySource::choose(Context& ctx, const std::string& na
     }
   }
   const std::vector<std::string> plugins = catalog.serving(name);
-  if (found.empty() && plugins.size() != 1) return catalog.find(name);  // its clear error
+  if (found.empty() && plugins.size() != 1) {
+    try {
+      return catalog.find(name);  // throws: none or several plugins serve it
+    } catch (const InvalidArgument& e) {
+      if (bddl.empty()) throw;
+      throw InvalidArgument("no folder of --bddl " + host::join(bddl) + " holds '" + name +
+                            "/problem0.bddl', and " + e.what());
+    }
+  }
   for (const auto& p : plugins)
     found.push_back({"plugin '" + p + "'" + (p == kBddlPlugin ? " (its default folders)" : ""),
                      "--activity-plugin " + p, catalog.find(name, p)});
