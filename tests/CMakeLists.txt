@@ -18,6 +18,12 @@ add_test(NAME install:out_of_tree_plugin
                  # The third party builds with this build's flags (sanitizers in debug).
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:out_of_tree_plugin PROPERTIES TIMEOUT 300)
+# What a third-party author does, from the full installed prefix only (docs/new_plugin.md).
+add_test(NAME install:third_party_author
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/third_party_test.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/third_party
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
+set_tests_properties(install:third_party_author PROPERTIES TIMEOUT 300)
 
 lithe_add_test(cli_test cli/plugins_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
@@ -31,8 +37,10 @@ add_subdirectory(activity)
 lithe_add_test(symbolic_plugin_test world/symbolic_plugin_test.cpp
                LIBS lithe_host lithe_world lithe_sdk_testing)
 add_dependencies(symbolic_plugin_test lithe_simulator_symbolic)
-lithe_add_test(world_cli_test cli/world_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
-add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl)
+lithe_add_test(world_cli_test cli/world_cli_test.cpp cli/activity_cli_test.cpp
+               LIBS nlohmann_json::nlohmann_json)
+add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl
+                 lithe_activity_breakfast lithe_encoder_hashing lithe_learner_random)
 if(LITHE_BUILD_SIMBODY)
   add_dependencies(world_cli_test lithe_simulator_simbody)
 endif()

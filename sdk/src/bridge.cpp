@@ -262,6 +262,20 @@ CActivity::CActivity(const ActivityData& d) {
   c_.goal_text = to_c(d.goal_text);
   c_.init_text = to_c(d.init_text);
   c_.description_text = to_c(d.description_text);
+  for (const auto& k : d.introduced_categories) {
+    lithe_category_desc c{};
+    c.name = k.name.c_str();
+    for (size_t i = 0; i < 3; ++i) c.size[i] = k.size[i];
+    c.mass = k.mass;
+    c.roles = (k.surface ? LITHE_ROLE_SURFACE : 0u) | (k.container ? LITHE_ROLE_CONTAINER : 0u) |
+              (k.under_space ? LITHE_ROLE_UNDER_SPACE : 0u) | (k.floor ? LITHE_ROLE_FLOOR : 0u) |
+              (k.agent ? LITHE_ROLE_AGENT : 0u);
+    c.source = static_cast<int32_t>(k.source);
+    c.shape = k.shape.c_str();
+    categories_.push_back(c);
+  }
+  c_.categories = categories_.data();
+  c_.n_categories = categories_.size();
 }
 
 ActivityData from_c(const lithe_activity_desc& c) {
@@ -299,6 +313,24 @@ ActivityData from_c(const lithe_activity_desc& c) {
   d.goal_text = std::string(from_c(c.goal_text));
   d.init_text = std::string(from_c(c.init_text));
   d.description_text = std::string(from_c(c.description_text));
+  for (uint64_t i = 0; c.categories && i < c.n_categories; ++i) {
+    const lithe_category_desc& k = c.categories[i];
+    if (k.source < LITHE_SOURCE_NONE || k.source > LITHE_SOURCE_ONTOP)
+      throw InvalidArgument("category '" + str(k.name) + "': unknown source zone id " +
+                            std::to_string(k.source));
+    CategoryInfo info;
+    info.name = str(k.name);
+    for (size_t j = 0; j < 3; ++j) info.size[j] = k.size[j];
+    info.mass = k.mass;
+    info.surface = (k.roles & LITHE_ROLE_SURFACE) != 0;
+    info.container = (k.roles & LITHE_ROLE_CONTAINER) != 0;
+    info.under_space = (k.roles & LITHE_ROLE_UNDER_SPACE) != 0;
+    info.floor = (k.roles & LITHE_ROLE_FLOOR) != 0;
+    info.agent = (k.roles & LITHE_ROLE_AGENT) != 0;
+    info.source = static_cast<SourceZone>(k.source);
+    info.shape = str(k.shape);
+    d.introduced_categories.push_back(std::move(info));
+  }
   return d;
 }
 
