@@ -19,8 +19,11 @@ struct SpecArgs {
 };
 
 void add_spec_args(CLI::App* cmd, SpecArgs& a) {
-  cmd->add_option("SPEC", a.file, "the experiment spec (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--set", a.sets, "override a spec value, e.g. --set train.episodes=10; repeatable")
+  cmd->add_option("SPEC", a.file, "the experiment spec (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--set", a.sets,
+                  "override a spec value, e.g. --set train.episodes=10; repeatable")
       ->type_name("KEY.PATH=VALUE");
 }
 
@@ -76,12 +79,15 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
       opt.out = rargs->out.empty() ? std::filesystem::path("results") / s.name
                                    : std::filesystem::path(rargs->out);
       opt.progress = ctx.quiet ? nullptr : &std::cerr;
-      if (!ctx.quiet) std::cerr << describe(s, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
+      opt.warnings = &std::cerr;
+      if (!ctx.quiet)
+        std::cerr << describe(s, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
       study::StudyOutcome o = study::run_study(s, ctx.registry(), opt);
       // The summary table on stdout.
       std::cout << std::left << std::setw(40) << "activity" << std::right << std::setw(6) << "runs"
                 << std::setw(14) << "mean reward" << std::setw(14) << "final reward"
-                << std::setw(10) << "success" << "\n";
+                << std::setw(10) << "success"
+                << "\n";
       for (const auto& row : o.summary) {
         std::cout << std::left << std::setw(40) << row.activity << std::right << std::setw(6)
                   << row.runs << std::fixed << std::setprecision(1) << std::setw(14)

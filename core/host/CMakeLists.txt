@@ -1,5 +1,6 @@
 # The plugin host: load and check plugin libraries, keep the registries, validate parameters.
 add_library(lithe_host STATIC
+  src/files.cpp
   src/library.cpp
   src/registry.cpp
   src/spec_error.cpp

@@ -1,14 +1,16 @@
 #include "lithe/study/run.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
+#include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
 
 namespace lithe::study {
@@ -32,13 +34,6 @@ class RegistryEnvSource : public EnvSource {
   const ActivityData& activity_;
 };
 
-struct EpisodeRow {
-  uint64_t episode = 0, total_steps = 0;
-  double reward = 0;
-  int32_t length = 0, invalid = 0, satisfied = 0, total = 0;
-  bool success = false, truncated = false;
-};
-
 constexpr const char* kEpisodesHeader =
     "episode,total_steps,reward,length,success,truncated,invalid_actions,subgoals_satisfied,"
     "subgoals_total";
@@ -49,24 +44,29 @@ std::string format_reward(double r) {
   return os.str();
 }
 
-// Writes each episode as it finishes and prints progress now and then.
+// Writes each episode as it finishes and prints progress now and then. Memory is constant:
+// the episodes live in the file, the progress line needs only the last few rewards.
 class Recorder : public TrainCallbacks {
  public:
   Recorder(const fs::path& csv, std::string label, uint64_t budget_episodes, std::ostream* progress)
-      : out_(csv, std::ios::trunc), label_(std::move(label)), budget_(budget_episodes),
-        progress_(progress), last_print_(std::chrono::steady_clock::now()) {
-    if (!out_) throw Error("cannot write " + csv.string());
-    out_ << kEpisodesHeader << "\n";
+      : out_(csv),
+        label_(std::move(label)),
+        budget_(budget_episodes),
+        progress_(progress),
+        last_print_(std::chrono::steady_clock::now()) {
+    out_.append(std::string(kEpisodesHeader) + "\n");
   }
 
   bool on_episode(const EpisodeSummary& e) override {
-    EpisodeRow r{e.episode, e.total_steps, e.reward, e.length, e.invalid_actions,
-                 e.subgoals_satisfied, e.subgoals_total, e.success, e.truncated};
-    rows.push_back(r);
-    out_ << r.episode << "," << r.total_steps << "," << format_reward(r.reward) << "," << r.length
-         << "," << (r.success ? 1 : 0) << "," << (r.truncated ? 1 : 0) << "," << r.invalid << ","
-         << r.satisfied << "," << r.total << "\n";
-    out_.flush();  // a killed study keeps every finished episode
+    // Written through at once: a killed study keeps every finished episode.
+    out_.append(std::to_string(e.episode) + "," + std::to_string(e.total_steps) + "," +
+                format_reward(e.reward) + "," + std::to_string(e.length) + "," +
+                (e.success ? "1" : "0") + "," + (e.truncated ? "1" : "0") + "," +
+                std::to_string(e.invalid_actions) + "," + std::to_string(e.subgoals_satisfied) +
+                "," + std::to_string(e.subgoals_total) + "\n");
+    recent_[episodes_ % kWindow] = e.reward;
+    ++episodes_;
+    total_steps_ = e.total_steps;
     auto now = std::chrono::steady_clock::now();
     if (progress_ && now - last_print_ > std::chrono::seconds(2)) {
       last_print_ = now;
@@ -75,26 +75,30 @@ class Recorder : public TrainCallbacks {
     return true;
   }
 
+  // Syncs and closes the file; throws WriteError when it could not be written completely.
+  void close() { out_.close(); }
+
   void print(bool final) const {
-    if (!progress_ || rows.empty()) return;
-    const size_t window = std::min<size_t>(rows.size(), 20);
+    if (!progress_ || episodes_ == 0) return;
+    const size_t window = static_cast<size_t>(std::min<uint64_t>(episodes_, kWindow));
     double recent = 0;
-    for (size_t i = rows.size() - window; i < rows.size(); ++i) recent += rows[i].reward;
-    *progress_ << "  " << label_ << ": episode " << rows.size();
+    for (size_t i = 0; i < window; ++i) recent += recent_[i];
+    *progress_ << "  " << label_ << ": episode " << episodes_;
     if (budget_) *progress_ << "/" << budget_;
-    *progress_ << ", " << rows.back().total_steps << " steps, mean reward (last " << window
-               << ") " << std::fixed << std::setprecision(1) << recent / static_cast<double>(window)
+    *progress_ << ", " << total_steps_ << " steps, mean reward (last " << window << ") "
+               << std::fixed << std::setprecision(1) << recent / static_cast<double>(window)
                << std::defaultfloat << (final ? " done" : "") << "\n";
   }
 
-  std::vector<EpisodeRow> rows;
-
  private:
-  std::ofstream out_;
+  static constexpr size_t kWindow = 20;
+  host::AppendFile out_;
   std::string label_;
   uint64_t budget_;
   std::ostream* progress_;
   std::chrono::steady_clock::time_point last_print_;
+  std::array<double, kWindow> recent_{};
+  uint64_t episodes_ = 0, total_steps_ = 0;
 };
 
 struct RunStats {
@@ -102,26 +106,58 @@ struct RunStats {
   double mean_reward = 0, final_reward = 0, success_rate = 0, invalid_rate = 0, mean_length = 0;
 };
 
-RunStats stats_of(const std::vector<EpisodeRow>& rows) {
-  RunStats s;
-  s.episodes = rows.size();
-  if (rows.empty()) return s;
-  s.steps = rows.back().total_steps;
-  double invalid = 0, length = 0;
-  for (const auto& r : rows) {
-    s.mean_reward += r.reward;
-    s.success_rate += r.success ? 1 : 0;
-    invalid += r.invalid;
-    length += r.length;
+// One row of episodes.csv: the fields the statistics need.
+struct EpisodeRow {
+  uint64_t total_steps = 0;
+  double reward = 0, length = 0, invalid = 0;
+  bool success = false;
+};
+
+EpisodeRow parse_row(const fs::path& csv, const std::string& line, uint64_t number) {
+  std::vector<std::string> f;
+  std::istringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+  try {
+    if (f.size() != 9) throw std::invalid_argument("columns");
+    return EpisodeRow{std::stoull(f[1]), std::stod(f[2]), std::stod(f[3]), std::stod(f[6]),
+                      f[4] == "1"};
+  } catch (const std::exception&) {
+    throw Error(csv.string() + ":" + std::to_string(number) + ": not an episode row: '" +
+                line.substr(0, 80) + "'");
   }
-  const double n = static_cast<double>(rows.size());
+}
+
+// The run's figures, from the episode file as it is on disk: two streaming passes (the second
+// for the last 10%), so memory does not grow with the number of episodes.
+RunStats stats_of(const fs::path& csv) {
+  RunStats s;
+  double invalid = 0, length = 0;
+  std::string line;
+  {
+    std::ifstream in(csv);
+    if (!in || !std::getline(in, line)) throw Error("cannot read " + csv.string());
+    for (uint64_t n = 2; std::getline(in, line); ++n) {
+      const EpisodeRow r = parse_row(csv, line, n);
+      ++s.episodes;
+      s.steps = r.total_steps;
+      s.mean_reward += r.reward;
+      s.success_rate += r.success ? 1 : 0;
+      invalid += r.invalid;
+      length += r.length;
+    }
+  }
+  if (s.episodes == 0) return s;
+  const double n = static_cast<double>(s.episodes);
   s.mean_reward /= n;
   s.success_rate /= n;
   s.mean_length = length / n;
   s.invalid_rate = length > 0 ? invalid / length : 0;
   // "At the end of training": the last 10% of episodes (at least one).
-  const size_t tail = std::max<size_t>(1, rows.size() / 10);
-  for (size_t i = rows.size() - tail; i < rows.size(); ++i) s.final_reward += rows[i].reward;
+  const uint64_t tail = std::max<uint64_t>(1, s.episodes / 10);
+  std::ifstream in(csv);
+  std::getline(in, line);
+  for (uint64_t i = 0; std::getline(in, line); ++i)
+    if (i >= s.episodes - tail) s.final_reward += parse_row(csv, line, i + 2).reward;
   s.final_reward /= static_cast<double>(tail);
   return s;
 }
@@ -158,16 +194,6 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
-void write_text(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    if (!out) throw Error("cannot write " + p.string());
-  }
-  fs::rename(tmp, p);  // complete or absent, never half-written
-}
-
 // The first line where two texts differ, for a readable "different spec" message.
 std::string first_difference(const std::string& a, const std::string& b) {
   std::istringstream sa(a), sb(b);
@@ -190,7 +216,7 @@ Params learner_params(const Spec& spec, const host::Registry& reg, uint64_t run)
     if (s.name != "seed" || s.type != ParamType::Int) continue;
     // Run k uses seed + k: of the learner block if given there, else of the spec.
     const int64_t base = p.has("seed") ? p.get_int("seed") : static_cast<int64_t>(spec.seed);
-    p.set("seed", base + static_cast<int64_t>(run));
+    p.set("seed", base + static_cast<int64_t>(run));  // load_spec checked that it fits
   }
   return p;
 }
@@ -234,8 +260,74 @@ void write_summary(const fs::path& out, const std::vector<ActivitySummary>& rows
                     {"success_rate", r.success_rate},
                     {"invalid_action_rate", r.invalid_action_rate}});
   }
-  write_text(out / "summary.csv", csv);
-  write_text(out / "summary.json", json.dump(2) + "\n");
+  host::write_file_atomic(out / "summary.csv", csv);
+  host::write_file_atomic(out / "summary.json", json.dump(2) + "\n");
+}
+
+// What a complete run says it is; resume checks a result.json against it.
+struct RunIdentity {
+  std::string spec_digest, activity;
+  uint64_t run = 0;
+  int64_t seed = 0;
+};
+
+// A result.json found on resume: the run's figures when it verifies, else why it is redone.
+// A result.json that is not this run's (another spec, activity, run or seed) or is not JSON is
+// an error: something else wrote into the folder, and guessing would mix results silently.
+struct Verified {
+  std::optional<RunStats> stats;
+  std::string redo_reason;
+};
+
+Verified verify_run(const fs::path& dir, const RunIdentity& want) {
+  const fs::path file = dir / "result.json";
+  auto refuse = [&](const std::string& why) -> Verified {
+    throw host::SpecError(host::SourceLocation{file.string(), 0, 0}, "",
+                          why + "; delete the run folder " + dir.string() +
+                              " to redo the run, or choose another --out");
+  };
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_text(file));
+  } catch (const nlohmann::json::exception& e) {
+    return refuse(std::string("not valid JSON (") + e.what() + ")");
+  }
+  try {
+    if (!j.contains("spec_digest"))
+      return refuse(
+          "records no spec digest (written by an older lithe?), so it cannot be verified");
+    if (j.at("activity") != want.activity)
+      return refuse("belongs to activity '" + j.at("activity").get<std::string>() + "', not '" +
+                    want.activity + "'");
+    if (j.at("run") != want.run || j.at("seed") != want.seed)
+      return refuse("belongs to run " + j.at("run").dump() + " with seed " + j.at("seed").dump() +
+                    ", not run " + std::to_string(want.run) + " with seed " +
+                    std::to_string(want.seed));
+    if (j.at("spec_digest") != want.spec_digest)
+      return refuse("made with a different spec (digest " + j.at("spec_digest").get<std::string>() +
+                    ", this spec " + want.spec_digest + ")");
+    for (const auto& [name, key] :
+         {std::pair<std::string, std::string>{"episodes.csv", "episodes_checksum"},
+          {"policy", "policy_checksum"}}) {
+      const fs::path f = dir / name;
+      if (!fs::exists(f)) return Verified{std::nullopt, f.string() + " is missing"};
+      const std::string sum = host::checksum(f);
+      if (sum != j.at(key))
+        return Verified{std::nullopt, f.string() +
+                                          " does not match the checksum its result.json records (" +
+                                          sum + ", recorded " + j.at(key).get<std::string>() +
+                                          "): truncated or replaced"};
+    }
+    return Verified{stats_from_json(j.at("stats")), ""};
+  } catch (const nlohmann::json::exception& e) {
+    return refuse(std::string("lacks a field or has a wrong type (") + e.what() + ")");
+  }
+}
+
+// The seed run k gets (docs/specs.md): the learner's `seed` + k, else the spec's seed + k.
+int64_t run_seed(const Spec& spec, const Params& learner, uint64_t run) {
+  return learner.has("seed") ? learner.get_int("seed")
+                             : static_cast<int64_t>(spec.seed) + static_cast<int64_t>(run);
 }
 
 }  // namespace
@@ -243,75 +335,125 @@ void write_summary(const fs::path& out, const std::vector<ActivitySummary>& rows
 StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOptions& opt) {
   StudyOutcome outcome;
   fs::create_directories(opt.out);
+  // One process per results folder: two would compute the same runs into the same files.
+  host::FolderLock lock(opt.out);
   const std::string resolved = emit(resolved_spec(spec, reg));
+  const std::string digest = host::checksum_text(resolved);
   const fs::path spec_file = opt.out / "spec.yaml";
   if (fs::exists(spec_file)) {
     const std::string before = read_text(spec_file);
     if (before != resolved)
-      throw host::SpecError(host::SourceLocation{spec.file, 0, 0}, "",
-                            "the output folder " + opt.out.string() +
-                                " holds results of a different spec (" +
-                                first_difference(before, resolved) +
-                                "); choose another --out or delete the folder");
-  } else {
-    write_text(spec_file, resolved);
+      throw host::SpecError(
+          host::SourceLocation{spec.file, 0, 0}, "",
+          "the output folder " + opt.out.string() + " holds results of a different spec (" +
+              first_difference(before, resolved) + "); choose another --out or delete the folder");
   }
+
+  // Every complete run found is verified before anything is written, so a refused folder is
+  // left as it was (no spec.yaml claiming settings its results were not made with).
+  struct Planned {
+    const ActivityChoice* choice;
+    uint64_t run;
+    fs::path dir;
+    RunIdentity id;
+    Params learner;
+    Verified found;
+  };
+  std::vector<Planned> plan;
+  for (const auto& choice : spec.activities) {
+    for (uint64_t k = 0; k < spec.train.runs; ++k) {
+      Planned p{&choice,
+                k,
+                opt.out / "runs" / choice.label / ("run_" + std::to_string(k)),
+                {},
+                learner_params(spec, reg, k),
+                {}};
+      p.id = RunIdentity{digest, choice.label, k, run_seed(spec, p.learner, k)};
+      if (fs::exists(p.dir / "result.json")) {
+        p.found = verify_run(p.dir, p.id);
+        if (!p.found.stats && opt.warnings)
+          *opt.warnings << "warning: " << p.found.redo_reason << "; run redone\n";
+      }
+      plan.push_back(std::move(p));
+    }
+  }
+  if (!fs::exists(spec_file)) host::write_file_atomic(spec_file, resolved);
 
   std::unique_ptr<Encoder> encoder;  // made only if some run needs it
   std::optional<activity::Taxonomy> taxonomy;
   if (!spec.taxonomy.empty()) taxonomy = activity::Taxonomy::load(spec.taxonomy);
-  outcome.runs_total = spec.activities.size() * spec.train.runs;
+  outcome.runs_total = plan.size();
   size_t index = 0;
-  for (const auto& choice : spec.activities) {
-    std::vector<RunStats> done;
-    std::unique_ptr<ActivityData> activity;  // loaded only if some run needs it
-    for (uint64_t k = 0; k < spec.train.runs; ++k) {
-      ++index;
-      const fs::path dir = opt.out / "runs" / choice.label / ("run_" + std::to_string(k));
-      const fs::path result_file = dir / "result.json";
-      const std::string label = "[" + std::to_string(index) + "/" +
-                                std::to_string(outcome.runs_total) + "] " + choice.label +
-                                " run " + std::to_string(k);
-      if (fs::exists(result_file)) {
-        done.push_back(stats_from_json(nlohmann::json::parse(read_text(result_file)).at("stats")));
-        ++outcome.runs_resumed;
-        if (opt.progress) *opt.progress << "  " << label << ": complete earlier, skipped\n";
-        continue;
-      }
+  std::vector<RunStats> done;
+  std::unique_ptr<ActivityData> activity;  // loaded only if some run needs it
+  for (auto& p : plan) {
+    const ActivityChoice& choice = *p.choice;
+    const uint64_t k = p.run;
+    const fs::path& dir = p.dir;
+    ++index;
+    const std::string label = "[" + std::to_string(index) + "/" +
+                              std::to_string(outcome.runs_total) + "] " + choice.label + " run " +
+                              std::to_string(k);
+    if (p.found.stats) {
+      done.push_back(*p.found.stats);
+      ++outcome.runs_resumed;
+      if (opt.progress) *opt.progress << "  " << label << ": complete earlier, skipped\n";
+    } else {
       fs::create_directories(dir);
+      // Not complete while it is redone.
+      fs::remove(dir / "result.json");
       fs::remove(dir / "error.txt");
       try {
-        if (!activity) activity = std::make_unique<ActivityData>(load_activity(reg, choice, taxonomy ? &*taxonomy : nullptr));
+        if (!activity)
+          activity = std::make_unique<ActivityData>(
+              load_activity(reg, choice, taxonomy ? &*taxonomy : nullptr));
         if (!encoder) encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
         RegistryEnvSource envs(reg, spec.simulator, *activity);
-        const Params lp = learner_params(spec, reg, k);
-        auto learner = reg.make_learner(spec.learner.name, lp);
+        auto learner = reg.make_learner(spec.learner.name, p.learner);
         Recorder recorder(dir / "episodes.csv", label, spec.train.episodes, opt.progress);
         const auto start = std::chrono::steady_clock::now();
         learner->train(envs, *encoder, Budget{spec.train.steps, spec.train.episodes}, recorder);
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        recorder.close();
         learner->save((dir / "policy").string());
+        host::sync_tree(dir / "policy");
         recorder.print(true);
-        RunStats st = stats_of(recorder.rows);
-        nlohmann::json result{{"activity", choice.label},
+        RunStats st = stats_of(dir / "episodes.csv");
+        nlohmann::json result{{"spec_digest", p.id.spec_digest},
+                              {"activity", choice.label},
                               {"activity_version", activity->version},
                               {"run", k},
-                              {"learner_seed", lp.has("seed") ? lp.get_int("seed") : 0},
+                              {"seed", p.id.seed},
+                              {"episodes_checksum", host::checksum(dir / "episodes.csv")},
+                              {"policy_checksum", host::checksum(dir / "policy")},
                               {"stats", stats_json(st)},
                               {"wall_seconds", seconds}};
-        write_text(result_file, result.dump(2) + "\n");
+        host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
         done.push_back(st);
         ++outcome.runs_done;
       } catch (const std::exception& e) {
-        write_text(dir / "error.txt", std::string(e.what()) + "\n");
-        outcome.failures.push_back(choice.label + " run " + std::to_string(k) + ": " + e.what());
-        if (opt.progress) *opt.progress << "  " << label << ": FAILED: " << e.what() << "\n";
+        std::string why = e.what();
+        try {
+          host::write_file_atomic(dir / "error.txt", why + "\n");
+        } catch (const std::exception& also) {
+          why += " (and " + std::string(also.what()) + ")";
+        }
+        outcome.failures.push_back(choice.label + " run " + std::to_string(k) + ": " + why);
+        if (opt.progress) *opt.progress << "  " << label << ": FAILED: " << why << "\n";
       }
     }
-    outcome.summary.push_back(summarize(choice.label, done));
+    if (k + 1 == spec.train.runs) {  // the activity's last run: its summary row
+      outcome.summary.push_back(summarize(choice.label, done));
+      done.clear();
+      activity.reset();
+    }
   }
-  write_summary(opt.out, outcome.summary);
+  try {
+    write_summary(opt.out, outcome.summary);
+  } catch (const host::WriteError& e) {
+    outcome.failures.push_back(std::string("summary: ") + e.what());
+  }
   return outcome;
 }
 

@@ -109,6 +109,7 @@ void RandomLearner::save(const std::string& path) {
       << "episodes " << episodes_done_ << "\n"
       << "steps " << steps_done_ << "\n"
       << "rng " << rng_ << "\n";
+  out.close();  // the last bytes reach the disk here: a full disk shows only now
   if (!out) throw Error("writing " + path + " failed");
 }
 

@@ -72,6 +72,8 @@ class Learner {
   virtual Action act(const Spaces& spaces, const Observation& observation, const Info& info,
                      Encoder& encoder, bool deterministic) = 0;
 
+  // Writes the policy to `path`, a file or a folder; the host fsyncs and checksums it, and a
+  // run whose policy is missing afterwards is a failed run.
   virtual void save(const std::string& path) = 0;
   virtual void load(const std::string& path) = 0;
 

@@ -1,11 +1,14 @@
 // Running a study: every (activity, run) pair trains one learner from scratch; results go to
 // an output folder, written as they are produced, so a killed study loses at most the run in
-// progress and a rerun with the same spec resumes where it stopped.
+// progress and a rerun with the same spec resumes where it stopped (docs/specs.md, "What a
+// results folder guarantees": the lock, what counts as complete, what resume verifies).
 //
+// <out>/.lock                              flock(2) of the process running the study (its pid)
 // <out>/spec.yaml                          the resolved spec (all parameters, versions)
-// <out>/runs/<activity>/run_<k>/episodes.csv   one line per finished episode, flushed
+// <out>/runs/<activity>/run_<k>/episodes.csv   one line per finished episode, written through
 // <out>/runs/<activity>/run_<k>/policy         the learner's saved policy
-// <out>/runs/<activity>/run_<k>/result.json    written last: the run is complete
+// <out>/runs/<activity>/run_<k>/result.json    written last, atomically: the run is complete;
+//                                              spec digest, activity, run, seed, checksums
 // <out>/runs/<activity>/run_<k>/error.txt      why a run failed (the study goes on)
 // <out>/summary.csv, <out>/summary.json        per activity, over its runs
 #ifndef LITHE_STUDY_RUN_H_
@@ -52,8 +55,9 @@ inline ActivityData load_activity(const host::Registry& registry, const std::str
 }
 
 struct RunOptions {
-  std::filesystem::path out;       // output folder
+  std::filesystem::path out;         // output folder
   std::ostream* progress = nullptr;  // progress lines (nullptr = silent)
+  std::ostream* warnings = nullptr;  // runs found damaged and redone (nullptr = silent)
 };
 
 // One activity's figures over its complete runs (the rows of summary.csv).
@@ -68,12 +72,15 @@ struct ActivitySummary {
 struct StudyOutcome {
   std::vector<ActivitySummary> summary;  // one per activity, spec order
   size_t runs_total = 0;
-  size_t runs_done = 0;     // run now
-  size_t runs_resumed = 0;  // complete from an earlier invocation, skipped
-  std::vector<std::string> failures;  // "<activity> run <k>: <error>"
+  size_t runs_done = 0;               // run now
+  size_t runs_resumed = 0;            // complete from an earlier invocation, skipped
+  std::vector<std::string> failures;  // "<activity> run <k>: <error>", "summary: <error>"
 };
 
-// Runs `spec`. Throws SpecError when `out` holds results of a different spec.
+// Runs `spec`. Throws SpecError when `out` holds results of a different spec, or a result.json
+// that is not JSON or not this run's; lithe::Error when another process holds the folder;
+// host::WriteError when the spec cannot be written. A run whose files cannot be written is a
+// failed run, and a summary that cannot be written a failure too (both in `failures`).
 StudyOutcome run_study(const Spec& spec, const host::Registry& registry, const RunOptions& options);
 
 }  // namespace lithe::study

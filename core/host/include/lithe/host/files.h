@@ -1,0 +1,74 @@
+// Writing files so that nothing is lost and nothing is silently wrong: every write, flush and
+// close is checked, whole files appear complete or not at all, and a folder can be locked.
+//
+// Failures throw WriteError, "cannot write FILE: <OS error>".
+//
+// Test hook: when the environment variable LITHE_TEST_FAIL_WRITES names a file (its last path
+// component, e.g. "result.json"), every write to a file of that name through this header fails
+// with ENOSPC ("No space left on device"), as on a full disk. Tests use it to check that a
+// failed write is reported; it is read on every open, so a test can set it per process.
+#ifndef LITHE_HOST_FILES_H_
+#define LITHE_HOST_FILES_H_
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "lithe/sdk/error.h"
+
+namespace lithe::host {
+
+class WriteError : public Error {
+ public:
+  WriteError(const std::filesystem::path& file, const std::string& what);
+};
+
+// Writes `text` to `path` completely or not at all: a temporary file unique to this process
+// beside it, written, fsynced and closed (each checked), renamed over `path`, then the folder
+// fsynced so the rename survives a crash.
+void write_file_atomic(const std::filesystem::path& path, std::string_view text);
+
+// Makes a file or folder tree someone else wrote (a plugin's saved policy) durable: fsyncs every
+// file and then the folders. Throws WriteError when it is missing or cannot be synced.
+void sync_tree(const std::filesystem::path& path);
+
+// A file written front to back (episodes.csv): every append is written through at once, so a
+// killed process keeps what was appended; errors throw WriteError; close() syncs and checks.
+class AppendFile {
+ public:
+  explicit AppendFile(const std::filesystem::path& path);  // created or truncated
+  ~AppendFile();
+  AppendFile(const AppendFile&) = delete;
+  AppendFile& operator=(const AppendFile&) = delete;
+  void append(std::string_view text);
+  void close();
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+  bool fail_ = false;  // the test hook names this file
+};
+
+// A 64-bit FNV-1a checksum of a file's bytes (of every file's relative name and bytes, for a
+// folder), as 16 hex digits. It finds truncated, replaced or swapped files; it is no defence
+// against someone forging them. Throws lithe::Error when the path cannot be read.
+std::string checksum(const std::filesystem::path& path);
+std::string checksum_text(std::string_view text);
+
+// An exclusive lock on a folder: flock(2) on `<dir>/.lock`, which holds the owner's pid. The
+// kernel releases it when the process ends, however it ends, so a stale lock cannot exist.
+class FolderLock {
+ public:
+  // Throws lithe::Error naming the holder's pid when another process holds the lock.
+  explicit FolderLock(const std::filesystem::path& dir);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace lithe::host
+
+#endif  // LITHE_HOST_FILES_H_

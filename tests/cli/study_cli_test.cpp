@@ -1,0 +1,186 @@
+// lithe run as a careless or hostile user drives it: full disks, two processes on one results
+// folder, results folders tampered with between runs. Nothing computed may be lost, and nothing
+// may be reported as done that is not on disk as reported.
+#include <signal.h>
+#include <sys/mount.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "../support/run_lithe.h"
+
+using lithe::test::read_file;
+using lithe::test::run_lithe;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("lithe_study_cli_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// A small study: 2 runs of 3 episodes of one activity on the symbolic simulator.
+fs::path write_spec(const fs::path& dir, const std::string& activity = "locking_every_window",
+                    const std::string& train = "{episodes: 3, runs: 2}") {
+  const fs::path spec = dir / "spec_in.yaml";
+  std::ofstream(spec) << "lithe: 1\nname: cli_study\nactivities: [" << activity
+                      << "]\nsimulator: {name: symbolic}\nencoder: {name: hashing, dim: 32}\n"
+                         "learner: {name: random}\ntrain: "
+                      << train << "\n";
+  return spec;
+}
+
+std::string run_args(const fs::path& spec, const fs::path& out, const std::string& extra = "") {
+  return "-q run " + spec.string() + " --out " + out.string() + " " + extra;
+}
+
+fs::path run_dir(const fs::path& out, int k, const std::string& activity = "locking_every_window") {
+  return out / "runs" / activity / ("run_" + std::to_string(k));
+}
+
+}  // namespace
+
+TEST_CASE("a failed write is a failed run, never '0 failed'", "[cli][study][disk]") {
+  const fs::path dir = scratch("fail_write");
+  const fs::path spec = write_spec(dir);
+  for (const char* file : {"episodes.csv", "result.json"}) {
+    INFO(file);
+    const fs::path out = dir / (std::string("out_") + file);
+    const auto r = run_lithe(run_args(spec, out), std::string("LITHE_TEST_FAIL_WRITES=") + file);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains(std::string("cannot write ")) && Catch::Contains(file) &&
+                          Catch::Contains("No space left on device"));
+    CHECK_THAT(r.out, Catch::Contains("0 runs done") && Catch::Contains("2 failed"));
+    CHECK_FALSE(fs::exists(run_dir(out, 0) / "result.json"));
+    // Without the failure the same folder resumes and completes both runs.
+    const auto again = run_lithe(run_args(spec, out));
+    CHECK(again.exit_code == 0);
+    CHECK_THAT(again.out, Catch::Contains("2 runs done, 0 resumed, 0 failed"));
+  }
+  // The summary is the study's last write: the study fails naming it; the runs stay complete.
+  const fs::path out = dir / "out_summary";
+  const auto r = run_lithe(run_args(spec, out), "LITHE_TEST_FAIL_WRITES=summary.json");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("summary.json: No space left on device"));
+  CHECK(fs::exists(run_dir(out, 1) / "result.json"));
+  CHECK_FALSE(fs::exists(out / "summary.json"));
+  const auto again = run_lithe(run_args(spec, out));
+  CHECK(again.exit_code == 0);
+  CHECK_THAT(again.out, Catch::Contains("0 runs done, 2 resumed, 0 failed"));
+}
+
+TEST_CASE("a study on a really full disk fails and loses nothing it reported",
+          "[cli][study][disk]") {
+  const fs::path dir = scratch("tmpfs");
+  const fs::path mnt = dir / "mnt";
+  fs::create_directories(mnt);
+  // A 16 KiB filesystem holds the spec and a little more, not two runs. Needs root (CI and the
+  // dev container are); elsewhere the write hook above covers the same code.
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=16k") != 0) {
+    WARN("cannot mount a tmpfs here (not root?); skipped");
+    return;
+  }
+  const fs::path spec = write_spec(dir, "locking_every_window", "{episodes: 2000, runs: 2}");
+  const auto r = run_lithe(run_args(spec, mnt / "out"));
+  CHECK(r.exit_code != 0);
+  CHECK_THAT(r.err, Catch::Contains("episodes.csv: No space left on device"));
+  // Whatever claims to be complete is complete: every result.json parses.
+  for (int k = 0; k < 2; ++k) {
+    const fs::path result = run_dir(mnt / "out", k) / "result.json";
+    if (fs::exists(result)) CHECK_NOTHROW(nlohmann::json::parse(read_file(result)));
+  }
+  ::umount(mnt.c_str());
+}
+
+TEST_CASE("a second lithe run on the same folder fails at once naming the holder",
+          "[cli][study][lock]") {
+  const fs::path dir = scratch("lock");
+  const fs::path spec = write_spec(dir, "locking_every_window", "{episodes: 100000000, runs: 1}");
+  const fs::path out = dir / "out";
+  const fs::path pid_file = dir / "pid";
+  // The first process, in the background; its pid comes from the shell.
+  const std::string first = "(" + std::string(LITHE_BINARY_DIR) + "/bin/lithe " +
+                            run_args(spec, out) + " >/dev/null 2>&1 & echo $! >" +
+                            pid_file.string() + ")";
+  REQUIRE(std::system(first.c_str()) == 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline &&
+         !fs::exists(run_dir(out, 0) / "episodes.csv"))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const pid_t pid = std::stoi(read_file(pid_file));
+  // Bounded, so that a second process that does not fail at once fails the test, not hangs it.
+  const auto second = run_lithe(run_args(spec, out), "timeout 60");
+  ::kill(pid, SIGKILL);
+  CHECK(second.exit_code == 1);
+  CHECK_THAT(second.err, Catch::Contains("is in use by process " + std::to_string(pid)));
+  // The kernel released the lock with the process: the folder is usable again at once.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const fs::path small = write_spec(dir);
+  const auto third = run_lithe(run_args(small, dir / "out2"));
+  CHECK(third.exit_code == 0);
+}
+
+TEST_CASE("resume verifies what it finds", "[cli][study][resume]") {
+  const fs::path dir = scratch("resume");
+  const fs::path spec = write_spec(dir);
+  const fs::path out = dir / "out";
+  REQUIRE(run_lithe(run_args(spec, out)).exit_code == 0);
+  const std::string summary = read_file(out / "summary.csv");
+
+  SECTION("a deleted spec.yaml does not let other settings through") {
+    fs::remove(out / "spec.yaml");
+    const auto r = run_lithe(run_args(spec, out, "--set train.episodes=4"));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("result.json") && Catch::Contains("different spec"));
+    CHECK_FALSE(fs::exists(out / "spec.yaml"));  // no false claim written
+  }
+  SECTION("a result.json from another activity's run is refused") {
+    const fs::path other = dir / "other";
+    const fs::path other_spec = write_spec(dir, "cleaning_microwave_oven");
+    REQUIRE(run_lithe(run_args(other_spec, other)).exit_code == 0);
+    fs::copy_file(run_dir(other, 0, "cleaning_microwave_oven") / "result.json",
+                  run_dir(out, 0) / "result.json", fs::copy_options::overwrite_existing);
+    const auto r = run_lithe(run_args(write_spec(dir), out));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains((run_dir(out, 0) / "result.json").string()) &&
+                          Catch::Contains("cleaning_microwave_oven"));
+  }
+  SECTION("a truncated or replaced episodes.csv or policy is noticed and the run redone") {
+    for (const char* file : {"episodes.csv", "policy"}) {
+      INFO(file);
+      const fs::path f = run_dir(out, 1) / file;
+      const std::string good = read_file(f);
+      std::ofstream(f, std::ios::trunc) << good.substr(0, good.size() / 2);
+      const auto r = run_lithe("run " + spec.string() + " --out " + out.string());
+      CHECK(r.exit_code == 0);
+      CHECK_THAT(r.err, Catch::Contains(f.string()) && Catch::Contains("checksum"));
+      CHECK_THAT(r.out, Catch::Contains("1 runs done, 1 resumed, 0 failed"));
+      CHECK(read_file(f) == good);  // same spec and seed: the same file again
+      CHECK(read_file(out / "summary.csv") == summary);
+    }
+  }
+  SECTION("a corrupt result.json is an error naming the file") {
+    std::ofstream(run_dir(out, 0) / "result.json", std::ios::trunc) << "{\"stats\": ";
+    const auto r = run_lithe(run_args(spec, out));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains((run_dir(out, 0) / "result.json").string()) &&
+                          Catch::Contains("not valid JSON"));
+  }
+  SECTION("a complete run records what it is") {
+    const auto j = nlohmann::json::parse(read_file(run_dir(out, 1) / "result.json"));
+    CHECK(j["activity"] == "locking_every_window");
+    CHECK(j["run"] == 1);
+    CHECK(j["seed"] == 1);
+    CHECK(j["spec_digest"].get<std::string>().size() == 16);
+    CHECK(j["episodes_checksum"].get<std::string>().size() == 16);
+    CHECK(j["policy_checksum"].get<std::string>().size() == 16);
+  }
+}
