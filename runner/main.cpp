@@ -1,4 +1,6 @@
 // lithe: the runner. Loads plugins, validates experiment specs and runs them.
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 
 #include "cli.h"
@@ -55,6 +57,15 @@ int main(int argc, char** argv) {
   try {
     int code = run ? run() : kExitUsage;
     ctx.warn_problems();
+    // What went to stdout counts as written only if it reached its file (> /dev/full, a full
+    // disk, a closed pipe): a command whose output was lost does not exit 0.
+    errno = 0;
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << "error: cannot write standard output"
+                << (errno ? std::string(": ") + std::strerror(errno) : std::string()) << "\n";
+      return kExitRunFailure;
+    }
     return code;
   } catch (const lithe::host::SpecError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -7,10 +7,13 @@
 // first runs the world model's plan (as lithe solve executes it), then the same actions are
 // replayed with geometry on: same seed and actions give the same trajectory. PNG output goes
 // through `rsvg-convert` (Debian package librsvg2-bin).
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,9 +21,10 @@
 #include <sstream>
 
 #include "cli.h"
-#include "simulator_choice.h"
+#include "lithe/host/files.h"
 #include "lithe/study/run.h"
 #include "lithe/world/planner.h"
+#include "simulator_choice.h"
 
 namespace lithe::runner {
 
@@ -326,6 +330,38 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
                       bottom + margin);
 }
 
+// The PNG bytes of `svg`, by rsvg-convert in a private temporary folder; the caller writes them
+// to `out` with checked writes.
+std::string svg_to_png(const std::string& svg, const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::temp_directory_path() / ("lithe_scene_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup{tmp};
+  host::write_file_atomic(tmp / "scene.svg", svg);
+  const std::string cmd = "rsvg-convert -o '" + (tmp / "scene.png").string() + "' '" +
+                          (tmp / "scene.svg").string() + "' 2>'" + (tmp / "err.txt").string() + "'";
+  const int status = std::system(cmd.c_str());
+  const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (rc == 127)
+    throw std::runtime_error("writing " + out.string() +
+                             " needs rsvg-convert, which is not installed (apt-get install "
+                             "librsvg2-bin); or write .svg");
+  std::ifstream err(tmp / "err.txt");
+  std::string why((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  while (!why.empty() && why.back() == '\n') why.pop_back();
+  if (rc != 0)
+    throw std::runtime_error("rsvg-convert failed to make " + out.string() + " (exit code " +
+                             std::to_string(rc) + (why.empty() ? "" : ": " + why) + ")");
+  std::ifstream png(tmp / "scene.png", std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(png)), std::istreambuf_iterator<char>());
+}
+
 int render(Context& ctx, const SceneArgs& args) {
   const std::filesystem::path out(args.out);
   const bool png = out.extension() == ".png";
@@ -354,17 +390,10 @@ int render(Context& ctx, const SceneArgs& args) {
                             std::to_string(args.seed) +
                             (args.after_plan ? ", after the plan" : "") + ")";
   const std::string svg = draw(pic, sim->spaces(), *r, title);
-  const std::filesystem::path svg_path = png ? std::filesystem::path(out.string() + ".svg") : out;
-  std::ofstream(svg_path) << svg;
-  if (png) {
-    const std::string cmd =
-        "rsvg-convert -o '" + out.string() + "' '" + svg_path.string() + "' 2>/dev/null";
-    const int rc = std::system(cmd.c_str());
-    std::filesystem::remove(svg_path);
-    if (rc != 0)
-      throw std::runtime_error(
-          "PNG conversion with rsvg-convert failed; install it (apt-get install librsvg2-bin) "
-          "or write .svg");
+  if (!png) {
+    host::write_file_atomic(out, svg);
+  } else {
+    host::write_file_atomic(out, svg_to_png(svg, out));
   }
   if (!ctx.quiet) std::cout << "wrote " << out.string() << "\n";
   return kExitOk;

@@ -16,8 +16,7 @@ const nlohmann::json* find_plugin(const nlohmann::json& cat, const std::string& 
 }
 }  // namespace
 
-TEST_CASE("lithe plugins --json parses and lists the reference plugins with parameters",
-          "[cli]") {
+TEST_CASE("lithe plugins --json parses and lists the reference plugins with parameters", "[cli]") {
   auto r = run_lithe("plugins --json");
   REQUIRE(r.exit_code == 0);
   nlohmann::json cat = nlohmann::json::parse(r.out);
@@ -39,7 +38,8 @@ TEST_CASE("lithe plugin info refuses a broken library with exit code 2", "[cli]"
   auto r = run_lithe(std::string("plugin info ") + LITHE_FIXTURE_DIR +
                      "/bad_abi_version/libbad_abi_version.so");
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("libbad_abi_version.so: built against lithe SDK ABI version 999"));
+  CHECK_THAT(r.err,
+             Catch::Contains("libbad_abi_version.so: built against lithe SDK ABI version 999"));
 }
 
 TEST_CASE("lithe plugin info describes a good library", "[cli]") {
@@ -53,8 +53,9 @@ TEST_CASE("lithe plugin info describes a good library", "[cli]") {
 
 TEST_CASE("plugins on --plugin-path and LITHE_PLUGIN_PATH are found, broken ones warned about",
           "[cli]") {
-  auto r = run_lithe(std::string("--plugin-path ") + LITHE_FIXTURE_DIR + "/throwing_factory plugins",
-                     std::string("LITHE_PLUGIN_PATH=") + LITHE_FIXTURE_DIR + "/bad_kind");
+  auto r =
+      run_lithe(std::string("--plugin-path ") + LITHE_FIXTURE_DIR + "/throwing_factory plugins",
+                std::string("LITHE_PLUGIN_PATH=") + LITHE_FIXTURE_DIR + "/bad_kind");
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("throwing_factory"));
   CHECK_THAT(r.err, Catch::Contains("warning: skipped plugin") &&
@@ -67,4 +68,12 @@ TEST_CASE("usage errors exit with code 2", "[cli]") {
   auto v = run_lithe("--version");
   CHECK(v.exit_code == 0);
   CHECK_THAT(v.out, Catch::Contains("SDK ABI"));
+}
+
+TEST_CASE("output that cannot be written is an error, not exit 0", "[cli]") {
+  const std::string cmd =
+      std::string(LITHE_BINARY_DIR) + "/bin/lithe plugins >/dev/full 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
 }

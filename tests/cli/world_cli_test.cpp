@@ -1,5 +1,6 @@
 // lithe solve and lithe bench simulator, run as a user runs them.
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -79,4 +80,31 @@ TEST_CASE("lithe scene render draws the floor plan and the furniture", "[cli][sc
   const auto none = run_lithe("scene render storing_food --simulator symbolic --out " + svg);
   CHECK(none.exit_code == 2);
   CHECK_THAT(none.out + none.err, Catch::Contains("no scene geometry"));
+}
+
+TEST_CASE("lithe scene render checks that its picture was written", "[cli][scene]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "lithe_scene_write_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string render = "scene render locking_every_window --out ";
+  const auto missing = run_lithe(render + (dir / "no/such/folder/x.svg").string());
+  CHECK(missing.exit_code == 1);
+  CHECK_THAT(missing.err,
+             Catch::Contains("cannot write " + (dir / "no/such/folder/x.svg").string()) &&
+                 Catch::Contains("No such file or directory"));
+  CHECK_THAT(missing.out, !Catch::Contains("wrote"));
+  for (const char* ext : {"svg", "png"}) {
+    // /dev/full is a device: written in place (never replaced), and every write fails.
+    fs::create_symlink("/dev/full", dir / (std::string("full.") + ext));
+    const auto r = run_lithe(render + (dir / (std::string("full.") + ext)).string());
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains("No space left on device"));
+    CHECK_THAT(r.out, !Catch::Contains("wrote"));
+  }
+  CHECK(fs::is_character_file("/dev/full"));
+  const auto good = run_lithe(render + (dir / "ok.png").string());
+  CHECK(good.exit_code == 0);
+  CHECK(lithe::test::read_file(dir / "ok.png").substr(1, 3) == "PNG");
+  fs::remove_all(dir);
 }

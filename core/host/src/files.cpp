@@ -54,7 +54,25 @@ void sync_dir(const fs::path& dir) { sync_fd_of(dir.empty() ? "." : dir, O_RDONL
 
 }  // namespace
 
+namespace {
+// A device or pipe (/dev/full, /dev/stdout) is written in place: renaming over it would replace
+// the device node.
+void write_in_place(const fs::path& path, std::string_view text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) throw WriteError(path, os_error(errno));
+  int err = write_all(fd, text) ? 0 : errno;
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) throw WriteError(path, os_error(err));
+}
+}  // namespace
+
 void write_file_atomic(const fs::path& path, std::string_view text) {
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (!ec && fs::exists(status) && !fs::is_regular_file(status)) {
+    if (fs::is_directory(status)) throw WriteError(path, "it is a folder");
+    return write_in_place(path, text);
+  }
   const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw WriteError(path, os_error(errno));

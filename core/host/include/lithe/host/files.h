@@ -20,12 +20,14 @@ namespace lithe::host {
 
 class WriteError : public Error {
  public:
+  // "cannot write FILE: WHAT"
   WriteError(const std::filesystem::path& file, const std::string& what);
 };
 
 // Writes `text` to `path` completely or not at all: a temporary file unique to this process
 // beside it, written, fsynced and closed (each checked), renamed over `path`, then the folder
-// fsynced so the rename survives a crash.
+// fsynced so the rename survives a crash. An existing device or pipe (/dev/full) is written in
+// place, with every write checked.
 void write_file_atomic(const std::filesystem::path& path, std::string_view text);
 
 // Makes a file or folder tree someone else wrote (a plugin's saved policy) durable: fsyncs every
