@@ -37,7 +37,7 @@ struct Sources {
                     "most ground goal options any part of a goal may have (upstream bddl has no "
                     "cap; past it the activity fails instead of exhausting memory)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(whole_number(1));
   }
 };
 
@@ -227,7 +227,8 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
   show_cmd->add_option("NAME", *name, "the activity, e.g. storing_food")->required();
   show_src->add_to(show_cmd);
   show_cmd->add_option("--max-options", *max_options, "ground goal options to print")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number());
   show_cmd->callback([&ctx, &run, show_src, name, max_options] {
     run = [&ctx, show_src, name, max_options] {
       // --bddl folders first, then the activity plugins.

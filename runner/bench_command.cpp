@@ -3,11 +3,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "lithe/study/run.h"
 #include "bench_loop.h"
 #include "cli.h"
-#include "simulator_choice.h"
+#include "lithe/study/run.h"
 #include "lithe/world/planner.h"
+#include "simulator_choice.h"
 
 namespace lithe::runner {
 
@@ -88,8 +88,12 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
       "placements, as JSON");
   add_simulator_options(sim, args->simulator, "simulator plugin");
   sim->add_option("--activity", args->activity, "activity name")->required();
-  sim->add_option("--steps", args->steps, "steps to time")->capture_default_str();
-  sim->add_option("--seed", args->seed, "seed of the episodes and actions")->capture_default_str();
+  sim->add_option("--steps", args->steps, "steps to time")
+      ->capture_default_str()
+      ->check(whole_number(1));
+  sim->add_option("--seed", args->seed, "seed of the episodes and actions")
+      ->capture_default_str()
+      ->check(whole_number());
   sim->add_flag("--text", args->text, "render the state text every step");
   sim->add_flag("--plan", args->plan,
                 "replay the activity's solution plans (lithe solve) over and over instead of "

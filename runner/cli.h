@@ -31,6 +31,27 @@ struct Context {
   bool warned_ = false;
 };
 
+// A check for an unsigned count or seed option: digits only, at least `min`. CLI11 would read
+// "-5" into an unsigned as 18446744073709551611, and its PositiveNumber names a range of doubles.
+inline CLI::Validator whole_number(uint64_t min = 0) {
+  return CLI::Validator(
+      [min](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 20 &&
+                            text.find_first_not_of("0123456789") == std::string::npos;
+        const std::string want = "expected a whole number" +
+                                 (min > 0 ? " of at least " + std::to_string(min) : std::string()) +
+                                 ", got '" + text.substr(0, 40) + "'";
+        if (!digits) return want;
+        try {
+          if (std::stoull(text) < min) return want;
+        } catch (const std::out_of_range&) {
+          return "'" + text + "' is too large (at most 18446744073709551615)";
+        }
+        return "";
+      },
+      min > 0 ? "INT>=" + std::to_string(min) : "INT>=0");
+}
+
 // Each subcommand registers itself and sets `run` when it was chosen.
 using Action = std::function<int()>;
 void add_plugins_commands(CLI::App& app, Context& ctx, Action& run);

@@ -410,7 +410,7 @@ void add_scene_commands(CLI::App& app, Context& ctx, Action& run) {
       "a labelled picture: floor plan from above and a front view of each piece of furniture");
   r->add_option("activity", args->activity, "activity name")->required();
   add_simulator_options(r, args->simulator, "simulator plugin");
-  r->add_option("--seed", args->seed, "episode seed")->capture_default_str();
+  r->add_option("--seed", args->seed, "episode seed")->capture_default_str()->check(whole_number());
   r->add_flag("--after-plan", args->after_plan,
               "run the world model's plan first (as lithe solve does), picture the end");
   r->add_option("--out", args->out, "output file, .svg or .png")->required();

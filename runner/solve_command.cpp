@@ -2,10 +2,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "lithe/study/run.h"
 #include "cli.h"
-#include "simulator_choice.h"
+#include "lithe/study/run.h"
 #include "lithe/world/planner.h"
+#include "simulator_choice.h"
 
 namespace lithe::runner {
 
@@ -28,7 +28,7 @@ int solve(Context& ctx, const SolveArgs& args) {
   const auto& registry = ctx.registry();
   const ActivityData activity = study::load_activity(registry, args.activity);
   const PlanningWorld planning(ctx, args.simulator, activity);
-    const world::World& model = planning.world();
+  const world::World& model = planning.world();
   world::PlanOptions options;
   options.max_expansions = args.max_expansions;
   const world::PlanResult plan = world::plan(model, args.seed, options);
@@ -90,9 +90,12 @@ void add_solve_command(CLI::App& app, Context& ctx, Action& run) {
       "solve", "find a shortest plan for an activity on the world model and execute it");
   cmd->add_option("activity", args->activity, "activity name, e.g. storing_food")->required();
   add_simulator_options(cmd, args->simulator, "simulator plugin that executes the plan");
-  cmd->add_option("--seed", args->seed, "episode seed")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "episode seed")
+      ->capture_default_str()
+      ->check(whole_number());
   cmd->add_option("--max-expansions", args->max_expansions, "give up after this many states")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number(1));
   cmd->add_flag("--json", args->json, "print the result as JSON");
   cmd->callback([&ctx, &run, args] { run = [&ctx, args] { return solve(ctx, *args); }; });
 }

@@ -14,7 +14,7 @@ add_test(NAME install:out_of_tree_plugin
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:out_of_tree_plugin PROPERTIES TIMEOUT 300)
 
-lithe_add_test(cli_test cli/plugins_cli_test.cpp cli/study_cli_test.cpp
+lithe_add_test(cli_test cli/plugins_cli_test.cpp cli/study_cli_test.cpp cli/input_cli_test.cpp
                LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(cli_test lithe lithe_fixture_plugins lithe_simulator_symbolic lithe_activity_bddl

@@ -2,7 +2,6 @@
 
 #include <boost/dll/library_info.hpp>
 #include <boost/dll/shared_library.hpp>
-#include <regex>
 #include <set>
 
 #include "lithe/host/spec_error.h"
@@ -22,9 +21,13 @@ std::string PluginLibrary::label() const {
 
 namespace {
 
+// By hand, not std::regex: libstdc++'s regex recurses per character (a stack overflow on a
+// long name).
 bool snake_case(const char* s) {
-  static const std::regex re("[a-z][a-z0-9_]*");
-  return s != nullptr && std::regex_match(s, re);
+  if (s == nullptr || !(*s >= 'a' && *s <= 'z')) return false;
+  for (; *s; ++s)
+    if (!((*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9') || *s == '_')) return false;
+  return true;
 }
 
 std::string kinds_list() {

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <regex>
+#include <map>
+#include <set>
 #include <sstream>
+#include <string_view>
 
 namespace lithe::host {
 
@@ -18,17 +20,24 @@ std::string scalar_shown(const YAML::Node& n) {
 
 const char* node_kind(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "an undefined value";
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "an undefined value";
   }
 }
 
 }  // namespace
 
 SourceLocation location(const YamlDoc& doc, const YAML::Node& node) {
+  for (const auto& [n, argument] : doc.overrides)
+    if (node.IsDefined() && n.is(node)) return SourceLocation{argument, 0, 0};
   SourceLocation loc{doc.file, 0, 0};
   if (node.IsDefined()) {
     YAML::Mark m = node.Mark();
@@ -40,14 +49,47 @@ SourceLocation location(const YamlDoc& doc, const YAML::Node& node) {
   return loc;
 }
 
+namespace {
+
+// yaml-cpp keeps every pair of a mapping with a repeated key and answers lookups with the
+// first: a second `seed:` would be ignored without a word.
+void check_duplicate_keys(const YamlDoc& doc, const YAML::Node& node, const std::string& path) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i)
+      check_duplicate_keys(doc, node[i], path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Node> seen;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    const std::string key_path = path.empty() ? key : path + "." + key;
+    if (kv.first.IsScalar()) {
+      auto [it, fresh] = seen.emplace(key, kv.first);
+      if (!fresh)
+        throw SpecError(
+            location(doc, kv.first), key_path,
+            "duplicate key (first on line " + std::to_string(location(doc, it->second).line) + ")");
+    }
+    check_duplicate_keys(doc, kv.second, key_path);
+  }
+}
+
+}  // namespace
+
 YamlDoc load_yaml_string(const std::string& text, const std::string& file) {
-  YamlDoc doc{file, {}};
+  YamlDoc doc{file, {}, {}};
   try {
     doc.root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw SpecError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1}, "",
+                    "nested too deeply: the YAML reader stops at " + std::to_string(kMaxYamlDepth) +
+                        " levels of lists and mappings");
   } catch (const YAML::Exception& e) {
     throw SpecError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1}, "",
                     "YAML syntax error: " + e.msg);
   }
+  check_duplicate_keys(doc, doc.root, "");
   return doc;
 }
 
@@ -61,10 +103,50 @@ YamlDoc load_yaml_file(const std::string& path) {
 
 namespace {
 
-const std::regex kInt("[-+]?[0-9]+");
-const std::regex kFloat("[-+]?(\\.[0-9]+|[0-9]+(\\.[0-9]*)?)([eE][-+]?[0-9]+)?");
-const std::regex kSpecialFloat("[-+]?\\.(inf|Inf|INF)|\\.(nan|NaN|NAN)");
-const std::regex kYaml11Bool("y|Y|yes|Yes|YES|n|N|no|No|NO|on|On|ON|off|Off|OFF");
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Literal checks by hand, not std::regex: libstdc++'s regex recurses per character and
+// overflows the stack on long input.
+bool is_int_literal(std::string_view s) {
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) s.remove_prefix(1);
+  return !s.empty() && std::all_of(s.begin(), s.end(), is_digit);
+}
+
+// [-+]? (digits [. digits?]? | . digits) ([eE] [-+]? digits)?
+bool is_float_literal(std::string_view s) {
+  size_t i = 0;
+  auto digits = [&] {
+    const size_t from = i;
+    while (i < s.size() && is_digit(s[i])) ++i;
+    return i > from;
+  };
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+  const bool whole = digits();
+  bool fraction = false;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    fraction = digits();
+  }
+  if (!whole && !fraction) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+    if (!digits()) return false;
+  }
+  return i == s.size();
+}
+
+bool is_special_float(const std::string& s) {
+  static const std::set<std::string> names = {".inf",  ".Inf",  ".INF",  "+.inf", "+.Inf", "+.INF",
+                                              "-.inf", "-.Inf", "-.INF", ".nan",  ".NaN",  ".NAN"};
+  return names.count(s) != 0;
+}
+
+bool is_yaml11_bool(const std::string& s) {
+  static const std::set<std::string> names = {"y",  "Y",  "yes", "Yes", "YES", "n",   "N",   "no",
+                                              "No", "NO", "on",  "On",  "ON",  "off", "Off", "OFF"};
+  return names.count(s) != 0;
+}
 
 [[noreturn]] void fail(const YamlDoc& doc, const YAML::Node& n, const std::string& key,
                        const std::string& msg) {
@@ -76,19 +158,30 @@ bool read_bool(const YamlDoc& doc, const YAML::Node& n, const std::string& key) 
   if (is_plain(n)) {
     if (s == "true" || s == "True" || s == "TRUE") return true;
     if (s == "false" || s == "False" || s == "FALSE") return false;
-    if (std::regex_match(s, kYaml11Bool))
+    if (is_yaml11_bool(s))
       fail(doc, n, key,
            "'" + s + "' is not a boolean here (YAML 1.1 spelling); write true or false");
   }
   fail(doc, n, key, "expected a bool (true or false), got " + scalar_shown(n));
 }
 
+// A number literal longer than any int64 or double needs is refused before it is looked at.
+void check_number_length(const YamlDoc& doc, const YAML::Node& n, const std::string& key,
+                         const char* what) {
+  if (n.Scalar().size() > kMaxNumberLength)
+    fail(doc, n, key,
+         std::string("expected ") + what + ", got a value of " + std::to_string(n.Scalar().size()) +
+             " characters; numbers are at most " + std::to_string(kMaxNumberLength) +
+             " characters");
+}
+
 int64_t read_int(const YamlDoc& doc, const YAML::Node& n, const std::string& key) {
   const std::string& s = n.Scalar();
+  check_number_length(doc, n, key, "an int");
   if (!is_plain(n))
-    fail(doc, n, key, "expected an int, got the quoted string " + scalar_shown(n) +
-                          "; remove the quotes");
-  if (!std::regex_match(s, kInt)) fail(doc, n, key, "expected an int, got " + s);
+    fail(doc, n, key,
+         "expected an int, got the quoted string " + scalar_shown(n) + "; remove the quotes");
+  if (!is_int_literal(s)) fail(doc, n, key, "expected an int, got " + s);
   try {
     return std::stoll(s);
   } catch (const std::exception&) {
@@ -98,21 +191,21 @@ int64_t read_int(const YamlDoc& doc, const YAML::Node& n, const std::string& key
 
 double read_float(const YamlDoc& doc, const YAML::Node& n, const std::string& key) {
   const std::string& s = n.Scalar();
+  check_number_length(doc, n, key, "a float");
   if (!is_plain(n))
-    fail(doc, n, key, "expected a float, got the quoted string " + scalar_shown(n) +
-                          "; remove the quotes");
-  if (std::regex_match(s, kSpecialFloat)) {
-    if (s.find("nan") != std::string::npos || s.find("NaN") != std::string::npos ||
-        s.find("NAN") != std::string::npos)
-      return std::nan("");
-    return s[0] == '-' ? -INFINITY : INFINITY;
-  }
-  if (!std::regex_match(s, kFloat)) fail(doc, n, key, "expected a float, got " + s);
+    fail(doc, n, key,
+         "expected a float, got the quoted string " + scalar_shown(n) + "; remove the quotes");
+  // No parameter takes infinities or NaN: they would turn every reward into NaN.
+  if (is_special_float(s)) fail(doc, n, key, "expected a finite float, got " + s);
+  if (!is_float_literal(s)) fail(doc, n, key, "expected a float, got " + s);
+  double v = 0;
   try {
-    return std::stod(s);
+    v = std::stod(s);
   } catch (const std::exception&) {
     fail(doc, n, key, "float " + s + " is out of range");
   }
+  if (!std::isfinite(v)) fail(doc, n, key, "float " + s + " is out of range (not finite)");
+  return v;
 }
 
 std::string read_string(const YamlDoc& doc, const YAML::Node& n, const std::string& key) {
@@ -124,16 +217,17 @@ template <class T, class F>
 std::vector<T> read_list(const YamlDoc& doc, const YAML::Node& n, const std::string& key,
                          const char* what, F&& read) {
   if (!n.IsSequence())
-    fail(doc, n, key, std::string("expected a list of ") + what + " like [" +
-                          (std::string(what) == "string" ? "\"a\", \"b\"" : "1, 2") + "], got " +
-                          node_kind(n));
+    fail(doc, n, key,
+         std::string("expected a list of ") + what + " like [" +
+             (std::string(what) == "string" ? "\"a\", \"b\"" : "1, 2") + "], got " + node_kind(n));
   std::vector<T> out;
   for (size_t i = 0; i < n.size(); ++i) {
     const YAML::Node& e = n[i];
     const std::string ek = key + "[" + std::to_string(i) + "]";
     if (!e.IsScalar())
-      fail(doc, e, ek, std::string(std::string(what) == "int" ? "expected an " : "expected a ") +
-                           what + ", got " + node_kind(e));
+      fail(doc, e, ek,
+           std::string(std::string(what) == "int" ? "expected an " : "expected a ") + what +
+               ", got " + node_kind(e));
     out.push_back(read(doc, e, ek));
   }
   return out;
@@ -151,12 +245,24 @@ ParamValue value_from_yaml(const YamlDoc& doc, const YAML::Node& n, const std::s
   if (scalar_type && !n.IsScalar())
     fail(doc, n, key, "expected " + param_type_phrase(spec.type) + ", got " + node_kind(n));
   switch (spec.type) {
-    case ParamType::Bool: v = read_bool(doc, n, key); break;
-    case ParamType::Int: v = read_int(doc, n, key); break;
-    case ParamType::Float: v = read_float(doc, n, key); break;
-    case ParamType::String: v = read_string(doc, n, key); break;
-    case ParamType::IntList: v = read_list<int64_t>(doc, n, key, "int", read_int); break;
-    case ParamType::FloatList: v = read_list<double>(doc, n, key, "float", read_float); break;
+    case ParamType::Bool:
+      v = read_bool(doc, n, key);
+      break;
+    case ParamType::Int:
+      v = read_int(doc, n, key);
+      break;
+    case ParamType::Float:
+      v = read_float(doc, n, key);
+      break;
+    case ParamType::String:
+      v = read_string(doc, n, key);
+      break;
+    case ParamType::IntList:
+      v = read_list<int64_t>(doc, n, key, "int", read_int);
+      break;
+    case ParamType::FloatList:
+      v = read_list<double>(doc, n, key, "float", read_float);
+      break;
     case ParamType::StringList:
       v = read_list<std::string>(doc, n, key, "string", read_string);
       break;
@@ -174,14 +280,16 @@ Params params_from_yaml(const YamlDoc& doc, const YAML::Node& node, const std::s
                         const std::vector<std::string>& skip) {
   Params out;
   if (!node.IsDefined() || node.IsNull()) return out;
-  if (!node.IsMap()) fail(doc, node, key_path, std::string("expected a mapping, got ") + node_kind(node));
+  if (!node.IsMap())
+    fail(doc, node, key_path, std::string("expected a mapping, got ") + node_kind(node));
   std::vector<std::string> valid;
   for (const auto& s : specs) valid.push_back(s.name);
   for (const auto& kv : node) {
     const std::string key = kv.first.Scalar();
     if (std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
     const std::string path = key_path.empty() ? key : key_path + "." + key;
-    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    auto it =
+        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
     if (it == specs.end()) {
       std::string msg = "unknown parameter of " + owner;
       msg += did_you_mean_clause(key, valid);
@@ -192,22 +300,52 @@ Params params_from_yaml(const YamlDoc& doc, const YAML::Node& node, const std::s
   return out;
 }
 
-YAML::Node parse_override_value(const std::string& text) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SpecError(SourceLocation{"--set", 0, 0}, "", "cannot parse '" + text + "': " + e.msg);
-  }
+YAML::Node parse_override_value(const std::string& text, const std::string& argument) {
+  YamlDoc doc = load_yaml_string(text, argument);
+  return doc.root;
+}
+
+void check_name_length(const SourceLocation& where, const std::string& key_path,
+                       const std::string& name) {
+  if (name.size() > kMaxNameLength)
+    throw SpecError(where, key_path.size() > 80 ? key_path.substr(0, 80) + "..." : key_path,
+                    "a name of " + std::to_string(name.size()) + " characters; names are at most " +
+                        std::to_string(kMaxNameLength) + " characters");
+}
+
+namespace {
+void record_tree(YamlDoc& doc, const YAML::Node& n, const std::string& argument) {
+  doc.overrides.emplace_back(n, argument);
+  if (n.IsSequence())
+    for (size_t i = 0; i < n.size(); ++i) record_tree(doc, n[i], argument);
+  if (n.IsMap())
+    for (const auto& kv : n) {
+      doc.overrides.emplace_back(kv.first, argument);
+      record_tree(doc, kv.second, argument);
+    }
+}
+}  // namespace
+
+void record_override(YamlDoc& doc, const YAML::Node& map, const std::string& key,
+                     const YAML::Node& value, const std::string& argument) {
+  for (const auto& kv : map)
+    if (kv.first.IsScalar() && kv.first.Scalar() == key)
+      doc.overrides.emplace_back(kv.first, argument);
+  record_tree(doc, value, argument);
 }
 
 Params params_from_assignments(const std::vector<std::string>& assignments,
                                const std::vector<ParamSpec>& specs, const std::string& owner) {
-  YamlDoc doc{"--param", YAML::Node(YAML::NodeType::Map)};
+  YamlDoc doc{"--param", YAML::Node(YAML::NodeType::Map), {}};
   for (const auto& a : assignments) {
     const auto eq = a.find('=');
     if (eq == std::string::npos || eq == 0)
       throw SpecError(SourceLocation{"--param", 0, 0}, a, "expected NAME=VALUE, e.g. max_steps=32");
-    doc.root[a.substr(0, eq)] = parse_override_value(a.substr(eq + 1));
+    const std::string name = a.substr(0, eq);
+    check_name_length(SourceLocation{"--param " + a, 0, 0}, name, name);
+    YAML::Node value = parse_override_value(a.substr(eq + 1), "--param " + a);
+    doc.root[name] = value;
+    record_override(doc, doc.root, name, value, "--param " + a);
   }
   return params_from_yaml(doc, doc.root, "", specs, owner, {});
 }

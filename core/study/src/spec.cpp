@@ -1,10 +1,10 @@
 #include "lithe/study/spec.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <regex>
 #include <set>
 
 #include "lithe/host/spec_error.h"
@@ -21,9 +21,9 @@ const std::vector<std::string>& study_kinds() {
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"lithe",     "name",    "seed",    "study",
-                                           "activity",  "activities", "simulator", "encoder",
-                                           "learner",   "train",   "taxonomy"};
+const std::vector<std::string> kTopKeys = {"lithe",    "name",       "seed",      "study",
+                                           "activity", "activities", "simulator", "encoder",
+                                           "learner",  "train",      "taxonomy"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
 
 [[noreturn]] void fail(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
@@ -61,12 +61,16 @@ PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const st
   PluginChoice c;
   c.where = host::location(doc, n);
   if (!n.IsMap())
-    fail(doc, n, key, "expected a mapping like {name: " +
-                          (reg.names(kind).empty() ? std::string("...") : reg.names(kind)[0]) +
-                          "}, got " + (n.IsScalar() ? "'" + n.Scalar() + "'" : "something else"));
-  if (!n["name"]) fail(doc, n, key, "missing 'name': which " + std::string(kind_name(kind)) +
-                                        "? Available: " + host::join(reg.names(kind)));
+    fail(doc, n, key,
+         "expected a mapping like {name: " +
+             (reg.names(kind).empty() ? std::string("...") : reg.names(kind)[0]) + "}, got " +
+             (n.IsScalar() ? "'" + n.Scalar() + "'" : "something else"));
+  if (!n["name"])
+    fail(doc, n, key,
+         "missing 'name': which " + std::string(kind_name(kind)) +
+             "? Available: " + host::join(reg.names(kind)));
   c.name = read_string(doc, n["name"], key + ".name");
+  host::check_name_length(host::location(doc, n["name"]), key + ".name", c.name);
   try {
     const auto& lib = reg.get(kind, c.name);
     c.params = host::params_from_yaml(doc, n, key, lib.params(), lib.label());
@@ -77,9 +81,8 @@ PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const st
 }
 
 // `catalog` is made on the first bare name and then reused for the others.
-ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n,
-                             const std::string& key, const host::Registry& reg,
-                             std::optional<ActivityCatalog>& catalog) {
+ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
+                             const host::Registry& reg, std::optional<ActivityCatalog>& catalog) {
   ActivityChoice a;
   if (n.IsMap()) {
     a.plugin = read_plugin(doc, n, key, Kind::Activity, reg);
@@ -87,19 +90,22 @@ ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n,
     if (a.plugin.params.has("activity")) {
       a.label = a.plugin.params.get_string("activity");
       if (std::find(names.begin(), names.end(), a.label) == names.end()) {
-        std::string msg = "activity plugin '" + a.plugin.name + "' does not serve '" + a.label + "'";
+        std::string msg =
+            "activity plugin '" + a.plugin.name + "' does not serve '" + a.label + "'";
         msg += host::did_you_mean_clause(a.label, names);
         fail(doc, n["activity"], key + ".activity", msg);
       }
     } else if (names.size() == 1) {
       a.label = names[0];
     } else {
-      fail(doc, n, key, "activity plugin '" + a.plugin.name + "' serves " +
-                            std::to_string(names.size()) + " activities; pick one with activity: NAME");
+      fail(doc, n, key,
+           "activity plugin '" + a.plugin.name + "' serves " + std::to_string(names.size()) +
+               " activities; pick one with activity: NAME");
     }
     return a;
   }
   const std::string name = read_string(doc, n, key);
+  host::check_name_length(host::location(doc, n), key, name);
   if (!catalog) catalog.emplace(reg);
   try {
     a = catalog->find(name);
@@ -112,15 +118,23 @@ ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n,
 
 }  // namespace
 
+namespace {
+bool is_key_name(const std::string& s) {
+  auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  if (s.empty() || !letter(s[0])) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [&](char c) { return letter(c) || (c >= '0' && c <= '9'); });
+}
+}  // namespace
+
 void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets) {
   for (const auto& set : sets) {
+    const std::string argument = "--set " + (set.size() > 120 ? set.substr(0, 120) + "..." : set);
+    const host::SourceLocation where{argument, 0, 0};
     const auto eq = set.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw SpecError(host::SourceLocation{"--set", 0, 0}, set,
-                      "expected KEY.PATH=VALUE, e.g. --set train.episodes=10");
+      throw SpecError(where, "", "expected KEY.PATH=VALUE, e.g. --set train.episodes=10");
     const std::string path = set.substr(0, eq);
-    YAML::Node value = host::parse_override_value(set.substr(eq + 1));
-    static const std::regex part_re("[A-Za-z_][A-Za-z0-9_]*");
     std::vector<std::string> parts;
     size_t start = 0;
     while (start <= path.size()) {
@@ -129,10 +143,11 @@ void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets) {
       parts.push_back(path.substr(start, dot - start));
       start = dot + 1;
     }
-    for (const auto& p : parts)
-      if (!std::regex_match(p, part_re))
-        throw SpecError(host::SourceLocation{"--set", 0, 0}, path,
-                        "'" + p + "' is not a key name");
+    for (const auto& p : parts) {
+      host::check_name_length(where, path, p);
+      if (!is_key_name(p)) throw SpecError(where, path, "'" + p + "' is not a key name");
+    }
+    YAML::Node value = host::parse_override_value(set.substr(eq + 1), argument);
     if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
     // yaml-cpp nodes are handles: walk down, creating maps as needed, then assign.
     std::vector<YAML::Node> chain{doc.root};
@@ -141,13 +156,14 @@ void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets) {
       if (!next.IsDefined() || next.IsNull()) {
         chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
         next = chain.back()[parts[i]];
+        host::record_override(doc, chain.back(), parts[i], next, argument);
       }
       if (!next.IsMap())
-        throw SpecError(host::SourceLocation{"--set", 0, 0}, path,
-                        "'" + parts[i] + "' is not a mapping in the spec");
+        throw SpecError(where, path, "'" + parts[i] + "' is not a mapping in the spec");
       chain.push_back(next);
     }
     chain.back()[parts.back()] = value;
+    host::record_override(doc, chain.back(), parts.back(), value, argument);
   }
 }
 
@@ -157,16 +173,25 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
   check_keys(doc, root, "", kTopKeys);
   Spec s;
   s.file = doc.file;
-  if (!root["lithe"]) fail(doc, root, "lithe", "missing the spec version: add 'lithe: 1' at the top");
+  if (!root["lithe"])
+    fail(doc, root, "lithe", "missing the spec version: add 'lithe: 1' at the top");
   const int64_t version = read_int(doc, root["lithe"], "lithe", 1);
   if (version != kSpecVersion)
-    fail(doc, root["lithe"], "lithe", "spec version " + std::to_string(version) +
-                                           " is not supported; this lithe reads version " +
-                                           std::to_string(kSpecVersion));
+    fail(doc, root["lithe"], "lithe",
+         "spec version " + std::to_string(version) +
+             " is not supported; this lithe reads version " + std::to_string(kSpecVersion));
   if (!root["name"]) fail(doc, root, "name", "missing 'name' (it names the output folder)");
   s.name = read_string(doc, root["name"], "name");
-  if (!std::regex_match(s.name, std::regex("[A-Za-z0-9_.-]+")))
+  host::check_name_length(host::location(doc, root["name"]), "name", s.name);
+  // One folder name below results/: no separators, and not "." or "..".
+  const bool name_chars = std::all_of(s.name.begin(), s.name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  });
+  if (s.name.empty() || !name_chars)
     fail(doc, root["name"], "name", "use letters, digits, '_', '-' and '.' only");
+  if (s.name == "." || s.name == "..")
+    fail(doc, root["name"], "name",
+         "'" + s.name + "' is not a folder name of its own; name the study");
   if (root["seed"]) s.seed = static_cast<uint64_t>(read_int(doc, root["seed"], "seed", 0));
   if (root["study"]) s.study = read_string(doc, root["study"], "study", study_kinds());
 
@@ -178,12 +203,14 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
   } else if (root["activities"]) {
     const YAML::Node& list = root["activities"];
     if (!list.IsSequence() || list.size() == 0)
-      fail(doc, list, "activities", "expected a non-empty list, e.g. [storing_food, locking_every_window]");
+      fail(doc, list, "activities",
+           "expected a non-empty list, e.g. [storing_food, locking_every_window]");
     std::set<std::string> seen;
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string key = "activities[" + std::to_string(i) + "]";
       ActivityChoice a = read_activity(doc, list[i], key, reg, catalog);
-      if (!seen.insert(a.label).second) fail(doc, list[i], key, "'" + a.label + "' is listed twice");
+      if (!seen.insert(a.label).second)
+        fail(doc, list[i], key, "'" + a.label + "' is listed twice");
       s.activities.push_back(std::move(a));
     }
   } else {
@@ -197,13 +224,16 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
     if (!reg.find(Kind::Simulator, s.simulator.name))
       fail(doc, root, "simulator",
            std::string("no simulator given and the default '") + kDefaultSimulator +
-               "' is not available; available simulators: " + host::join(reg.names(Kind::Simulator)));
+               "' is not available; available simulators: " +
+               host::join(reg.names(Kind::Simulator)));
   }
-  if (!root["encoder"]) fail(doc, root, "encoder", "missing; available encoders: " +
-                                                        host::join(reg.names(Kind::Encoder)));
+  if (!root["encoder"])
+    fail(doc, root, "encoder",
+         "missing; available encoders: " + host::join(reg.names(Kind::Encoder)));
   s.encoder = read_plugin(doc, root["encoder"], "encoder", Kind::Encoder, reg);
-  if (!root["learner"]) fail(doc, root, "learner", "missing; available learners: " +
-                                                        host::join(reg.names(Kind::Learner)));
+  if (!root["learner"])
+    fail(doc, root, "learner",
+         "missing; available learners: " + host::join(reg.names(Kind::Learner)));
   s.learner = read_plugin(doc, root["learner"], "learner", Kind::Learner, reg);
 
   if (root["taxonomy"]) {
@@ -212,15 +242,31 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
       fail(doc, root["taxonomy"], "taxonomy",
            "no such file '" + s.taxonomy + "' (a bddl hierarchy JSON such as hierarchy_all.json)");
   }
-  if (!root["train"]) fail(doc, root, "train", "missing the budget, e.g. train: {episodes: 64, runs: 3}");
+  if (!root["train"])
+    fail(doc, root, "train", "missing the budget, e.g. train: {episodes: 64, runs: 3}");
   const YAML::Node& t = root["train"];
   if (!t.IsMap()) fail(doc, t, "train", "expected a mapping like {episodes: 64, runs: 3}");
   check_keys(doc, t, "train", kTrainKeys);
-  if (t["episodes"]) s.train.episodes = static_cast<uint64_t>(read_int(doc, t["episodes"], "train.episodes", 1));
-  if (t["steps"]) s.train.steps = static_cast<uint64_t>(read_int(doc, t["steps"], "train.steps", 1));
+  if (t["episodes"])
+    s.train.episodes = static_cast<uint64_t>(read_int(doc, t["episodes"], "train.episodes", 1));
+  if (t["steps"])
+    s.train.steps = static_cast<uint64_t>(read_int(doc, t["steps"], "train.steps", 1));
   if (t["runs"]) s.train.runs = static_cast<uint64_t>(read_int(doc, t["runs"], "train.runs", 1));
   if (s.train.episodes == 0 && s.train.steps == 0)
     fail(doc, t, "train", "give a budget: episodes, steps, or both");
+  // Run k gets seed + k: the last run's seed must still be an int64, for validate as for run.
+  const uint64_t last = s.train.runs - 1;
+  auto check_seed = [&](const YAML::Node& n, const std::string& key, int64_t seed) {
+    if (seed >= 0 && static_cast<uint64_t>(seed) > static_cast<uint64_t>(INT64_MAX) - last)
+      fail(doc, n, key,
+           "run k uses seed + k, and with " + std::to_string(s.train.runs) +
+               " runs the last seed would exceed " + std::to_string(INT64_MAX) +
+               "; use a seed of at most " +
+               std::to_string(static_cast<uint64_t>(INT64_MAX) - last));
+  };
+  if (root["seed"]) check_seed(root["seed"], "seed", static_cast<int64_t>(s.seed));
+  if (s.learner.params.has("seed"))
+    check_seed(root["learner"]["seed"], "learner.seed", s.learner.params.get_int("seed"));
   return s;
 }
 

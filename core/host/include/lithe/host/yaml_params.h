@@ -10,6 +10,7 @@
 #ifndef LITHE_HOST_YAML_PARAMS_H_
 #define LITHE_HOST_YAML_PARAMS_H_
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <string>
@@ -20,12 +21,21 @@
 
 namespace lithe::host {
 
-// A YAML document and the file it came from, so errors can point into it.
+// Input limits, stated in the errors that enforce them.
+constexpr size_t kMaxNameLength = 200;   // names: keys, plugins, activities, the study's name
+constexpr size_t kMaxNumberLength = 64;  // characters of an int or float literal
+constexpr int kMaxYamlDepth = 500;       // yaml-cpp's own bound (2000 parser steps, ~4 a level)
+
+// A YAML document and the file it came from, so errors can point into it. `overrides` are the
+// nodes a command-line argument (--set K=V, --param K=V) put there: errors about them cite the
+// argument instead of a line of the file.
 struct YamlDoc {
   std::string file;
   YAML::Node root;
+  std::vector<std::pair<YAML::Node, std::string>> overrides;
 };
-// Parses a YAML file. Syntax errors and unreadable files throw SpecError.
+// Parses a YAML file. Syntax errors, nesting deeper than kMaxYamlDepth, duplicate keys (naming
+// both lines) and unreadable files throw SpecError.
 YamlDoc load_yaml_file(const std::string& path);
 YamlDoc load_yaml_string(const std::string& text, const std::string& file = "");
 
@@ -43,8 +53,17 @@ Params params_from_yaml(const YamlDoc& doc, const YAML::Node& node, const std::s
 ParamValue value_from_yaml(const YamlDoc& doc, const YAML::Node& node, const std::string& key_path,
                            const ParamSpec& spec);
 
-// Parses the text of a command-line override (--set key=value) as a YAML value.
-YAML::Node parse_override_value(const std::string& text);
+// Parses the text of a command-line override (--set key=value) as a YAML value; errors cite
+// `argument` ("--set key=value").
+YAML::Node parse_override_value(const std::string& text, const std::string& argument);
+
+// Marks `value`, and the key `key` of `map` it was assigned to, as coming from `argument`.
+void record_override(YamlDoc& doc, const YAML::Node& map, const std::string& key,
+                     const YAML::Node& value, const std::string& argument);
+
+// Throws SpecError at `where` when `name` is longer than kMaxNameLength.
+void check_name_length(const SourceLocation& where, const std::string& key_path,
+                       const std::string& name);
 
 // Parameters from command-line NAME=VALUE assignments (e.g. --param max_steps=32), each value
 // read as YAML under the same strict rules as a spec; errors name "--param" and the key.

@@ -1,0 +1,137 @@
+// Hostile input through the real binary: huge names and numbers, negative counts, seeds at the
+// edge, deep nesting, duplicate keys, names that are paths, non-finite floats, and where
+// errors point. Each must be a clear error with exit code 2, never a crash, hang or silent
+// misreading.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../support/run_lithe.h"
+
+using lithe::test::run_lithe;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kRest =
+    "activities: [locking_every_window]\nsimulator: {name: symbolic}\nencoder: {name: hashing}\n"
+    "learner: {name: random}\n";
+
+// A spec file with `head` (lithe:, name:, seed: ...) and `train` lines.
+std::string spec_file(const std::string& tag, const std::string& head,
+                      const std::string& train = "train: {episodes: 2}\n") {
+  const fs::path dir = fs::temp_directory_path() / "lithe_input_cli_test";
+  fs::create_directories(dir);
+  const fs::path p = dir / (tag + ".yaml");
+  std::ofstream(p) << head << kRest << train;
+  return p.string();
+}
+
+}  // namespace
+
+TEST_CASE("huge names and numbers are refused with the limit, not a crash", "[cli][input]") {
+  const std::string digits(100000, '7');
+  const std::string letters(30000, 'a');
+  const auto in_spec =
+      run_lithe("validate " + spec_file("long_int", "lithe: 1\nname: a\nseed: " + digits + "\n"));
+  CHECK(in_spec.exit_code == 2);
+  CHECK_THAT(in_spec.err, Catch::Contains("seed") && Catch::Contains("at most 64 characters"));
+  const auto long_name =
+      run_lithe("validate " + spec_file("long_name", "lithe: 1\nname: " + letters + "\n"));
+  CHECK(long_name.exit_code == 2);
+  CHECK_THAT(long_name.err, Catch::Contains("at most 200 characters"));
+  const std::string spec = spec_file("ok", "lithe: 1\nname: a\n");
+  const auto set_int = run_lithe("validate " + spec + " --set seed=" + digits);
+  CHECK(set_int.exit_code == 2);
+  CHECK_THAT(set_int.err, Catch::Contains("at most 64 characters"));
+  const auto set_float =
+      run_lithe("validate " + spec + " --set simulator.reward_scale=1." + digits);
+  CHECK(set_float.exit_code == 2);
+  CHECK_THAT(set_float.err, Catch::Contains("at most 64 characters"));
+  const auto set_key = run_lithe("validate " + spec + " --set " + letters + "=1");
+  CHECK(set_key.exit_code == 2);
+  CHECK_THAT(set_key.err, Catch::Contains("at most 200 characters"));
+  const auto param =
+      run_lithe("solve locking_every_window --simulator symbolic --param max_steps=" + digits);
+  CHECK(param.exit_code == 2);
+  CHECK_THAT(param.err, Catch::Contains("at most 64 characters"));
+  const auto activity = run_lithe("validate " + spec + " --set activities=[" + letters + "]");
+  CHECK(activity.exit_code == 2);
+  CHECK_THAT(activity.err, Catch::Contains("at most 200 characters"));
+}
+
+TEST_CASE("negative counts and seeds are refused, not wrapped", "[cli][input]") {
+  const auto steps =
+      run_lithe("bench simulator --simulator symbolic --activity locking_every_window --steps -5",
+                "timeout 60");
+  CHECK(steps.exit_code == 2);
+  CHECK_THAT(steps.err, Catch::Contains("--steps"));
+  const auto seed = run_lithe("solve locking_every_window --simulator symbolic --seed -1");
+  CHECK(seed.exit_code == 2);
+  CHECK_THAT(seed.err, Catch::Contains("--seed"));
+}
+
+TEST_CASE("validate and run accept the same seeds", "[cli][input]") {
+  // Run 1 would get seed 2^63, which no int64 holds.
+  const std::string spec = spec_file("max_seed", "lithe: 1\nname: a\nseed: 9223372036854775807\n",
+                                     "train: {episodes: 2, runs: 2}\n");
+  const auto v = run_lithe("validate " + spec);
+  CHECK(v.exit_code == 2);
+  CHECK_THAT(v.err, Catch::Contains(spec + ":3:7: seed:") && Catch::Contains("runs"));
+  CHECK(run_lithe("validate " + spec + " --set train.runs=1").exit_code == 0);
+}
+
+TEST_CASE("deep nesting says what the limit is", "[cli][input]") {
+  const std::string deep = std::string(3000, '[') + std::string(3000, ']');
+  const auto r =
+      run_lithe("validate " + spec_file("deep", "lithe: 1\nname: a\ntaxonomy: " + deep + "\n"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("nested") && Catch::Contains("levels"));
+}
+
+TEST_CASE("duplicate keys are an error naming both lines", "[cli][input]") {
+  const std::string spec = spec_file("dup", "lithe: 1\nname: a\nseed: 1\nseed: 2\n");
+  const auto r = run_lithe("validate " + spec);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains(spec + ":4:1: seed: duplicate key (first on line 3)"));
+  const auto nested = run_lithe("validate " + spec_file("dup2", "lithe: 1\nname: a\n",
+                                                        "train: {episodes: 2, episodes: 3}\n"));
+  CHECK(nested.exit_code == 2);
+  CHECK_THAT(nested.err, Catch::Contains("train.episodes: duplicate key"));
+}
+
+TEST_CASE("a study name is one folder name", "[cli][input]") {
+  for (const char* name : {"\".\"", "\"..\"", "a/b"}) {
+    INFO(name);
+    const auto r =
+        run_lithe("validate " + spec_file("dots", std::string("lithe: 1\nname: ") + name + "\n"));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("name:"));
+  }
+}
+
+TEST_CASE("non-finite floats are refused", "[cli][input]") {
+  const std::string spec = spec_file("inf", "lithe: 1\nname: a\n");
+  for (const char* v : {".inf", "-.inf", ".nan"}) {
+    INFO(v);
+    const auto r = run_lithe("validate " + spec + " --set simulator.reward_scale=" + v);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("finite"));
+  }
+}
+
+TEST_CASE("--set and --param errors cite the argument", "[cli][input]") {
+  const std::string spec = spec_file("set", "lithe: 1\nname: a\n");
+  const auto value = run_lithe("validate " + spec + " --set seed=abc");
+  CHECK(value.exit_code == 2);
+  CHECK_THAT(value.err, Catch::Contains("error: --set seed=abc: seed: expected an int"));
+  const auto key = run_lithe("validate " + spec + " --set train.epsiodes=3");
+  CHECK(key.exit_code == 2);
+  CHECK_THAT(key.err,
+             Catch::Contains("error: --set train.epsiodes=3: train.epsiodes: unknown key"));
+  const auto param =
+      run_lithe("solve locking_every_window --simulator symbolic --param max_steps=x");
+  CHECK(param.exit_code == 2);
+  CHECK_THAT(param.err, Catch::Contains("error: --param max_steps=x: max_steps: expected an int"));
+}
