@@ -1,5 +1,7 @@
 // Smoke tests of the plugin catalogue commands, through the real binary.
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "../support/run_lithe.h"
@@ -76,4 +78,38 @@ TEST_CASE("output that cannot be written is an error, not exit 0", "[cli]") {
   const int status = std::system(cmd.c_str());
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 1);
+}
+
+TEST_CASE("one bad entry in a plugin folder never stops the others", "[cli][plugins]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "lithe_bad_plugin_folder";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "libempty.so");
+  std::ofstream(dir / "libtext.so") << "not a library\n";
+  fs::create_symlink("libloop.so", dir / "libloop.so");  // a symlink loop
+  fs::create_symlink(fs::path(LITHE_FIXTURE_DIR) / "throwing_factory/libthrowing_factory.so",
+                     dir / "libgood.so");
+  fs::copy_file(fs::path(LITHE_FIXTURE_DIR) / "bad_kind/libbad_kind.so", dir / "bad_kind.so");
+  const auto r = run_lithe("--plugin-path " + dir.string() + " --plugin-path " +
+                           (dir / "no_such_folder").string() + " plugins");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("throwing_factory"));
+  CHECK_THAT(r.err, Catch::Contains("libempty.so: not a shared library: the file is empty"));
+  CHECK_THAT(r.err, Catch::Contains("libtext.so: not a shared library: no ELF header"));
+  CHECK_THAT(r.err, Catch::Contains("libloop.so: cannot be read: Too many levels of symbolic links"));
+  CHECK_THAT(r.err, Catch::Contains("bad_kind.so: not loaded: plugin files are named lib<name>.so"));
+  CHECK_THAT(r.err, Catch::Contains("no_such_folder: no such folder"));
+  CHECK_THAT(r.err, !Catch::Contains("iostream error"));
+
+  const auto folder = run_lithe("plugin info " + dir.string());
+  CHECK(folder.exit_code == 2);
+  CHECK_THAT(folder.err, Catch::Contains("is a folder, not a plugin library"));
+  const auto loop = run_lithe("plugin info " + (dir / "libloop.so").string());
+  CHECK(loop.exit_code == 2);
+  CHECK_THAT(loop.err, Catch::Contains("Too many levels of symbolic links"));
+  const auto empty = run_lithe("plugin info " + (dir / "libempty.so").string());
+  CHECK(empty.exit_code == 2);
+  CHECK_THAT(empty.err, Catch::Contains("the file is empty"));
+  fs::remove_all(dir);
 }

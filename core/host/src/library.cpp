@@ -2,7 +2,9 @@
 
 #include <boost/dll/library_info.hpp>
 #include <boost/dll/shared_library.hpp>
+#include <fstream>
 #include <set>
+#include <string_view>
 
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/bridge.h"
@@ -57,7 +59,23 @@ void check_functions(const std::string& file, std::initializer_list<std::pair<co
 std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw LoadError(file, "no such file");
+  const auto status = std::filesystem::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw LoadError(file, "cannot be read: " + ec.message());
+  if (std::filesystem::is_directory(status))
+    throw LoadError(file, "is a folder, not a plugin library (a lib<name>.so file)");
+  if (!std::filesystem::exists(status)) throw LoadError(file, "no such file");
+  if (!std::filesystem::is_regular_file(status)) throw LoadError(file, "is not a regular file");
+  // Boost's ELF reader says only "iostream error" about what is not ELF: look first.
+  {
+    std::ifstream in(path, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    if (!in && in.gcount() == 0 && std::filesystem::file_size(path, ec) == 0)
+      throw LoadError(file, "not a shared library: the file is empty");
+    if (in.gcount() < 4 || std::string_view(magic, 4) != "\x7f" "ELF")
+      throw LoadError(file, "not a shared library: no ELF header (is it a text file?)");
+  }
 
   // Look for the entry point in the ELF symbol table first: a library without one is refused
   // without running any of its code.

@@ -54,14 +54,39 @@ UnknownPlugin::UnknownPlugin(Kind kind, const std::string& name,
 void Registry::scan(const std::vector<fs::path>& folders) {
   for (const auto& folder : folders) {
     std::error_code ec;
-    if (!fs::is_directory(folder, ec)) continue;
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(folder, ec)) {
-      const auto name = entry.path().filename().string();
-      if (entry.is_regular_file() && name.rfind("lib", 0) == 0 && entry.path().extension() == ".so")
-        files.push_back(entry.path());
+    const auto status = fs::status(folder, ec);
+    if (ec || !fs::is_directory(status)) {
+      problems_.push_back({folder, ec && ec != std::errc::no_such_file_or_directory
+                                       ? "cannot be read: " + ec.message()
+                                   : fs::exists(status) ? "is not a folder"
+                                                        : "no such folder"});
+      continue;
     }
+    // Each entry is judged alone: one unreadable entry (a symlink loop) is a problem of its
+    // own and the scan goes on.
+    std::vector<fs::path> files;
+    std::vector<Problem> found;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+      const fs::path& path = it->path();
+      const std::string name = path.filename().string();
+      if (path.extension() != ".so") continue;  // other files (a README) are not plugins
+      std::error_code entry_ec;
+      const bool regular = it->is_regular_file(entry_ec);
+      if (entry_ec) {
+        found.push_back({path, "cannot be read: " + entry_ec.message()});
+      } else if (!regular) {
+        found.push_back({path, "not loaded: not a regular file"});
+      } else if (name.rfind("lib", 0) != 0) {
+        found.push_back({path, "not loaded: plugin files are named lib<name>.so"});
+      } else {
+        files.push_back(path);
+      }
+    }
+    if (ec) found.push_back({folder, "cannot be read: " + ec.message()});
     std::sort(files.begin(), files.end());  // deterministic order, deterministic messages
+    std::sort(found.begin(), found.end(),
+              [](const Problem& a, const Problem& b) { return a.path < b.path; });
+    problems_.insert(problems_.end(), found.begin(), found.end());
     for (const auto& f : files) {
       std::shared_ptr<PluginLibrary> lib;
       try {
