@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "lithe/host/spec_error.h"
 #include "lithe/study/run.h"
 #include "lithe/study/spec.h"
 
@@ -33,6 +34,21 @@ study::Spec read_spec(Context& ctx, const SpecArgs& a) {
   return study::load_spec(doc, ctx.registry());
 }
 
+// Loading every activity checks that it can really be built, not just named; one the plugin
+// refuses (a malformed BDDL file) is an input error at the spec's line, as for validate.
+void check_activities(Context& ctx, const study::Spec& s) {
+  std::optional<activity::Taxonomy> taxonomy;
+  if (!s.taxonomy.empty()) taxonomy = activity::Taxonomy::load(s.taxonomy);
+  for (const auto& a : s.activities) {
+    try {
+      study::load_activity(ctx.registry(), a, taxonomy ? &*taxonomy : nullptr);
+    } catch (const PluginError& e) {
+      if (e.code() != LITHE_ERROR_INVALID_ARGUMENT) throw;
+      throw host::SpecError(a.plugin.where, "activity " + a.label, e.what());
+    }
+  }
+}
+
 std::string describe(const study::Spec& s, const host::Registry& reg) {
   std::ostringstream os;
   auto v = [&](Kind k, const std::string& n) { return n + " " + reg.get(k, n).version(); };
@@ -57,11 +73,7 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
   validate->callback([&ctx, &run, vargs] {
     run = [&ctx, vargs] {
       study::Spec s = read_spec(ctx, *vargs);
-      // Loading every activity checks that it can really be built, not just named.
-      std::optional<activity::Taxonomy> taxonomy;
-      if (!s.taxonomy.empty()) taxonomy = activity::Taxonomy::load(s.taxonomy);
-      for (const auto& a : s.activities)
-        study::load_activity(ctx.registry(), a, taxonomy ? &*taxonomy : nullptr);
+      check_activities(ctx, s);
       std::cout << vargs->file << ": OK\n" << describe(s, ctx.registry()) << "\n";
       return kExitOk;
     };
@@ -75,6 +87,7 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
   runcmd->callback([&ctx, &run, rargs] {
     run = [&ctx, rargs] {
       study::Spec s = read_spec(ctx, *rargs);
+      check_activities(ctx, s);
       study::RunOptions opt;
       opt.out = rargs->out.empty() ? std::filesystem::path("results") / s.name
                                    : std::filesystem::path(rargs->out);

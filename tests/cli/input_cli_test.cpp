@@ -135,3 +135,22 @@ TEST_CASE("--set and --param errors cite the argument", "[cli][input]") {
   CHECK(param.exit_code == 2);
   CHECK_THAT(param.err, Catch::Contains("error: --param max_steps=x: max_steps: expected an int"));
 }
+
+TEST_CASE("a missing or malformed BDDL folder in a spec is an input error (exit 2)",
+          "[cli][input]") {
+  const fs::path bad = fs::temp_directory_path() / "lithe_input_cli_test" / "bad_bddl";
+  fs::create_directories(bad / "broken");
+  std::ofstream(bad / "broken" / "problem0.bddl") << "(define (problem\n";
+  for (const std::string& folder : {std::string("/no/such/folder"), bad.string()}) {
+    INFO(folder);
+    const std::string spec = (bad.parent_path() / "bddl.yaml").string();
+    std::ofstream(spec) << "lithe: 1\nname: a\nactivity: {name: bddl, activity: broken, folders: ["
+                        << folder << "]}\nencoder: {name: hashing}\nlearner: {name: random}\n"
+                        << "simulator: {name: symbolic}\ntrain: {episodes: 2}\n";
+    const auto r = run_lithe("validate " + spec);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(spec + ":3:11: activity"));
+    CHECK(run_lithe("run " + spec + " --out " + (bad.parent_path() / "out").string()).exit_code ==
+          2);
+  }
+}

@@ -97,8 +97,10 @@ TEST_CASE("one bad entry in a plugin folder never stops the others", "[cli][plug
   CHECK_THAT(r.out, Catch::Contains("throwing_factory"));
   CHECK_THAT(r.err, Catch::Contains("libempty.so: not a shared library: the file is empty"));
   CHECK_THAT(r.err, Catch::Contains("libtext.so: not a shared library: no ELF header"));
-  CHECK_THAT(r.err, Catch::Contains("libloop.so: cannot be read: Too many levels of symbolic links"));
-  CHECK_THAT(r.err, Catch::Contains("bad_kind.so: not loaded: plugin files are named lib<name>.so"));
+  CHECK_THAT(r.err,
+             Catch::Contains("libloop.so: cannot be read: Too many levels of symbolic links"));
+  CHECK_THAT(r.err,
+             Catch::Contains("bad_kind.so: not loaded: plugin files are named lib<name>.so"));
   CHECK_THAT(r.err, Catch::Contains("no_such_folder: no such folder"));
   CHECK_THAT(r.err, !Catch::Contains("iostream error"));
 

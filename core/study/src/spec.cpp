@@ -86,7 +86,14 @@ ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n, cons
   ActivityChoice a;
   if (n.IsMap()) {
     a.plugin = read_plugin(doc, n, key, Kind::Activity, reg);
-    auto names = reg.list_activities(a.plugin.name, a.plugin.params);
+    std::vector<std::string> names;
+    try {
+      names = reg.list_activities(a.plugin.name, a.plugin.params);
+    } catch (const PluginError& e) {
+      // The plugin refused its input (a missing or malformed BDDL folder): a spec error.
+      if (e.code() != LITHE_ERROR_INVALID_ARGUMENT) throw;
+      fail(doc, n, key, e.what());
+    }
     if (a.plugin.params.has("activity")) {
       a.label = a.plugin.params.get_string("activity");
       if (std::find(names.begin(), names.end(), a.label) == names.end()) {
