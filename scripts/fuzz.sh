@@ -1,29 +1,38 @@
 #!/usr/bin/env bash
-# Builds the BDDL parser fuzz target (preset fuzz: clang, libFuzzer, ASan + UBSan) and runs it
-# for N seconds (default 60) on one core, starting from the shared BEHAVIOR-100 activities and
-# the malformed corpus. Exits nonzero on a finding; the input is left in build/fuzz/crashes/.
-# Turn every finding into a test: fix the bug, then add the input as a case under
-# tests/activity/malformed/<case>/problem0.bddl with its "; expect:" line.
+# Builds the fuzz targets (preset fuzz: clang, libFuzzer, ASan + UBSan) and runs each on one
+# core, splitting N seconds (default 60) between them: the BDDL parser, starting from the shared
+# BEHAVIOR-100 activities and the malformed corpus, and the spec reader (YAML + --set), starting
+# from tests/fuzz/spec_seeds. Exits nonzero on a finding; the input is left in
+# build/fuzz/crashes/. Turn every finding into a test: fix the bug, then add the input as a case
+# (BDDL: tests/activity/malformed/<case>/problem0.bddl with its "; expect:" line; specs:
+# tests/fuzz/spec_seeds/regression_<what>.yaml, which tests/study/spec_test.cpp reads too).
 #
 #   scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 
 seconds="${1:-60}"
+bddl_seconds=$(( (seconds + 1) / 2 ))
+spec_seconds=$(( seconds - bddl_seconds ))
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build/fuzz"
 
-"$root/scripts/build.sh" fuzz bddl_parser_fuzz
+# The spec reader loads the built-in plugins, so they are built (instrumented) too.
+"$root/scripts/build.sh" fuzz bddl_parser_fuzz spec_reader_fuzz lithe_encoder_hashing \
+  lithe_learner_random lithe_simulator_symbolic lithe_activity_bddl lithe_activity_breakfast
 
 # Seeds: every shared definition and every malformed case, one file each.
 seeds="$build/seeds"
 rm -rf "$seeds"
-mkdir -p "$seeds" "$build/corpus" "$build/crashes"
+mkdir -p "$seeds" "$build/corpus" "$build/spec_corpus" "$build/crashes"
 shared="$(cd "$root/../shared/bddl/activities" 2>/dev/null && pwd || true)"
 for f in "$root"/tests/activity/malformed/*/problem0.bddl ${shared:+"$shared"/*/problem0.bddl}; do
   cp "$f" "$seeds/$(basename "$(dirname "$f")").bddl"
 done
 
 cd "$build"
-./bin/bddl_parser_fuzz -max_total_time="$seconds" -max_len=16384 -timeout=10 \
+./bin/bddl_parser_fuzz -max_total_time="$bddl_seconds" -max_len=16384 -timeout=10 \
   -rss_limit_mb=2048 -dict="$root/tests/fuzz/bddl.dict" -artifact_prefix="$build/crashes/" \
   -print_final_stats=1 "$build/corpus" "$seeds"
+./bin/spec_reader_fuzz -max_total_time="$spec_seconds" -max_len=8192 -timeout=10 \
+  -rss_limit_mb=2048 -dict="$root/tests/fuzz/spec.dict" -artifact_prefix="$build/crashes/" \
+  -print_final_stats=1 "$build/spec_corpus" "$root/tests/fuzz/spec_seeds"

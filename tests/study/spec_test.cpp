@@ -8,6 +8,7 @@
 #include "lithe/study/spec.h"
 
 using namespace lithe;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -74,8 +75,9 @@ TEST_CASE("spec: mistakes name file, line, key and choices", "[study][spec]") {
                              "'storing_fod'; did you mean 'storing_food'?"));
   CHECK_THAT(error_of(replace(kGood, "locking_every_window", "storing_food")),
              Catch::Contains("activities[1]: 'storing_food' is listed twice"));
-  CHECK_THAT(error_of(replace(kGood, "activity: locking_every_window", "activity: lock")),
-             Catch::Contains("activities[1].activity: activity plugin 'bddl' does not serve 'lock'"));
+  CHECK_THAT(
+      error_of(replace(kGood, "activity: locking_every_window", "activity: lock")),
+      Catch::Contains("activities[1].activity: activity plugin 'bddl' does not serve 'lock'"));
   CHECK_THAT(error_of(replace(kGood, "{name: hashing, dim: 64}", "{name: hash}")),
              Catch::Contains("spec.yaml:5:17: encoder.name: unknown encoder 'hash'; did you mean "
                              "'hashing'?"));
@@ -116,7 +118,6 @@ TEST_CASE("spec: --set overrides values before they are checked", "[study][spec]
 
 TEST_CASE("spec: taxonomy names the file host-completed activities take abilities from",
           "[study][spec]") {
-  namespace fs = std::filesystem;
   const fs::path tax = fs::temp_directory_path() / "lithe_spec_test_taxonomy.json";
   {
     // Only the coffee maker has abilities here, and not the ones the shared taxonomy gives.
@@ -124,10 +125,12 @@ TEST_CASE("spec: taxonomy names the file host-completed activities take abilitie
     out << R"({"name": "entity.n.01", "abilities": {}, "children": [
              {"name": "coffee_maker.n.01", "abilities": {"openable": {}}, "children": []}]})";
   }
-  const std::string yaml = std::string(
-      "lithe: 1\nname: t\nactivities: [setting_the_breakfast_table]\n"
-      "simulator: {name: symbolic}\nencoder: {name: hashing}\nlearner: {name: random}\n"
-      "train: {episodes: 1}\ntaxonomy: ") + tax.string() + "\n";
+  const std::string yaml =
+      std::string(
+          "lithe: 1\nname: t\nactivities: [setting_the_breakfast_table]\n"
+          "simulator: {name: symbolic}\nencoder: {name: hashing}\nlearner: {name: random}\n"
+          "train: {episodes: 1}\ntaxonomy: ") +
+      tax.string() + "\n";
   auto doc = host::load_yaml_string(yaml, "spec.yaml");
   study::Spec s = study::load_spec(doc, registry());
   CHECK(s.taxonomy == tax.string());
@@ -140,4 +143,34 @@ TEST_CASE("spec: taxonomy names the file host-completed activities take abilitie
   CHECK(shared.objects[static_cast<size_t>(maker)].abilities & LITHE_ABILITY_TOGGLEABLE);
   fs::remove(tax);
   CHECK_THAT(error_of(yaml), Catch::Contains("spec.yaml:8:11: taxonomy: no such file"));
+}
+
+TEST_CASE("spec: the fuzz seeds and regression inputs are read or refused with lithe errors",
+          "[study][spec]") {
+  // The inputs tests/fuzz/spec_reader_fuzz starts from, read the same way: YAML, then --set
+  // arguments after NUL bytes. Each regression_* input crashed, hung or was misread once.
+  size_t files = 0;
+  for (const auto& e :
+       fs::directory_iterator(fs::path(LITHE_SOURCE_DIR) / "tests/fuzz/spec_seeds")) {
+    INFO(e.path().string());
+    std::ifstream in(e.path(), std::ios::binary);
+    const std::string input((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<std::string> parts;
+    size_t start = 0;
+    for (size_t nul; (nul = input.find('\0', start)) != std::string::npos; start = nul + 1)
+      parts.push_back(input.substr(start, nul - start));
+    parts.push_back(input.substr(start));
+    const bool regression = e.path().filename().string().rfind("regression_", 0) == 0;
+    try {
+      host::YamlDoc doc = host::load_yaml_string(parts[0], e.path().string());
+      study::apply_overrides(doc, std::vector<std::string>(parts.begin() + 1, parts.end()));
+      study::load_spec(doc, registry());
+      CHECK_FALSE(regression);  // every regression input is one that must be refused
+    } catch (const lithe::Error& err) {
+      INFO(err.what());
+      CHECK(regression);
+    }
+    ++files;
+  }
+  CHECK(files >= 10);
 }

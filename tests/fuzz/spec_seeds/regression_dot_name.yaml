@@ -1,0 +1,7 @@
+lithe: 1
+name: '..'
+activities: [locking_every_window]
+simulator: {name: symbolic}
+encoder: {name: hashing, dim: 32}
+learner: {name: random}
+train: {episodes: 2, runs: 2}
