@@ -70,6 +70,10 @@ TEST_CASE("negative counts and seeds are refused, not wrapped", "[cli][input]") 
   const auto seed = run_lithe("solve locking_every_window --simulator symbolic --seed -1");
   CHECK(seed.exit_code == 2);
   CHECK_THAT(seed.err, Catch::Contains("--seed"));
+  const auto cap = run_lithe("activities --option-cap 0");
+  CHECK(cap.exit_code == 2);
+  CHECK_THAT(cap.err,
+             Catch::Contains("--option-cap: expected a whole number of at least 1, got '0'"));
 }
 
 TEST_CASE("validate and run accept the same seeds", "[cli][input]") {
