@@ -125,7 +125,7 @@ TEST_CASE("non-finite floats are refused", "[cli][input]") {
   }
 }
 
-TEST_CASE("--set and --param errors cite the argument", "[cli][input]") {
+TEST_CASE("errors from --set and --param cite the argument", "[cli][input]") {
   const std::string spec = spec_file("set", "lithe: 1\nname: a\n");
   const auto value = run_lithe("validate " + spec + " --set seed=abc");
   CHECK(value.exit_code == 2);

@@ -149,7 +149,10 @@ Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
                        const std::string& owner) {
   std::vector<std::string> valid;
   for (const auto& s : specs) valid.push_back(s.name);
-  for (const auto& [name, value] : given.values()) {
+  for (const auto& entry : given.values()) {
+    // Not a structured binding: clang before 16 cannot capture one in a lambda (preset fuzz).
+    const std::string& name = entry.first;
+    const ParamValue& value = entry.second;
     auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
     if (it == specs.end()) {
       std::string msg = "unknown parameter '" + name + "' for " + owner;
