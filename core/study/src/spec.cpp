@@ -156,6 +156,11 @@ void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets) {
     }
     YAML::Node value = host::parse_override_value(set.substr(eq + 1), argument);
     if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
+    // Found by tests/fuzz/spec_reader_fuzz: yaml-cpp throws a bare BadSubscript otherwise.
+    if (!doc.root.IsMap())
+      fail(
+          doc, doc.root, "",
+          "a spec is a YAML mapping (see docs/specs.md); " + argument + " cannot be applied to it");
     // yaml-cpp nodes are handles: walk down, creating maps as needed, then assign.
     std::vector<YAML::Node> chain{doc.root};
     for (size_t i = 0; i + 1 < parts.size(); ++i) {
