@@ -1,6 +1,10 @@
 // lithe solve and lithe bench simulator, run as a user runs them.
+#include <sys/mount.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -106,5 +110,51 @@ TEST_CASE("lithe scene render checks that its picture was written", "[cli][scene
   const auto good = run_lithe(render + (dir / "ok.png").string());
   CHECK(good.exit_code == 0);
   CHECK(lithe::test::read_file(dir / "ok.png").substr(1, 3) == "PNG");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("lithe scene render says what went wrong with PNG conversion", "[cli][scene]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "lithe_scene_png_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bin");
+  // An rsvg-convert that is installed but fails: its own message, not "install it".
+  std::ofstream(dir / "bin/rsvg-convert") << "#!/bin/sh\necho 'bad svg on purpose' >&2\nexit 3\n";
+  fs::permissions(dir / "bin/rsvg-convert", fs::perms::owner_all);
+  const std::string render = "scene render locking_every_window --out " + (dir / "x.png").string();
+  const auto failing = run_lithe(render, "PATH=" + (dir / "bin").string() + ":$PATH");
+  CHECK(failing.exit_code == 1);
+  CHECK_THAT(failing.err, Catch::Contains("rsvg-convert failed") &&
+                              Catch::Contains("exit code 3: bad svg on purpose") &&
+                              !Catch::Contains("install"));
+  // None on the PATH at all: then installing it is the advice.
+  const auto missing = run_lithe(render, "PATH=" + (dir / "empty").string());
+  CHECK(missing.exit_code == 1);
+  CHECK_THAT(missing.err, Catch::Contains("needs rsvg-convert, which is not installed"));
+  CHECK_FALSE(fs::exists(dir / "x.png"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("lithe scene render into a read-only folder fails naming the file", "[cli][scene]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "lithe_scene_ro_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // Root ignores permission bits, so as root the folder is a read-only tmpfs instead.
+  const bool mounted =
+      ::geteuid() == 0 && ::mount("tmpfs", dir.c_str(), "tmpfs", MS_RDONLY, "size=16k") == 0;
+  if (!mounted) fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
+  if (::geteuid() == 0 && !mounted) {
+    WARN("root without mount permission: no read-only folder to test; skipped");
+    return;
+  }
+  const auto r = run_lithe("scene render locking_every_window --out " + (dir / "x.svg").string());
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("cannot write " + (dir / "x.svg").string()) &&
+                        (Catch::Contains("Read-only file system") ||
+                         Catch::Contains("Permission denied")));
+  CHECK_THAT(r.out, !Catch::Contains("wrote"));
+  if (mounted) ::umount(dir.c_str());
+  fs::permissions(dir, fs::perms::owner_all);
   fs::remove_all(dir);
 }
