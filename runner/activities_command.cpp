@@ -45,7 +45,7 @@ struct Sources {
                     "most ground goal options any part of a goal may have (upstream bddl has no "
                     "cap; past it the activity fails instead of exhausting memory)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(whole_number(1));
   }
 };
 
@@ -321,7 +321,8 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
   show_from->add_to(show_cmd);
   show_src->add_to(show_cmd, /*with_bddl=*/false);
   show_cmd->add_option("--max-options", *max_options, "ground goal options to print")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number());
   show_cmd->callback([&ctx, &run, show_src, show_from, name, max_options] {
     run = [&ctx, show_src, show_from, name, max_options] {
       int code = kExitOk;

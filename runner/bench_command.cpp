@@ -91,8 +91,12 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
   add_simulator_options(sim, args->simulator, "simulator plugin");
   args->source.add_to(sim);
   sim->add_option("--activity", args->activity, "activity name")->required();
-  sim->add_option("--steps", args->steps, "steps to time")->capture_default_str();
-  sim->add_option("--seed", args->seed, "seed of the episodes and actions")->capture_default_str();
+  sim->add_option("--steps", args->steps, "steps to time")
+      ->capture_default_str()
+      ->check(whole_number(1));
+  sim->add_option("--seed", args->seed, "seed of the episodes and actions")
+      ->capture_default_str()
+      ->check(whole_number());
   sim->add_flag("--text", args->text, "render the state text every step");
   sim->add_flag("--plan", args->plan,
                 "replay the activity's solution plans (lithe solve) over and over instead of "

@@ -7,6 +7,7 @@
 #include "activity_source.h"
 #include "cli.h"
 #include "lithe/activity/catalog.h"
+#include "lithe/host/spec_error.h"
 #include "lithe/study/run.h"
 #include "lithe/study/spec.h"
 
@@ -21,8 +22,11 @@ struct SpecArgs {
 };
 
 void add_spec_args(CLI::App* cmd, SpecArgs& a) {
-  cmd->add_option("SPEC", a.file, "the experiment spec (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--set", a.sets, "override a spec value, e.g. --set train.episodes=10; repeatable")
+  cmd->add_option("SPEC", a.file, "the experiment spec (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--set", a.sets,
+                  "override a spec value, e.g. --set train.episodes=10; repeatable")
       ->type_name("KEY.PATH=VALUE");
 }
 
@@ -30,6 +34,29 @@ study::Spec read_spec(Context& ctx, const SpecArgs& a) {
   host::YamlDoc doc = host::load_yaml_file(a.file);
   study::apply_overrides(doc, a.sets);
   return study::load_spec(doc, ctx.registry());
+}
+
+// Loading every activity checks that it can really be built, not just named; one the plugin
+// refuses (a malformed BDDL file) is an input error at the spec's line, as for validate.
+// Loads every activity (which checks that it can really be built, not just named) and
+// diagnoses categories the simulator's table lacks, so they fail here, not in error.txt after
+// a run. False when a diagnosis found a problem (printed).
+bool check_activities(Context& ctx, const study::Spec& s) {
+  const activity::Taxonomy taxonomy = activity::Taxonomy::load(
+      s.taxonomy.empty() ? activity::default_taxonomy_file().string() : s.taxonomy);
+  const std::string categories =
+      s.simulator.params.has("categories") ? s.simulator.params.get_string("categories") : "";
+  bool ok = true;
+  for (const auto& a : s.activities) {
+    try {
+      const ActivityData data = study::load_activity(ctx.registry(), a, &taxonomy);
+      ok = print_diagnosis(diagnose(data, categories, &taxonomy)) && ok;
+    } catch (const PluginError& e) {
+      if (e.code() != LITHE_ERROR_INVALID_ARGUMENT) throw;
+      throw host::SpecError(a.plugin.where, "activity " + a.label, e.what());
+    }
+  }
+  return ok;
 }
 
 std::string describe(const study::Spec& s, const host::Registry& reg) {
@@ -56,19 +83,7 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
   validate->callback([&ctx, &run, vargs] {
     run = [&ctx, vargs] {
       study::Spec s = read_spec(ctx, *vargs);
-      // Loading every activity checks that it can really be built, not just named.
-      const activity::Taxonomy taxonomy = activity::Taxonomy::load(
-          s.taxonomy.empty() ? activity::default_taxonomy_file().string() : s.taxonomy);
-      const std::string categories = s.simulator.params.has("categories")
-                                         ? s.simulator.params.get_string("categories")
-                                         : "";
-      bool ok = true;
-      for (const auto& a : s.activities) {
-        const ActivityData data = study::load_activity(ctx.registry(), a, &taxonomy);
-        // Categories the simulator's table lacks fail here, not in error.txt after a run.
-        ok = print_diagnosis(diagnose(data, categories, &taxonomy)) && ok;
-      }
-      if (!ok) return kExitUsage;
+      if (!check_activities(ctx, s)) return kExitUsage;
       std::cout << vargs->file << ": OK\n" << describe(s, ctx.registry()) << "\n";
       return kExitOk;
     };
@@ -82,16 +97,20 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
   runcmd->callback([&ctx, &run, rargs] {
     run = [&ctx, rargs] {
       study::Spec s = read_spec(ctx, *rargs);
+      if (!check_activities(ctx, s)) return kExitUsage;
       study::RunOptions opt;
       opt.out = rargs->out.empty() ? std::filesystem::path("results") / s.name
                                    : std::filesystem::path(rargs->out);
       opt.progress = ctx.quiet ? nullptr : &std::cerr;
-      if (!ctx.quiet) std::cerr << describe(s, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
+      opt.warnings = &std::cerr;
+      if (!ctx.quiet)
+        std::cerr << describe(s, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
       study::StudyOutcome o = study::run_study(s, ctx.registry(), opt);
       // The summary table on stdout.
       std::cout << std::left << std::setw(40) << "activity" << std::right << std::setw(6) << "runs"
                 << std::setw(14) << "mean reward" << std::setw(14) << "final reward"
-                << std::setw(10) << "success" << "\n";
+                << std::setw(10) << "success"
+                << "\n";
       for (const auto& row : o.summary) {
         std::cout << std::left << std::setw(40) << row.activity << std::right << std::setw(6)
                   << row.runs << std::fixed << std::setprecision(1) << std::setw(14)
