@@ -29,9 +29,14 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(LITHE_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${LITHE_PLUGIN_SUBDIR}")
 
-# Shared data the tests and defaults read (BEHAVIOR-100 definitions, taxonomy).
-set(LITHE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The read-only shared/ folder")
-get_filename_component(LITHE_SHARED_DIR "${LITHE_SHARED_DIR}" ABSOLUTE)
+# lithe's data (data/behavior100: the BEHAVIOR-100 definitions and taxonomy) and the configs,
+# installed to share/lithe. The build tree gets the same layout through links to the sources, so
+# binaries find the data relative to themselves the same way built or installed (catalog.h).
+set(LITHE_DATA_SUBDIR "${CMAKE_INSTALL_DATADIR}/lithe")
+set(LITHE_DATA_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${LITHE_DATA_SUBDIR}")
+file(MAKE_DIRECTORY "${LITHE_DATA_OUTPUT_DIR}")
+file(CREATE_LINK "${CMAKE_SOURCE_DIR}/data/behavior100" "${LITHE_DATA_OUTPUT_DIR}/behavior100" SYMBOLIC)
+file(CREATE_LINK "${CMAKE_SOURCE_DIR}/configs" "${LITHE_DATA_OUTPUT_DIR}/configs" SYMBOLIC)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -14,3 +14,7 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/litheConfigVersion.cmake"
 install(FILES "${CMAKE_BINARY_DIR}/litheConfig.cmake" "${CMAKE_BINARY_DIR}/litheConfigVersion.cmake"
         cmake/litheAddPlugin.cmake cmake/plugin.map
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe COMPONENT sdk)
+
+# The data and the configs, where the binaries look for them (core/activity catalog.h).
+install(DIRECTORY data/behavior100 DESTINATION ${LITHE_DATA_SUBDIR} COMPONENT runtime)
+install(DIRECTORY configs DESTINATION ${LITHE_DATA_SUBDIR} COMPONENT runtime)

@@ -26,7 +26,8 @@ function(lithe_add_plugin kind name)
 endfunction()
 
 # lithe_add_test(<name> <sources>... [LIBS ...]): a Catch2 test executable whose TEST_CASEs
-# become CTest tests. Tests find the shared data and the built plugins through definitions.
+# become CTest tests. Tests find the sources, the build and the built plugins through
+# definitions, and the data as every binary does (core/activity catalog.h).
 function(lithe_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   # catch_discover_tests splits test names at ';' (a CMake list) and the halves then "pass"
@@ -41,7 +42,6 @@ function(lithe_add_test name)
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain lithe_sdk ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
-    LITHE_SHARED_DIR="${LITHE_SHARED_DIR}"
     LITHE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     LITHE_BINARY_DIR="${CMAKE_BINARY_DIR}"
     LITHE_PLUGIN_DIR="${LITHE_PLUGIN_OUTPUT_DIR}")

@@ -12,6 +12,7 @@
 #include "lithe/activity/summary.h"
 #include "lithe/activity/text.h"
 #include "lithe/host/spec_error.h"
+#include "lithe/world/world.h"
 
 namespace lithe::runner {
 
@@ -22,7 +23,7 @@ namespace act = lithe::activity;
 // Options shared by both commands.
 struct Sources {
   std::vector<std::string> bddl;  // --bddl folders; none = the activity plugins
-  std::string taxonomy = act::default_taxonomy_file().string();
+  std::string taxonomy;           // "" = the shipped one (act::taxonomy_setting)
   size_t option_cap = act::GroundingLimits{}.max_options;
 
   void add_to(CLI::App* cmd) {
@@ -30,8 +31,9 @@ struct Sources {
                     "read BDDL activities from this folder (of <activity>/problem0.bddl "
                     "folders) instead of the activity plugins; repeatable")
         ->type_name("DIR");
-    cmd->add_option("--taxonomy", taxonomy, "object taxonomy JSON for abilities (\"\" = none)")
-        ->capture_default_str()
+    cmd->add_option("--taxonomy", taxonomy,
+                    "object taxonomy JSON for abilities (default: the one shipped with lithe; "
+                    "\"none\": no abilities)")
         ->type_name("FILE");
     cmd->add_option("--option-cap", option_cap,
                     "most ground goal options any part of a goal may have (upstream bddl has no "
@@ -123,10 +125,13 @@ std::optional<ActivityData> load(const Entry& e, const act::Taxonomy* taxonomy, 
 }
 
 std::optional<act::Taxonomy> taxonomy_of(const Sources& src) {
-  if (src.taxonomy.empty()) return std::nullopt;
-  return act::Taxonomy::load(src.taxonomy);
+  const auto file = act::taxonomy_setting(src.taxonomy);
+  if (file.empty()) return std::nullopt;
+  return act::Taxonomy::load(file);
 }
 
+// The table, with each activity's support in the world model (built-in category table,
+// default world settings); the reasons for the unsupported ones follow it.
 void print_table(const std::vector<ActivityData>& acts, const std::vector<std::string>& origins) {
   if (acts.empty()) return;
   size_t width = 8;
@@ -134,14 +139,24 @@ void print_table(const std::vector<ActivityData>& acts, const std::vector<std::s
   std::cout << std::left << std::setw(static_cast<int>(width)) << "activity" << std::right
             << std::setw(9) << "objects" << std::setw(6) << "init" << std::setw(11) << "conjuncts"
             << std::setw(9) << "options"
-            << "  source\n";
+            << "  world        source\n";
+  std::vector<std::string> reasons;
   for (size_t i = 0; i < acts.size(); ++i) {
     const auto& a = acts[i];
+    const std::string problem =
+        world::support_problem(a, world::CategoryTable::builtin(), world::Config{});
+    if (!problem.empty()) reasons.push_back(a.name + ": " + problem);
     std::cout << std::left << std::setw(static_cast<int>(width)) << a.name << std::right
               << std::setw(9) << a.objects.size() << std::setw(6) << a.init.size() << std::setw(11)
-              << a.conjuncts().size() << std::setw(9) << a.options.size() << "  " << origins[i]
-              << "\n";
+              << a.conjuncts().size() << std::setw(9) << a.options.size() << "  " << std::left
+              << std::setw(13) << (problem.empty() ? "supported" : "unsupported") << origins[i]
+              << std::right << "\n";
   }
+  if (reasons.empty()) return;
+  std::cout << "\n"
+            << reasons.size() << " of " << acts.size()
+            << " unsupported in the world model (docs/world.md):\n";
+  for (const auto& r : reasons) std::cout << "  " << r << "\n";
 }
 
 // Continuation lines of a multi-line text under the first one.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the BDDL parser fuzz target (preset fuzz: clang, libFuzzer, ASan + UBSan) and runs it
-# for N seconds (default 60) on one core, starting from the shared BEHAVIOR-100 activities and
+# for N seconds (default 60) on one core, starting from the 100 BEHAVIOR-100 activities and
 # the malformed corpus. Exits nonzero on a finding; the input is left in build/fuzz/crashes/.
 # Turn every finding into a test: fix the bug, then add the input as a case under
 # tests/activity/malformed/<case>/problem0.bddl with its "; expect:" line.
@@ -14,12 +14,11 @@ build="$root/build/fuzz"
 
 "$root/scripts/build.sh" fuzz bddl_parser_fuzz
 
-# Seeds: every shared definition and every malformed case, one file each.
+# Seeds: every BEHAVIOR-100 definition (data/behavior100) and every malformed case, one file each.
 seeds="$build/seeds"
 rm -rf "$seeds"
 mkdir -p "$seeds" "$build/corpus" "$build/crashes"
-shared="$(cd "$root/../shared/bddl/activities" 2>/dev/null && pwd || true)"
-for f in "$root"/tests/activity/malformed/*/problem0.bddl ${shared:+"$shared"/*/problem0.bddl}; do
+for f in "$root"/tests/activity/malformed/*/problem0.bddl "$root"/data/behavior100/activities/*/problem0.bddl; do
   cp "$f" "$seeds/$(basename "$(dirname "$f")").bddl"
 done
 

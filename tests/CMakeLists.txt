@@ -14,6 +14,13 @@ add_test(NAME install:out_of_tree_plugin
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:out_of_tree_plugin PROPERTIES TIMEOUT 300)
 
+# The whole installation, moved after installing, finds its data and plugins relative to itself.
+add_test(NAME install:relocated
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/relocated_install_test.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/relocated)
+set_tests_properties(install:relocated PROPERTIES TIMEOUT 300)
+
+
 lithe_add_test(cli_test cli/plugins_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(cli_test lithe lithe_fixture_plugins)

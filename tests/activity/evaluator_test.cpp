@@ -1,5 +1,5 @@
 // The compiled evaluator against a straightforward recursive reference of upstream's evaluate()
-// (condition_evaluation.py), on random states: every shared activity, and random goals using
+// (condition_evaluation.py), on random states: every BEHAVIOR-100 activity, and random goals using
 // every operator.
 #include <catch2/catch.hpp>
 #include <random>
@@ -207,10 +207,10 @@ class RandomGoal {
 
 }  // namespace
 
-TEST_CASE("evaluator: agrees with the reference on every shared activity",
+TEST_CASE("evaluator: agrees with the reference on every BEHAVIOR-100 activity",
           "[activity][evaluator]") {
   std::mt19937_64 rng(7);
-  for (const auto& f : act::find_bddl_files({lithe::test::shared("bddl/activities")})) {
+  for (const auto& f : act::find_bddl_files({lithe::test::behavior100("activities")})) {
     INFO(f.activity);
     agree(act::load_problem(f.file), rng, 200);
   }
@@ -245,12 +245,12 @@ TEST_CASE("evaluator: literals and option counts follow their nots", "[activity]
           .size() == 1);
 }
 
-TEST_CASE("evaluator: each shared activity's ground options, made true alone, reach the goal",
+TEST_CASE("evaluator: each BEHAVIOR-100 activity's ground options, made true alone, reach the goal",
           "[activity][evaluator]") {
   // Options are DNF alternatives of the goal: the state holding exactly an option's positive
   // literals satisfies the goal (true of BEHAVIOR-100; forn over atoms shared between
   // instances would be an exception).
-  for (const auto& f : act::find_bddl_files({lithe::test::shared("bddl/activities")})) {
+  for (const auto& f : act::find_bddl_files({lithe::test::behavior100("activities")})) {
     INFO(f.activity);
     ActivityData a = act::load_problem(f.file);
     act::complete_activity(a, nullptr);

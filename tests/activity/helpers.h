@@ -5,6 +5,7 @@
 #include <string>
 
 #include "lithe/activity/bddl.h"
+#include "lithe/activity/catalog.h"
 #include "lithe/activity/complete.h"
 
 namespace lithe::test {
@@ -27,8 +28,9 @@ inline ActivityData complete(const std::string& text, activity::CompleteOptions 
   return a;
 }
 
-inline std::string shared(const std::string& relative) {
-  return std::string(LITHE_SHARED_DIR) + "/" + relative;
+// A file of the BEHAVIOR-100 data shipped with lithe, found as every binary finds it.
+inline std::string behavior100(const std::string& relative) {
+  return (activity::data_folder() / "behavior100" / relative).string();
 }
 
 }  // namespace lithe::test

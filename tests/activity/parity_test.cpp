@@ -1,5 +1,5 @@
-// Parity with upstream bddl 1.0.1 on every shared activity: the fixture
-// shared/bddl/oracle_ground_options.jsonl holds what bddl computes; lithe must give the same
+// Parity with upstream bddl 1.0.1 on all 100 BEHAVIOR-100 activities: the fixture
+// oracle_ground_options.jsonl beside this file holds what bddl computes; lithe must give the same
 // values key by key, through the library and through the real `lithe activities` binary.
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -17,6 +17,8 @@ namespace act = lithe::activity;
 
 namespace {
 
+const char* const kOracleFile = LITHE_SOURCE_DIR "/tests/activity/oracle_ground_options.jsonl";
+
 const char* const kKeys[] = {"activity",
                              "problem_file",
                              "problem_name",
@@ -31,7 +33,7 @@ const char* const kKeys[] = {"activity",
                              "options"};
 
 std::vector<json> oracle() {
-  std::ifstream in(lithe::test::shared("bddl/oracle_ground_options.jsonl"));
+  std::ifstream in(kOracleFile);
   std::vector<json> out;
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) out.push_back(json::parse(line));
@@ -71,11 +73,11 @@ std::string lithe_binary() { return std::string(LITHE_BINARY_DIR) + "/bin/lithe"
 
 }  // namespace
 
-TEST_CASE("parity: the library computes what upstream bddl computes, on all 53 activities",
+TEST_CASE("parity: the library computes what upstream bddl computes, on all 100 activities",
           "[activity][parity]") {
   const auto want = oracle();
-  REQUIRE(want.size() == 53);
-  const auto files = act::find_bddl_files({lithe::test::shared("bddl/activities")});
+  REQUIRE(want.size() == 100);
+  const auto files = act::find_bddl_files({lithe::test::behavior100("activities")});
   REQUIRE(files.size() == want.size());
   for (size_t i = 0; i < files.size(); ++i) {
     REQUIRE(files[i].activity == want[i].at("activity"));  // both sorted by name
@@ -89,7 +91,7 @@ TEST_CASE("parity: `lithe activities --bddl DIR --jsonl` prints the fixture, lin
           "[activity][parity][cli]") {
   int status = 0;
   const std::string out = run(
-      lithe_binary() + " activities --bddl " + lithe::test::shared("bddl/activities") + " --jsonl",
+      lithe_binary() + " activities --bddl " + lithe::test::behavior100("activities") + " --jsonl",
       status);
   REQUIRE(status == 0);
   const auto want = oracle();
@@ -101,7 +103,7 @@ TEST_CASE("parity: `lithe activities --bddl DIR --jsonl` prints the fixture, lin
   for (size_t i = 0; i < want.size(); ++i) require_same(got[i], want[i]);
   // Beyond equal values: the fixture's very bytes (keys in its order, spaced like Python's
   // json.dumps), as docs/bddl.md states.
-  std::ifstream in(lithe::test::shared("bddl/oracle_ground_options.jsonl"), std::ios::binary);
+  std::ifstream in(kOracleFile, std::ios::binary);
   const std::string fixture{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   REQUIRE(out == fixture);
 }

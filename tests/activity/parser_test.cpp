@@ -118,7 +118,7 @@ TEST_CASE("parser: formulas keep their source locations", "[activity][parser]") 
 }
 
 TEST_CASE("parser: the domain file, with all its predicates", "[activity][parser]") {
-  const act::DomainAst d = act::load_domain(lithe::test::shared("bddl/domain_igibson.bddl"));
+  const act::DomainAst d = act::load_domain(lithe::test::behavior100("domain_igibson.bddl"));
   REQUIRE(d.name == "igibson");
   REQUIRE(d.requirements == std::vector<std::string>{":strips", ":adl"});
   REQUIRE(d.predicates.size() == 17);  // upstream's parser keeps only the first
@@ -135,9 +135,10 @@ TEST_CASE("parser: the domain file, with all its predicates", "[activity][parser
                       "problem definition, not a domain");
 }
 
-TEST_CASE("parser: every shared activity parses, with its folder's name", "[activity][parser]") {
-  const auto files = act::find_bddl_files({lithe::test::shared("bddl/activities")});
-  REQUIRE(files.size() == 53);
+TEST_CASE("parser: every BEHAVIOR-100 activity parses, with its folder's name",
+          "[activity][parser]") {
+  const auto files = act::find_bddl_files({lithe::test::behavior100("activities")});
+  REQUIRE(files.size() == 100);
   for (const auto& f : files) {
     const ActivityData a = act::load_problem(f.file);
     REQUIRE(a.name == f.activity);

@@ -49,9 +49,9 @@ TEST_CASE("taxonomy: parents, ancestors and subtrees", "[activity][taxonomy]") {
     REQUIRE((t.abilities(child) & t.abilities("cabinet.n.01")) == t.abilities("cabinet.n.01"));
 }
 
-TEST_CASE("taxonomy: every category of the shared activities but the agent is known",
+TEST_CASE("taxonomy: every category of the BEHAVIOR-100 activities but the agent is known",
           "[activity][taxonomy]") {
-  for (const auto& f : act::find_bddl_files({lithe::test::shared("bddl/activities")})) {
+  for (const auto& f : act::find_bddl_files({lithe::test::behavior100("activities")})) {
     for (const auto& c : act::load_problem(f.file).categories()) {
       INFO(f.activity << ": " << c);
       REQUIRE((owned().contains(c) || c == "agent.n.01"));
@@ -60,7 +60,7 @@ TEST_CASE("taxonomy: every category of the shared activities but the agent is kn
 }
 
 TEST_CASE("taxonomy: hierarchy_all loads too and bad files are refused", "[activity][taxonomy]") {
-  const act::Taxonomy all = act::Taxonomy::load(lithe::test::shared("bddl/hierarchy_all.json"));
+  const act::Taxonomy all = act::Taxonomy::load(lithe::test::behavior100("hierarchy_all.json"));
   REQUIRE(all.size() == 1822);
   // The larger hierarchy annotates more: its cabinet is also burnable.
   REQUIRE(all.abilities("cabinet.n.01") ==

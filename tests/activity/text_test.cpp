@@ -16,7 +16,7 @@ namespace act = lithe::activity;
 namespace {
 ActivityData shared_activity(const std::string& name) {
   ActivityData a =
-      act::load_problem(lithe::test::shared("bddl/activities/" + name + "/problem0.bddl"));
+      act::load_problem(lithe::test::behavior100("activities/" + name + "/problem0.bddl"));
   act::complete_activity(a, nullptr);
   return a;
 }
@@ -42,8 +42,8 @@ TEST_CASE("text: display names drop the synset's sense", "[activity][text]") {
   REQUIRE_THROWS_WITH(act::fill_display_names(a), Catch::Contains("'blue_bowl' is given to two"));
 }
 
-TEST_CASE("text: names are the same in every shared activity", "[activity][text]") {
-  for (const auto& f : act::find_bddl_files({lithe::test::shared("bddl/activities")})) {
+TEST_CASE("text: names are the same in every BEHAVIOR-100 activity", "[activity][text]") {
+  for (const auto& f : act::find_bddl_files({lithe::test::behavior100("activities")})) {
     ActivityData a = act::load_problem(f.file);
     act::fill_display_names(a);
     for (const auto& o : a.objects)
@@ -121,7 +121,7 @@ TEST_CASE("text: every operator's template", "[activity][text]") {
 }
 
 TEST_CASE("text: problem_sexpr reads back as the same activity", "[activity][text]") {
-  for (const auto& f : act::find_bddl_files({lithe::test::shared("bddl/activities")})) {
+  for (const auto& f : act::find_bddl_files({lithe::test::behavior100("activities")})) {
     INFO(f.activity);
     const ActivityData a = act::load_problem(f.file);
     const ActivityData back = act::parse_problem(act::problem_sexpr(a), "back.bddl", a.name);

@@ -1,6 +1,11 @@
 #include "lithe/activity/catalog.h"
 
+#include <dlfcn.h>
+#include <link.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 
 #include "lithe/sdk/error.h"
@@ -30,7 +35,68 @@ std::vector<BddlFile> find_bddl_files(const std::vector<std::filesystem::path>& 
   return out;
 }
 
-std::filesystem::path default_activities_folder() { return LITHE_DEFAULT_ACTIVITIES_DIR; }
-std::filesystem::path default_taxonomy_file() { return LITHE_DEFAULT_TAXONOMY_FILE; }
+namespace {
+
+namespace fs = std::filesystem;
+
+// The file of the binary this code is linked into (the runner, a plugin, a test program), so
+// the data is found beside the installation whatever the working directory.
+fs::path this_binary() {
+  Dl_info info;
+  link_map* map = nullptr;
+  if (dladdr1(reinterpret_cast<void*>(&this_binary), &info, reinterpret_cast<void**>(&map),
+              RTLD_DL_LINKMAP) == 0 ||
+      map == nullptr)
+    return {};
+  std::error_code ec;
+  // The main program has no name in the link map (dladdr would give argv[0]).
+  const fs::path file = map->l_name[0] == '\0' ? fs::read_symlink("/proc/self/exe", ec)
+                                               : fs::weakly_canonical(map->l_name, ec);
+  return ec ? fs::path{} : file;
+}
+
+// A data folder lithe can use: behavior100's activities and taxonomy there and readable.
+bool usable(const fs::path& folder) {
+  const fs::path data = folder / "behavior100";
+  std::error_code ec;
+  return fs::is_directory(data / "activities", ec) &&
+         ::access((data / "activities").c_str(), R_OK | X_OK) == 0 &&
+         ::access((data / "hierarchy_owned.json").c_str(), R_OK) == 0;
+}
+
+}  // namespace
+
+fs::path data_folder() {
+  const std::string expected =
+      "a folder holding behavior100/activities/ and behavior100/hierarchy_owned.json";
+  if (const char* set = std::getenv(kDataDirVariable); set != nullptr && *set != '\0') {
+    if (usable(set)) return set;
+    throw InvalidArgument(std::string(kDataDirVariable) + " is '" + set + "', which is not " +
+                          expected +
+                          " (or is unreadable); unset it to use the data installed "
+                          "with lithe");
+  }
+  const fs::path binary = this_binary();
+  std::string looked;
+  // The installed layout, relative: from <prefix>/bin and from <prefix>/lib/lithe/plugins.
+  for (const char* relative : {LITHE_DATA_FROM_BINDIR, LITHE_DATA_FROM_PLUGINDIR}) {
+    const fs::path candidate = (binary.parent_path() / relative).lexically_normal();
+    if (usable(candidate)) return candidate;
+    looked += (looked.empty() ? "" : ", ") + candidate.string();
+  }
+  throw InvalidArgument("lithe's data folder was not found beside " +
+                        (binary.empty() ? std::string("this program") : binary.string()) +
+                        "; looked in " + looked + "; set " + kDataDirVariable + " to " + expected +
+                        " (in a source checkout: its data/ folder)");
+}
+
+fs::path default_activities_folder() { return data_folder() / "behavior100" / "activities"; }
+fs::path default_taxonomy_file() { return data_folder() / "behavior100" / "hierarchy_owned.json"; }
+
+fs::path taxonomy_setting(const std::string& value) {
+  if (value.empty()) return default_taxonomy_file();
+  if (value == kNoTaxonomy) return {};
+  return value;
+}
 
 }  // namespace lithe::activity

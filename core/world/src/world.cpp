@@ -59,13 +59,33 @@ bool fits_beneath(const Category& held, const Category& furniture) {
 
 }  // namespace
 
+std::string unhostable_reason(const ActivityData& activity, const CategoryTable& categories) {
+  const size_t n = activity.objects.size();
+  if (n > static_cast<size_t>(kMaxObjects))
+    return "it has " + std::to_string(n) + " objects; the household world supports at most " +
+           std::to_string(kMaxObjects);
+  std::set<std::string> missing;
+  for (const ObjectInfo& o : activity.objects)
+    if (categories.find(o.category) == nullptr) missing.insert(o.category);
+  if (missing.empty()) return "";
+  std::string names;
+  for (const auto& c : missing) names += (names.empty() ? "" : ", ") + c;
+  return "categories not in the category table (" + categories.origin() + "): " + names +
+         "; add each with its size and mass";
+}
+
+std::string support_problem(const ActivityData& activity, const CategoryTable& categories,
+                            const Config& config) {
+  std::string why = unhostable_reason(activity, categories);
+  if (why.empty()) why = World(activity, categories, config).unsupported_reason();
+  return why.empty() ? "" : "unsupported: " + why;
+}
+
 World::World(const ActivityData& activity, const CategoryTable& categories, const Config& config)
     : activity_(activity), config_(config) {
   const int n = static_cast<int>(activity.objects.size());
-  if (n > kMaxObjects)
-    throw InvalidArgument("activity '" + activity.name + "' has " + std::to_string(n) +
-                          " objects; the household world supports at most " +
-                          std::to_string(kMaxObjects));
+  if (const std::string why = unhostable_reason(activity, categories); !why.empty())
+    throw InvalidArgument("activity '" + activity.name + "': " + why);
   room_floor_.assign(activity.rooms.size(), -1);
   for (int i = 0; i < n; ++i) {
     const ObjectInfo& info = activity.objects[static_cast<size_t>(i)];
@@ -75,11 +95,7 @@ World::World(const ActivityData& activity, const CategoryTable& categories, cons
     if (m.display.empty())
       throw InvalidArgument("activity '" + activity.name + "': object '" + info.name +
                             "' has no display name (complete the activity first)");
-    try {
-      m.category = &categories.at(info.category);
-    } catch (const InvalidArgument& e) {
-      throw InvalidArgument("activity '" + activity.name + "': " + e.what());
-    }
+    m.category = &categories.at(info.category);
     m.abilities = info.abilities;
     m.room = info.room;
     m.fixed = info.fixed();

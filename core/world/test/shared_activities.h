@@ -1,4 +1,4 @@
-// The shared BEHAVIOR-100 activities, parsed and completed as the host completes them.
+// The BEHAVIOR-100 activities shipped with lithe, parsed and completed as the host completes them.
 #ifndef LITHE_WORLD_TEST_SHARED_ACTIVITIES_H_
 #define LITHE_WORLD_TEST_SHARED_ACTIVITIES_H_
 

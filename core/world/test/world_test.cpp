@@ -31,14 +31,14 @@ bool has(const std::string& text, const std::string& part) {
 
 }  // namespace
 
-TEST_CASE("the category table covers every category of the shared activities", "[world]") {
+TEST_CASE("the category table covers every category of the BEHAVIOR-100 activities", "[world]") {
   // The categories of the activities' objects, as lithe_activity parses them.
   const auto names = fixtures::shared_activity_names();
-  CHECK(names.size() == 53);
+  CHECK(names.size() == 100);
   std::set<std::string> used;
   for (const auto& name : names)
     for (const ObjectInfo& o : fixtures::shared_activity(name).objects) used.insert(o.category);
-  CHECK(used.size() == 139);
+  CHECK(used.size() == 194);
   const CategoryTable& table = CategoryTable::builtin();
   for (const auto& c : used) {
     INFO(c);
@@ -323,17 +323,19 @@ TEST_CASE("activities no primitive sequence can solve are reported with the reas
   CHECK(World(fixtures::shared_activity("storing_food"), CategoryTable::builtin(), Config{})
             .unsupported_reason()
             .empty());
-  // The solvability table of docs/world.md: of the 53, exactly these two are unsupported.
+  // The solvability table of docs/world.md: of the 100, exactly these five are unsupported.
   std::set<std::string> unsupported;
   for (const auto& name : fixtures::shared_activity_names())
     if (!World(fixtures::shared_activity(name), CategoryTable::builtin(), Config{})
              .unsupported_reason()
              .empty())
       unsupported.insert(name);
-  CHECK(unsupported == std::set<std::string>{"cleaning_up_after_a_meal", "making_tea"});
+  CHECK(unsupported == std::set<std::string>{"cleaning_bedroom", "cleaning_up_after_a_meal",
+                                             "making_tea", "packing_car_for_trip",
+                                             "preserving_food"});
 }
 
-TEST_CASE("every shared activity starts with its initial literals holding", "[world]") {
+TEST_CASE("every BEHAVIOR-100 activity starts with its initial literals holding", "[world]") {
   for (const auto& name : fixtures::shared_activity_names()) {
     INFO(name);
     const ActivityData a = fixtures::shared_activity(name);
@@ -343,7 +345,7 @@ TEST_CASE("every shared activity starts with its initial literals holding", "[wo
 }
 
 // On demand (about two minutes): the solvability table of docs/world.md.
-TEST_CASE("solvability of the shared activities", "[.planner53]") {
+TEST_CASE("solvability of the BEHAVIOR-100 activities", "[.planner100]") {
   int solved = 0, shortest = 0;
   for (const auto& name : fixtures::shared_activity_names()) {
     const World w(fixtures::shared_activity(name), CategoryTable::builtin(), Config{});
@@ -356,7 +358,7 @@ TEST_CASE("solvability of the shared activities", "[.planner53]") {
                 p.found ? (p.optimal ? "shortest" : "weighted") : "none", p.actions.size(),
                 p.expanded, p.reason.c_str());
   }
-  std::printf("solved %d of 53 (%d shortest)\n", solved, shortest);
+  std::printf("solved %d of 100 (%d shortest)\n", solved, shortest);
   CHECK(solved >= 45);
 }
 

@@ -16,9 +16,10 @@ namespace act = lithe::activity;
 
 namespace {
 
+// No folders: the BEHAVIOR-100 activities shipped with lithe, found at run time.
 std::vector<std::filesystem::path> folders_of(const Params& params) {
   const auto& given = params.get_string_list("folders");
-  if (given.empty()) throw InvalidArgument("parameter 'folders' lists no folder");
+  if (given.empty()) return {act::default_activities_folder()};
   return {given.begin(), given.end()};
 }
 
@@ -37,14 +38,16 @@ std::shared_ptr<const act::Taxonomy> taxonomy(const std::string& file) {
 PluginInfo BddlActivity::info() {
   return {"bddl",
           "BDDL activities (BEHAVIOR-100)",
-          "1.0.0",
+          "1.1.0",
           "Serves every <activity>/problem0.bddl in its folders, with upstream bddl's semantics.",
           {param_string("activity", "storing_food",
                         "the activity to serve: its folder name, capitals kept"),
-           param_string_list("folders", {act::default_activities_folder().string()},
-                             "folders of activity folders, searched in order"),
-           param_string("taxonomy", act::default_taxonomy_file().string(),
-                        "object taxonomy JSON for abilities; \"\" leaves abilities empty"),
+           param_string_list("folders", {},
+                             "folders of activity folders, searched in order; none: the "
+                             "BEHAVIOR-100 activities shipped with lithe"),
+           param_string("taxonomy", "",
+                        "object taxonomy JSON for abilities; \"\": the one shipped with lithe "
+                        "(hierarchy_owned.json), \"none\": abilities left empty"),
            param_int("option_cap", static_cast<int64_t>(act::GroundingLimits{}.max_options),
                      "most ground goal options any part of a goal may have (upstream has no "
                      "cap; past it the activity is refused)",
@@ -69,8 +72,8 @@ BddlActivity::BddlActivity(const Params& params) {
     throw InvalidArgument("no activity '" + name + "' in the BDDL folders; they hold: " + known);
   }
   data_ = act::load_problem(file->file, file->activity);
-  const std::string& taxonomy_file = params.get_string("taxonomy");
-  const auto tax = taxonomy_file.empty() ? nullptr : taxonomy(taxonomy_file);
+  const auto taxonomy_file = act::taxonomy_setting(params.get_string("taxonomy"));
+  const auto tax = taxonomy_file.empty() ? nullptr : taxonomy(taxonomy_file.string());
   act::CompleteOptions options;
   options.limits.max_options = static_cast<size_t>(params.get_int("option_cap"));
   act::complete_activity(data_, tax.get(), options);

@@ -1,17 +1,20 @@
 // bddl: every BDDL activity found in the configured folders, by name
-// (`activity: {name: bddl, activity: storing_food}`). The default folder is the shared
-// BEHAVIOR-100 set; each activity is <folder>/<activity>/problem0.bddl. The plugin parses the
-// definition with lithe_activity and completes it (display names, abilities from the
-// taxonomy, ground goal options, texts) with upstream bddl 1.0.1's semantics, so what it
-// serves equals bddl's own output (docs/bddl.md).
+// (`activity: {name: bddl, activity: storing_food}`). The default folder is the BEHAVIOR-100
+// set shipped with lithe (found at run time, catalog.h); each activity is
+// <folder>/<activity>/problem0.bddl. The plugin parses the definition with lithe_activity and
+// completes it (display names, abilities from the taxonomy, ground goal options, texts) with
+// upstream bddl 1.0.1's semantics, so what it serves equals bddl's own output (docs/bddl.md).
 //
 // Parameters:
 //   activity    string       the activity (folder name, capitals kept); default storing_food
-//   folders     string list  folders searched in order; the first holding the activity wins
-//   taxonomy    string       hierarchy JSON for abilities ("" = none); default hierarchy_owned
+//   folders     string list  folders searched in order; the first holding the activity wins;
+//                            default none: the shipped BEHAVIOR-100 activities
+//   taxonomy    string       hierarchy JSON for abilities; default "": the shipped
+//                            hierarchy_owned.json; "none": abilities left empty
 //   option_cap  int          most ground goal options any part of a goal may have
 //
-// Version history: 1.0.0 first version.
+// Version history: 1.0.0 first version; 1.1.0 the default folder and taxonomy are the data
+// shipped with lithe, found at run time, and "none" (no longer "") leaves abilities empty.
 #ifndef LITHE_PLUGINS_ACTIVITY_BDDL_BDDL_ACTIVITY_H_
 #define LITHE_PLUGINS_ACTIVITY_BDDL_BDDL_ACTIVITY_H_
 

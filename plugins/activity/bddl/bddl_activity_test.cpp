@@ -42,7 +42,7 @@ const char* kTiny = R"((define (problem tiny_0) (:domain igibson)
 TEST_CASE("bddl plugin: serves every shared activity, each passing the conformance suite",
           "[activity][bddl]") {
   const auto names = BddlActivity::list(params());
-  REQUIRE(names.size() == 53);
+  REQUIRE(names.size() == 100);
   REQUIRE(std::is_sorted(names.begin(), names.end()));
   for (const auto& name : names) {
     BddlActivity a(named(name));
@@ -60,7 +60,7 @@ TEST_CASE("bddl plugin: abilities come from the configured taxonomy", "[activity
       lithe::has_ability(d.objects[static_cast<size_t>(d.find_object("cabinet.n.01_1"))].abilities,
                          LITHE_ABILITY_OPENABLE));
   Params none = named("cleaning_kitchen_cupboard");
-  none.set("taxonomy", std::string());
+  none.set("taxonomy", std::string("none"));
   BddlActivity without(none);
   for (const auto& o : without.data().objects) REQUIRE(o.abilities == 0);
 }

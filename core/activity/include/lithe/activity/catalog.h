@@ -1,6 +1,6 @@
 // Where BDDL activities live: folders of activity folders, <folder>/<activity>/problem0.bddl,
 // as in bddl's activity_definitions (BEHAVIOR-100 has exactly one definition, problem0, per
-// activity). Also the default locations of the shared BEHAVIOR-100 data, set at build time.
+// activity). Also where the BEHAVIOR-100 data shipped with lithe is found at run time.
 #ifndef LITHE_ACTIVITY_CATALOG_H_
 #define LITHE_ACTIVITY_CATALOG_H_
 
@@ -25,10 +25,25 @@ struct BddlFile {
 // exist.
 std::vector<BddlFile> find_bddl_files(const std::vector<std::filesystem::path>& folders);
 
-// The shared BEHAVIOR-100 activity folder and taxonomy this build was configured with
-// (LITHE_SHARED_DIR/bddl/activities and .../hierarchy_owned.json).
+// The environment variable that overrides where lithe's data folder is.
+inline constexpr const char* kDataDirVariable = "LITHE_DATA_DIR";
+
+// lithe's data folder (installed as <prefix>/share/lithe, holding behavior100/): $LITHE_DATA_DIR
+// when set, else found relative to the binary this code is linked into, the runner in
+// <prefix>/bin or a plugin in <prefix>/lib/lithe/plugins (a build tree has the same layout).
+// Nothing of the build machine is compiled in, so an installation can be moved. Throws
+// InvalidArgument naming every place looked in and the variable when no usable folder is found.
+std::filesystem::path data_folder();
+
+// The BEHAVIOR-100 definitions shipped with lithe: data_folder()/behavior100/activities and
+// its hierarchy_owned.json.
 std::filesystem::path default_activities_folder();
 std::filesystem::path default_taxonomy_file();
+
+// A `taxonomy` setting as commands and plugins take it: "" is the shipped hierarchy_owned.json,
+// "none" is no taxonomy (returns ""), anything else a file.
+inline constexpr const char* kNoTaxonomy = "none";
+std::filesystem::path taxonomy_setting(const std::string& value);
 
 }  // namespace lithe::activity
 

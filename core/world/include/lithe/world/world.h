@@ -51,11 +51,20 @@ struct ObjectModel {
   bool graspable = false;
 };
 
+// Why the world cannot host `activity` at all: more than kMaxObjects objects, or categories
+// missing from the table (every one named). Empty when it can.
+std::string unhostable_reason(const ActivityData& activity, const CategoryTable& categories);
+
+// Whether the world supports `activity`, for listings and reports: empty when it does, else
+// "unsupported: " and why (unhostable_reason, or World::unsupported_reason). Never throws for
+// an activity the world cannot host.
+std::string support_problem(const ActivityData& activity, const CategoryTable& categories,
+                            const Config& config);
+
 class World {
  public:
-  // Throws InvalidArgument for an activity lithe cannot simulate: more than kMaxObjects
-  // objects, a category missing from the table, an object without display name (the host
-  // completes activities before simulators see them).
+  // Throws InvalidArgument for an activity lithe cannot simulate: unhostable_reason, or an
+  // object without display name (the host completes activities before simulators see them).
   World(const ActivityData& activity, const CategoryTable& categories, const Config& config);
 
   const ActivityData& activity() const { return activity_; }

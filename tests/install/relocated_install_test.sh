@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the build into a scratch prefix, moves the prefix elsewhere, and runs the installed
+# lithe from an unrelated working directory with LITHE_DATA_DIR unset: the runner and the plugins
+# must find the data, the plugins and the configs relative to where they are installed, and
+# nothing installed may name the source or build folder.
+set -euo pipefail
+build=$1 source=$2 work=$3
+rm -rf "$work"
+mkdir -p "$work/elsewhere"
+cmake --install "$build" --prefix "$work/installed" >/dev/null
+mv "$work/installed" "$work/moved"
+prefix="$work/moved"
+unset LITHE_DATA_DIR LITHE_PLUGIN_PATH
+cd "$work/elsewhere"
+
+listed=$("$prefix/bin/lithe" activities | grep -c "plugin 'bddl'")
+[ "$listed" = 100 ] || { echo "lithe activities listed $listed activities, not 100"; exit 1; }
+# The quick start as installed, shortened (symbolic world, few episodes) to keep CI cheap.
+"$prefix/bin/lithe" -q run "$prefix/share/lithe/configs/quickstart.yaml" --out results \
+  --set simulator.name=symbolic --set train.runs=1 --set train.episodes=4
+[ "$(find results/runs -name result.json | wc -l)" = 7 ] || { find results; exit 1; }
+
+# With the data gone, one clear error naming where it looked and the variable.
+mv "$prefix/share/lithe/behavior100" "$work/hidden"
+if "$prefix/bin/lithe" activities 2>err.txt; then echo "ran without its data"; exit 1; fi
+grep -q "$prefix/share/lithe" err.txt && grep -q LITHE_DATA_DIR err.txt || { cat err.txt; exit 1; }
+LITHE_DATA_DIR="$source/data" "$prefix/bin/lithe" activity show storing_food >/dev/null
+mv "$work/hidden" "$prefix/share/lithe/behavior100"
+
+# No absolute path of this machine's source or build folder compiled into anything installed.
+found=$(grep -rlF -e "$(cd "$source" && pwd -P)" -e "$(cd "$build" && pwd -P)" "$prefix" || true)
+[ -z "$found" ] || { echo "installed files naming the build machine's folders: $found"; exit 1; }
+echo "relocated install: 100 activities, quick start run, data found beside the runner"
