@@ -4,6 +4,7 @@
 #include "cli.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/error.h"
+#include "version.h"
 
 namespace lithe::runner {
 
@@ -29,8 +30,9 @@ int main(int argc, char** argv) {
   using namespace lithe::runner;
   CLI::App app{"lithe: language-informed transfer for household embodied activities"};
   app.require_subcommand(1);
-  app.set_version_flag("--version",
-                       "lithe 0.1.0 (SDK ABI " + std::to_string(LITHE_SDK_ABI_VERSION) + ")");
+  app.set_version_flag("--version", std::string("lithe ") + LITHE_VERSION + "\nSDK ABI version " +
+                                        std::to_string(LITHE_SDK_ABI_VERSION) + "\ngit revision " +
+                                        LITHE_GIT_REVISION);
   Context ctx;
   app.add_option("--plugin-path", ctx.plugin_paths,
                  "extra folder to load plugins from (after the built-in one, before "

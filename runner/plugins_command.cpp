@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "lithe/host/library.h"
+#include "version.h"
 
 namespace lithe::runner {
 
@@ -61,7 +62,7 @@ void add_plugins_commands(CLI::App& app, Context& ctx, Action& run) {
     run = [&ctx, json] {
       const auto& reg = ctx.registry();
       if (*json) {
-        nlohmann::json out{{"lithe_version", "0.1.0"},
+        nlohmann::json out{{"lithe_version", LITHE_VERSION},
                            {"sdk_abi_version", LITHE_SDK_ABI_VERSION},
                            {"plugins", nlohmann::json::array()},
                            {"problems", nlohmann::json::array()}};

@@ -22,7 +22,8 @@ set_tests_properties(install:relocated PROPERTIES TIMEOUT 300)
 
 
 lithe_add_test(cli_test cli/plugins_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
+target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
+                                           LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test lithe lithe_fixture_plugins)
 
 lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp LIBS lithe_study)

@@ -16,12 +16,12 @@ const nlohmann::json* find_plugin(const nlohmann::json& cat, const std::string& 
 }
 }  // namespace
 
-TEST_CASE("lithe plugins --json parses and lists the reference plugins with parameters",
-          "[cli]") {
+TEST_CASE("lithe plugins --json parses and lists the reference plugins with parameters", "[cli]") {
   auto r = run_lithe("plugins --json");
   REQUIRE(r.exit_code == 0);
   nlohmann::json cat = nlohmann::json::parse(r.out);
   CHECK(cat["sdk_abi_version"] == LITHE_SDK_ABI_VERSION);
+  CHECK(cat["lithe_version"] == LITHE_PROJECT_VERSION);
   const auto* hashing = find_plugin(cat, "encoder", "hashing");
   REQUIRE(hashing != nullptr);
   bool has_dim = false;
@@ -39,7 +39,8 @@ TEST_CASE("lithe plugin info refuses a broken library with exit code 2", "[cli]"
   auto r = run_lithe(std::string("plugin info ") + LITHE_FIXTURE_DIR +
                      "/bad_abi_version/libbad_abi_version.so");
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("libbad_abi_version.so: built against lithe SDK ABI version 999"));
+  CHECK_THAT(r.err,
+             Catch::Contains("libbad_abi_version.so: built against lithe SDK ABI version 999"));
 }
 
 TEST_CASE("lithe plugin info describes a good library", "[cli]") {
@@ -53,8 +54,9 @@ TEST_CASE("lithe plugin info describes a good library", "[cli]") {
 
 TEST_CASE("plugins on --plugin-path and LITHE_PLUGIN_PATH are found, broken ones warned about",
           "[cli]") {
-  auto r = run_lithe(std::string("--plugin-path ") + LITHE_FIXTURE_DIR + "/throwing_factory plugins",
-                     std::string("LITHE_PLUGIN_PATH=") + LITHE_FIXTURE_DIR + "/bad_kind");
+  auto r =
+      run_lithe(std::string("--plugin-path ") + LITHE_FIXTURE_DIR + "/throwing_factory plugins",
+                std::string("LITHE_PLUGIN_PATH=") + LITHE_FIXTURE_DIR + "/bad_kind");
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("throwing_factory"));
   CHECK_THAT(r.err, Catch::Contains("warning: skipped plugin") &&
@@ -64,7 +66,14 @@ TEST_CASE("plugins on --plugin-path and LITHE_PLUGIN_PATH are found, broken ones
 TEST_CASE("usage errors exit with code 2", "[cli]") {
   CHECK(run_lithe("no-such-command").exit_code == 2);
   CHECK(run_lithe("").exit_code == 2);
+}
+
+TEST_CASE("lithe --version names the project version, the SDK ABI and the git revision", "[cli]") {
   auto v = run_lithe("--version");
   CHECK(v.exit_code == 0);
-  CHECK_THAT(v.out, Catch::Contains("SDK ABI"));
+  CHECK_THAT(v.out, Catch::StartsWith(std::string("lithe ") + LITHE_PROJECT_VERSION + "\n") &&
+                        Catch::Contains("\nSDK ABI version " +
+                                        std::to_string(LITHE_SDK_ABI_VERSION) + "\n") &&
+                        Catch::Contains("\ngit revision "));
+  CHECK(v.out.find("git revision \n") == std::string::npos);  // a revision or the fallback
 }
