@@ -87,3 +87,4 @@ if(LITHE_BUILD_FUZZERS)
 endif()
 
 include(cmake/install.cmake)
+include(cmake/package.cmake)

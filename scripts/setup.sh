@@ -14,6 +14,7 @@ PACKAGES=(
   libcli11-dev                               # command line
   nlohmann-json3-dev                         # JSON output and fixtures
   librsvg2-bin                               # rsvg-convert: lithe scene render --out FILE.png
+  dpkg-dev                                   # dpkg-shlibdeps: cpack -G DEB computes dependencies
   git                                        # the revision lithe --version names
 )
 

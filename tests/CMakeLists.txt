@@ -20,6 +20,12 @@ add_test(NAME install:relocated
                  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/relocated)
 set_tests_properties(install:relocated PROPERTIES TIMEOUT 300)
 
+# The Debian package of this build, unpacked into a scratch root.
+add_test(NAME install:deb_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_package_test.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/deb_package
+                 ${PROJECT_VERSION})
+set_tests_properties(install:deb_package PROPERTIES TIMEOUT 300)
 
 lithe_add_test(cli_test cli/plugins_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
