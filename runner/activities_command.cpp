@@ -149,13 +149,16 @@ void print_table(const std::vector<ActivityData>& acts, const std::vector<std::s
     std::cout << std::left << std::setw(static_cast<int>(width)) << a.name << std::right
               << std::setw(9) << a.objects.size() << std::setw(6) << a.init.size() << std::setw(11)
               << a.conjuncts().size() << std::setw(9) << a.options.size() << "  " << std::left
-              << std::setw(13) << (problem.empty() ? "supported" : "unsupported") << origins[i]
-              << std::right << "\n";
+              << std::setw(13)
+              << (problem.empty()                             ? "supported"
+                  : problem.rfind(world::kUnsolvable, 0) == 0 ? "unsolvable"
+                                                              : "unsupported")
+              << origins[i] << std::right << "\n";
   }
   if (reasons.empty()) return;
   std::cout << "\n"
             << reasons.size() << " of " << acts.size()
-            << " unsupported in the world model (docs/world.md):\n";
+            << " unsupported or unsolvable in the world model (docs/world.md):\n";
   for (const auto& r : reasons) std::cout << "  " << r << "\n";
 }
 

@@ -1,11 +1,12 @@
 // lithe solve ACTIVITY: a shortest plan on the world model, executed in a simulator.
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
-#include "lithe/study/run.h"
 #include "cli.h"
-#include "simulator_choice.h"
+#include "lithe/study/run.h"
 #include "lithe/world/planner.h"
+#include "simulator_choice.h"
 
 namespace lithe::runner {
 
@@ -24,11 +25,39 @@ std::string action_text(const Spaces& s, lithe::Action a) {
          s.object_names[static_cast<size_t>(a.object)] + ")";
 }
 
+// An activity the world cannot host: reported like a result, not a crash.
+int unsupported(const SolveArgs& args, const ActivityData& activity, const std::string& why) {
+  if (args.json) {
+    std::cout << nlohmann::json{{"activity", activity.name}, {"simulator", args.simulator.name},
+                                {"seed", args.seed},         {"result", "unsupported"},
+                                {"plan_found", false},       {"reason", "unsupported: " + why},
+                                {"goal_reached", false}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << "activity: " << activity.name << "  simulator: " << args.simulator.name
+              << "  seed: " << args.seed << "\nunsupported: " << why << "\n";
+  }
+  return kExitRunFailure;
+}
+
+// solved; unsolvable (a structural reason: no primitive sequence reaches the goal); unsolved
+// (the search gave up, or the plan failed in the simulator).
+std::string result_of(const world::PlanResult& plan, const world::Execution& run) {
+  if (plan.found) return run.success ? "solved" : "unsolved";
+  return plan.reason.rfind(world::kUnsolvable, 0) == 0 ? "unsolvable" : "unsolved";
+}
+
 int solve(Context& ctx, const SolveArgs& args) {
   const auto& registry = ctx.registry();
   const ActivityData activity = study::load_activity(registry, args.activity);
-  const PlanningWorld planning(ctx, args.simulator, activity);
-    const world::World& model = planning.world();
+  std::unique_ptr<PlanningWorld> planning;
+  try {
+    planning = std::make_unique<PlanningWorld>(ctx, args.simulator, activity);
+  } catch (const world::Unhostable& e) {
+    return unsupported(args, activity, e.reason);
+  }
+  const world::World& model = planning->world();
   world::PlanOptions options;
   options.max_expansions = args.max_expansions;
   const world::PlanResult plan = world::plan(model, args.seed, options);
@@ -41,6 +70,7 @@ int solve(Context& ctx, const SolveArgs& args) {
     nlohmann::json j{{"activity", activity.name},
                      {"simulator", args.simulator.name},
                      {"seed", args.seed},
+                     {"result", result_of(plan, run)},
                      {"plan_found", plan.found},
                      {"plan_optimal", plan.optimal},
                      {"expanded", plan.expanded},
@@ -65,7 +95,8 @@ int solve(Context& ctx, const SolveArgs& args) {
     std::cout << "activity: " << activity.name << "  simulator: " << args.simulator.name
               << "  seed: " << args.seed << "\n";
     if (!plan.found) {
-      std::cout << "no plan: " << plan.reason << " (" << plan.expanded << " states)\n";
+      std::cout << "no plan: " << plan.reason << " (" << plan.expanded << " states)\n"
+                << "result: " << result_of(plan, run) << "\n";
       return kExitRunFailure;
     }
     std::cout << "plan: " << plan.actions.size() << " actions ("
@@ -77,7 +108,7 @@ int solve(Context& ctx, const SolveArgs& args) {
               << " failed and repaired" << (run.diverged ? ", diverged from the plan" : "")
               << (run.truncated ? ", truncated" : "") << "\n";
     std::cout << "goal reached: " << (run.success ? "yes" : "no") << "\n";
-    std::cout << "episode reward: " << run.reward << "\n";
+    std::cout << "episode reward: " << run.reward << "\nresult: " << result_of(plan, run) << "\n";
   }
   return plan.found && run.success ? kExitOk : kExitRunFailure;
 }

@@ -1,5 +1,6 @@
 // lithe solve and lithe bench simulator, run as a user runs them.
 #include <catch2/catch.hpp>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -18,6 +19,7 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
     CHECK(j["plan_found"] == true);
     CHECK(j["plan_optimal"] == true);
     CHECK(j["goal_reached"] == true);
+    CHECK(j["result"] == "solved");
     CHECK(j["steps"].get<int>() <= 64);
     CHECK(j["plan_length"].get<size_t>() == j["plan"].size());
   }
@@ -28,8 +30,21 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
                            Catch::Contains("goal reached: yes"));
   const auto none = run_lithe("solve cleaning_up_after_a_meal");
   CHECK(none.exit_code != 0);
-  CHECK_THAT(none.out + none.err,
-             Catch::Contains("unsupported") && Catch::Contains("cleaning tool"));
+  CHECK_THAT(none.out, Catch::Contains("no plan: unsolvable in the world model: ") &&
+                           Catch::Contains("cleaning tool") &&
+                           Catch::Contains("result: unsolvable"));
+  // A table lacking the activity's categories: unsupported, every missing one named, no crash.
+  const std::string table = std::string(LITHE_BINARY_DIR) + "/tests/agent_and_floor.yaml";
+  std::ofstream(table) << "categories:\n"
+                          "  agent.n.01: {size: [0.6, 0.6, 1.6], mass: 60, agent: true}\n"
+                          "  floor.n.01: {size: [5, 5, 0], mass: 0, floor: true, shape: floor}\n";
+  const auto bare = run_lithe("solve storing_food --json --param categories=" + table);
+  CHECK(bare.exit_code == 1);
+  const auto b = nlohmann::json::parse(bare.out);
+  CHECK(b["result"] == "unsupported");
+  CHECK_THAT(b["reason"].get<std::string>(),
+             Catch::StartsWith("unsupported: categories not in the category table") &&
+                 Catch::Contains("cabinet.n.01") && Catch::Contains("oatmeal.n.01"));
   CHECK(run_lithe("solve no_such_activity").exit_code == 2);
 }
 

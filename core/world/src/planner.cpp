@@ -213,9 +213,9 @@ static PlanResult search(const World& world, uint64_t seed, const PlanOptions& o
 }
 
 PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options) {
-  if (std::string why = world.unsupported_reason(); !why.empty()) {
+  if (std::string why = world.unsolvable_reason(); !why.empty()) {
     PlanResult out;
-    out.reason = "unsupported: " + why;
+    out.reason = kUnsolvable + why;
     return out;
   }
   PlanResult first = search(world, seed, options);

@@ -1,6 +1,7 @@
 #include "lithe/world/world.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "lithe/sdk/error.h"
@@ -76,16 +77,17 @@ std::string unhostable_reason(const ActivityData& activity, const CategoryTable&
 
 std::string support_problem(const ActivityData& activity, const CategoryTable& categories,
                             const Config& config) {
-  std::string why = unhostable_reason(activity, categories);
-  if (why.empty()) why = World(activity, categories, config).unsupported_reason();
-  return why.empty() ? "" : "unsupported: " + why;
+  if (std::string why = unhostable_reason(activity, categories); !why.empty())
+    return "unsupported: " + why;
+  const std::string why = World(activity, categories, config).unsolvable_reason();
+  return why.empty() ? "" : kUnsolvable + why;
 }
 
 World::World(const ActivityData& activity, const CategoryTable& categories, const Config& config)
     : activity_(activity), config_(config) {
   const int n = static_cast<int>(activity.objects.size());
   if (const std::string why = unhostable_reason(activity, categories); !why.empty())
-    throw InvalidArgument("activity '" + activity.name + "': " + why);
+    throw Unhostable(activity.name, why);
   room_floor_.assign(activity.rooms.size(), -1);
   for (int i = 0; i < n; ++i) {
     const ObjectInfo& info = activity.objects[static_cast<size_t>(i)];
@@ -261,10 +263,40 @@ std::vector<std::string> World::unreachable_literals(const std::vector<Literal>&
     }
     if (!why.empty()) out.push_back(literal_text(l) + ": " + why);
   }
+  for (auto& line : crowded_rows(option)) out.push_back(std::move(line));
   return out;
 }
 
-std::string World::unsupported_reason() const {
+// An object the option puts on top of a support or beneath furniture stands in that row, where
+// nextto gives it at most two neighbours (docs/world.md, Kinematic relations); only what lies
+// inside it adds more. More required partners than that is unreachable however it is placed.
+std::vector<std::string> World::crowded_rows(const std::vector<Literal>& option) const {
+  std::vector<std::string> out;
+  std::map<int, const Literal*> in_row;  // object -> the literal that puts it in a row
+  std::map<int, std::set<int>> partners;
+  for (const Literal& l : option) {
+    if ((l.negations & 1) != 0) continue;
+    if (l.predicate == Predicate::OnTop || l.predicate == Predicate::Under) in_row.emplace(l.a, &l);
+    if (l.predicate == Predicate::NextTo) {
+      partners[l.a].insert(l.b);
+      partners[l.b].insert(l.a);
+    }
+  }
+  for (const auto& [x, rests] : in_row) {
+    std::vector<int> beside;  // partners that cannot lie inside x
+    for (int y : partners[x])
+      if (!test(fits_inside[static_cast<size_t>(y)], x)) beside.push_back(y);
+    if (beside.size() <= 2) continue;
+    std::string names;
+    for (int y : beside) names += (names.empty() ? "" : ", ") + object(y).display;
+    out.push_back(literal_text(*rests) + ": " + object(x).display + " then stands in a row, " +
+                  "which gives it two neighbours, but must be next to " +
+                  std::to_string(beside.size()) + " (" + names + ")");
+  }
+  return out;
+}
+
+std::string World::unsolvable_reason() const {
   std::vector<std::string> first;
   for (size_t k = 0; k < activity_.options.size(); ++k) {
     auto why = unreachable_literals(activity_.options[k]);

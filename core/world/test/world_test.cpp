@@ -315,24 +315,50 @@ TEST_CASE("upstream's option 0 or the best option", "[world]") {
 TEST_CASE("activities no primitive sequence can solve are reported with the reason", "[world]") {
   const World meal(fixtures::shared_activity("cleaning_up_after_a_meal"), CategoryTable::builtin(),
                    Config{});
-  CHECK_THAT(meal.unsupported_reason(),
+  CHECK_THAT(meal.unsolvable_reason(),
              Catch::Contains("(not (stained bowl_1))") && Catch::Contains("cleaning tool"));
   const PlanResult p = plan(meal, 0);
   CHECK_FALSE(p.found);
-  CHECK_THAT(p.reason, Catch::StartsWith("unsupported: "));
+  CHECK_THAT(p.reason, Catch::StartsWith("unsolvable in the world model: "));
   CHECK(World(fixtures::shared_activity("storing_food"), CategoryTable::builtin(), Config{})
-            .unsupported_reason()
+            .unsolvable_reason()
             .empty());
-  // The solvability table of docs/world.md: of the 100, exactly these five are unsupported.
+  // A row gives two neighbours: serving_a_meal's plates on the table need three (structural,
+  // not a search budget running out).
+  const World serving(fixtures::shared_activity("serving_a_meal"), CategoryTable::builtin(),
+                      Config{});
+  CHECK_THAT(serving.unsolvable_reason(),
+             Catch::Contains("(ontop plate_1 table_1): plate_1 then stands in a row") &&
+                 Catch::Contains("must be next to 3 (bread_1, salad_1, cake_1)"));
+  // The solvability table of docs/world.md: of the 100, exactly these are unsolvable.
   std::set<std::string> unsupported;
   for (const auto& name : fixtures::shared_activity_names())
     if (!World(fixtures::shared_activity(name), CategoryTable::builtin(), Config{})
-             .unsupported_reason()
+             .unsolvable_reason()
              .empty())
       unsupported.insert(name);
   CHECK(unsupported == std::set<std::string>{"cleaning_bedroom", "cleaning_up_after_a_meal",
                                              "making_tea", "packing_car_for_trip",
-                                             "preserving_food"});
+                                             "preserving_food", "serving_a_meal"});
+}
+
+TEST_CASE("an activity whose categories the table lacks is unsupported, naming every one",
+          "[world]") {
+  const CategoryTable small = CategoryTable::parse(
+      "categories:\n  agent.n.01: {size: [0.6, 0.6, 1.6], mass: 60, agent: true}\n"
+      "  floor.n.01: {size: [5, 5, 0], mass: 0, floor: true}\n",
+      "small.yaml");
+  const ActivityData food = fixtures::shared_activity("storing_food");
+  const std::string problem = support_problem(food, small, Config{});
+  CHECK_THAT(problem, Catch::StartsWith("unsupported: categories not in the category table "
+                                        "(small.yaml): ") &&
+                          Catch::Contains("cabinet.n.01") && Catch::Contains("oatmeal.n.01"));
+  CHECK_THROWS_WITH(World(food, small, Config{}),
+                    Catch::Contains("cabinet.n.01") && Catch::Contains("oatmeal.n.01"));
+  CHECK(support_problem(food, CategoryTable::builtin(), Config{}).empty());
+  CHECK_THAT(
+      support_problem(fixtures::shared_activity("making_tea"), CategoryTable::builtin(), Config{}),
+      Catch::StartsWith("unsolvable in the world model: "));
 }
 
 TEST_CASE("every BEHAVIOR-100 activity starts with its initial literals holding", "[world]") {

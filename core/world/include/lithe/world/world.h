@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "lithe/sdk/activity.h"
+#include "lithe/sdk/error.h"
 #include "lithe/sdk/params.h"
 #include "lithe/world/categories.h"
 
@@ -55,16 +56,27 @@ struct ObjectModel {
 // missing from the table (every one named). Empty when it can.
 std::string unhostable_reason(const ActivityData& activity, const CategoryTable& categories);
 
+// What World's constructor throws for an activity unhostable_reason refuses.
+class Unhostable : public InvalidArgument {
+ public:
+  Unhostable(const std::string& activity, const std::string& why)
+      : InvalidArgument("activity '" + activity + "': " + why), reason(why) {}
+  std::string reason;  // unhostable_reason's text
+};
+
+// How reports begin the reason of an activity whose goal no primitive sequence reaches.
+inline const std::string kUnsolvable = "unsolvable in the world model: ";
+
 // Whether the world supports `activity`, for listings and reports: empty when it does, else
-// "unsupported: " and why (unhostable_reason, or World::unsupported_reason). Never throws for
-// an activity the world cannot host.
+// "unsupported: " and unhostable_reason, or kUnsolvable and World::unsolvable_reason. Never
+// throws for an activity the world cannot host.
 std::string support_problem(const ActivityData& activity, const CategoryTable& categories,
                             const Config& config);
 
 class World {
  public:
-  // Throws InvalidArgument for an activity lithe cannot simulate: unhostable_reason, or an
-  // object without display name (the host completes activities before simulators see them).
+  // Throws Unhostable (unhostable_reason) or InvalidArgument for an object without display name
+  // (the host completes activities before simulators see them).
   World(const ActivityData& activity, const CategoryTable& categories, const Config& config);
 
   const ActivityData& activity() const { return activity_; }
@@ -99,9 +111,13 @@ class World {
   // Goal literals no sequence of primitives can reach in this world, one line each
   // ("stained microwave_1 cannot be removed: no soakable cleaning tool"); see docs/world.md.
   // An activity whose every goal option has such a literal is unsupported.
+  // Includes crowded_rows.
   std::vector<std::string> unreachable_literals(const std::vector<Literal>& option) const;
-  // Empty when supported; otherwise why not.
-  std::string unsupported_reason() const;
+  // Objects the option both puts in a row (ontop, under) and wants next to more than the two
+  // neighbours a row gives ("(ontop plate_1 table_1): plate_1 then stands in a row, ...").
+  std::vector<std::string> crowded_rows(const std::vector<Literal>& option) const;
+  // Empty when some goal option has no unreachable literal; otherwise option 0's.
+  std::string unsolvable_reason() const;
 
   std::string literal_text(const Literal& l) const;  // "(not (dusty cabinet_1))"
 
