@@ -20,7 +20,9 @@ unset LITHE_DATA_DIR LITHE_PLUGIN_PATH
 cd "$work"
 listed=$("$usr/bin/lithe" activities | grep -c "plugin 'bddl'")
 [ "$listed" = 100 ] || { echo "packaged lithe listed $listed activities"; exit 1; }
-"$usr/bin/lithe" --version | grep -q "^lithe $version$"
+# (Output to files, then grep: grep -q closing the pipe early would fail the writer under pipefail.)
+"$usr/bin/lithe" --version > version.txt
+grep -q "^lithe $version$" version.txt
 # The example plugin, built against the SDK the package installs.
 launcher=()
 if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
@@ -28,5 +30,6 @@ cmake -S "$source/examples/char_trigram_encoder" -B "$work/example" -G Ninja \
   -DCMAKE_PREFIX_PATH="$usr" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
 cmake --build "$work/example" >/dev/null
 ctest --test-dir "$work/example" --output-on-failure >/dev/null
-"$usr/bin/lithe" --plugin-path "$work/example" plugins --json | grep -q '"name": "char_trigram"'
+"$usr/bin/lithe" --plugin-path "$work/example" plugins --json > plugins.json
+grep -q '"name": "char_trigram"' plugins.json
 echo "lithe_${version}_amd64.deb: Depends: $depends; runs from a scratch root"
