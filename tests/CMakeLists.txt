@@ -24,7 +24,9 @@ set_tests_properties(install:relocated PROPERTIES TIMEOUT 300)
 add_test(NAME install:deb_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_package_test.sh
                  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/deb_package
-                 ${PROJECT_VERSION})
+                 ${PROJECT_VERSION}
+                 # The example builds with this build's flags (sanitizers in debug).
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:deb_package PROPERTIES TIMEOUT 300)
 
 lithe_add_test(cli_test cli/plugins_cli_test.cpp LIBS nlohmann_json::nlohmann_json)

@@ -3,7 +3,7 @@
 # unpacks the package into a scratch root (dpkg -x, no root needed) and runs the packaged lithe
 # and the out-of-tree plugin example, built against the packaged SDK, from there.
 set -euo pipefail
-build=$1 source=$2 work=$3 version=$4
+build=$1 source=$2 work=$3 version=$4 cxx_flags=${5:-} exe_flags=${6:-} module_flags=${7:-}
 rm -rf "$work"
 mkdir -p "$work"
 cpack --config "$build/CPackConfig.cmake" -G DEB -B "$work/package" >/dev/null
@@ -27,7 +27,9 @@ grep -q "^lithe $version$" version.txt
 launcher=()
 if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S "$source/examples/char_trigram_encoder" -B "$work/example" -G Ninja \
-  -DCMAKE_PREFIX_PATH="$usr" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
+  -DCMAKE_PREFIX_PATH="$usr" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
+  -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_EXE_LINKER_FLAGS="$exe_flags" \
+  -DCMAKE_MODULE_LINKER_FLAGS="$module_flags" >/dev/null
 cmake --build "$work/example" >/dev/null
 ctest --test-dir "$work/example" --output-on-failure >/dev/null
 "$usr/bin/lithe" --plugin-path "$work/example" plugins --json > plugins.json
