@@ -264,6 +264,34 @@ std::vector<std::string> World::unreachable_literals(const std::vector<Literal>&
     if (!why.empty()) out.push_back(literal_text(l) + ": " + why);
   }
   for (auto& line : crowded_rows(option)) out.push_back(std::move(line));
+  for (auto& line : rowless_neighbours(option)) out.push_back(std::move(line));
+  return out;
+}
+
+// Inside a container there are no rows (docs/world.md): two objects the option puts inside
+// containers are next to each other only if one can lie inside the other, or both can stand on
+// a surface object that fits in their containers (a tray in the cabinet).
+std::vector<std::string> World::rowless_neighbours(const std::vector<Literal>& option) const {
+  std::map<int, int> container_of;  // object -> the container the option puts it in
+  for (const Literal& l : option)
+    if ((l.negations & 1) == 0 && l.predicate == Predicate::Inside) container_of.emplace(l.a, l.b);
+  auto inside = [&](int h, int c) { return test(fits_inside[static_cast<size_t>(h)], c); };
+  std::vector<std::string> out;
+  for (const Literal& l : option) {
+    if ((l.negations & 1) != 0 || l.predicate != Predicate::NextTo) continue;
+    const auto ca = container_of.find(l.a), cb = container_of.find(l.b);
+    if (ca == container_of.end() || cb == container_of.end()) continue;
+    if (inside(l.a, l.b) || inside(l.b, l.a)) continue;
+    bool shared_surface = false;
+    for (int s = 0; s < n() && !shared_surface; ++s)
+      shared_surface = s != l.a && s != l.b && test(on_top_targets[static_cast<size_t>(l.a)], s) &&
+                       test(on_top_targets[static_cast<size_t>(l.b)], s) && inside(s, ca->second) &&
+                       inside(s, cb->second);
+    if (!shared_surface)
+      out.push_back(literal_text(l) +
+                    ": both must lie inside containers, where nothing stands in "
+                    "a row, and no surface that fits there holds both");
+  }
   return out;
 }
 

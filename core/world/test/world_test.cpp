@@ -330,6 +330,11 @@ TEST_CASE("activities no primitive sequence can solve are reported with the reas
   CHECK_THAT(serving.unsolvable_reason(),
              Catch::Contains("(ontop plate_1 table_1): plate_1 then stands in a row") &&
                  Catch::Contains("must be next to 3 (bread_1, salad_1, cake_1)"));
+  // No rows inside containers: two cereal boxes both in the cabinet are never next to each other.
+  CHECK_THAT(
+      World(fixtures::shared_activity("storing_the_groceries"), CategoryTable::builtin(), Config{})
+          .unsolvable_reason(),
+      Catch::Contains("(nextto cereal_1 cereal_2): both must lie inside containers"));
   // The solvability table of docs/world.md: of the 100, exactly these are unsolvable.
   std::set<std::string> unsupported;
   for (const auto& name : fixtures::shared_activity_names())
@@ -339,7 +344,8 @@ TEST_CASE("activities no primitive sequence can solve are reported with the reas
       unsupported.insert(name);
   CHECK(unsupported == std::set<std::string>{"cleaning_bedroom", "cleaning_up_after_a_meal",
                                              "making_tea", "packing_car_for_trip",
-                                             "preserving_food", "serving_a_meal"});
+                                             "preserving_food", "serving_a_meal",
+                                             "storing_the_groceries"});
 }
 
 TEST_CASE("an activity whose categories the table lacks is unsupported, naming every one",
@@ -370,7 +376,7 @@ TEST_CASE("every BEHAVIOR-100 activity starts with its initial literals holding"
   }
 }
 
-// On demand (about two minutes): the solvability table of docs/world.md.
+// On demand (minutes; not CI): the solvability table of docs/world.md.
 TEST_CASE("solvability of the BEHAVIOR-100 activities", "[.planner100]") {
   int solved = 0, shortest = 0;
   for (const auto& name : fixtures::shared_activity_names()) {
@@ -385,7 +391,7 @@ TEST_CASE("solvability of the BEHAVIOR-100 activities", "[.planner100]") {
                 p.expanded, p.reason.c_str());
   }
   std::printf("solved %d of 100 (%d shortest)\n", solved, shortest);
-  CHECK(solved >= 45);
+  CHECK(solved >= 90);
 }
 
 TEST_CASE("cleaning_sneakers is reachable: wipe, then two shoes under and two beside the table",

@@ -111,11 +111,14 @@ class World {
   // Goal literals no sequence of primitives can reach in this world, one line each
   // ("stained microwave_1 cannot be removed: no soakable cleaning tool"); see docs/world.md.
   // An activity whose every goal option has such a literal is unsupported.
-  // Includes crowded_rows.
+  // Includes crowded_rows and rowless_neighbours.
   std::vector<std::string> unreachable_literals(const std::vector<Literal>& option) const;
   // Objects the option both puts in a row (ontop, under) and wants next to more than the two
   // neighbours a row gives ("(ontop plate_1 table_1): plate_1 then stands in a row, ...").
   std::vector<std::string> crowded_rows(const std::vector<Literal>& option) const;
+  // Pairs the option wants next to each other inside containers, where there are no rows, with
+  // neither inside the other and no surface in the containers to hold both.
+  std::vector<std::string> rowless_neighbours(const std::vector<Literal>& option) const;
   // Empty when some goal option has no unreachable literal; otherwise option 0's.
   std::string unsolvable_reason() const;
 
