@@ -209,13 +209,14 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
   list->callback([&ctx, &run, src, names, jsonl] {
     run = [&ctx, src, names, jsonl] {
       int code = kExitOk;
+      // First: without its data lithe stops here with one error, before asking the plugins.
+      const auto taxonomy = taxonomy_of(*src);
       std::vector<Entry> entries = collect(ctx, *src, code);
       for (const auto& wanted : *names) {
         bool found = false;
         for (const auto& e : entries) found = found || e.name == wanted;
         if (!found) code = unknown_activity(wanted, entries);
       }
-      const auto taxonomy = taxonomy_of(*src);
       std::vector<ActivityData> acts;
       std::vector<std::string> origins;
       for (const auto& e : entries) {
@@ -250,6 +251,7 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
     run = [&ctx, show_src, name, max_options] {
       // --bddl folders first, then the activity plugins.
       int code = kExitOk;
+      const auto taxonomy = taxonomy_of(*show_src);  // first, as for lithe activities
       std::vector<Entry> entries;
       if (!show_src->bddl.empty()) entries = collect(ctx, *show_src, code);
       Sources plugins = *show_src;
@@ -257,7 +259,6 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
       for (auto& e : collect(ctx, plugins, code)) entries.push_back(std::move(e));
       for (const auto& e : entries) {
         if (e.name != *name) continue;
-        const auto taxonomy = taxonomy_of(*show_src);
         auto a = load(e, taxonomy ? &*taxonomy : nullptr, *show_src, code);
         if (a) show(*a, e.origin, *max_options);
         return code;

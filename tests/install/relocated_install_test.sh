@@ -24,6 +24,7 @@ listed=$("$prefix/bin/lithe" activities | grep -c "plugin 'bddl'")
 mv "$prefix/share/lithe/behavior100" "$work/hidden"
 if "$prefix/bin/lithe" activities 2>err.txt; then echo "ran without its data"; exit 1; fi
 grep -q "$prefix/share/lithe" err.txt && grep -q LITHE_DATA_DIR err.txt || { cat err.txt; exit 1; }
+[ "$(grep -c '^error' err.txt)" = 1 ] || { cat err.txt; exit 1; }
 LITHE_DATA_DIR="$source/data" "$prefix/bin/lithe" activity show storing_food >/dev/null
 mv "$work/hidden" "$prefix/share/lithe/behavior100"
 
