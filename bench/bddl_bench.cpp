@@ -1,6 +1,7 @@
-// bddl_bench: parses, grounds and renders every BDDL activity of a folder (default: the shared
-// BEHAVIOR-100 set) and prints the timings as JSON, medians over repeats. Also the per-step
-// costs simulators pay: goal evaluation, conjunct and option counting, state text rendering.
+// bddl_bench: parses, grounds and renders every BDDL activity of a folder (default: the 100
+// BEHAVIOR-100 activities shipped with lithe) and prints the timings as JSON, medians over repeats.
+// Also the per-step costs simulators pay: goal evaluation, conjunct and option counting, state text
+// rendering.
 //
 //   bddl_bench [FOLDER] [--repeats N]
 #include <algorithm>
