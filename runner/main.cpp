@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/error.h"
+#include "version.h"
 
 namespace lithe::runner {
 
@@ -33,8 +34,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // Global options (--plugin-path, --quiet) are accepted after the subcommand too.
   app.fallthrough();
-  app.set_version_flag("--version",
-                       "lithe 0.1.0 (SDK ABI " + std::to_string(LITHE_SDK_ABI_VERSION) + ")");
+  app.set_version_flag("--version", std::string("lithe ") + LITHE_VERSION + "\nSDK ABI version " +
+                                        std::to_string(LITHE_SDK_ABI_VERSION) + "\ngit revision " +
+                                        LITHE_GIT_REVISION);
   Context ctx;
   app.add_option("--plugin-path", ctx.plugin_paths,
                  "extra folder to load plugins from (after the built-in one, before "

@@ -40,7 +40,7 @@ world::Config world_config(Context& ctx, const SimulatorChoice& choice) {
 void check_categories(Context& ctx, const SimulatorChoice& choice, const ActivityData& activity) {
   const ActivityDiagnosis d = diagnose(activity, world_config(ctx, choice).categories, nullptr);
   for (const auto& n : d.notes) std::cerr << "note: " << n << "\n";
-  if (!d.errors.empty()) throw InvalidArgument(host::join(d.errors, "\n"));
+  if (!d.errors.empty()) throw world::Unhostable(activity.name, host::join(d.errors, "\n"));
 }
 
 PlanningWorld::PlanningWorld(Context& ctx, const SimulatorChoice& choice,

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets (preset fuzz: clang, libFuzzer, ASan + UBSan) and runs each on one
-# core, splitting N seconds (default 60) between them: the BDDL parser, starting from the shared
-# BEHAVIOR-100 activities and the malformed corpus, and the spec reader (YAML + --set), starting
+# core, splitting N seconds (default 60) between them: the BDDL parser, starting from the 100
+# BEHAVIOR-100 activities (data/behavior100) and the malformed corpus, and the spec reader (YAML + --set), starting
 # from tests/fuzz/spec_seeds. Exits nonzero on a finding; the input is left in
 # build/fuzz/crashes/. Turn every finding into a test: fix the bug, then add the input as a case
 # (BDDL: tests/activity/malformed/<case>/problem0.bddl with its "; expect:" line; specs:
@@ -20,12 +20,11 @@ build="$root/build/fuzz"
 "$root/scripts/build.sh" fuzz bddl_parser_fuzz spec_reader_fuzz lithe_encoder_hashing \
   lithe_learner_random lithe_simulator_symbolic lithe_activity_bddl lithe_activity_breakfast
 
-# Seeds: every shared definition and every malformed case, one file each.
+# Seeds: every BEHAVIOR-100 definition (data/behavior100) and every malformed case, one file each.
 seeds="$build/seeds"
 rm -rf "$seeds"
 mkdir -p "$seeds" "$build/corpus" "$build/spec_corpus" "$build/crashes"
-shared="$(cd "$root/../shared/bddl/activities" 2>/dev/null && pwd || true)"
-for f in "$root"/tests/activity/malformed/*/problem0.bddl ${shared:+"$shared"/*/problem0.bddl}; do
+for f in "$root"/tests/activity/malformed/*/problem0.bddl "$root"/data/behavior100/activities/*/problem0.bddl; do
   cp "$f" "$seeds/$(basename "$(dirname "$f")").bddl"
 done
 

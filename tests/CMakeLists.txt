@@ -25,9 +25,25 @@ add_test(NAME install:third_party_author
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:third_party_author PROPERTIES TIMEOUT 300)
 
+# The whole installation, moved after installing, finds its data and plugins relative to itself.
+add_test(NAME install:relocated
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/relocated_install_test.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/relocated)
+set_tests_properties(install:relocated PROPERTIES TIMEOUT 300)
+
+# The Debian package of this build, unpacked into a scratch root.
+add_test(NAME install:deb_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_package_test.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/deb_package
+                 ${PROJECT_VERSION}
+                 # The example builds with this build's flags (sanitizers in debug).
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
+set_tests_properties(install:deb_package PROPERTIES TIMEOUT 300)
+
 lithe_add_test(cli_test cli/plugins_cli_test.cpp cli/study_cli_test.cpp cli/input_cli_test.cpp
                LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
+target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
+                                           LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test lithe lithe_fixture_plugins lithe_simulator_symbolic lithe_activity_bddl
                  lithe_encoder_hashing lithe_learner_random)
 

@@ -23,6 +23,7 @@ TEST_CASE("lithe plugins --json parses and lists the reference plugins with para
   REQUIRE(r.exit_code == 0);
   nlohmann::json cat = nlohmann::json::parse(r.out);
   CHECK(cat["sdk_abi_version"] == LITHE_SDK_ABI_VERSION);
+  CHECK(cat["lithe_version"] == LITHE_PROJECT_VERSION);
   const auto* hashing = find_plugin(cat, "encoder", "hashing");
   REQUIRE(hashing != nullptr);
   bool has_dim = false;
@@ -67,9 +68,16 @@ TEST_CASE("plugins on --plugin-path and LITHE_PLUGIN_PATH are found, broken ones
 TEST_CASE("usage errors exit with code 2", "[cli]") {
   CHECK(run_lithe("no-such-command").exit_code == 2);
   CHECK(run_lithe("").exit_code == 2);
+}
+
+TEST_CASE("lithe --version names the project version, the SDK ABI and the git revision", "[cli]") {
   auto v = run_lithe("--version");
   CHECK(v.exit_code == 0);
-  CHECK_THAT(v.out, Catch::Contains("SDK ABI"));
+  CHECK_THAT(v.out, Catch::StartsWith(std::string("lithe ") + LITHE_PROJECT_VERSION + "\n") &&
+                        Catch::Contains("\nSDK ABI version " +
+                                        std::to_string(LITHE_SDK_ABI_VERSION) + "\n") &&
+                        Catch::Contains("\ngit revision "));
+  CHECK(v.out.find("git revision \n") == std::string::npos);  // a revision or the fallback
 }
 
 TEST_CASE("output that cannot be written is an error, not exit 0", "[cli]") {

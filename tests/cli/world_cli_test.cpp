@@ -11,6 +11,7 @@
 #include "../support/run_lithe.h"
 
 using lithe::test::run_lithe;
+namespace fs = std::filesystem;
 
 TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]") {
   for (const char* name : {"putting_away_Halloween_decorations", "locking_every_window"}) {
@@ -23,6 +24,7 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
     CHECK(j["plan_found"] == true);
     CHECK(j["plan_optimal"] == true);
     CHECK(j["goal_reached"] == true);
+    CHECK(j["result"] == "solved");
     CHECK(j["steps"].get<int>() <= 64);
     CHECK(j["plan_length"].get<size_t>() == j["plan"].size());
   }
@@ -33,8 +35,25 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
                            Catch::Contains("goal reached: yes"));
   const auto none = run_lithe("solve cleaning_up_after_a_meal");
   CHECK(none.exit_code != 0);
-  CHECK_THAT(none.out + none.err,
-             Catch::Contains("unsupported") && Catch::Contains("cleaning tool"));
+  CHECK_THAT(none.out, Catch::Contains("no plan: unsolvable in the world model: ") &&
+                           Catch::Contains("cleaning tool") &&
+                           Catch::Contains("result: unsolvable"));
+  // An activity with a category the table lacks: unsupported, the category named, no crash.
+  const fs::path folder = fs::path(LITHE_BINARY_DIR) / "tests" / "unhostable_bddl";
+  fs::create_directories(folder / "storing_food");
+  {
+    std::ifstream in(fs::path(LITHE_SOURCE_DIR) / "data/behavior100/activities/storing_food/problem0.bddl");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (size_t at; (at = text.find("oatmeal.n.01")) != std::string::npos;)
+      text.replace(at, 12, "moon_rock.n.01");
+    std::ofstream(folder / "storing_food" / "problem0.bddl") << text;
+  }
+  const auto bare = run_lithe("solve storing_food --json --bddl " + folder.string());
+  CHECK(bare.exit_code == 1);
+  const auto b = nlohmann::json::parse(bare.out);
+  CHECK(b["result"] == "unsupported");
+  CHECK_THAT(b["reason"].get<std::string>(),
+             Catch::StartsWith("unsupported: ") && Catch::Contains("moon_rock.n.01"));
   CHECK(run_lithe("solve no_such_activity").exit_code == 2);
 }
 

@@ -1,6 +1,7 @@
 #include "lithe/world/world.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "lithe/sdk/error.h"
@@ -60,13 +61,34 @@ bool fits_beneath(const Category& held, const Category& furniture) {
 
 }  // namespace
 
+std::string unhostable_reason(const ActivityData& activity, const CategoryTable& categories) {
+  const size_t n = activity.objects.size();
+  if (n > static_cast<size_t>(kMaxObjects))
+    return "it has " + std::to_string(n) + " objects; the household world supports at most " +
+           std::to_string(kMaxObjects);
+  std::set<std::string> missing;
+  for (const ObjectInfo& o : activity.objects)
+    if (categories.find(o.category) == nullptr) missing.insert(o.category);
+  if (missing.empty()) return "";
+  std::string names;
+  for (const auto& c : missing) names += (names.empty() ? "" : ", ") + c;
+  return "categories not in the category table (" + categories.origin() + "): " + names +
+         "; add each with its size and mass";
+}
+
+std::string support_problem(const ActivityData& activity, const CategoryTable& categories,
+                            const Config& config) {
+  if (std::string why = unhostable_reason(activity, categories); !why.empty())
+    return "unsupported: " + why;
+  const std::string why = World(activity, categories, config).unsolvable_reason();
+  return why.empty() ? "" : kUnsolvable + why;
+}
+
 World::World(const ActivityData& activity, const CategoryTable& categories, const Config& config)
     : activity_(activity), config_(config) {
   const int n = static_cast<int>(activity.objects.size());
-  if (n > kMaxObjects)
-    throw InvalidArgument("activity '" + activity.name + "' has " + std::to_string(n) +
-                          " objects; the household world supports at most " +
-                          std::to_string(kMaxObjects));
+  if (const std::string why = unhostable_reason(activity, categories); !why.empty())
+    throw Unhostable(activity.name, why);
   room_floor_.assign(activity.rooms.size(), -1);
   for (int i = 0; i < n; ++i) {
     const ObjectInfo& info = activity.objects[static_cast<size_t>(i)];
@@ -76,11 +98,7 @@ World::World(const ActivityData& activity, const CategoryTable& categories, cons
     if (m.display.empty())
       throw InvalidArgument("activity '" + activity.name + "': object '" + info.name +
                             "' has no display name (complete the activity first)");
-    try {
-      m.category = &categories.at(info.category);
-    } catch (const InvalidArgument& e) {
-      throw InvalidArgument("activity '" + activity.name + "': " + e.what());
-    }
+    m.category = &categories.at(info.category);
     m.abilities = info.abilities;
     m.room = info.room;
     m.fixed = info.fixed();
@@ -246,10 +264,68 @@ std::vector<std::string> World::unreachable_literals(const std::vector<Literal>&
     }
     if (!why.empty()) out.push_back(literal_text(l) + ": " + why);
   }
+  for (auto& line : crowded_rows(option)) out.push_back(std::move(line));
+  for (auto& line : rowless_neighbours(option)) out.push_back(std::move(line));
   return out;
 }
 
-std::string World::unsupported_reason() const {
+// Inside a container there are no rows (docs/world.md): two objects the option puts inside
+// containers are next to each other only if one can lie inside the other, or both can stand on
+// a surface object that fits in their containers (a tray in the cabinet).
+std::vector<std::string> World::rowless_neighbours(const std::vector<Literal>& option) const {
+  std::map<int, int> container_of;  // object -> the container the option puts it in
+  for (const Literal& l : option)
+    if ((l.negations & 1) == 0 && l.predicate == Predicate::Inside) container_of.emplace(l.a, l.b);
+  auto inside = [&](int h, int c) { return test(fits_inside[static_cast<size_t>(h)], c); };
+  std::vector<std::string> out;
+  for (const Literal& l : option) {
+    if ((l.negations & 1) != 0 || l.predicate != Predicate::NextTo) continue;
+    const auto ca = container_of.find(l.a), cb = container_of.find(l.b);
+    if (ca == container_of.end() || cb == container_of.end()) continue;
+    if (inside(l.a, l.b) || inside(l.b, l.a)) continue;
+    bool shared_surface = false;
+    for (int s = 0; s < n() && !shared_surface; ++s)
+      shared_surface = s != l.a && s != l.b && test(on_top_targets[static_cast<size_t>(l.a)], s) &&
+                       test(on_top_targets[static_cast<size_t>(l.b)], s) && inside(s, ca->second) &&
+                       inside(s, cb->second);
+    if (!shared_surface)
+      out.push_back(literal_text(l) +
+                    ": both must lie inside containers, where nothing stands in "
+                    "a row, and no surface that fits there holds both");
+  }
+  return out;
+}
+
+// An object the option puts on top of a support or beneath furniture stands in that row, where
+// nextto gives it at most two neighbours (docs/world.md, Kinematic relations); only what lies
+// inside it adds more. More required partners than that is unreachable however it is placed.
+std::vector<std::string> World::crowded_rows(const std::vector<Literal>& option) const {
+  std::vector<std::string> out;
+  std::map<int, const Literal*> in_row;  // object -> the literal that puts it in a row
+  std::map<int, std::set<int>> partners;
+  for (const Literal& l : option) {
+    if ((l.negations & 1) != 0) continue;
+    if (l.predicate == Predicate::OnTop || l.predicate == Predicate::Under) in_row.emplace(l.a, &l);
+    if (l.predicate == Predicate::NextTo) {
+      partners[l.a].insert(l.b);
+      partners[l.b].insert(l.a);
+    }
+  }
+  for (const auto& [x, rests] : in_row) {
+    std::vector<int> beside;  // partners that cannot lie inside x
+    for (int y : partners[x])
+      if (!test(fits_inside[static_cast<size_t>(y)], x)) beside.push_back(y);
+    if (beside.size() <= 2) continue;
+    std::string names;
+    for (int y : beside) names += (names.empty() ? "" : ", ") + object(y).display;
+    out.push_back(literal_text(*rests) + ": " + object(x).display + " then stands in a row, " +
+                  "which gives it two neighbours, but must be next to " +
+                  std::to_string(beside.size()) + " (" + names + ")");
+  }
+  return out;
+}
+
+std::string World::unsolvable_reason() const {
   std::vector<std::string> first;
   for (size_t k = 0; k < activity_.options.size(); ++k) {
     auto why = unreachable_literals(activity_.options[k]);

@@ -33,14 +33,14 @@ bool has(const std::string& text, const std::string& part) {
 
 }  // namespace
 
-TEST_CASE("the category table covers every category of the shared activities", "[world]") {
+TEST_CASE("the category table covers every category of the BEHAVIOR-100 activities", "[world]") {
   // The categories of the activities' objects, as lithe_activity parses them.
   const auto names = fixtures::shared_activity_names();
-  CHECK(names.size() == 53);
+  CHECK(names.size() == 100);
   std::set<std::string> used;
   for (const auto& name : names)
     for (const ObjectInfo& o : fixtures::shared_activity(name).objects) used.insert(o.category);
-  CHECK(used.size() == 139);
+  CHECK(used.size() == 194);
   const CategoryTable& table = CategoryTable::builtin();
   for (const auto& c : used) {
     INFO(c);
@@ -378,25 +378,59 @@ TEST_CASE("upstream's option 0 or the best option", "[world]") {
 TEST_CASE("activities no primitive sequence can solve are reported with the reason", "[world]") {
   const World meal(fixtures::shared_activity("cleaning_up_after_a_meal"), CategoryTable::builtin(),
                    Config{});
-  CHECK_THAT(meal.unsupported_reason(),
+  CHECK_THAT(meal.unsolvable_reason(),
              Catch::Contains("(not (stained bowl_1))") && Catch::Contains("cleaning tool"));
   const PlanResult p = plan(meal, 0);
   CHECK_FALSE(p.found);
-  CHECK_THAT(p.reason, Catch::StartsWith("unsupported: "));
+  CHECK_THAT(p.reason, Catch::StartsWith("unsolvable in the world model: "));
   CHECK(World(fixtures::shared_activity("storing_food"), CategoryTable::builtin(), Config{})
-            .unsupported_reason()
+            .unsolvable_reason()
             .empty());
-  // The solvability table of docs/world.md: of the 53, exactly these two are unsupported.
+  // A row gives two neighbours: serving_a_meal's plates on the table need three (structural,
+  // not a search budget running out).
+  const World serving(fixtures::shared_activity("serving_a_meal"), CategoryTable::builtin(),
+                      Config{});
+  CHECK_THAT(serving.unsolvable_reason(),
+             Catch::Contains("(ontop plate_1 table_1): plate_1 then stands in a row") &&
+                 Catch::Contains("must be next to 3 (bread_1, salad_1, cake_1)"));
+  // No rows inside containers: two cereal boxes both in the cabinet are never next to each other.
+  CHECK_THAT(
+      World(fixtures::shared_activity("storing_the_groceries"), CategoryTable::builtin(), Config{})
+          .unsolvable_reason(),
+      Catch::Contains("(nextto cereal_1 cereal_2): both must lie inside containers"));
+  // The solvability table of docs/world.md: of the 100, exactly these are unsolvable.
   std::set<std::string> unsupported;
   for (const auto& name : fixtures::shared_activity_names())
     if (!World(fixtures::shared_activity(name), CategoryTable::builtin(), Config{})
-             .unsupported_reason()
+             .unsolvable_reason()
              .empty())
       unsupported.insert(name);
-  CHECK(unsupported == std::set<std::string>{"cleaning_up_after_a_meal", "making_tea"});
+  CHECK(unsupported == std::set<std::string>{"cleaning_bedroom", "cleaning_up_after_a_meal",
+                                             "making_tea", "packing_car_for_trip",
+                                             "preserving_food", "serving_a_meal",
+                                             "storing_the_groceries"});
 }
 
-TEST_CASE("every shared activity starts with its initial literals holding", "[world]") {
+TEST_CASE("an activity whose categories the table lacks is unsupported, naming every one",
+          "[world]") {
+  const CategoryTable small = CategoryTable::parse(
+      "categories:\n  agent.n.01: {size: [0.6, 0.6, 1.6], mass: 60, agent: true}\n"
+      "  floor.n.01: {size: [5, 5, 0], mass: 0, floor: true}\n",
+      "small.yaml");
+  const ActivityData food = fixtures::shared_activity("storing_food");
+  const std::string problem = support_problem(food, small, Config{});
+  CHECK_THAT(problem, Catch::StartsWith("unsupported: categories not in the category table "
+                                        "(small.yaml): ") &&
+                          Catch::Contains("cabinet.n.01") && Catch::Contains("oatmeal.n.01"));
+  CHECK_THROWS_WITH(World(food, small, Config{}),
+                    Catch::Contains("cabinet.n.01") && Catch::Contains("oatmeal.n.01"));
+  CHECK(support_problem(food, CategoryTable::builtin(), Config{}).empty());
+  CHECK_THAT(
+      support_problem(fixtures::shared_activity("making_tea"), CategoryTable::builtin(), Config{}),
+      Catch::StartsWith("unsolvable in the world model: "));
+}
+
+TEST_CASE("every BEHAVIOR-100 activity starts with its initial literals holding", "[world]") {
   for (const auto& name : fixtures::shared_activity_names()) {
     INFO(name);
     const ActivityData a = fixtures::shared_activity(name);
@@ -405,8 +439,8 @@ TEST_CASE("every shared activity starts with its initial literals holding", "[wo
   }
 }
 
-// On demand (about two minutes): the solvability table of docs/world.md.
-TEST_CASE("solvability of the shared activities", "[.planner53]") {
+// On demand (minutes; not CI): the solvability table of docs/world.md.
+TEST_CASE("solvability of the BEHAVIOR-100 activities", "[.planner100]") {
   int solved = 0, shortest = 0;
   for (const auto& name : fixtures::shared_activity_names()) {
     const World w(fixtures::shared_activity(name), CategoryTable::builtin(), Config{});
@@ -419,8 +453,8 @@ TEST_CASE("solvability of the shared activities", "[.planner53]") {
                 p.found ? (p.optimal ? "shortest" : "weighted") : "none", p.actions.size(),
                 p.expanded, p.reason.c_str());
   }
-  std::printf("solved %d of 53 (%d shortest)\n", solved, shortest);
-  CHECK(solved >= 45);
+  std::printf("solved %d of 100 (%d shortest)\n", solved, shortest);
+  CHECK(solved >= 90);
 }
 
 TEST_CASE("cleaning_sneakers is reachable: wipe, then two shoes under and two beside the table",
