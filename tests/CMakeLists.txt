@@ -23,7 +23,8 @@ lithe_add_test(cli_test cli/plugins_cli_test.cpp LIBS nlohmann_json::nlohmann_js
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(cli_test lithe lithe_fixture_plugins)
 
-lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp LIBS lithe_study)
+lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp study/stats_test.cpp
+               study/analysis_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
 target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(study_test lithe_fixture_plugins)
 
