@@ -4,6 +4,7 @@ add_executable(lithe
   bench_loop.cpp
   main.cpp
   plugins_command.cpp
+  report_command.cpp
   run_command.cpp
   scene_command.cpp
   simulator_choice.cpp

@@ -14,6 +14,7 @@ PACKAGES=(
   libcli11-dev                               # command line
   nlohmann-json3-dev                         # JSON output and fixtures
   librsvg2-bin                               # rsvg-convert: lithe scene render --out FILE.png
+  gnuplot-nox                                # study figures (heatmaps, curves, scatter) as SVG and PNG
 )
 
 missing=()

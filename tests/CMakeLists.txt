@@ -24,7 +24,7 @@ target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_D
 add_dependencies(cli_test lithe lithe_fixture_plugins)
 
 lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp study/stats_test.cpp
-               study/analysis_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
+               study/analysis_test.cpp study/report_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
 target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(study_test lithe_fixture_plugins)
 
@@ -37,3 +37,6 @@ add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bd
 if(LITHE_BUILD_SIMBODY)
   add_dependencies(world_cli_test lithe_simulator_simbody)
 endif()
+
+lithe_add_test(report_cli_test cli/report_cli_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
+add_dependencies(report_cli_test lithe)

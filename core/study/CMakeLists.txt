@@ -1,10 +1,24 @@
-# Experiment specs and the study runner.
+# Experiment specs, the study runner and its analysis and report.
 add_library(lithe_study STATIC
   src/activities.cpp
   src/analysis.cpp
+  src/report.cpp
+  src/report_figures.cpp
   src/run.cpp
   src/spec.cpp
   src/stats.cpp)
 target_include_directories(lithe_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(lithe_study PUBLIC lithe_host lithe_activity PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(lithe_study PUBLIC lithe_host lithe_activity nlohmann_json::nlohmann_json)
+target_compile_definitions(lithe_study PRIVATE LITHE_VERSION="${PROJECT_VERSION}")
 lithe_target_defaults(lithe_study)
+
+# results.json records the revision the binary was built from: regenerated on every build,
+# rewritten only when it changed.
+set(revision_header ${CMAKE_CURRENT_BINARY_DIR}/generated/lithe_git_revision.h)
+add_custom_target(lithe_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${revision_header}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${revision_header}
+  COMMENT "git revision for results.json")
+add_dependencies(lithe_study lithe_git_revision)
+target_include_directories(lithe_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

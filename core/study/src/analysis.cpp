@@ -177,6 +177,17 @@ Analysis analyze(const StudyData& data, const AnalysisOptions& opt) {
     add_unique(a.targets, c.target);
     add_unique(a.variants, c.variant);
   }
+  // Sources and targets in the order the activities first appear (the scratch study's order).
+  std::vector<std::string> order;
+  for (const Curve& c : data.curves) {
+    add_unique(order, c.target);
+    if (!c.source.empty()) add_unique(order, c.source);
+  }
+  auto by_order = [&](const std::string& x, const std::string& y) {
+    return index_of(order, x) < index_of(order, y);
+  };
+  std::sort(a.sources.begin(), a.sources.end(), by_order);
+  std::sort(a.targets.begin(), a.targets.end(), by_order);
   for (const Failure& f : data.failures)
     a.missing.push_back(f.study + " " + (f.source.empty() ? "" : f.source + " -> ") + f.target +
                         (f.variant.empty() ? "" : " (" + f.variant + ")") + " run " +

@@ -1,0 +1,36 @@
+// Helpers shared by the report's writers (report.cpp) and its figures (report_figures.cpp).
+#ifndef LITHE_STUDY_SRC_REPORT_UTIL_H_
+#define LITHE_STUDY_SRC_REPORT_UTIL_H_
+
+#include <filesystem>
+#include <string>
+
+#include "lithe/study/analysis.h"
+
+namespace lithe::study::detail {
+
+// Writes `text` to a temporary file and renames it over `path`: complete or absent.
+void write_atomically(const std::filesystem::path& path, const std::string& text);
+std::string read_text(const std::filesystem::path& path);
+
+// A number for files: shortest round-trip-safe text ("" for NaN in CSV, "nan" in labels).
+std::string number(double v);
+// A number for people, with `digits` after the point; "–" for NaN.
+std::string fixed(double v, int digits);
+// "1.12 [0.90, 1.31]".
+std::string with_interval(const stats::Estimate& e, int digits);
+
+// The paper's short name of an activity ("food" for storing_food), else the name itself.
+std::string short_name(const std::string& activity);
+
+// The scratch learners of one activity or the transfer learners of one (source, target,
+// variant), mean and min..max over runs of a trailing moving average.
+struct Band {
+  std::vector<double> mean, low, high;  // per episode, over the runs that reached it
+};
+Band curve_band(const StudyData& data, const std::string& study, const std::string& source,
+                const std::string& target, const std::string& variant, size_t smoothing);
+
+}  // namespace lithe::study::detail
+
+#endif  // LITHE_STUDY_SRC_REPORT_UTIL_H_

@@ -1,0 +1,74 @@
+// lithe report DIR: redraws results.json, the matrices, the figures and the report of a study
+// folder from its inputs (curves.csv, similarity.csv, failures.csv) alone.
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli.h"
+#include "lithe/sdk/error.h"
+#include "lithe/study/report.h"
+
+namespace lithe::runner {
+
+namespace {
+
+struct ReportArgs {
+  std::string dir;
+  std::vector<uint64_t> windows;
+  uint64_t resamples = 0;
+  int64_t seed = -1;
+};
+
+}  // namespace
+
+void add_report_command(CLI::App& app, Context& ctx, Action& run) {
+  auto args = std::make_shared<ReportArgs>();
+  auto* cmd = app.add_subcommand(
+      "report",
+      "redraw results.json, matrices, figures and report of a study folder from its curves");
+  cmd->add_option("DIR", args->dir, "the study's output folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--windows", args->windows,
+                  "transfer windows in episodes (default: as recorded, else 80 160)")
+      ->type_name("W...");
+  cmd->add_option("--resamples", args->resamples,
+                  "bootstrap resamples (default: as recorded, else 10000)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed, "bootstrap seed (default: as recorded, else 0)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([&ctx, &run, args] {
+    run = [&ctx, args] {
+      namespace fs = std::filesystem;
+      const fs::path dir = args->dir;
+      const study::StudyData data = study::read_study_folder(dir);
+      // What an earlier results.json recorded is kept: the provenance of the runs, and the
+      // options, so a redraw computes the same numbers.
+      nlohmann::json provenance = study::build_provenance();
+      study::AnalysisOptions options;
+      const fs::path previous = dir / "results.json";
+      if (fs::exists(previous)) {
+        nlohmann::json j;
+        try {
+          j = nlohmann::json::parse(std::ifstream(previous));
+        } catch (const nlohmann::json::exception& e) {
+          throw InvalidArgument(previous.string() + ": not valid JSON (" + e.what() +
+                                "); delete it to redraw with default options");
+        }
+        if (j.contains("provenance")) provenance = j["provenance"];
+        if (j.contains("analysis_options"))
+          options = study::options_from_json(j["analysis_options"], previous.string());
+      }
+      if (!args->windows.empty()) options.windows = args->windows;
+      if (args->resamples) options.bootstrap.resamples = args->resamples;
+      if (args->seed >= 0) options.bootstrap.seed = static_cast<uint64_t>(args->seed);
+      auto out =
+          study::write_outputs(dir, data, options, provenance, ctx.quiet ? nullptr : &std::cerr);
+      std::cout << "report: " << (dir / "report.html").string() << " (" << out.figures.size()
+                << " figures, " << out.analysis.missing.size() << " missing item(s))\n";
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace lithe::runner
