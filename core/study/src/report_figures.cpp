@@ -94,8 +94,10 @@ void heatmap(Script& sc, const fs::path& dir, const Figure& f, const std::vector
       const auto& e = m[r][c];
       matrix += (c ? " " : "") + cell(e.value);
       if (std::isnan(e.value)) continue;
-      lo = std::min(lo, e.value);
-      hi = std::max(hi, e.value);
+      if (rows[r] != cols[c]) {  // an activity's similarity to itself would flatten the scale
+        lo = std::min(lo, e.value);
+        hi = std::max(hi, e.value);
+      }
       labels += std::to_string(c) + " " + std::to_string(r) + " " + cell(e.value) + " " +
                 cell(e.low) + " " + cell(e.high) + "\n";
     }
