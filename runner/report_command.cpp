@@ -44,7 +44,7 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
       const study::StudyData data = study::read_study_folder(dir);
       // What an earlier results.json recorded is kept: the provenance of the runs, and the
       // options, so a redraw computes the same numbers.
-      nlohmann::json provenance = study::build_provenance();
+      nlohmann::json provenance = study::folder_provenance(dir);
       study::AnalysisOptions options;
       const fs::path previous = dir / "results.json";
       if (fs::exists(previous)) {

@@ -39,4 +39,5 @@ if(LITHE_BUILD_SIMBODY)
 endif()
 
 lithe_add_test(report_cli_test cli/report_cli_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
-add_dependencies(report_cli_test lithe)
+add_dependencies(report_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl lithe_encoder_hashing
+                 lithe_learner_random)

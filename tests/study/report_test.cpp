@@ -79,7 +79,8 @@ TEST_CASE("malformed input files are errors naming file, line and column", "[rep
                     Catch::Contains("curves.csv:2: column 'episode': expected episode 1"));
   std::ofstream(dir / "curves.csv") << "study,target\n";
   CHECK_THROWS_WITH(read_study_folder(dir), Catch::Contains("curves.csv:1: expected the header"));
-  CHECK_THROWS_WITH(read_study_folder(scratch_dir("empty")), Catch::Contains("no curves.csv"));
+  CHECK_THROWS_WITH(read_study_folder(scratch_dir("empty")),
+                    Catch::Contains("no curves.csv and no runs/"));
 }
 
 TEST_CASE("write_outputs writes results.json, matrices, figures and the report", "[report]") {

@@ -1,5 +1,6 @@
 #include "lithe/study/report.h"
 
+#include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -478,11 +479,73 @@ void write_inputs(const fs::path& dir, const StudyData& data) {
   if (!data.failures.empty()) write_atomically(dir / "failures.csv", failures);
 }
 
+StudyData read_scratch_runs(const fs::path& dir) {
+  StudyData d;
+  // Activities in the spec's order when the resolved spec says it, else by name.
+  std::vector<std::string> activities;
+  if (fs::exists(dir / "spec.yaml")) {
+    try {
+      for (const auto& a : YAML::LoadFile((dir / "spec.yaml").string())["activities"])
+        if (a["activity"]) activities.push_back(a["activity"].as<std::string>());
+    } catch (const YAML::Exception&) {
+      activities.clear();  // the folders alone still say which runs exist
+    }
+  }
+  std::vector<std::string> found;
+  for (const auto& e : fs::directory_iterator(dir / "runs"))
+    if (e.is_directory()) found.push_back(e.path().filename().string());
+  std::sort(found.begin(), found.end());
+  for (const auto& f : found)
+    if (std::find(activities.begin(), activities.end(), f) == activities.end())
+      activities.push_back(f);
+  for (const auto& a : activities) {
+    std::vector<std::pair<uint64_t, fs::path>> runs;
+    if (!fs::is_directory(dir / "runs" / a)) continue;
+    for (const auto& e : fs::directory_iterator(dir / "runs" / a)) {
+      const std::string n = e.path().filename().string();
+      uint64_t k = 0;
+      auto [p, ec] =
+          std::from_chars(n.data() + std::min<size_t>(4, n.size()), n.data() + n.size(), k);
+      if (n.rfind("run_", 0) == 0 && ec == std::errc() && p == n.data() + n.size())
+        runs.emplace_back(k, e.path());
+    }
+    std::sort(runs.begin(), runs.end());
+    for (const auto& [k, run] : runs) {
+      if (!fs::exists(run / "result.json")) {
+        std::string reason =
+            fs::exists(run / "error.txt") ? read_text(run / "error.txt") : "unfinished";
+        while (!reason.empty() && (reason.back() == '\n' || reason.back() == '\r'))
+          reason.pop_back();
+        d.failures.push_back({"scratch", "", a, kScratchVariant, k, reason});
+        continue;
+      }
+      const CsvReader er = CsvReader::read(run / "episodes.csv", {});
+      auto column = [&](const std::string& name) {
+        auto it = std::find(er.header.begin(), er.header.end(), name);
+        if (it == er.header.end())
+          throw InvalidArgument((run / "episodes.csv").string() + ":1: no column '" + name + "'");
+        return static_cast<size_t>(it - er.header.begin());
+      };
+      const size_t reward = column("reward"), steps = column("total_steps");
+      Curve c{"scratch", "", a, kScratchVariant, k, {}, {}};
+      for (size_t i = 0; i < er.rows.size(); ++i) {
+        c.reward.push_back(er.real(i, reward));
+        c.steps.push_back(er.integer(i, steps));
+      }
+      d.curves.push_back(std::move(c));
+    }
+  }
+  return d;
+}
+
 StudyData read_study_folder(const fs::path& dir) {
   StudyData d;
   const fs::path curves_file = dir / "curves.csv";
-  if (!fs::exists(curves_file))
-    throw InvalidArgument(dir.string() + ": no curves.csv here (is this a study's output folder?)");
+  if (!fs::exists(curves_file)) {
+    if (fs::is_directory(dir / "runs")) return read_scratch_runs(dir);
+    throw InvalidArgument(dir.string() +
+                          ": no curves.csv and no runs/ here (is this a study's output folder?)");
+  }
   const CsvReader cr = CsvReader::read(curves_file, kCurvesHeader);
   std::map<std::tuple<std::string, std::string, std::string, std::string, uint64_t>, size_t> at;
   for (size_t i = 0; i < cr.rows.size(); ++i) {
@@ -560,6 +623,20 @@ nlohmann::json build_provenance() {
 #endif
                            ) +
                            __VERSION__}};
+}
+
+nlohmann::json folder_provenance(const fs::path& dir) {
+  nlohmann::json p = build_provenance();
+  const fs::path spec = dir / "spec.yaml";
+  if (!fs::exists(spec)) return p;
+  p["spec"] = read_text(spec);
+  try {
+    const YAML::Node n = YAML::LoadFile(spec.string());
+    if (n["name"]) p["name"] = n["name"].as<std::string>();
+  } catch (const YAML::Exception&) {
+    // The text is kept as it is; only the title falls back to "study".
+  }
+  return p;
 }
 
 nlohmann::json options_json(const AnalysisOptions& o) {

@@ -32,12 +32,17 @@ const std::vector<PaperFinal>& paper_table1();
 
 // Writes the analysis' inputs: curves.csv, similarity/<encoder>.csv, failures.csv.
 void write_inputs(const std::filesystem::path& dir, const StudyData& data);
-// Reads them back; errors name the file, line and column.
+// Reads them back; errors name the file, line and column. A folder without curves.csv but with
+// a scratch study's runs/ (run.h) is read from those: complete runs as curves, the others as
+// failures with their error.txt.
 StudyData read_study_folder(const std::filesystem::path& dir);
+StudyData read_scratch_runs(const std::filesystem::path& dir);
 
 // Provenance every results.json carries besides what the caller adds (resolved spec, plugins):
 // lithe's version, the SDK ABI version, the git revision built from, the compiler.
 nlohmann::json build_provenance();
+// build_provenance() plus the folder's spec.yaml (as `spec`, its text) and the study's `name`.
+nlohmann::json folder_provenance(const std::filesystem::path& dir);
 
 // results.json and matrices/*.csv.
 void write_results(const std::filesystem::path& dir, const Analysis& a, const StudyData& data,
