@@ -40,7 +40,8 @@ TEST_CASE("lithe report redraws every output of a study folder from its inputs",
 
   // A redraw without options uses the recorded ones: the same numbers.
   const std::string before = read_file(dir / "results.json");
-  auto again = run_lithe("-q report " + dir.string());
+  auto again = run_lithe("-q report " + dir.string(),
+                         "LITHE_GNUPLOT=lithe-no-such-gnuplot");  // numbers only
   REQUIRE(again.exit_code == 0);
   CHECK(read_file(dir / "results.json") == before);
 }

@@ -125,7 +125,8 @@ TEST_CASE("write_outputs writes results.json, matrices, figures and the report",
 
   const std::string md = slurp(dir / "report.md");
   CHECK_THAT(md, Catch::Contains("paper Table 1") && Catch::Contains("-8.5") &&
-                     Catch::Contains("NaN loss") && Catch::Contains("Source selection"));
+                     Catch::Contains("NaN loss") && Catch::Contains("Source selection") &&
+                     Catch::Contains("Final-window gain (mean reward of episodes 31-40"));
   const std::string html = slurp(dir / "report.html");
   CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
   CHECK(html.find("src=\"figures/") == std::string::npos);  // self-contained

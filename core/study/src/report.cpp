@@ -868,6 +868,13 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
                                    std::to_string(o.head_episodes) +
                                    " episodes, transfer minus scratch), variant " + m.variant));
       doc.push_back(table(matrix_table(a, m.jump_start, 1)));
+      for (const auto& [w, mat] : m.final_gain) {
+        doc.push_back(heading(3, "Final-window gain (mean reward of episodes " +
+                                     std::to_string(w - std::min(w, o.head_episodes) + 1) + "-" +
+                                     std::to_string(w) + ", transfer minus scratch), variant " +
+                                     m.variant));
+        doc.push_back(table(matrix_table(a, mat, 1)));
+      }
       for (const auto& [w, mat] : m.forgetting) {
         doc.push_back(heading(3, "Forgetting by episode " + std::to_string(w) +
                                      " (jump-start minus final-window gain), variant " +
