@@ -136,6 +136,7 @@ void heatmap(Script& sc, const fs::path& dir, const Figure& f, const std::vector
 struct Series {
   std::string title;
   Band band;
+  const char* color = nullptr;  // nullptr: the next of kColors
 };
 void curves(Script& sc, const fs::path& dir, const Figure& f, const std::vector<Series>& series) {
   std::ostringstream b;
@@ -149,7 +150,7 @@ void curves(Script& sc, const fs::path& dir, const Figure& f, const std::vector<
       text += std::to_string(e + 1) + " " + cell(band.mean[e]) + " " + cell(band.low[e]) + " " +
               cell(band.high[e]) + "\n";
     const std::string file = sc.data(f.name + "." + std::to_string(i), text);
-    const char* color = kColors[i % std::size(kColors)];
+    const char* color = series[i].color ? series[i].color : kColors[i % std::size(kColors)];
     b << (i ? ", " : "") << file << " using 1:3:4 with filledcurves lc rgb '" << color
       << "' notitle, " << file << " using 1:2 with lines lw 2 lc rgb '" << color << "' title "
       << gq(series[i].title);
@@ -205,7 +206,7 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
   for (const auto& v : a.variants)
     for (const auto& t : a.targets) {
       std::vector<Series> s{
-          {"scratch", curve_band(data, "transfer", "", t, kScratchVariant, kSmoothing)}};
+          {"scratch", curve_band(data, "transfer", "", t, kScratchVariant, kSmoothing), "#000000"}};
       for (const auto& src : a.sources) {
         Band b = curve_band(data, "transfer", src, t, v, kSmoothing);
         if (!b.mean.empty()) s.push_back({"from " + short_name(src), std::move(b)});
