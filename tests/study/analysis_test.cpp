@@ -129,6 +129,12 @@ TEST_CASE("duplicate curves and zero windows are refused", "[analysis]") {
   d.curves.push_back(curve("scratch", "", "a", kScratchVariant, 0, 5, 0));
   d.curves.push_back(curve("scratch", "", "a", kScratchVariant, 0, 5, 0));
   CHECK_THROWS_AS(analyze(d, options()), lithe::InvalidArgument);
+  StudyData reserved;
+  reserved.curves.push_back(curve("transfer", "s", "t", kScratchVariant, 0, 5, 0));
+  CHECK_THROWS_WITH(analyze(reserved, options()), Catch::Contains("is reserved"));
+  StudyData sourceless;
+  sourceless.curves.push_back(curve("transfer", "", "t", "default", 0, 5, 0));
+  CHECK_THROWS_AS(analyze(sourceless, options()), lithe::InvalidArgument);
   AnalysisOptions o = options();
   o.windows = {0};
   CHECK_THROWS_AS(analyze(StudyData{}, o), lithe::InvalidArgument);

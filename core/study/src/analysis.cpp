@@ -117,6 +117,13 @@ Indexed index_curves(const StudyData& data) {
   for (const Curve& c : data.curves) {
     if (c.study != "scratch" && c.study != "transfer")
       throw InvalidArgument("curve of unknown study '" + c.study + "' (valid: scratch, transfer)");
+    const bool baseline = c.source.empty();
+    if ((c.variant == kScratchVariant) != baseline || (c.study == "scratch" && !baseline))
+      throw InvalidArgument(
+          "curve " + c.study + " '" + c.source + "' -> '" + c.target + "' variant '" + c.variant +
+          "' run " + std::to_string(c.run) + ": scratch learners have no source and the variant '" +
+          kScratchVariant + "', transfer learners a source and another variant ('" +
+          kScratchVariant + "' is reserved)");
     if (!seen.insert({c.study, c.source, c.target, c.variant, c.run}).second)
       throw InvalidArgument("two curves for " + c.study + " " + pair_label(c.source, c.target) +
                             " variant " + c.variant + " run " + std::to_string(c.run));
