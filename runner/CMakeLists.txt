@@ -5,6 +5,7 @@ add_executable(lithe
   activity_source.cpp
   main.cpp
   plugins_command.cpp
+  report_command.cpp
   run_command.cpp
   scene_command.cpp
   simulator_choice.cpp

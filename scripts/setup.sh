@@ -16,6 +16,7 @@ PACKAGES=(
   librsvg2-bin                               # rsvg-convert: lithe scene render --out FILE.png
   dpkg-dev                                   # dpkg-shlibdeps: cpack -G DEB computes dependencies
   git                                        # the revision lithe --version names
+  gnuplot-nox                                # study figures (heatmaps, curves, scatter) as SVG and PNG
 )
 
 missing=()
