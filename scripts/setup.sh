@@ -13,6 +13,8 @@ PACKAGES=(
   catch2                                     # tests (v2)
   libcli11-dev                               # command line
   nlohmann-json3-dev                         # JSON output and fixtures
+  libicu-dev                                 # Unicode tables: the bert encoder's tokenizer
+  wordnet-base                               # WordNet 3.0 database: the wordnet encoder
   librsvg2-bin                               # rsvg-convert: lithe scene render --out FILE.png
 )
 

@@ -1,0 +1,121 @@
+#include "bert_encoder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace lithe::plugins {
+
+namespace fs = std::filesystem;
+
+PluginInfo BertEncoder::info() {
+  return {/*short_name=*/"bert",
+          /*long_name=*/"BERT-family transformer (Hugging Face checkpoint)",
+          /*version=*/"1.0.0",
+          /*description=*/
+          "BERT, SimCSE and DistilBERT checkpoints (config.json, vocab.txt, "
+          "model.safetensors) with BertTokenizer's tokenisation, run in float32.",
+          /*params=*/
+          {param_string("checkpoint", "",
+                        "checkpoint folder (config.json, vocab.txt, "
+                        "model.safetensors)"),
+           param_string("pooling", "cls_before_pooler",
+                        "cls = pooler output, cls_before_pooler = last [CLS] vector, mean = mean "
+                        "over the text's tokens",
+                        {"cls", "cls_before_pooler", "mean"}),
+           param_int("max_length", 0, "tokens per text with [CLS] and [SEP]; 0 = the model's", 0,
+                     1 << 20),
+           param_bool("normalize", false, "scale every vector to unit L2 norm"),
+           param_int("batch_size", 32, "texts per forward pass", 1, 4096)}};
+}
+
+namespace {
+
+bert::TokenizerOptions tokenizer_options(const fs::path& folder) {
+  bert::TokenizerOptions o;
+  const fs::path path = folder / "tokenizer_config.json";
+  if (!fs::exists(path)) return o;
+  std::ifstream in(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidArgument(path.string() + ": malformed JSON: " + e.what());
+  }
+  auto flag = [&](const char* key, bool& out) {
+    if (!j.contains(key) || j[key].is_null()) return false;
+    if (!j[key].is_boolean())
+      throw InvalidArgument(path.string() + ": key '" + key + "' must be true or false");
+    out = j[key].get<bool>();
+    return true;
+  };
+  flag("do_lower_case", o.lower_case);
+  flag("tokenize_chinese_chars", o.split_cjk);
+  bool strip = false;
+  if (flag("strip_accents", strip))
+    o.accents =
+        strip ? bert::TokenizerOptions::Accents::Strip : bert::TokenizerOptions::Accents::Keep;
+  return o;
+}
+
+}  // namespace
+
+BertEncoder::BertEncoder(const Params& p)
+    : normalize_(p.get_bool("normalize")),
+      batch_size_(static_cast<size_t>(p.get_int("batch_size"))) {
+  const std::string& folder_name = p.get_string("checkpoint");
+  if (folder_name.empty())
+    throw InvalidArgument(
+        "bert: parameter 'checkpoint' is required: a folder with config.json, "
+        "vocab.txt and model.safetensors");
+  const fs::path folder(folder_name);
+  if (!fs::is_directory(folder))
+    throw InvalidArgument("bert: checkpoint '" + folder_name + "' is not a folder");
+  try {
+    const bert::BertConfig config = bert::read_config((folder / "config.json").string());
+    tokenizer_ = std::make_unique<bert::WordPieceTokenizer>((folder / "vocab.txt").string(),
+                                                            tokenizer_options(folder));
+    model_ = std::make_unique<bert::BertModel>((folder / "model.safetensors").string(), config);
+  } catch (const std::runtime_error& e) {
+    throw InvalidArgument(std::string("bert: ") + e.what());
+  }
+  const std::string& pooling = p.get_string("pooling");
+  pooling_ = pooling == "cls"    ? bert::Pooling::Cls
+             : pooling == "mean" ? bert::Pooling::Mean
+                                 : bert::Pooling::ClsBeforePooler;
+  if (pooling_ == bert::Pooling::Cls && !model_->has_pooler())
+    throw InvalidArgument("bert: pooling 'cls' needs a pooler, and " + folder_name +
+                          " has none (DistilBERT never has one): use cls_before_pooler or mean");
+  const auto limit = static_cast<size_t>(model_->config().max_positions);
+  const auto asked = static_cast<size_t>(p.get_int("max_length"));
+  if (asked == 1 || asked > limit)
+    throw InvalidArgument("bert: max_length " + std::to_string(asked) + " outside 2.." +
+                          std::to_string(limit) + " (the model's max_position_embeddings)");
+  max_length_ = asked == 0 ? limit : asked;
+}
+
+void BertEncoder::encode(const std::string_view* texts, size_t n, float* out) {
+  const size_t d = dim();
+  std::vector<std::vector<int32_t>> ids;
+  for (size_t first = 0; first < n; first += batch_size_) {
+    const size_t count = std::min(batch_size_, n - first);
+    ids.clear();
+    for (size_t i = 0; i < count; ++i)
+      ids.push_back(tokenizer_->encode(texts[first + i], max_length_));
+    model_->embed(ids, pooling_, out + first * d);
+  }
+  if (!normalize_) return;
+  for (size_t i = 0; i < n; ++i) {
+    float* row = out + i * d;
+    double norm = 0;
+    for (size_t k = 0; k < d; ++k) norm += static_cast<double>(row[k]) * row[k];
+    if (norm > 0)
+      for (size_t k = 0; k < d; ++k) row[k] = static_cast<float>(row[k] / std::sqrt(norm));
+  }
+}
+
+}  // namespace lithe::plugins
+
+LITHE_ENCODER_PLUGIN(lithe::plugins::BertEncoder)

@@ -1,0 +1,244 @@
+#include "bert_encoder.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "lithe/testing/conformance.h"
+#include "safetensors.h"
+
+using lithe::Params;
+using lithe::plugins::BertEncoder;
+using lithe::plugins::bert::TokenizerOptions;
+using lithe::plugins::bert::WordPieceTokenizer;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kFixtures = BERT_FIXTURES;
+
+Params params(const fs::path& checkpoint, const std::string& pooling, int64_t max_length = 0) {
+  Params given;
+  given.set("checkpoint", checkpoint.string());
+  given.set("pooling", pooling);
+  given.set("max_length", max_length);
+  return Params::with_defaults(BertEncoder::info().params, given);
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+std::vector<int32_t> ids(const std::string& text, size_t max_length = 32,
+                         TokenizerOptions options = {}) {
+  WordPieceTokenizer tok((kFixtures / "tiny_bert" / "vocab.txt").string(), options);
+  return tok.encode(text, max_length);
+}
+
+using Ids = std::vector<int32_t>;
+
+// A scratch copy of a fixture checkpoint, to break one thing in it.
+fs::path scratch_copy(const std::string& model) {
+  const fs::path dir = fs::temp_directory_path() / ("lithe_bert_test_" + model);
+  fs::remove_all(dir);
+  fs::copy(kFixtures / model, dir);
+  return dir;
+}
+
+std::string load_error(const fs::path& checkpoint, const std::string& pooling = "mean") {
+  try {
+    BertEncoder enc(params(checkpoint, pooling));
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+// Vocabulary of the fixtures (make_fixtures.py): [PAD]0 [UNK]1 [CLS]2 [SEP]3, the5 a6 is7
+// cabinet13 bowl14 cup15 cafe24 un32 ##s33 ##es34 ##d41 ##2 44 _45 .46 !48 ?49 中54 文55 1:56
+// ##x62 ab65 abc66.
+
+TEST_CASE("bert tokenizer: lower-casing and accent stripping when uncased", "[encoder][bert]") {
+  REQUIRE(ids("CUP Cup") == Ids{2, 15, 15, 3});
+  REQUIRE(ids("Caf\u00e9") == Ids{2, 24, 3});
+  REQUIRE(ids("Cafe\u0301") == Ids{2, 24, 3});  // a combining accent, composed by NFC first
+  WordPieceTokenizer cased((kFixtures / "tiny_bert" / "vocab.txt").string(),
+                           TokenizerOptions{false, TokenizerOptions::Accents::Default, true});
+  REQUIRE(cased.basic_tokens("Caf\u00e9 CUP") == std::vector<std::string>{"Caf\u00e9", "CUP"});
+  REQUIRE(cased.encode("CUP", 8) == Ids{2, 1, 3});
+}
+
+TEST_CASE("bert tokenizer: whitespace and control characters are cleaned up", "[encoder][bert]") {
+  REQUIRE(ids(std::string("cup\t\n bowl\r", 11)) == Ids{2, 15, 14, 3});
+  REQUIRE(ids(std::string("cu\0p", 4)) == Ids{2, 15, 3});           // NUL dropped
+  REQUIRE(ids("cu\u200bp") == Ids{2, 15, 3});                       // format character dropped
+  REQUIRE(ids("cup\u00a0bowl\u3000cup") == Ids{2, 15, 14, 15, 3});  // Unicode spaces split
+  REQUIRE(ids("cup\x01\x7f") == Ids{2, 15, 3});                     // control characters
+  REQUIRE(ids("\xff"
+              "cup") == Ids{2, 15, 3});  // invalid UTF-8 becomes U+FFFD, which is dropped
+}
+
+TEST_CASE("bert tokenizer: punctuation and CJK characters are split off", "[encoder][bert]") {
+  REQUIRE(ids("cup.bowl!") == Ids{2, 15, 46, 14, 48, 3});
+  REQUIRE(ids("cup$") == Ids{2, 15, 1, 3});               // ASCII symbols count as punctuation
+  REQUIRE(ids("cup\u3001bowl") == Ids{2, 15, 1, 14, 3});  // Unicode punctuation (Po)
+  REQUIRE(ids("bowl_1") == Ids{2, 14, 45, 56, 3});
+  REQUIRE(ids("\u4e2d\u6587cup") == Ids{2, 54, 55, 15, 3});
+}
+
+TEST_CASE("bert tokenizer: greedy longest-match-first WordPiece", "[encoder][bert]") {
+  REQUIRE(ids("abc") == Ids{2, 66, 3});
+  REQUIRE(ids("abcx") == Ids{2, 66, 62, 3});
+  REQUIRE(ids("abd") == Ids{2, 65, 41, 3});
+  REQUIRE(ids("cups dishes") == Ids{2, 15, 33, 23, 34, 3});
+  REQUIRE(ids("cup22") == Ids{2, 15, 44, 44, 3});
+}
+
+TEST_CASE("bert tokenizer: [UNK] for unmatched or over-long words", "[encoder][bert]") {
+  REQUIRE(ids("abq cup") == Ids{2, 1, 15, 3});  // "##q" matches nothing: the whole word
+  REQUIRE(ids(std::string(101, 'a'), 200) == Ids{2, 1, 3});
+  Ids hundred{2, 6};
+  hundred.insert(hundred.end(), 99, 38);  // a ##a ##a ...
+  hundred.push_back(3);
+  REQUIRE(ids(std::string(100, 'a'), 200) == hundred);
+}
+
+TEST_CASE("bert tokenizer: [CLS] ... [SEP], truncation, special tokens kept", "[encoder][bert]") {
+  REQUIRE(ids("") == Ids{2, 3});
+  REQUIRE(ids("cup cup cup cup", 5) == Ids{2, 15, 15, 15, 3});
+  REQUIRE(ids("cups cups", 4) == Ids{2, 15, 33, 3});  // truncation cuts between pieces
+  REQUIRE(ids("cup [SEP] bowl") == Ids{2, 15, 3, 14, 3});
+}
+
+TEST_CASE("bert encoder: agrees with the PyTorch reference on both layouts and all poolings",
+          "[encoder][bert]") {
+  const nlohmann::json ref = read_json(kFixtures / "reference.json");
+  const auto texts = ref["texts"].get<std::vector<std::string>>();
+  const int64_t max_length = ref["max_length"];
+  for (const auto& [model, entry] : ref["models"].items()) {
+    for (const auto& [pooling, rows] : entry["embeddings"].items()) {
+      INFO(model << " pooling " << pooling);
+      BertEncoder enc(params(kFixtures / model, pooling, max_length));
+      std::vector<std::string_view> views(texts.begin(), texts.end());
+      std::vector<float> out(views.size() * enc.dim());
+      enc.encode(views.data(), views.size(), out.data());
+      double worst = 0;
+      for (size_t t = 0; t < texts.size(); ++t) {
+        INFO("text " << t);
+        REQUIRE(enc.tokenizer().encode(texts[t], enc.max_length()) == entry["ids"][t].get<Ids>());
+        const auto want = rows[t].get<std::vector<float>>();
+        REQUIRE(want.size() == enc.dim());
+        for (size_t k = 0; k < want.size(); ++k)
+          worst = std::max(worst, std::fabs(double(out[t * enc.dim() + k]) - want[k]));
+      }
+      CHECK(worst < 1e-4);
+    }
+  }
+}
+
+TEST_CASE("bert encoder passes the encoder conformance suite", "[encoder][bert]") {
+  for (const char* model : {"tiny_bert", "tiny_distilbert"}) {
+    INFO(model);
+    BertEncoder enc(params(kFixtures / model, "mean"));
+    auto report = lithe::testing::check_encoder(enc);
+    INFO(report.text());
+    REQUIRE(report.ok());
+  }
+}
+
+TEST_CASE("bert encoder: a batch of mixed lengths gives exactly the single-call rows",
+          "[encoder][bert]") {
+  Params p = params(kFixtures / "tiny_bert", "cls");
+  p.set("batch_size", int64_t{3});  // several forward passes in one call
+  BertEncoder enc(p);
+  std::vector<std::string_view> texts = {"cup",    "bowl_1 is inside cabinet_2 . ", "", "a a a a a",
+                                         "window", "the cup is on top of the sink"};
+  std::vector<float> batch(texts.size() * enc.dim());
+  enc.encode(texts.data(), texts.size(), batch.data());
+  for (size_t i = 0; i < texts.size(); ++i) {
+    const auto one = enc.encode_one(texts[i]);
+    REQUIRE(std::equal(one.begin(), one.end(), batch.begin() + long(i * enc.dim())));
+  }
+}
+
+TEST_CASE("bert encoder: normalize gives unit vectors", "[encoder][bert]") {
+  Params p = params(kFixtures / "tiny_distilbert", "mean");
+  p.set("normalize", true);
+  BertEncoder enc(p);
+  double norm = 0;
+  for (float x : enc.encode_one("the cup is inside the cabinet")) norm += double(x) * x;
+  REQUIRE(std::fabs(norm - 1.0) < 1e-5);
+}
+
+TEST_CASE("bert encoder: clear errors for bad checkpoints", "[encoder][bert]") {
+  using Catch::Matchers::Contains;
+  REQUIRE_THAT(load_error(kFixtures / "no_such_model"), Contains("is not a folder"));
+  REQUIRE_THAT(load_error(kFixtures / "tiny_distilbert", "cls"), Contains("needs a pooler"));
+
+  const fs::path dir = scratch_copy("tiny_bert");
+  const fs::path config = dir / "config.json", weights = dir / "model.safetensors";
+  const nlohmann::json good_config = read_json(config);
+  auto write_config = [&](const nlohmann::json& j) { std::ofstream(config) << j.dump(); };
+
+  std::ofstream(config) << "{\"model_type\": \"bert\",";
+  REQUIRE_THAT(load_error(dir), Contains("config.json: malformed JSON"));
+  nlohmann::json c = good_config;
+  c["model_type"] = "gpt2";
+  write_config(c);
+  REQUIRE_THAT(load_error(dir), Contains("model_type 'gpt2' is not supported (valid: bert"));
+  c = good_config;
+  c.erase("num_attention_heads");
+  write_config(c);
+  REQUIRE_THAT(load_error(dir), Contains("missing key 'num_attention_heads'"));
+  c = good_config;
+  c["hidden_size"] = 32;  // the tensors are 16 wide
+  write_config(c);
+  REQUIRE_THAT(load_error(dir), Contains("shape [89, 16], the config needs [89, 32]"));
+  write_config(good_config);
+  fs::remove(dir / "vocab.txt");
+  REQUIRE_THAT(load_error(dir), Contains("vocab.txt: cannot open"));
+  std::ofstream(dir / "vocab.txt") << "[PAD]\n[UNK]\n[SEP]\ncup\n";
+  REQUIRE_THAT(load_error(dir), Contains("has no [CLS] token"));
+  fs::copy_file(kFixtures / "tiny_bert" / "vocab.txt", dir / "vocab.txt",
+                fs::copy_options::overwrite_existing);
+  REQUIRE_THAT(load_error(dir), Contains("no error"));
+
+  // The safetensors file: truncated, corrupt header, wrong dtype, missing.
+  std::string bytes;
+  {
+    std::ifstream in(weights, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  auto write_weights = [&](const std::string& b) {
+    std::ofstream(weights, std::ios::binary | std::ios::trunc) << b;
+  };
+  write_weights(bytes.substr(0, bytes.size() - 100));
+  REQUIRE_THAT(load_error(dir), Contains("outside the file"));
+  write_weights(bytes.substr(0, 5));
+  REQUIRE_THAT(load_error(dir), Contains("truncated: shorter than the 8-byte header length"));
+  write_weights(bytes.substr(0, 40));
+  REQUIRE_THAT(load_error(dir), Contains("corrupt or truncated header"));
+  std::string corrupt = bytes;
+  corrupt[8] = '[';  // the header's opening brace
+  corrupt[9] = '{';
+  write_weights(corrupt);
+  REQUIRE_THAT(load_error(dir), Contains("corrupt header"));
+  uint64_t header_len = 0;
+  for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | uint8_t(bytes[size_t(i)]);
+  nlohmann::json header = nlohmann::json::parse(bytes.substr(8, header_len));
+  header["bert.embeddings.word_embeddings.weight"]["dtype"] = "I32";
+  std::string text = header.dump();
+  text.resize((text.size() + 7) / 8 * 8, ' ');
+  std::string retyped(8, '\0');
+  for (int i = 0; i < 8; ++i) retyped[size_t(i)] = char((text.size() >> (8 * i)) & 0xFF);
+  write_weights(retyped + text + bytes.substr(8 + header_len));
+  REQUIRE_THAT(load_error(dir), Contains("dtype I32 is not a float type"));
+  fs::remove(weights);
+  REQUIRE_THAT(load_error(dir), Contains("model.safetensors: cannot open"));
+  fs::remove_all(dir);
+}
