@@ -2,6 +2,8 @@ add_executable(lithe
   activities_command.cpp
   bench_command.cpp
   bench_loop.cpp
+  encoder_choice.cpp
+  encoder_commands.cpp
   main.cpp
   plugins_command.cpp
   run_command.cpp

@@ -39,6 +39,7 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run);
 void add_solve_command(CLI::App& app, Context& ctx, Action& run);
 void add_bench_commands(CLI::App& app, Context& ctx, Action& run);
 void add_scene_commands(CLI::App& app, Context& ctx, Action& run);
+void add_encoder_commands(CLI::App& app, Context& ctx, Action& run);
 
 }  // namespace lithe::runner
 

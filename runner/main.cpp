@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   add_solve_command(app, ctx, run);
   add_bench_commands(app, ctx, run);
   add_scene_commands(app, ctx, run);
+  add_encoder_commands(app, ctx, run);
 
   try {
     app.parse(argc, argv);

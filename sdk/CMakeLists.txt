@@ -5,6 +5,7 @@
 add_library(lithe_sdk STATIC
   src/activity.cpp
   src/bridge.cpp
+  src/encoder_cache.cpp
   src/params.cpp
   src/types.cpp)
 add_library(lithe::sdk ALIAS lithe_sdk)

@@ -2,6 +2,7 @@
 add_subdirectory(fixtures/plugins)
 
 lithe_add_test(host_test host/loader_test.cpp host/yaml_params_test.cpp host/bridge_test.cpp
+               host/encoder_cache_test.cpp
                LIBS lithe_host lithe_sdk_testing)
 target_compile_definitions(host_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(host_test lithe_fixture_plugins lithe_encoder_hashing lithe_learner_random)
@@ -31,6 +32,9 @@ add_subdirectory(activity)
 lithe_add_test(symbolic_plugin_test world/symbolic_plugin_test.cpp
                LIBS lithe_host lithe_world lithe_sdk_testing)
 add_dependencies(symbolic_plugin_test lithe_simulator_symbolic)
+lithe_add_test(encoder_cli_test cli/encoder_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(encoder_cli_test lithe lithe_activity_bddl lithe_encoder_hashing
+                 lithe_encoder_wordnet)
 lithe_add_test(world_cli_test cli/world_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl)
 if(LITHE_BUILD_SIMBODY)

@@ -7,6 +7,7 @@
 
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/bridge.h"
+#include "lithe/sdk/encoder_cache.h"
 
 namespace lithe::host {
 
@@ -44,7 +45,8 @@ void check_api(const std::string& file, const lithe_plugin_descriptor& d) {
                               "; rebuild the plugin against this SDK");
 }
 
-void check_functions(const std::string& file, std::initializer_list<std::pair<const void*, const char*>> fns) {
+void check_functions(const std::string& file,
+                     std::initializer_list<std::pair<const void*, const char*>> fns) {
   for (const auto& [fn, name] : fns)
     if (fn == nullptr) throw LoadError(file, std::string("api table lacks ") + name);
 }
@@ -77,7 +79,8 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
   self->impl_ = std::make_unique<Impl>();
   self->path_ = path;
   try {
-    self->impl_->lib.load(path, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
+    self->impl_->lib.load(path,
+                          boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
     throw LoadError(file, std::string("cannot be loaded: ") + e.what());
   }
@@ -91,20 +94,19 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
   // The version gate: nothing in the descriptor beyond these three fields is read before
   // they match.
   if (d->abi_version != LITHE_SDK_ABI_VERSION)
-    throw LoadError(file, "built against lithe SDK ABI version " +
-                              std::to_string(d->abi_version) + ", this lithe has version " +
-                              std::to_string(LITHE_SDK_ABI_VERSION) +
+    throw LoadError(file, "built against lithe SDK ABI version " + std::to_string(d->abi_version) +
+                              ", this lithe has version " + std::to_string(LITHE_SDK_ABI_VERSION) +
                               "; rebuild the plugin against this SDK");
   if (d->descriptor_size != sizeof(lithe_plugin_descriptor) ||
       d->descriptor_align != alignof(lithe_plugin_descriptor))
-    throw LoadError(file, "descriptor size/alignment " + std::to_string(d->descriptor_size) +
-                              "/" + std::to_string(d->descriptor_align) + " differ from " +
+    throw LoadError(file, "descriptor size/alignment " + std::to_string(d->descriptor_size) + "/" +
+                              std::to_string(d->descriptor_align) + " differ from " +
                               std::to_string(sizeof(lithe_plugin_descriptor)) + "/" +
                               std::to_string(alignof(lithe_plugin_descriptor)) +
                               " (incompatible SDK headers)");
   if (d->kind < LITHE_KIND_SIMULATOR || d->kind > LITHE_KIND_LEARNER)
-    throw LoadError(file, "unknown plugin kind " + std::to_string(d->kind) + " (valid: " +
-                              kinds_list() + ")");
+    throw LoadError(
+        file, "unknown plugin kind " + std::to_string(d->kind) + " (valid: " + kinds_list() + ")");
   if (!snake_case(d->short_name))
     throw LoadError(file, std::string("short_name '") + (d->short_name ? d->short_name : "") +
                               "' is not snake_case ([a-z][a-z0-9_]*)");
@@ -119,33 +121,43 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
     case Kind::Simulator: {
       check_api<lithe_simulator_api>(file, *d);
       auto* a = static_cast<const lithe_simulator_api*>(d->api);
-      check_functions(file, {{(const void*)a->create, "create"}, {(const void*)a->destroy, "destroy"},
-                             {(const void*)a->spaces, "spaces"}, {(const void*)a->reset, "reset"},
+      check_functions(file, {{(const void*)a->create, "create"},
+                             {(const void*)a->destroy, "destroy"},
+                             {(const void*)a->spaces, "spaces"},
+                             {(const void*)a->reset, "reset"},
                              {(const void*)a->step, "step"}});
       break;
     }
     case Kind::Activity: {
       check_api<lithe_activity_api>(file, *d);
       auto* a = static_cast<const lithe_activity_api*>(d->api);
-      check_functions(file, {{(const void*)a->list, "list"}, {(const void*)a->create, "create"},
-                             {(const void*)a->destroy, "destroy"}, {(const void*)a->describe, "describe"}});
+      check_functions(file, {{(const void*)a->list, "list"},
+                             {(const void*)a->create, "create"},
+                             {(const void*)a->destroy, "destroy"},
+                             {(const void*)a->describe, "describe"}});
       break;
     }
     case Kind::Encoder: {
       check_api<lithe_encoder_api>(file, *d);
       auto* a = static_cast<const lithe_encoder_api*>(d->api);
-      check_functions(file, {{(const void*)a->create, "create"}, {(const void*)a->destroy, "destroy"},
-                             {(const void*)a->dim, "dim"}, {(const void*)a->encode, "encode"},
+      check_functions(file, {{(const void*)a->create, "create"},
+                             {(const void*)a->destroy, "destroy"},
+                             {(const void*)a->dim, "dim"},
+                             {(const void*)a->encode, "encode"},
                              {(const void*)a->capabilities, "capabilities"},
-                             {(const void*)a->encode_sparse, "encode_sparse"}, {(const void*)a->fit, "fit"}});
+                             {(const void*)a->encode_sparse, "encode_sparse"},
+                             {(const void*)a->fit, "fit"}});
       break;
     }
     case Kind::Learner: {
       check_api<lithe_learner_api>(file, *d);
       auto* a = static_cast<const lithe_learner_api*>(d->api);
-      check_functions(file, {{(const void*)a->create, "create"}, {(const void*)a->destroy, "destroy"},
-                             {(const void*)a->train, "train"}, {(const void*)a->act, "act"},
-                             {(const void*)a->save, "save"}, {(const void*)a->load, "load"},
+      check_functions(file, {{(const void*)a->create, "create"},
+                             {(const void*)a->destroy, "destroy"},
+                             {(const void*)a->train, "train"},
+                             {(const void*)a->act, "act"},
+                             {(const void*)a->save, "save"},
+                             {(const void*)a->load, "load"},
                              {(const void*)a->init_from, "init_from"}});
       break;
     }
@@ -156,8 +168,8 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
   for (uint64_t i = 0; i < d->n_params; ++i) {
     const lithe_param_spec& c = d->params[i];
     if (!snake_case(c.name))
-      throw LoadError(file, std::string("parameter name '") + (c.name ? c.name : "") +
-                                "' is not snake_case");
+      throw LoadError(
+          file, std::string("parameter name '") + (c.name ? c.name : "") + "' is not snake_case");
     if (c.type < LITHE_PARAM_BOOL || c.type > LITHE_PARAM_STRING_LIST ||
         c.default_value.type != c.type)
       throw LoadError(file, std::string("parameter '") + c.name + "' has an invalid type");
@@ -167,6 +179,14 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
     if (auto err = check_param(spec, spec.default_value))
       throw LoadError(file, "default of " + *err);
     self->params_.push_back(std::move(spec));
+  }
+  if (self->kind_ == Kind::Encoder) {
+    // The host caches every encoder's vectors (lithe/sdk/encoder_cache.h); the cache's size is
+    // a parameter of each encoder, so specs and `lithe plugins` show it where users look.
+    if (seen.count(kEncoderCacheParam))
+      throw LoadError(file, std::string("parameter '") + kEncoderCacheParam +
+                                "' is reserved: the host caches every encoder's vectors");
+    self->params_.push_back(encoder_cache_param());
   }
   return self;
 }

@@ -6,6 +6,7 @@
 
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/bridge.h"
+#include "lithe/sdk/encoder_cache.h"
 
 #ifndef LITHE_PLUGIN_RELDIR
 #define LITHE_PLUGIN_RELDIR "../lib/lithe/plugins"
@@ -80,9 +81,9 @@ void Registry::add(std::shared_ptr<PluginLibrary> library) {
   auto it = plugins_.find(key);
   if (it != plugins_.end()) {
     if (fs::equivalent(it->second->path(), library->path())) return;  // same file twice
-    throw LoadError(library->path().string(),
-                    "duplicate " + library->label() + ": already provided by " +
-                        it->second->path().string());
+    throw LoadError(
+        library->path().string(),
+        "duplicate " + library->label() + ": already provided by " + it->second->path().string());
   }
   plugins_.emplace(std::move(key), std::move(library));
 }
@@ -125,7 +126,8 @@ Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
   std::vector<std::string> valid;
   for (const auto& s : specs) valid.push_back(s.name);
   for (const auto& [name, value] : given.values()) {
-    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
+    auto it = std::find_if(specs.begin(), specs.end(),
+                           [&](const ParamSpec& s) { return s.name == name; });
     if (it == specs.end()) {
       std::string msg = "unknown parameter '" + name + "' for " + owner;
       msg += did_you_mean_clause(name, valid);
@@ -174,8 +176,8 @@ std::unique_ptr<Activity> Registry::make_activity(std::string_view name,
                                                   const Params& params) const {
   auto lib = lookup(Kind::Activity, name);
   auto* self = create_raw<lithe_activity_api, lithe_activity>(*lib, params);
-  return std::make_unique<bridge::ActivityProxy>(self, lib->api<lithe_activity_api>(),
-                                                 lib->label(), keep(lib));
+  return std::make_unique<bridge::ActivityProxy>(self, lib->api<lithe_activity_api>(), lib->label(),
+                                                 keep(lib));
 }
 
 std::vector<std::string> Registry::list_activities(std::string_view name,
@@ -192,15 +194,19 @@ std::vector<std::string> Registry::list_activities(std::string_view name,
 std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Params& params) const {
   auto lib = lookup(Kind::Encoder, name);
   auto* self = create_raw<lithe_encoder_api, lithe_encoder>(*lib, params);
-  return std::make_unique<bridge::EncoderProxy>(
+  auto proxy = std::make_unique<bridge::EncoderProxy>(
       lithe_encoder_ref{self, lib->api<lithe_encoder_api>()}, lib->label(), keep(lib));
+  const auto cache =
+      complete_params(lib->params(), params, lib->label()).get_int(kEncoderCacheParam);
+  if (cache == 0) return proxy;
+  return std::make_unique<CachedEncoder>(std::move(proxy), static_cast<size_t>(cache));
 }
 
 std::unique_ptr<Learner> Registry::make_learner(std::string_view name, const Params& params) const {
   auto lib = lookup(Kind::Learner, name);
   auto* self = create_raw<lithe_learner_api, lithe_learner>(*lib, params);
-  return std::make_unique<bridge::LearnerProxy>(self, lib->api<lithe_learner_api>(),
-                                                lib->label(), keep(lib));
+  return std::make_unique<bridge::LearnerProxy>(self, lib->api<lithe_learner_api>(), lib->label(),
+                                                keep(lib));
 }
 
 }  // namespace lithe::host

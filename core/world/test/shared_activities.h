@@ -12,16 +12,7 @@
 
 namespace lithe::world::fixtures {
 
-inline const std::vector<std::string>& paper_activities() {
-  static const std::vector<std::string> names = {"storing_food",
-                                                 "cleaning_kitchen_cupboard",
-                                                 "putting_away_Halloween_decorations",
-                                                 "collect_misplaced_items",
-                                                 "putting_dishes_away_after_cleaning",
-                                                 "locking_every_window",
-                                                 "cleaning_microwave_oven"};
-  return names;
-}
+using activity::paper_activities;
 
 inline ActivityData shared_activity(const std::string& name) {
   static const activity::Taxonomy taxonomy =

@@ -390,15 +390,19 @@ Report check_encoder(Encoder& enc, const std::vector<std::string>& corpus_in) {
     enc.encode(views.data(), views.size(), batch.data());
     for (float x : batch)
       if (!r.expect(std::isfinite(x), "non-finite value in an encoding")) break;
-    bool differ = false;
+    auto row = [&](size_t i) { return batch.begin() + static_cast<long>(i * d); };
     for (size_t i = 0; i < views.size(); ++i) {
       std::vector<float> one = enc.encode_one(views[i]);
       std::vector<float> twice = enc.encode_one(views[i]);
       r.expect(one == twice, "encoding text " + std::to_string(i) + " twice differs");
-      r.expect(std::equal(one.begin(), one.end(), batch.begin() + static_cast<long>(i * d)),
+      r.expect(std::equal(one.begin(), one.end(), row(i)),
                "batch row " + std::to_string(i) + " differs from a single call");
-      if (i > 0 && corpus[i] != corpus[0])
-        differ = differ || !std::equal(one.begin(), one.end(), batch.begin());
+      // Every pair of different texts: one constant vector for all (even of unit length) fails.
+      for (size_t j = 0; j < i; ++j)
+        if (corpus[i] != corpus[j])
+          r.expect(!std::equal(row(j), row(j) + static_cast<long>(d), row(i)),
+                   "different texts " + std::to_string(j) + " and " + std::to_string(i) +
+                       " gave identical encodings");
       if (enc.has_sparse()) {
         SparseVector sv = enc.encode_sparse(views[i]);
         std::vector<float> dense(d, 0.0f);
@@ -412,7 +416,18 @@ Report check_encoder(Encoder& enc, const std::vector<std::string>& corpus_in) {
         r.expect(dense == one, "sparse form of text " + std::to_string(i) + " differs from dense");
       }
     }
-    r.expect(differ, "different texts gave identical encodings");
+    r.expect(enc.dim() == d, "the dimension changed after encoding");
+    if (enc.needs_fit()) {
+      // A fit replaces what an earlier one learnt: after fitting on another corpus and then on
+      // this one again, the encoder is the one fitted first.
+      std::vector<std::string_view> other(views.begin(), views.begin() + 1);
+      enc.fit(other.data(), other.size());
+      enc.fit(views.data(), views.size());
+      r.expect(enc.dim() == d, "the dimension changed with fit");
+      std::vector<float> again(views.size() * d);
+      if (enc.dim() == d) enc.encode(views.data(), views.size(), again.data());
+      r.expect(again == batch, "fit twice on the same corpus gave another encoder");
+    }
   } catch (const std::exception& e) {
     r.fail(std::string("threw: ") + e.what());
   }

@@ -30,6 +30,19 @@ std::vector<BddlFile> find_bddl_files(const std::vector<std::filesystem::path>& 
 std::filesystem::path default_activities_folder();
 std::filesystem::path default_taxonomy_file();
 
+// The paper's seven activities, in its order ("putting away cleaned dishes" is BEHAVIOR's
+// putting_dishes_away_after_cleaning).
+inline const std::vector<std::string>& paper_activities() {
+  static const std::vector<std::string> names = {"storing_food",
+                                                 "cleaning_kitchen_cupboard",
+                                                 "putting_away_Halloween_decorations",
+                                                 "collect_misplaced_items",
+                                                 "putting_dishes_away_after_cleaning",
+                                                 "locking_every_window",
+                                                 "cleaning_microwave_oven"};
+  return names;
+}
+
 }  // namespace lithe::activity
 
 #endif  // LITHE_ACTIVITY_CATALOG_H_

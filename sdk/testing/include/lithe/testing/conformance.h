@@ -59,8 +59,9 @@ Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
 // quantified categories that exist, options, texts.
 Report check_activity(const ActivityData& activity, bool expect_completed = true);
 
-// Dimension, determinism, batch equals single calls, finite values, different texts differ,
-// and (if offered) sparse equals dense.
+// Fixed dimension, determinism, batch equals single calls, finite values, every two different
+// texts differ, (if offered) sparse equals dense, and (if it needs fitting) fitting twice on the
+// same corpus gives the same encoder. An encoder that needs fitting is fitted on `corpus` first.
 Report check_encoder(Encoder& encoder, const std::vector<std::string>& corpus = {});
 
 struct LearnerCheck {

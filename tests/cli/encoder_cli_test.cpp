@@ -1,0 +1,51 @@
+// lithe encode and lithe similarity, run as a user runs them.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "../support/run_lithe.h"
+
+using lithe::test::run_lithe;
+
+TEST_CASE("lithe encode prints one JSON line a text", "[cli][encoder]") {
+  const auto r = run_lithe("encode --encoder hashing --param dim=8 cup 'bowl_1 is open'");
+  REQUIRE(r.exit_code == 0);
+  std::istringstream lines(r.out);
+  std::string line;
+  std::vector<nlohmann::json> rows;
+  while (std::getline(lines, line)) rows.push_back(nlohmann::json::parse(line));
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[1]["text"] == "bowl_1 is open");
+  CHECK(rows[0]["vector"].size() == 8);
+  CHECK(rows[0]["vector"] != rows[1]["vector"]);
+  const auto bad = run_lithe("encode --encoder hashing --param dims=8 cup");
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("did you mean 'dim'?"));
+  CHECK(run_lithe("encode --encoder hashing").exit_code == 2);
+}
+
+TEST_CASE("lithe similarity gives a symmetric matrix with ones on the diagonal", "[cli][encoder]") {
+  for (const char* encoder : {"hashing", "wordnet"}) {
+    INFO(encoder);
+    const auto r = run_lithe(std::string("similarity --json --encoder ") + encoder);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    REQUIRE(j["activities"].size() == 7);
+    CHECK(j["activities"][0] == "storing_food");
+    const auto& m = j["matrix"];
+    for (size_t a = 0; a < 7; ++a) {
+      CHECK(std::fabs(m[a][a].get<double>() - 1.0) < 1e-5);
+      for (size_t b = 0; b < 7; ++b) {
+        CHECK(std::fabs(m[a][b].get<double>() - m[b][a].get<double>()) < 1e-9);
+        CHECK(m[a][b].get<double>() < 1.0 + 1e-5);
+      }
+    }
+  }
+  const auto two = run_lithe(
+      "similarity --encoder hashing --activity storing_food --activity locking_every_window");
+  CHECK(two.exit_code == 0);
+  CHECK_THAT(two.out, Catch::Contains("[2] locking_every_window"));
+  CHECK(run_lithe("similarity --activity no_such_activity").exit_code == 2);
+}

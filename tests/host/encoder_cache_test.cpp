@@ -1,0 +1,115 @@
+// The host's encoder cache (lithe/sdk/encoder_cache.h) and the encoder conformance suite's
+// own faults.
+#include <algorithm>
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <thread>
+
+#include "lithe/host/registry.h"
+#include "lithe/sdk/encoder_cache.h"
+#include "lithe/testing/conformance.h"
+#include "lithe/testing/switches.h"
+
+using lithe::CachedEncoder;
+using lithe::Encoder;
+using lithe::testing::LetterCountEncoder;
+
+namespace {
+
+// Counts the texts it is asked to encode.
+struct CountingEncoder : LetterCountEncoder {
+  size_t encoded = 0;
+  void encode(const std::string_view* texts, size_t n, float* out) override {
+    encoded += n;
+    LetterCountEncoder::encode(texts, n, out);
+  }
+};
+
+// dim 1, every text [1.0]: unit length and deterministic, but says nothing.
+struct ConstantEncoder : Encoder {
+  size_t dim() const override { return 1; }
+  void encode(const std::string_view*, size_t n, float* out) override {
+    std::fill(out, out + n, 1.0f);
+  }
+};
+
+// Each fit adds to what the last one learnt.
+struct AccumulatingFit : LetterCountEncoder {
+  float seen = 0;
+  bool needs_fit() const override { return true; }
+  void fit(const std::string_view*, size_t n) override { seen += float(n); }
+  void encode(const std::string_view* texts, size_t n, float* out) override {
+    LetterCountEncoder::encode(texts, n, out);
+    for (size_t i = 0; i < n; ++i) out[i * dim()] += seen;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("conformance: an encoder that maps every text to one vector fails", "[conformance]") {
+  ConstantEncoder constant;
+  auto report = lithe::testing::check_encoder(constant);
+  CHECK_FALSE(report.ok());
+  CHECK_THAT(report.text(), Catch::Contains("different texts 0 and 1 gave identical encodings"));
+  LetterCountEncoder letters;
+  CHECK(lithe::testing::check_encoder(letters).ok());
+}
+
+TEST_CASE("conformance: an encoder whose fits accumulate fails", "[conformance]") {
+  AccumulatingFit enc;
+  auto report = lithe::testing::check_encoder(enc);
+  CHECK_THAT(report.text(), Catch::Contains("fit twice on the same corpus gave another encoder"));
+}
+
+TEST_CASE("encoder cache: hits return the stored vectors, misses are encoded once, in one batch",
+          "[encoder][cache]") {
+  auto counting = std::make_unique<CountingEncoder>();
+  CountingEncoder& inner = *counting;
+  CachedEncoder cache(std::move(counting), 2);
+  std::vector<std::string_view> texts = {"cup", "bowl", "cup"};
+  std::vector<float> out(3 * cache.dim());
+  cache.encode(texts.data(), texts.size(), out.data());
+  CHECK(inner.encoded == 2);  // "cup" once
+  CHECK(cache.stats().misses == 3);
+  CHECK(cache.encode_one("bowl") == inner.encode_one("bowl"));
+  CHECK(cache.stats().hits == 1);
+  cache.encode_one("sink");  // capacity 2: the least recently used ("cup") goes
+  inner.encoded = 0;
+  cache.encode_one("cup");
+  CHECK(inner.encoded == 1);
+  CHECK(cache.stats().size == 2);
+  CHECK(cache.stats().hit_rate() == Approx(1.0 / 6.0));
+  REQUIRE(lithe::testing::check_encoder(cache).ok());
+}
+
+TEST_CASE("encoder cache: safe under concurrent callers", "[encoder][cache]") {
+  CachedEncoder cache(std::make_unique<LetterCountEncoder>(), 8);
+  LetterCountEncoder reference;
+  std::vector<std::thread> threads;
+  std::atomic<int> wrong{0};
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 500; ++i) {
+        const std::string text = "text " + std::to_string((i * 7 + t) % 20);
+        if (cache.encode_one(text) != reference.encode_one(text)) ++wrong;
+      }
+    });
+  for (auto& th : threads) th.join();
+  CHECK(wrong == 0);
+  CHECK(cache.stats().hits + cache.stats().misses == 2000);
+  CHECK(cache.stats().size <= 8);
+}
+
+TEST_CASE("encoder cache: every encoder the host makes has cache_size, 0 turns it off",
+          "[encoder][cache]") {
+  lithe::host::Registry reg;
+  reg.scan({LITHE_PLUGIN_DIR});
+  const auto& specs = reg.find(lithe::Kind::Encoder, "hashing")->params();
+  CHECK(std::any_of(specs.begin(), specs.end(),
+                    [](const auto& s) { return s.name == "cache_size"; }));
+  auto cached = reg.make_encoder("hashing", {});
+  REQUIRE(dynamic_cast<CachedEncoder*>(cached.get()) != nullptr);
+  lithe::Params off;
+  off.set("cache_size", int64_t{0});
+  CHECK(dynamic_cast<CachedEncoder*>(reg.make_encoder("hashing", off).get()) == nullptr);
+}
