@@ -3,11 +3,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "lithe/study/run.h"
 #include "bench_loop.h"
 #include "cli.h"
-#include "simulator_choice.h"
+#include "lithe/study/run.h"
 #include "lithe/world/planner.h"
+#include "simulator_choice.h"
 
 namespace lithe::runner {
 
@@ -95,6 +95,7 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
                 "replay the activity's solution plans (lithe solve) over and over instead of "
                 "random actions: every step executable, placements frequent");
   sim->callback([&ctx, &run, args] { run = [&ctx, args] { return bench(ctx, *args); }; });
+  add_encoder_bench(bench_cmd, ctx, run);
 }
 
 }  // namespace lithe::runner

@@ -40,6 +40,8 @@ void add_solve_command(CLI::App& app, Context& ctx, Action& run);
 void add_bench_commands(CLI::App& app, Context& ctx, Action& run);
 void add_scene_commands(CLI::App& app, Context& ctx, Action& run);
 void add_encoder_commands(CLI::App& app, Context& ctx, Action& run);
+// lithe bench encoder, under the bench command.
+void add_encoder_bench(CLI::App* bench, Context& ctx, Action& run);
 
 }  // namespace lithe::runner
 

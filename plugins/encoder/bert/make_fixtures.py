@@ -128,15 +128,17 @@ class Block(nn.Module):
         self.ln1, self.ln2 = nn.LayerNorm(h, eps=1e-12), nn.LayerNorm(h, eps=1e-12)
         self.up, self.down = nn.Linear(h, inter), nn.Linear(inter, h)
 
-    def forward(self, x):  # x: [L, H], one text (no padding)
-        L, H = x.shape
+    def forward(self, x, pad=None):  # x: [B, L, H]; pad: [B, L] True at padding, or None
+        B, L, H = x.shape
         d = H // self.heads
 
         def split(t):
-            return t.view(L, self.heads, d).transpose(0, 1)
+            return t.view(B, L, self.heads, d).transpose(1, 2)
 
-        att = torch.softmax(split(self.q(x)) @ split(self.k(x)).transpose(1, 2) / math.sqrt(d), -1)
-        ctx = (att @ split(self.v(x))).transpose(0, 1).reshape(L, H)
+        scores = split(self.q(x)) @ split(self.k(x)).transpose(2, 3) / math.sqrt(d)
+        if pad is not None:
+            scores = scores.masked_fill(pad[:, None, None, :], float("-inf"))
+        ctx = (torch.softmax(scores, -1) @ split(self.v(x))).transpose(1, 2).reshape(B, L, H)
         x = self.ln1(self.o(ctx) + x)
         return self.ln2(self.down(nn.functional.gelu(self.up(x))) + x)
 
@@ -154,13 +156,18 @@ class Model(nn.Module):
             nn.init.normal_(p, std=0.5 if p.dim() == 1 else 0.3)
 
     def hidden(self, ids):
-        ids = torch.tensor(ids)
-        x = self.word(ids) + self.pos(torch.arange(len(ids)))
+        return self.hidden_batch([ids])[0]
+
+    def hidden_batch(self, batch):  # texts padded to the longest, padding masked
+        L = max(len(ids) for ids in batch)
+        ids = torch.tensor([ids + [0] * (L - len(ids)) for ids in batch])
+        pad = torch.tensor([[i >= len(t) for i in range(L)] for t in batch])
+        x = self.word(ids) + self.pos(torch.arange(L))[None]
         if self.token_type is not None:
             x = x + self.token_type(torch.zeros_like(ids))
         x = self.ln(x)
         for b in self.blocks:
-            x = b(x)
+            x = b(x, pad if pad.any() else None)
         return x
 
     def pooled(self, ids, pooling):

@@ -68,6 +68,8 @@ std::shared_ptr<WordNet> open_database(const std::string& folder) {
   return db;
 }
 
+constexpr size_t kWordMemo = 1 << 16;  // words whose concepts are kept
+
 std::mutex hypernym_mutex;  // the lazily filled hypernym table of shared databases
 
 }  // namespace
@@ -205,6 +207,45 @@ void WordNetEncoder::add_synset(const WordNet::Synset& s, double weight,
   }
 }
 
+const std::map<std::string, double>& WordNetEncoder::word_concepts(std::string token) {
+  // Texts repeat their words: each word is looked up and expanded once.
+  if (auto it = word_memo_.find(token); it != word_memo_.end()) return it->second;
+  if (word_memo_.size() >= kWordMemo) word_memo_.clear();
+  const std::string key = token;
+  std::map<std::string, double>& out = word_memo_[key];
+  // An object name: <category>_<number> is its category's first noun sense.
+  const size_t cut = token.find_last_of('_');
+  if (cut != std::string::npos && cut > 0 && cut + 1 < token.size() &&
+      std::all_of(token.begin() + static_cast<long>(cut) + 1, token.end(),
+                  [](unsigned char c) { return std::isdigit(c); })) {
+    const auto& senses = wordnet_->lookup(WordNet::Noun, token.substr(0, cut));
+    if (!senses.empty()) {
+      add_synset(senses[0], 1.0, out);
+      return out;
+    }
+    token.resize(cut);
+  }
+  // A word: its senses in every part of speech, weighted 1/rank, one unit of weight in all.
+  std::vector<std::pair<WordNet::Synset, double>> senses;
+  for (int pos = 0; pos < WordNet::kPosCount; ++pos) {
+    std::set<WordNet::Synset> seen;
+    for (const auto& form : wordnet_->base_forms(static_cast<WordNet::Pos>(pos), token)) {
+      const auto& list = wordnet_->lookup(static_cast<WordNet::Pos>(pos), form);
+      for (size_t r = 0; r < list.size(); ++r)
+        if (seen.insert(list[r]).second) senses.emplace_back(list[r], 1.0 / double(r + 1));
+    }
+  }
+  if (senses.empty()) {  // numbers, names, function words: the word itself
+    if (std::any_of(token.begin(), token.end(), [](unsigned char c) { return std::isalpha(c); }))
+      out["w:" + token] += 1.0;
+    return out;
+  }
+  double total = 0;
+  for (const auto& s : senses) total += s.second;
+  for (const auto& [synset, w] : senses) add_synset(synset, w / total, out);
+  return out;
+}
+
 std::map<std::string, double> WordNetEncoder::concepts(std::string_view text) {
   std::map<std::string, double> out;
   size_t i = 0;
@@ -222,36 +263,7 @@ std::map<std::string, double> WordNetEncoder::concepts(std::string_view text) {
     while (!token.empty() && !std::isalnum(static_cast<unsigned char>(token.back())))
       token.pop_back();
     if (token.empty()) continue;
-    // An object name: <category>_<number> is its category's first noun sense.
-    const size_t cut = token.find_last_of('_');
-    if (cut != std::string::npos && cut > 0 && cut + 1 < token.size() &&
-        std::all_of(token.begin() + static_cast<long>(cut) + 1, token.end(),
-                    [](unsigned char c) { return std::isdigit(c); })) {
-      const auto& senses = wordnet_->lookup(WordNet::Noun, token.substr(0, cut));
-      if (!senses.empty()) {
-        add_synset(senses[0], 1.0, out);
-        continue;
-      }
-      token.resize(cut);
-    }
-    // A word: its senses in every part of speech, weighted 1/rank, one unit of weight in all.
-    std::vector<std::pair<WordNet::Synset, double>> senses;
-    for (int pos = 0; pos < WordNet::kPosCount; ++pos) {
-      std::set<WordNet::Synset> seen;
-      for (const auto& form : wordnet_->base_forms(static_cast<WordNet::Pos>(pos), token)) {
-        const auto& list = wordnet_->lookup(static_cast<WordNet::Pos>(pos), form);
-        for (size_t r = 0; r < list.size(); ++r)
-          if (seen.insert(list[r]).second) senses.emplace_back(list[r], 1.0 / double(r + 1));
-      }
-    }
-    if (senses.empty()) {  // numbers, names, function words: the word itself
-      if (std::any_of(token.begin(), token.end(), [](unsigned char c) { return std::isalpha(c); }))
-        out["w:" + token] += 1.0;
-      continue;
-    }
-    double total = 0;
-    for (const auto& s : senses) total += s.second;
-    for (const auto& [synset, w] : senses) add_synset(synset, w / total, out);
+    for (const auto& [id, w] : word_concepts(token)) out[id] += w;
   }
   return out;
 }

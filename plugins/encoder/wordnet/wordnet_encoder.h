@@ -78,6 +78,7 @@ class WordNetEncoder : public Encoder {
   std::map<std::string, double> concepts(std::string_view text);
 
  private:
+  const std::map<std::string, double>& word_concepts(std::string token);
   void add_synset(const WordNet::Synset& s, double weight, std::map<std::string, double>& out);
   SparseVector vectorize(std::string_view text);
   std::shared_ptr<WordNet> wordnet_;
@@ -86,6 +87,7 @@ class WordNetEncoder : public Encoder {
   int max_depth_;
   std::unordered_map<std::string, double> idf_;  // empty before fit
   double unseen_idf_ = 1.0;
+  std::unordered_map<std::string, std::map<std::string, double>> word_memo_;
 };
 
 }  // namespace lithe::plugins
