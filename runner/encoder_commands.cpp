@@ -51,7 +51,8 @@ struct SimilarityArgs {
 };
 
 int run_similarity(Context& ctx, const SimilarityArgs& a) {
-  const std::vector<std::string> names = a.activities.empty() ? activity::paper_activities() : a.activities;
+  const std::vector<std::string> names =
+      a.activities.empty() ? activity::paper_activities() : a.activities;
   std::vector<std::string> descriptions;
   for (const auto& name : names)
     descriptions.push_back(study::load_activity(ctx.registry(), name).description_text);
