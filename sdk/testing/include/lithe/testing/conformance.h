@@ -72,8 +72,9 @@ struct ActivityCheck {
 Report check_activity(const ActivityData& activity, const ActivityCheck& options);
 Report check_activity(const ActivityData& activity, bool expect_completed = true);
 
-// Dimension, determinism, batch equals single calls, finite values, different texts differ,
-// and (if offered) sparse equals dense.
+// Fixed dimension, determinism, batch equals single calls, finite values, every two different
+// texts differ, (if offered) sparse equals dense, and (if it needs fitting) fitting twice on the
+// same corpus gives the same encoder. An encoder that needs fitting is fitted on `corpus` first.
 Report check_encoder(Encoder& encoder, const std::vector<std::string>& corpus = {});
 
 struct LearnerCheck {
