@@ -2,6 +2,7 @@
 add_subdirectory(activity/bddl)
 add_subdirectory(activity/breakfast)
 add_subdirectory(encoder/hashing)
+add_subdirectory(learner/ppo)
 add_subdirectory(learner/random)
 add_subdirectory(simulator/symbolic)
 if(LITHE_BUILD_SIMBODY)

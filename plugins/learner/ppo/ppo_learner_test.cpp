@@ -1,0 +1,165 @@
+// The ppo learner on tasks with known answers (SB3's own tests do the same: a bandit, an
+// identity task, a short deterministic chain), its determinism, budgets, metrics, and the
+// learner conformance suite.
+#include "ppo_learner.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "lithe/testing/conformance.h"
+#include "lithe/testing/switches.h"
+#include "ppo_test_support.h"
+
+using namespace lithe;
+using lithe::plugins::PpoLearner;
+using namespace lithe::ppo_test;
+
+TEST_CASE("ppo passes the learner conformance suite", "[ppo]") {
+  testing::LetterCountEncoder encoder;
+  testing::SwitchesSource envs;
+  testing::LearnerCheck opt;
+  opt.scratch_dir = std::filesystem::temp_directory_path().string();
+  auto report = testing::check_learner(
+      [] {
+        return std::make_unique<PpoLearner>(ppo_params({{"n_steps", int64_t{32}}}));
+      },
+      envs, encoder, opt);
+  INFO(report.text());
+  REQUIRE(report.ok());
+}
+
+TEST_CASE("ppo solves a bandit", "[ppo][tasks]") {
+  WordEncoder encoder;
+  TinySource envs(Task::Bandit);
+  PpoLearner learner(fast_params());
+  Collect c;
+  learner.train(envs, encoder, Budget{2048, 0}, c);
+  auto sim = envs.make();
+  const StepResult& r = sim->reset(0, {}, kObsAll);
+  CHECK(learner.act(sim->spaces(), r.observation, r.info, encoder, true) == Action{3, 0});
+  CHECK(c.mean_reward_last(100) > 0.9);
+}
+
+TEST_CASE("ppo solves an identity task", "[ppo][tasks]") {
+  WordEncoder encoder;
+  TinySource envs(Task::Identity);
+  PpoLearner learner(fast_params());
+  Collect c;
+  learner.train(envs, encoder, Budget{4096, 0}, c);
+  auto sim = envs.make();
+  std::set<int32_t> right;
+  for (uint64_t seed = 0; seed < 32; ++seed) {
+    const StepResult& r = sim->reset(seed, {}, kObsAll);
+    const Action a = learner.act(sim->spaces(), r.observation, r.info, encoder, true);
+    if (sim->step(a).reward > 0) right.insert(a.object);
+  }
+  CHECK(right.size() == 4);  // every target answered correctly at least once
+  CHECK(c.mean_reward_last(100) > 0.9);
+}
+
+TEST_CASE("ppo solves a short deterministic chain, dense and sparse input", "[ppo][tasks]") {
+  for (const std::string input : {"dense", "sparse"}) {
+    INFO(input);
+    WordEncoder encoder;
+    TinySource envs(Task::Chain);
+    PpoLearner learner(fast_params({{"input", input}}));
+    Collect c;
+    learner.train(envs, encoder, Budget{8192, 0}, c);
+    auto sim = envs.make();
+    const StepResult* r = &sim->reset(0, {}, kObsAll);
+    double total = 0;
+    while (!r->terminated && !r->truncated) {
+      r = &sim->step(learner.act(sim->spaces(), r->observation, r->info, encoder, true));
+      total += r->reward;
+    }
+    CHECK(total == 200.0);  // all four links, no invalid action
+  }
+}
+
+TEST_CASE("ppo with use_mask never takes a masked action", "[ppo]") {
+  WordEncoder encoder;
+  testing::SwitchesSource envs;
+  PpoLearner learner(fast_params({{"use_mask", true}}));
+  Collect c;
+  learner.train(envs, encoder, Budget{512, 0}, c);
+  int invalid = 0;
+  for (const auto& e : c.episodes) invalid += e.invalid_actions;
+  CHECK(invalid == 0);
+  PpoLearner unmasked(fast_params());
+  Collect u;
+  unmasked.train(envs, encoder, Budget{512, 0}, u);
+  int invalid_unmasked = 0;
+  for (const auto& e : u.episodes) invalid_unmasked += e.invalid_actions;
+  CHECK(invalid_unmasked > 50);
+}
+
+TEST_CASE("ppo: the same seed trains bit-identically, another seed differently", "[ppo]") {
+  WordEncoder encoder;
+  testing::SwitchesSource envs;
+  auto run = [&](int64_t seed, int64_t n_envs) {
+    PpoLearner learner(fast_params({{"seed", seed}, {"n_envs", n_envs}}));
+    Collect c;
+    learner.train(envs, encoder, Budget{600, 0}, c);
+    return std::make_pair(learner.policy()->params(), c.rewards());
+  };
+  const auto a = run(5, 1), b = run(5, 1), other = run(6, 1);
+  CHECK(a.first == b.first);
+  CHECK(a.second == b.second);
+  CHECK(a.first != other.first);
+  const auto two = run(5, 2), two_again = run(5, 2);
+  CHECK(two.first == two_again.first);
+}
+
+TEST_CASE("ppo: step and episode budgets, callbacks stop cleanly, SB3's metric keys", "[ppo]") {
+  WordEncoder encoder;
+  testing::SwitchesSource envs;
+  {
+    PpoLearner learner(fast_params({{"n_steps", int64_t{100}}}));
+    Collect c;
+    learner.train(envs, encoder, Budget{250, 0}, c);
+    // SB3's learn(): whole rollouts while steps < total, so 300 steps in three updates
+    REQUIRE(c.updates.size() == 3);
+    CHECK(c.updates.back().at("time/total_timesteps") == 300);
+    for (const char* key :
+         {"rollout/ep_rew_mean", "rollout/ep_len_mean", "time/fps", "time/iterations",
+          "time/time_elapsed", "time/total_timesteps", "train/approx_kl", "train/clip_fraction",
+          "train/entropy_loss", "train/policy_gradient_loss", "train/value_loss",
+          "train/explained_variance", "train/learning_rate", "train/n_updates", "train/clip_range",
+          "train/loss"}) {
+      INFO(key);
+      CHECK(c.updates.back().count(key) == 1);
+    }
+    CHECK(c.updates.back().at("train/n_updates") == 30);  // epochs, as SB3 counts
+  }
+  {
+    PpoLearner learner(fast_params());
+    Collect c;
+    learner.train(envs, encoder, Budget{0, 7}, c);
+    CHECK(c.episodes.size() == 7);
+    Collect stopper;
+    stopper.stop_after = 3;
+    learner.train(envs, encoder, Budget{0, 100}, stopper);
+    CHECK(stopper.episodes.size() == 3);
+  }
+}
+
+TEST_CASE("ppo: linear schedules and target_kl as SB3", "[ppo]") {
+  WordEncoder encoder;
+  testing::SwitchesSource envs;
+  PpoLearner learner(fast_params({{"lr_schedule", std::string("linear")},
+                                  {"clip_range_schedule", std::string("linear")},
+                                  {"n_steps", int64_t{100}}}));
+  Collect c;
+  learner.train(envs, encoder, Budget{400, 0}, c);
+  REQUIRE(c.updates.size() == 4);
+  // progress_remaining after 100, 200, 300, 400 of 400 steps
+  CHECK(c.updates[0].at("train/learning_rate") == Approx(1e-3 * 0.75));
+  CHECK(c.updates[1].at("train/clip_range") == Approx(0.2 * 0.5));
+  PpoLearner early(fast_params({{"target_kl", 1e-9}, {"n_steps", int64_t{100}}}));
+  Collect e;
+  early.train(envs, encoder, Budget{100, 0}, e);
+  CHECK(e.updates.at(0).at("train/n_updates") == 1);  // stopped in the first epoch
+}
