@@ -1,6 +1,9 @@
-lithe_add_plugin(learner ppo SOURCES ppo_learner.cpp checkpoint.cpp LIBS Eigen3::Eigen)
+# GCC 12 reports a false maybe-uninitialized inside its own AVX-512 intrinsics as Eigen uses
+# them (the -march=x86-64-v4 variant).
+set_source_files_properties(ppo_learner.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+lithe_add_plugin(learner ppo SOURCES ppo_learner.cpp checkpoint.cpp LIBS Eigen3::Eigen ISA_VARIANTS)
 
 if(LITHE_BUILD_TESTS)
-  lithe_add_test(ppo_learner_test ppo_learner_test.cpp ppo_gradient_test.cpp ppo_checkpoint_test.cpp ppo_learner.cpp
-                 checkpoint.cpp LIBS lithe_sdk_testing Eigen3::Eigen)
+  lithe_add_test(ppo_learner_test ppo_learner_test.cpp ppo_gradient_test.cpp ppo_checkpoint_test.cpp
+                 ppo_learner.cpp checkpoint.cpp LIBS lithe_sdk_testing Eigen3::Eigen)
 endif()
