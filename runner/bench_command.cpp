@@ -95,6 +95,7 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
                 "replay the activity's solution plans (lithe solve) over and over instead of "
                 "random actions: every step executable, placements frequent");
   sim->callback([&ctx, &run, args] { run = [&ctx, args] { return bench(ctx, *args); }; });
+  add_learner_bench(bench_cmd, ctx, run);
 }
 
 }  // namespace lithe::runner

@@ -38,6 +38,8 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run);
 void add_activities_commands(CLI::App& app, Context& ctx, Action& run);
 void add_solve_command(CLI::App& app, Context& ctx, Action& run);
 void add_bench_commands(CLI::App& app, Context& ctx, Action& run);
+// `lithe bench learner` (learner_bench.cpp), under the bench command.
+void add_learner_bench(CLI::App* bench_cmd, Context& ctx, Action& run);
 void add_scene_commands(CLI::App& app, Context& ctx, Action& run);
 
 }  // namespace lithe::runner

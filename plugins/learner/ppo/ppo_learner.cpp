@@ -594,6 +594,10 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
     metrics.push_back({"time/total_timesteps", static_cast<double>(num_timesteps_)});
     update(buf, progress, metrics);
     update_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    // lithe's additions: where the time went, for `lithe bench learner`
+    metrics.push_back({"time/rollout_seconds", rollout_seconds_});
+    metrics.push_back({"time/update_seconds", update_seconds_});
+    metrics.push_back({"time/update_gflop", update_flops_ * 1e-9});
     callbacks.on_update(metrics);
   }
 }
