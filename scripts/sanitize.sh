@@ -5,4 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh debug
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --preset debug
+  ctest --preset debug -E '^ppo_end_to_end_test:'
+# ppo_end_to_end_test (30k PPO steps through the study runner) runs in the release suite only:
+# under the sanitizers it would take minutes.

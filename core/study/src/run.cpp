@@ -1,9 +1,11 @@
 #include "lithe/study/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -53,7 +55,9 @@ std::string format_reward(double r) {
 class Recorder : public TrainCallbacks {
  public:
   Recorder(const fs::path& csv, std::string label, uint64_t budget_episodes, std::ostream* progress)
-      : out_(csv, std::ios::trunc), label_(std::move(label)), budget_(budget_episodes),
+      : out_(csv, std::ios::trunc),
+        progress_csv_(csv.parent_path() / "progress.csv"),
+        label_(std::move(label)), budget_(budget_episodes),
         progress_(progress), last_print_(std::chrono::steady_clock::now()) {
     if (!out_) throw Error("cannot write " + csv.string());
     out_ << kEpisodesHeader << "\n";
@@ -75,6 +79,28 @@ class Recorder : public TrainCallbacks {
     return true;
   }
 
+  // Every update's metrics (SB3's keys) to progress.csv beside episodes.csv, rewritten whole so
+  // a key that appears late still gets its column, as SB3's CSV logger does.
+  void on_update(const std::vector<Metric>& metrics) override {
+    std::map<std::string, double> row;
+    for (const auto& m : metrics) {
+      row[m.key] = m.value;
+      if (std::find(keys_.begin(), keys_.end(), m.key) == keys_.end()) keys_.push_back(m.key);
+    }
+    updates_.push_back(std::move(row));
+    std::ofstream out(progress_csv_, std::ios::trunc);
+    for (size_t k = 0; k < keys_.size(); ++k) out << (k ? "," : "") << keys_[k];
+    out << "\n";
+    for (const auto& r : updates_) {
+      for (size_t k = 0; k < keys_.size(); ++k) {
+        auto it = r.find(keys_[k]);
+        out << (k ? "," : "") << (it == r.end() ? "" : format_reward(it->second));
+      }
+      out << "\n";
+    }
+    if (!out) throw Error("cannot write " + progress_csv_.string());
+  }
+
   void print(bool final) const {
     if (!progress_ || rows.empty()) return;
     const size_t window = std::min<size_t>(rows.size(), 20);
@@ -91,6 +117,9 @@ class Recorder : public TrainCallbacks {
 
  private:
   std::ofstream out_;
+  fs::path progress_csv_;
+  std::vector<std::string> keys_;
+  std::vector<std::map<std::string, double>> updates_;
   std::string label_;
   uint64_t budget_;
   std::ostream* progress_;

@@ -7,3 +7,10 @@ if(LITHE_BUILD_TESTS)
   lithe_add_test(ppo_learner_test ppo_learner_test.cpp ppo_gradient_test.cpp ppo_checkpoint_test.cpp
                  ppo_learner.cpp checkpoint.cpp LIBS lithe_sdk_testing Eigen3::Eigen)
 endif()
+
+if(LITHE_BUILD_TESTS)
+  lithe_add_test(ppo_end_to_end_test ppo_end_to_end_test.cpp LIBS lithe_study lithe_host)
+  # the study loads the built plugins
+  add_dependencies(ppo_end_to_end_test lithe_learner_ppo lithe_encoder_hashing
+                   lithe_simulator_symbolic lithe_activity_bddl)
+endif()
