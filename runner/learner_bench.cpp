@@ -143,7 +143,7 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
   if (args.workload == "proxy") {
     // the anchor's 768-d observation is the sum of the state and goal vectors
     lp.set("observation", std::string("sum"));
-    encoder = std::make_unique<ProxyTableEncoder>(args.seed);
+    encoder = std::make_unique<ProxyTableEncoder>(0);  // fixed tables, as the anchor's table_seed
     activity = std::make_unique<ActivityData>();
     make = [&reg, &activity] { return reg.make_simulator("proxy", {}, *activity); };
   } else if (args.workload == "activity") {
@@ -215,7 +215,7 @@ void add_learner_bench(CLI::App* bench_cmd, Context& ctx, Action& run) {
       ->capture_default_str();
   cmd->add_option("--steps", args->steps, "training budget in steps (whole rollouts, as SB3)")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "learner seed (and the proxy's tables)")
+  cmd->add_option("--seed", args->seed, "learner seed (the proxy's tables stay fixed)")
       ->capture_default_str();
   cmd->add_option("--activity", args->activity, "activity name (workload activity)");
   cmd->add_option("--encoder", args->encoder, "encoder plugin (workload activity)")
