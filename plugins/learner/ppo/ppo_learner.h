@@ -51,11 +51,6 @@ class PpoLearner : public Learner {
   // of an observation.
   const ppo::ActorCritic<float>* policy() const { return policy_ ? &*policy_ : nullptr; }
   double value(const Spaces& spaces, const Observation& observation, Encoder& encoder);
-  // Seconds spent collecting rollouts and updating, over the learner's life.
-  double rollout_seconds() const { return rollout_seconds_; }
-  double update_seconds() const { return update_seconds_; }
-  // Floating-point operations of the updates so far (matrix products of forward and backward).
-  double update_flops() const { return update_flops_; }
 
  private:
   struct Config;
