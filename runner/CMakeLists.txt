@@ -6,6 +6,7 @@ add_executable(lithe
   encoder_bench.cpp
   encoder_choice.cpp
   encoder_commands.cpp
+  learner_bench.cpp
   main.cpp
   plugins_command.cpp
   report_command.cpp
@@ -14,7 +15,7 @@ add_executable(lithe
   simulator_choice.cpp
   solve_command.cpp)
 target_link_libraries(lithe PRIVATE lithe_study lithe_host lithe_activity lithe_world lithe_sdk_testing CLI11::CLI11
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json Eigen3::Eigen)
 lithe_target_defaults(lithe)
 
 # The git revision the build was configured from (`lithe --version`); a source tree that is no

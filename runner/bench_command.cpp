@@ -103,6 +103,7 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
                 "random actions: every step executable, placements frequent");
   sim->callback([&ctx, &run, args] { run = [&ctx, args] { return bench(ctx, *args); }; });
   add_encoder_bench(bench_cmd, ctx, run);
+  add_learner_bench(bench_cmd, ctx, run);
 }
 
 }  // namespace lithe::runner

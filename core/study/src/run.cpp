@@ -1,10 +1,13 @@
 #include "lithe/study/run.h"
 
 #include <array>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -50,6 +53,7 @@ class Recorder : public TrainCallbacks {
  public:
   Recorder(const fs::path& csv, std::string label, uint64_t budget_episodes, std::ostream* progress)
       : out_(csv),
+        progress_csv_(csv.parent_path() / "progress.csv"),
         label_(std::move(label)),
         budget_(budget_episodes),
         progress_(progress),
@@ -78,6 +82,29 @@ class Recorder : public TrainCallbacks {
   // Syncs and closes the file; throws WriteError when it could not be written completely.
   void close() { out_.close(); }
 
+  // Every update's metrics (SB3's keys) to progress.csv beside episodes.csv, rewritten whole
+  // (atomically) so a key that appears late still gets its column, as SB3's CSV logger does.
+  void on_update(const std::vector<Metric>& metrics) override {
+    std::map<std::string, double> row;
+    for (const auto& m : metrics) {
+      row[m.key] = m.value;
+      if (std::find(keys_.begin(), keys_.end(), m.key) == keys_.end()) keys_.push_back(m.key);
+    }
+    updates_.push_back(std::move(row));
+    std::string text;
+    for (size_t k = 0; k < keys_.size(); ++k) text += (k ? "," : "") + keys_[k];
+    text += "\n";
+    for (const auto& u : updates_) {
+      for (size_t k = 0; k < keys_.size(); ++k) {
+        auto it = u.find(keys_[k]);
+        if (k) text += ",";
+        if (it != u.end()) text += format_reward(it->second);
+      }
+      text += "\n";
+    }
+    host::write_file_atomic(progress_csv_, text);
+  }
+
   void print(bool final) const {
     if (!progress_ || episodes_ == 0) return;
     const size_t window = static_cast<size_t>(std::min<uint64_t>(episodes_, kWindow));
@@ -93,6 +120,9 @@ class Recorder : public TrainCallbacks {
  private:
   static constexpr size_t kWindow = 20;
   host::AppendFile out_;
+  fs::path progress_csv_;
+  std::vector<std::string> keys_;
+  std::vector<std::map<std::string, double>> updates_;
   std::string label_;
   uint64_t budget_;
   std::ostream* progress_;
