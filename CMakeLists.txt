@@ -44,6 +44,9 @@ set(LITHE_DATA_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${LITHE_DATA_SUBDIR}")
 file(MAKE_DIRECTORY "${LITHE_DATA_OUTPUT_DIR}")
 file(CREATE_LINK "${CMAKE_SOURCE_DIR}/data/behavior100" "${LITHE_DATA_OUTPUT_DIR}/behavior100" SYMBOLIC)
 file(CREATE_LINK "${CMAKE_SOURCE_DIR}/configs" "${LITHE_DATA_OUTPUT_DIR}/configs" SYMBOLIC)
+# lithe bench encoder's bert tools (make_fixtures.py, bench_torch.sh), found the same way.
+file(MAKE_DIRECTORY "${LITHE_DATA_OUTPUT_DIR}/tools")
+file(CREATE_LINK "${CMAKE_SOURCE_DIR}/plugins/encoder/bert" "${LITHE_DATA_OUTPUT_DIR}/tools/bert" SYMBOLIC)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -23,3 +23,6 @@ install(FILES "${CMAKE_BINARY_DIR}/litheConfig.cmake" "${CMAKE_BINARY_DIR}/lithe
 # The data and the configs, where the binaries look for them (core/activity catalog.h).
 install(DIRECTORY data/behavior100 DESTINATION ${LITHE_DATA_SUBDIR} COMPONENT runtime)
 install(DIRECTORY configs DESTINATION ${LITHE_DATA_SUBDIR} COMPONENT runtime)
+install(PROGRAMS plugins/encoder/bert/make_fixtures.py plugins/encoder/bert/bench_torch.sh
+                 plugins/encoder/bert/bench_torch.py
+        DESTINATION ${LITHE_DATA_SUBDIR}/tools/bert COMPONENT runtime)

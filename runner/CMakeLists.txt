@@ -32,7 +32,4 @@ if(GIT_FOUND)
 endif()
 configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/version.h" @ONLY)
 target_include_directories(lithe PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
-# lithe bench encoder runs the bert tools of the source tree (make_fixtures.py, bench_torch.sh).
-target_compile_definitions(lithe PRIVATE
-  LITHE_BERT_TOOLS_DIR="${CMAKE_SOURCE_DIR}/plugins/encoder/bert")
 install(TARGETS lithe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -29,11 +29,20 @@ struct EncoderBenchArgs {
   size_t texts = 0;  // 0: 448, or 32 for bert
   std::vector<size_t> batches = {1, 32};
   std::string model;  // bert: bert-base | distilbert-base
-  std::string tools = LITHE_BERT_TOOLS_DIR;
+  std::string tools;  // default: share/lithe/tools/bert beside bin/lithe (installed or built)
   bool torch = true;
   uint64_t seed = 0;
   bool cache_check = true;
 };
+
+// The bert tools' folder: --tools, else share/lithe/tools/bert relative to this program (the
+// build tree links it to plugins/encoder/bert), so no build path is compiled in.
+std::string tools_folder(const EncoderBenchArgs& a) {
+  if (!a.tools.empty()) return a.tools;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return (exe.parent_path() / ".." / "share" / "lithe" / "tools" / "bert").lexically_normal().string();
+}
 
 // Distinct state texts of random episodes, the same number from each paper activity.
 std::vector<std::string> state_texts(Context& ctx, size_t count, uint64_t seed) {
@@ -84,7 +93,7 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
     if (!fs::exists(folder / "model.safetensors")) {
       std::cerr << "making a random " << a.model << " checkpoint in " << folder << "\n";
       const std::string layout = a.model == "bert-base" ? "bert" : "distilbert";
-      if (run_shell("/usr/bin/python3 " + quoted(a.tools + "/make_fixtures.py") + " --base " +
+      if (run_shell("/usr/bin/python3 " + quoted(tools_folder(a) + "/make_fixtures.py") + " --base " +
                     "--layout " + layout + " " + quoted(folder.string())) != 0)
         throw std::runtime_error("could not make the checkpoint (needs Debian's python3-torch)");
     }
@@ -109,7 +118,7 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
       std::ofstream f(file);
       for (const auto& t : texts) f << t << "\n";
     }
-    std::string command = quoted(a.tools + "/bench_torch.sh") + " " +
+    std::string command = quoted(tools_folder(a) + "/bench_torch.sh") + " " +
                           quoted(param(a.encoder, "checkpoint")) + " " + quoted(file.string());
     for (size_t b : a.batches) command += " --batch " + std::to_string(b);
     if (!param(a.encoder, "max_length").empty())
@@ -195,7 +204,9 @@ void add_encoder_bench(CLI::App* bench, Context& ctx, Action& run) {
       ->allow_extra_args(false);
   cmd->add_option("--model", args->model,
                   "bert: a randomly initialised bert-base or distilbert-base checkpoint, made now");
-  cmd->add_option("--tools", args->tools, "folder of make_fixtures.py and bench_torch.sh")
+  cmd->add_option("--tools", args->tools,
+                  "folder of make_fixtures.py and bench_torch.sh (default: "
+                  "<prefix>/share/lithe/tools/bert)")
       ->capture_default_str();
   cmd->add_flag("--torch,!--no-torch", args->torch, "bert: compare with PyTorch (default) or not");
   cmd->add_flag("--cache,!--no-cache", args->cache_check,

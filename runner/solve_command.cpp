@@ -38,9 +38,12 @@ int unsupported(const SolveArgs& args, const ActivityData& activity, const std::
               << "\n";
   } else {
     std::cout << "activity: " << activity.name << "  simulator: " << args.simulator.name
-              << "  seed: " << args.seed << "\nunsupported: " << why << "\n";
+              << "  seed: " << args.seed << "\nunsupported: " << why
+              << "\nresult: unsupported\n";
   }
-  return kExitRunFailure;
+  // An activity the world cannot host is an input problem (docs/cli.md), as for other commands.
+  std::cerr << "error: activity '" << activity.name << "' is unsupported: " << why << "\n";
+  return kExitUsage;
 }
 
 // solved; unsolvable (a structural reason: no primitive sequence reaches the goal); unsolved

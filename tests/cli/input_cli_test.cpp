@@ -153,7 +153,8 @@ TEST_CASE("a missing or malformed BDDL folder in a spec is an input error (exit 
                         << "simulator: {name: symbolic}\ntrain: {episodes: 2}\n";
     const auto r = run_lithe("validate " + spec);
     CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Catch::Contains(spec + ":3:11: activity"));
+    // A missing folder is refused at its own key, a malformed one at the activity.
+    CHECK_THAT(r.err, Catch::Contains(spec + ":3:") && Catch::Contains(": activity"));
     CHECK(run_lithe("run " + spec + " --out " + (bad.parent_path() / "out").string()).exit_code ==
           2);
   }

@@ -49,7 +49,7 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
     std::ofstream(folder / "storing_food" / "problem0.bddl") << text;
   }
   const auto bare = run_lithe("solve storing_food --json --bddl " + folder.string());
-  CHECK(bare.exit_code == 1);
+  CHECK(bare.exit_code == 2);
   const auto b = nlohmann::json::parse(bare.out);
   CHECK(b["result"] == "unsupported");
   CHECK_THAT(b["reason"].get<std::string>(),

@@ -73,7 +73,8 @@ std::string unhostable_reason(const ActivityData& activity, const CategoryTable&
   std::string names;
   for (const auto& c : missing) names += (names.empty() ? "" : ", ") + c;
   return "categories not in the category table (" + categories.origin() + "): " + names +
-         "; add each with its size and mass";
+         "; declare each in the activity or a simulator's `categories` file with size: [x, y, z] "
+         "(m), mass (kg) and the roles that apply (docs/world.md)";
 }
 
 std::string support_problem(const ActivityData& activity, const CategoryTable& categories,
