@@ -74,6 +74,15 @@ endif()
 
 include(cmake/lithe.cmake)
 
+# The git revision the binaries were built from (`lithe --version`, results.json): regenerated on
+# every build into ${LITHE_GENERATED_DIR}/lithe_git_revision.h, rewritten only when it changed.
+set(LITHE_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(lithe_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${LITHE_GENERATED_DIR}/lithe_git_revision.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${LITHE_GENERATED_DIR}/lithe_git_revision.h
+  COMMENT "git revision")
+
 # Fuzzing builds instrument lithe's own code for libFuzzer's coverage and check it with
 # AddressSanitizer and UndefinedBehaviorSanitizer.
 if(LITHE_BUILD_FUZZERS)

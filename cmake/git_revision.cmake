@@ -4,7 +4,7 @@ execute_process(COMMAND git -C "${SRC}" describe --always --dirty --abbrev=12
                 OUTPUT_VARIABLE revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
                 RESULT_VARIABLE failed)
 if(failed OR revision STREQUAL "")
-  set(revision "unknown")
+  set(revision "unknown (not built from a git checkout)")
 endif()
 set(text "#define LITHE_GIT_REVISION \"${revision}\"\n")
 if(EXISTS "${OUT}")

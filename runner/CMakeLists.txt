@@ -18,18 +18,8 @@ target_link_libraries(lithe PRIVATE lithe_study lithe_host lithe_activity lithe_
                       nlohmann_json::nlohmann_json Eigen3::Eigen)
 lithe_target_defaults(lithe)
 
-# The git revision the build was configured from (`lithe --version`); a source tree that is no
-# git checkout (a release tarball, a copied folder) says so instead.
-set(LITHE_GIT_REVISION "unknown (not built from a git checkout)")
-find_package(Git QUIET)
-if(GIT_FOUND)
-  execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${CMAKE_SOURCE_DIR}" describe --always --dirty --abbrev=12
-                  OUTPUT_VARIABLE revision RESULT_VARIABLE status ERROR_QUIET
-                  OUTPUT_STRIP_TRAILING_WHITESPACE)
-  if(status EQUAL 0 AND revision)
-    set(LITHE_GIT_REVISION "${revision}")
-  endif()
-endif()
+# `lithe --version`: the project version (configured) and the git revision (each build).
 configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/version.h" @ONLY)
-target_include_directories(lithe PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+target_include_directories(lithe PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" ${LITHE_GENERATED_DIR})
+add_dependencies(lithe lithe_git_revision)
 install(TARGETS lithe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

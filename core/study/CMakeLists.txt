@@ -12,13 +12,6 @@ target_link_libraries(lithe_study PUBLIC lithe_host lithe_activity nlohmann_json
 target_compile_definitions(lithe_study PRIVATE LITHE_VERSION="${PROJECT_VERSION}")
 lithe_target_defaults(lithe_study)
 
-# results.json records the revision the binary was built from: regenerated on every build,
-# rewritten only when it changed.
-set(revision_header ${CMAKE_CURRENT_BINARY_DIR}/generated/lithe_git_revision.h)
-add_custom_target(lithe_git_revision
-  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${revision_header}
-          -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
-  BYPRODUCTS ${revision_header}
-  COMMENT "git revision for results.json")
+# results.json records the revision the binary was built from (lithe_git_revision, top level).
 add_dependencies(lithe_study lithe_git_revision)
-target_include_directories(lithe_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(lithe_study PRIVATE ${LITHE_GENERATED_DIR})
