@@ -152,6 +152,7 @@ CParamSpecs::CParamSpecs(const std::vector<ParamSpec>& specs) {
     lithe_param_spec c{};
     c.name = s.name.c_str();
     c.type = static_cast<uint32_t>(s.type);
+    c.flags = s.allow_nonfinite ? LITHE_PARAM_ALLOW_NONFINITE : 0u;
     c.doc = s.doc.c_str();
     c.default_value = value_to_c(s.default_value, default_lists_[i]);
     for (const auto& ch : s.choices) choices_[i].push_back(to_c(ch));
@@ -175,6 +176,7 @@ ParamSpec spec_from_c(const lithe_param_spec& c) {
     s.choices.emplace_back(from_c(c.choices[i]));
   if (c.has_min) s.min = c.min;
   if (c.has_max) s.max = c.max;
+  s.allow_nonfinite = (c.flags & LITHE_PARAM_ALLOW_NONFINITE) != 0;
   return s;
 }
 

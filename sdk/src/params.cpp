@@ -77,7 +77,9 @@ std::optional<std::string> check_bounds(const ParamSpec& spec, double x, const s
                         (spec.max ? format_double(*spec.max) : std::string("inf")) + "]";
     return "parameter '" + spec.name + "' = " + shown + " is out of range " + range;
   }
-  if (std::isnan(x)) return "parameter '" + spec.name + "' is NaN";
+  if (std::isnan(x) && !spec.allow_nonfinite) return "parameter '" + spec.name + "' is NaN";
+  if (std::isinf(x) && !spec.allow_nonfinite)
+    return "parameter '" + spec.name + "' = " + shown + " is not finite";
   return std::nullopt;
 }
 

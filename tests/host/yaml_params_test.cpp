@@ -1,5 +1,6 @@
 // YAML -> typed parameters: strict reading, and errors that point at file, line and key.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "lithe/host/yaml_params.h"
 
@@ -80,14 +81,16 @@ TEST_CASE("yaml params: unknown keys get a did-you-mean and the valid names", "[
 }
 
 TEST_CASE("yaml params: bounds, choices and shapes", "[host][yaml]") {
-  CHECK_THAT(error_of("learner:\n  mode: worst\n"),
-             Catch::Contains("learner.mode: parameter 'mode' = \"worst\" is not one of: option0, best"));
+  CHECK_THAT(
+      error_of("learner:\n  mode: worst\n"),
+      Catch::Contains("learner.mode: parameter 'mode' = \"worst\" is not one of: option0, best"));
   CHECK_THAT(error_of("learner:\n  n_steps: 0\n"), Catch::Contains("out of range [1.0, inf]"));
   CHECK_THAT(error_of("learner:\n  net_arch: 64\n"),
              Catch::Contains("expected a list of int like [1, 2], got a scalar"));
   CHECK_THAT(error_of("learner:\n  net_arch: [64, x]\n"),
              Catch::Contains("learner.net_arch[1]: expected an int, got x"));
-  CHECK_THAT(error_of("learner:\n  n_steps: [1]\n"), Catch::Contains("expected an int, got a list"));
+  CHECK_THAT(error_of("learner:\n  n_steps: [1]\n"),
+             Catch::Contains("expected an int, got a list"));
   CHECK_THAT(error_of("learner:\n  n_steps:\n"), Catch::Contains("missing value"));
   CHECK_THAT(error_of("learner: [1, 2]\n"), Catch::Contains("learner: expected a mapping"));
 }
@@ -97,7 +100,27 @@ TEST_CASE("yaml params: syntax errors point at the line", "[host][yaml]") {
     host::load_yaml_string("learner:\n  a: [1, 2\n", "bad.yaml");
     FAIL("no syntax error");
   } catch (const SpecError& e) {
-    CHECK_THAT(std::string(e.what()), Catch::StartsWith("bad.yaml:") &&
-                                          Catch::Contains("YAML syntax error"));
+    CHECK_THAT(std::string(e.what()),
+               Catch::StartsWith("bad.yaml:") && Catch::Contains("YAML syntax error"));
   }
+}
+
+TEST_CASE("yaml params: non-finite floats only where a parameter allows them", "[host][yaml]") {
+  CHECK_THAT(error_of("learner:\n  learning_rate: .inf\n"),
+             Catch::Contains("expected a finite float, got .inf"));
+  CHECK_THAT(error_of("learner:\n  weights: [1, .nan]\n"),
+             Catch::Contains("weights[1]") && Catch::Contains("expected a finite float"));
+  ParamSpec bound = param_float("bound", 1.0, "an upper bound; .inf for none");
+  bound.allow_nonfinite = true;
+  ParamSpec levels = param_float_list("levels", {}, "levels");
+  levels.allow_nonfinite = true;
+  auto doc = host::load_yaml_string("x:\n  bound: .inf\n  levels: [-.inf, .nan, 2]\n", "s.yaml");
+  const Params p = host::params_from_yaml(doc, doc.root["x"], "x", {bound, levels}, "x");
+  CHECK(std::isinf(p.get_float("bound")));
+  CHECK(p.get_float("bound") > 0);
+  const auto l = p.get_float_list("levels");
+  REQUIRE(l.size() == 3);
+  CHECK((std::isinf(l[0]) && l[0] < 0));
+  CHECK(std::isnan(l[1]));
+  CHECK(l[2] == 2.0);
 }

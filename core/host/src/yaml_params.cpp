@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -189,14 +190,27 @@ int64_t read_int(const YamlDoc& doc, const YAML::Node& n, const std::string& key
   }
 }
 
-double read_float(const YamlDoc& doc, const YAML::Node& n, const std::string& key) {
+// A YAML 1.2 special float (.inf, -.inf, .nan) as a double.
+double special_float(const std::string& s) {
+  if (s.find_first_of("aA") != std::string::npos) return std::numeric_limits<double>::quiet_NaN();
+  return s[0] == '-' ? -std::numeric_limits<double>::infinity()
+                     : std::numeric_limits<double>::infinity();
+}
+
+double read_float(const YamlDoc& doc, const YAML::Node& n, const std::string& key,
+                  bool allow_nonfinite) {
   const std::string& s = n.Scalar();
   check_number_length(doc, n, key, "a float");
   if (!is_plain(n))
     fail(doc, n, key,
          "expected a float, got the quoted string " + scalar_shown(n) + "; remove the quotes");
-  // No parameter takes infinities or NaN: they would turn every reward into NaN.
-  if (is_special_float(s)) fail(doc, n, key, "expected a finite float, got " + s);
+  // Infinities and NaN would silently turn rewards into NaN: only a parameter that says it
+  // takes them (ParamSpec::allow_nonfinite) gets them.
+  if (is_special_float(s)) {
+    if (allow_nonfinite) return special_float(s);
+    fail(doc, n, key,
+         "expected a finite float, got " + s + " (this parameter takes no .inf or .nan)");
+  }
   if (!is_float_literal(s)) fail(doc, n, key, "expected a float, got " + s);
   double v = 0;
   try {
@@ -252,7 +266,7 @@ ParamValue value_from_yaml(const YamlDoc& doc, const YAML::Node& n, const std::s
       v = read_int(doc, n, key);
       break;
     case ParamType::Float:
-      v = read_float(doc, n, key);
+      v = read_float(doc, n, key, spec.allow_nonfinite);
       break;
     case ParamType::String:
       v = read_string(doc, n, key);
@@ -261,7 +275,10 @@ ParamValue value_from_yaml(const YamlDoc& doc, const YAML::Node& n, const std::s
       v = read_list<int64_t>(doc, n, key, "int", read_int);
       break;
     case ParamType::FloatList:
-      v = read_list<double>(doc, n, key, "float", read_float);
+      v = read_list<double>(doc, n, key, "float",
+                            [&](const YamlDoc& d, const YAML::Node& e, const std::string& k) {
+                              return read_float(d, e, k, spec.allow_nonfinite);
+                            });
       break;
     case ParamType::StringList:
       v = read_list<std::string>(doc, n, key, "string", read_string);

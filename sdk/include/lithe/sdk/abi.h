@@ -104,9 +104,13 @@ typedef struct lithe_value {
   uint64_t count;         /* length of the list member */
 } lithe_value;
 
+/* lithe_param_spec.flags bits. */
+#define LITHE_PARAM_ALLOW_NONFINITE 1u /* FLOAT / FLOAT_LIST: .inf, -.inf and .nan accepted */
+
 typedef struct lithe_param_spec {
   const char* name; /* snake_case key */
   uint32_t type;    /* lithe_param_type */
+  uint32_t flags;   /* LITHE_PARAM_* bits */
   const char* doc;  /* one sentence: what it does, its unit */
   lithe_value default_value;
   const lithe_str* choices; /* STRING / STRING_LIST: allowed values; NULL = any */

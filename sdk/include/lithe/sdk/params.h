@@ -49,6 +49,9 @@ struct ParamSpec {
   std::string doc;
   std::vector<std::string> choices;  // String / StringList: allowed values; empty = any
   std::optional<double> min, max;    // Int / Float (and lists): inclusive bounds
+  // Float / FloatList: accept .inf, -.inf and .nan (refused otherwise: they would silently turn
+  // rewards or losses into NaN). Set it on a spec from param_float / param_float_list.
+  bool allow_nonfinite = false;
 };
 
 ParamSpec param_bool(std::string name, bool value, std::string doc);
