@@ -62,7 +62,8 @@ class Reader {
     const auto n = pod<uint64_t>();
     if (n > (in_.size() - pos_) / sizeof(T)) fail("an array runs past the end of the payload");
     std::vector<T> v(n);
-    std::memcpy(v.data(), in_.data() + pos_, n * sizeof(T));
+    // An empty vector's data() may be null, which memcpy must not get even for 0 bytes.
+    if (n > 0) std::memcpy(v.data(), in_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
     return v;
   }
