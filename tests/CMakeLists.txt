@@ -29,7 +29,8 @@ set_tests_properties(install:third_party_author PROPERTIES TIMEOUT 300)
 # The whole installation, moved after installing, finds its data and plugins relative to itself.
 add_test(NAME install:relocated
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/relocated_install_test.sh
-                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/relocated)
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/relocated
+                 "${CMAKE_BUILD_TYPE}")
 set_tests_properties(install:relocated PROPERTIES TIMEOUT 300)
 
 # The Debian package of this build, unpacked into a scratch root.

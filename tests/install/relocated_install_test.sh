@@ -4,7 +4,7 @@
 # must find the data, the plugins and the configs relative to where they are installed, and
 # nothing installed may name the source or build folder.
 set -euo pipefail
-build=$1 source=$2 work=$3
+build=$1 source=$2 work=$3 build_type=${4:-}
 rm -rf "$work"
 mkdir -p "$work/elsewhere"
 cmake --install "$build" --prefix "$work/installed" >/dev/null
@@ -29,6 +29,10 @@ LITHE_DATA_DIR="$source/data" "$prefix/bin/lithe" activity show storing_food >/d
 mv "$work/hidden" "$prefix/share/lithe/behavior100"
 
 # No absolute path of this machine's source or build folder compiled into anything installed.
-found=$(grep -rlF -e "$(cd "$source" && pwd -P)" -e "$(cd "$build" && pwd -P)" "$prefix" || true)
-[ -z "$found" ] || { echo "installed files naming the build machine's folders: $found"; exit 1; }
+# A Debug build's debug information and sanitizer metadata name the source files by path, as
+# any -g build's do, so the check is for builds without them (Release, as packaged).
+if [ "$build_type" != Debug ]; then
+  found=$(grep -rlF -e "$(cd "$source" && pwd -P)" -e "$(cd "$build" && pwd -P)" "$prefix" || true)
+  [ -z "$found" ] || { echo "installed files naming the build machine's folders: $found"; exit 1; }
+fi
 echo "relocated install: 100 activities, quick start run, data found beside the runner"
