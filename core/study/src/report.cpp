@@ -510,7 +510,10 @@ StudyData read_scratch_runs(const fs::path& dir) {
         runs.emplace_back(k, e.path());
     }
     std::sort(runs.begin(), runs.end());
-    for (const auto& [k, run] : runs) {
+    for (const auto& entry : runs) {
+      // Not a structured binding: clang before 16 cannot capture one in a lambda (preset fuzz).
+      const uint64_t k = entry.first;
+      const fs::path& run = entry.second;
       if (!fs::exists(run / "result.json")) {
         std::string reason =
             fs::exists(run / "error.txt") ? read_text(run / "error.txt") : "unfinished";
@@ -673,10 +676,12 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
   auto write_matrix = [&](const std::string& stem, const EstimateMatrix& m) {
     const std::pair<const char*, double Estimate::*> parts[] = {
         {"", &Estimate::value}, {"_ci_low", &Estimate::low}, {"_ci_high", &Estimate::high}};
-    for (const auto& [suffix, field] : parts)
+    for (const auto& part : parts) {
+      const auto field = part.second;  // captured below: no structured binding (clang < 16)
       write_atomically(
-          dir / "matrices" / (stem + suffix + ".csv"),
+          dir / "matrices" / (stem + part.first + ".csv"),
           matrix_csv(a.sources, a.targets, [&](size_t r, size_t c) { return m[r][c].*field; }));
+    }
   };
   for (const auto& m : a.transfer) {
     write_matrix("jump_start_" + m.variant, m.jump_start);
