@@ -18,8 +18,8 @@
 #include "lithe/testing/conformance.h"
 #include "lithe/world/categories.h"
 #include "lithe/world/planner.h"
-#include "simulator_choice.h"
 #include "lithe/world/world.h"
+#include "simulator_choice.h"
 
 namespace lithe::runner {
 

@@ -41,7 +41,9 @@ std::string tools_folder(const EncoderBenchArgs& a) {
   if (!a.tools.empty()) return a.tools;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return (exe.parent_path() / ".." / "share" / "lithe" / "tools" / "bert").lexically_normal().string();
+  return (exe.parent_path() / ".." / "share" / "lithe" / "tools" / "bert")
+      .lexically_normal()
+      .string();
 }
 
 // Distinct state texts of random episodes, the same number from each paper activity.
@@ -93,8 +95,8 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
     if (!fs::exists(folder / "model.safetensors")) {
       std::cerr << "making a random " << a.model << " checkpoint in " << folder << "\n";
       const std::string layout = a.model == "bert-base" ? "bert" : "distilbert";
-      if (run_shell("/usr/bin/python3 " + quoted(tools_folder(a) + "/make_fixtures.py") + " --base " +
-                    "--layout " + layout + " " + quoted(folder.string())) != 0)
+      if (run_shell("/usr/bin/python3 " + quoted(tools_folder(a) + "/make_fixtures.py") +
+                    " --base " + "--layout " + layout + " " + quoted(folder.string())) != 0)
         throw std::runtime_error("could not make the checkpoint (needs Debian's python3-torch)");
     }
     a.encoder.params.push_back("checkpoint=" + folder.string());

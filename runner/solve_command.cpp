@@ -38,8 +38,7 @@ int unsupported(const SolveArgs& args, const ActivityData& activity, const std::
               << "\n";
   } else {
     std::cout << "activity: " << activity.name << "  simulator: " << args.simulator.name
-              << "  seed: " << args.seed << "\nunsupported: " << why
-              << "\nresult: unsupported\n";
+              << "  seed: " << args.seed << "\nunsupported: " << why << "\nresult: unsupported\n";
   }
   // An activity the world cannot host is an input problem (docs/cli.md), as for other commands.
   std::cerr << "error: activity '" << activity.name << "' is unsupported: " << why << "\n";

@@ -44,7 +44,9 @@ lithe_status report_current_exception(lithe_error_sink err) noexcept {
   return code;
 }
 
-lithe_error_sink ErrorCollector::sink() { return lithe_error_sink{this, &ErrorCollector::on_report}; }
+lithe_error_sink ErrorCollector::sink() {
+  return lithe_error_sink{this, &ErrorCollector::on_report};
+}
 
 void ErrorCollector::on_report(void* ctx, lithe_status code, const char* message, uint64_t size) {
   auto* self = static_cast<ErrorCollector*>(ctx);
@@ -75,10 +77,18 @@ lithe_value value_to_c(const ParamValue& v, std::vector<lithe_str>& strings) {
   lithe_value c{};
   c.type = static_cast<uint32_t>(param_type_of(v));
   switch (param_type_of(v)) {
-    case ParamType::Bool: c.boolean = std::get<bool>(v) ? 1 : 0; break;
-    case ParamType::Int: c.integer = std::get<int64_t>(v); break;
-    case ParamType::Float: c.real = std::get<double>(v); break;
-    case ParamType::String: c.string = to_c(std::get<std::string>(v)); break;
+    case ParamType::Bool:
+      c.boolean = std::get<bool>(v) ? 1 : 0;
+      break;
+    case ParamType::Int:
+      c.integer = std::get<int64_t>(v);
+      break;
+    case ParamType::Float:
+      c.real = std::get<double>(v);
+      break;
+    case ParamType::String:
+      c.string = to_c(std::get<std::string>(v));
+      break;
     case ParamType::IntList: {
       const auto& l = std::get<std::vector<int64_t>>(v);
       c.ints = l.data();
@@ -105,10 +115,14 @@ lithe_value value_to_c(const ParamValue& v, std::vector<lithe_str>& strings) {
 
 ParamValue value_from_c(const lithe_value& c) {
   switch (static_cast<ParamType>(c.type)) {
-    case ParamType::Bool: return c.boolean != 0;
-    case ParamType::Int: return c.integer;
-    case ParamType::Float: return c.real;
-    case ParamType::String: return std::string(from_c(c.string));
+    case ParamType::Bool:
+      return c.boolean != 0;
+    case ParamType::Int:
+      return c.integer;
+    case ParamType::Float:
+      return c.real;
+    case ParamType::String:
+      return std::string(from_c(c.string));
     case ParamType::IntList:
       return std::vector<int64_t>(c.ints, c.ints + (c.ints ? c.count : 0));
     case ParamType::FloatList:
@@ -293,8 +307,8 @@ ActivityData from_c(const lithe_activity_desc& c) {
   d.version = str(c.version);
   for (uint64_t i = 0; i < c.n_objects; ++i) {
     const auto& o = c.objects[i];
-    d.objects.push_back(ObjectInfo{str(o.name), str(o.category), str(o.display_name), o.room,
-                                   o.abilities});
+    d.objects.push_back(
+        ObjectInfo{str(o.name), str(o.category), str(o.display_name), o.room, o.abilities});
   }
   for (uint64_t i = 0; i < c.n_rooms; ++i) d.rooms.emplace_back(from_c(c.rooms[i]));
   auto lits = [](const lithe_literal* p, uint64_t n) {
@@ -772,8 +786,8 @@ void EncoderProxy::fit(const std::string_view* texts, size_t n) {
   ec.check(ref_.api->fit(ref_.self, scratch_.data(), n, ec.sink()), label_);
 }
 
-ActivityProxy::ActivityProxy(lithe_activity* self, const lithe_activity_api* api,
-                             std::string label, KeepAlive keep)
+ActivityProxy::ActivityProxy(lithe_activity* self, const lithe_activity_api* api, std::string label,
+                             KeepAlive keep)
     : self_(self), api_(api), label_(std::move(label)), keep_(std::move(keep)) {
   try {
     const lithe_activity_desc* d = nullptr;
@@ -873,9 +887,9 @@ void LearnerProxy::train(EnvSource& envs, Encoder& encoder, const Budget& budget
   CallbackContext ctx{&callbacks, nullptr, {}, {}};
   lithe_train_callbacks cb{&ctx, &host_on_episode, &host_on_update};
   ErrorCollector ec;
-  lithe_status status = api_->train(self_, source.get(), enc.ref,
-                                    lithe_budget{budget.max_steps, budget.max_episodes}, cb,
-                                    ec.sink());
+  lithe_status status =
+      api_->train(self_, source.get(), enc.ref, lithe_budget{budget.max_steps, budget.max_episodes},
+                  cb, ec.sink());
   if (ctx.error) std::rethrow_exception(ctx.error);
   ec.check(status, label_);
 }
@@ -958,8 +972,8 @@ std::unique_ptr<Simulator> EnvSourceProxy::make() {
   ErrorCollector ec;
   ec.check(source_.make(source_.ctx, &ref, ec.sink()), "environment source");
   lithe_env_source src = source_;
-  return std::make_unique<SimulatorProxy>(ref, "simulator", KeepAlive{},
-                                          [src](lithe_simulator_ref r) { src.release(src.ctx, r); });
+  return std::make_unique<SimulatorProxy>(
+      ref, "simulator", KeepAlive{}, [src](lithe_simulator_ref r) { src.release(src.ctx, r); });
 }
 
 bool CallbacksProxy::on_episode(const EpisodeSummary& e) {

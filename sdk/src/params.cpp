@@ -9,13 +9,20 @@ namespace lithe {
 
 std::string_view param_type_name(ParamType t) {
   switch (t) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Float: return "float";
-    case ParamType::String: return "string";
-    case ParamType::IntList: return "list of int";
-    case ParamType::FloatList: return "list of float";
-    case ParamType::StringList: return "list of string";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Float:
+      return "float";
+    case ParamType::String:
+      return "string";
+    case ParamType::IntList:
+      return "list of int";
+    case ParamType::FloatList:
+      return "list of float";
+    case ParamType::StringList:
+      return "list of string";
   }
   return "unknown";
 }
@@ -96,12 +103,17 @@ std::optional<std::string> check_choice(const ParamSpec& spec, const std::string
 
 std::string param_to_string(const ParamValue& v) {
   switch (param_type_of(v)) {
-    case ParamType::Bool: return std::get<bool>(v) ? "true" : "false";
-    case ParamType::Int: return std::to_string(std::get<int64_t>(v));
-    case ParamType::Float: return format_double(std::get<double>(v));
-    case ParamType::String: return quote(std::get<std::string>(v));
+    case ParamType::Bool:
+      return std::get<bool>(v) ? "true" : "false";
+    case ParamType::Int:
+      return std::to_string(std::get<int64_t>(v));
+    case ParamType::Float:
+      return format_double(std::get<double>(v));
+    case ParamType::String:
+      return quote(std::get<std::string>(v));
     case ParamType::IntList:
-      return join_list(std::get<std::vector<int64_t>>(v), [](int64_t x) { return std::to_string(x); });
+      return join_list(std::get<std::vector<int64_t>>(v),
+                       [](int64_t x) { return std::to_string(x); });
     case ParamType::FloatList:
       return join_list(std::get<std::vector<double>>(v), format_double);
     case ParamType::StringList:
@@ -189,8 +201,8 @@ const ParamValue& Params::at(std::string_view name) const {
   if (it == values_.end()) {
     std::string known;
     for (const auto& [k, v] : values_) known += (known.empty() ? "" : ", ") + k;
-    throw InvalidArgument("no parameter '" + std::string(name) + "' (have: " +
-                          (known.empty() ? std::string("none") : known) + ")");
+    throw InvalidArgument("no parameter '" + std::string(name) +
+                          "' (have: " + (known.empty() ? std::string("none") : known) + ")");
   }
   return it->second;
 }

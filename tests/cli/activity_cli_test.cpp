@@ -24,8 +24,9 @@ struct AuthorFolder {
     fs::create_directories(bddl / "storing_food");
     fs::create_directories(bddl / "watering_sink");
     fs::create_directories(root / "specs");
-    fs::copy_file(fs::path(LITHE_SOURCE_DIR) / "data/behavior100/activities/storing_food/problem0.bddl",
-                  bddl / "storing_food/problem0.bddl");
+    fs::copy_file(
+        fs::path(LITHE_SOURCE_DIR) / "data/behavior100/activities/storing_food/problem0.bddl",
+        bddl / "storing_food/problem0.bddl");
     std::ofstream(bddl / "watering_sink/problem0.bddl")
         << "(define (problem watering_sink_0)\n (:domain igibson)\n"
            " (:objects watering_can.n.01_1 - watering_can.n.01 sink.n.01_1 - sink.n.01\n"

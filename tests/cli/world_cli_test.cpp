@@ -42,7 +42,8 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
   const fs::path folder = fs::path(LITHE_BINARY_DIR) / "tests" / "unhostable_bddl";
   fs::create_directories(folder / "storing_food");
   {
-    std::ifstream in(fs::path(LITHE_SOURCE_DIR) / "data/behavior100/activities/storing_food/problem0.bddl");
+    std::ifstream in(fs::path(LITHE_SOURCE_DIR) /
+                     "data/behavior100/activities/storing_food/problem0.bddl");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     for (size_t at; (at = text.find("oatmeal.n.01")) != std::string::npos;)
       text.replace(at, 12, "moon_rock.n.01");

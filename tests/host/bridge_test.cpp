@@ -133,7 +133,8 @@ TEST_CASE("conformance: a correct simulator passes, in process and through the C
           "[conformance]") {
   lithe::testing::SimulatorCheck opt;
   opt.expect_seed_variation = true;
-  auto in_process = lithe::testing::check_simulator([] { return std::make_unique<Switches>(); }, opt);
+  auto in_process =
+      lithe::testing::check_simulator([] { return std::make_unique<Switches>(); }, opt);
   INFO(in_process.text());
   CHECK(in_process.ok());
   CHECK(in_process.checks() > 100);
@@ -172,12 +173,11 @@ TEST_CASE("the random learner plugin trains on a host simulator through the C bo
   lithe::testing::SwitchesSource envs;
   lithe::testing::LearnerCheck opt;
   opt.scratch_dir = std::filesystem::temp_directory_path().string();
-  auto report = lithe::testing::check_learner(
-      [&] { return reg.make_learner("random", {}); }, envs, *encoder, opt);
+  auto report = lithe::testing::check_learner([&] { return reg.make_learner("random", {}); }, envs,
+                                              *encoder, opt);
   INFO(report.text());
   CHECK(report.ok());
 }
-
 
 TEST_CASE("conformance: check_activity catches unknown ids and deep goals without crashing",
           "[conformance]") {

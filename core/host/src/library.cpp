@@ -75,7 +75,9 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
     in.read(magic, 4);
     if (!in && in.gcount() == 0 && std::filesystem::file_size(path, ec) == 0)
       throw LoadError(file, "not a shared library: the file is empty");
-    if (in.gcount() < 4 || std::string_view(magic, 4) != "\x7f" "ELF")
+    if (in.gcount() < 4 || std::string_view(magic, 4) !=
+                               "\x7f"
+                               "ELF")
       throw LoadError(file, "not a shared library: no ELF header (is it a text file?)");
   }
 

@@ -154,7 +154,8 @@ Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
     // Not a structured binding: clang before 16 cannot capture one in a lambda (preset fuzz).
     const std::string& name = entry.first;
     const ParamValue& value = entry.second;
-    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
+    auto it = std::find_if(specs.begin(), specs.end(),
+                           [&](const ParamSpec& s) { return s.name == name; });
     if (it == specs.end()) {
       std::string msg = "unknown parameter '" + name + "' for " + owner;
       const std::string guess = did_you_mean_clause(name, valid);

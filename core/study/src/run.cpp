@@ -1,13 +1,12 @@
 #include "lithe/study/run.h"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>

@@ -85,8 +85,8 @@ void resolve_path_params(const host::YamlDoc& doc, const YAML::Node& n, const st
     } else if (const auto* many = std::get_if<std::vector<std::string>>(&params.at(name))) {
       std::vector<std::string> out;
       for (size_t i = 0; i < many->size(); ++i)
-        out.push_back(resolved_path(doc, n[name].IsSequence() ? n[name][i] : n[name], where,
-                                    (*many)[i]));
+        out.push_back(
+            resolved_path(doc, n[name].IsSequence() ? n[name][i] : n[name], where, (*many)[i]));
       params.set(name, out);
     }
   }

@@ -93,15 +93,15 @@ typedef enum lithe_param_type {
 
 /* A tagged value. Only the members that match type are meaningful. */
 typedef struct lithe_value {
-  uint32_t type;          /* lithe_param_type */
-  int32_t boolean;        /* BOOL */
-  int64_t integer;        /* INT */
-  double real;            /* FLOAT */
-  lithe_str string;       /* STRING */
-  const int64_t* ints;    /* INT_LIST */
-  const double* reals;    /* FLOAT_LIST */
+  uint32_t type;            /* lithe_param_type */
+  int32_t boolean;          /* BOOL */
+  int64_t integer;          /* INT */
+  double real;              /* FLOAT */
+  lithe_str string;         /* STRING */
+  const int64_t* ints;      /* INT_LIST */
+  const double* reals;      /* FLOAT_LIST */
   const lithe_str* strings; /* STRING_LIST */
-  uint64_t count;         /* length of the list member */
+  uint64_t count;           /* length of the list member */
 } lithe_value;
 
 /* lithe_param_spec.flags bits. */
@@ -213,7 +213,7 @@ typedef struct lithe_object_desc {
   int32_t room;             /* index into lithe_activity_desc.rooms for inroom-anchored
                                (fixed) objects, -1 for movable ones */
   int32_t reserved;
-  uint64_t abilities;       /* lithe_ability bits */
+  uint64_t abilities; /* lithe_ability bits */
 } lithe_object_desc;
 
 /* A ground literal: predicate(a[, b]) under `negations` nots. b = -1 for unary predicates;
@@ -249,7 +249,7 @@ typedef struct lithe_formula_node {
   int32_t arg[2];    /* ATOM */
   int32_t var[2];    /* quantifiers */
   const char* category[2];
-  int32_t count; /* FORN, FORNPAIRS */
+  int32_t count;         /* FORN, FORNPAIRS */
   uint32_t line, column; /* source location, 0 if none */
 } lithe_formula_node;
 
@@ -275,11 +275,11 @@ typedef enum lithe_source_zone {
 /* An object category an activity introduces, with the fields of lithe's category table
  * (docs/world.md). Simulators merge these over their table for this activity. */
 typedef struct lithe_category_desc {
-  const char* name; /* WordNet-style synset, e.g. "watering_can.n.01" */
-  double size[3];   /* upright bounding box x, y, z in metres */
-  double mass;      /* kg */
-  uint32_t roles;   /* LITHE_ROLE_* bits */
-  int32_t source;   /* lithe_source_zone */
+  const char* name;  /* WordNet-style synset, e.g. "watering_can.n.01" */
+  double size[3];    /* upright bounding box x, y, z in metres */
+  double mass;       /* kg */
+  uint32_t roles;    /* LITHE_ROLE_* bits */
+  int32_t source;    /* lithe_source_zone */
   const char* shape; /* the Simbody backend's body, "" for none */
 } lithe_category_desc;
 
@@ -515,13 +515,11 @@ typedef struct lithe_learner_api {
   /* Train until the budget is spent or a callback asks to stop. Calling train again
    * continues from where the last call ended. */
   lithe_status (*train)(lithe_learner* self, lithe_env_source envs, lithe_encoder_ref encoder,
-                        lithe_budget budget, lithe_train_callbacks callbacks,
-                        lithe_error_sink err);
+                        lithe_budget budget, lithe_train_callbacks callbacks, lithe_error_sink err);
   /* Choose an action for an observation (mask from the step's info). */
-  lithe_status (*act)(lithe_learner* self, const lithe_spaces* spaces,
-                      const lithe_observation* obs, const lithe_info* info,
-                      lithe_encoder_ref encoder, int32_t deterministic, lithe_action* out,
-                      lithe_error_sink err);
+  lithe_status (*act)(lithe_learner* self, const lithe_spaces* spaces, const lithe_observation* obs,
+                      const lithe_info* info, lithe_encoder_ref encoder, int32_t deterministic,
+                      lithe_action* out, lithe_error_sink err);
   lithe_status (*save)(lithe_learner* self, lithe_str path, lithe_error_sink err);
   lithe_status (*load)(lithe_learner* self, lithe_str path, lithe_error_sink err);
   /* Transfer: initialise from a policy saved by this learner kind, possibly trained on an
