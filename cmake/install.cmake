@@ -1,8 +1,9 @@
 # cmake --install: the runner, the in-tree plugins, and the SDK for third-party plugins
 # (find_package(lithe) -> lithe::sdk, lithe::sdk_testing, lithe::lithe, LITHE_PLUGIN_DIR, ...).
 include(CMakePackageConfigHelpers)
+# Not lithe/sdk/detail/: the host's side of the bridge, which plugins never include.
 install(DIRECTORY sdk/include/ sdk/testing/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        COMPONENT sdk)
+        COMPONENT sdk PATTERN detail EXCLUDE)
 install(TARGETS lithe_sdk lithe_sdk_testing EXPORT litheTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk)
 install(EXPORT litheTargets NAMESPACE lithe:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe

@@ -2,9 +2,21 @@
 # Static and position-independent: every plugin and the host carry their own copy, so nothing
 # but the C structs in abi.h crosses a library boundary. Its headers need only C++17, so plugin
 # authors on C++17 can use them (examples/char_trigram_encoder builds as C++17 and checks it).
+# The bridge (src/bridge/) is split by what crosses: errors, parameters, activities, step
+# results, exported handles, proxies, the env source, learner callbacks, the descriptor. Its
+# export side is the installed lithe/sdk/bridge.h (plugin.h needs it); the host side is in
+# include/lithe/sdk/detail/, which is not installed (cmake/install.cmake).
 add_library(lithe_sdk STATIC
   src/activity.cpp
-  src/bridge.cpp
+  src/bridge/c_activity.cpp
+  src/bridge/c_params.cpp
+  src/bridge/c_step_result.cpp
+  src/bridge/descriptor.cpp
+  src/bridge/env_source.cpp
+  src/bridge/errors.cpp
+  src/bridge/export.cpp
+  src/bridge/learner_callbacks.cpp
+  src/bridge/proxies.cpp
   src/encoder_cache.cpp
   src/params.cpp
   src/types.cpp)

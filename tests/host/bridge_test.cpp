@@ -5,6 +5,8 @@
 
 #include "lithe/host/registry.h"
 #include "lithe/sdk/bridge.h"
+#include "lithe/sdk/detail/c_views.h"
+#include "lithe/sdk/detail/proxy.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/testing/switches.h"
 
@@ -143,7 +145,8 @@ TEST_CASE("conformance: a correct simulator passes, in process and through the C
       [] {
         static const lithe_simulator_api api = bridge::simulator_api_base();
         lithe_simulator_ref ref{bridge::wrap_simulator(new Switches(), true), &api};
-        return std::make_unique<bridge::SimulatorProxy>(ref, "simulator 'switches'");
+        return std::make_unique<bridge::SimulatorProxy>(
+            bridge::Owned<lithe_simulator_ref>::destroyed(ref), "simulator 'switches'");
       },
       opt);
   INFO(through_c.text());

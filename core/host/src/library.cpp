@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "lithe/host/spec_error.h"
-#include "lithe/sdk/bridge.h"
+#include "lithe/sdk/detail/c_views.h"
 #include "lithe/sdk/encoder_cache.h"
 
 namespace lithe::host {

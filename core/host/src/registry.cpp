@@ -5,7 +5,8 @@
 #include <cstdlib>
 
 #include "lithe/host/spec_error.h"
-#include "lithe/sdk/bridge.h"
+#include "lithe/sdk/detail/c_views.h"
+#include "lithe/sdk/detail/proxy.h"
 #include "lithe/sdk/encoder_cache.h"
 
 #ifndef LITHE_PLUGIN_RELDIR
@@ -169,8 +170,12 @@ Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
 
 namespace {
 
-// Keeps the library loaded for as long as the instance lives.
-bridge::KeepAlive keep(const std::shared_ptr<PluginLibrary>& lib) { return lib; }
+// A new plugin instance: destroyed through its api table when its proxy dies, and its library
+// kept loaded until after that.
+template <class Ref>
+bridge::Owned<Ref> owned(Ref ref, const std::shared_ptr<PluginLibrary>& lib) {
+  return bridge::Owned<Ref>::destroyed(ref, lib);
+}
 
 // A raw instance from the plugin's create(params, extra..., &self, err), after the parameters
 // are checked and completed with defaults.
@@ -181,32 +186,29 @@ Self* create_raw(const PluginLibrary& lib, const Params& params, Extra... extra)
   Self* self = nullptr;
   bridge::ErrorCollector ec;
   ec.check(lib.api<Api>()->create(c.get(), extra..., &self, ec.sink()), lib.label());
+  if (self == nullptr)
+    throw PluginError(lib.label(), "create succeeded but returned no instance",
+                      LITHE_ERROR_RUNTIME);
   return self;
 }
 
 }  // namespace
 
-lithe_simulator_ref Registry::make_simulator_ref(std::string_view name, const Params& params,
-                                                 const ActivityData& activity) const {
-  auto lib = lookup(Kind::Simulator, name);
-  bridge::CActivity act(activity);
-  auto* self = create_raw<lithe_simulator_api, lithe_simulator>(*lib, params, act.get());
-  return {self, lib->api<lithe_simulator_api>()};
-}
-
 std::unique_ptr<Simulator> Registry::make_simulator(std::string_view name, const Params& params,
                                                     const ActivityData& activity) const {
   auto lib = lookup(Kind::Simulator, name);
-  lithe_simulator_ref ref = make_simulator_ref(name, params, activity);
-  return std::make_unique<bridge::SimulatorProxy>(ref, lib->label(), keep(lib));
+  bridge::CActivity act(activity);
+  auto* self = create_raw<lithe_simulator_api, lithe_simulator>(*lib, params, act.get());
+  return std::make_unique<bridge::SimulatorProxy>(
+      owned(lithe_simulator_ref{self, lib->api<lithe_simulator_api>()}, lib), lib->label());
 }
 
 std::unique_ptr<Activity> Registry::make_activity(std::string_view name,
                                                   const Params& params) const {
   auto lib = lookup(Kind::Activity, name);
   auto* self = create_raw<lithe_activity_api, lithe_activity>(*lib, params);
-  return std::make_unique<bridge::ActivityProxy>(self, lib->api<lithe_activity_api>(), lib->label(),
-                                                 keep(lib));
+  return std::make_unique<bridge::ActivityProxy>(
+      owned(bridge::ActivityRef{self, lib->api<lithe_activity_api>()}, lib), lib->label());
 }
 
 std::vector<std::string> Registry::list_activities(std::string_view name,
@@ -217,14 +219,14 @@ std::vector<std::string> Registry::list_activities(std::string_view name,
   bridge::StringCollector names;
   bridge::ErrorCollector ec;
   ec.check(lib->api<lithe_activity_api>()->list(c.get(), names.sink(), ec.sink()), lib->label());
-  return names.strings;
+  return names.take();
 }
 
 std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Params& params) const {
   auto lib = lookup(Kind::Encoder, name);
   auto* self = create_raw<lithe_encoder_api, lithe_encoder>(*lib, params);
   auto proxy = std::make_unique<bridge::EncoderProxy>(
-      lithe_encoder_ref{self, lib->api<lithe_encoder_api>()}, lib->label(), keep(lib));
+      owned(lithe_encoder_ref{self, lib->api<lithe_encoder_api>()}, lib), lib->label());
   const auto cache =
       complete_params(lib->params(), params, lib->label()).get_int(kEncoderCacheParam);
   if (cache == 0) return proxy;
@@ -234,8 +236,8 @@ std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Par
 std::unique_ptr<Learner> Registry::make_learner(std::string_view name, const Params& params) const {
   auto lib = lookup(Kind::Learner, name);
   auto* self = create_raw<lithe_learner_api, lithe_learner>(*lib, params);
-  return std::make_unique<bridge::LearnerProxy>(self, lib->api<lithe_learner_api>(), lib->label(),
-                                                keep(lib));
+  return std::make_unique<bridge::LearnerProxy>(
+      owned(bridge::LearnerRef{self, lib->api<lithe_learner_api>()}, lib), lib->label());
 }
 
 }  // namespace lithe::host

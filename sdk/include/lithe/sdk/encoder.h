@@ -42,6 +42,10 @@ class Encoder {
   virtual bool needs_fit() const { return false; }
   virtual void fit(const std::string_view* /*texts*/, size_t /*n*/) {}
 
+  // The plugin instance behind this object when it is a proxy for one: the bridge hands it
+  // to learner plugins directly instead of wrapping the proxy again. Plugins leave it alone.
+  virtual lithe_encoder_ref plugin_handle() const { return {nullptr, nullptr}; }
+
   // Convenience: one text.
   std::vector<float> encode_one(std::string_view text) {
     std::vector<float> v(dim());

@@ -45,6 +45,10 @@ class Simulator {
   // Applies one action. A non-executable action leaves the state unchanged and says so in
   // info (action_executable = false); an action outside the space throws InvalidArgument.
   virtual const StepResult& step(Action action, uint32_t obs_parts = kObsAll) = 0;
+
+  // The plugin instance behind this object when it is a proxy for one: the bridge hands it
+  // to learner plugins directly instead of wrapping the proxy again. Plugins leave it alone.
+  virtual lithe_simulator_ref plugin_handle() const { return {nullptr, nullptr}; }
 };
 
 }  // namespace lithe

@@ -56,7 +56,9 @@ class Registry {
 
   // Instances. `params` are checked against the plugin's specification (unknown names, types,
   // bounds, choices; InvalidArgument naming the plugin and the valid choices) and completed
-  // with defaults. Every instance keeps its library loaded for as long as it lives.
+  // with defaults. Every instance keeps its library loaded for as long as it lives, so it may
+  // outlive the registry. There is no raw C handle on offer: one would not keep its library
+  // loaded (a learner gets a proxy's own handle through the bridge, which does).
   std::unique_ptr<Simulator> make_simulator(std::string_view name, const Params& params,
                                             const ActivityData& activity) const;
   std::unique_ptr<Activity> make_activity(std::string_view name, const Params& params) const;
@@ -64,10 +66,6 @@ class Registry {
   std::unique_ptr<Encoder> make_encoder(std::string_view name, const Params& params) const;
   std::unique_ptr<Learner> make_learner(std::string_view name, const Params& params) const;
 
-  // A raw C handle to a new simulator (for handing to learner plugins without a proxy
-  // in between). Dispose of it with ref.api->destroy(ref.self).
-  lithe_simulator_ref make_simulator_ref(std::string_view name, const Params& params,
-                                         const ActivityData& activity) const;
 
  private:
   std::shared_ptr<PluginLibrary> lookup(Kind kind, std::string_view name) const;
