@@ -19,7 +19,8 @@ add_library(lithe_sdk STATIC
   src/bridge/proxies.cpp
   src/encoder_cache.cpp
   src/params.cpp
-  src/types.cpp)
+  src/types.cpp
+  src/validate.cpp)
 add_library(lithe::sdk ALIAS lithe_sdk)
 target_include_directories(lithe_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -2,9 +2,12 @@
 add_subdirectory(fixtures/plugins)
 
 lithe_add_test(host_test host/loader_test.cpp host/yaml_params_test.cpp host/bridge_test.cpp
-               host/encoder_cache_test.cpp
+               host/bridge_errors_test.cpp host/encoder_cache_test.cpp host/descriptor_replay_test.cpp
                LIBS lithe_host lithe_sdk_testing)
-target_compile_definitions(host_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
+target_compile_definitions(host_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
+  LITHE_DESCRIPTOR_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/descriptor_seeds")
+# The descriptor fuzzer's decoder, which descriptor_replay_test.cpp shares.
+target_include_directories(host_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 add_dependencies(host_test lithe_fixture_plugins lithe_encoder_hashing lithe_learner_random)
 if(LITHE_ISA_LEVELS)
   lithe_add_test(isa_variants_test host/isa_variants_test.cpp LIBS lithe_host)

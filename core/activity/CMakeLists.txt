@@ -1,6 +1,6 @@
 # BDDL activities: parsing, goal semantics (evaluation and grounding, exactly as upstream bddl
-# 1.0.1), the object taxonomy and the texts. Depends on the SDK only (privately on its
-# conformance checks, which validate plugin activities, and nlohmann_json); public headers stay C++17 so the Simbody plugin can include them.
+# 1.0.1), the object taxonomy and the texts. Depends on the SDK only (its validate_activity
+# checks plugin activities; privately on nlohmann_json); public headers stay C++17 so the Simbody plugin can include them.
 add_library(lithe_activity STATIC
   src/bddl.cpp
   src/catalog.cpp
@@ -14,7 +14,7 @@ add_library(lithe_activity STATIC
   src/text.cpp)
 add_library(lithe::activity ALIAS lithe_activity)
 target_include_directories(lithe_activity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(lithe_activity PUBLIC lithe_sdk PRIVATE lithe_sdk_testing nlohmann_json::nlohmann_json)
+target_link_libraries(lithe_activity PUBLIC lithe_sdk PRIVATE nlohmann_json::nlohmann_json)
 # The data folder relative to the runner's and the plugins' folders (catalog.cpp): no absolute
 # path, so an installation can be moved.
 file(RELATIVE_PATH data_from_bindir "/${CMAKE_INSTALL_BINDIR}" "/${LITHE_DATA_SUBDIR}")

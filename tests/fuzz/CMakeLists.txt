@@ -9,3 +9,9 @@ add_executable(spec_reader_fuzz spec_reader_fuzz.cpp)
 target_link_libraries(spec_reader_fuzz PRIVATE lithe_study)
 target_link_options(spec_reader_fuzz PRIVATE -fsanitize=fuzzer)
 lithe_target_defaults(spec_reader_fuzz)
+
+# A fuzzed plugin descriptor through the loader's checks (PluginLibrary::check_descriptor).
+add_executable(descriptor_fuzz descriptor_fuzz.cpp)
+target_link_libraries(descriptor_fuzz PRIVATE lithe_host)
+target_link_options(descriptor_fuzz PRIVATE -fsanitize=fuzzer)
+lithe_target_defaults(descriptor_fuzz)

@@ -2,13 +2,14 @@
 
 #include "lithe/activity/text.h"
 #include "lithe/sdk/error.h"
-#include "lithe/testing/conformance.h"
+#include "lithe/sdk/validate.h"
 
 namespace lithe::activity {
 
 void validate_activity(const ActivityData& activity) {
-  const testing::Report report = testing::check_activity(activity, /*expect_completed=*/false);
-  if (!report.ok()) throw InvalidArgument(report.text());
+  ActivityRules rules;
+  rules.expect_completed = false;  // a plugin's own data: completion comes after
+  lithe::validate_activity(activity, rules);
 }
 
 void complete_activity(ActivityData& activity, const Taxonomy* taxonomy,

@@ -98,12 +98,9 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
     throw LoadError(file, std::string("not a shared library: ") + e.what());
   }
 
-  std::shared_ptr<PluginLibrary> self(new PluginLibrary());
-  self->impl_ = std::make_unique<Impl>();
-  self->path_ = path;
+  auto impl = std::make_unique<Impl>();
   try {
-    self->impl_->lib.load(path,
-                          boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
+    impl->lib.load(path, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
     // glibc refuses to dlopen a program; say so in the author's terms.
     if (std::string(e.what()).find("position-independent executable") != std::string::npos)
@@ -112,12 +109,22 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
                       "(lithe_add_plugin_library) and load the .so");
     throw LoadError(file, std::string("cannot be loaded: ") + e.what());
   }
-  if (!self->impl_->lib.has(LITHE_PLUGIN_ENTRY_SYMBOL))
+  if (!impl->lib.has(LITHE_PLUGIN_ENTRY_SYMBOL))
     throw LoadError(file, std::string("does not export ") + LITHE_PLUGIN_ENTRY_SYMBOL);
-  auto& entry = self->impl_->lib.get<const lithe_plugin_descriptor*()>(LITHE_PLUGIN_ENTRY_SYMBOL);
-  const lithe_plugin_descriptor* d = entry();
+  auto& entry = impl->lib.get<const lithe_plugin_descriptor*()>(LITHE_PLUGIN_ENTRY_SYMBOL);
+  // On a refusal `impl` unloads the library again.
+  std::shared_ptr<PluginLibrary> self = check_descriptor(entry(), path);
+  self->impl_ = std::move(impl);
+  return self;
+}
+
+std::shared_ptr<PluginLibrary> PluginLibrary::check_descriptor(const lithe_plugin_descriptor* d,
+                                                               const std::filesystem::path& path) {
+  const std::string file = path.string();
   if (d == nullptr)
     throw LoadError(file, "the entry function returned no descriptor (the plugin's info() failed)");
+  std::shared_ptr<PluginLibrary> self(new PluginLibrary());
+  self->path_ = path;
 
   // The version gate: nothing in the descriptor beyond these three fields is read before
   // they match.

@@ -13,10 +13,15 @@
  *  - Pointers in returned structs are borrowed. They stay valid until the next call on the same
  *    instance (or, for descriptors, while the library is loaded). Callers copy what they keep.
  *  - Strings are UTF-8. lithe_str is a view: data need not be NUL-terminated.
- *  - Every struct that may grow starts with struct_size; callers set it, callees check it.
  *
- * Versioning: LITHE_SDK_ABI_VERSION increases whenever any struct layout or function signature
- * here changes. The host refuses a plugin whose version, descriptor size or alignment differ.
+ * Versioning: LITHE_SDK_ABI_VERSION alone decides compatibility, and must match exactly. It
+ * increases whenever any struct layout or function signature here changes (adding a field
+ * included), so no struct grows within a version and no struct_size is needed for growth.
+ * The size fields that some structs carry (descriptor_size, api_size and the struct_size of
+ * the api tables, lithe_activity_desc, lithe_spaces and lithe_episode_summary) are a
+ * consistency check only: the receiver refuses any size other than its own, naming both, which
+ * catches a plugin built with edited or mismatched headers under the right version number.
+ * The host refuses a plugin whose version, descriptor size or alignment differ. docs/abi.md.
  */
 #ifndef LITHE_SDK_ABI_H_
 #define LITHE_SDK_ABI_H_
@@ -284,7 +289,7 @@ typedef struct lithe_category_desc {
 } lithe_category_desc;
 
 typedef struct lithe_activity_desc {
-  uint32_t struct_size;
+  uint32_t struct_size; /* sizeof as the maker saw it; the receiver refuses another */
   uint32_t reserved;
   const char* name;         /* e.g. "storing_food" */
   const char* problem_name; /* e.g. "storing_food_0" */
@@ -315,7 +320,7 @@ typedef struct lithe_activity_desc {
 typedef struct lithe_activity lithe_activity; /* opaque instance */
 
 typedef struct lithe_activity_api {
-  uint32_t struct_size;
+  uint32_t struct_size; /* sizeof as the maker saw it; the receiver refuses another */
   uint32_t reserved;
   /* Names of the activities this plugin serves under these parameters (the "activity" param
    * picks one of them in create). */
@@ -365,7 +370,7 @@ typedef struct lithe_fact {
 } lithe_fact;
 
 typedef struct lithe_spaces {
-  uint32_t struct_size;
+  uint32_t struct_size; /* sizeof as the maker saw it; the receiver refuses another */
   uint32_t autoreset_mode; /* LITHE_AUTORESET_* */
   int32_t n_primitives;
   int32_t n_objects; /* action objects: the activity's objects minus the agent */
@@ -408,7 +413,7 @@ typedef struct lithe_step_result {
 typedef struct lithe_simulator lithe_simulator; /* opaque instance */
 
 typedef struct lithe_simulator_api {
-  uint32_t struct_size;
+  uint32_t struct_size; /* sizeof as the maker saw it; the receiver refuses another */
   uint32_t reserved;
   lithe_status (*create)(const lithe_params* params, const lithe_activity_desc* activity,
                          lithe_simulator** out, lithe_error_sink err);
@@ -435,7 +440,7 @@ typedef struct lithe_encoder lithe_encoder; /* opaque instance */
 #define LITHE_ENCODER_NEEDS_FIT 2u /* fit must be called on a corpus before encoding */
 
 typedef struct lithe_encoder_api {
-  uint32_t struct_size;
+  uint32_t struct_size; /* sizeof as the maker saw it; the receiver refuses another */
   uint32_t reserved;
   lithe_status (*create)(const lithe_params* params, lithe_encoder** out, lithe_error_sink err);
   void (*destroy)(lithe_encoder* self);
@@ -477,7 +482,7 @@ typedef struct lithe_env_source {
 } lithe_env_source;
 
 typedef struct lithe_episode_summary {
-  uint32_t struct_size;
+  uint32_t struct_size; /* sizeof as the maker saw it; the receiver refuses another */
   int32_t env_index;
   uint64_t episode;     /* 0-based count of finished episodes in this training call */
   uint64_t total_steps; /* environment steps so far, all envs */
@@ -508,7 +513,7 @@ typedef struct lithe_budget {
 typedef struct lithe_learner lithe_learner; /* opaque instance */
 
 typedef struct lithe_learner_api {
-  uint32_t struct_size;
+  uint32_t struct_size; /* sizeof as the maker saw it; the receiver refuses another */
   uint32_t reserved;
   lithe_status (*create)(const lithe_params* params, lithe_learner** out, lithe_error_sink err);
   void (*destroy)(lithe_learner* self);

@@ -17,7 +17,8 @@ struct CompleteOptions {
   GroundingLimits limits;
 };
 
-// Structural checks: the SDK's lithe::testing::check_activity (indices in range, arities,
+// Structural checks: the SDK's lithe::validate_activity (lithe/sdk/validate.h, which
+// lithe::testing::check_activity wraps) with expect_completed = false (indices in range, arities,
 // bound variables, quantified categories that exist, ...) after known operators and
 // predicates and a goal depth of at most 512. Throws InvalidArgument listing the problems.
 // Everything in lithe_activity assumes an activity that passes.

@@ -21,6 +21,12 @@ class PluginLibrary {
   // table are what this lithe expects. Throws LoadError naming the file and the first check
   // that failed.
   static std::shared_ptr<PluginLibrary> open(const std::filesystem::path& path);
+  // The descriptor checks of open() (ABI version onwards) on a descriptor in memory, e.g. one a
+  // fuzzer built (tests/fuzz/descriptor_fuzz.cpp); LoadError names `path`. Reads the
+  // descriptor, calls none of its functions. The result holds no loaded library: its api()
+  // points into `d`'s memory, which must outlive it.
+  static std::shared_ptr<PluginLibrary> check_descriptor(const lithe_plugin_descriptor* d,
+                                                         const std::filesystem::path& path);
   ~PluginLibrary();
   PluginLibrary(const PluginLibrary&) = delete;
   PluginLibrary& operator=(const PluginLibrary&) = delete;

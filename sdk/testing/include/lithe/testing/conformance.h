@@ -18,27 +18,12 @@
 #include "lithe/sdk/encoder.h"
 #include "lithe/sdk/learner.h"
 #include "lithe/sdk/simulator.h"
+#include "lithe/sdk/validate.h"
 
 namespace lithe::testing {
 
-class Report {
- public:
-  explicit Report(std::string subject) : subject_(std::move(subject)) {}
-  // Records a failure unless `ok`. Returns ok.
-  bool expect(bool ok, const std::string& what);
-  void fail(const std::string& what) { failures_.push_back(what); }
-  void merge(const Report& other);
-  bool ok() const { return failures_.empty(); }
-  const std::vector<std::string>& failures() const { return failures_; }
-  size_t checks() const { return checks_; }
-  // "<subject>: N checks, M failures" and one line per failure.
-  std::string text() const;
-
- private:
-  std::string subject_;
-  std::vector<std::string> failures_;
-  size_t checks_ = 0;
-};
+// Checks made and the ones that failed (the SDK's class, shared with validate_activity).
+using Report = CheckReport;
 
 struct SimulatorCheck {
   int episodes = 4;                    // random episodes played
@@ -54,21 +39,13 @@ struct SimulatorCheck {
 Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
                        const SimulatorCheck& options = {});
 
-struct ActivityCheck {
-  // Display names, ground goal options and texts must be present, as they are once the host
-  // has completed the activity. A plugin's own data, before completion, passes only with
-  // false: check it raw here, and completed with `lithe activity check NAME` (which runs this
-  // suite on the completed activity and plays it in a simulator; lithe_add_plugin_test).
-  bool expect_completed = true;
-  // The categories the household world knows (lithe's table; `lithe activity check` passes
-  // it). When non-empty, every object's category must be in it or introduced by the activity.
-  std::vector<std::string> known_categories;
-};
+// What check_activity checks against (lithe/sdk/validate.h).
+using ActivityCheck = ActivityRules;
 
 // Structural checks of an activity as simulators receive it: known predicates and operators,
 // goal depth (at most 512), unique names, indices in range, arities, bound variables,
 // quantified categories that exist, introduced categories with valid fields, known categories,
-// options, texts.
+// options, texts. Wraps lithe::check_activity_data (lithe/sdk/validate.h).
 Report check_activity(const ActivityData& activity, const ActivityCheck& options);
 Report check_activity(const ActivityData& activity, bool expect_completed = true);
 
