@@ -1,6 +1,7 @@
 #include "lithe/sdk/params.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "lithe/sdk/error.h"
@@ -43,7 +44,9 @@ std::string format_double(double d) {
     os.precision(precision);
     os << d;
     s = os.str();
-    if (std::stod(s) == d || std::isnan(d)) break;
+    // strtod, not stod: stod throws out_of_range on a subnormal (ERANGE), which a bound or a
+    // default may be (found by tests/fuzz/descriptor_fuzz.cpp).
+    if (std::strtod(s.c_str(), nullptr) == d || std::isnan(d)) break;
   }
   // Keep floats recognisable as floats when printed (3 -> 3.0).
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";

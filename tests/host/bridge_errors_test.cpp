@@ -1,9 +1,9 @@
 // The bridge's error paths and ownership: every failure arrives with the plugin's own message
 // and label, sizes other than this SDK's are refused, proxies dispose of their handles once,
-// pass their own handles through to learners, and instances keep their library loaded.
+// and pass their own handles through to learners (lifetime: loader_test.cpp).
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <string>
 #include <type_traits>
 
@@ -22,15 +22,6 @@ using lithe::host::Registry;
 namespace {
 
 fs::path fixture_dir(const std::string& name) { return fs::path(LITHE_FIXTURE_DIR) / name; }
-
-bool mapped(const fs::path& path) {
-  std::ifstream maps("/proc/self/maps");
-  std::string line;
-  const std::string needle = fs::canonical(path).string();
-  while (std::getline(maps, line))
-    if (line.find(needle) != std::string::npos) return true;
-  return false;
-}
 
 template <class F>
 PluginError plugin_error(F&& f) {
@@ -278,43 +269,4 @@ TEST_CASE("proxies pass their own C handle to a learner, host objects go as wrap
   CHECK_THROWS_WITH(learner.train(host, *cached, {}, cb),
                     Catch::Contains("episode summary of " +
                                     std::to_string(sizeof(lithe_episode_summary) + 8) + " bytes"));
-}
-
-TEST_CASE("a simulator outliving its registry runs, trains a learner, then unloads its library",
-          "[host][loader][lifetime]") {
-  const fs::path lib = fixture_dir("switches") / "libswitches.so";
-  const fs::path random_lib = fs::path(LITHE_PLUGIN_DIR) / "liblithe_learner_random.so";
-  std::unique_ptr<Simulator> sim;
-  std::unique_ptr<Learner> learner;
-  std::unique_ptr<Encoder> encoder;
-  {
-    Registry reg;
-    reg.scan({fixture_dir("switches"), LITHE_PLUGIN_DIR});
-    sim = reg.make_simulator("switches", {}, ActivityData{});
-    learner = reg.make_learner("random", {});
-    encoder = reg.make_encoder("hashing", {});
-  }  // the registry is unloaded; the instances keep their libraries mapped
-  REQUIRE(mapped(lib));
-  const StepResult& first = sim->reset(7, {}, kObsAll);
-  CHECK_FALSE(first.observation.state_text.empty());
-  sim->step({0, 0}, kObsAll);
-
-  // The learner plugin gets the live simulator's own handle, from a library no registry holds.
-  struct Handover : EnvSource {
-    std::unique_ptr<Simulator> next;
-    std::unique_ptr<Simulator> make() override {
-      if (!next) throw StateError("this source has one simulator");
-      return std::move(next);
-    }
-  };
-  Handover envs;
-  envs.next = std::move(sim);
-  CountEpisodes cb;
-  learner->train(envs, *encoder, Budget{0, 3}, cb);
-  CHECK(cb.episodes == 3);
-
-  learner.reset();
-  encoder.reset();
-  CHECK_FALSE(mapped(lib));  // its last instance died with train()'s env source
-  CHECK_FALSE(mapped(random_lib));
 }

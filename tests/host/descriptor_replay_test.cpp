@@ -38,11 +38,13 @@ std::string check(const std::vector<uint8_t>& bytes) {
 
 TEST_CASE("the descriptor fuzzer's kept inputs are accepted or refused, never crash",
           "[host][loader][fuzz]") {
-  // What each found case's fix says about it.
+  // What each found case's fix says about it. regression_subnormal_bound (a bound of 5e-324,
+  // whose message formatting threw std::out_of_range from std::stod) only has to be a LoadError
+  // or accepted, which check() asserts for every input.
   const std::map<std::string, std::string> expected = {
-      {"regression_null_params", "parameter table"},
+      {"regression_null_params", "parameters but has no parameter table"},
   };
-  size_t n = 0, refused = 0;
+  size_t n = 0, refused = 0, found = 0;
   for (const auto& entry : fs::directory_iterator(LITHE_DESCRIPTOR_SEEDS)) {
     const std::string name = entry.path().filename().string();
     INFO(name);
@@ -50,9 +52,12 @@ TEST_CASE("the descriptor fuzzer's kept inputs are accepted or refused, never cr
     ++n;
     refused += reason.empty() ? 0 : 1;
     auto it = expected.find(name);
-    if (it != expected.end()) CHECK_THAT(reason, Catch::Contains(it->second));
+    if (it != expected.end()) {
+      ++found;
+      CHECK_THAT(reason, Catch::Contains(it->second));
+    }
   }
-  CHECK(n >= expected.size() + 1);
+  CHECK(found == expected.size());
   CHECK(refused < n);  // the empty seed decodes to a valid descriptor
 }
 

@@ -166,6 +166,48 @@ TEST_CASE("a plugin instance outliving its registry stays valid, and the library
   CHECK_FALSE(mapped(lib));
 }
 
+TEST_CASE("a simulator outliving its registry runs, trains a learner, then unloads its library",
+          "[host][loader][lifetime]") {
+  const fs::path lib = fixture("switches");
+  const fs::path random_lib = fs::path(LITHE_PLUGIN_DIR) / "liblithe_learner_random.so";
+  std::unique_ptr<lithe::Simulator> sim;
+  std::unique_ptr<lithe::Learner> learner;
+  std::unique_ptr<lithe::Encoder> encoder;
+  {
+    Registry reg;
+    reg.scan({fixture("switches").parent_path(), LITHE_PLUGIN_DIR});
+    sim = reg.make_simulator("switches", {}, lithe::ActivityData{});
+    learner = reg.make_learner("random", {});
+    encoder = reg.make_encoder("hashing", {});
+  }  // the registry is unloaded; the instances keep their libraries mapped
+  REQUIRE(mapped(lib));
+  const lithe::StepResult& first = sim->reset(7, {}, lithe::kObsAll);
+  CHECK_FALSE(first.observation.state_text.empty());
+  sim->step({0, 0}, lithe::kObsAll);
+
+  // The learner plugin gets the live simulator's own handle, from a library no registry holds.
+  struct Handover : lithe::EnvSource {
+    std::unique_ptr<lithe::Simulator> next;
+    std::unique_ptr<lithe::Simulator> make() override {
+      if (!next) throw lithe::StateError("this source has one simulator");
+      return std::move(next);
+    }
+  };
+  Handover envs;
+  envs.next = std::move(sim);
+  struct CountEpisodes : lithe::TrainCallbacks {
+    int episodes = 0;
+    bool on_episode(const lithe::EpisodeSummary&) override { return ++episodes < 100; }
+  } cb;
+  learner->train(envs, *encoder, lithe::Budget{0, 3}, cb);
+  CHECK(cb.episodes == 3);
+
+  learner.reset();
+  encoder.reset();
+  CHECK_FALSE(mapped(lib));  // its last instance died with train()'s env source
+  CHECK_FALSE(mapped(random_lib));
+}
+
 TEST_CASE("plugin parameters are checked against the specification", "[host][params]") {
   Registry reg;
   reg.scan({LITHE_PLUGIN_DIR});

@@ -199,6 +199,10 @@ std::shared_ptr<PluginLibrary> PluginLibrary::check_descriptor(const lithe_plugi
   }
   self->api_ = d->api;
 
+  // Found by tests/fuzz/descriptor_fuzz.cpp: a count without a table was read through null.
+  if (d->n_params > 0 && d->params == nullptr)
+    throw LoadError(file, "descriptor declares " + std::to_string(d->n_params) +
+                              " parameters but has no parameter table");
   std::set<std::string> seen;
   for (uint64_t i = 0; i < d->n_params; ++i) {
     const lithe_param_spec& c = d->params[i];

@@ -6,6 +6,7 @@
 
 #include "lithe/sdk/bridge.h"
 #include "lithe/sdk/detail/c_views.h"
+#include "sizes.h"
 
 namespace lithe::bridge {
 
@@ -114,12 +115,7 @@ CActivity::CActivity(const ActivityData& d) {
 ActivityData from_c(const lithe_activity_desc& c) {
   // Sizes are checked exactly: the ABI version decides compatibility, so a struct of another
   // size means headers other than the version says (docs/abi.md, "Struct sizes").
-  if (c.struct_size != sizeof(lithe_activity_desc))
-    throw InvalidArgument("activity description of " + std::to_string(c.struct_size) +
-                          " bytes (struct_size), this SDK's has " +
-                          std::to_string(sizeof(lithe_activity_desc)) +
-                          ": the plugin was built with other lithe SDK headers than its ABI "
-                          "version says; rebuild it against this SDK");
+  check_struct_size("activity description", c.struct_size, sizeof(lithe_activity_desc));
   auto str = [](const char* s) { return std::string(s ? s : ""); };
   ActivityData d;
   d.name = str(c.name);

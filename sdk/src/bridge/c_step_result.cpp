@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "lithe/sdk/detail/c_views.h"
+#include "sizes.h"
 
 namespace lithe::bridge {
 
@@ -28,12 +29,7 @@ void CSpaces::assign(const Spaces& s) {
 }
 
 Spaces from_c(const lithe_spaces& c) {
-  if (c.struct_size != sizeof(lithe_spaces))
-    throw InvalidArgument("spaces of " + std::to_string(c.struct_size) +
-                          " bytes (struct_size), this SDK's have " +
-                          std::to_string(sizeof(lithe_spaces)) +
-                          ": the plugin was built with other lithe SDK headers than its ABI "
-                          "version says; rebuild it against this SDK");
+  check_struct_size("spaces", c.struct_size, sizeof(lithe_spaces));
   Spaces s;
   s.autoreset = static_cast<AutoReset>(c.autoreset_mode);
   s.n_primitives = c.n_primitives;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "lithe/sdk/detail/proxy.h"
+#include "sizes.h"
 
 namespace lithe::bridge {
 
@@ -20,12 +21,8 @@ int32_t CCallbacks::on_episode(void* ctx, const lithe_episode_summary* e) {
   if (c->error_) return 1;
   try {
     if (e == nullptr) throw InvalidArgument("the learner reported a null episode summary");
-    if (e->struct_size != sizeof(lithe_episode_summary))
-      throw InvalidArgument(
-          "the learner reported an episode summary of " + std::to_string(e->struct_size) +
-          " bytes (struct_size), this SDK's has " + std::to_string(sizeof(lithe_episode_summary)) +
-          ": it was built with other lithe SDK headers than its ABI version "
-          "says; rebuild it against this SDK");
+    check_struct_size("the learner's episode summary", e->struct_size,
+                      sizeof(lithe_episode_summary));
     EpisodeSummary& s = c->episode_;
     s.env_index = e->env_index;
     s.episode = e->episode;
