@@ -15,7 +15,7 @@ target_compile_options(lithe_simbody_physics PRIVATE -UNDEBUG)
 lithe_target_defaults(lithe_simbody_physics)
 
 # The scene: layout, sampling, predicates, primitives, in the world model's Kinematics types.
-add_library(lithe_simbody_scene STATIC layout.cpp measure.cpp scene.cpp shapes.cpp)
+add_library(lithe_simbody_scene STATIC layout.cpp measure.cpp sampler.cpp scene.cpp shapes.cpp)
 target_link_libraries(lithe_simbody_scene PUBLIC lithe_simbody_physics lithe_world)
 lithe_target_defaults(lithe_simbody_scene)
 

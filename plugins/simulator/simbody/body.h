@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry.h"
+#include "index.h"
 
 namespace lithe::simbody {
 
@@ -67,6 +68,9 @@ void add_box(Part& part, const Frame& local, V3 half, double spacing);
 void add_cylinder(Part& part, const Frame& local, double radius, double half_height,
                   int rim_points);
 void add_sphere(Part& part, const Frame& local, double radius);
+
+// The bodies of a scene, by body index.
+using Bodies = IndexedVector<BodyIndex, Body>;
 
 }  // namespace lithe::simbody
 

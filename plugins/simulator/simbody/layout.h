@@ -15,6 +15,7 @@
 
 #include "body.h"
 #include "geometry.h"
+#include "index.h"
 
 namespace lithe::simbody {
 
@@ -27,34 +28,36 @@ struct Room {
 };
 
 struct Layout {
-  std::vector<Room> rooms;
-  std::vector<Aabb> keep_clear;   // floor areas (z ignored) nothing is put down on
-  std::vector<V3> spot;           // per body: where the robot stands to reach it (furniture)
-  std::vector<int> room_of_body;  // per body: room of furniture and floors, -1 for movables
-  // Room containing the point (x, y), -1 outside every room.
-  int room_at(V3 p) const;
+  IndexedVector<RoomIndex, Room> rooms;
+  std::vector<Aabb> keep_clear;  // floor areas (z ignored) nothing is put down on
+  // Per body: where the robot stands to reach it (furniture), and the room of furniture and
+  // floors (invalid for movables).
+  IndexedVector<BodyIndex, V3> spot;
+  IndexedVector<BodyIndex, RoomIndex> room_of_body;
+  // Room containing the point (x, y), invalid outside every room.
+  RoomIndex room_at(V3 p) const;
 };
 
 struct Piece {
-  int body = -1;
-  int room = -1;
+  BodyIndex body;
+  RoomIndex room;
 };
 
 // A piece of furniture that must reach over into a neighbouring room: an initial state puts
 // something under it but on that room's floor (BEHAVIOR's open-plan rooms). The rooms are
 // made neighbours and the piece stands at their shared wall, a third of it across.
 struct Bridge {
-  int body = -1;
-  int room = -1;
+  BodyIndex body;
+  RoomIndex room;
 };
 
 // Poses the furniture bodies of `pieces` and the floor bodies `floors` (one per room, in room
 // order), and makes body `ground` the ground around the house, so that nothing pushed out of
 // a room falls forever; the order of pieces along a wall is shuffled by `rng`.
-Layout lay_out(std::vector<Body>& bodies, const std::vector<Piece>& pieces,
-               const std::vector<int>& floors, int ground,
-               const std::vector<std::string>& room_names, const std::vector<Bridge>& bridges,
-               Rng& rng);
+Layout lay_out(Bodies& bodies, const std::vector<Piece>& pieces,
+               const IndexedVector<RoomIndex, BodyIndex>& floors, BodyIndex ground,
+               const IndexedVector<RoomIndex, std::string>& room_names,
+               const std::vector<Bridge>& bridges, Rng& rng);
 
 }  // namespace lithe::simbody
 

@@ -21,17 +21,17 @@ void plane_axes(int k, V3* first, V3* second) {
 
 }  // namespace
 
-Measurer::Measurer(const std::vector<Body>& bodies) : bodies_(bodies) {
-  colliders_.reserve(bodies.size());
+Measurer::Measurer(const Bodies& bodies) : bodies_(bodies) {
+  colliders_.vector().reserve(bodies.size());
   for (const Body& b : bodies) colliders_.push_back(make_collider(b));
 }
 
-V3 Measurer::center(int body) const {
-  const Body& b = bodies_[static_cast<size_t>(body)];
+V3 Measurer::center(BodyIndex body) const {
+  const Body& b = bodies_[body];
   return b.movable ? b.pose.p : box(body).center();
 }
 
-bool Measurer::ray_hits(int body, V3 origin, V3 dir, double max_t) const {
+bool Measurer::ray_hits(BodyIndex body, V3 origin, V3 dir, double max_t) const {
   const Collider& c = collider(body);
   // Cheap rejection against the bounding box first.
   Solid bound{SolidType::Box, Frame::at(c.box.center()), 0.5 * c.box.size()};
@@ -41,22 +41,22 @@ bool Measurer::ray_hits(int body, V3 origin, V3 dir, double max_t) const {
   return false;
 }
 
-bool Measurer::touching(int a, int b, double tolerance) const {
+bool Measurer::touching(BodyIndex a, BodyIndex b, double tolerance) const {
   return simbody::touching(collider(a), collider(b), tolerance);
 }
 
-bool Measurer::vertical(int a, int b, double dir) const {
+bool Measurer::vertical(BodyIndex a, BodyIndex b, double dir) const {
   const V3 o = center(a);
   const Aabb& bb = box(b);
   if (o.x < bb.lo.x || o.x > bb.hi.x || o.y < bb.lo.y || o.y > bb.hi.y) return false;
   return ray_hits(b, o, {0, 0, dir}, kVertical) && !ray_hits(b, o, {0, 0, -dir}, kVertical);
 }
 
-bool Measurer::above(int a, int b) const { return vertical(a, b, -1); }
+bool Measurer::above(BodyIndex a, BodyIndex b) const { return vertical(a, b, -1); }
 
-bool Measurer::under(int a, int b) const { return vertical(a, b, 1); }
+bool Measurer::under(BodyIndex a, BodyIndex b) const { return vertical(a, b, 1); }
 
-bool Measurer::inside(int a, int b) const {
+bool Measurer::inside(BodyIndex a, BodyIndex b) const {
   const V3 o = center(a);
   if (!box(b).contains(o)) return false;
   auto both = [&](V3 d) {
@@ -74,11 +74,11 @@ bool Measurer::inside(int a, int b) const {
   return false;
 }
 
-bool Measurer::nextto(int a, int b) const {
+bool Measurer::nextto(BodyIndex a, BodyIndex b) const {
   const Aabb &ba = box(a), &bb = box(b);
   const V3 dims = ba.size() + bb.size();
   if (ba.gap(bb) > (dims.x + dims.y + dims.z) / 3 / 6) return false;
-  auto sees = [&](int from, int to) {
+  auto sees = [&](BodyIndex from, BodyIndex to) {
     const V3 o = center(from);
     for (int k = 0; k < kPlanes; ++k) {
       V3 first, second;
@@ -91,7 +91,7 @@ bool Measurer::nextto(int a, int b) const {
   return sees(a, b) || sees(b, a);
 }
 
-double Measurer::gap(int a, int b, double reach) const {
+double Measurer::gap(BodyIndex a, BodyIndex b, double reach) const {
   std::vector<ContactPoint> contacts;
   collide(collider(a), collider(b), reach, contacts);
   double deepest = -reach;
@@ -99,7 +99,7 @@ double Measurer::gap(int a, int b, double reach) const {
   return -deepest;
 }
 
-std::string Measurer::explain(Predicate p, int a, int b, double tolerance) const {
+std::string Measurer::explain(Predicate p, BodyIndex a, BodyIndex b, double tolerance) const {
   const V3 o = center(a);
   char line[256];
   auto yes = [](bool x) { return x ? "hits" : "misses"; };

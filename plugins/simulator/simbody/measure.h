@@ -27,34 +27,35 @@ namespace lithe::simbody {
 class Measurer {
  public:
   // Colliders of every body at its current pose.
-  explicit Measurer(const std::vector<Body>& bodies);
+  explicit Measurer(const Bodies& bodies);
 
-  const Collider& collider(int body) const { return colliders_[static_cast<size_t>(body)]; }
-  const Aabb& box(int body) const { return colliders_[static_cast<size_t>(body)].box; }
+  const Collider& collider(BodyIndex body) const { return colliders_[body]; }
+  const Aabb& box(BodyIndex body) const { return colliders_[body].box; }
   // Body::center(), from the collider's bounding box.
-  V3 center(int body) const;
+  V3 center(BodyIndex body) const;
 
-  bool touching(int a, int b, double tolerance) const;
-  bool above(int a, int b) const;  // ontop without its touching, which the caller has
-  bool under(int a, int b) const;
-  bool inside(int a, int b) const;
-  bool nextto(int a, int b) const;
+  bool touching(BodyIndex a, BodyIndex b, double tolerance) const;
+  // ontop without its touching, which the caller has
+  bool above(BodyIndex a, BodyIndex b) const;
+  bool under(BodyIndex a, BodyIndex b) const;
+  bool inside(BodyIndex a, BodyIndex b) const;
+  bool nextto(BodyIndex a, BodyIndex b) const;
   // True if the ray pierces `body` within max_t.
-  bool ray_hits(int body, V3 origin, V3 dir, double max_t) const;
+  bool ray_hits(BodyIndex body, V3 origin, V3 dir, double max_t) const;
   // The smallest gap between two bodies' contact geometry, up to `reach` (negative when they
   // interpenetrate; reach when farther).
-  double gap(int a, int b, double reach) const;
+  double gap(BodyIndex a, BodyIndex b, double reach) const;
   // The parts each predicate is made of, measured, as one line ("touching: gap 0.012 m;
   // ray down hits; ray up misses").
-  std::string explain(Predicate p, int a, int b, double tolerance) const;
+  std::string explain(Predicate p, BodyIndex a, BodyIndex b, double tolerance) const;
 
  private:
   // a's centre over b's box, and b pierced by the vertical ray from it along `dir` (+1 up,
   // -1 down) but not by the opposite one.
-  bool vertical(int a, int b, double dir) const;
+  bool vertical(BodyIndex a, BodyIndex b, double dir) const;
 
-  const std::vector<Body>& bodies_;
-  std::vector<Collider> colliders_;
+  const Bodies& bodies_;
+  IndexedVector<BodyIndex, Collider> colliders_;
 };
 
 }  // namespace lithe::simbody

@@ -15,10 +15,12 @@
 
 #include "body.h"
 #include "contact.h"
+#include "index.h"
 #include "layout.h"
 #include "lithe/sdk/activity.h"
 #include "lithe/world/kinematics.h"
 #include "physics.h"
+#include "sampler.h"
 
 namespace lithe::simbody {
 
@@ -80,7 +82,7 @@ class Scene {
   // The kinematic and robot relations over activity object indices, as the world model reads
   // them.
   void measure(world::Relations& out) const;
-  int robot_room() const { return robot_room_; }
+  int robot_room() const { return robot_room_.value(); }
   void navigate(int target);
   // True if the object (and what rests on or in it) is now in the hand. Fails when the
   // object is blocked (no headroom above it and something between it and the robot) or by
@@ -92,90 +94,71 @@ class Scene {
   void set_open(int object, bool open);
 
   int n_objects() const { return static_cast<int>(objects_.size()); }
-  const std::vector<Body>& bodies() const { return bodies_; }
-  int body_of(int object) const { return objects_[static_cast<size_t>(object)].body; }
+  const Bodies& bodies() const { return bodies_; }
+  BodyIndex body_of(int object) const { return objects_[ObjectIndex{object}].body; }
   const Layout& layout() const { return layout_; }
   V3 robot() const { return robot_; }
-  int held() const { return held_; }
+  int held() const { return held_.value(); }
   const SceneStats& stats() const { return stats_; }
   const SceneConfig& config() const { return config_; }
   // The room an object is in: its inroom room (furniture, floors), the robot's when carried,
   // else the room under its centre.
-  int room_of(int object) const;
+  RoomIndex room_of(int object) const { return room_of(ObjectIndex{object}); }
   // What the geometry says about a kinematic atom p(a, b), as one line (tests, diagnostics).
   std::string explain(Predicate p, int a, int b) const;
   // Moves a movable object to `pose` without simulating (tests set up exact arrangements).
-  void teleport(int object, const Frame& pose) {
-    bodies_[static_cast<size_t>(body_of(object))].pose = pose;
-  }
+  void teleport(int object, const Frame& pose) { bodies_[body_of(object)].pose = pose; }
 
  private:
   struct Object {
-    int body = -1;  // -1: the agent
+    BodyIndex body;  // invalid: the agent
     bool fixed = false;
     bool floor = false;
-    int room = -1;  // inroom room
-  };
-  struct Group {  // bodies moving together with the held one, with their offsets
-    std::vector<int> bodies;
-    std::vector<Frame> offsets;  // pose of each relative to the held body
+    RoomIndex room;  // inroom room
   };
 
   void build(const ActivityData& activity, const std::vector<ObjectSpec>& specs);
+  BodyIndex body_of(ObjectIndex object) const { return objects_[object].body; }
+  RoomIndex room_of(ObjectIndex object) const;
+  PoseSampler sampler() { return {bodies_, ignored_, layout_, config_.drop, config_.clearance}; }
   bool sample_initial(Rng& rng, const OpenChoices& choices, std::string& failed);
-  // The floor strip in front of a piece of furniture (the side its robot spot is on) where
-  // the group can lie beside it, in the frame of `floor`.
-  Region front_strip(int furniture, const Group& g, const Body& floor) const;
   // The part of the floor beneath `furniture` in the room of the object's onfloor literal.
-  std::vector<Region> beneath_in_room(int object, const Body& furniture,
+  std::vector<Region> beneath_in_room(ObjectIndex object, const Body& furniture,
                                       const std::vector<Region>& regions) const;
   bool initial_literals_hold(std::string& failed) const;
   // What measure() reports about object o alone (in reach of the robot), and about the pair
   // (a, b): which kinematic p(a, b) hold, bit p.
-  bool in_reach(int o) const;
-  uint32_t relate(const Measurer& m, int a, int b) const;
-  struct Rules {
-    bool cavity = false;      // regions are cavities: the group must fit below their ceiling
-    bool keep_clear = false;  // stay out of the layout's kept-clear floor areas
-    bool stack = false;       // when no free spot is left, rest it on what is already there
-  };
-  // Samples a pose for group `g` (held body first) resting in one of `regions` of `owner`
-  // (regions in the owner's frame); poses the group on success.
-  bool sample_in(const Group& g, const std::vector<Region>& regions, int owner, Rules rules,
-                 Rng& rng, int tries);
-  // Colliders of everything the group could hit, and whether it hits any at its pose.
-  std::vector<Collider> colliders_around(const Group& g) const;
-  bool collides(const Group& g, const std::vector<Collider>& others) const;
-  SettleReport settle(std::vector<int> awake);
-  Group group_of(int object, const Measurer& m) const;  // the object and what rests on or in it
-  void pose_group(const Group& g, const Frame& held_pose);
-  int body_object(int body) const;  // activity object of a body, -1 if none
-  // The furniture body an object is at (itself, or what it is on, in or under); -1 for
+  bool in_reach(ObjectIndex o) const;
+  uint32_t relate(const Measurer& m, ObjectIndex a, ObjectIndex b) const;
+  SettleReport settle(const std::vector<BodyIndex>& awake);
+  // The object and what rests on or in it.
+  Group group_of(ObjectIndex object, const Measurer& m) const;
+  // The furniture body an object is at (itself, or what it is on, in or under); invalid for
   // floors and things lying on one. The robot stands at its spot to reach the object.
-  int place_of(int object) const;
-  V3 spot_for(int object) const;
+  BodyIndex place_of(ObjectIndex object) const;
+  V3 spot_for(ObjectIndex object) const;
   void move_robot(V3 spot);
 
   SceneConfig config_;
-  std::vector<std::string> names_;
-  std::vector<Object> objects_;
-  std::vector<int> body_objects_;  // body -> activity object (-1: a floor of no object)
+  IndexedVector<ObjectIndex, std::string> names_;
+  IndexedVector<ObjectIndex, Object> objects_;
+  IndexedVector<BodyIndex, ObjectIndex> body_objects_;  // invalid: a floor of no object
   std::vector<Piece> pieces_;
   std::vector<Bridge> bridges_;
-  std::vector<int> floor_bodies_;  // per room
-  int ground_ = -1;                // the ground around the house, a floor of no room
-  std::vector<std::string> room_names_;
+  IndexedVector<RoomIndex, BodyIndex> floor_bodies_;
+  BodyIndex ground_;  // the ground around the house, a floor of no room
+  IndexedVector<RoomIndex, std::string> room_names_;
   std::vector<Literal> init_;  // kinematic initial literals
-  int agent_ = -1;
-  int agent_floor_ = -1;
-  std::vector<Body> pristine_;  // bodies as built, before layout
-  std::vector<Body> bodies_;
-  std::vector<bool> ignored_;  // in the hand: no contact, no relations with the rest
+  ObjectIndex agent_;
+  ObjectIndex agent_floor_;
+  Bodies pristine_;  // bodies as built, before layout
+  Bodies bodies_;
+  IndexedVector<BodyIndex, bool> ignored_;  // in the hand: no contact, no relations with the rest
   Layout layout_;
   V3 robot_;
-  int robot_room_ = 0;
-  int robot_at_ = -1;  // the furniture the robot works at, -1 mid-room or by a floor object
-  int held_ = -1;
+  RoomIndex robot_room_{0};
+  BodyIndex robot_at_;  // the furniture the robot works at; invalid mid-room or by a floor object
+  ObjectIndex held_;
   Group carried_;
   SceneStats stats_;
 };

@@ -1,6 +1,8 @@
 // The physical scene on a hand-built kitchen: initial literals realised and measured, the
 // primitives acting physically, determinism, and clear errors.
 #include <catch2/catch.hpp>
+#include <type_traits>
+#include <utility>
 
 #include "lithe/sdk/error.h"
 #include "measure.h"
@@ -13,6 +15,22 @@ using lithe::simbody::test::Kitchen;
 using lithe::world::Placement;
 using lithe::world::PlaceOutcome;
 using lithe::world::Relations;
+
+// The scene's indices do not mix: no implicit conversion between them or from int.
+static_assert(!std::is_convertible_v<ObjectIndex, BodyIndex>);
+static_assert(!std::is_convertible_v<BodyIndex, ObjectIndex>);
+static_assert(!std::is_convertible_v<RoomIndex, BodyIndex>);
+static_assert(!std::is_convertible_v<int, ObjectIndex>);
+static_assert(!std::is_convertible_v<BodyIndex, int>);
+template <class C, class I, class = void>
+struct Subscripts : std::false_type {};
+template <class C, class I>
+struct Subscripts<C, I, std::void_t<decltype(std::declval<C&>()[std::declval<I>()])>>
+    : std::true_type {};
+static_assert(Subscripts<Bodies, BodyIndex>::value);
+static_assert(!Subscripts<Bodies, ObjectIndex>::value);
+static_assert(!Subscripts<Bodies, int>::value);
+static_assert(!Subscripts<Bodies, size_t>::value);
 
 namespace {
 
@@ -58,7 +76,7 @@ TEST_CASE("objects come to rest on their support") {
   Rng rng(5);
   scene.reset(rng);
   for (int i : k.items) {
-    const Body& b = scene.bodies()[static_cast<size_t>(scene.body_of(i))];
+    const Body& b = scene.bodies()[scene.body_of(i)];
     const double bottom = b.world_aabb().lo.z;
     // Penalty contact sinks a fraction of a millimetre into the 0.9 m countertop.
     CHECK(bottom == Approx(0.9).margin(0.002));
@@ -73,7 +91,7 @@ TEST_CASE("same seed, same scene, bit for bit") {
   Rng ra(11), rb(11);
   a.reset(ra);
   b.reset(rb);
-  for (size_t i = 0; i < a.bodies().size(); ++i) {
+  for (BodyIndex i : indices<BodyIndex>(a.bodies())) {
     const Frame &fa = a.bodies()[i].pose, &fb = b.bodies()[i].pose;
     for (int c = 0; c < 3; ++c) CHECK(fa.p[c] == fb.p[c]);
     for (size_t r = 0; r < 3; ++r)
@@ -84,8 +102,7 @@ TEST_CASE("same seed, same scene, bit for bit") {
   c.reset(rc);
   bool differs = false;
   for (int i : k.items)
-    differs |= c.bodies()[static_cast<size_t>(c.body_of(i))].pose.p.x !=
-               a.bodies()[static_cast<size_t>(a.body_of(i))].pose.p.x;
+    differs |= c.bodies()[c.body_of(i)].pose.p.x != a.bodies()[a.body_of(i)].pose.p.x;
   CHECK(differs);
 }
 
@@ -160,7 +177,7 @@ TEST_CASE("the window's sash opens and closes its 5% band") {
   Rng rng(2);
   scene.reset(rng);
   auto window = [&]() -> const Body& {
-    return scene.bodies()[static_cast<size_t>(scene.body_of(k.window))];
+    return scene.bodies()[scene.body_of(k.window)];
   };
   CHECK_FALSE(window().joints[0].is_open());
   const double closed_z = window().part_frame(1).p.z;
@@ -196,7 +213,7 @@ TEST_CASE("a grasp is blocked with no headroom above and something in front") {
   scene.reset(rng);
   const int chip = k.items[1], oatmeal = k.items[0], plate = k.items[3];
   scene.navigate(chip);
-  const Frame at = scene.bodies()[static_cast<size_t>(scene.body_of(chip))].pose;
+  const Frame at = scene.bodies()[scene.body_of(chip)].pose;
   const V3 robot = scene.robot();
   // A plate hovering just above the chip, and the oatmeal between the chip and the robot.
   scene.teleport(plate, Frame::at(at.p + V3{0, 0, 0.17}));

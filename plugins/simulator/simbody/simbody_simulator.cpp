@@ -119,9 +119,9 @@ const StepResult& SimbodySimulator::step(Action action, uint32_t parts) {
 void geometry_metrics(const simbody::Scene& scene, const world::World& world,
                       std::vector<Metric>& out) {
   const simbody::Layout& layout = scene.layout();
-  for (size_t r = 0; r < layout.rooms.size(); ++r) {
+  for (simbody::RoomIndex r : simbody::indices<simbody::RoomIndex>(layout.rooms)) {
     const simbody::Room& room = layout.rooms[r];
-    const std::string key = "scene/room/" + std::to_string(r) + "/" + room.name + "/";
+    const std::string key = "scene/room/" + std::to_string(r.value()) + "/" + room.name + "/";
     out.push_back({key + "x0", room.x0});
     out.push_back({key + "y0", room.y0});
     out.push_back({key + "x1", room.x1});
@@ -130,7 +130,7 @@ void geometry_metrics(const simbody::Scene& scene, const world::World& world,
   out.push_back({"scene/robot/x", scene.robot().x});
   out.push_back({"scene/robot/y", scene.robot().y});
   for (int o : world.action_objects()) {
-    const simbody::Body& b = scene.bodies()[static_cast<size_t>(scene.body_of(o))];
+    const simbody::Body& b = scene.bodies()[scene.body_of(o)];
     const std::string obj = "scene/object/" + std::to_string(world.object(o).action) + "/";
     out.push_back({obj + "fixed", b.movable ? 0.0 : 1.0});
     size_t k = 0;

@@ -148,7 +148,7 @@ TEST_CASE("random play keeps every object above the floors and in the house",
         INFO(name << " step " << step << ": " << b.name << " at " << b.pose.p.x << ", "
                   << b.pose.p.y << ", " << b.pose.p.z);
         REQUIRE(b.world_aabb().lo.z > -0.01);
-        REQUIRE(scene.layout().room_at(b.pose.p) >= 0);
+        REQUIRE(scene.layout().room_at(b.pose.p).value() >= 0);
       }
     }
   }
