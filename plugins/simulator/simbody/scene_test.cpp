@@ -225,3 +225,33 @@ TEST_CASE("a grasp is blocked with no headroom above and something in front") {
   scene.teleport(oatmeal, Frame::at(at.p + V3{0, 0, 1.0}));
   CHECK(scene.grasp(chip, rng));
 }
+
+TEST_CASE("the initial plan places supports first and refuses what it cannot sample") {
+  // 0 counter (fixed), 1 bowl, 2 apple, 3 agent.
+  IndexedVector<ObjectIndex, bool> f(4, false);
+  f[ObjectIndex{0}] = true;
+  IndexedVector<ObjectIndex, std::string> names;
+  for (const char* n : {"counter_1", "bowl_1", "apple_1", "agent_1"}) names.push_back(n);
+  const ObjectIndex agent{3};
+  // The apple comes first in the literals but rests on the bowl; the bowl's inside literal
+  // outranks its ontop one.
+  const std::vector<Literal> init{
+      {Predicate::OnTop, 2, 1, 0}, {Predicate::OnTop, 1, 0, 0}, {Predicate::Inside, 1, 0, 0}};
+  const InitialPlan plan = plan_initial(init, f, agent, names);
+  REQUIRE(plan.order.size() == 2);
+  CHECK(plan.order[0] == ObjectIndex{1});
+  CHECK(plan.order[1] == ObjectIndex{2});
+  CHECK(plan.primary[ObjectIndex{1}] == &init[2]);
+  CHECK(plan.primary[ObjectIndex{2}] == &init[0]);
+  CHECK(plan.primary[ObjectIndex{0}] == nullptr);
+
+  const std::vector<Literal> cycle{{Predicate::OnTop, 1, 2, 0}, {Predicate::OnTop, 2, 1, 0}};
+  CHECK_THROWS_WITH(plan_initial(cycle, f, agent, names), Catch::Contains("in a cycle"));
+  const std::vector<Literal> beside{{Predicate::NextTo, 2, 0, 0}};
+  CHECK_THROWS_WITH(plan_initial(beside, f, agent, names),
+                    Catch::Contains("(nextto apple_1 counter_1)") &&
+                        Catch::Contains("samples only inside, ontop, under and onfloor"));
+  const std::vector<Literal> moves_furniture{{Predicate::OnTop, 0, 1, 0}};
+  CHECK_THROWS_WITH(plan_initial(moves_furniture, f, agent, names),
+                    Catch::Contains("fixed furniture does not move"));
+}
