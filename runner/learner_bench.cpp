@@ -1,10 +1,13 @@
 // lithe bench learner: trains the ppo learner (through its plugin, as studies do) on the proxy
 // workload or a real activity with SB3's default hyperparameters, and prints one JSON object
 // with the rates of the whole run, of the rollouts and of the updates, the updates' GFLOP/s,
-// and a float GEMM peak measured in this process at the update's own shapes.
+// and a float GEMM peak measured in this process at the update's own shapes. `--curve FILE`
+// writes every episode (reward, length, steps so far) for learning-curve comparisons with SB3.
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
+#include <ctime>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -27,7 +30,15 @@ struct LearnerBenchArgs {
   SimulatorChoice simulator{"symbolic", {}};
   std::string encoder = "hashing";
   std::vector<std::string> learner_params;  // --ppo NAME=VALUE (integers and words)
+  std::string curve;                        // --curve FILE: one line per episode
 };
+
+// CPU seconds of this process (the bench runs one thread), the fair clock on a shared machine.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // The anchor's observation: fixed random vectors (N(0, 1) / sqrt(768)) for the bias, each
 // (object, phase) of the state and each (object, phase) goal, summed over the proxy
@@ -84,7 +95,11 @@ class BenchEnvs : public EnvSource {
 
 struct Record : TrainCallbacks {
   std::vector<Metric> last;
-  bool on_episode(const EpisodeSummary&) override { return true; }
+  std::ofstream* curve = nullptr;
+  bool on_episode(const EpisodeSummary& e) override {
+    if (curve) *curve << e.reward << ',' << e.length << ',' << e.total_steps << '\n';
+    return true;
+  }
   void on_update(const std::vector<Metric>& m) override { last = m; }
   double get(const std::string& key) const {
     for (const auto& x : last)
@@ -141,8 +156,10 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
   std::unique_ptr<ActivityData> activity;
   std::function<std::unique_ptr<Simulator>()> make;
   if (args.workload == "proxy") {
-    // the anchor's 768-d observation is the sum of the state and goal vectors
+    // the anchor's 768-d observation is the sum of the state and goal vectors, and its SB3
+    // policy has one Discrete(7 x 20) head (--ppo action_head=factored for lithe's two heads)
     lp.set("observation", std::string("sum"));
+    lp.set("action_head", std::string("joint"));
     encoder = std::make_unique<ProxyTableEncoder>(0);  // fixed tables, as the anchor's table_seed
     activity = std::make_unique<ActivityData>();
     make = [&reg, &activity] { return reg.make_simulator("proxy", {}, *activity); };
@@ -175,9 +192,22 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
   auto learner = reg.make_learner("ppo", lp);
   BenchEnvs envs(make);
   Record rec;
+  std::ofstream curve;
+  if (!args.curve.empty()) {
+    curve.open(args.curve, std::ios::trunc);
+    if (!curve) throw std::runtime_error("--curve " + args.curve + ": cannot write the file");
+    curve << "r,l,steps\n";
+    rec.curve = &curve;
+  }
+  const double cpu0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   learner->train(envs, *encoder, Budget{args.steps, 0}, rec);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = cpu_seconds() - cpu0;
+  if (curve.is_open()) {
+    curve.close();
+    if (!curve) throw std::runtime_error("--curve " + args.curve + ": writing failed");
+  }
   const double steps = rec.get("time/total_timesteps");
   const auto widths = parse_net(args.net);
   const int input = static_cast<int>(encoder->dim()) * (args.workload == "proxy" ? 1 : 2);
@@ -186,6 +216,8 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
                    {"steps", steps},
                    {"seconds", wall},
                    {"steps_per_s", steps / wall},
+                   {"cpu_seconds", cpu},
+                   {"steps_per_cpu_s", steps / cpu},
                    {"rollout_steps_per_s", steps / rec.get("time/rollout_seconds")},
                    {"update_steps_per_s", steps / rec.get("time/update_seconds")},
                    {"update_gflops", rec.get("time/update_gflop") / rec.get("time/update_seconds")},
@@ -221,6 +253,8 @@ void add_learner_bench(CLI::App* bench_cmd, Context& ctx, Action& run) {
   cmd->add_option("--encoder", args->encoder, "encoder plugin (workload activity)")
       ->capture_default_str();
   cmd->add_option("--ppo", args->learner_params, "a ppo parameter NAME=VALUE (repeatable)");
+  cmd->add_option("--curve", args->curve,
+                  "write every episode as CSV (r,l,steps) to this file, for learning curves");
   add_simulator_options(cmd, args->simulator, "simulator plugin (workload activity)");
   cmd->callback([&ctx, &run, args] { run = [&ctx, args] { return bench_learner(ctx, *args); }; });
 }

@@ -143,11 +143,7 @@ Params read_params(Reader& r) {
   return p;
 }
 
-}  // namespace
-
-void save_checkpoint(const std::string& path, const Checkpoint& c) {
-  Writer w;
-  const Architecture& a = c.arch;
+void write_arch(Writer& w, const Architecture& a, uint32_t version) {
   w.pod(a.input_dim);
   w.vec(a.pi);
   w.vec(a.vf);
@@ -157,6 +153,50 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
   w.pod(a.n_objects);
   w.pod(static_cast<int32_t>(a.object_head));
   w.pod(a.name_dim);
+  if (version >= 2) w.pod<uint8_t>(a.joint_action ? 1 : 0);
+}
+
+Architecture read_arch(Reader& r, uint32_t version) {
+  Architecture a;
+  a.input_dim = r.pod<int32_t>();
+  a.pi = r.vec<int32_t>();
+  a.vf = r.vec<int32_t>();
+  a.share_features = r.pod<uint8_t>() != 0;
+  a.activation = static_cast<Activation>(r.pod<int32_t>());
+  a.n_primitives = r.pod<int32_t>();
+  a.n_objects = r.pod<int32_t>();
+  a.object_head = static_cast<ObjectHead>(r.pod<int32_t>());
+  a.name_dim = r.pod<int32_t>();
+  if (version >= 2) a.joint_action = r.pod<uint8_t>() != 0;
+  if (static_cast<int32_t>(a.activation) > 1 || static_cast<int32_t>(a.activation) < 0 ||
+      static_cast<int32_t>(a.object_head) > 1 || static_cast<int32_t>(a.object_head) < 0)
+    r.fail("unknown activation or object head");
+  return a;
+}
+
+// The number of parameters of an architecture; a bad architecture is a corrupt file.
+size_t parameter_count(Reader& r, const Architecture& a, size_t* tensors = nullptr) {
+  try {
+    const ActorCritic<float> shape(a);
+    if (tensors) *tensors = shape.tensors().size();
+    return shape.size();
+  } catch (const std::invalid_argument& e) {
+    r.fail(std::string("bad architecture: ") + e.what());
+  }
+}
+
+}  // namespace
+
+void save_checkpoint(const std::string& path, const Checkpoint& c, uint32_t version) {
+  if (version != 1 && version != kCheckpointVersion)
+    throw InvalidArgument(path + ": cannot write ppo checkpoint version " +
+                          std::to_string(version));
+  if (version == 1 && (c.arch.joint_action || c.transferred))
+    throw InvalidArgument(path +
+                          ": ppo checkpoint version 1 cannot hold a joint action head or a "
+                          "transfer in progress");
+  Writer w;
+  write_arch(w, c.arch, version);
   write_params(w, c.hyperparameters);
   w.vec(c.params);
   w.vec(c.adam_m);
@@ -169,11 +209,27 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
   w.str(c.rng_state);
   w.pod(c.encoder_dim);
   w.pod(c.encoder_fingerprint);
+  if (version >= 2) {
+    w.pod<uint8_t>(c.transferred ? 1 : 0);
+    const TransferOptions& t = c.transfer;
+    w.pod<uint8_t>(t.keep_primitive_head ? 1 : 0);
+    w.pod<uint8_t>(t.reset_value_head ? 1 : 0);
+    w.pod(t.freeze_trunk_updates);
+    w.pod(t.critic_warmup_updates);
+    w.pod(t.kl_to_source);
+    w.pod(t.kl_decay);
+    w.pod(t.learning_rate);
+    w.pod(c.updates_since_transfer);
+    w.pod<uint8_t>(c.has_source ? 1 : 0);
+    if (c.has_source) {
+      write_arch(w, c.source_arch, version);
+      w.vec(c.source_params);
+    }
+  }
 
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw Error("cannot write " + path);
   out.write(kMagic, sizeof kMagic);
-  const uint32_t version = kCheckpointVersion;
   const uint64_t length = w.out.size(), sum = fnv1a(w.out);
   out.write(reinterpret_cast<const char*>(&version), sizeof version);
   out.write(reinterpret_cast<const char*>(&length), sizeof length);
@@ -194,9 +250,10 @@ Checkpoint load_checkpoint(const std::string& path) {
   uint64_t length;
   std::memcpy(&version, file.data() + sizeof kMagic, sizeof version);
   std::memcpy(&length, file.data() + sizeof kMagic + sizeof version, sizeof length);
-  if (version != kCheckpointVersion)
+  if (version < 1 || version > kCheckpointVersion)
     throw InvalidArgument(path + ": ppo checkpoint format version " + std::to_string(version) +
-                          ", this learner reads version " + std::to_string(kCheckpointVersion));
+                          ", this learner reads versions 1 to " +
+                          std::to_string(kCheckpointVersion));
   if (file.size() != kHeader + length + sizeof(uint64_t))
     throw InvalidArgument(path + ": truncated ppo checkpoint (" + std::to_string(file.size()) +
                           " bytes, the header announces " +
@@ -208,16 +265,7 @@ Checkpoint load_checkpoint(const std::string& path) {
 
   Reader r(payload, path);
   Checkpoint c;
-  Architecture& a = c.arch;
-  a.input_dim = r.pod<int32_t>();
-  a.pi = r.vec<int32_t>();
-  a.vf = r.vec<int32_t>();
-  a.share_features = r.pod<uint8_t>() != 0;
-  a.activation = static_cast<Activation>(r.pod<int32_t>());
-  a.n_primitives = r.pod<int32_t>();
-  a.n_objects = r.pod<int32_t>();
-  a.object_head = static_cast<ObjectHead>(r.pod<int32_t>());
-  a.name_dim = r.pod<int32_t>();
+  c.arch = read_arch(r, version);
   c.hyperparameters = read_params(r);
   c.params = r.vec<float>();
   c.adam_m = r.vec<float>();
@@ -230,18 +278,31 @@ Checkpoint load_checkpoint(const std::string& path) {
   c.rng_state = r.str();
   c.encoder_dim = r.pod<uint32_t>();
   c.encoder_fingerprint = r.pod<uint64_t>();
-  if (!r.done()) r.fail("bytes left after the last field");
-  if (static_cast<int32_t>(a.activation) > 1 || static_cast<int32_t>(a.activation) < 0 ||
-      static_cast<int32_t>(a.object_head) > 1 || static_cast<int32_t>(a.object_head) < 0)
-    r.fail("unknown activation or object head");
-  try {
-    const ActorCritic<float> shape(a);
-    if (c.params.size() != shape.size() || c.adam_m.size() != shape.size() ||
-        c.adam_v.size() != shape.size() || c.adam_steps.size() != shape.tensors().size())
-      r.fail("weight or optimiser arrays do not match the architecture");
-  } catch (const std::invalid_argument& e) {
-    r.fail(std::string("bad architecture: ") + e.what());
+  if (version >= 2) {
+    c.transferred = r.pod<uint8_t>() != 0;
+    TransferOptions& t = c.transfer;
+    t.keep_primitive_head = r.pod<uint8_t>() != 0;
+    t.reset_value_head = r.pod<uint8_t>() != 0;
+    t.freeze_trunk_updates = r.pod<int64_t>();
+    t.critic_warmup_updates = r.pod<int64_t>();
+    t.kl_to_source = r.pod<double>();
+    t.kl_decay = r.pod<double>();
+    t.learning_rate = r.pod<double>();
+    c.updates_since_transfer = r.pod<uint64_t>();
+    c.has_source = r.pod<uint8_t>() != 0;
+    if (c.has_source) {
+      c.source_arch = read_arch(r, version);
+      c.source_params = r.vec<float>();
+      if (c.source_params.size() != parameter_count(r, c.source_arch))
+        r.fail("the source policy's weights do not match its architecture");
+    }
   }
+  if (!r.done()) r.fail("bytes left after the last field");
+  size_t tensors = 0;
+  const size_t n = parameter_count(r, c.arch, &tensors);
+  if (c.params.size() != n || c.adam_m.size() != n || c.adam_v.size() != n ||
+      c.adam_steps.size() != tensors)
+    r.fail("weight or optimiser arrays do not match the architecture");
   return c;
 }
 

@@ -1,7 +1,8 @@
 // PPO's loss on one minibatch as SB3 computes it (clipped surrogate, optionally clipped value
 // loss, entropy bonus) plus the transfer option's KL penalty towards a source policy, with its
 // exact gradient with respect to the network's outputs. The action distribution is two
-// categoricals (primitive, object), optionally masked: log-probability and entropy are sums.
+// categoricals (primitive, object), optionally masked: log-probability and entropy are sums; or,
+// with a joint head (no object logits), one categorical over every (primitive, object) pair.
 #ifndef LITHE_PLUGINS_LEARNER_PPO_LOSS_H_
 #define LITHE_PLUGINS_LEARNER_PPO_LOSS_H_
 
@@ -46,13 +47,13 @@ T log_softmax(const Col& z, const uint8_t* mask, T* logp) {
 template <class T>
 struct Minibatch {
   Eigen::Index size = 0;
-  const int32_t* primitive = nullptr;
-  const int32_t* object = nullptr;
+  const int32_t* primitive = nullptr;  // joint head: the pair's index p * n_objects + o
+  const int32_t* object = nullptr;     // unused with a joint head
   const T* old_log_prob = nullptr;
   const T* advantage = nullptr;  // raw; normalised here when asked
   const T* returns = nullptr;
   const T* old_value = nullptr;
-  const uint8_t* primitive_mask = nullptr;  // size x n_primitives, or null
+  const uint8_t* primitive_mask = nullptr;  // size x first head (n_primitives or pairs), or null
   const uint8_t* object_mask = nullptr;     // size x n_objects (for the taken primitive), or null
   const T* source_primitive_log_prob = nullptr;  // size x n_primitives, or null
 };
@@ -76,6 +77,7 @@ template <class T>
 LossStats ppo_loss(const Forward<T>& f, const Minibatch<T>& mb, const LossConfig& cfg,
                    OutputGrad<T>& g) {
   const Eigen::Index B = mb.size, np = f.primitive_logits.rows(), no = f.object_logits.rows();
+  const bool joint = no == 0;
   g.primitive_logits.setZero(np, B);
   g.object_logits.setZero(no, B);
   g.value.setZero(1, B);
@@ -97,9 +99,9 @@ LossStats ppo_loss(const Forward<T>& f, const Minibatch<T>& mb, const LossConfig
     const uint8_t* pm = mb.primitive_mask ? mb.primitive_mask + b * np : nullptr;
     const uint8_t* om = mb.object_mask ? mb.object_mask + b * no : nullptr;
     const T hp = log_softmax<T>(f.primitive_logits.col(b), pm, lp.data());
-    const T ho = log_softmax<T>(f.object_logits.col(b), om, lo.data());
-    const int32_t ap = mb.primitive[b], ao = mb.object[b];
-    const T logp = lp[static_cast<size_t>(ap)] + lo[static_cast<size_t>(ao)];
+    const T ho = joint ? T(0) : log_softmax<T>(f.object_logits.col(b), om, lo.data());
+    const int32_t ap = mb.primitive[b], ao = joint ? 0 : mb.object[b];
+    const T logp = lp[static_cast<size_t>(ap)] + (joint ? T(0) : lo[static_cast<size_t>(ao)]);
     const T log_ratio = logp - mb.old_log_prob[b];
     const T ratio = std::exp(log_ratio);
     const T a = adv[static_cast<size_t>(b)];
@@ -122,7 +124,7 @@ LossStats ppo_loss(const Forward<T>& f, const Minibatch<T>& mb, const LossConfig
       }
     };
     head(lp, hp, ap, g.primitive_logits.col(b));
-    head(lo, ho, ao, g.object_logits.col(b));
+    if (!joint) head(lo, ho, ao, g.object_logits.col(b));
     if (mb.source_primitive_log_prob && cfg.kl_coef > 0) {
       // KL(source || policy) over the unmasked primitive distributions, so a mask never makes
       // it infinite. dKL/dz_j = p_j - q_j.

@@ -1,5 +1,6 @@
 // The ppo learner's actor-critic network: MLP trunks on the observation vector, two categorical
-// heads (primitive, object) and a scalar value head, with an exact backward pass.
+// heads (primitive, object) or one joint head over every (primitive, object) pair, and a scalar
+// value head, with an exact backward pass.
 //
 // Every parameter lives in one flat buffer (so Adam, gradient clipping, checkpoints and transfer
 // are loops over arrays); tensors are views into it, listed in `tensors()` with their role.
@@ -38,11 +39,16 @@ struct Architecture {
   int32_t n_objects = 0;
   ObjectHead object_head = ObjectHead::Index;
   int32_t name_dim = 0;  // object-name vector dimension (name head only)
+  // One categorical over n_primitives x n_objects (action p * n_objects + o, SB3's
+  // Discrete(P x O)) instead of the primitive and object heads; object_head must be index.
+  bool joint_action = false;
+  // Logits of the first head: n_primitives, or every pair with a joint head.
+  int32_t first_head_size() const { return joint_action ? n_primitives * n_objects : n_primitives; }
   bool operator==(const Architecture& o) const {
     return input_dim == o.input_dim && pi == o.pi && vf == o.vf &&
            share_features == o.share_features && activation == o.activation &&
            n_primitives == o.n_primitives && n_objects == o.n_objects &&
-           object_head == o.object_head && name_dim == o.name_dim;
+           object_head == o.object_head && name_dim == o.name_dim && joint_action == o.joint_action;
   }
 };
 
@@ -54,6 +60,7 @@ enum class Role : int32_t {
   PrimitiveHead,
   ObjectHead,  // index: one logit per object; name: the projection onto name vectors
   ValueHead,
+  ActionHead,  // joint_action: one logit per (primitive, object) pair
 };
 
 struct Tensor {
@@ -82,7 +89,8 @@ struct Batch {
   }
 };
 
-// Activations of one forward pass, kept for the backward pass.
+// Activations of one forward pass, kept for the backward pass. With a joint head,
+// primitive_logits holds the n_primitives x n_objects joint logits and object_logits is empty.
 template <class T>
 struct Forward {
   std::vector<Mat<T>> actor, critic;  // post-activation outputs of each hidden layer
@@ -109,6 +117,8 @@ class ActorCritic {
       throw std::invalid_argument("share_features needs net_arch_vf equal to net_arch_pi");
     if (arch.object_head == ObjectHead::Name && arch.name_dim <= 0)
       throw std::invalid_argument("object_head name needs the encoder's dimension");
+    if (arch.joint_action && arch.object_head != ObjectHead::Index)
+      throw std::invalid_argument("a joint action head needs object_head index");
     size_t off = 0;
     auto add = [&](std::string name, Role role, size_t rows, size_t cols, bool bias) {
       tensors_.push_back({std::move(name), role, off, rows, cols, bias});
@@ -131,10 +141,19 @@ class ActorCritic {
     }
     const auto hp = static_cast<size_t>(arch.pi.back());
     const auto hv = static_cast<size_t>(arch.share_features ? arch.pi.back() : arch.vf.back());
-    add("primitive_net.weight", Role::PrimitiveHead, static_cast<size_t>(arch.n_primitives), hp,
-        false);
-    add("primitive_net.bias", Role::PrimitiveHead, static_cast<size_t>(arch.n_primitives), 1, true);
-    if (arch.object_head == ObjectHead::Index) {
+    if (arch.joint_action) {
+      const auto na = static_cast<size_t>(arch.first_head_size());
+      add("action_net.weight", Role::ActionHead, na, hp, false);
+      add("action_net.bias", Role::ActionHead, na, 1, true);
+    } else {
+      add("primitive_net.weight", Role::PrimitiveHead, static_cast<size_t>(arch.n_primitives), hp,
+          false);
+      add("primitive_net.bias", Role::PrimitiveHead, static_cast<size_t>(arch.n_primitives), 1,
+          true);
+    }
+    if (arch.joint_action) {
+      // no object head
+    } else if (arch.object_head == ObjectHead::Index) {
       add("object_net.weight", Role::ObjectHead, static_cast<size_t>(arch.n_objects), hp, false);
       add("object_net.bias", Role::ObjectHead, static_cast<size_t>(arch.n_objects), 1, true);
     } else {
@@ -153,7 +172,7 @@ class ActorCritic {
   size_t size() const { return params_.size(); }
   bool actor_uses(Role r) const {
     return r == Role::ActorTrunk || r == Role::SharedTrunk || r == Role::PrimitiveHead ||
-           r == Role::ObjectHead;
+           r == Role::ObjectHead || r == Role::ActionHead;
   }
 
   // Object-name vectors (name_dim x n_objects) for object_head name; not parameters.
@@ -172,7 +191,8 @@ class ActorCritic {
       return;
     }
     const double gain = t.role == Role::ValueHead ? 1.0
-                        : (t.role == Role::PrimitiveHead || t.role == Role::ObjectHead)
+                        : (t.role == Role::PrimitiveHead || t.role == Role::ObjectHead ||
+                           t.role == Role::ActionHead)
                             ? 0.01
                             : std::sqrt(2.0);
     orthogonal(w, gain, rng);
@@ -218,7 +238,9 @@ class ActorCritic {
     f.primitive_logits.noalias() = cmap(params_, tensors_[ti]) * hp;
     f.primitive_logits.colwise() += cmap(params_, tensors_[ti + 1]).col(0);
     ti += 2;
-    if (arch_.object_head == ObjectHead::Index) {
+    if (arch_.joint_action) {
+      f.object_logits.resize(0, B);
+    } else if (arch_.object_head == ObjectHead::Index) {
       f.object_logits.noalias() = cmap(params_, tensors_[ti]) * hp;
       f.object_logits.colwise() += cmap(params_, tensors_[ti + 1]).col(0);
       ti += 2;
@@ -248,7 +270,9 @@ class ActorCritic {
       d_actor.noalias() = W.transpose() * g.primitive_logits;
       ti += 2;
     }
-    if (arch_.object_head == ObjectHead::Index) {
+    if (arch_.joint_action) {
+      // the first head was the whole actor output
+    } else if (arch_.object_head == ObjectHead::Index) {
       auto W = cmap(params_, tensors_[ti]);
       map(grad, tensors_[ti]).noalias() += g.object_logits * hp.transpose();
       map(grad, tensors_[ti + 1]).col(0) += g.object_logits.rowwise().sum();

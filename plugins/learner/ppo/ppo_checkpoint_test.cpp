@@ -104,10 +104,12 @@ TEST_CASE("ppo checkpoint: bad files are clear errors naming the file", "[ppo][c
   const std::string other = write(scratch("other"), "lithe-random-policy 1\nseed 0\n");
   CHECK_THROWS_WITH(l.load(other),
                     Catch::Contains(other) && Catch::Contains("not a ppo checkpoint"));
-  std::string v2 = bytes;
-  v2[8] = 2;
-  const std::string version = write(scratch("version"), v2);
-  CHECK_THROWS_WITH(l.load(version), Catch::Contains("format version 2"));
+  std::string v3 = bytes;
+  v3[8] = 3;
+  const std::string version = write(scratch("version"), v3);
+  CHECK_THROWS_WITH(l.load(version), Catch::Contains(version) &&
+                                         Catch::Contains("format version 3") &&
+                                         Catch::Contains("reads versions 1 to 2"));
   CHECK_THROWS_WITH(l.load(scratch("missing")), Catch::Contains("cannot read"));
   // another encoder dimension: refused when the policy meets the encoder
   l.load(good);
@@ -254,5 +256,99 @@ TEST_CASE("ppo init_from: object_head name transfers the whole actor across obje
   PpoLearner index(fast_params());
   CHECK_THROWS_WITH((index.init_from(path, {}), build(index, sim, enc)),
                     Catch::Contains(path) && Catch::Contains("object_head"));
+  fs::remove(path);
+}
+
+TEST_CASE("ppo checkpoint: version 1 files still load", "[ppo][checkpoint]") {
+  WordEncoder enc;
+  testing::SwitchesSource envs;
+  PpoLearner a(fast_params());
+  Collect c;
+  a.train(envs, enc, Budget{256, 0}, c);
+  const std::string v2 = scratch("v2"), v1 = scratch("v1");
+  a.save(v2);
+  ppo::save_checkpoint(v1, ppo::load_checkpoint(v2), 1);  // the old layout of the same state
+  std::ifstream in(v1, std::ios::binary);
+  std::string head(12, '\0');
+  in.read(head.data(), 12);
+  CHECK(head[8] == 1);
+  PpoLearner b(ppo_params()), d(ppo_params());
+  b.load(v1);
+  d.load(v2);
+  Collect cb, cd;
+  b.train(envs, enc, Budget{256, 0}, cb);
+  d.train(envs, enc, Budget{256, 0}, cd);
+  CHECK(b.policy()->params() == d.policy()->params());
+  CHECK(cb.rewards() == cd.rewards());
+  fs::remove(v1);
+  fs::remove(v2);
+}
+
+TEST_CASE("ppo checkpoint: a transfer's phases and kl_to_source's source survive save and load",
+          "[ppo][checkpoint][transfer]") {
+  const std::string path = source_policy("klsave");
+  WordEncoder enc;
+  SwitchesOf envs(4);
+  PpoLearner t(fast_params());
+  Params o;
+  o.set("kl_to_source", 5.0);
+  o.set("kl_decay", 0.5);
+  o.set("keep_primitive_head", true);
+  o.set("freeze_trunk_updates", int64_t{3});
+  o.set("learning_rate", 2e-3);
+  t.init_from(path, o);
+  Collect c;
+  t.train(envs, enc, Budget{256, 0}, c);  // two updates of 128 steps
+  REQUIRE(c.updates.size() == 2);
+  const std::string saved = scratch("klsave_mid");
+  t.save(saved);
+  PpoLearner u(ppo_params());
+  u.load(saved);
+  Collect ct, cu;
+  t.train(envs, enc, Budget{512, 0}, ct);
+  u.train(envs, enc, Budget{512, 0}, cu);
+  REQUIRE(cu.updates.size() == 4);
+  // the decay continues from the third update; the trunk is still frozen in it, then learns
+  CHECK(cu.updates[0].at("train/kl_coef") == Approx(5.0 * 0.25));
+  CHECK(cu.updates[0].at("train/learning_rate") == Approx(2e-3));
+  CHECK(cu.updates[0].at("train/kl_to_source") == ct.updates[0].at("train/kl_to_source"));
+  CHECK(u.policy()->params() == t.policy()->params());
+  CHECK(cu.rewards() == ct.rewards());
+  // the old layout cannot hold it
+  CHECK_THROWS_WITH(ppo::save_checkpoint(scratch("klsave_v1"), ppo::load_checkpoint(saved), 1),
+                    Catch::Contains("version 1 cannot hold"));
+  fs::remove(path);
+  fs::remove(saved);
+}
+
+TEST_CASE("ppo checkpoint and init_from with action_head joint", "[ppo][checkpoint][transfer]") {
+  const std::string path = source_policy("joint", {{"action_head", std::string("joint")}});
+  WordEncoder enc;
+  PpoLearner a(ppo_params());
+  a.load(path);
+  CHECK(a.policy()->arch().joint_action);
+  PpoLearner b(ppo_params());
+  b.load(path);
+  SwitchesOf six(6);
+  auto s6 = six.make();
+  for (uint64_t seed = 0; seed < 8; ++seed) {
+    const StepResult& r = s6->reset(seed, {}, kObsAll);
+    CHECK(a.act(s6->spaces(), r.observation, r.info, enc, false) ==
+          b.act(s6->spaces(), r.observation, r.info, enc, false));
+  }
+  // transfer to 4 switches: the trunk is copied, the joint head (the actor's output) is new
+  PpoLearner t(fast_params({{"action_head", std::string("joint")}}));
+  t.init_from(path, {});
+  testing::Switches four(4);
+  build(t, four, enc);
+  CHECK(tensor(t, "pi.1.weight") == tensor(a, "pi.1.weight"));
+  CHECK(tensor(t, "action_net.weight").size() == tensor(a, "action_net.weight").size() / 6 * 4);
+  Params keep;
+  keep.set("keep_primitive_head", true);
+  PpoLearner k(fast_params({{"action_head", std::string("joint")}}));
+  CHECK_THROWS_WITH(k.init_from(path, keep), Catch::Contains("need action_head factored"));
+  PpoLearner factored(fast_params());
+  CHECK_THROWS_WITH((factored.init_from(path, {}), build(factored, four, enc)),
+                    Catch::Contains(path) && Catch::Contains("action_head"));
   fs::remove(path);
 }

@@ -1,5 +1,6 @@
 // Finite-difference checks of the ppo network's backward pass (every tensor of every layer,
-// dense and sparse first layer, both object heads, shared and separate trunks) and of the
+// dense and sparse first layer, both object heads, the joint action head, shared and separate
+// trunks) and of the
 // whole PPO loss's gradient, in double precision.
 #include <catch2/catch.hpp>
 #include <random>
@@ -14,6 +15,7 @@ namespace {
 struct Case {
   bool sparse, share, name_head;
   Activation act;
+  bool joint = false;  // one head over every (primitive, object) pair
 };
 
 Architecture small_arch(const Case& c) {
@@ -27,6 +29,7 @@ Architecture small_arch(const Case& c) {
   a.n_objects = 4;
   a.object_head = c.name_head ? ObjectHead::Name : ObjectHead::Index;
   a.name_dim = c.name_head ? 7 : 0;
+  a.joint_action = c.joint;
   return a;
 }
 
@@ -80,9 +83,10 @@ void check_gradient(ActorCritic<double>& net, const std::vector<double>& analyti
 }
 
 const Case kCases[] = {
-    {false, false, false, Activation::Tanh}, {true, false, false, Activation::Tanh},
-    {false, true, false, Activation::Relu},  {true, true, true, Activation::Relu},
-    {false, false, true, Activation::Tanh},  {true, false, true, Activation::Relu}};
+    {false, false, false, Activation::Tanh},       {true, false, false, Activation::Tanh},
+    {false, true, false, Activation::Relu},        {true, true, true, Activation::Relu},
+    {false, false, true, Activation::Tanh},        {true, false, true, Activation::Relu},
+    {false, false, false, Activation::Tanh, true}, {true, true, false, Activation::Relu, true}};
 
 }  // namespace
 
@@ -90,15 +94,16 @@ TEST_CASE("ppo network: backward matches finite differences for every tensor", "
   std::mt19937_64 rng(1);
   for (const Case& c : kCases) {
     INFO("sparse " << c.sparse << " share " << c.share << " name " << c.name_head << " relu "
-                   << (c.act == Activation::Relu));
+                   << (c.act == Activation::Relu) << " joint " << c.joint);
     const Architecture a = small_arch(c);
     ActorCritic<double> net = random_net(a, rng);
     const Batch<double> x = random_batch(c.sparse, a.input_dim, 5, rng);
     // A fixed random linear function of the outputs: its gradient is the output weights.
     std::normal_distribution<double> n(0, 1);
     OutputGrad<double> w;
-    w.primitive_logits = Mat<double>::NullaryExpr(a.n_primitives, 5, [&] { return n(rng); });
-    w.object_logits = Mat<double>::NullaryExpr(a.n_objects, 5, [&] { return n(rng); });
+    w.primitive_logits = Mat<double>::NullaryExpr(a.first_head_size(), 5, [&] { return n(rng); });
+    w.object_logits =
+        Mat<double>::NullaryExpr(c.joint ? 0 : a.n_objects, 5, [&] { return n(rng); });
     w.value = Row<double>::NullaryExpr(5, [&] { return n(rng); });
     auto f = [&] {
       Forward<double> out;
@@ -145,39 +150,38 @@ TEST_CASE("ppo loss: the whole loss's gradient matches finite differences", "[pp
   for (const Case& c : kCases) {
     for (int variant = 0; variant < 2; ++variant) {
       INFO("case sparse " << c.sparse << " share " << c.share << " name " << c.name_head
-                          << " variant " << variant);
+                          << " joint " << c.joint << " variant " << variant);
       const Architecture a = small_arch(c);
       ActorCritic<double> net = random_net(a, rng);
       const int B = 8;
       const Batch<double> x = random_batch(c.sparse, a.input_dim, B, rng);
       std::normal_distribution<double> n(0, 1);
       std::vector<int32_t> prim(B), obj(B);
-      std::vector<double> old_lp(B), adv(B), ret(B), old_v(B), src(B * a.n_primitives);
-      std::vector<uint8_t> pm(B * a.n_primitives, 1), om(B * a.n_objects, 1);
+      // the first head: primitives, or every pair with a joint head (then no object head)
+      const int hp = a.first_head_size(), ho = c.joint ? 0 : a.n_objects;
+      std::vector<double> old_lp(B), adv(B), ret(B), old_v(B), src(B * hp);
+      std::vector<uint8_t> pm(B * hp, 1), om(B * ho + 1, 1);
       Forward<double> f0;
       net.forward(x, f0);
-      std::vector<double> lp(a.n_primitives), lo(a.n_objects);
+      std::vector<double> lp(hp), lo(ho + 1);
       for (int b = 0; b < B; ++b) {
         if (variant == 1) {  // masks: one primitive and one object forbidden, never the taken
-          pm[b * a.n_primitives + (b % a.n_primitives)] = 0;
-          om[b * a.n_objects + (b % a.n_objects)] = 0;
+          pm[b * hp + (b % hp)] = 0;
+          if (ho) om[b * ho + (b % ho)] = 0;
         }
-        prim[b] = (b + 1) % a.n_primitives;
-        obj[b] = (b + 1) % a.n_objects;
-        log_softmax<double>(f0.primitive_logits.col(b), variant ? &pm[b * a.n_primitives] : nullptr,
-                            lp.data());
-        log_softmax<double>(f0.object_logits.col(b), variant ? &om[b * a.n_objects] : nullptr,
-                            lo.data());
+        prim[b] = (b + 1) % hp;
+        obj[b] = ho ? (b + 1) % ho : 0;
+        log_softmax<double>(f0.primitive_logits.col(b), variant ? &pm[b * hp] : nullptr, lp.data());
+        if (ho)
+          log_softmax<double>(f0.object_logits.col(b), variant ? &om[b * ho] : nullptr, lo.data());
         // old log-probs around the current ones, so some ratios fall outside the clip range
-        old_lp[b] = lp[prim[b]] + lo[obj[b]] + 0.3 * n(rng);
+        old_lp[b] = lp[prim[b]] + (ho ? lo[obj[b]] : 0.0) + 0.3 * n(rng);
         adv[b] = n(rng);
         ret[b] = n(rng);
         old_v[b] = f0.value(b) + 0.5 * n(rng);
         double z = 0;
-        for (int j = 0; j < a.n_primitives; ++j)
-          z += (src[b * a.n_primitives + j] = std::exp(n(rng)));
-        for (int j = 0; j < a.n_primitives; ++j)
-          src[b * a.n_primitives + j] = std::log(src[b * a.n_primitives + j] / z);
+        for (int j = 0; j < hp; ++j) z += (src[b * hp + j] = std::exp(n(rng)));
+        for (int j = 0; j < hp; ++j) src[b * hp + j] = std::log(src[b * hp + j] / z);
       }
       Minibatch<double> mb;
       mb.size = B;
@@ -189,7 +193,7 @@ TEST_CASE("ppo loss: the whole loss's gradient matches finite differences", "[pp
       mb.old_value = old_v.data();
       if (variant == 1) {
         mb.primitive_mask = pm.data();
-        mb.object_mask = om.data();
+        mb.object_mask = ho ? om.data() : nullptr;
       }
       mb.source_primitive_log_prob = src.data();
       LossConfig cfg;

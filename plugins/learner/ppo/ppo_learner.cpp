@@ -86,7 +86,7 @@ std::string join(const std::vector<int32_t>& v) {
 struct PpoLearner::Config {
   double learning_rate, clip_range, clip_range_vf, ent_coef, vf_coef, max_grad_norm, target_kl,
       gamma, gae_lambda;
-  bool lr_linear, clip_linear, normalize_advantage, use_mask, sum_texts;
+  bool lr_linear, clip_linear, normalize_advantage, use_mask, sum_texts, joint_action;
   int64_t n_steps, batch_size, n_epochs, n_envs, stats_window_size;
   std::string input;  // auto | dense | sparse
   std::vector<int32_t> pi, vf;
@@ -134,6 +134,11 @@ struct PpoLearner::Config {
         p.get_string("activation") == "relu" ? ppo::Activation::Relu : ppo::Activation::Tanh;
     object_head =
         p.get_string("object_head") == "name" ? ppo::ObjectHead::Name : ppo::ObjectHead::Index;
+    joint_action = p.get_string("action_head") == "joint";
+    if (joint_action && object_head == ppo::ObjectHead::Name)
+      throw InvalidArgument(
+          "ppo: action_head joint needs object_head index (a joint head has one logit per "
+          "(primitive, object) pair, so it cannot score objects by name)");
     seed = static_cast<uint64_t>(p.get_int("seed"));
   }
 };
@@ -142,7 +147,7 @@ PluginInfo PpoLearner::info() {
   return {
       /*short_name=*/"ppo",
       /*long_name=*/"Proximal Policy Optimization (Stable-Baselines3 semantics)",
-      /*version=*/"1.0.0",
+      /*version=*/"1.1.0",
       /*description=*/
       "SB3's PPO with its names and defaults: actor-critic MLPs on the encoded state and goal "
       "texts, (primitive, object) categorical heads, checkpoints and the paper's transfer rule.",
@@ -188,11 +193,20 @@ PluginInfo PpoLearner::info() {
                     "index: one logit per object slot (the paper); name: scores from the "
                     "encoder's vectors of the objects' names, so the whole actor transfers",
                     {"index", "name"}),
+       param_string("action_head", "factored",
+                    "factored: a primitive head and an object head (SB3's MultiDiscrete, the "
+                    "paper); joint: one categorical over every (primitive, object) pair (SB3's "
+                    "Discrete(P x O), as the proxy benchmark's SB3 run)",
+                    {"factored", "joint"}),
        param_bool("use_mask", false, "mask non-executable actions (false as in the paper)"),
        param_int("seed", 0, "seed of initialisation, sampling, minibatches and episode seeds", 0)}};
 }
 
-std::vector<ParamSpec> TransferOptions::specs() {
+}  // namespace lithe::plugins
+
+namespace lithe {
+
+std::vector<ParamSpec> ppo::TransferOptions::specs() {
   return {
       param_bool("keep_primitive_head", false, "copy the primitive head too"),
       param_bool("reset_value_head", false, "initialise the value head afresh"),
@@ -203,6 +217,10 @@ std::vector<ParamSpec> TransferOptions::specs() {
       param_float("learning_rate", 0.0, "learning rate while fine-tuning (0 = the learner's)", 0,
                   1)};
 }
+
+}  // namespace lithe
+
+namespace lithe::plugins {
 
 PpoLearner::PpoLearner(const Params& params)
     : params_(params),
@@ -223,6 +241,7 @@ Architecture PpoLearner::architecture_for(const Spaces& spaces, Encoder& encoder
   a.n_objects = spaces.n_objects;
   a.object_head = cfg_->object_head;
   a.name_dim = cfg_->object_head == ppo::ObjectHead::Name ? dim : 0;
+  a.joint_action = cfg_->joint_action;
   return a;
 }
 
@@ -426,6 +445,8 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
   ensure_policy(spaces, encoder);
   const bool sparse = c.input == "sparse" || (c.input == "auto" && encoder.has_sparse());
   const int32_t np = spaces.n_primitives, no = spaces.n_objects;
+  const bool joint = c.joint_action;
+  const int32_t head = joint ? np * no : np;  // logits of the first head
   const uint32_t parts = kObsText | (c.use_mask ? kObsMask : 0u);
 
   const auto start_time = std::chrono::steady_clock::now();
@@ -447,8 +468,7 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
   Rollout buf;
   Batch<float> cur;
   ppo::Forward<float> fw;
-  std::vector<float> lp(static_cast<size_t>(np)), lo(static_cast<size_t>(no));
-  std::vector<uint8_t> pmask(static_cast<size_t>(np));
+  std::vector<float> lp(static_cast<size_t>(head)), lo(static_cast<size_t>(no));
   auto current_batch = [&](Batch<float>& b) {
     b.sparse = sparse;
     if (sparse) {
@@ -479,8 +499,9 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
   std::vector<uint8_t> last_done(n_envs, 1);  // SB3's _last_episode_starts
   while (!stop && (budget.max_steps == 0 || steps < budget.max_steps)) {
     const auto t0 = std::chrono::steady_clock::now();
-    buf.reset(static_cast<size_t>(c.n_steps) * n_envs, net.arch().input_dim, np, no, sparse,
-              c.use_mask);
+    // a joint head's mask is the flat (primitive, object) mask; it has no object mask
+    buf.reset(static_cast<size_t>(c.n_steps) * n_envs, net.arch().input_dim, head, joint ? 0 : no,
+              sparse, c.use_mask);
     for (int64_t t = 0; t < c.n_steps && !stop; ++t) {
       current_batch(cur);
       net.forward(cur, fw);
@@ -493,17 +514,28 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
         else
           buf.obs.dense.col(static_cast<Eigen::Index>(i)) = cur.dense.col(col);
         const bool masked = c.use_mask && s.mask.size() == static_cast<size_t>(np * no);
-        uint8_t* pm = masked ? &buf.primitive_mask[i * static_cast<size_t>(np)] : nullptr;
-        if (pm) primitive_mask(s.mask, np, no, pm);
-        ppo::log_softmax<float>(fw.primitive_logits.col(col), pm, lp.data());
-        const int32_t ap = sample(lp.data(), np, rng_);
-        uint8_t* om = masked ? &buf.object_mask[i * static_cast<size_t>(no)] : nullptr;
-        if (om) std::copy_n(&s.mask[static_cast<size_t>(ap * no)], no, om);
-        ppo::log_softmax<float>(fw.object_logits.col(col), om, lo.data());
-        const int32_t ao = sample(lo.data(), no, rng_);
-        buf.primitive[i] = ap;
+        uint8_t* pm = masked ? &buf.primitive_mask[i * static_cast<size_t>(head)] : nullptr;
+        int32_t ap = 0, ao = 0;
+        if (joint) {
+          if (pm) std::copy_n(s.mask.begin(), head, pm);
+          ppo::log_softmax<float>(fw.primitive_logits.col(col), pm, lp.data());
+          const int32_t a = sample(lp.data(), head, rng_);
+          ap = a / no;
+          ao = a % no;
+          buf.primitive[i] = a;  // the loss reads the pair's index
+          buf.log_prob[i] = lp[static_cast<size_t>(a)];
+        } else {
+          if (pm) primitive_mask(s.mask, np, no, pm);
+          ppo::log_softmax<float>(fw.primitive_logits.col(col), pm, lp.data());
+          ap = sample(lp.data(), np, rng_);
+          uint8_t* om = masked ? &buf.object_mask[i * static_cast<size_t>(no)] : nullptr;
+          if (om) std::copy_n(&s.mask[static_cast<size_t>(ap * no)], no, om);
+          ppo::log_softmax<float>(fw.object_logits.col(col), om, lo.data());
+          ao = sample(lo.data(), no, rng_);
+          buf.primitive[i] = ap;
+          buf.log_prob[i] = lp[static_cast<size_t>(ap)] + lo[static_cast<size_t>(ao)];
+        }
         buf.object[i] = ao;
-        buf.log_prob[i] = lp[static_cast<size_t>(ap)] + lo[static_cast<size_t>(ao)];
         buf.value[i] = fw.value(col);
         buf.episode_start[i] = last_done[e];
 
@@ -657,9 +689,10 @@ void PpoLearner::update(Rollout& r, double progress, std::vector<Metric>& metric
     for (size_t l = 1; l < w.size(); ++l) m += static_cast<double>(w[l]) * w[l - 1];
     return m;
   };
-  const double head_out = a.n_primitives + (a.object_head == ppo::ObjectHead::Index
-                                                ? a.n_objects
-                                                : static_cast<double>(a.name_dim) + 0.0);
+  const double head_out = a.first_head_size() + (a.joint_action ? 0.0
+                                                 : a.object_head == ppo::ObjectHead::Index
+                                                     ? a.n_objects
+                                                     : static_cast<double>(a.name_dim));
   const double first_width = a.pi[0] + (a.share_features ? 0 : a.vf[0]);
   const double rest = trunk_macs(a.pi) + (a.share_features ? 0 : trunk_macs(a.vf)) +
                       head_out * a.pi.back() + (a.share_features ? a.pi.back() : a.vf.back());
@@ -707,9 +740,11 @@ void PpoLearner::update(Rollout& r, double progress, std::vector<Metric>& metric
       mb.old_value = old_value.data();
       if (r.masked) {
         pick(pmask, r.primitive_mask, np);
-        pick(omask, r.object_mask, static_cast<size_t>(r.no));
         mb.primitive_mask = pmask.data();
-        mb.object_mask = omask.data();
+        if (r.no > 0) {  // a joint head has no object mask
+          pick(omask, r.object_mask, static_cast<size_t>(r.no));
+          mb.object_mask = omask.data();
+        }
       }
       if (kl_coef > 0) {
         pick(src, r.source_log_prob, np);
@@ -774,15 +809,20 @@ void PpoLearner::update(Rollout& r, double progress, std::vector<Metric>& metric
   }
 }
 
-// Global-norm clipping over the learning tensors (torch's clip_grad_norm_), then Adam as
-// torch computes it (eps 1e-5 outside the bias-corrected square root).
+// Global-norm clipping over the learning tensors (torch's clip_grad_norm_: the norm of the
+// per-tensor float norms), then Adam as torch computes it (eps 1e-5 outside the bias-corrected
+// square root). Eigen array expressions, so both passes run in the ISA variant's vector width.
 void PpoLearner::adam_step(double lr, const std::vector<uint8_t>& frozen) {
+  using Arr = Eigen::Map<Eigen::ArrayXf>;
   const auto& tensors = policy_->tensors();
+  auto view = [](std::vector<float>& v, const ppo::Tensor& t) {
+    return Arr(v.data() + t.offset, static_cast<Eigen::Index>(t.size()));
+  };
   double sq = 0;
   for (size_t k = 0; k < tensors.size(); ++k) {
     if (frozen[k]) continue;
-    const float* gp = grad_.data() + tensors[k].offset;
-    for (size_t i = 0; i < tensors[k].size(); ++i) sq += static_cast<double>(gp[i]) * gp[i];
+    const double n = view(grad_, tensors[k]).matrix().norm();
+    sq += n * n;
   }
   const double norm = std::sqrt(sq);
   const double max_norm = cfg_->max_grad_norm;
@@ -790,7 +830,8 @@ void PpoLearner::adam_step(double lr, const std::vector<uint8_t>& frozen) {
                           ? static_cast<float>(max_norm / (norm + 1e-6))
                           : 1.0f;
   constexpr double beta1 = 0.9, beta2 = 0.999, eps = 1e-5;
-  float* p = policy_->params().data();
+  constexpr auto b1 = static_cast<float>(beta1), b2 = static_cast<float>(beta2),
+                 c1 = static_cast<float>(1 - beta1), c2 = static_cast<float>(1 - beta2);
   for (size_t k = 0; k < tensors.size(); ++k) {
     if (frozen[k]) continue;
     const int64_t t = ++adam_steps_[k];
@@ -798,12 +839,12 @@ void PpoLearner::adam_step(double lr, const std::vector<uint8_t>& frozen) {
     const double bc2 = 1.0 - std::pow(beta2, static_cast<double>(t));
     const auto step = static_cast<float>(lr / bc1);
     const auto sqrt_bc2 = static_cast<float>(std::sqrt(bc2));
-    for (size_t i = tensors[k].offset, e = i + tensors[k].size(); i < e; ++i) {
-      const float gi = grad_[i] * scale;
-      adam_m_[i] = static_cast<float>(beta1) * adam_m_[i] + static_cast<float>(1 - beta1) * gi;
-      adam_v_[i] = static_cast<float>(beta2) * adam_v_[i] + static_cast<float>(1 - beta2) * gi * gi;
-      p[i] -= step * adam_m_[i] / (std::sqrt(adam_v_[i]) / sqrt_bc2 + static_cast<float>(eps));
-    }
+    Arr g = view(grad_, tensors[k]), m = view(adam_m_, tensors[k]), v = view(adam_v_, tensors[k]),
+        p = view(policy_->params(), tensors[k]);
+    if (scale != 1.0f) g *= scale;
+    m = b1 * m + c1 * g;
+    v = b2 * v + c2 * g * g;
+    p -= step * m / (v.sqrt() / sqrt_bc2 + static_cast<float>(eps));
   }
 }
 
@@ -832,6 +873,13 @@ Action PpoLearner::act(const Spaces& spaces, const Observation& observation, con
   const int32_t np = spaces.n_primitives, no = spaces.n_objects;
   const bool masked = cfg_->use_mask &&
                       info.action_mask.size() == static_cast<size_t>(np) * static_cast<size_t>(no);
+  if (cfg_->joint_action) {
+    std::vector<float> la(static_cast<size_t>(np) * static_cast<size_t>(no));
+    ppo::log_softmax<float>(f.primitive_logits.col(0), masked ? info.action_mask.data() : nullptr,
+                            la.data());
+    const int32_t a = deterministic ? argmax(la.data(), np * no) : sample(la.data(), np * no, rng_);
+    return {a / no, a % no};
+  }
   std::vector<uint8_t> pm(static_cast<size_t>(np));
   if (masked) primitive_mask(info.action_mask, np, no, pm.data());
   std::vector<float> lp(static_cast<size_t>(np)), lo(static_cast<size_t>(no));
@@ -871,6 +919,14 @@ void PpoLearner::save(const std::string& path) {
       c.arch.name_dim ? c.arch.name_dim
                       : (cfg_->sum_texts ? c.arch.input_dim : c.arch.input_dim / 2));
   c.encoder_fingerprint = encoder_fingerprint_;
+  c.transferred = transferred_;
+  c.transfer = transfer_;
+  c.updates_since_transfer = updates_since_transfer_;
+  c.has_source = source_policy_.has_value();
+  if (source_policy_) {
+    c.source_arch = source_policy_->arch();
+    c.source_params = source_policy_->params();
+  }
   ppo::save_checkpoint(path, c);
 }
 
@@ -891,6 +947,20 @@ void PpoLearner::load_state(const ppo::Checkpoint& c) {
   encoder_fingerprint_ = c.encoder_fingerprint;
   names_for_.clear();
   grad_.assign(policy_->size(), 0.f);
+  transferred_ = c.transferred;
+  transfer_ = c.transferred ? c.transfer : TransferOptions{};
+  updates_since_transfer_ = c.updates_since_transfer;
+  source_policy_.reset();
+  if (c.has_source) set_source(c.source_arch, c.source_params);
+}
+
+// The source policy kl_to_source pulls towards; only its primitive head is read, so a name
+// head gets placeholder name vectors.
+void PpoLearner::set_source(const Architecture& arch, const std::vector<float>& params) {
+  source_policy_.emplace(arch);
+  source_policy_->params() = params;
+  if (arch.object_head == ppo::ObjectHead::Name)
+    source_policy_->set_name_vectors(Mat<float>::Zero(arch.name_dim, 1));
 }
 
 void PpoLearner::load(const std::string& path) {
@@ -900,9 +970,7 @@ void PpoLearner::load(const std::string& path) {
   } catch (const std::exception& e) {
     throw InvalidArgument(path + ": ppo checkpoint with unusable hyperparameters: " + e.what());
   }
-  pending_source_.reset();
-  source_policy_.reset();
-  transferred_ = false;
+  pending_source_.reset();  // the file's transfer state (if any) replaces a pending init_from
 }
 
 void PpoLearner::init_from(const std::string& path, const Params& options) {
@@ -925,6 +993,10 @@ void PpoLearner::init_from(const std::string& path, const Params& options) {
   transfer_.kl_to_source = o.get_float("kl_to_source");
   transfer_.kl_decay = o.get_float("kl_decay");
   transfer_.learning_rate = o.get_float("learning_rate");
+  if (cfg_->joint_action && (transfer_.keep_primitive_head || transfer_.kl_to_source > 0))
+    throw InvalidArgument(
+        "ppo init_from: keep_primitive_head and kl_to_source need action_head factored (a joint "
+        "head has no primitive head)");
   pending_source_ = ppo::load_checkpoint(path);
   pending_path_ = path;
   policy_.reset();  // built on the target's spaces at the next train or act
@@ -955,6 +1027,9 @@ void PpoLearner::apply_transfer(const ppo::Checkpoint& source) {
   if (s.object_head != t.object_head)
     mismatch("object_head", s.object_head == ppo::ObjectHead::Name ? "name" : "index",
              t.object_head == ppo::ObjectHead::Name ? "name" : "index");
+  if (s.joint_action != t.joint_action)
+    mismatch("action_head", s.joint_action ? "joint" : "factored",
+             t.joint_action ? "joint" : "factored");
   if (s.n_primitives != t.n_primitives)
     mismatch("primitives", std::to_string(s.n_primitives), std::to_string(t.n_primitives));
   const ActorCritic<float> src(s);
@@ -963,6 +1038,7 @@ void PpoLearner::apply_transfer(const ppo::Checkpoint& source) {
     const bool copy = tt.role == Role::PrimitiveHead ? transfer_.keep_primitive_head
                       : tt.role == Role::ObjectHead  ? t.object_head == ppo::ObjectHead::Name
                       : tt.role == Role::ValueHead   ? !transfer_.reset_value_head
+                      : tt.role == Role::ActionHead  ? false  // sized for the target's actions
                                                      : true;
     if (!copy) continue;
     auto it =
@@ -972,12 +1048,8 @@ void PpoLearner::apply_transfer(const ppo::Checkpoint& source) {
     std::copy_n(source.params.begin() + static_cast<long>(it->offset), tt.size(),
                 policy_->params().begin() + static_cast<long>(tt.offset));
   }
-  if (transfer_.kl_to_source > 0) {
-    source_policy_.emplace(s);
-    source_policy_->params() = source.params;
-    if (s.object_head == ppo::ObjectHead::Name)
-      source_policy_->set_name_vectors(Mat<float>::Zero(s.name_dim, 1));
-  }
+  source_policy_.reset();
+  if (transfer_.kl_to_source > 0) set_source(s, source.params);
   transferred_ = true;
   updates_since_transfer_ = 0;
   pending_source_.reset();

@@ -3,7 +3,8 @@
 // (primitive, object) action out. docs/ppo.md documents every parameter, the object heads, the
 // checkpoint and every transfer option.
 //
-// Version history: 1.0.0 first version.
+// Version history: 1.0.0 first version. 1.1.0 action_head joint; checkpoints (format 2) carry
+// a transfer's phase state and source policy.
 #ifndef LITHE_PLUGINS_LEARNER_PPO_PPO_LEARNER_H_
 #define LITHE_PLUGINS_LEARNER_PPO_PPO_LEARNER_H_
 
@@ -22,17 +23,7 @@
 
 namespace lithe::plugins {
 
-// The transfer options of init_from (docs/ppo.md).
-struct TransferOptions {
-  bool keep_primitive_head = false;
-  bool reset_value_head = false;
-  int64_t freeze_trunk_updates = 0;
-  int64_t critic_warmup_updates = 0;
-  double kl_to_source = 0.0;
-  double kl_decay = 1.0;
-  double learning_rate = 0.0;  // 0: the learner's own
-  static std::vector<ParamSpec> specs();
-};
+using ppo::TransferOptions;  // the options of init_from, saved in checkpoints
 
 class PpoLearner : public Learner {
  public:
@@ -67,6 +58,7 @@ class PpoLearner : public Learner {
   ppo::Batch<float> single(const Observation& observation, Encoder& encoder);
   void adam_step(double lr, const std::vector<uint8_t>& frozen);
   void load_state(const ppo::Checkpoint& c);
+  void set_source(const ppo::Architecture& arch, const std::vector<float>& params);
 
   Params params_;
   std::shared_ptr<const Config> cfg_;

@@ -17,6 +17,22 @@ using namespace lithe;
 using lithe::plugins::PpoLearner;
 using namespace lithe::ppo_test;
 
+namespace {
+
+// The return of one greedy episode (seed 0).
+double greedy_return(PpoLearner& learner, EnvSource& envs, Encoder& encoder) {
+  auto sim = envs.make();
+  const StepResult* r = &sim->reset(0, {}, kObsAll);
+  double total = 0;
+  while (!r->terminated && !r->truncated) {
+    r = &sim->step(learner.act(sim->spaces(), r->observation, r->info, encoder, true));
+    total += r->reward;
+  }
+  return total;
+}
+
+}  // namespace
+
 TEST_CASE("ppo passes the learner conformance suite", "[ppo]") {
   testing::LetterCountEncoder encoder;
   testing::SwitchesSource envs;
@@ -68,14 +84,7 @@ TEST_CASE("ppo solves a short deterministic chain, dense and sparse input", "[pp
     PpoLearner learner(fast_params({{"input", input}}));
     Collect c;
     learner.train(envs, encoder, Budget{8192, 0}, c);
-    auto sim = envs.make();
-    const StepResult* r = &sim->reset(0, {}, kObsAll);
-    double total = 0;
-    while (!r->terminated && !r->truncated) {
-      r = &sim->step(learner.act(sim->spaces(), r->observation, r->info, encoder, true));
-      total += r->reward;
-    }
-    CHECK(total == 200.0);  // all four links, no invalid action
+    CHECK(greedy_return(learner, envs, encoder) == 200.0);  // all four links, no invalid action
   }
 }
 
@@ -162,4 +171,57 @@ TEST_CASE("ppo: linear schedules and target_kl as SB3", "[ppo]") {
   Collect e;
   early.train(envs, encoder, Budget{100, 0}, e);
   CHECK(e.updates.at(0).at("train/n_updates") == 1);  // stopped in the first epoch
+}
+
+TEST_CASE("ppo action_head joint: one head over every pair solves the tiny tasks", "[ppo][tasks]") {
+  WordEncoder encoder;
+  {
+    TinySource envs(Task::Identity);
+    PpoLearner learner(fast_params({{"action_head", std::string("joint")}}));
+    Collect c;
+    learner.train(envs, encoder, Budget{4096, 0}, c);
+    // one logit per (primitive, object) pair, no object head
+    std::set<std::string> names;
+    for (const auto& t : learner.policy()->tensors()) names.insert(t.name);
+    CHECK(names.count("action_net.weight") == 1);
+    CHECK(names.count("object_net.weight") == 0);
+    CHECK(learner.policy()->arch().first_head_size() == kNumPrimitives * 4);
+    auto sim = envs.make();
+    int right = 0;
+    for (uint64_t seed = 0; seed < 32; ++seed) {
+      const StepResult& r = sim->reset(seed, {}, kObsAll);
+      right +=
+          sim->step(learner.act(sim->spaces(), r.observation, r.info, encoder, true)).reward > 0;
+    }
+    CHECK(right == 32);
+    CHECK(c.mean_reward_last(100) > 0.9);
+  }
+  {
+    TinySource envs(Task::Chain);
+    PpoLearner learner(fast_params({{"action_head", std::string("joint")}}));
+    Collect c;
+    learner.train(envs, encoder, Budget{8192, 0}, c);
+    CHECK(greedy_return(learner, envs, encoder) == 200.0);
+  }
+}
+
+TEST_CASE("ppo action_head joint: the mask is the simulator's pair mask; seeds reproduce",
+          "[ppo]") {
+  WordEncoder encoder;
+  testing::SwitchesSource envs;
+  auto run = [&](bool mask, int64_t seed) {
+    PpoLearner learner(
+        fast_params({{"action_head", std::string("joint")}, {"use_mask", mask}, {"seed", seed}}));
+    Collect c;
+    learner.train(envs, encoder, Budget{512, 0}, c);
+    int invalid = 0;
+    for (const auto& e : c.episodes) invalid += e.invalid_actions;
+    return std::make_pair(invalid, learner.policy()->params());
+  };
+  CHECK(run(true, 0).first == 0);
+  CHECK(run(false, 0).first > 50);
+  CHECK(run(true, 3).second == run(true, 3).second);
+  CHECK_THROWS_WITH(PpoLearner(fast_params({{"action_head", std::string("joint")},
+                                            {"object_head", std::string("name")}})),
+                    Catch::Contains("action_head joint needs object_head index"));
 }
