@@ -109,7 +109,7 @@ struct Record : TrainCallbacks {
 };
 
 // GFLOP/s of float products at the update's shapes (width x input times input x 64), best of
-// a few repetitions, in this process (so on this machine's current load).
+// a few repetitions, in this process, per CPU second (so the machine's load does not lower it).
 double gemm_peak_gflops(int width, int input) {
   Eigen::setNbThreads(1);
   const Eigen::MatrixXf w = Eigen::MatrixXf::Random(width, input);
@@ -118,9 +118,9 @@ double gemm_peak_gflops(int width, int input) {
   double best = 0;
   for (int rep = 0; rep < 5; ++rep) {
     const int n = 200;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpu_seconds();
     for (int i = 0; i < n; ++i) z.noalias() = w * x;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = cpu_seconds() - t0;
     best = std::max(best, 2.0 * width * input * 64 * n / s * 1e-9);
   }
   if (!std::isfinite(z.sum())) throw std::runtime_error("gemm produced a non-finite value");
@@ -221,6 +221,11 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
                    {"rollout_steps_per_s", steps / rec.get("time/rollout_seconds")},
                    {"update_steps_per_s", steps / rec.get("time/update_seconds")},
                    {"update_gflops", rec.get("time/update_gflop") / rec.get("time/update_seconds")},
+                   // per CPU second of the learner's thread: the fair rates on a shared machine
+                   {"rollout_steps_per_cpu_s", steps / rec.get("time/rollout_cpu_seconds")},
+                   {"update_steps_per_cpu_s", steps / rec.get("time/update_cpu_seconds")},
+                   {"update_gflops_per_cpu_s",
+                    rec.get("time/update_gflop") / rec.get("time/update_cpu_seconds")},
                    {"gemm_peak_gflops", gemm_peak_gflops(static_cast<int>(widths[0]), input)},
                    {"final_ep_rew_mean", rec.get("rollout/ep_rew_mean")}};
   if (activity && args.workload == "activity") {

@@ -14,3 +14,11 @@ if(LITHE_BUILD_TESTS)
   add_dependencies(ppo_end_to_end_test lithe_learner_ppo lithe_encoder_hashing
                    lithe_simulator_symbolic lithe_activity_bddl)
 endif()
+
+# The GEMM peak per ISA level (docs/benchmarks.md), built on demand.
+foreach(level ${LITHE_ISA_LEVELS})
+  add_executable(ppo_gemm_peak_${level} EXCLUDE_FROM_ALL gemm_peak.cpp)
+  target_link_libraries(ppo_gemm_peak_${level} PRIVATE Eigen3::Eigen)
+  target_compile_options(ppo_gemm_peak_${level} PRIVATE -march=${level} -Wno-maybe-uninitialized)
+  lithe_target_defaults(ppo_gemm_peak_${level})
+endforeach()

@@ -23,6 +23,8 @@ def read_episodes(path):
     rows = list(csv.DictReader(lines))
     out, steps = [], 0
     for row in rows:
+        if None in row.values() or "" in row.values():
+            continue  # a line still being written
         if "steps" in row:  # lithe: steps so far
             steps = int(float(row["steps"]))
         else:  # SB3 Monitor: lengths only
@@ -33,8 +35,8 @@ def read_episodes(path):
 
 def mean_at(episodes, at, window):
     done = [r for r, s in episodes if s <= at]
-    if not done:
-        return float("nan")
+    if not done or episodes[-1][1] < at:
+        return float("nan")  # the run has not reached this step (yet)
     last = done[-window:]
     return sum(last) / len(last)
 
@@ -56,10 +58,12 @@ def main():
         sides[name] = {f: [mean_at(read_episodes(f), s, args.window) for s in at] for f in files}
     result = {"at": at, "runs": sides, "summary": {}}
     for k, s in enumerate(at):
-        sb3 = [v[k] for v in sides["sb3"].values()]
-        li = [v[k] for v in sides["lithe"].values()]
+        sb3 = [v[k] for v in sides["sb3"].values() if v[k] == v[k]]  # runs that got there
+        li = [v[k] for v in sides["lithe"].values() if v[k] == v[k]]
+        if not sb3 or not li:
+            continue
         m = statistics.mean(li)
-        result["summary"][s] = {"sb3_min": min(sb3), "sb3_max": max(sb3), "sb3_mean": statistics.mean(sb3),
+        result["summary"][s] = {"sb3_runs": len(sb3), "lithe_runs": len(li), "sb3_min": min(sb3), "sb3_max": max(sb3), "sb3_mean": statistics.mean(sb3),
                                 "lithe_min": min(li), "lithe_max": max(li), "lithe_mean": m,
                                 "lithe_mean_in_sb3_range": min(sb3) <= m <= max(sb3)}
     if args.json:
@@ -69,8 +73,8 @@ def main():
         for f, v in runs.items():
             print(f"{name:6s} {f}: " + "  ".join(f"{s}: {x:6.1f}" for s, x in zip(at, v)))
     for s, r in result["summary"].items():
-        print(f"at {s}: SB3 {r['sb3_min']:.1f}-{r['sb3_max']:.1f} (mean {r['sb3_mean']:.1f}), "
-              f"lithe {r['lithe_min']:.1f}-{r['lithe_max']:.1f} (mean {r['lithe_mean']:.1f}), "
+        print(f"at {s}: SB3 ({r['sb3_runs']} runs) {r['sb3_min']:.1f}-{r['sb3_max']:.1f} (mean {r['sb3_mean']:.1f}), "
+              f"lithe ({r['lithe_runs']} runs) {r['lithe_min']:.1f}-{r['lithe_max']:.1f} (mean {r['lithe_mean']:.1f}), "
               f"lithe mean inside SB3's range: {r['lithe_mean_in_sb3_range']}")
 
 

@@ -60,7 +60,8 @@ TEST_CASE("ppo with hashing learns locking_every_window in symbolic within 512 e
 }
 
 // Unmasked (the paper's setting) this activity stays near 50 within 512 episodes here (three
-// seeds, n_steps 2048, 512 or 256, and ent_coef 0.01 tried); with the mask it is learnt.
+// seeds, n_steps 2048, 512 or 256, and ent_coef 0.01 tried); with the mask it is learnt
+// (why: docs/ppo.md, "Known behaviour").
 TEST_CASE("ppo with hashing and use_mask learns cleaning_microwave_oven in symbolic",
           "[ppo][end_to_end]") {
   const fs::path out = fs::temp_directory_path() / "lithe_ppo_end_to_end_microwave";

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <deque>
 #include <numeric>
 #include <sstream>
@@ -24,6 +25,13 @@ uint64_t splitmix64(uint64_t x) {
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
   return x ^ (x >> 31);
+}
+
+// CPU seconds of the calling thread: on a shared machine the fair clock for where time goes.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
@@ -499,6 +507,7 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
   std::vector<uint8_t> last_done(n_envs, 1);  // SB3's _last_episode_starts
   while (!stop && (budget.max_steps == 0 || steps < budget.max_steps)) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_seconds();
     // a joint head's mask is the flat (primitive, object) mask; it has no object mask
     buf.reset(static_cast<size_t>(c.n_steps) * n_envs, net.arch().input_dim, head, joint ? 0 : no,
               sparse, c.use_mask);
@@ -578,6 +587,7 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
         if (stop) break;
       }
     }
+    rollout_cpu_seconds_ += thread_cpu_seconds() - c0;
     rollout_seconds_ +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stop) break;  // SB3 does not train on a rollout a callback cut short
@@ -617,6 +627,7 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
     for (const auto& [r, l] : window) rew += r, len += l;
     const double nw = std::max<double>(1, static_cast<double>(window.size()));
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = thread_cpu_seconds();
     std::vector<Metric> metrics;
     if (!window.empty())
       metrics = {{"rollout/ep_rew_mean", rew / nw}, {"rollout/ep_len_mean", len / nw}};
@@ -626,9 +637,12 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
     metrics.push_back({"time/total_timesteps", static_cast<double>(num_timesteps_)});
     update(buf, progress, metrics);
     update_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    update_cpu_seconds_ += thread_cpu_seconds() - c1;
     // lithe's additions: where the time went, for `lithe bench learner`
     metrics.push_back({"time/rollout_seconds", rollout_seconds_});
     metrics.push_back({"time/update_seconds", update_seconds_});
+    metrics.push_back({"time/rollout_cpu_seconds", rollout_cpu_seconds_});
+    metrics.push_back({"time/update_cpu_seconds", update_cpu_seconds_});
     metrics.push_back({"time/update_gflop", update_flops_ * 1e-9});
     callbacks.on_update(metrics);
   }

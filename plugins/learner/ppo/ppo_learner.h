@@ -77,6 +77,7 @@ class PpoLearner : public Learner {
   uint64_t updates_since_transfer_ = 0;
   std::optional<ppo::ActorCritic<float>> source_policy_;  // for kl_to_source
   double rollout_seconds_ = 0, update_seconds_ = 0, update_flops_ = 0;
+  double rollout_cpu_seconds_ = 0, update_cpu_seconds_ = 0;  // this thread's CPU time
 };
 
 }  // namespace lithe::plugins

@@ -205,7 +205,7 @@ TEST_CASE("ppo action_head joint: one head over every pair solves the tiny tasks
   }
 }
 
-TEST_CASE("ppo action_head joint: the mask is the simulator's pair mask; seeds reproduce",
+TEST_CASE("ppo action_head joint: the mask is the simulator's pair mask, seeds reproduce",
           "[ppo]") {
   WordEncoder encoder;
   testing::SwitchesSource envs;
