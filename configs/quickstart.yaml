@@ -1,20 +1,30 @@
-# The quick start: the uniformly random baseline on the paper's seven activities, in the
-# default physics simulator (simbody). It is the floor the paper's Table 1 should be read
-# against: a policy that learns nothing, whose actions are mostly not executable (-1 each).
-# About a minute on one core; `--set simulator.name=symbolic` runs the same study in the
-# symbolic world in under a second.
+# The quick start: a small transfer study, the paper's study in miniature (configs/paper.yaml is
+# the full one). Two source activities are trained from scratch with ppo, the better run of each
+# becomes its source policy, each source is transferred to the other activities (and a scratch
+# learner trains on every target with the same seeds), and the report compares them: transfer
+# ratio, jump-start and forgetting with confidence intervals, the similarity of the activities'
+# descriptions, and whether similarity predicted transfer. Every file and figure the full study
+# writes, in about a minute, in the symbolic simulator (the physics one, simbody, is the default
+# of configs/paper.yaml).
 lithe: 1
 name: quickstart
 seed: 0
-study: scratch
+study: transfer
 activities:
-  - storing_food
-  - cleaning_kitchen_cupboard
-  - putting_away_Halloween_decorations
-  - collect_misplaced_items
-  - putting_dishes_away_after_cleaning
   - locking_every_window
   - cleaning_microwave_oven
+  - storing_food
+  - collect_misplaced_items
+simulator: {name: symbolic}
 encoder: {name: hashing, dim: 512}
-learner: {name: random}
-train: {episodes: 512, runs: 3}
+learner: {name: ppo, n_steps: 256}
+train: {episodes: 100, runs: 2}
+transfer:
+  sources: [locking_every_window, cleaning_microwave_oven]
+  episodes: 60
+  windows: [30, 60]
+  seeds: 2
+encoders:
+  - {name: hashing}
+  - {name: wordnet}
+analysis: {resamples: 2000}

@@ -10,6 +10,7 @@
 #include "encoder_choice.h"
 #include "lithe/activity/catalog.h"
 #include "lithe/study/run.h"
+#include "lithe/study/similarity.h"
 
 namespace lithe::runner {
 
@@ -57,23 +58,8 @@ int run_similarity(Context& ctx, const SimilarityArgs& a) {
   for (const auto& name : names)
     descriptions.push_back(study::load_activity(ctx.registry(), name).description_text);
   auto enc = make_encoder(ctx, a.encoder);
-  std::vector<std::string_view> views(descriptions.begin(), descriptions.end());
-  // An encoder that learns from a corpus (IDF) learns from the descriptions compared.
-  if (enc->needs_fit()) enc->fit(views.data(), views.size());
-  const size_t d = enc->dim(), n = names.size();
-  std::vector<float> v(n * d);
-  enc->encode(views.data(), n, v.data());
-  std::vector<std::vector<double>> m(n, std::vector<double>(n));
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) {
-      double dot = 0, ni = 0, nj = 0;
-      for (size_t k = 0; k < d; ++k) {
-        dot += double(v[i * d + k]) * v[j * d + k];
-        ni += double(v[i * d + k]) * v[i * d + k];
-        nj += double(v[j * d + k]) * v[j * d + k];
-      }
-      m[i][j] = ni > 0 && nj > 0 ? dot / std::sqrt(ni * nj) : 0.0;
-    }
+  const size_t n = names.size();
+  const std::vector<std::vector<double>> m = study::cosine_similarity(*enc, descriptions);
   if (a.json) {
     std::cout << nlohmann::json{{"activities", names}, {"matrix", m}}.dump() << "\n";
     return kExitOk;

@@ -42,10 +42,11 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
       namespace fs = std::filesystem;
       const fs::path dir = args->dir;
       const study::StudyData data = study::read_study_folder(dir);
-      // What an earlier results.json recorded is kept: the provenance of the runs, and the
-      // options, so a redraw computes the same numbers.
+      // What an earlier results.json recorded is kept: the provenance of the runs, their
+      // metrics, and the options, so a redraw computes the same numbers.
       nlohmann::json provenance = study::folder_provenance(dir);
       study::AnalysisOptions options;
+      nlohmann::json metrics;
       const fs::path previous = dir / "results.json";
       if (fs::exists(previous)) {
         nlohmann::json j;
@@ -56,6 +57,7 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
                                 "); delete it to redraw with default options");
         }
         if (j.contains("provenance")) provenance = j["provenance"];
+        if (j.contains("metrics")) metrics = j["metrics"];
         if (j.contains("analysis_options"))
           options = study::options_from_json(j["analysis_options"], previous.string());
       }
@@ -63,7 +65,8 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
       if (args->resamples) options.bootstrap.resamples = args->resamples;
       if (args->seed >= 0) options.bootstrap.seed = static_cast<uint64_t>(args->seed);
       auto out =
-          study::write_outputs(dir, data, options, provenance, ctx.quiet ? nullptr : &std::cerr);
+          study::write_outputs(dir, data, options, provenance, ctx.quiet ? nullptr : &std::cerr,
+                               metrics);
       std::cout << "report: " << (dir / "report.html").string() << " (" << out.figures.size()
                 << " figures, " << out.analysis.missing.size() << " missing item(s))\n";
       return kExitOk;

@@ -63,12 +63,31 @@ std::string describe(const study::Spec& s, const host::Registry& reg) {
   std::ostringstream os;
   auto v = [&](Kind k, const std::string& n) { return n + " " + reg.get(k, n).version(); };
   os << s.study << " study '" << s.name << "': " << s.activities.size() << " activit"
-     << (s.activities.size() == 1 ? "y" : "ies") << " x " << s.train.runs << " run"
-     << (s.train.runs == 1 ? "" : "s");
-  if (s.train.episodes) os << ", " << s.train.episodes << " episodes";
-  if (s.train.steps) os << ", " << s.train.steps << " steps";
-  os << " each\n  simulator " << v(Kind::Simulator, s.simulator.name) << ", encoder "
-     << v(Kind::Encoder, s.encoder.name) << ", learner " << v(Kind::Learner, s.learner.name);
+     << (s.activities.size() == 1 ? "y" : "ies");
+  if (s.runs_scratch()) {
+    const size_t n = s.scratch_activities().size();
+    os << "\n  scratch: " << n << " activit" << (n == 1 ? "y" : "ies") << " x " << s.train.runs
+       << " run" << (s.train.runs == 1 ? "" : "s");
+    if (s.train.episodes) os << ", " << s.train.episodes << " episodes";
+    if (s.train.steps) os << ", " << s.train.steps << " steps";
+    os << " each";
+  }
+  if (s.runs_transfer()) {
+    const auto& t = s.transfer;
+    os << "\n  transfer: " << t.pairs().size() << " pairs x " << t.variants.size() << " variant"
+       << (t.variants.size() == 1 ? "" : "s") << " x " << t.seeds << " seeds (and a scratch "
+       << "baseline per target and seed), " << t.episodes << " episodes each; windows";
+    for (uint64_t w : t.windows) os << " " << w;
+    os << "; variants:";
+    for (const auto& x : t.variants) os << " " << x.name;
+  }
+  if (!s.encoders.empty()) {
+    os << "\n  similarity under:";
+    for (const auto& e : s.encoders) os << " " << e.label;
+  }
+  if (!s.learner.name.empty())
+    os << "\n  simulator " << v(Kind::Simulator, s.simulator.name) << ", encoder "
+       << v(Kind::Encoder, s.encoder.name) << ", learner " << v(Kind::Learner, s.learner.name);
   os << "\n  activities:";
   for (const auto& a : s.activities) os << " " << a.label;
   return os.str();
@@ -119,6 +138,10 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
       }
       std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, "
                 << o.failures.size() << " failed; results in " << opt.out.string() << "\n";
+      if (std::filesystem::exists(opt.out / "report.html"))
+        std::cout << "report: " << (opt.out / "report.html").string() << " (" << o.figures
+                  << " figures, " << o.missing.size() << " missing item(s))\n";
+      if (!o.figures_note.empty()) std::cerr << "warning: " << o.figures_note << "\n";
       for (const auto& f : o.failures) std::cerr << "failed: " << f << "\n";
       return o.failures.empty() ? kExitOk : kExitRunFailure;
     };

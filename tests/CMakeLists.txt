@@ -50,9 +50,11 @@ add_dependencies(cli_test lithe lithe_fixture_plugins lithe_simulator_symbolic l
                  lithe_encoder_hashing lithe_learner_random)
 
 lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp study/stats_test.cpp
-               study/analysis_test.cpp study/report_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
+               study/analysis_test.cpp study/report_test.cpp study/transfer_test.cpp
+               LIBS lithe_study nlohmann_json::nlohmann_json)
 target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
-add_dependencies(study_test lithe_fixture_plugins)
+add_dependencies(study_test lithe_fixture_plugins lithe_simulator_symbolic lithe_activity_bddl
+                 lithe_encoder_hashing lithe_encoder_wordnet lithe_learner_random lithe_learner_ppo)
 
 add_subdirectory(activity)
 lithe_add_test(symbolic_plugin_test world/symbolic_plugin_test.cpp

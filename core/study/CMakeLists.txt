@@ -2,9 +2,12 @@
 add_library(lithe_study STATIC
   src/activities.cpp
   src/analysis.cpp
+  src/executor.cpp
+  src/metrics_csv.cpp
   src/report.cpp
   src/report_figures.cpp
   src/run.cpp
+  src/similarity.cpp
   src/spec.cpp
   src/stats.cpp)
 target_include_directories(lithe_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

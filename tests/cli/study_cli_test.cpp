@@ -184,3 +184,60 @@ TEST_CASE("resume verifies what it finds", "[cli][study][resume]") {
     CHECK(j["policy_checksum"].get<std::string>().size() == 16);
   }
 }
+
+TEST_CASE("lithe run: a transfer study with a failing run exits 1 and reports it",
+          "[cli][study][transfer]") {
+  const fs::path dir = scratch("transfer");
+  const fs::path spec = dir / "transfer.yaml";
+  std::ofstream(spec) << "lithe: 1\nname: cli_transfer\nstudy: transfer\n"
+                         "activities: [locking_every_window, cleaning_microwave_oven]\n"
+                         "simulator: {name: symbolic}\nencoder: {name: hashing, dim: 32}\n"
+                         "learner: {name: flaky, fail_seed: 1, fail_after: 1}\n"
+                         "train: {episodes: 4, runs: 2}\n"
+                         "transfer: {episodes: 6, windows: [3, 6], seeds: 2}\n"
+                         "encoders: [{name: hashing, dim: 32}]\n"
+                         "analysis: {resamples: 50, head_episodes: 2}\n";
+  const std::string plugins = std::string("--plugin-path ") + LITHE_FIXTURE_DIR + "/flaky_learner ";
+  const fs::path out = dir / "out";
+  const auto r = run_lithe(plugins + run_args(spec, out));
+  CHECK(r.exit_code == 1);
+  // 4 scratch, 4 baseline and 4 transfer runs; seed 1 (run / seed index 1) fails in each.
+  CHECK_THAT(r.out, Catch::Contains("6 runs done, 0 resumed, 6 failed") &&
+                        Catch::Contains("report: " + (out / "report.html").string()));
+  CHECK_THAT(r.err, Catch::Contains("failed: transfer locking_every_window -> "
+                                    "cleaning_microwave_oven (paper) seed 1:") &&
+                        Catch::Contains("failed on purpose"));
+  CHECK_THAT(read_file(out / "report.md"),
+             Catch::Contains("transfer locking_every_window -> cleaning_microwave_oven (paper) "
+                             "run 1 failed"));
+  const std::string results = read_file(out / "results.json");
+  CHECK_FALSE(results.empty());
+  // A rerun redoes only the failed runs (they fail again) and writes the same results.json.
+  const auto again = run_lithe(plugins + run_args(spec, out));
+  CHECK_THAT(again.out, Catch::Contains("0 runs done, 6 resumed, 6 failed"));
+  CHECK(read_file(out / "results.json") == results);
+}
+
+TEST_CASE("lithe run: a spec error stops the study before anything runs", "[cli][study][transfer]") {
+  const fs::path dir = scratch("transfer_error");
+  const fs::path spec = dir / "bad.yaml";
+  std::ofstream(spec) << "lithe: 1\nname: bad\nstudy: transfer\n"
+                         "activities: [locking_every_window, cleaning_microwave_oven]\n"
+                         "simulator: {name: symbolic}\nencoder: {name: hashing, dim: 32}\n"
+                         "learner: {name: flaky}\ntrain: {episodes: 4}\n"
+                         "transfer:\n  targets: [storing_food]\n  variants: {v: {bias: 1}}\n";
+  const std::string plugins = std::string("--plugin-path ") + LITHE_FIXTURE_DIR + "/flaky_learner ";
+  const auto r = run_lithe(plugins + run_args(spec, dir / "out"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains(spec.string() + ":10:13: transfer.targets[0]: 'storing_food' "
+                                                    "is not one of the study's activities"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+  const std::string fixed = read_file(spec);
+  std::ofstream(spec, std::ios::trunc) << fixed.substr(0, fixed.find("  targets:")) +
+                                              "  variants: {v: {biass: 1}}\n";
+  const auto v = run_lithe(plugins + "validate " + spec.string());
+  CHECK(v.exit_code == 2);
+  CHECK_THAT(v.err, Catch::Contains(spec.string() + ":10:14: transfer.variants.v: learner "
+                                                    "'flaky' refuses these init_from options") &&
+                        Catch::Contains("valid: bias"));
+}

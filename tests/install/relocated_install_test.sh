@@ -15,10 +15,13 @@ cd "$work/elsewhere"
 
 listed=$("$prefix/bin/lithe" activities | grep -c "plugin 'bddl'")
 [ "$listed" = 100 ] || { echo "lithe activities listed $listed activities, not 100"; exit 1; }
-# The quick start as installed, shortened (symbolic world, few episodes) to keep CI cheap.
+# The quick start as installed (a transfer study), shortened to keep CI cheap: 2 scratch runs,
+# 4 baselines and 6 transfer runs of 4 episodes.
 "$prefix/bin/lithe" -q run "$prefix/share/lithe/configs/quickstart.yaml" --out results \
-  --set simulator.name=symbolic --set train.runs=1 --set train.episodes=4
-[ "$(find results/runs -name result.json | wc -l)" = 7 ] || { find results; exit 1; }
+  --set train.runs=1 --set train.episodes=4 --set transfer.episodes=4 \
+  --set 'transfer.windows=[2, 4]' --set transfer.seeds=1 --set analysis.resamples=100
+[ "$(find results -name result.json | wc -l)" = 12 ] || { find results; exit 1; }
+[ -f results/results.json ] && [ -f results/report.html ] || { ls results; exit 1; }
 
 # With the data gone, one clear error naming where it looked and the variable.
 mv "$prefix/share/lithe/behavior100" "$work/hidden"

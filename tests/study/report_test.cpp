@@ -90,7 +90,7 @@ TEST_CASE("write_outputs writes results.json, matrices, figures and the report",
   nlohmann::json prov = build_provenance();
   prov["name"] = "synthetic";
   std::ostringstream log;
-  ReportOutcome out = write_outputs(dir, d, quick(), prov, &log);
+  ReportOutcome out = write_outputs(dir, d, quick(), prov, &log, nlohmann::json());
 
   const auto j = nlohmann::json::parse(slurp(dir / "results.json"));
   CHECK(j["provenance"]["name"] == "synthetic");
@@ -155,7 +155,7 @@ TEST_CASE("a missing gnuplot is a clear note and the numbers are still written",
   ::setenv("LITHE_GNUPLOT", "lithe-no-such-gnuplot", 1);
   CHECK_THROWS_WITH(draw_figures(dir, analyze(d, quick()), d),
                     Catch::Contains("gnuplot-nox") && Catch::Contains("lithe-no-such-gnuplot"));
-  ReportOutcome out = write_outputs(dir, d, quick(), build_provenance(), nullptr);
+  ReportOutcome out = write_outputs(dir, d, quick(), build_provenance(), nullptr, nlohmann::json());
   ::unsetenv("LITHE_GNUPLOT");
   CHECK(out.figures.empty());
   CHECK(fs::exists(dir / "results.json"));
@@ -166,8 +166,8 @@ TEST_CASE("the same data and seed give the same results.json", "[report]") {
   const StudyData d = lithe::test::synthetic_study();
   const fs::path a = scratch_dir("same_a"), b = scratch_dir("same_b");
   ::setenv("LITHE_GNUPLOT", "lithe-no-such-gnuplot", 1);  // the numbers are what is compared
-  write_outputs(a, d, quick(), build_provenance(), nullptr);
-  write_outputs(b, d, quick(), build_provenance(), nullptr);
+  write_outputs(a, d, quick(), build_provenance(), nullptr, nlohmann::json());
+  write_outputs(b, d, quick(), build_provenance(), nullptr, nlohmann::json());
   ::unsetenv("LITHE_GNUPLOT");
   CHECK(slurp(a / "results.json") == slurp(b / "results.json"));
 }

@@ -174,3 +174,112 @@ TEST_CASE("spec: the fuzz seeds and regression inputs are read or refused with l
   }
   CHECK(files >= 10);
 }
+
+namespace {
+const std::string kTransfer =
+    "lithe: 1\n"
+    "name: t\n"
+    "study: transfer\n"
+    "activities: [storing_food, locking_every_window, cleaning_microwave_oven]\n"
+    "simulator: {name: symbolic}\n"
+    "encoder: {name: hashing, dim: 64}\n"
+    "learner: {name: ppo}\n"
+    "train: {episodes: 3, runs: 2}\n"
+    "transfer:\n"
+    "  sources: [locking_every_window]\n"
+    "  episodes: 20\n"
+    "  windows: [10, 20]\n"
+    "  variants:\n"
+    "    paper: {}\n"
+    "    frozen: {freeze_trunk_updates: 4, kl_to_source: 0.5}\n";
+}  // namespace
+
+TEST_CASE("spec: a transfer study reads with its defaults and variants", "[study][spec]") {
+  REQUIRE(registry().find(Kind::Learner, "ppo") != nullptr);
+  auto doc = host::load_yaml_string(kTransfer, "spec.yaml");
+  study::Spec s = study::load_spec(doc, registry());
+  CHECK(s.study == "transfer");
+  CHECK(s.transfer.sources == std::vector<std::string>{"locking_every_window"});
+  CHECK(s.transfer.targets.size() == 3);  // default: every activity
+  CHECK(s.transfer.pairs().size() == 2);  // source != target
+  CHECK(s.transfer.seeds == 3);
+  REQUIRE(s.transfer.variants.size() == 2);
+  CHECK(s.transfer.variants[1].name == "frozen");
+  CHECK(s.transfer.variants[1].options.get_int("freeze_trunk_updates") == 4);
+  CHECK(s.transfer.variants[1].options.get_float("kl_to_source") == 0.5);
+  CHECK(s.scratch_activities().size() == 1);  // transfer: the sources' scratch runs only
+  // threads never reaches the resolved spec: a study resumes under any thread count.
+  auto threaded = host::load_yaml_string(kTransfer + "threads: 2\n", "spec.yaml");
+  study::Spec t = study::load_spec(threaded, registry());
+  CHECK(t.threads == 2);
+  auto emit = [](const YAML::Node& n) {
+    YAML::Emitter e;
+    e << n;
+    return std::string(e.c_str());
+  };
+  CHECK(emit(study::resolved_spec(s, registry())) == emit(study::resolved_spec(t, registry())));
+  // The default variant is the learner's own rule, named paper.
+  auto plain = host::load_yaml_string(
+      replace(kTransfer, "  variants:\n    paper: {}\n    frozen: {freeze_trunk_updates: 4, "
+                         "kl_to_source: 0.5}\n", ""),
+      "spec.yaml");
+  study::Spec p = study::load_spec(plain, registry());
+  REQUIRE(p.transfer.variants.size() == 1);
+  CHECK(p.transfer.variants[0].name == "paper");
+  CHECK(p.transfer.variants[0].options.values().empty());
+  CHECK(p.transfer.windows == std::vector<uint64_t>{10, 20});
+}
+
+TEST_CASE("spec: study-kind and transfer mistakes are found before anything runs",
+          "[study][spec]") {
+  REQUIRE(registry().find(Kind::Learner, "ppo") != nullptr);
+  CHECK(error_of(kTransfer).empty());
+  // A variant option the learner's init_from does not take: at the variant, with the valid ones.
+  CHECK_THAT(error_of(replace(kTransfer, "freeze_trunk_updates: 4", "freeze_trunk: 4")),
+             Catch::Contains("spec.yaml:15:5: transfer.variants.frozen: learner 'ppo' refuses "
+                             "these init_from options") &&
+                 Catch::Contains("unknown option 'freeze_trunk'") &&
+                 Catch::Contains("freeze_trunk_updates"));
+  CHECK_THAT(error_of(replace(kTransfer, "kl_to_source: 0.5", "kl_to_source: -1.0")),
+             Catch::Contains("transfer.variants.frozen") && Catch::Contains("kl_to_source"));
+  CHECK_THAT(error_of(replace(kTransfer, "{name: ppo}", "{name: random}")),
+             Catch::Contains("learner 'random' does not support transfer"));
+  CHECK_THAT(error_of(replace(kTransfer, "sources: [locking_every_window]",
+                              "sources: [locking_every_windw]")),
+             Catch::Contains("spec.yaml:10:13: transfer.sources[0]: 'locking_every_windw' is not "
+                             "one of the study's activities; did you mean "
+                             "'locking_every_window'?") &&
+                 Catch::Contains("Valid: storing_food, locking_every_window"));
+  CHECK_THAT(error_of(replace(kTransfer, "windows: [10, 20]", "windows: [10, 40]")),
+             Catch::Contains("transfer.windows: window 40 is longer than the 20 episodes"));
+  CHECK_THAT(error_of(replace(kTransfer, "windows: [10, 20]", "windows: [10, 10]")),
+             Catch::Contains("transfer.windows[1]: window 10 is listed twice"));
+  CHECK_THAT(error_of(replace(kTransfer, "    paper: {}", "    scratch: {}")),
+             Catch::Contains("transfer.variants.scratch: 'scratch' names the scratch baseline"));
+  CHECK_THAT(error_of(replace(kTransfer, "  episodes: 20", "  episode: 20")),
+             Catch::Contains("transfer.episode: unknown key; did you mean 'episodes'?"));
+  CHECK_THAT(error_of(replace(kTransfer, "study: transfer", "study: transfr")),
+             Catch::Contains("study:") && Catch::Contains("similarity") &&
+                 Catch::Contains("paper"));
+  // Each kind reads its own blocks.
+  CHECK_THAT(error_of(replace(kTransfer, "study: transfer", "study: scratch")),
+             Catch::Contains("spec.yaml:10:3: transfer: study scratch does not use 'transfer' "
+                             "(read by study transfer and paper)"));
+  CHECK_THAT(error_of(replace(kTransfer, "study: transfer", "study: paper")),
+             Catch::Contains("encoders: missing (study paper needs it)"));
+  CHECK_THAT(error_of(replace(kGood, "name: t\n", "name: t\nstudy: transfer\n")),
+             Catch::Contains("transfer: missing (study transfer needs it)"));
+  CHECK_THAT(error_of(kTransfer + "encoders: [{name: hashing}, {name: hashing, dim: 8}]\n"),
+             Catch::Contains("encoders[1]: a second encoder named 'hashing'"));
+  CHECK(error_of(kTransfer + "encoders: [{name: hashing}, {name: hashing, label: h8, dim: 8}]\n")
+            .empty());
+  CHECK_THAT(error_of(kTransfer + "analysis: {resample: 10}\n"),
+             Catch::Contains("analysis.resample: unknown key; did you mean 'resamples'?"));
+  CHECK_THAT(error_of(kTransfer + "threads: -1\n"), Catch::Contains("threads"));
+  const std::string similarity =
+      "lithe: 1\nname: s\nstudy: similarity\nactivities: [storing_food]\n"
+      "encoders: [{name: hashing}]\n";
+  CHECK(error_of(similarity).empty());
+  CHECK_THAT(error_of(similarity + "learner: {name: random}\n"),
+             Catch::Contains("learner: study similarity does not use 'learner'"));
+}

@@ -196,7 +196,10 @@ Analysis analyze(const StudyData& data, const AnalysisOptions& opt) {
   std::sort(a.sources.begin(), a.sources.end(), by_order);
   std::sort(a.targets.begin(), a.targets.end(), by_order);
   for (const Failure& f : data.failures)
-    a.missing.push_back(f.study + " " + (f.source.empty() ? "" : f.source + " -> ") + f.target +
+    if (f.study == "similarity")
+      a.missing.push_back("similarity under encoder " + f.variant + " failed: " + f.reason);
+    else
+      a.missing.push_back(f.study + " " + (f.source.empty() ? "" : f.source + " -> ") + f.target +
                         (f.variant.empty() ? "" : " (" + f.variant + ")") + " run " +
                         std::to_string(f.run) + " failed: " + f.reason);
 

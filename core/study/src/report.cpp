@@ -671,7 +671,7 @@ AnalysisOptions options_from_json(const nlohmann::json& j, const std::string& fi
 // --- results.json and matrices ---------------------------------------------------------------
 
 void write_results(const fs::path& dir, const Analysis& a, const StudyData& data,
-                   const nlohmann::json& provenance) {
+                   const nlohmann::json& provenance, const nlohmann::json& metrics) {
   // Matrices as CSV, one file per measure, variant, window and statistic.
   auto write_matrix = [&](const std::string& stem, const EstimateMatrix& m) {
     const std::pair<const char*, double Estimate::*> parts[] = {
@@ -785,6 +785,7 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
   }
   j["selection"] = sel;
   j["missing"] = a.missing;
+  if (!metrics.is_null()) j["metrics"] = metrics;
   write_atomically(dir / "results.json", j.dump(2) + "\n");
 }
 
@@ -939,7 +940,7 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
 
 ReportOutcome write_outputs(const fs::path& dir, const StudyData& data,
                             const AnalysisOptions& options, const nlohmann::json& provenance,
-                            std::ostream* log) {
+                            std::ostream* log, const nlohmann::json& metrics) {
   ReportOutcome out;
   out.analysis = analyze(data, options);
   if (log) *log << "analysis: " << out.analysis.missing.size() << " missing item(s)\n";
@@ -953,7 +954,7 @@ ReportOutcome write_outputs(const fs::path& dir, const StudyData& data,
   }
   write_report(dir, out.analysis, data, out.figures, out.figures_note, provenance);
   // Last: its presence means every other file is complete.
-  write_results(dir, out.analysis, data, provenance);
+  write_results(dir, out.analysis, data, provenance, metrics);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -14,6 +15,11 @@
 
 #include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
+#include "lithe/sdk/encoder_cache.h"
+#include "lithe/study/executor.h"
+#include "lithe/study/metrics_csv.h"
+#include "lithe/study/report.h"
+#include "lithe/study/similarity.h"
 
 namespace lithe::study {
 
@@ -46,16 +52,26 @@ std::string format_reward(double r) {
   return os.str();
 }
 
+// Progress lines from runs that may execute at once on several threads: one line at a time.
+void say(std::ostream* os, const std::string& line) {
+  if (!os) return;
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  *os << line << std::flush;
+}
+
 // Writes each episode as it finishes and prints progress now and then. Memory is constant:
 // the episodes live in the file, the progress line needs only the last few rewards.
 class Recorder : public TrainCallbacks {
  public:
-  Recorder(const fs::path& csv, std::string label, uint64_t budget_episodes, std::ostream* progress)
+  Recorder(const fs::path& csv, std::string label, uint64_t budget_episodes, std::ostream* progress,
+           const CachedEncoder* cache)
       : out_(csv),
-        progress_csv_(csv.parent_path() / "progress.csv"),
+        metrics_(csv.parent_path() / "progress.csv"),
         label_(std::move(label)),
         budget_(budget_episodes),
         progress_(progress),
+        cache_(cache),
         last_print_(std::chrono::steady_clock::now()) {
     out_.append(std::string(kEpisodesHeader) + "\n");
   }
@@ -78,30 +94,22 @@ class Recorder : public TrainCallbacks {
     return true;
   }
 
-  // Syncs and closes the file; throws WriteError when it could not be written completely.
-  void close() { out_.close(); }
+  // Syncs and closes the files; throws WriteError when they could not be written completely.
+  void close() {
+    out_.close();
+    metrics_.close();
+  }
 
-  // Every update's metrics (SB3's keys) to progress.csv beside episodes.csv, rewritten whole
-  // (atomically) so a key that appears late still gets its column, as SB3's CSV logger does.
+  // Every update's metrics (SB3's keys) to progress.csv beside episodes.csv, with the encoder
+  // cache's counters (issue 11: its hit rate in the metrics).
   void on_update(const std::vector<Metric>& metrics) override {
-    std::map<std::string, double> row;
-    for (const auto& m : metrics) {
-      row[m.key] = m.value;
-      if (std::find(keys_.begin(), keys_.end(), m.key) == keys_.end()) keys_.push_back(m.key);
-    }
-    updates_.push_back(std::move(row));
-    std::string text;
-    for (size_t k = 0; k < keys_.size(); ++k) text += (k ? "," : "") + keys_[k];
-    text += "\n";
-    for (const auto& u : updates_) {
-      for (size_t k = 0; k < keys_.size(); ++k) {
-        auto it = u.find(keys_[k]);
-        if (k) text += ",";
-        if (it != u.end()) text += format_reward(it->second);
-      }
-      text += "\n";
-    }
-    host::write_file_atomic(progress_csv_, text);
+    if (!cache_) return metrics_.add(metrics);
+    std::vector<Metric> row = metrics;
+    const CachedEncoder::Stats c = cache_->stats();
+    row.push_back({"encoder/cache_hits", static_cast<double>(c.hits)});
+    row.push_back({"encoder/cache_misses", static_cast<double>(c.misses)});
+    row.push_back({"encoder/cache_hit_rate", c.hit_rate()});
+    metrics_.add(row);
   }
 
   void print(bool final) const {
@@ -109,22 +117,23 @@ class Recorder : public TrainCallbacks {
     const size_t window = static_cast<size_t>(std::min<uint64_t>(episodes_, kWindow));
     double recent = 0;
     for (size_t i = 0; i < window; ++i) recent += recent_[i];
-    *progress_ << "  " << label_ << ": episode " << episodes_;
-    if (budget_) *progress_ << "/" << budget_;
-    *progress_ << ", " << total_steps_ << " steps, mean reward (last " << window << ") "
-               << std::fixed << std::setprecision(1) << recent / static_cast<double>(window)
-               << std::defaultfloat << (final ? " done" : "") << "\n";
+    std::ostringstream os;
+    os << "  " << label_ << ": episode " << episodes_;
+    if (budget_) os << "/" << budget_;
+    os << ", " << total_steps_ << " steps, mean reward (last " << window << ") " << std::fixed
+       << std::setprecision(1) << recent / static_cast<double>(window) << std::defaultfloat
+       << (final ? " done" : "") << "\n";
+    say(progress_, os.str());
   }
 
  private:
   static constexpr size_t kWindow = 20;
   host::AppendFile out_;
-  fs::path progress_csv_;
-  std::vector<std::string> keys_;
-  std::vector<std::map<std::string, double>> updates_;
+  MetricsCsv metrics_;
   std::string label_;
   uint64_t budget_;
   std::ostream* progress_;
+  const CachedEncoder* cache_;
   std::chrono::steady_clock::time_point last_print_;
   std::array<double, kWindow> recent_{};
   uint64_t episodes_ = 0, total_steps_ = 0;
@@ -295,20 +304,25 @@ void write_summary(const fs::path& out, const std::vector<ActivitySummary>& rows
 
 // What a complete run says it is; resume checks a result.json against it.
 struct RunIdentity {
-  std::string spec_digest, activity;
+  std::string spec_digest, job, activity;
   uint64_t run = 0;
   int64_t seed = 0;
+  std::string source_checksum;  // transfer runs: the source policy they started from
 };
 
 // A result.json found on resume: the run's figures when it verifies, else why it is redone.
-// A result.json that is not this run's (another spec, activity, run or seed) or is not JSON is
-// an error: something else wrote into the folder, and guessing would mix results silently.
+// A result.json that is not this run's (another spec, job, activity, run or seed) or is not
+// JSON is an error: something else wrote into the folder, and guessing would mix results
+// silently.
 struct Verified {
   std::optional<RunStats> stats;
+  nlohmann::json result;
   std::string redo_reason;
 };
 
-Verified verify_run(const fs::path& dir, const RunIdentity& want) {
+// `check_source`: also require the source policy recorded to be want.source_checksum (known
+// only once the scratch runs are done); a different one means the run is redone.
+Verified verify_run(const fs::path& dir, const RunIdentity& want, bool check_source) {
   const fs::path file = dir / "result.json";
   auto refuse = [&](const std::string& why) -> Verified {
     throw host::SpecError(host::SourceLocation{file.string(), 0, 0}, "",
@@ -328,6 +342,9 @@ Verified verify_run(const fs::path& dir, const RunIdentity& want) {
     if (j.at("activity") != want.activity)
       return refuse("belongs to activity '" + j.at("activity").get<std::string>() + "', not '" +
                     want.activity + "'");
+    if (j.at("job") != want.job)
+      return refuse("belongs to run '" + j.at("job").get<std::string>() + "', not '" + want.job +
+                    "'");
     if (j.at("run") != want.run || j.at("seed") != want.seed)
       return refuse("belongs to run " + j.at("run").dump() + " with seed " + j.at("seed").dump() +
                     ", not run " + std::to_string(want.run) + " with seed " +
@@ -339,15 +356,20 @@ Verified verify_run(const fs::path& dir, const RunIdentity& want) {
          {std::pair<std::string, std::string>{"episodes.csv", "episodes_checksum"},
           {"policy", "policy_checksum"}}) {
       const fs::path f = dir / name;
-      if (!fs::exists(f)) return Verified{std::nullopt, f.string() + " is missing"};
+      if (!fs::exists(f)) return Verified{std::nullopt, {}, f.string() + " is missing"};
       const std::string sum = host::checksum(f);
       if (sum != j.at(key))
-        return Verified{std::nullopt, f.string() +
-                                          " does not match the checksum its result.json records (" +
-                                          sum + ", recorded " + j.at(key).get<std::string>() +
-                                          "): truncated or replaced"};
+        return Verified{std::nullopt, {},
+                        f.string() + " does not match the checksum its result.json records (" +
+                            sum + ", recorded " + j.at(key).get<std::string>() +
+                            "): truncated or replaced"};
     }
-    return Verified{stats_from_json(j.at("stats")), ""};
+    if (check_source && j.value("source_policy_checksum", "") != want.source_checksum)
+      return Verified{std::nullopt, {},
+                      file.string() + " was trained from another source policy (" +
+                          j.value("source_policy_checksum", "none") + ", now " +
+                          want.source_checksum + ")"};
+    return Verified{stats_from_json(j.at("stats")), j, ""};
   } catch (const nlohmann::json::exception& e) {
     return refuse(std::string("lacks a field or has a wrong type (") + e.what() + ")");
   }
@@ -359,13 +381,178 @@ int64_t run_seed(const Spec& spec, const Params& learner, uint64_t run) {
                              : static_cast<int64_t>(spec.seed) + static_cast<int64_t>(run);
 }
 
+// One run of the study: a scratch run, a scratch baseline of a transfer target, or a transfer
+// learner. Everything it needs is fixed before any run starts (but the source policy, fixed
+// after the scratch runs), so jobs share nothing mutable.
+struct RunPlan {
+  std::string study, source, target, variant;  // as in curves.csv
+  uint64_t index = 0;                          // run k, or seed index k
+  fs::path dir;
+  RunIdentity id;
+  const ActivityChoice* activity = nullptr;  // the activity trained on
+  Params learner;
+  Budget budget;
+  const Params* init_options = nullptr;  // transfer: the variant's init_from options
+  std::string source_policy;             // transfer: the source policy's file
+  std::string no_source;                 // transfer: why there is no source policy
+  std::string label;                     // for progress lines
+};
+
+nlohmann::json cache_json(const CachedEncoder::Stats& c) {
+  return {{"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}};
+}
+
+// The job of a run: reuse a verified complete one, else train, and write result.json last.
+// Throws on failure, after recording why in error.txt.
+std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg,
+                   const activity::Taxonomy* taxonomy, const RunOptions& opt) {
+  const fs::path& dir = p.dir;
+  const bool transfer = p.init_options != nullptr;
+  if (fs::exists(dir / "result.json")) {
+    Verified v = verify_run(dir, p.id, transfer);
+    if (v.stats) {
+      say(opt.progress, "  " + p.label + ": complete earlier, skipped\n");
+      return nlohmann::json{{"resumed", true},
+                            {"stats", v.result.at("stats")},
+                            {"encoder_cache", v.result.value("encoder_cache", nlohmann::json())}}
+          .dump();
+    }
+    say(opt.warnings, "warning: " + v.redo_reason + "; run redone\n");
+  }
+  fs::create_directories(dir);
+  // Not complete while it is redone.
+  fs::remove(dir / "result.json");
+  fs::remove(dir / "error.txt");
+  try {
+    if (transfer && p.source_policy.empty()) throw Error(p.no_source);
+    const ActivityData activity = load_activity(reg, *p.activity, taxonomy);
+    auto encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
+    const auto* cache = dynamic_cast<const CachedEncoder*>(encoder.get());
+    RegistryEnvSource envs(reg, spec.simulator, activity);
+    auto learner = reg.make_learner(spec.learner.name, p.learner);
+    if (transfer) learner->init_from(p.source_policy, *p.init_options);
+    Recorder recorder(dir / "episodes.csv", p.label, p.budget.max_episodes, opt.progress, cache);
+    const auto start = std::chrono::steady_clock::now();
+    learner->train(envs, *encoder, p.budget, recorder);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    recorder.close();
+    learner->save((dir / "policy").string());
+    host::sync_tree(dir / "policy");
+    recorder.print(true);
+    RunStats st = stats_of(dir / "episodes.csv");
+    nlohmann::json result{{"spec_digest", p.id.spec_digest},
+                          {"job", p.id.job},
+                          {"study", p.study},
+                          {"source", p.source},
+                          {"target", p.target},
+                          {"variant", p.variant},
+                          {"activity", p.id.activity},
+                          {"activity_version", activity.version},
+                          {"run", p.index},
+                          {"seed", p.id.seed},
+                          {"episodes_checksum", host::checksum(dir / "episodes.csv")},
+                          {"policy_checksum", host::checksum(dir / "policy")},
+                          {"stats", stats_json(st)},
+                          {"encoder_cache", cache ? cache_json(cache->stats()) : nlohmann::json()},
+                          {"wall_seconds", seconds}};
+    if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
+    host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
+    return nlohmann::json{{"resumed", false},
+                          {"stats", result["stats"]},
+                          {"encoder_cache", result["encoder_cache"]}}
+        .dump();
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    try {
+      host::write_file_atomic(dir / "error.txt", why + "\n");
+    } catch (const std::exception& also) {
+      why += " (and " + std::string(also.what()) + ")";
+    }
+    say(opt.progress, "  " + p.label + ": FAILED: " + why + "\n");
+    throw Error(why);
+  }
+}
+
+// A complete run's learning curve, read back from its episodes.csv.
+Curve read_curve(const RunPlan& p) {
+  Curve c{p.study, p.source, p.target, p.variant, p.index, {}, {}};
+  const fs::path csv = p.dir / "episodes.csv";
+  std::ifstream in(csv);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw Error("cannot read " + csv.string());
+  for (uint64_t n = 2; std::getline(in, line); ++n) {
+    const EpisodeRow r = parse_row(csv, line, n);
+    c.reward.push_back(r.reward);
+    c.steps.push_back(r.total_steps);
+  }
+  return c;
+}
+
+std::string job_id(const RunPlan& p) { return p.id.job; }
+
+// What every results.json records about where its numbers came from.
+nlohmann::json study_provenance(const Spec& spec, const host::Registry& reg,
+                                const std::string& resolved, const std::vector<RunPlan>& scratch,
+                                const std::vector<RunPlan>& transfer) {
+  nlohmann::json p = build_provenance();
+  p["name"] = spec.name;
+  p["study"] = spec.study;
+  p["spec"] = resolved;
+  auto plugin = [&](Kind k, const std::string& name) {
+    return nlohmann::json{{"name", name}, {"version", reg.get(k, name).version()}};
+  };
+  nlohmann::json plugins;
+  if (!spec.simulator.name.empty())
+    plugins["simulator"] = plugin(Kind::Simulator, spec.simulator.name);
+  if (!spec.encoder.name.empty()) plugins["encoder"] = plugin(Kind::Encoder, spec.encoder.name);
+  if (!spec.learner.name.empty()) plugins["learner"] = plugin(Kind::Learner, spec.learner.name);
+  plugins["activities"] = nlohmann::json::array();
+  for (const auto& a : spec.activities) {
+    nlohmann::json j = plugin(Kind::Activity, a.plugin.name);
+    j["activity"] = a.label;
+    plugins["activities"].push_back(j);
+  }
+  plugins["encoders"] = nlohmann::json::array();
+  for (const auto& e : spec.encoders) {
+    nlohmann::json j = plugin(Kind::Encoder, e.plugin.name);
+    j["label"] = e.label;
+    plugins["encoders"].push_back(j);
+  }
+  p["plugins"] = plugins;
+  nlohmann::json seeds;
+  seeds["spec"] = spec.seed;
+  seeds["bootstrap"] = spec.analysis.seed;
+  for (const auto& r : scratch) seeds["scratch"][r.target].push_back(r.id.seed);
+  std::vector<int64_t> transfer_seeds;
+  for (const auto& r : transfer)
+    if (r.source.empty() && r.target == spec.transfer.targets.front())
+      transfer_seeds.push_back(r.id.seed);
+  if (spec.runs_transfer()) seeds["transfer"] = transfer_seeds;
+  p["seeds"] = seeds;
+  return p;
+}
+
+AnalysisOptions analysis_options(const Spec& spec) {
+  AnalysisOptions o;
+  if (spec.runs_transfer()) o.windows = spec.transfer.windows;
+  o.reward_floor = spec.analysis.reward_floor;
+  o.head_episodes = spec.analysis.head_episodes;
+  o.bootstrap.resamples = spec.analysis.resamples;
+  o.bootstrap.seed = spec.analysis.seed;
+  return o;
+}
+
 }  // namespace
 
 StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOptions& opt) {
   StudyOutcome outcome;
+  const bool writer = writes_results();
   fs::create_directories(opt.out);
   // One process per results folder: two would compute the same runs into the same files.
-  host::FolderLock lock(opt.out);
+  // (Under MPI the ranks share the folder; only the writing rank holds the lock.)
+  std::optional<host::FolderLock> lock;
+  if (writer) lock.emplace(opt.out);
   const std::string resolved = emit(resolved_spec(spec, reg));
   const std::string digest = host::checksum_text(resolved);
   const fs::path spec_file = opt.out / "spec.yaml";
@@ -378,109 +565,214 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
               first_difference(before, resolved) + "); choose another --out or delete the folder");
   }
 
+  // Every run, planned before any starts. Seeds come from (spec seed, run index) alone.
+  std::vector<RunPlan> scratch, transfer;
+  if (spec.runs_scratch())
+    for (const ActivityChoice* choice : spec.scratch_activities())
+      for (uint64_t k = 0; k < spec.train.runs; ++k) {
+        RunPlan p;
+        p.study = "scratch";
+        p.target = choice->label;
+        p.variant = kScratchVariant;
+        p.index = k;
+        p.dir = opt.out / "runs" / choice->label / ("run_" + std::to_string(k));
+        p.activity = choice;
+        p.learner = learner_params(spec, reg, k);
+        p.id = RunIdentity{digest, "scratch/" + choice->label + "/run_" + std::to_string(k),
+                           choice->label, k, run_seed(spec, p.learner, k), ""};
+        p.budget = Budget{spec.train.steps, spec.train.episodes};
+        p.label = "scratch " + choice->label + " run " + std::to_string(k);
+        scratch.push_back(std::move(p));
+      }
+  if (spec.runs_transfer()) {
+    const TransferSpec& t = spec.transfer;
+    auto seed_plan = [&](const std::string& target, uint64_t k) {
+      RunPlan p;
+      p.study = "transfer";
+      p.target = target;
+      p.index = k;
+      p.activity = &spec.activity(target);
+      p.learner = learner_params(spec, reg, k);
+      p.budget = Budget{0, t.episodes};
+      p.id = RunIdentity{digest, "", target, k, run_seed(spec, p.learner, k), ""};
+      return p;
+    };
+    // Baselines first, targets in spec order: the analysis orders activities by first sight.
+    for (const auto& target : t.targets) {
+      bool has_pair = false;
+      for (const auto& pr : t.pairs()) has_pair = has_pair || pr.second == target;
+      if (!has_pair) continue;
+      for (uint64_t k = 0; k < t.seeds; ++k) {
+        RunPlan p = seed_plan(target, k);
+        p.variant = kScratchVariant;
+        p.dir = opt.out / "baseline" / target / ("seed_" + std::to_string(k));
+        p.id.job = "baseline/" + target + "/seed_" + std::to_string(k);
+        p.label = "baseline " + target + " seed " + std::to_string(k);
+        transfer.push_back(std::move(p));
+      }
+    }
+    for (const auto& v : t.variants)
+      for (const auto& pr : t.pairs())
+        for (uint64_t k = 0; k < t.seeds; ++k) {
+          RunPlan p = seed_plan(pr.second, k);
+          p.source = pr.first;
+          p.variant = v.name;
+          p.init_options = &v.options;
+          p.dir = opt.out / "transfer" / v.name / pr.first / pr.second /
+                  ("seed_" + std::to_string(k));
+          p.id.job = "transfer/" + v.name + "/" + pr.first + "/" + pr.second + "/seed_" +
+                     std::to_string(k);
+          p.label = "transfer " + pr.first + " -> " + pr.second + " (" + v.name + ") seed " +
+                    std::to_string(k);
+          transfer.push_back(std::move(p));
+        }
+  }
+
   // Every complete run found is verified before anything is written, so a refused folder is
   // left as it was (no spec.yaml claiming settings its results were not made with).
-  struct Planned {
-    const ActivityChoice* choice;
-    uint64_t run;
-    fs::path dir;
-    RunIdentity id;
-    Params learner;
-    Verified found;
-  };
-  std::vector<Planned> plan;
-  for (const auto& choice : spec.activities) {
-    for (uint64_t k = 0; k < spec.train.runs; ++k) {
-      Planned p{&choice,
-                k,
-                opt.out / "runs" / choice.label / ("run_" + std::to_string(k)),
-                {},
-                learner_params(spec, reg, k),
-                {}};
-      p.id = RunIdentity{digest, choice.label, k, run_seed(spec, p.learner, k)};
-      if (fs::exists(p.dir / "result.json")) {
-        p.found = verify_run(p.dir, p.id);
-        if (!p.found.stats && opt.warnings)
-          *opt.warnings << "warning: " << p.found.redo_reason << "; run redone\n";
-      }
-      plan.push_back(std::move(p));
-    }
-  }
-  if (!fs::exists(spec_file)) host::write_file_atomic(spec_file, resolved);
+  for (const auto* plans : {&scratch, &transfer})
+    for (const RunPlan& p : *plans)
+      if (fs::exists(p.dir / "result.json")) verify_run(p.dir, p.id, false);
+  if (writer && !fs::exists(spec_file)) host::write_file_atomic(spec_file, resolved);
 
-  std::unique_ptr<Encoder> encoder;  // made only if some run needs it
-  std::optional<activity::Taxonomy> taxonomy;
-  if (!spec.taxonomy.empty()) taxonomy = activity::Taxonomy::load(spec.taxonomy);
-  outcome.runs_total = plan.size();
-  size_t index = 0;
-  std::vector<RunStats> done;
-  std::unique_ptr<ActivityData> activity;  // loaded only if some run needs it
-  for (auto& p : plan) {
-    const ActivityChoice& choice = *p.choice;
-    const uint64_t k = p.run;
-    const fs::path& dir = p.dir;
-    ++index;
-    const std::string label = "[" + std::to_string(index) + "/" +
-                              std::to_string(outcome.runs_total) + "] " + choice.label + " run " +
-                              std::to_string(k);
-    if (p.found.stats) {
-      done.push_back(*p.found.stats);
-      ++outcome.runs_resumed;
-      if (opt.progress) *opt.progress << "  " << label << ": complete earlier, skipped\n";
-    } else {
-      fs::create_directories(dir);
-      // Not complete while it is redone.
-      fs::remove(dir / "result.json");
-      fs::remove(dir / "error.txt");
-      try {
-        if (!activity)
-          activity = std::make_unique<ActivityData>(
-              load_activity(reg, choice, taxonomy ? &*taxonomy : nullptr));
-        if (!encoder) encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
-        RegistryEnvSource envs(reg, spec.simulator, *activity);
-        auto learner = reg.make_learner(spec.learner.name, p.learner);
-        Recorder recorder(dir / "episodes.csv", label, spec.train.episodes, opt.progress);
-        const auto start = std::chrono::steady_clock::now();
-        learner->train(envs, *encoder, Budget{spec.train.steps, spec.train.episodes}, recorder);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        recorder.close();
-        learner->save((dir / "policy").string());
-        host::sync_tree(dir / "policy");
-        recorder.print(true);
-        RunStats st = stats_of(dir / "episodes.csv");
-        nlohmann::json result{{"spec_digest", p.id.spec_digest},
-                              {"activity", choice.label},
-                              {"activity_version", activity->version},
-                              {"run", k},
-                              {"seed", p.id.seed},
-                              {"episodes_checksum", host::checksum(dir / "episodes.csv")},
-                              {"policy_checksum", host::checksum(dir / "policy")},
-                              {"stats", stats_json(st)},
-                              {"wall_seconds", seconds}};
-        host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
-        done.push_back(st);
-        ++outcome.runs_done;
-      } catch (const std::exception& e) {
-        std::string why = e.what();
-        try {
-          host::write_file_atomic(dir / "error.txt", why + "\n");
-        } catch (const std::exception& also) {
-          why += " (and " + std::string(also.what()) + ")";
-        }
-        outcome.failures.push_back(choice.label + " run " + std::to_string(k) + ": " + why);
-        if (opt.progress) *opt.progress << "  " << label << ": FAILED: " << why << "\n";
+  std::optional<activity::Taxonomy> taxonomy_store;
+  if (!spec.taxonomy.empty()) taxonomy_store = activity::Taxonomy::load(spec.taxonomy);
+  const activity::Taxonomy* taxonomy = taxonomy_store ? &*taxonomy_store : nullptr;
+  outcome.runs_total = scratch.size() + transfer.size();
+
+  auto jobs_of = [&](const std::vector<RunPlan>& plans) {
+    std::vector<Job> jobs;
+    for (const RunPlan& p : plans) {
+      const RunPlan* plan = &p;
+      jobs.push_back(
+          {job_id(p), [plan, &spec, &reg, taxonomy, &opt] {
+             return do_run(*plan, spec, reg, taxonomy, opt);
+           }});
+    }
+    return jobs;
+  };
+  StudyData data;
+  nlohmann::json cache_totals = nlohmann::json::object();
+  auto collect = [&](const std::vector<RunPlan>& plans, const std::vector<JobOutcome>& outs,
+                     std::vector<Curve>& curves) {
+    for (size_t i = 0; i < plans.size(); ++i) {
+      const RunPlan& p = plans[i];
+      const JobOutcome& o = outs.at(i);
+      if (!o.ok) {
+        data.failures.push_back({p.study, p.source, p.target, p.variant, p.index, o.error});
+        outcome.failures.push_back(p.label + ": " + o.error);
+        continue;
+      }
+      const auto j = nlohmann::json::parse(o.summary);
+      ++(j.value("resumed", false) ? outcome.runs_resumed : outcome.runs_done);
+      curves.push_back(read_curve(p));
+      const auto& c = j.at("encoder_cache");
+      if (c.is_object()) {
+        auto& total = cache_totals[spec.encoder.name];
+        total["role"] = "policy";
+        total["runs"] = total.value("runs", 0) + 1;
+        total["hits"] = total.value("hits", uint64_t{0}) + c.at("hits").get<uint64_t>();
+        total["misses"] = total.value("misses", uint64_t{0}) + c.at("misses").get<uint64_t>();
       }
     }
-    if (k + 1 == spec.train.runs) {  // the activity's last run: its summary row
-      outcome.summary.push_back(summarize(choice.label, done));
-      done.clear();
-      activity.reset();
+  };
+
+  std::vector<Curve> scratch_curves, transfer_curves;
+  if (!scratch.empty()) {
+    ExecOptions eo{static_cast<int>(spec.threads), "scratch"};
+    collect(scratch, execute_jobs(jobs_of(scratch), eo), scratch_curves);
+  }
+
+  // The source policy of each source activity: its scratch run with the highest final reward
+  // (mean over the last 10% of its episodes; the lowest run index on ties).
+  if (!transfer.empty()) {
+    const double fraction = AnalysisOptions().final_fraction;
+    std::map<std::string, std::pair<fs::path, std::string>> policy;  // source -> (file, checksum)
+    for (const auto& source : spec.transfer.sources) {
+      std::vector<double> finals;
+      std::vector<const Curve*> runs;
+      for (const Curve& c : scratch_curves)
+        if (c.target == source && !c.reward.empty()) {
+          finals.push_back(final_reward(c.reward, fraction));
+          runs.push_back(&c);
+        }
+      if (finals.empty()) continue;
+      const Curve* best = runs[best_run(finals)];
+      const fs::path file = opt.out / "runs" / source / ("run_" + std::to_string(best->run)) / "policy";
+      policy[source] = {file, host::checksum(file)};
+    }
+    for (RunPlan& p : transfer) {
+      if (p.source.empty()) continue;
+      auto it = policy.find(p.source);
+      if (it == policy.end()) {
+        p.no_source = "no source policy: no scratch run of " + p.source + " finished";
+        continue;
+      }
+      p.source_policy = it->second.first.string();
+      p.id.source_checksum = it->second.second;
+    }
+    ExecOptions eo{static_cast<int>(spec.threads), "transfer"};
+    collect(transfer, execute_jobs(jobs_of(transfer), eo), transfer_curves);
+  }
+  if (!writer) return outcome;
+
+  // Baselines first (see above), then the scratch study, then the transfer learners.
+  for (auto& c : transfer_curves)
+    if (c.source.empty()) data.curves.push_back(std::move(c));
+  for (auto& c : scratch_curves) data.curves.push_back(std::move(c));
+  for (auto& c : transfer_curves)
+    if (!c.source.empty()) data.curves.push_back(std::move(c));
+
+  // Similarity of the activities' descriptions, per encoder: cheap, computed here each time.
+  if (!spec.encoders.empty()) {
+    std::vector<std::string> names, texts;
+    for (const auto& a : spec.activities) {
+      names.push_back(a.label);
+      texts.push_back(load_activity(reg, a, taxonomy).description_text);
+    }
+    for (const auto& e : spec.encoders) {
+      try {
+        auto enc = reg.make_encoder(e.plugin.name, e.plugin.params);
+        SimilarityMatrix m{e.label, names, cosine_similarity(*enc, texts)};
+        if (const auto* cache = dynamic_cast<const CachedEncoder*>(enc.get())) {
+          nlohmann::json j = cache_json(cache->stats());
+          j["role"] = "similarity";
+          j["runs"] = 1;
+          cache_totals[e.label] = j;
+        }
+        data.similarity.push_back(std::move(m));
+      } catch (const std::exception& ex) {
+        data.failures.push_back({"similarity", "", "", e.label, 0, ex.what()});
+        outcome.failures.push_back("similarity under " + e.label + ": " + ex.what());
+      }
     }
   }
+  for (auto& total : cache_totals) {
+    const double h = total.value("hits", 0.0), m = total.value("misses", 0.0);
+    total["hit_rate"] = h + m > 0 ? h / (h + m) : 0.0;
+  }
+
   try {
-    write_summary(opt.out, outcome.summary);
-  } catch (const host::WriteError& e) {
+    // Per activity over its scratch runs (the table lithe run prints).
+    std::map<std::string, std::vector<RunStats>> by_activity;
+    for (const RunPlan& p : scratch)
+      if (fs::exists(p.dir / "result.json"))
+        by_activity[p.target].push_back(stats_of(p.dir / "episodes.csv"));
+    if (spec.runs_scratch()) {
+      for (const ActivityChoice* a : spec.scratch_activities())
+        outcome.summary.push_back(summarize(a->label, by_activity[a->label]));
+      write_summary(opt.out, outcome.summary);
+    }
+    write_inputs(opt.out, data);
+    nlohmann::json metrics{{"encoder_cache", cache_totals}};
+    ReportOutcome r =
+        write_outputs(opt.out, data, analysis_options(spec),
+                      study_provenance(spec, reg, resolved, scratch, transfer), opt.progress,
+                      metrics);
+    outcome.missing = r.analysis.missing;
+    outcome.figures = r.figures.size();
+    outcome.figures_note = r.figures_note;
+  } catch (const std::exception& e) {
     outcome.failures.push_back(std::string("summary: ") + e.what());
   }
   return outcome;

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "lithe/host/spec_error.h"
+#include "lithe/study/analysis.h"
 #include "lithe/study/run.h"
 
 namespace lithe::study {
@@ -15,16 +16,36 @@ namespace lithe::study {
 using host::SpecError;
 
 const std::vector<std::string>& study_kinds() {
-  static const std::vector<std::string> kinds = {"scratch"};
+  static const std::vector<std::string> kinds = {"scratch", "similarity", "transfer", "paper"};
   return kinds;
 }
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"lithe",    "name",       "seed",      "study",
-                                           "activity", "activities", "simulator", "encoder",
-                                           "learner",  "train",      "taxonomy"};
+const std::vector<std::string> kTopKeys = {
+    "lithe",   "name",  "seed",     "study",   "activity", "activities", "simulator", "encoder",
+    "learner", "train", "taxonomy", "threads", "encoders", "transfer",   "analysis"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
+const std::vector<std::string> kTransferKeys = {"sources", "targets",  "episodes",
+                                                "windows", "seeds",    "variants"};
+const std::vector<std::string> kAnalysisKeys = {"resamples", "seed", "reward_floor",
+                                                "head_episodes"};
+
+// Which top-level blocks each study kind reads: required, and allowed besides.
+struct KindKeys {
+  std::vector<std::string> required, optional;
+};
+const KindKeys& kind_keys(const std::string& kind) {
+  static const std::map<std::string, KindKeys> table{
+      {"scratch", {{"encoder", "learner", "train"}, {"simulator"}}},
+      {"similarity", {{"encoders"}, {}}},
+      {"transfer", {{"encoder", "learner", "train", "transfer"}, {"simulator", "encoders"}}},
+      {"paper", {{"encoder", "learner", "train", "transfer", "encoders"}, {"simulator"}}}};
+  return table.at(kind);
+}
+// Blocks a study kind may not be given (it would ignore them silently otherwise).
+const std::vector<std::string> kKindBlocks = {"simulator", "encoder",  "learner",
+                                              "train",     "encoders", "transfer"};
 
 [[noreturn]] void fail(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
                        const std::string& msg) {
@@ -53,6 +74,60 @@ std::string read_string(const host::YamlDoc& doc, const YAML::Node& n, const std
                         const std::vector<std::string>& choices = {}) {
   ParamSpec spec = param_string(key, "", "", choices);
   return std::get<std::string>(host::value_from_yaml(doc, n, key, spec));
+}
+
+// A name used as a folder and a CSV field: letters, digits, '_', '-', '.'; not "." or "..".
+bool is_folder_name(const std::string& s) {
+  return !s.empty() && s != "." && s != ".." &&
+         std::all_of(s.begin(), s.end(), [](char c) {
+           return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+         });
+}
+
+// A value of an option set whose specification the host does not have (a learner's init_from
+// options): read by its YAML form, as strictly as a typed parameter. A quoted scalar is a
+// string; true/false a bool; an integer literal an int; another number a float; a sequence a
+// list of the first element's type.
+ParamValue untyped_value(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key) {
+  auto attempt = [&](const ParamSpec& spec) -> std::optional<ParamValue> {
+    try {
+      return host::value_from_yaml(doc, n, key, spec);
+    } catch (const SpecError&) {
+      return std::nullopt;
+    }
+  };
+  if (n.IsScalar() && n.Tag() == "!") return n.Scalar();
+  if (n.IsSequence()) {
+    for (const ParamSpec& spec : {param_int_list(key, {}, ""), param_float_list(key, {}, ""),
+                                  param_string_list(key, {}, "")})
+      if (auto v = attempt(spec)) return *v;
+    fail(doc, n, key, "expected a list of numbers or of strings");
+  }
+  if (!n.IsScalar()) fail(doc, n, key, "expected a value (a number, true/false or a string)");
+  for (const ParamSpec& spec :
+       {param_bool(key, false, ""), param_int(key, 0, ""), param_float(key, 0, "")})
+    if (auto v = attempt(spec)) return *v;
+  return read_string(doc, n, key);
+}
+
+// A list of activity labels, each one of `valid`; `what` names them in errors.
+std::vector<std::string> read_labels(const host::YamlDoc& doc, const YAML::Node& n,
+                                     const std::string& key, const std::vector<std::string>& valid) {
+  if (!n.IsSequence() || n.size() == 0)
+    fail(doc, n, key, "expected a non-empty list of activities, e.g. [" + valid.front() + "]");
+  std::vector<std::string> out;
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    const std::string name = read_string(doc, n[i], k);
+    if (std::find(valid.begin(), valid.end(), name) == valid.end())
+      fail(doc, n[i], k,
+           "'" + name + "' is not one of the study's activities" +
+               host::did_you_mean_clause(name, valid) + " Valid: " + host::join(valid));
+    if (std::find(out.begin(), out.end(), name) != out.end())
+      fail(doc, n[i], k, "'" + name + "' is listed twice");
+    out.push_back(name);
+  }
+  return out;
 }
 
 // Parameters that name files or folders: a relative value is relative to the spec's folder.
@@ -94,7 +169,8 @@ void resolve_path_params(const host::YamlDoc& doc, const YAML::Node& n, const st
 
 // `{name: X, ...}` for a plugin of `kind`; parameters checked against X's specification.
 PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
-                         Kind kind, const host::Registry& reg) {
+                         Kind kind, const host::Registry& reg,
+                         const std::vector<std::string>& skip = {"name"}) {
   PluginChoice c;
   c.where = host::location(doc, n);
   if (!n.IsMap())
@@ -110,7 +186,7 @@ PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const st
   host::check_name_length(host::location(doc, n["name"]), key + ".name", c.name);
   try {
     const auto& lib = reg.get(kind, c.name);
-    c.params = host::params_from_yaml(doc, n, key, lib.params(), lib.label());
+    c.params = host::params_from_yaml(doc, n, key, lib.params(), lib.label(), skip);
     resolve_path_params(doc, n, key, c.params);
   } catch (const host::UnknownPlugin& e) {
     fail(doc, n["name"], key + ".name", e.what());
@@ -217,6 +293,175 @@ void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets) {
   }
 }
 
+namespace {
+
+// A path below the temporary folder that does not exist: init_from options are checked by
+// giving them to a fresh learner with this as the source (see check_variants).
+std::string probe_path() {
+  return (std::filesystem::temp_directory_path() / "lithe-init-from-probe.does-not-exist" /
+          "policy")
+      .string();
+}
+
+// Every variant's options go to a fresh learner's init_from with a source that does not
+// exist. A learner checks its options before it reads the source (ppo does; docs/specs.md
+// asks it of every learner), so an error that names the probe file means the options were
+// accepted, and any other error is about the options: a spec error at the variant, before
+// anything runs.
+void check_variants(const Spec& s, const host::Registry& reg) {
+  const std::string probe = probe_path();
+  for (const auto& v : s.transfer.variants) {
+    const std::string key = "transfer.variants." + v.name;
+    auto learner = reg.make_learner(s.learner.name, s.learner.params);
+    try {
+      learner->init_from(probe, v.options);
+    } catch (const Error& e) {
+      const std::string msg = e.what();
+      if (e.code() == LITHE_ERROR_UNSUPPORTED)
+        throw SpecError(v.where, key,
+                        "learner '" + s.learner.name + "' does not support transfer (" + msg +
+                            "); a transfer study needs one that does, e.g. ppo");
+      if (msg.find(probe) != std::string::npos) continue;  // options accepted
+      const auto* plugin = dynamic_cast<const PluginError*>(&e);
+      throw SpecError(v.where, key,
+                      "learner '" + s.learner.name + "' refuses these init_from options: " +
+                          (plugin ? plugin->plugin_message() : msg));
+    }
+  }
+}
+
+void read_transfer(const host::YamlDoc& doc, const YAML::Node& t, Spec& s) {
+  if (!t.IsMap())
+    fail(doc, t, "transfer",
+         "expected a mapping like {sources: [locking_every_window], episodes: 160}");
+  check_keys(doc, t, "transfer", kTransferKeys);
+  std::vector<std::string> labels;
+  for (const auto& a : s.activities) labels.push_back(a.label);
+  TransferSpec& x = s.transfer;
+  x.sources = t["sources"] ? read_labels(doc, t["sources"], "transfer.sources", labels) : labels;
+  x.targets = t["targets"] ? read_labels(doc, t["targets"], "transfer.targets", labels) : labels;
+  if (x.pairs().empty())
+    fail(doc, t, "transfer",
+         "no (source, target) pair with source != target: give more sources or targets");
+  if (t["episodes"])
+    x.episodes = static_cast<uint64_t>(read_int(doc, t["episodes"], "transfer.episodes", 1));
+  if (t["seeds"]) x.seeds = static_cast<uint64_t>(read_int(doc, t["seeds"], "transfer.seeds", 1));
+  if (t["windows"]) {
+    const YAML::Node& w = t["windows"];
+    if (!w.IsSequence() || w.size() == 0)
+      fail(doc, w, "transfer.windows", "expected a non-empty list of episode counts, e.g. [80, 160]");
+    x.windows.clear();
+    for (size_t i = 0; i < w.size(); ++i) {
+      const std::string k = "transfer.windows[" + std::to_string(i) + "]";
+      const auto v = static_cast<uint64_t>(read_int(doc, w[i], k, 1));
+      if (std::find(x.windows.begin(), x.windows.end(), v) != x.windows.end())
+        fail(doc, w[i], k, "window " + std::to_string(v) + " is listed twice");
+      x.windows.push_back(v);
+    }
+  }
+  for (size_t i = 0; i < x.windows.size(); ++i)
+    if (x.windows[i] > x.episodes)
+      fail(doc, t["windows"] ? t["windows"][i] : t, "transfer.windows",
+           "window " + std::to_string(x.windows[i]) + " is longer than the " +
+               std::to_string(x.episodes) + " episodes of a transfer run (transfer.episodes)");
+  if (t["variants"]) {
+    const YAML::Node& v = t["variants"];
+    if (!v.IsMap() || v.size() == 0)
+      fail(doc, v, "transfer.variants",
+           "expected a mapping of names to init_from options, e.g. {paper: {}, frozen: "
+           "{freeze_trunk_updates: 4}}");
+    for (const auto& kv : v) {
+      TransferVariant tv;
+      tv.name = kv.first.Scalar();
+      tv.where = host::location(doc, kv.first);
+      const std::string key = "transfer.variants." + tv.name;
+      host::check_name_length(tv.where, key, tv.name);
+      if (!is_folder_name(tv.name))
+        fail(doc, kv.first, key, "a variant name uses letters, digits, '_', '-' and '.' only");
+      if (tv.name == kScratchVariant)
+        fail(doc, kv.first, key,
+             std::string("'") + kScratchVariant + "' names the scratch baseline; choose another");
+      const YAML::Node& o = kv.second;
+      if (!o.IsNull() && !o.IsMap())
+        fail(doc, o, key, "expected a mapping of init_from options, e.g. {freeze_trunk_updates: 4}");
+      if (o.IsMap())
+        for (const auto& ov : o) {
+          const std::string ok = key + "." + ov.first.Scalar();
+          host::check_name_length(host::location(doc, ov.first), ok, ov.first.Scalar());
+          tv.options.set(ov.first.Scalar(), untyped_value(doc, ov.second, ok));
+        }
+      x.variants.push_back(std::move(tv));
+    }
+  } else {
+    x.variants.push_back({kDefaultVariant, {}, host::location(doc, t)});
+  }
+}
+
+void read_encoders(const host::YamlDoc& doc, const YAML::Node& list, const host::Registry& reg,
+                   Spec& s) {
+  if (!list.IsSequence() || list.size() == 0)
+    fail(doc, list, "encoders",
+         "expected a non-empty list of encoder blocks, e.g. [{name: wordnet}, {name: hashing}]");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string key = "encoders[" + std::to_string(i) + "]";
+    EncoderChoice e;
+    e.plugin = read_plugin(doc, list[i], key, Kind::Encoder, reg, {"name", "label"});
+    e.label = list[i]["label"] ? read_string(doc, list[i]["label"], key + ".label") : e.plugin.name;
+    const YAML::Node& at = list[i]["label"] ? list[i]["label"] : list[i];
+    host::check_name_length(host::location(doc, at), key + ".label", e.label);
+    if (!is_folder_name(e.label))
+      fail(doc, at, key + ".label", "use letters, digits, '_', '-' and '.' only");
+    for (const auto& other : s.encoders)
+      if (other.label == e.label)
+        fail(doc, at, key,
+             "a second encoder named '" + e.label +
+                 "': give each block its own label, e.g. {name: " + e.plugin.name +
+                 ", label: " + e.plugin.name + "_2, ...}");
+    s.encoders.push_back(std::move(e));
+  }
+}
+
+void read_analysis(const host::YamlDoc& doc, const YAML::Node& a, Spec& s) {
+  if (!a.IsMap()) fail(doc, a, "analysis", "expected a mapping like {resamples: 10000, seed: 0}");
+  check_keys(doc, a, "analysis", kAnalysisKeys);
+  if (a["resamples"])
+    s.analysis.resamples =
+        static_cast<uint64_t>(read_int(doc, a["resamples"], "analysis.resamples", 1));
+  if (a["seed"]) s.analysis.seed = static_cast<uint64_t>(read_int(doc, a["seed"], "analysis.seed", 0));
+  if (a["head_episodes"])
+    s.analysis.head_episodes =
+        static_cast<uint64_t>(read_int(doc, a["head_episodes"], "analysis.head_episodes", 1));
+  if (a["reward_floor"])
+    s.analysis.reward_floor = std::get<double>(host::value_from_yaml(
+        doc, a["reward_floor"], "analysis.reward_floor", param_float("reward_floor", 0, "")));
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> TransferSpec::pairs() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& src : sources)
+    for (const auto& tgt : targets)
+      if (src != tgt) out.emplace_back(src, tgt);
+  return out;
+}
+
+std::vector<const ActivityChoice*> Spec::scratch_activities() const {
+  std::vector<const ActivityChoice*> out;
+  for (const auto& a : activities)
+    if (study != "transfer" ||
+        std::find(transfer.sources.begin(), transfer.sources.end(), a.label) !=
+            transfer.sources.end())
+      out.push_back(&a);
+  return out;
+}
+
+const ActivityChoice& Spec::activity(const std::string& label) const {
+  for (const auto& a : activities)
+    if (a.label == label) return a;
+  throw InvalidArgument("no activity '" + label + "' in the spec");
+}
+
 Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
   const YAML::Node& root = doc.root;
   if (!root.IsMap()) fail(doc, root, "", "a spec is a YAML mapping (see docs/specs.md)");
@@ -244,6 +489,40 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
          "'" + s.name + "' is not a folder name of its own; name the study");
   if (root["seed"]) s.seed = static_cast<uint64_t>(read_int(doc, root["seed"], "seed", 0));
   if (root["study"]) s.study = read_string(doc, root["study"], "study", study_kinds());
+  if (root["threads"]) s.threads = read_int(doc, root["threads"], "threads", 0);
+
+  // Each kind reads its own blocks: one it would ignore is an error, not a silent no-op.
+  const KindKeys& kk = kind_keys(s.study);
+  for (const auto& block : kKindBlocks) {
+    const bool needed =
+        std::find(kk.required.begin(), kk.required.end(), block) != kk.required.end();
+    const bool allowed =
+        needed || std::find(kk.optional.begin(), kk.optional.end(), block) != kk.optional.end();
+    if (root[block] && !allowed) {
+      std::vector<std::string> readers;
+      for (const auto& k : study_kinds()) {
+        const KindKeys& o = kind_keys(k);
+        if (std::find(o.required.begin(), o.required.end(), block) != o.required.end() ||
+            std::find(o.optional.begin(), o.optional.end(), block) != o.optional.end())
+          readers.push_back(k);
+      }
+      fail(doc, root[block], block,
+           "study " + s.study + " does not use '" + block + "' (read by study " +
+               host::join(readers, " and ") + "); remove it or change 'study'");
+    }
+    if (!root[block] && needed) {
+      std::string hint;
+      if (block == "encoder" || block == "encoders")
+        hint = "; available encoders: " + host::join(reg.names(Kind::Encoder));
+      else if (block == "learner")
+        hint = "; available learners: " + host::join(reg.names(Kind::Learner));
+      else if (block == "train")
+        hint = ", the budget of a scratch run, e.g. train: {episodes: 64, runs: 3}";
+      else if (block == "transfer")
+        hint = ", e.g. transfer: {sources: [locking_every_window], episodes: 160}";
+      fail(doc, root, block, "missing (study " + s.study + " needs it)" + hint);
+    }
+  }
 
   if (root["activity"] && root["activities"])
     fail(doc, root["activity"], "activity", "give either 'activity' or 'activities', not both");
@@ -269,7 +548,7 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
 
   if (root["simulator"]) {
     s.simulator = read_plugin(doc, root["simulator"], "simulator", Kind::Simulator, reg);
-  } else {
+  } else if (s.study != "similarity") {
     s.simulator.name = kDefaultSimulator;
     if (!reg.find(Kind::Simulator, s.simulator.name))
       fail(doc, root, "simulator",
@@ -277,14 +556,9 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
                "' is not available; available simulators: " +
                host::join(reg.names(Kind::Simulator)));
   }
-  if (!root["encoder"])
-    fail(doc, root, "encoder",
-         "missing; available encoders: " + host::join(reg.names(Kind::Encoder)));
-  s.encoder = read_plugin(doc, root["encoder"], "encoder", Kind::Encoder, reg);
-  if (!root["learner"])
-    fail(doc, root, "learner",
-         "missing; available learners: " + host::join(reg.names(Kind::Learner)));
-  s.learner = read_plugin(doc, root["learner"], "learner", Kind::Learner, reg);
+  if (root["encoder"]) s.encoder = read_plugin(doc, root["encoder"], "encoder", Kind::Encoder, reg);
+  if (root["learner"]) s.learner = read_plugin(doc, root["learner"], "learner", Kind::Learner, reg);
+  if (root["encoders"]) read_encoders(doc, root["encoders"], reg, s);
 
   if (root["taxonomy"]) {
     s.taxonomy = resolved_path(doc, root["taxonomy"], "taxonomy",
@@ -293,31 +567,37 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
       fail(doc, root["taxonomy"], "taxonomy",
            "no such file '" + s.taxonomy + "' (a bddl hierarchy JSON such as hierarchy_all.json)");
   }
-  if (!root["train"])
-    fail(doc, root, "train", "missing the budget, e.g. train: {episodes: 64, runs: 3}");
-  const YAML::Node& t = root["train"];
-  if (!t.IsMap()) fail(doc, t, "train", "expected a mapping like {episodes: 64, runs: 3}");
-  check_keys(doc, t, "train", kTrainKeys);
-  if (t["episodes"])
-    s.train.episodes = static_cast<uint64_t>(read_int(doc, t["episodes"], "train.episodes", 1));
-  if (t["steps"])
-    s.train.steps = static_cast<uint64_t>(read_int(doc, t["steps"], "train.steps", 1));
-  if (t["runs"]) s.train.runs = static_cast<uint64_t>(read_int(doc, t["runs"], "train.runs", 1));
-  if (s.train.episodes == 0 && s.train.steps == 0)
-    fail(doc, t, "train", "give a budget: episodes, steps, or both");
-  // Run k gets seed + k: the last run's seed must still be an int64, for validate as for run.
-  const uint64_t last = s.train.runs - 1;
+  if (root["train"]) {
+    const YAML::Node& t = root["train"];
+    if (!t.IsMap()) fail(doc, t, "train", "expected a mapping like {episodes: 64, runs: 3}");
+    check_keys(doc, t, "train", kTrainKeys);
+    if (t["episodes"])
+      s.train.episodes = static_cast<uint64_t>(read_int(doc, t["episodes"], "train.episodes", 1));
+    if (t["steps"])
+      s.train.steps = static_cast<uint64_t>(read_int(doc, t["steps"], "train.steps", 1));
+    if (t["runs"]) s.train.runs = static_cast<uint64_t>(read_int(doc, t["runs"], "train.runs", 1));
+    if (s.train.episodes == 0 && s.train.steps == 0)
+      fail(doc, t, "train", "give a budget: episodes, steps, or both");
+  }
+  if (root["transfer"]) read_transfer(doc, root["transfer"], s);
+  if (root["analysis"]) read_analysis(doc, root["analysis"], s);
+
+  // Run k (and transfer seed k) gets seed + k: the last seed must still be an int64, for
+  // validate as for run.
+  const uint64_t count = std::max<uint64_t>(s.train.runs, s.runs_transfer() ? s.transfer.seeds : 1);
+  const uint64_t last = count - 1;
   auto check_seed = [&](const YAML::Node& n, const std::string& key, int64_t seed) {
     if (seed >= 0 && static_cast<uint64_t>(seed) > static_cast<uint64_t>(INT64_MAX) - last)
       fail(doc, n, key,
-           "run k uses seed + k, and with " + std::to_string(s.train.runs) +
+           "run k uses seed + k, and with " + std::to_string(count) +
                " runs the last seed would exceed " + std::to_string(INT64_MAX) +
                "; use a seed of at most " +
                std::to_string(static_cast<uint64_t>(INT64_MAX) - last));
   };
   if (root["seed"]) check_seed(root["seed"], "seed", static_cast<int64_t>(s.seed));
-  if (s.learner.params.has("seed"))
+  if (root["learner"] && s.learner.params.has("seed"))
     check_seed(root["learner"]["seed"], "learner.seed", s.learner.params.get_int("seed"));
+  if (s.runs_transfer()) check_variants(s, reg);
   return s;
 }
 
@@ -340,6 +620,7 @@ YAML::Node plugin_yaml(const PluginChoice& c, Kind kind, const host::Registry& r
 }  // namespace
 
 YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
+  // `threads` is left out: it never changes a result, so a study resumes under any count.
   YAML::Node n;
   n["lithe"] = kSpecVersion;
   n["lithe_version"] = "0.1.0";
@@ -352,12 +633,37 @@ YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
     an["activity"] = a.label;
     n["activities"].push_back(an);
   }
-  n["simulator"] = plugin_yaml(s.simulator, Kind::Simulator, reg);
-  n["encoder"] = plugin_yaml(s.encoder, Kind::Encoder, reg);
-  n["learner"] = plugin_yaml(s.learner, Kind::Learner, reg);
-  n["train"]["episodes"] = s.train.episodes;
-  n["train"]["steps"] = s.train.steps;
-  n["train"]["runs"] = s.train.runs;
+  if (!s.simulator.name.empty()) n["simulator"] = plugin_yaml(s.simulator, Kind::Simulator, reg);
+  if (!s.encoder.name.empty()) n["encoder"] = plugin_yaml(s.encoder, Kind::Encoder, reg);
+  if (!s.learner.name.empty()) n["learner"] = plugin_yaml(s.learner, Kind::Learner, reg);
+  if (s.runs_scratch()) {
+    n["train"]["episodes"] = s.train.episodes;
+    n["train"]["steps"] = s.train.steps;
+    n["train"]["runs"] = s.train.runs;
+  }
+  for (const auto& e : s.encoders) {
+    YAML::Node en = plugin_yaml(e.plugin, Kind::Encoder, reg);
+    en["label"] = e.label;
+    n["encoders"].push_back(en);
+  }
+  if (s.runs_transfer()) {
+    YAML::Node t;
+    for (const auto& x : s.transfer.sources) t["sources"].push_back(x);
+    for (const auto& x : s.transfer.targets) t["targets"].push_back(x);
+    t["episodes"] = s.transfer.episodes;
+    for (uint64_t w : s.transfer.windows) t["windows"].push_back(w);
+    t["seeds"] = s.transfer.seeds;
+    for (const auto& v : s.transfer.variants) {
+      YAML::Node o(YAML::NodeType::Map);
+      for (const auto& [k, val] : v.options.values()) o[k] = value_yaml(val);
+      t["variants"][v.name] = o;
+    }
+    n["transfer"] = t;
+  }
+  n["analysis"]["resamples"] = s.analysis.resamples;
+  n["analysis"]["seed"] = s.analysis.seed;
+  n["analysis"]["reward_floor"] = s.analysis.reward_floor;
+  n["analysis"]["head_episodes"] = s.analysis.head_episodes;
   if (!s.taxonomy.empty()) n["taxonomy"] = s.taxonomy;
   return n;
 }

@@ -45,8 +45,10 @@ nlohmann::json build_provenance();
 nlohmann::json folder_provenance(const std::filesystem::path& dir);
 
 // results.json and matrices/*.csv.
+// `metrics`: run-time figures the study records besides the analysis (the encoder caches'
+// hits and misses), written as results.json's `metrics` when not null.
 void write_results(const std::filesystem::path& dir, const Analysis& a, const StudyData& data,
-                   const nlohmann::json& provenance);
+                   const nlohmann::json& provenance, const nlohmann::json& metrics);
 
 // Figures through gnuplot (a subprocess). Throws lithe::Error naming the package when gnuplot
 // is not installed. Returns the figures' base names (without extension), in report order.
@@ -73,7 +75,7 @@ struct ReportOutcome {
 };
 ReportOutcome write_outputs(const std::filesystem::path& dir, const StudyData& data,
                             const AnalysisOptions& options, const nlohmann::json& provenance,
-                            std::ostream* log);
+                            std::ostream* log, const nlohmann::json& metrics);
 
 // Analysis options recorded in results.json, so a redraw computes the same numbers.
 nlohmann::json options_json(const AnalysisOptions& o);

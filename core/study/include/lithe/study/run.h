@@ -1,7 +1,12 @@
-// Running a study: every (activity, run) pair trains one learner from scratch; results go to
-// an output folder, written as they are produced, so a killed study loses at most the run in
-// progress and a rerun with the same spec resumes where it stopped (docs/specs.md, "What a
-// results folder guarantees": the lock, what counts as complete, what resume verifies).
+// Running a study (docs/specs.md): the scratch runs (every (activity, run) pair trains one
+// learner from scratch), the source choice (each source activity's scratch run with the highest
+// final reward), the transfer runs (for each (source, target, variant, seed) a learner starts
+// from the source policy and trains on the target; a scratch baseline trains on each target
+// with the same seeds), the similarity matrices, and then the analysis, figures and report
+// (report.h), results.json last. Runs are jobs (executor.h). Results go to an output folder,
+// written as they are produced, so a killed study loses at most the runs in progress and a
+// rerun with the same spec resumes where it stopped (docs/specs.md, "What a results folder
+// guarantees": the lock, what counts as complete, what resume verifies).
 //
 // <out>/.lock                              flock(2) of the process running the study (its pid)
 // <out>/spec.yaml                          the resolved spec (all parameters, versions)
@@ -10,7 +15,13 @@
 // <out>/runs/<activity>/run_<k>/result.json    written last, atomically: the run is complete;
 //                                              spec digest, activity, run, seed, checksums
 // <out>/runs/<activity>/run_<k>/error.txt      why a run failed (the study goes on)
-// <out>/summary.csv, <out>/summary.json        per activity, over its runs
+// <out>/baseline/<target>/seed_<k>/...        a transfer target's scratch baseline (same files)
+// <out>/transfer/<variant>/<source>/<target>/seed_<k>/...   a transfer run (same files; its
+//                                              result.json also records the source policy's
+//                                              checksum, and a changed source redoes it)
+// <out>/summary.csv, <out>/summary.json        per activity, over its scratch runs
+// <out>/curves.csv, similarity.csv, failures.csv, matrices/, figures/, report.md, report.html,
+// <out>/results.json                           the analysis (report.h), results.json last
 #ifndef LITHE_STUDY_RUN_H_
 #define LITHE_STUDY_RUN_H_
 
@@ -78,7 +89,10 @@ struct StudyOutcome {
   size_t runs_total = 0;
   size_t runs_done = 0;               // run now
   size_t runs_resumed = 0;            // complete from an earlier invocation, skipped
-  std::vector<std::string> failures;  // "<activity> run <k>: <error>", "summary: <error>"
+  std::vector<std::string> failures;  // "<run>: <error>", "summary: <error>"
+  std::vector<std::string> missing;   // what the analysis could not compute, and why
+  size_t figures = 0;                 // figures drawn
+  std::string figures_note;           // why there are none, if there are none
 };
 
 // Runs `spec`. Throws SpecError when `out` holds results of a different spec, or a result.json

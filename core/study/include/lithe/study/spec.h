@@ -10,6 +10,11 @@
 //   learner: {name: random}
 //   train: {episodes: 64, runs: 3} # budget per run (episodes and/or steps)
 //   taxonomy: path/hierarchy.json  # optional: abilities for activities the host completes
+//   threads: 0                     # runs at once (0 = the core count); not part of the results
+//   encoders: [{name: wordnet}]    # similarity / paper: the description encoders
+//   transfer: {sources: [...], targets: [...], episodes: 160, windows: [80, 160], seeds: 3,
+//              variants: {paper: {}, frozen: {freeze_trunk_updates: 4}}}
+//   analysis: {resamples: 10000, seed: 0, reward_floor: -64, head_episodes: 10}
 //
 // Every key is checked: unknown keys, plugin names and parameters are SpecErrors naming the
 // file, line, key path and the valid choices.
@@ -48,6 +53,41 @@ struct TrainBudget {
   uint64_t runs = 1;      // independent runs (seeds) per activity
 };
 
+// One description encoder of a similarity study; `label` names it in the results (default: its
+// plugin name; two blocks of one plugin need labels of their own).
+struct EncoderChoice {
+  std::string label;
+  PluginChoice plugin;
+};
+
+// One named set of `init_from` options (the learner's transfer options, docs/ppo.md).
+struct TransferVariant {
+  std::string name;
+  Params options;  // as given; {} = the learner's default rule (the paper's)
+  host::SourceLocation where;
+};
+
+constexpr const char* kDefaultVariant = "paper";
+
+struct TransferSpec {
+  std::vector<std::string> sources;  // activity labels; default: every activity
+  std::vector<std::string> targets;  // default: every activity; pairs have source != target
+  uint64_t episodes = 160;           // per transfer (and baseline) run
+  std::vector<uint64_t> windows{80, 160};
+  uint64_t seeds = 3;  // seed index k: the learner's seed + k (as scratch run k)
+  std::vector<TransferVariant> variants;
+  // The (source, target) pairs measured, sources outer, in spec order.
+  std::vector<std::pair<std::string, std::string>> pairs() const;
+};
+
+// How results are analysed (docs/analysis.md); recorded in results.json.
+struct AnalysisSpec {
+  uint64_t resamples = 10000;
+  uint64_t seed = 0;
+  double reward_floor = -64;  // the lowest possible episode reward (the paper's -64)
+  uint64_t head_episodes = 10;
+};
+
 struct Spec {
   std::string file;
   std::string name;
@@ -57,6 +97,18 @@ struct Spec {
   PluginChoice simulator, encoder, learner;
   TrainBudget train;
   std::string taxonomy;  // "" = the shared hierarchy_owned.json
+  int64_t threads = 0;   // runs at once; 0 = the core count (never changes a result)
+  std::vector<EncoderChoice> encoders;  // similarity, paper (optional for transfer)
+  TransferSpec transfer;                // transfer, paper
+  AnalysisSpec analysis;
+
+  // What the study kind runs.
+  bool runs_scratch() const { return study == "scratch" || study == "transfer" || study == "paper"; }
+  bool runs_transfer() const { return study == "transfer" || study == "paper"; }
+  // The activities whose scratch runs the study trains: all (scratch, paper), or the transfer
+  // sources only (transfer: they give the source policies).
+  std::vector<const ActivityChoice*> scratch_activities() const;
+  const ActivityChoice& activity(const std::string& label) const;
 };
 
 // The study kinds this lithe runs.
