@@ -40,10 +40,11 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-// A small ppo (few updates, small nets) so that a whole study takes seconds.
+// A small ppo (few updates, small nets) so that a whole study takes seconds; dense input, so
+// its texts go through the encoder cache (sparse vectors bypass it).
 const std::string kPpo =
     "{name: ppo, n_steps: 64, batch_size: 32, n_epochs: 2, net_arch_pi: [16], net_arch_vf: "
-    "[16]}";
+    "[16], input: dense}";
 
 study::Spec spec(const std::string& learner = kPpo, const std::string& study = "paper",
                  const std::string& extra = "") {
@@ -173,8 +174,10 @@ TEST_CASE("a paper study writes every file, resumes to the same results.json", "
   CHECK(j["correlation"].size() >= 2 * 2);  // pooled, per encoder and window
   CHECK(j["selection"].size() == 2 * 2);
   // The encoder cache, summed over every run's own cache.
-  const ojson& cache = j["metrics"]["encoder_cache"]["hashing"];
+  const ojson& cache = j["metrics"]["encoder_cache"]["policy"];
+  CHECK(cache["encoder"] == "hashing");
   CHECK(cache["runs"] == 20);
+  CHECK(j["metrics"]["encoder_cache"]["similarity"]["small"]["misses"] == 3);
   CHECK(cache["hits"].get<uint64_t>() > 0);
   CHECK(cache["hit_rate"].get<double>() > 0);
   CHECK(cache["hit_rate"].get<double>() < 1);
@@ -215,7 +218,7 @@ TEST_CASE("a failing run is recorded, the study goes on and the report names it"
   CHECK_THAT(failures, Catch::Contains("scratch,,locking_every_window,scratch,1,") &&
                            Catch::Contains("transfer,,storing_food,scratch,1,") &&
                            Catch::Contains("transfer,cleaning_microwave_oven,storing_food,paper,1,"
-                                           "flaky") &&
+                                           "learner 'flaky'") &&
                            Catch::Contains("failed on purpose in episode 2"));
   const auto j = nlohmann::json::parse(slurp(out / "results.json"));
   CHECK(j["missing"].size() >= 9);
@@ -259,7 +262,7 @@ TEST_CASE("a similarity study trains nothing and writes the matrices", "[study][
   const auto j = nlohmann::json::parse(slurp(out / "results.json"));
   CHECK(j["similarity"]["encoder"] == "wordnet");
   CHECK(j["similarity"]["encoders"]["hashing"]["matrix"].size() == 3);
-  CHECK(j["metrics"]["encoder_cache"]["wordnet"]["misses"] == 3);
+  CHECK(j["metrics"]["encoder_cache"]["similarity"]["wordnet"]["misses"] == 3);
   CHECK(fs::exists(out / "matrices/similarity_wordnet.csv"));
   CHECK_FALSE(fs::exists(out / "runs"));
   fs::remove_all(out);

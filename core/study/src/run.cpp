@@ -668,8 +668,8 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
       curves.push_back(read_curve(p));
       const auto& c = j.at("encoder_cache");
       if (c.is_object()) {
-        auto& total = cache_totals[spec.encoder.name];
-        total["role"] = "policy";
+        auto& total = cache_totals["policy"];
+        total["encoder"] = spec.encoder.name;
         total["runs"] = total.value("runs", 0) + 1;
         total["hits"] = total.value("hits", uint64_t{0}) + c.at("hits").get<uint64_t>();
         total["misses"] = total.value("misses", uint64_t{0}) + c.at("misses").get<uint64_t>();
@@ -736,9 +736,9 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
         SimilarityMatrix m{e.label, names, cosine_similarity(*enc, texts)};
         if (const auto* cache = dynamic_cast<const CachedEncoder*>(enc.get())) {
           nlohmann::json j = cache_json(cache->stats());
-          j["role"] = "similarity";
+          j["encoder"] = e.plugin.name;
           j["runs"] = 1;
-          cache_totals[e.label] = j;
+          cache_totals["similarity"][e.label] = j;
         }
         data.similarity.push_back(std::move(m));
       } catch (const std::exception& ex) {
@@ -747,7 +747,8 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
       }
     }
   }
-  for (auto& total : cache_totals) {
+  if (cache_totals.contains("policy")) {
+    auto& total = cache_totals["policy"];
     const double h = total.value("hits", 0.0), m = total.value("misses", 0.0);
     total["hit_rate"] = h + m > 0 ? h / (h + m) : 0.0;
   }
