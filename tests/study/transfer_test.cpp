@@ -52,16 +52,21 @@ study::Spec spec(const std::string& learner = kPpo, const std::string& study = "
       "lithe: 1\n"
       "name: transfer_test\n"
       "seed: 3\n"
-      "study: " + study + "\n"
-      "activities: [locking_every_window, cleaning_microwave_oven, storing_food]\n"
-      "simulator: {name: symbolic}\n"
-      "encoder: {name: hashing, dim: 64}\n"
-      "learner: " + learner + "\n"
-      "train: {episodes: 12, runs: 2}\n"
-      "transfer: {sources: [locking_every_window, cleaning_microwave_oven], episodes: 10,\n"
-      "           windows: [5, 10], seeds: 2}\n"
-      "encoders: [{name: hashing, dim: 64}, {name: hashing, label: small, dim: 16}]\n"
-      "analysis: {resamples: 200, head_episodes: 3}\n" + extra,
+      "study: " +
+          study +
+          "\n"
+          "activities: [locking_every_window, cleaning_microwave_oven, storing_food]\n"
+          "simulator: {name: symbolic}\n"
+          "encoder: {name: hashing, dim: 64}\n"
+          "learner: " +
+          learner +
+          "\n"
+          "train: {episodes: 12, runs: 2}\n"
+          "transfer: {sources: [locking_every_window, cleaning_microwave_oven], episodes: 10,\n"
+          "           windows: [5, 10], seeds: 2}\n"
+          "encoders: [{name: hashing, dim: 64}, {name: hashing, label: small, dim: 16}]\n"
+          "analysis: {resamples: 200, head_episodes: 3}\n" +
+          extra,
       "transfer_test.yaml");
   return study::load_spec(doc, registry());
 }
@@ -88,7 +93,8 @@ void check_estimate_matrix(const ojson& e, size_t rows, size_t cols) {
 
 }  // namespace
 
-TEST_CASE("a paper study writes every file, resumes to the same results.json", "[study][transfer]") {
+TEST_CASE("a paper study writes every file, resumes to the same results.json",
+          "[study][transfer]") {
   REQUIRE(registry().find(Kind::Learner, "ppo") != nullptr);
   const fs::path out = scratch("paper");
   study::RunOptions opt;
@@ -169,9 +175,9 @@ TEST_CASE("a paper study writes every file, resumes to the same results.json", "
     check_estimate_matrix(t["forgetting"][w], 2, 3);
   }
   check_estimate_matrix(t["jump_start"], 2, 3);
-  CHECK(t["ratio"]["10"]["mean"][0][0].is_null());       // source == target: not measured
+  CHECK(t["ratio"]["10"]["mean"][0][0].is_null());          // source == target: not measured
   CHECK(t["ratio"]["10"]["mean"][0][2].get<double>() > 0);  // window -> storing_food
-  CHECK(j["correlation"].size() >= 2 * 2);  // pooled, per encoder and window
+  CHECK(j["correlation"].size() >= 2 * 2);                  // pooled, per encoder and window
   CHECK(j["selection"].size() == 2 * 2);
   // The encoder cache, summed over every run's own cache.
   const ojson& cache = j["metrics"]["encoder_cache"]["policy"];
@@ -236,8 +242,7 @@ TEST_CASE("a source whose every scratch run failed has no source policy", "[stud
   study::RunOptions opt;
   opt.out = out;
   // Seed 3 is scratch run 0 and seed index 0; with one run, the sources have no policy.
-  auto s = spec("{name: flaky, fail_seed: 3, fail_after: 1}", "transfer",
-                "threads: 1\n");
+  auto s = spec("{name: flaky, fail_seed: 3, fail_after: 1}", "transfer", "threads: 1\n");
   s.train.runs = 1;
   auto o = study::run_study(s, registry(), opt);
   const std::string failures = slurp(out / "failures.csv");
