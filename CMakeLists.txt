@@ -66,6 +66,15 @@ endif()
 add_compile_definitions(BOOST_DLL_USE_STD_FS)
 
 find_package(nlohmann_json 3 REQUIRED)
+# Studies spread their runs over MPI ranks when lithe is built with MPI (Open MPI: Debian's
+# libopenmpi-dev); on by default when it is found, and a build without it still runs everything
+# in one process (docs/cluster.md).
+find_package(MPI COMPONENTS C QUIET)
+option(LITHE_WITH_MPI "Spread study runs over MPI ranks (needs MPI's C API)" ${MPI_C_FOUND})
+if(LITHE_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  find_program(LITHE_MPIEXEC NAMES mpirun mpiexec)
+endif()
 if(LITHE_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(CTest)

@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/error.h"
+#include "lithe/study/executor.h"
 #include "version.h"
 
 namespace lithe::runner {
@@ -30,6 +31,8 @@ void Context::warn_problems() {
 
 int main(int argc, char** argv) {
   using namespace lithe::runner;
+  // Started by mpirun/srun: MPI for the whole process (a plain launch never touches MPI).
+  lithe::study::MpiSession mpi(&argc, &argv);
   CLI::App app{"lithe: language-informed transfer for household embodied activities"};
   app.require_subcommand(1);
   // Global options (--plugin-path, --quiet) are accepted after the subcommand too.

@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "lithe/activity/catalog.h"
 #include "lithe/host/spec_error.h"
+#include "lithe/study/executor.h"
 #include "lithe/study/run.h"
 #include "lithe/study/spec.h"
 
@@ -101,11 +102,25 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
       study::RunOptions opt;
       opt.out = rargs->out.empty() ? std::filesystem::path("results") / s.name
                                    : std::filesystem::path(rargs->out);
-      opt.progress = ctx.quiet ? nullptr : &std::cerr;
-      opt.warnings = &std::cerr;
-      if (!ctx.quiet)
+      // With MPI, rank 0 speaks for the study; the other ranks only run.
+      const bool speaks = study::writes_results();
+      opt.progress = ctx.quiet || !speaks ? nullptr : &std::cerr;
+      opt.warnings = speaks ? &std::cerr : nullptr;
+      if (!ctx.quiet && speaks)
         std::cerr << describe(s, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
-      study::StudyOutcome o = study::run_study(s, ctx.registry(), opt);
+      study::StudyOutcome o;
+      try {
+        o = study::run_study(s, ctx.registry(), opt);
+      } catch (const std::exception& e) {
+        // Rank 0 alone meets a locked or foreign folder; the other ranks would wait for work.
+        if (study::mpi_size() > 1) {
+          std::cerr << "error: " << e.what() << "\n";
+          study::abort_ranks(dynamic_cast<const host::SpecError*>(&e) ? kExitUsage
+                                                                       : kExitRunFailure);
+        }
+        throw;
+      }
+      if (!speaks) return study::stop_requested() ? kExitInterrupted : kExitOk;
       // The summary table on stdout.
       std::cout << std::left << std::setw(40) << "activity" << std::right << std::setw(6) << "runs"
                 << std::setw(14) << "mean reward" << std::setw(14) << "final reward"
@@ -120,6 +135,14 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
       std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, "
                 << o.failures.size() << " failed; results in " << opt.out.string() << "\n";
       for (const auto& f : o.failures) std::cerr << "failed: " << f << "\n";
+      if (o.interrupted) {
+        std::cerr << "interrupted: " << o.runs_interrupted << " run"
+                  << (o.runs_interrupted == 1 ? "" : "s")
+                  << " not finished (the finished ones are stored); run the same command again "
+                     "with --out "
+                  << opt.out.string() << " to resume\n";
+        return kExitInterrupted;
+      }
       return o.failures.empty() ? kExitOk : kExitRunFailure;
     };
   });

@@ -19,6 +19,7 @@ PACKAGES=(
   dpkg-dev                                   # dpkg-shlibdeps: cpack -G DEB computes dependencies
   git                                        # the revision lithe --version names
   gnuplot-nox                                # study figures (heatmaps, curves, scatter) as SVG and PNG
+  libopenmpi-dev openmpi-bin                 # studies over MPI ranks (mpirun; docs/cluster.md)
 )
 
 missing=()

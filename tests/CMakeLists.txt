@@ -42,14 +42,28 @@ add_test(NAME install:deb_package
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:deb_package PROPERTIES TIMEOUT 300)
 
-lithe_add_test(cli_test cli/plugins_cli_test.cpp cli/study_cli_test.cpp cli/input_cli_test.cpp
+lithe_add_test(cli_test cli/plugins_cli_test.cpp cli/study_cli_test.cpp cli/scale_cli_test.cpp
+               cli/input_cli_test.cpp
                LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
                                            LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test lithe lithe_fixture_plugins lithe_simulator_symbolic lithe_activity_bddl
                  lithe_encoder_hashing lithe_learner_random)
 
-lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp study/stats_test.cpp
+# lithe run over 2 MPI ranks gives one process's files (docs/cluster.md).
+if(LITHE_WITH_MPI AND LITHE_MPIEXEC)
+  add_test(NAME cli:mpi_two_ranks
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_run_test.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/tests/mpi_two_ranks ${LITHE_MPIEXEC})
+else()
+  add_test(NAME cli:mpi_two_ranks
+           COMMAND ${CMAKE_COMMAND} -E echo
+                   "skipped: built without MPI (LITHE_WITH_MPI=OFF or no mpirun); install libopenmpi-dev openmpi-bin and reconfigure")
+  set_tests_properties(cli:mpi_two_ranks PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: built without MPI")
+endif()
+set_tests_properties(cli:mpi_two_ranks PROPERTIES TIMEOUT 300)
+
+lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp study/executor_test.cpp study/stats_test.cpp
                study/analysis_test.cpp study/report_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
 target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
 add_dependencies(study_test lithe_fixture_plugins)

@@ -2,6 +2,7 @@
 add_library(lithe_study STATIC
   src/activities.cpp
   src/analysis.cpp
+  src/executor.cpp
   src/report.cpp
   src/report_figures.cpp
   src/run.cpp
@@ -15,3 +16,12 @@ lithe_target_defaults(lithe_study)
 # results.json records the revision the binary was built from (lithe_git_revision, top level).
 add_dependencies(lithe_study lithe_git_revision)
 target_include_directories(lithe_study PRIVATE ${LITHE_GENERATED_DIR})
+
+# Runs spread over MPI ranks (executor.cpp, docs/cluster.md); without MPI the same code runs
+# every job in this process.
+if(LITHE_WITH_MPI)
+  target_link_libraries(lithe_study PRIVATE MPI::MPI_C)
+  target_compile_definitions(lithe_study PRIVATE LITHE_WITH_MPI=1)
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(lithe_study PUBLIC Threads::Threads)

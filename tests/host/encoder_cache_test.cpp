@@ -100,6 +100,83 @@ TEST_CASE("encoder cache: safe under concurrent callers", "[encoder][cache]") {
   CHECK(cache.stats().size <= 8);
 }
 
+namespace {
+
+// Not thread-safe, as a plugin's encoder need not be: notices being entered twice at once.
+struct NotReentrant : LetterCountEncoder {
+  std::atomic<int> inside{0}, overlaps{0};
+  void enter() {
+    if (inside.fetch_add(1) != 0) ++overlaps;
+    std::this_thread::yield();  // widen the window a second caller would have
+  }
+  void encode(const std::string_view* texts, size_t n, float* out) override {
+    enter();
+    LetterCountEncoder::encode(texts, n, out);
+    --inside;
+  }
+  bool needs_fit() const override { return true; }
+  void fit(const std::string_view*, size_t) override {
+    enter();
+    --inside;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("encoder cache: batches, single texts and fits from many threads never overlap "
+          "inside the wrapped encoder",
+          "[encoder][cache][threads]") {
+  auto owned = std::make_unique<NotReentrant>();
+  NotReentrant& inner = *owned;
+  CachedEncoder cache(std::move(owned), 16);
+  LetterCountEncoder reference;
+  std::atomic<int> wrong{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 6; ++t)
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 300; ++i) {
+        // A batch with repeats and misses, checked row by row against the reference.
+        std::vector<std::string> texts;
+        for (int k = 0; k < 5; ++k) texts.push_back("t" + std::to_string((i * 3 + k * t) % 40));
+        std::vector<std::string_view> views(texts.begin(), texts.end());
+        std::vector<float> got(texts.size() * cache.dim()), want(got.size());
+        cache.encode(views.data(), views.size(), got.data());
+        reference.encode(views.data(), views.size(), want.data());
+        if (got != want) ++wrong;
+        if (t == 0 && i % 50 == 0) cache.fit(views.data(), views.size());  // clears the cache
+      }
+    });
+  for (auto& th : threads) th.join();
+  CHECK(wrong == 0);
+  CHECK(inner.overlaps == 0);
+  CHECK(cache.stats().size <= 16);
+}
+
+TEST_CASE("the registry makes and runs encoders from many threads at once",
+          "[encoder][cache][threads]") {
+  lithe::host::Registry reg;
+  reg.scan({LITHE_PLUGIN_DIR});
+  const std::vector<std::string> texts = {"open the window", "a cup is on the table",
+                                          "the microwave is closed"};
+  std::vector<std::string_view> views(texts.begin(), texts.end());
+  auto sequential = reg.make_encoder("hashing", {});
+  std::vector<float> want(texts.size() * sequential->dim());
+  sequential->encode(views.data(), views.size(), want.data());
+  std::atomic<int> wrong{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&] {
+      for (int i = 0; i < 40; ++i) {
+        auto enc = reg.make_encoder("hashing", {});  // each thread its own instance
+        std::vector<float> got(want.size());
+        enc->encode(views.data(), views.size(), got.data());
+        if (got != want) ++wrong;
+      }
+    });
+  for (auto& th : threads) th.join();
+  CHECK(wrong == 0);
+}
+
 TEST_CASE("encoder cache: every encoder the host makes has cache_size, 0 turns it off",
           "[encoder][cache]") {
   lithe::host::Registry reg;

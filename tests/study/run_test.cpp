@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "lithe/host/spec_error.h"
@@ -120,5 +121,82 @@ TEST_CASE("a run that throws keeps its episodes and the study goes on", "[study]
   CHECK_THAT(slurp(failed / "error.txt"), Catch::Contains("failed on purpose"));
   CHECK_FALSE(fs::exists(failed / "result.json"));
   CHECK(fs::exists(out / "runs/cleaning_microwave_oven/run_0/result.json"));
+  fs::remove_all(out);
+}
+
+namespace {
+
+// Every file of a study folder that holds results (not the lock, not timings), by path.
+std::map<std::string, std::string> result_files(const fs::path& out) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    if (!e.is_regular_file()) continue;
+    const std::string name = e.path().filename().string();
+    if (name == ".lock" || name == "result.json") continue;  // result.json has wall_seconds
+    files[fs::relative(e.path(), out).string()] = slurp(e.path());
+  }
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("results are the same on any number of threads", "[study][run][threads]") {
+  REQUIRE(registry().find(Kind::Simulator, "symbolic") != nullptr);
+  std::map<std::string, std::string> first;
+  for (int threads : {1, 2, 3}) {
+    INFO("threads " << threads);
+    const fs::path out = scratch("threads_" + std::to_string(threads));
+    study::RunOptions opt;
+    opt.out = out;
+    auto s = spec("{name: random}", "threads: " + std::to_string(threads) + "\n");
+    CHECK(s.threads == threads);
+    auto o = study::run_study(s, registry(), opt);
+    CHECK(o.runs_done == 4);
+    CHECK(o.failures.empty());
+    const auto files = result_files(out);
+    CHECK(files.size() >= 3 + 4 * 2);  // spec.yaml, summary.{csv,json}; episodes.csv, policy
+    if (first.empty()) {
+      first = files;
+    } else {
+      CHECK(files == first);  // spec.yaml too: threads is not part of the results
+    }
+    fs::remove_all(out);
+  }
+  // Runs differ from each other (else "the same" would prove little).
+  CHECK(first.at("runs/locking_every_window/run_0/episodes.csv") !=
+        first.at("runs/locking_every_window/run_1/episodes.csv"));
+}
+
+TEST_CASE("a folder made on 1 thread resumes on 2", "[study][run][threads]") {
+  const fs::path out = scratch("resume_threads");
+  study::RunOptions opt;
+  opt.out = out;
+  study::run_study(spec("{name: random}", "threads: 1\n"), registry(), opt);
+  const auto before = result_files(out);
+  fs::remove(out / "runs/locking_every_window/run_0/result.json");
+  auto o = study::run_study(spec("{name: random}", "threads: 2\n"), registry(), opt);
+  CHECK(o.runs_resumed == 3);
+  CHECK(o.runs_done == 1);
+  CHECK(result_files(out) == before);
+  fs::remove_all(out);
+}
+
+TEST_CASE("a failing run on a thread pool is recorded while the others finish",
+          "[study][run][threads]") {
+  const fs::path out = scratch("flaky_threads");
+  study::RunOptions opt;
+  opt.out = out;
+  auto o = study::run_study(spec("{name: flaky, fail_seed: 0, fail_after: 1}", "threads: 2\n"),
+                            registry(), opt);
+  CHECK(o.runs_done == 2);
+  REQUIRE(o.failures.size() == 2);
+  // In job order, whichever thread finished first.
+  CHECK_THAT(o.failures[0], Catch::StartsWith("locking_every_window run 0: ") &&
+                                Catch::Contains("failed on purpose in episode 1"));
+  CHECK_THAT(o.failures[1], Catch::StartsWith("cleaning_microwave_oven run 0: "));
+  CHECK(fs::exists(out / "runs/locking_every_window/run_1/result.json"));
+  CHECK(fs::exists(out / "runs/cleaning_microwave_oven/run_1/result.json"));
+  CHECK_THAT(slurp(out / "runs/cleaning_microwave_oven/run_0/error.txt"),
+             Catch::Contains("failed on purpose"));
   fs::remove_all(out);
 }

@@ -14,6 +14,7 @@
 
 #include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
+#include "lithe/study/executor.h"
 
 namespace lithe::study {
 
@@ -50,7 +51,7 @@ std::string format_reward(double r) {
 // the episodes live in the file, the progress line needs only the last few rewards.
 class Recorder : public TrainCallbacks {
  public:
-  Recorder(const fs::path& csv, std::string label, uint64_t budget_episodes, std::ostream* progress)
+  Recorder(const fs::path& csv, std::string label, uint64_t budget_episodes, bool progress)
       : out_(csv),
         progress_csv_(csv.parent_path() / "progress.csv"),
         label_(std::move(label)),
@@ -75,8 +76,13 @@ class Recorder : public TrainCallbacks {
       last_print_ = now;
       print(false);
     }
-    return true;
+    // Ctrl-C: the learner stops at this episode's end; the run is then incomplete.
+    if (stop_requested()) stopped_ = true;
+    return !stopped_;
   }
+
+  bool stopped() const { return stopped_; }
+  uint64_t episodes() const { return episodes_; }
 
   // Syncs and closes the file; throws WriteError when it could not be written completely.
   void close() { out_.close(); }
@@ -109,11 +115,13 @@ class Recorder : public TrainCallbacks {
     const size_t window = static_cast<size_t>(std::min<uint64_t>(episodes_, kWindow));
     double recent = 0;
     for (size_t i = 0; i < window; ++i) recent += recent_[i];
-    *progress_ << "  " << label_ << ": episode " << episodes_;
-    if (budget_) *progress_ << "/" << budget_;
-    *progress_ << ", " << total_steps_ << " steps, mean reward (last " << window << ") "
-               << std::fixed << std::setprecision(1) << recent / static_cast<double>(window)
-               << std::defaultfloat << (final ? " done" : "") << "\n";
+    std::ostringstream os;  // one line, whole: runs print from several threads
+    os << "  " << label_ << ": episode " << episodes_;
+    if (budget_) os << "/" << budget_;
+    os << ", " << total_steps_ << " steps, mean reward (last " << window << ") " << std::fixed
+       << std::setprecision(1) << recent / static_cast<double>(window) << std::defaultfloat
+       << (final ? " done" : "");
+    progress_note(os.str());
   }
 
  private:
@@ -124,7 +132,8 @@ class Recorder : public TrainCallbacks {
   std::vector<std::map<std::string, double>> updates_;
   std::string label_;
   uint64_t budget_;
-  std::ostream* progress_;
+  bool progress_;
+  bool stopped_ = false;
   std::chrono::steady_clock::time_point last_print_;
   std::array<double, kWindow> recent_{};
   uint64_t episodes_ = 0, total_steps_ = 0;
@@ -363,19 +372,26 @@ int64_t run_seed(const Spec& spec, const Params& learner, uint64_t run) {
 
 StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOptions& opt) {
   StudyOutcome outcome;
-  fs::create_directories(opt.out);
-  // One process per results folder: two would compute the same runs into the same files.
-  host::FolderLock lock(opt.out);
+  // With MPI every rank builds the same jobs; rank 0 alone locks, checks and writes the
+  // study-level files, the others only run jobs into their run folders.
+  const bool writer = writes_results();
   const std::string resolved = emit(resolved_spec(spec, reg));
   const std::string digest = host::checksum_text(resolved);
   const fs::path spec_file = opt.out / "spec.yaml";
-  if (fs::exists(spec_file)) {
-    const std::string before = read_text(spec_file);
-    if (before != resolved)
-      throw host::SpecError(
-          host::SourceLocation{spec.file, 0, 0}, "",
-          "the output folder " + opt.out.string() + " holds results of a different spec (" +
-              first_difference(before, resolved) + "); choose another --out or delete the folder");
+  std::optional<host::FolderLock> lock;
+  if (writer) {
+    fs::create_directories(opt.out);
+    // One process per results folder: two would compute the same runs into the same files.
+    lock.emplace(opt.out);
+    if (fs::exists(spec_file)) {
+      const std::string before = read_text(spec_file);
+      if (before != resolved)
+        throw host::SpecError(host::SourceLocation{spec.file, 0, 0}, "",
+                              "the output folder " + opt.out.string() +
+                                  " holds results of a different spec (" +
+                                  first_difference(before, resolved) +
+                                  "); choose another --out or delete the folder");
+    }
   }
 
   // Every complete run found is verified before anything is written, so a refused folder is
@@ -386,6 +402,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
     fs::path dir;
     RunIdentity id;
     Params learner;
+    bool checked = false;  // `found` holds the verification (rank 0 did it up front)
     Verified found;
   };
   std::vector<Planned> plan;
@@ -396,88 +413,114 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
                 opt.out / "runs" / choice.label / ("run_" + std::to_string(k)),
                 {},
                 learner_params(spec, reg, k),
+                false,
                 {}};
       p.id = RunIdentity{digest, choice.label, k, run_seed(spec, p.learner, k)};
-      if (fs::exists(p.dir / "result.json")) {
-        p.found = verify_run(p.dir, p.id);
-        if (!p.found.stats && opt.warnings)
-          *opt.warnings << "warning: " << p.found.redo_reason << "; run redone\n";
+      if (writer) {
+        p.checked = true;
+        if (fs::exists(p.dir / "result.json")) {
+          p.found = verify_run(p.dir, p.id);
+          if (!p.found.stats && opt.warnings)
+            *opt.warnings << "warning: " << p.found.redo_reason << "; run redone\n";
+        }
       }
       plan.push_back(std::move(p));
     }
   }
-  if (!fs::exists(spec_file)) host::write_file_atomic(spec_file, resolved);
+  if (writer && !fs::exists(spec_file)) host::write_file_atomic(spec_file, resolved);
 
-  std::unique_ptr<Encoder> encoder;  // made only if some run needs it
-  std::optional<activity::Taxonomy> taxonomy;
+  std::optional<activity::Taxonomy> taxonomy;  // shared read-only by the jobs
   if (!spec.taxonomy.empty()) taxonomy = activity::Taxonomy::load(spec.taxonomy);
   outcome.runs_total = plan.size();
-  size_t index = 0;
-  std::vector<RunStats> done;
-  std::unique_ptr<ActivityData> activity;  // loaded only if some run needs it
-  for (auto& p : plan) {
+
+  // One job per run. A job owns everything it runs (activity, simulators, encoder, learner):
+  // jobs share only the registry and the taxonomy, both read-only. Its seed comes from the
+  // spec and the run number, never from the order jobs happen to run in.
+  auto run_one = [&](const Planned& p) -> std::string {
     const ActivityChoice& choice = *p.choice;
-    const uint64_t k = p.run;
     const fs::path& dir = p.dir;
-    ++index;
-    const std::string label = "[" + std::to_string(index) + "/" +
-                              std::to_string(outcome.runs_total) + "] " + choice.label + " run " +
-                              std::to_string(k);
-    if (p.found.stats) {
-      done.push_back(*p.found.stats);
-      ++outcome.runs_resumed;
-      if (opt.progress) *opt.progress << "  " << label << ": complete earlier, skipped\n";
-    } else {
-      fs::create_directories(dir);
-      // Not complete while it is redone.
-      fs::remove(dir / "result.json");
-      fs::remove(dir / "error.txt");
+    Verified found = p.found;
+    if (!p.checked && fs::exists(dir / "result.json")) found = verify_run(dir, p.id);
+    if (found.stats)
+      return nlohmann::json{{"reused", true}, {"stats", stats_json(*found.stats)}}.dump();
+    fs::create_directories(dir);
+    // Not complete while it is redone.
+    fs::remove(dir / "result.json");
+    fs::remove(dir / "error.txt");
+    try {
+      const ActivityData activity = load_activity(reg, choice, taxonomy ? &*taxonomy : nullptr);
+      auto encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
+      RegistryEnvSource envs(reg, spec.simulator, activity);
+      auto learner = reg.make_learner(spec.learner.name, p.learner);
+      Recorder recorder(dir / "episodes.csv", choice.label + " run " + std::to_string(p.run),
+                        spec.train.episodes, opt.progress != nullptr);
+      const auto start = std::chrono::steady_clock::now();
+      learner->train(envs, *encoder, Budget{spec.train.steps, spec.train.episodes}, recorder);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      recorder.close();
+      // Stopped by a signal: what is on disk is partial, so it never gets a result.json.
+      if (recorder.stopped())
+        throw Error(std::string(kInterrupted) + ": stopped after " +
+                    std::to_string(recorder.episodes()) + " episodes");
+      learner->save((dir / "policy").string());
+      host::sync_tree(dir / "policy");
+      recorder.print(true);
+      RunStats st = stats_of(dir / "episodes.csv");
+      nlohmann::json result{{"spec_digest", p.id.spec_digest},
+                            {"activity", choice.label},
+                            {"activity_version", activity.version},
+                            {"run", p.run},
+                            {"seed", p.id.seed},
+                            {"episodes_checksum", host::checksum(dir / "episodes.csv")},
+                            {"policy_checksum", host::checksum(dir / "policy")},
+                            {"stats", stats_json(st)},
+                            {"wall_seconds", seconds}};
+      host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
+      return nlohmann::json{{"stats", stats_json(st)}}.dump();
+    } catch (const std::exception& e) {
+      if (stop_requested()) throw;  // interrupted, not failed: no error.txt
+      std::string why = e.what();
       try {
-        if (!activity)
-          activity = std::make_unique<ActivityData>(
-              load_activity(reg, choice, taxonomy ? &*taxonomy : nullptr));
-        if (!encoder) encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
-        RegistryEnvSource envs(reg, spec.simulator, *activity);
-        auto learner = reg.make_learner(spec.learner.name, p.learner);
-        Recorder recorder(dir / "episodes.csv", label, spec.train.episodes, opt.progress);
-        const auto start = std::chrono::steady_clock::now();
-        learner->train(envs, *encoder, Budget{spec.train.steps, spec.train.episodes}, recorder);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        recorder.close();
-        learner->save((dir / "policy").string());
-        host::sync_tree(dir / "policy");
-        recorder.print(true);
-        RunStats st = stats_of(dir / "episodes.csv");
-        nlohmann::json result{{"spec_digest", p.id.spec_digest},
-                              {"activity", choice.label},
-                              {"activity_version", activity->version},
-                              {"run", k},
-                              {"seed", p.id.seed},
-                              {"episodes_checksum", host::checksum(dir / "episodes.csv")},
-                              {"policy_checksum", host::checksum(dir / "policy")},
-                              {"stats", stats_json(st)},
-                              {"wall_seconds", seconds}};
-        host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
-        done.push_back(st);
-        ++outcome.runs_done;
-      } catch (const std::exception& e) {
-        std::string why = e.what();
-        try {
-          host::write_file_atomic(dir / "error.txt", why + "\n");
-        } catch (const std::exception& also) {
-          why += " (and " + std::string(also.what()) + ")";
-        }
-        outcome.failures.push_back(choice.label + " run " + std::to_string(k) + ": " + why);
-        if (opt.progress) *opt.progress << "  " << label << ": FAILED: " << why << "\n";
+        host::write_file_atomic(dir / "error.txt", why + "\n");
+      } catch (const std::exception& also) {
+        why += " (and " + std::string(also.what()) + ")";
       }
+      throw Error(why);
     }
-    if (k + 1 == spec.train.runs) {  // the activity's last run: its summary row
-      outcome.summary.push_back(summarize(choice.label, done));
+  };
+  std::vector<Job> jobs;
+  for (const auto& p : plan)
+    jobs.push_back(Job{"scratch/" + p.choice->label + "/run_" + std::to_string(p.run),
+                       [&run_one, &p] { return run_one(p); }});
+  ExecOptions exec;
+  exec.threads = spec.threads;
+  exec.label = spec.name + " (" + spec.study + ")";
+  exec.progress = opt.progress;
+  const std::vector<JobOutcome> outcomes = execute_jobs(jobs, exec);
+  if (!writer) return outcome;  // rank 0 gathers and writes
+
+  std::vector<RunStats> done;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const Planned& p = plan[i];
+    const JobOutcome& o = outcomes[i];
+    if (o.ok) {
+      const auto j = nlohmann::json::parse(o.summary);
+      done.push_back(stats_from_json(j.at("stats")));
+      ++(j.value("reused", false) ? outcome.runs_resumed : outcome.runs_done);
+    } else if (is_interrupted(o)) {
+      outcome.interrupted = true;
+      ++outcome.runs_interrupted;
+    } else {
+      outcome.failures.push_back(p.choice->label + " run " + std::to_string(p.run) + ": " +
+                                 o.error);
+    }
+    if (p.run + 1 == spec.train.runs) {  // the activity's last run: its summary row
+      outcome.summary.push_back(summarize(p.choice->label, done));
       done.clear();
-      activity.reset();
     }
   }
+  // What is finished is written, interrupted or not.
   try {
     write_summary(opt.out, outcome.summary);
   } catch (const host::WriteError& e) {

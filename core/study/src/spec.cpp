@@ -23,7 +23,7 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {"lithe",    "name",       "seed",      "study",
                                            "activity", "activities", "simulator", "encoder",
-                                           "learner",  "train",      "taxonomy"};
+                                           "learner",  "train",      "taxonomy",  "threads"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
 
 [[noreturn]] void fail(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
@@ -244,6 +244,11 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
          "'" + s.name + "' is not a folder name of its own; name the study");
   if (root["seed"]) s.seed = static_cast<uint64_t>(read_int(doc, root["seed"], "seed", 0));
   if (root["study"]) s.study = read_string(doc, root["study"], "study", study_kinds());
+  if (root["threads"]) {
+    const int64_t t = read_int(doc, root["threads"], "threads", 0);
+    if (t > 4096) fail(doc, root["threads"], "threads", "at most 4096 (0 = the cores)");
+    s.threads = static_cast<int>(t);
+  }
 
   if (root["activity"] && root["activities"])
     fail(doc, root["activity"], "activity", "give either 'activity' or 'activities', not both");

@@ -227,7 +227,13 @@ Architecture PpoLearner::architecture_for(const Spaces& spaces, Encoder& encoder
 }
 
 void PpoLearner::ensure_policy(const Spaces& spaces, Encoder& encoder) {
-  Eigen::setNbThreads(1);  // runs are parallel, not the math
+  // Runs are parallel, not the math. Once per process: runs on several threads would otherwise
+  // write Eigen's global setting at the same time (a data race, even with the same value).
+  static const bool single_threaded_math = [] {
+    Eigen::setNbThreads(1);
+    return true;
+  }();
+  (void)single_threaded_math;
   if (cfg_->input == "sparse" && !encoder.has_sparse())
     throw InvalidArgument(
         "ppo: input sparse, but the encoder has no sparse form (use auto or "

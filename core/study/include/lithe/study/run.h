@@ -79,9 +79,11 @@ struct StudyOutcome {
   size_t runs_done = 0;               // run now
   size_t runs_resumed = 0;            // complete from an earlier invocation, skipped
   std::vector<std::string> failures;  // "<activity> run <k>: <error>", "summary: <error>"
+  bool interrupted = false;           // a stop was requested (SIGINT, SIGTERM): rerun to resume
+  size_t runs_interrupted = 0;        // not finished because of it (redone on resume)
 };
 
-// Runs `spec`. Throws SpecError when `out` holds results of a different spec, or a result.json
+// Runs `spec`, its runs on `spec.threads` threads (and over MPI ranks, executor.h). Throws SpecError when `out` holds results of a different spec, or a result.json
 // that is not JSON or not this run's; lithe::Error when another process holds the folder;
 // host::WriteError when the spec cannot be written. A run whose files cannot be written is a
 // failed run, and a summary that cannot be written a failure too (both in `failures`).

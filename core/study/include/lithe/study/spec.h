@@ -10,6 +10,7 @@
 //   learner: {name: random}
 //   train: {episodes: 64, runs: 3} # budget per run (episodes and/or steps)
 //   taxonomy: path/hierarchy.json  # optional: abilities for activities the host completes
+//   threads: 0                     # runs at once; 0 = the cores (results never depend on it)
 //
 // Every key is checked: unknown keys, plugin names and parameters are SpecErrors naming the
 // file, line, key path and the valid choices.
@@ -57,6 +58,8 @@ struct Spec {
   PluginChoice simulator, encoder, learner;
   TrainBudget train;
   std::string taxonomy;  // "" = the shared hierarchy_owned.json
+  int threads = 0;       // runs at once (per MPI rank); 0 = the cores. Not part of the results:
+                         // left out of resolved_spec, so any count resumes any other's folder
 };
 
 // The study kinds this lithe runs.
