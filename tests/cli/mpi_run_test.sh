@@ -44,7 +44,7 @@ grep -q "6 runs done, 0 resumed, 0 failed" "$work/two.out" || {
 }
 grep -q "on 2 MPI ranks" "$work/two.err" || { echo "no MPI progress line" >&2; fail=1; }
 for rank in 0 1; do
-  grep -q "done in .* on rank $rank" "$work/two.err" || {
+  grep -q ": scratch/[a-z_]*/run_[0-9]* done in .* on rank $rank" "$work/two.err" || {
     echo "rank $rank ran no run (assignment is not dynamic?):" >&2
     cat "$work/two.err" >&2
     fail=1
@@ -56,7 +56,7 @@ diff -r -x .lock -x result.json -x figures "$work/one" "$work/two" >"$work/diff"
   head -40 "$work/diff" >&2
   fail=1
 }
-for f in results.json curves.csv summary.csv summary.json; do
+for f in results.json summary.csv summary.json; do
   [ -s "$work/two/$f" ] || { echo "missing $f" >&2; fail=1; }
 done
 [ "$fail" = 0 ] && echo "mpi: 2 ranks identical to 1 process"

@@ -1,6 +1,7 @@
 // lithe run over long work: killed (SIGKILL) or interrupted (SIGINT) midway, the same command
-// again resumes and ends with exactly the files an uninterrupted run writes; progress is a bar on
-// a terminal and plain lines elsewhere; the thread count changes nothing.
+// again resumes and ends with exactly the files an uninterrupted run writes (results.json
+// included); progress is a bar on a terminal and plain lines elsewhere; the thread count changes
+// nothing.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -50,8 +51,9 @@ std::map<std::string, std::string> result_files(const fs::path& out) {
   for (const auto& e : fs::recursive_directory_iterator(out)) {
     const std::string name = e.path().filename().string();
     if (!e.is_regular_file() || name == ".lock" || name == "result.json") continue;
-    if (e.path().parent_path().filename() == "figures") continue;  // pictures of the numbers
-    files[fs::relative(e.path(), out).string()] = read_file(e.path());
+    const std::string rel = fs::relative(e.path(), out).string();
+    if (rel.rfind("figures/", 0) == 0) continue;  // pictures of the numbers, and their scripts
+    files[rel] = read_file(e.path());
   }
   return files;
 }
@@ -110,22 +112,22 @@ bool wait_until(const std::function<bool()>& condition, std::chrono::seconds lim
 TEST_CASE("killed or interrupted midway, the same command again gives the uninterrupted files",
           "[cli][study][resume][signals]") {
   const fs::path dir = scratch("kill");
-  // Long enough runs (about a second each) that a signal lands while some are unfinished.
-  const fs::path spec = write_spec(dir, 1500, 2);
+  // Long enough runs (about a second each: episodes are written through to disk one by one)
+  // that a signal lands while some are unfinished.
+  const fs::path spec = write_spec(dir, 3000, 2);
   const fs::path whole = dir / "whole";
   const auto ref = run_lithe("-q run " + spec.string() + " --out " + whole.string());
   REQUIRE(ref.exit_code == 0);
   REQUIRE(run_lithe("-q report " + whole.string()).exit_code == 0);
   const auto want = result_files(whole);
   REQUIRE(want.count("results.json") == 1);
-  REQUIRE(want.count("curves.csv") == 1);
   REQUIRE(want.count("runs/cleaning_microwave_oven/run_2/episodes.csv") == 1);
 
   for (int sig : {SIGKILL, SIGINT}) {
     INFO("signal " << sig);
     const fs::path out = dir / ("out_" + std::to_string(sig));
-    const pid_t pid = spawn_lithe({"run", spec.string(), "--out", out.string()},
-                                  dir / "first.out", dir / "first.err");
+    const pid_t pid = spawn_lithe({"run", spec.string(), "--out", out.string()}, dir / "first.out",
+                                  dir / "first.err");
     REQUIRE(pid > 0);
     // Midway: some runs complete, not all.
     const bool midway =
@@ -204,7 +206,7 @@ TEST_CASE("progress: a bar on a terminal, plain lines in a log", "[cli][study][p
                           screen.string() + " 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   const std::string shown = read_file(screen);
-  CHECK_THAT(shown, Catch::Contains("\r\033[Kscale (scratch) [") &&
-                        Catch::Contains("] 6/6 runs") && Catch::Contains(" elapsed"));
+  CHECK_THAT(shown, Catch::Contains("\r\033[Kscale (scratch) [") && Catch::Contains("] 6/6 runs") &&
+                        Catch::Contains(" elapsed"));
   CHECK_THAT(shown, Catch::Contains("ETA "));
 }

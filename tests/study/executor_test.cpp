@@ -1,8 +1,8 @@
 // The job executor: every job runs once, outcomes come back in job order whatever order they
 // finished in, a throwing job is an outcome and not the end, a stop request starts nothing new,
 // and the progress stream says where the study is.
-#include <catch2/catch.hpp>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <sstream>
 #include <thread>
@@ -93,8 +93,7 @@ TEST_CASE("a throwing job is recorded and the others finish", "[study][executor]
                             Catch::Contains("6/6 runs, 2 failed"));
 }
 
-TEST_CASE("a stop request starts no new job, the rest come back interrupted",
-          "[study][executor]") {
+TEST_CASE("a stop request starts no new job, the rest come back interrupted", "[study][executor]") {
   clear_stop();
   std::vector<std::atomic<int>> runs(8);
   std::vector<Job> jobs;

@@ -78,7 +78,7 @@ class SignalScope {
 
  private:
   static constexpr int kSignals[2] = {SIGINT, SIGTERM};
-  struct sigaction old_[2] {};
+  struct sigaction old_[2]{};
   bool installed_[2] = {false, false};
 };
 
@@ -188,9 +188,11 @@ class Progress {
   void stopping(size_t running) {
     std::lock_guard<std::mutex> lock(m_);
     if (!out_) return;
-    line(label_ + ": stopping: no new runs start; " + std::to_string(running) +
-         " running stop at their next episode and are redone on resume (signal again to quit "
-         "at once)");
+    std::string text = label_ + ": stopping: no new runs start";
+    if (running)
+      text += "; " + std::to_string(running) +
+              " running stop at their next episode and are redone on resume";
+    line(text + " (signal again to quit at once)");
     draw();
   }
 
@@ -217,9 +219,9 @@ class Progress {
     const size_t left = g_stop.load() ? 0 : total_ - done_;
     // Mean time of a run that did work, the runs left shared among the workers.
     if (left && worked_)
-      s += ", ETA " + duration(worked_seconds_ / static_cast<double>(worked_) *
-                               static_cast<double>(left) /
-                               static_cast<double>(std::min(left, workers_)));
+      s += ", ETA " +
+           duration(worked_seconds_ / static_cast<double>(worked_) * static_cast<double>(left) /
+                    static_cast<double>(std::min(left, workers_)));
     else if (left)
       s += ", ETA ?";
     return s;
@@ -302,8 +304,7 @@ Ran run_job(const Job& job) {
   }
   // A job that gave up because a stop was requested is interrupted, not failed: it is redone
   // on resume.
-  if (!r.outcome.ok && stop_requested() &&
-      r.outcome.error.rfind(kInterrupted, 0) != 0)
+  if (!r.outcome.ok && stop_requested() && r.outcome.error.rfind(kInterrupted, 0) != 0)
     r.outcome.error = std::string(kInterrupted) + ": " + r.outcome.error;
   r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return r;
@@ -324,6 +325,7 @@ class Board {
   }
 
   void record(size_t index, Ran ran) {
+    ran.outcome.id = jobs_[index].id;  // not sent over MPI: the index says it
     progress_.finished(ran.outcome, ran.seconds, ran.rank);
     std::lock_guard<std::mutex> lock(m_);
     outcomes_[index] = std::move(ran.outcome);
@@ -358,8 +360,8 @@ class Board {
     std::lock_guard<std::mutex> lock(m_);
     for (size_t i = 0; i < jobs_.size(); ++i)
       if (!finished_[i])
-        outcomes_[i] = JobOutcome{jobs_[i].id, false, "", std::string(kInterrupted) +
-                                                              ": not started (resume runs it)"};
+        outcomes_[i] = JobOutcome{jobs_[i].id, false, "",
+                                  std::string(kInterrupted) + ": not started (resume runs it)"};
     return outcomes_;
   }
 
@@ -409,9 +411,7 @@ class Watch {
   bool announced_ = false;
 };
 
-std::string threads_text(size_t n) {
-  return std::to_string(n) + " thread" + (n == 1 ? "" : "s");
-}
+std::string threads_text(size_t n) { return std::to_string(n) + " thread" + (n == 1 ? "" : "s"); }
 
 std::vector<JobOutcome> execute_local(const std::vector<Job>& jobs, const ExecOptions& opt,
                                       size_t threads) {
@@ -432,10 +432,8 @@ std::vector<JobOutcome> execute_local(const std::vector<Job>& jobs, const ExecOp
 
 // --- MPI ----------------------------------------------------------------------------------
 
-
 bool launched_by_mpi() {
-  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") ||
-         std::getenv("PMI_RANK");
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK");
 }
 
 int env_int(const char* name, int fallback) {
@@ -566,9 +564,8 @@ std::vector<JobOutcome> execute_mpi(const std::vector<Job>& jobs, const ExecOpti
   for (int r = 1; r < g_size; ++r) {
     const auto* row = &all[3 * static_cast<size_t>(r)];
     if (row[1] != here[1] || row[2] != here[2]) {
-      std::cerr << "error: MPI rank " << r << " built " << row[1]
-                << " jobs, rank 0 built " << here[1]
-                << (row[1] == here[1] ? " with other ids" : "")
+      std::cerr << "error: MPI rank " << r << " built " << row[1] << " jobs, rank 0 built "
+                << here[1] << (row[1] == here[1] ? " with other ids" : "")
                 << ": every rank must run the same spec with the same lithe\n";
       MPI_Abort(MPI_COMM_WORLD, 2);
     }
@@ -602,7 +599,8 @@ std::vector<JobOutcome> execute_mpi(const std::vector<Job>& jobs, const ExecOpti
     Message m = decode(buf);
     // A rank that was signalled stops the whole study: its job is going down.
     if (m.stopping) g_stop.store(true);
-    if (m.index >= 0) board.record(static_cast<size_t>(m.index), Ran{m.outcome, m.seconds, status.MPI_SOURCE});
+    if (m.index >= 0)
+      board.record(static_cast<size_t>(m.index), Ran{m.outcome, m.seconds, status.MPI_SOURCE});
     const int64_t next = board.take();
     if (next < 0) --remote;
     MPI_Send(&next, 1, MPI_INT64_T, status.MPI_SOURCE, kTagReply + m.thread, MPI_COMM_WORLD);
@@ -617,9 +615,7 @@ std::vector<JobOutcome> execute_mpi(const std::vector<Job>& jobs, const ExecOpti
 
 }  // namespace
 
-bool is_interrupted(const JobOutcome& o) {
-  return !o.ok && o.error.rfind(kInterrupted, 0) == 0;
-}
+bool is_interrupted(const JobOutcome& o) { return !o.ok && o.error.rfind(kInterrupted, 0) == 0; }
 
 bool stop_requested() { return g_stop.load(); }
 void request_stop() { g_stop.store(true); }

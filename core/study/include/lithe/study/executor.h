@@ -37,8 +37,8 @@ struct JobOutcome {
 };
 
 struct ExecOptions {
-  int threads = 0;                    // worker threads (per rank); 0 = core count (per rank)
-  std::string label;                  // names the study on the progress line, e.g. "scratch"
+  int threads = 0;                      // worker threads (per rank); 0 = core count (per rank)
+  std::string label;                    // names the study on the progress line, e.g. "scratch"
   std::ostream* progress = &std::cerr;  // nullptr: silent
 };
 
