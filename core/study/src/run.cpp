@@ -64,7 +64,7 @@ void say(std::ostream* os, const std::string& line) {
 // the episodes live in the file, the progress line needs only the last few rewards.
 class Recorder : public TrainCallbacks {
  public:
-  Recorder(const fs::path& csv, std::string label, uint64_t budget_episodes, std::ostream* progress,
+  Recorder(const fs::path& csv, std::string label, uint64_t budget_episodes, bool progress,
            const CachedEncoder* cache)
       : out_(csv),
         metrics_(csv.parent_path() / "progress.csv"),
@@ -91,8 +91,13 @@ class Recorder : public TrainCallbacks {
       last_print_ = now;
       print(false);
     }
-    return true;
+    // Ctrl-C: the learner stops at this episode's end; the run is then incomplete.
+    if (stop_requested()) stopped_ = true;
+    return !stopped_;
   }
+
+  bool stopped() const { return stopped_; }
+  uint64_t episodes() const { return episodes_; }
 
   // Syncs and closes the files; throws WriteError when they could not be written completely.
   void close() {
@@ -122,8 +127,8 @@ class Recorder : public TrainCallbacks {
     if (budget_) os << "/" << budget_;
     os << ", " << total_steps_ << " steps, mean reward (last " << window << ") " << std::fixed
        << std::setprecision(1) << recent / static_cast<double>(window) << std::defaultfloat
-       << (final ? " done" : "") << "\n";
-    say(progress_, os.str());
+       << (final ? " done" : "");
+    progress_note(os.str());
   }
 
  private:
@@ -132,8 +137,9 @@ class Recorder : public TrainCallbacks {
   MetricsCsv metrics_;
   std::string label_;
   uint64_t budget_;
-  std::ostream* progress_;
+  bool progress_;
   const CachedEncoder* cache_;
+  bool stopped_ = false;
   std::chrono::steady_clock::time_point last_print_;
   std::array<double, kWindow> recent_{};
   uint64_t episodes_ = 0, total_steps_ = 0;
@@ -411,8 +417,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
   if (fs::exists(dir / "result.json")) {
     Verified v = verify_run(dir, p.id, transfer);
     if (v.stats) {
-      say(opt.progress, "  " + p.label + ": complete earlier, skipped\n");
-      return nlohmann::json{{"resumed", true},
+      return nlohmann::json{{"reused", true},
                             {"stats", v.result.at("stats")},
                             {"encoder_cache", v.result.value("encoder_cache", nlohmann::json())}}
           .dump();
@@ -431,12 +436,17 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
     RegistryEnvSource envs(reg, spec.simulator, activity);
     auto learner = reg.make_learner(spec.learner.name, p.learner);
     if (transfer) learner->init_from(p.source_policy, *p.init_options);
-    Recorder recorder(dir / "episodes.csv", p.label, p.budget.max_episodes, opt.progress, cache);
+    Recorder recorder(dir / "episodes.csv", p.label, p.budget.max_episodes,
+                      opt.progress != nullptr, cache);
     const auto start = std::chrono::steady_clock::now();
     learner->train(envs, *encoder, p.budget, recorder);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     recorder.close();
+    // Stopped by a signal: what is on disk is partial, so it never gets a result.json.
+    if (recorder.stopped())
+      throw Error(std::string(kInterrupted) + ": stopped after " +
+                  std::to_string(recorder.episodes()) + " episodes");
     learner->save((dir / "policy").string());
     host::sync_tree(dir / "policy");
     recorder.print(true);
@@ -458,18 +468,19 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                           {"wall_seconds", seconds}};
     if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
     host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
-    return nlohmann::json{{"resumed", false},
+    return nlohmann::json{{"reused", false},
                           {"stats", result["stats"]},
                           {"encoder_cache", result["encoder_cache"]}}
         .dump();
   } catch (const std::exception& e) {
+    if (stop_requested()) throw;  // interrupted, not failed: no error.txt
     std::string why = e.what();
     try {
       host::write_file_atomic(dir / "error.txt", why + "\n");
     } catch (const std::exception& also) {
       why += " (and " + std::string(also.what()) + ")";
     }
-    say(opt.progress, "  " + p.label + ": FAILED: " + why + "\n");
+    progress_note("  " + p.label + ": FAILED: " + why);
     throw Error(why);
   }
 }
@@ -547,22 +558,26 @@ AnalysisOptions analysis_options(const Spec& spec) {
 
 StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOptions& opt) {
   StudyOutcome outcome;
+  // With MPI every rank builds the same jobs; rank 0 alone locks, checks and writes the
+  // study-level files, the others only run jobs into their run folders.
   const bool writer = writes_results();
-  fs::create_directories(opt.out);
-  // One process per results folder: two would compute the same runs into the same files.
-  // (Under MPI the ranks share the folder; only the writing rank holds the lock.)
-  std::optional<host::FolderLock> lock;
-  if (writer) lock.emplace(opt.out);
   const std::string resolved = emit(resolved_spec(spec, reg));
   const std::string digest = host::checksum_text(resolved);
   const fs::path spec_file = opt.out / "spec.yaml";
-  if (fs::exists(spec_file)) {
-    const std::string before = read_text(spec_file);
-    if (before != resolved)
-      throw host::SpecError(
-          host::SourceLocation{spec.file, 0, 0}, "",
-          "the output folder " + opt.out.string() + " holds results of a different spec (" +
-              first_difference(before, resolved) + "); choose another --out or delete the folder");
+  std::optional<host::FolderLock> lock;
+  if (writer) {
+    fs::create_directories(opt.out);
+    // One process per results folder: two would compute the same runs into the same files.
+    lock.emplace(opt.out);
+    if (fs::exists(spec_file)) {
+      const std::string before = read_text(spec_file);
+      if (before != resolved)
+        throw host::SpecError(host::SourceLocation{spec.file, 0, 0}, "",
+                              "the output folder " + opt.out.string() +
+                                  " holds results of a different spec (" +
+                                  first_difference(before, resolved) +
+                                  "); choose another --out or delete the folder");
+    }
   }
 
   // Every run, planned before any starts. Seeds come from (spec seed, run index) alone.
@@ -658,13 +673,18 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
     for (size_t i = 0; i < plans.size(); ++i) {
       const RunPlan& p = plans[i];
       const JobOutcome& o = outs.at(i);
+      if (!o.ok && is_interrupted(o)) {
+        outcome.interrupted = true;
+        ++outcome.runs_interrupted;
+        continue;
+      }
       if (!o.ok) {
         data.failures.push_back({p.study, p.source, p.target, p.variant, p.index, o.error});
         outcome.failures.push_back(p.label + ": " + o.error);
         continue;
       }
       const auto j = nlohmann::json::parse(o.summary);
-      ++(j.value("resumed", false) ? outcome.runs_resumed : outcome.runs_done);
+      ++(j.value("reused", false) ? outcome.runs_resumed : outcome.runs_done);
       curves.push_back(read_curve(p));
       const auto& c = j.at("encoder_cache");
       if (c.is_object()) {
@@ -679,7 +699,10 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
 
   std::vector<Curve> scratch_curves, transfer_curves;
   if (!scratch.empty()) {
-    ExecOptions eo{static_cast<int>(spec.threads), "scratch"};
+    ExecOptions eo;
+    eo.threads = spec.threads;
+    eo.label = spec.name + " (scratch runs)";
+    eo.progress = opt.progress;
     collect(scratch, execute_jobs(jobs_of(scratch), eo), scratch_curves);
   }
 
@@ -711,7 +734,10 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
       p.source_policy = it->second.first.string();
       p.id.source_checksum = it->second.second;
     }
-    ExecOptions eo{static_cast<int>(spec.threads), "transfer"};
+    ExecOptions eo;
+    eo.threads = spec.threads;
+    eo.label = spec.name + " (transfer runs)";
+    eo.progress = opt.progress;
     collect(transfer, execute_jobs(jobs_of(transfer), eo), transfer_curves);
   }
   if (!writer) return outcome;

@@ -489,7 +489,11 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
          "'" + s.name + "' is not a folder name of its own; name the study");
   if (root["seed"]) s.seed = static_cast<uint64_t>(read_int(doc, root["seed"], "seed", 0));
   if (root["study"]) s.study = read_string(doc, root["study"], "study", study_kinds());
-  if (root["threads"]) s.threads = read_int(doc, root["threads"], "threads", 0);
+  if (root["threads"]) {
+    const int64_t t = read_int(doc, root["threads"], "threads", 0);
+    if (t > 4096) fail(doc, root["threads"], "threads", "at most 4096 (0 = the cores)");
+    s.threads = static_cast<int>(t);
+  }
 
   // Each kind reads its own blocks: one it would ignore is an error, not a silent no-op.
   const KindKeys& kk = kind_keys(s.study);

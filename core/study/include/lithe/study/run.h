@@ -93,9 +93,11 @@ struct StudyOutcome {
   std::vector<std::string> missing;   // what the analysis could not compute, and why
   size_t figures = 0;                 // figures drawn
   std::string figures_note;           // why there are none, if there are none
+  bool interrupted = false;           // a stop was requested (SIGINT, SIGTERM): rerun to resume
+  size_t runs_interrupted = 0;        // not finished because of it (redone on resume)
 };
 
-// Runs `spec`. Throws SpecError when `out` holds results of a different spec, or a result.json
+// Runs `spec`, its runs on `spec.threads` threads (and over MPI ranks, executor.h). Throws SpecError when `out` holds results of a different spec, or a result.json
 // that is not JSON or not this run's; lithe::Error when another process holds the folder;
 // host::WriteError when the spec cannot be written. A run whose files cannot be written is a
 // failed run, and a summary that cannot be written a failure too (both in `failures`).

@@ -97,7 +97,8 @@ struct Spec {
   PluginChoice simulator, encoder, learner;
   TrainBudget train;
   std::string taxonomy;  // "" = the shared hierarchy_owned.json
-  int64_t threads = 0;   // runs at once; 0 = the core count (never changes a result)
+  int threads = 0;  // runs at once (per MPI rank); 0 = the cores. Left out of resolved_spec:
+                   // any count resumes any other's folder
   std::vector<EncoderChoice> encoders;  // similarity, paper (optional for transfer)
   TransferSpec transfer;                // transfer, paper
   AnalysisSpec analysis;
