@@ -4,8 +4,10 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <unsupported/Eigen/SpecialFunctions>
 
 #include "safetensors.h"
 
@@ -90,35 +92,95 @@ void linear(const Matrix& x, const BertModel::Linear& l, Matrix& y) {
   y.rowwise() += l.b;
 }
 
-// Row by row in plain loops: a reduction's rounding then depends on nothing but the row.
+// The element-wise steps run through Eigen's packet math (vectorised erf and exp) in fixed
+// chunks of 16 floats, the last partial chunk of a row through a padded copy: every element then
+// takes the same instructions wherever it sits, and a reduction's order depends only on the
+// row's length, so a row gives the same bits in any batch.
+constexpr Eigen::Index kChunk = 16;
+using Chunk = Eigen::Array<float, kChunk, 1>;
+using ChunkD = Eigen::Array<double, kChunk, 1>;
+
+// Calls f(chunk, offset, valid) on p[0, n) chunk by chunk (the tail's padding lanes hold pad).
+template <typename F>
+void each_chunk(const float* p, Eigen::Index n, float pad, F&& f) {
+  Eigen::Index i = 0;
+  for (; i + kChunk <= n; i += kChunk) f(Chunk(Eigen::Map<const Chunk>(p + i)), i, kChunk);
+  if (i < n) {
+    Chunk c = Chunk::Constant(pad);
+    std::copy(p + i, p + n, c.data());
+    f(c, i, n - i);
+  }
+}
+
+// The same, storing what f returns (the padding lanes dropped).
+template <typename F>
+void chunked(float* p, Eigen::Index n, float pad, F&& f) {
+  Eigen::Index i = 0;
+  for (; i + kChunk <= n; i += kChunk) {
+    Eigen::Map<Chunk> c(p + i);
+    c = f(Chunk(c), i, kChunk);
+  }
+  if (i < n) {
+    Chunk c = Chunk::Constant(pad);
+    std::copy(p + i, p + n, c.data());
+    const Chunk r = f(c, i, n - i);
+    std::copy(r.data(), r.data() + (n - i), p + i);
+  }
+}
+
+// Row by row; the sums in lanes of doubles.
 void layer_norm(Matrix& x, const BertModel::Norm& n, double eps) {
   const Eigen::Index h = x.cols();
   for (Eigen::Index r = 0; r < x.rows(); ++r) {
     float* row = x.row(r).data();
-    double mean = 0, var = 0;
-    for (Eigen::Index c = 0; c < h; ++c) mean += row[c];
-    mean /= static_cast<double>(h);
-    for (Eigen::Index c = 0; c < h; ++c) var += (row[c] - mean) * (row[c] - mean);
-    const double inv = 1.0 / std::sqrt(var / static_cast<double>(h) + eps);
-    for (Eigen::Index c = 0; c < h; ++c)
-      row[c] = static_cast<float>((row[c] - mean) * inv) * n.gamma[c] + n.beta[c];
+    ChunkD acc = ChunkD::Zero();
+    each_chunk(row, h, 0.0f,
+               [&](const Chunk& c, Eigen::Index, Eigen::Index) { acc += c.cast<double>(); });
+    const double mean = acc.sum() / static_cast<double>(h);
+    acc.setZero();
+    each_chunk(row, h, 0.0f, [&](const Chunk& c, Eigen::Index, Eigen::Index valid) {
+      ChunkD d = c.cast<double>() - mean;
+      d.tail(kChunk - valid).setZero();
+      acc += d * d;
+    });
+    const double inv = 1.0 / std::sqrt(acc.sum() / static_cast<double>(h) + eps);
+    chunked(row, h, 0.0f, [&](const Chunk& c, Eigen::Index at, Eigen::Index valid) -> Chunk {
+      Chunk g = Chunk::Zero(), b = Chunk::Zero();
+      std::copy(n.gamma.data() + at, n.gamma.data() + at + valid, g.data());
+      std::copy(n.beta.data() + at, n.beta.data() + at + valid, b.data());
+      return ((c.cast<double>() - mean) * inv).cast<float>() * g + b;
+    });
   }
 }
 
 void gelu(Matrix& x) {
-  float* p = x.data();
-  for (Eigen::Index i = 0; i < x.size(); ++i)
-    p[i] = 0.5f * p[i] * (1.0f + std::erf(p[i] * static_cast<float>(M_SQRT1_2)));
+  const float k = static_cast<float>(M_SQRT1_2);
+  for (Eigen::Index r = 0; r < x.rows(); ++r)
+    chunked(x.row(r).data(), x.cols(), 0.0f,
+            [k](const Chunk& c, Eigen::Index, Eigen::Index) -> Chunk {
+              return 0.5f * c * (1.0f + (c * k).erf());
+            });
 }
 
-void softmax_rows(Matrix& s) {
+// Softmax of scale * s, row by row (scale > 0, so the row's maximum is found before scaling).
+void softmax_rows(Matrix& s, float scale) {
+  const float lowest = std::numeric_limits<float>::lowest();
   for (Eigen::Index r = 0; r < s.rows(); ++r) {
     float* row = s.row(r).data();
-    float top = row[0];
-    for (Eigen::Index c = 1; c < s.cols(); ++c) top = std::max(top, row[c]);
-    float sum = 0;
-    for (Eigen::Index c = 0; c < s.cols(); ++c) sum += row[c] = std::exp(row[c] - top);
-    for (Eigen::Index c = 0; c < s.cols(); ++c) row[c] /= sum;
+    Chunk top = Chunk::Constant(lowest);
+    each_chunk(row, s.cols(), lowest,
+               [&](const Chunk& c, Eigen::Index, Eigen::Index) { top = top.max(c); });
+    const float t = top.maxCoeff();
+    Chunk acc = Chunk::Zero();
+    chunked(row, s.cols(), t, [&](const Chunk& c, Eigen::Index, Eigen::Index valid) -> Chunk {
+      Chunk e = ((c - t) * scale).exp();
+      e.tail(kChunk - valid).setZero();
+      acc += e;
+      return e;
+    });
+    const float sum = acc.sum();
+    chunked(row, s.cols(), 0.0f,
+            [sum](const Chunk& c, Eigen::Index, Eigen::Index) -> Chunk { return c / sum; });
   }
 }
 
@@ -253,8 +315,7 @@ void BertModel::embed(const std::vector<std::vector<int32_t>>& texts, Pooling po
         k = qkv.block(start[t], h + head * dh, len, dh);
         v = qkv.block(start[t], 2 * h + head * dh, len, dh);
         s.noalias() = q * k.transpose();
-        s *= scale;
-        softmax_rows(s);
+        softmax_rows(s, scale);
         c.noalias() = s * v;
         ctx.block(start[t], head * dh, len, dh) = c;
       }
