@@ -7,7 +7,7 @@
 // big products (QKV, output, feed-forward) see every token at once; attention runs per text on
 // its own tokens, which is what the padding mask achieves in a padded batch. Every row is
 // computed by the same arithmetic whatever else is in the batch (row counts padded to Eigen's
-// register block, element-wise steps in plain loops), so a batch gives exactly the vectors
+// register block, element-wise steps in fixed chunks per row), so a batch gives exactly the vectors
 // single calls give.
 #ifndef LITHE_PLUGINS_ENCODER_BERT_BERT_MODEL_H_
 #define LITHE_PLUGINS_ENCODER_BERT_BERT_MODEL_H_
