@@ -56,9 +56,15 @@ if(LITHE_BUILD_SIMBODY)
   find_package(Simbody REQUIRED)
 endif()
 
-# Warnings are errors in lithe's own code.
+# Warnings for lithe's own code (third-party headers come in through imported targets, so as
+# -isystem, and are not checked). LITHE_WERROR makes them errors: ON in the presets (CI, lithe's
+# developers), OFF for a plain configure, so a user's newer compiler with new warnings still builds.
 # -Wno-restrict: GCC 12 reports false positives inside std::string at -O3 (GCC bug 105329).
-set(LITHE_WARNINGS -Wall -Wextra -Werror -Wno-missing-field-initializers)
+option(LITHE_WERROR "Treat warnings in lithe's own code as errors" OFF)
+set(LITHE_WARNINGS -Wall -Wextra -Wshadow -Wpedantic -Wno-missing-field-initializers)
+if(LITHE_WERROR)
+  list(APPEND LITHE_WARNINGS -Werror)
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   list(APPEND LITHE_WARNINGS -Wno-restrict)
 endif()

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Builds the fuzz targets (preset fuzz: clang, libFuzzer, ASan + UBSan) and runs each on one
+# Builds the fuzz targets (preset clang: libFuzzer, ASan + UBSan) and runs each on one
 # core, splitting N seconds (default 60) between them: the BDDL parser, starting from the 100
 # BEHAVIOR-100 activities (data/behavior100) and the malformed corpus, and the spec reader (YAML + --set), starting
 # from tests/fuzz/spec_seeds. Exits nonzero on a finding; the input is left in
-# build/fuzz/crashes/. Turn every finding into a test: fix the bug, then add the input as a case
+# build/clang/crashes/. Turn every finding into a test: fix the bug, then add the input as a case
 # (BDDL: tests/activity/malformed/<case>/problem0.bddl with its "; expect:" line; specs:
 # tests/fuzz/spec_seeds/regression_<what>.yaml, which tests/study/spec_test.cpp reads too).
 #
@@ -14,10 +14,11 @@ seconds="${1:-60}"
 bddl_seconds=$(( (seconds + 1) / 2 ))
 spec_seconds=$(( seconds - bddl_seconds ))
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="$root/build/fuzz"
+build="$root/build/clang"
 
-# The spec reader loads the built-in plugins, so they are built (instrumented) too.
-"$root/scripts/build.sh" fuzz bddl_parser_fuzz spec_reader_fuzz lithe_encoder_hashing \
+# The spec reader loads the built-in plugins, so they are built (instrumented) too. After
+# scripts/clang.sh (CI) all of it is built already.
+"$root/scripts/build.sh" clang bddl_parser_fuzz spec_reader_fuzz lithe_encoder_hashing \
   lithe_learner_random lithe_simulator_symbolic lithe_activity_bddl lithe_activity_breakfast
 
 # Seeds: every BEHAVIOR-100 definition (data/behavior100) and every malformed case, one file each.

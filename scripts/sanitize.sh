@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The whole test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer
-# (preset debug): memory errors, leaks and undefined behaviour fail the run.
+# The whole test suite again, built with GCC, AddressSanitizer and UndefinedBehaviorSanitizer
+# (preset debug; its test preset sets ASAN_OPTIONS / UBSAN_OPTIONS): memory errors, leaks and
+# undefined behaviour fail the run. scripts/clang.sh does the same with clang.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh debug
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --preset debug -E '^ppo_end_to_end_test:'
+ctest --preset debug -E '^ppo_end_to_end_test:'
 # ppo_end_to_end_test (30k PPO steps through the study runner) runs in the release suite only:
 # under the sanitizers it would take minutes.

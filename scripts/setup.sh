@@ -5,7 +5,8 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build ccache   # toolchain
-  clang libclang-rt-14-dev                   # libFuzzer for the BDDL parser fuzz target
+  clang libclang-rt-14-dev                   # the clang preset: clang 14, its sanitizers, libFuzzer
+  clang-format clang-tidy                    # CI's formatting and clang-tidy checks
   libsimbody-dev                             # physics (the default simulator)
   libeigen3-dev                              # linear algebra (learners)
   libboost-dev                               # Boost.DLL (header-only with BOOST_DLL_USE_STD_FS)

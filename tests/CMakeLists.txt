@@ -41,6 +41,10 @@ add_test(NAME install:deb_package
                  # The example builds with this build's flags (sanitizers in debug).
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:deb_package PROPERTIES TIMEOUT 300)
+# The examples build with this build's compiler too: a clang-sanitized runner cannot load a
+# GCC-sanitized plugin (two ASan runtimes).
+set_tests_properties(install:out_of_tree_plugin install:third_party_author install:deb_package
+                     PROPERTIES ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER}")
 
 lithe_add_test(cli_test cli/plugins_cli_test.cpp cli/study_cli_test.cpp cli/input_cli_test.cpp
                LIBS nlohmann_json::nlohmann_json)
@@ -51,7 +55,8 @@ add_dependencies(cli_test lithe lithe_fixture_plugins lithe_simulator_symbolic l
 
 lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp study/stats_test.cpp
                study/analysis_test.cpp study/report_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
-target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
+target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
+                                             LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(study_test lithe_fixture_plugins)
 
 add_subdirectory(activity)

@@ -76,7 +76,8 @@ TEST_CASE("a study writes its results, resumes, and reproduces", "[study][run]")
     }
   }
   CHECK(lines(out / "summary.csv") == 3);
-  CHECK_THAT(slurp(out / "spec.yaml"), Catch::Contains("lithe_version"));
+  // The version recorded is the project's (CMakeLists.txt project(VERSION)).
+  CHECK_THAT(slurp(out / "spec.yaml"), Catch::Contains("lithe_version: " LITHE_PROJECT_VERSION));
 
   // Run 1 differs from run 0 (another seed), and the same spec elsewhere gives the same files.
   fs::path r0 = out / "runs/locking_every_window/run_0/episodes.csv";

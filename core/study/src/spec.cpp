@@ -342,7 +342,7 @@ YAML::Node plugin_yaml(const PluginChoice& c, Kind kind, const host::Registry& r
 YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
   YAML::Node n;
   n["lithe"] = kSpecVersion;
-  n["lithe_version"] = "0.1.0";
+  n["lithe_version"] = LITHE_VERSION;  // project(VERSION) in CMakeLists.txt
   n["sdk_abi_version"] = LITHE_SDK_ABI_VERSION;
   n["name"] = s.name;
   n["seed"] = s.seed;

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# clang-tidy with the checks of .clang-tidy (docs/development.md says why each is on) over lithe's
+# own sources, using the clang preset's compile commands (build/clang/compile_commands.json,
+# configured here when missing; no build needed). Fails on any finding.
+#
+#   scripts/tidy.sh [FILE-REGEX]     e.g. scripts/tidy.sh 'core/host/'
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build/clang
+if [ ! -f "$build/compile_commands.json" ]; then
+  scripts/setup.sh
+  cmake --preset clang >/dev/null
+fi
+# The generated headers some sources include.
+cmake --build "$build" --target lithe_git_revision >/dev/null
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+status=0
+run-clang-tidy -j "${LITHE_TIDY_JOBS:-2}" -quiet -p "$build" "${1:-$PWD/}" >"$log" 2>&1 || status=$?
+# The findings with their context (not the command line run-clang-tidy echoes for every file).
+grep -vE '^[^ ]*clang-tidy[-0-9]* ' "$log" || true
+if [ "$status" -ne 0 ]; then
+  echo "tidy: clang-tidy findings above (.clang-tidy; docs/development.md)" >&2
+  exit 1
+fi
+echo "tidy: no findings"
