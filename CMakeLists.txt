@@ -93,7 +93,7 @@ add_custom_target(lithe_git_revision
 # AddressSanitizer and UndefinedBehaviorSanitizer.
 if(LITHE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "LITHE_BUILD_FUZZERS needs clang (cmake --preset fuzz)")
+    message(FATAL_ERROR "LITHE_BUILD_FUZZERS needs clang (cmake --preset clang)")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -67,7 +67,9 @@ static pthread_once_t g_once = PTHREAD_ONCE_INIT;
 
 static void load_variant(void) {
   Dl_info self;
-  if (dladdr((const void*)&load_variant, &self) == 0 || self.dli_fname == NULL) return;
+  /* Any address inside this library names its file; a data one, as ISO C has no function to
+     object pointer conversion. */
+  if (dladdr((const void*)&g_once, &self) == 0 || self.dli_fname == NULL) return;
   const char* slash = strrchr(self.dli_fname, '/');
   size_t dir_len = slash ? (size_t)(slash - self.dli_fname) + 1 : 0;
   int first = requested_level();
@@ -83,7 +85,11 @@ static void load_variant(void) {
       if (i == kLevelCount - 1) fprintf(stderr, "lithe: %s\n", dlerror());
       continue;
     }
-    lithe_plugin_entry_fn entry = (lithe_plugin_entry_fn)dlsym(lib, LITHE_PLUGIN_ENTRY_SYMBOL);
+    /* dlsym's object pointer to a function pointer, the way POSIX's dlsym page does it (ISO C
+       has no such cast). */
+    void* symbol = dlsym(lib, LITHE_PLUGIN_ENTRY_SYMBOL);
+    lithe_plugin_entry_fn entry;
+    memcpy(&entry, &symbol, sizeof entry);
     if (entry == NULL) {
       fprintf(stderr, "lithe: %s does not export %s\n", path, LITHE_PLUGIN_ENTRY_SYMBOL);
       dlclose(lib);

@@ -44,10 +44,10 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
   {
     std::ifstream in(fs::path(LITHE_SOURCE_DIR) /
                      "data/behavior100/activities/storing_food/problem0.bddl");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    for (size_t at; (at = text.find("oatmeal.n.01")) != std::string::npos;)
-      text.replace(at, 12, "moon_rock.n.01");
-    std::ofstream(folder / "storing_food" / "problem0.bddl") << text;
+    std::string bddl((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (size_t at; (at = bddl.find("oatmeal.n.01")) != std::string::npos;)
+      bddl.replace(at, 12, "moon_rock.n.01");
+    std::ofstream(folder / "storing_food" / "problem0.bddl") << bddl;
   }
   const auto bare = run_lithe("solve storing_food --json --bddl " + folder.string());
   CHECK(bare.exit_code == 2);

@@ -1,4 +1,4 @@
-# libFuzzer targets (LITHE_BUILD_FUZZERS, preset fuzz). scripts/fuzz.sh builds and runs them.
+# libFuzzer targets (LITHE_BUILD_FUZZERS, preset clang). scripts/fuzz.sh builds and runs them.
 add_executable(bddl_parser_fuzz bddl_parser_fuzz.cpp)
 target_link_libraries(bddl_parser_fuzz PRIVATE lithe_activity)
 target_link_options(bddl_parser_fuzz PRIVATE -fsanitize=fuzzer)

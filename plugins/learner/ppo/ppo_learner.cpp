@@ -907,7 +907,10 @@ void PpoLearner::load(const std::string& path) {
 
 void PpoLearner::init_from(const std::string& path, const Params& options) {
   const auto specs = TransferOptions::specs();
-  for (const auto& [key, value] : options.values()) {
+  // Not a structured binding: clang before 16 cannot capture one in a lambda (preset clang).
+  for (const auto& entry : options.values()) {
+    const auto& key = entry.first;
+    const auto& value = entry.second;
     auto it =
         std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
     if (it == specs.end()) {
