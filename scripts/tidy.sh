@@ -20,7 +20,7 @@ status=0
 files="^$PWD/(${1:-sdk|core|plugins|runner|bench|tests})"
 run-clang-tidy -j "${LITHE_TIDY_JOBS:-2}" -quiet -p "$build" "$files" >"$log" 2>&1 || status=$?
 # The findings with their context (not the command line run-clang-tidy echoes for every file).
-grep -vE '^[^ ]*clang-tidy[-0-9]* ' "$log" || true
+grep -vE '^[^ ]*clang-tidy[-0-9]* |^[0-9]+ warnings? generated\.$' "$log" || true
 if [ "$status" -ne 0 ]; then
   echo "tidy: clang-tidy findings above (.clang-tidy; docs/development.md)" >&2
   exit 1

@@ -1000,6 +1000,7 @@ bool CallbacksProxy::on_episode(const EpisodeSummary& e) {
 void CallbacksProxy::on_update(const std::vector<Metric>& metrics) {
   if (c_.on_update == nullptr) return;
   std::vector<lithe_metric> c;
+  c.reserve(metrics.size());
   for (const auto& m : metrics) c.push_back(lithe_metric{m.key.c_str(), m.value});
   c_.on_update(c_.ctx, c.data(), c.size());
 }
