@@ -38,9 +38,9 @@ inline CLI::Validator whole_number(uint64_t min = 0) {
       [min](std::string& text) -> std::string {
         const bool digits = !text.empty() && text.size() <= 20 &&
                             text.find_first_not_of("0123456789") == std::string::npos;
-        const std::string want = "expected a whole number" +
-                                 (min > 0 ? " of at least " + std::to_string(min) : std::string()) +
-                                 ", got '" + text.substr(0, 40) + "'";
+        std::string want = "expected a whole number" +
+                           (min > 0 ? " of at least " + std::to_string(min) : std::string()) +
+                           ", got '" + text.substr(0, 40) + "'";
         if (!digits) return want;
         try {
           if (std::stoull(text) < min) return want;
