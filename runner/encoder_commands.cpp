@@ -54,6 +54,7 @@ int run_similarity(Context& ctx, const SimilarityArgs& a) {
   const std::vector<std::string> names =
       a.activities.empty() ? activity::paper_activities() : a.activities;
   std::vector<std::string> descriptions;
+  descriptions.reserve(names.size());
   for (const auto& name : names)
     descriptions.push_back(study::load_activity(ctx.registry(), name).description_text);
   auto enc = make_encoder(ctx, a.encoder);
