@@ -398,8 +398,8 @@ bool Scene::sample_initial(Rng& rng, const OpenChoices& choices, std::string& fa
     const Literal* l = primary[static_cast<size_t>(o)];
     int target = -1;
     Placement how = Placement::OnFloor;
-    auto choice = [](const std::vector<int>& v, int o) {
-      return static_cast<size_t>(o) < v.size() ? v[static_cast<size_t>(o)] : -1;
+    auto choice = [](const std::vector<int>& v, int object) {
+      return static_cast<size_t>(object) < v.size() ? v[static_cast<size_t>(object)] : -1;
     };
     if (l == nullptr) {
       // Unplaced objects lie on a random floor, as in the symbolic world.
