@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Builds the fuzz targets (preset fuzz: clang, libFuzzer, ASan + UBSan) and runs each on one
+# Builds the fuzz targets (preset clang: libFuzzer, ASan + UBSan) and runs each on one
 # core, splitting N seconds (default 60) three ways: the BDDL parser, starting from the 100
 # BEHAVIOR-100 activities (data/behavior100) and the malformed corpus; the spec reader (YAML +
 # --set), starting from tests/fuzz/spec_seeds; and the plugin descriptor checks
 # (PluginLibrary::check_descriptor), starting from tests/fuzz/descriptor_seeds. Exits nonzero on
-# a finding; the input is left in build/fuzz/crashes/. Turn every finding into a test: fix the
+# a finding; the input is left in build/clang/crashes/. Turn every finding into a test: fix the
 # bug, then add the input as a case (BDDL: tests/activity/malformed/<case>/problem0.bddl with its
 # "; expect:" line; specs: tests/fuzz/spec_seeds/regression_<what>.yaml, which
 # tests/study/spec_test.cpp reads too; descriptors: tests/fuzz/descriptor_seeds/regression_<what>,
@@ -21,10 +21,11 @@ descriptor_seconds=$(( seconds - bddl_seconds - spec_seconds ))
 spec_seconds=$(( spec_seconds > 0 ? spec_seconds : 1 ))
 descriptor_seconds=$(( descriptor_seconds > 0 ? descriptor_seconds : 1 ))
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="$root/build/fuzz"
+build="$root/build/clang"
 
-# The spec reader loads the built-in plugins, so they are built (instrumented) too.
-"$root/scripts/build.sh" fuzz bddl_parser_fuzz spec_reader_fuzz descriptor_fuzz lithe_encoder_hashing \
+# The spec reader loads the built-in plugins, so they are built (instrumented) too. After
+# scripts/clang.sh (CI) all of it is built already.
+"$root/scripts/build.sh" clang bddl_parser_fuzz spec_reader_fuzz descriptor_fuzz lithe_encoder_hashing \
   lithe_learner_random lithe_simulator_symbolic lithe_activity_bddl lithe_activity_breakfast
 
 # Seeds: every BEHAVIOR-100 definition (data/behavior100) and every malformed case, one file each.

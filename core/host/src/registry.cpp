@@ -152,7 +152,7 @@ Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
   std::vector<std::string> valid;
   for (const auto& s : specs) valid.push_back(s.name);
   for (const auto& entry : given.values()) {
-    // Not a structured binding: clang before 16 cannot capture one in a lambda (preset fuzz).
+    // Not a structured binding: clang before 16 cannot capture one in a lambda (the clang preset).
     const std::string& name = entry.first;
     const ParamValue& value = entry.second;
     auto it = std::find_if(specs.begin(), specs.end(),

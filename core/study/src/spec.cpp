@@ -627,7 +627,7 @@ YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
   // `threads` is left out: it never changes a result, so a study resumes under any count.
   YAML::Node n;
   n["lithe"] = kSpecVersion;
-  n["lithe_version"] = "0.1.0";
+  n["lithe_version"] = LITHE_VERSION;  // project(VERSION) in CMakeLists.txt
   n["sdk_abi_version"] = LITHE_SDK_ABI_VERSION;
   n["name"] = s.name;
   n["seed"] = s.seed;
