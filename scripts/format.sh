@@ -6,6 +6,7 @@
 #   scripts/format.sh [--fix]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+scripts/setup.sh >/dev/null  # clang-format, on a fresh machine
 mode=(--dry-run --Werror)
 if [ "${1:-}" = "--fix" ]; then mode=(-i); fi
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
