@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.22)
 project(lithe VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Language-Informed Transfer for Household Embodied activities")
 
-# C++20 everywhere except targets that include Simbody headers (C++17, see plugins/simulator/simbody).
+# C++20 everywhere except the one target that includes Simbody headers (plugins/simulator/simbody).
+# The installed SDK headers (sdk/) stay C++17 for third-party plugins (sdk/CMakeLists.txt).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -12,7 +13,7 @@ set(CMAKE_C_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
@@ -31,22 +32,22 @@ include(GNUInstallDirs)
 # One layout for the build tree and the install tree: bin/lithe finds its plugins in
 # ../lib/lithe/plugins with no configuration.
 set(LITHE_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/lithe/plugins")
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-set(LITHE_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${LITHE_PLUGIN_SUBDIR}")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(LITHE_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${LITHE_PLUGIN_SUBDIR}")
 
 # lithe's data (data/behavior100: the BEHAVIOR-100 definitions and taxonomy) and the configs,
 # installed to share/lithe. The build tree gets the same layout through links to the sources, so
 # binaries find the data relative to themselves the same way built or installed (catalog.h).
 set(LITHE_DATA_SUBDIR "${CMAKE_INSTALL_DATADIR}/lithe")
-set(LITHE_DATA_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${LITHE_DATA_SUBDIR}")
+set(LITHE_DATA_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${LITHE_DATA_SUBDIR}")
 file(MAKE_DIRECTORY "${LITHE_DATA_OUTPUT_DIR}")
-file(CREATE_LINK "${CMAKE_SOURCE_DIR}/data/behavior100" "${LITHE_DATA_OUTPUT_DIR}/behavior100" SYMBOLIC)
-file(CREATE_LINK "${CMAKE_SOURCE_DIR}/configs" "${LITHE_DATA_OUTPUT_DIR}/configs" SYMBOLIC)
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/data/behavior100" "${LITHE_DATA_OUTPUT_DIR}/behavior100" SYMBOLIC)
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/configs" "${LITHE_DATA_OUTPUT_DIR}/configs" SYMBOLIC)
 # lithe bench encoder's bert tools (make_fixtures.py, bench_torch.sh), found the same way.
 file(MAKE_DIRECTORY "${LITHE_DATA_OUTPUT_DIR}/tools")
-file(CREATE_LINK "${CMAKE_SOURCE_DIR}/plugins/encoder/bert" "${LITHE_DATA_OUTPUT_DIR}/tools/bert" SYMBOLIC)
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/plugins/encoder/bert" "${LITHE_DATA_OUTPUT_DIR}/tools/bert" SYMBOLIC)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -76,7 +77,7 @@ include(cmake/lithe.cmake)
 
 # The git revision the binaries were built from (`lithe --version`, results.json): regenerated on
 # every build into ${LITHE_GENERATED_DIR}/lithe_git_revision.h, rewritten only when it changed.
-set(LITHE_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+set(LITHE_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 add_custom_target(lithe_git_revision
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${LITHE_GENERATED_DIR}/lithe_git_revision.h
           -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
@@ -92,6 +93,9 @@ if(LITHE_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# The deliberately broken plugins (tests/fixtures/plugins) that several libraries' tests load.
+set(LITHE_FIXTURE_DIR "${PROJECT_BINARY_DIR}/tests/fixtures/plugins")
 
 add_subdirectory(sdk)
 add_subdirectory(core)

@@ -7,12 +7,12 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "../core/world/test/shared_activities.h"
 #include "../runner/bench_loop.h"
 #include "lithe/host/registry.h"
 #include "lithe/study/run.h"
 #include "lithe/world/simulator.h"
 #include "lithe/world/symbolic.h"
+#include "lithe/world/test/shared_activities.h"
 
 using namespace lithe;
 

@@ -12,11 +12,11 @@ set(LITHE_CATEGORIES_INSTALL_FILE "${CMAKE_INSTALL_DATADIR}/lithe/categories.yam
 install(FILES core/world/data/categories.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/lithe
         COMPONENT sdk)
 configure_package_config_file(cmake/litheConfig.cmake.in
-  "${CMAKE_BINARY_DIR}/litheConfig.cmake" INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe
+  "${PROJECT_BINARY_DIR}/litheConfig.cmake" INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe
   PATH_VARS LITHE_CATEGORIES_INSTALL_FILE LITHE_PLUGIN_SUBDIR CMAKE_INSTALL_BINDIR)
-write_basic_package_version_file("${CMAKE_BINARY_DIR}/litheConfigVersion.cmake"
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/litheConfigVersion.cmake"
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
-install(FILES "${CMAKE_BINARY_DIR}/litheConfig.cmake" "${CMAKE_BINARY_DIR}/litheConfigVersion.cmake"
+install(FILES "${PROJECT_BINARY_DIR}/litheConfig.cmake" "${PROJECT_BINARY_DIR}/litheConfigVersion.cmake"
         cmake/litheAddPlugin.cmake cmake/plugin.map
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lithe COMPONENT sdk)
 

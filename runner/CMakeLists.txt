@@ -23,3 +23,7 @@ configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/version.h" @O
 target_include_directories(lithe PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" ${LITHE_GENERATED_DIR})
 add_dependencies(lithe lithe_git_revision)
 install(TARGETS lithe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+
+if(LITHE_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

@@ -4,8 +4,8 @@
 # BEHAVIOR-100 activities (data/behavior100) and the malformed corpus, and the spec reader (YAML + --set), starting
 # from tests/fuzz/spec_seeds. Exits nonzero on a finding; the input is left in
 # build/fuzz/crashes/. Turn every finding into a test: fix the bug, then add the input as a case
-# (BDDL: tests/activity/malformed/<case>/problem0.bddl with its "; expect:" line; specs:
-# tests/fuzz/spec_seeds/regression_<what>.yaml, which tests/study/spec_test.cpp reads too).
+# (BDDL: core/activity/test/malformed/<case>/problem0.bddl with its "; expect:" line; specs:
+# tests/fuzz/spec_seeds/regression_<what>.yaml, which core/study/test/spec_test.cpp reads too).
 #
 #   scripts/fuzz.sh [SECONDS]
 set -euo pipefail
@@ -24,7 +24,7 @@ build="$root/build/fuzz"
 seeds="$build/seeds"
 rm -rf "$seeds"
 mkdir -p "$seeds" "$build/corpus" "$build/spec_corpus" "$build/crashes"
-for f in "$root"/tests/activity/malformed/*/problem0.bddl "$root"/data/behavior100/activities/*/problem0.bddl; do
+for f in "$root"/core/activity/test/malformed/*/problem0.bddl "$root"/data/behavior100/activities/*/problem0.bddl; do
   cp "$f" "$seeds/$(basename "$(dirname "$f")").bddl"
 done
 

@@ -1,74 +1,42 @@
-# The test suite: unit tests of the core, fixture plugins, CLI smoke tests.
+# What belongs to no one library (docs/architecture.md, "Tests"): the fixture plugins several
+# libraries' tests load, and the installation as its users get it. Every library's own tests sit
+# beside it (<folder>/test/, plugins in their folder).
 add_subdirectory(fixtures/plugins)
-
-lithe_add_test(host_test host/loader_test.cpp host/yaml_params_test.cpp host/bridge_test.cpp
-               host/encoder_cache_test.cpp
-               LIBS lithe_host lithe_sdk_testing)
-target_compile_definitions(host_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
-add_dependencies(host_test lithe_fixture_plugins lithe_encoder_hashing lithe_learner_random)
-if(LITHE_ISA_LEVELS)
-  lithe_add_test(isa_variants_test host/isa_variants_test.cpp LIBS lithe_host)
-  target_compile_definitions(isa_variants_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
-  add_dependencies(isa_variants_test lithe_fixture_plugins)
-endif()
 
 # A third-party plugin, built against the installed SDK only.
 add_test(NAME install:out_of_tree_plugin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/out_of_tree_test.sh
-                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/out_of_tree
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/out_of_tree
                  # The third party builds with this build's flags (sanitizers in debug).
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:out_of_tree_plugin PROPERTIES TIMEOUT 300)
 # What a third-party author does, from the full installed prefix only (docs/new_plugin.md).
 add_test(NAME install:third_party_author
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/third_party_test.sh
-                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/third_party
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/third_party
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:third_party_author PROPERTIES TIMEOUT 300)
 
 # The whole installation, moved after installing, finds its data and plugins relative to itself.
 add_test(NAME install:relocated
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/relocated_install_test.sh
-                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/relocated
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/relocated
                  "${CMAKE_BUILD_TYPE}")
 set_tests_properties(install:relocated PROPERTIES TIMEOUT 300)
 
 # The Debian package of this build, unpacked into a scratch root.
 add_test(NAME install:deb_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_package_test.sh
-                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/deb_package
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/deb_package
                  ${PROJECT_VERSION}
                  # The example builds with this build's flags (sanitizers in debug).
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(install:deb_package PROPERTIES TIMEOUT 300)
 
-lithe_add_test(cli_test cli/plugins_cli_test.cpp cli/study_cli_test.cpp cli/input_cli_test.cpp
-               LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
-                                           LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
-add_dependencies(cli_test lithe lithe_fixture_plugins lithe_simulator_symbolic lithe_activity_bddl
-                 lithe_encoder_hashing lithe_learner_random)
-
-lithe_add_test(study_test study/spec_test.cpp study/run_test.cpp study/stats_test.cpp
-               study/analysis_test.cpp study/report_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
-target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
-add_dependencies(study_test lithe_fixture_plugins)
-
-add_subdirectory(activity)
-lithe_add_test(symbolic_plugin_test world/symbolic_plugin_test.cpp
-               LIBS lithe_host lithe_world lithe_sdk_testing)
-add_dependencies(symbolic_plugin_test lithe_simulator_symbolic)
-lithe_add_test(encoder_cli_test cli/encoder_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
-add_dependencies(encoder_cli_test lithe lithe_activity_bddl lithe_encoder_hashing
-                 lithe_encoder_wordnet)
-lithe_add_test(world_cli_test cli/world_cli_test.cpp cli/activity_cli_test.cpp
-               LIBS nlohmann_json::nlohmann_json)
-add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl
-                 lithe_activity_breakfast lithe_encoder_hashing lithe_learner_random)
-if(LITHE_BUILD_SIMBODY)
-  add_dependencies(world_cli_test lithe_simulator_simbody)
-endif()
-
-lithe_add_test(report_cli_test cli/report_cli_test.cpp LIBS lithe_study nlohmann_json::nlohmann_json)
-add_dependencies(report_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl lithe_encoder_hashing
-                 lithe_learner_random)
+# lithe as a parent project's subfolder (add_subdirectory): configures, builds a plugin.
+add_test(NAME install:add_subdirectory
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/add_subdirectory_test.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/add_subdirectory
+                 "${CMAKE_BUILD_TYPE}"
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
+set_tests_properties(install:add_subdirectory PROPERTIES TIMEOUT 300)

@@ -1,6 +1,6 @@
 # BDDL activities: parsing, goal semantics (evaluation and grounding, exactly as upstream bddl
 # 1.0.1), the object taxonomy and the texts. Depends on the SDK only (privately on its
-# conformance checks, which validate plugin activities, and nlohmann_json); public headers stay C++17 so the Simbody plugin can include them.
+# conformance checks, which validate plugin activities, and nlohmann_json).
 add_library(lithe_activity STATIC
   src/bddl.cpp
   src/catalog.cpp
@@ -22,3 +22,7 @@ file(RELATIVE_PATH data_from_plugindir "/${LITHE_PLUGIN_SUBDIR}" "/${LITHE_DATA_
 target_compile_definitions(lithe_activity PRIVATE
   LITHE_DATA_FROM_BINDIR="${data_from_bindir}" LITHE_DATA_FROM_PLUGINDIR="${data_from_plugindir}")
 lithe_target_defaults(lithe_activity)
+
+if(LITHE_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

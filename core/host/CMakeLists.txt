@@ -10,3 +10,7 @@ target_include_directories(lithe_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(lithe_host PUBLIC lithe_sdk yaml-cpp PRIVATE Boost::headers ${CMAKE_DL_LIBS})
 target_compile_definitions(lithe_host PRIVATE LITHE_PLUGIN_RELDIR="../${LITHE_PLUGIN_SUBDIR}")
 lithe_target_defaults(lithe_host)
+
+if(LITHE_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

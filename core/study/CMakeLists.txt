@@ -15,3 +15,7 @@ lithe_target_defaults(lithe_study)
 # results.json records the revision the binary was built from (lithe_git_revision, top level).
 add_dependencies(lithe_study lithe_git_revision)
 target_include_directories(lithe_study PRIVATE ${LITHE_GENERATED_DIR})
+
+if(LITHE_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

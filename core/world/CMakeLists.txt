@@ -23,6 +23,6 @@ target_include_directories(lithe_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(lithe_world PUBLIC lithe_sdk lithe_activity PRIVATE yaml-cpp)
 lithe_target_defaults(lithe_world)
 
-if(LITHE_BUILD_TESTS)
-  lithe_add_test(world_test test/world_test.cpp LIBS lithe_world)
-endif()
+# The world tests' support library is also the benchmarks' (bench/world_bench.cpp), so the
+# folder is always added; the tests only with LITHE_BUILD_TESTS.
+add_subdirectory(test)

@@ -3,12 +3,12 @@
 #include <fstream>
 #include <set>
 
-#include "fixtures.h"
 #include "lithe/sdk/error.h"
 #include "lithe/world/planner.h"
 #include "lithe/world/simulator.h"
 #include "lithe/world/symbolic.h"
-#include "shared_activities.h"
+#include "lithe/world/test/fixtures.h"
+#include "lithe/world/test/shared_activities.h"
 
 using namespace lithe;
 using namespace lithe::world;

@@ -6,6 +6,7 @@
 
 #include "lithe/activity/catalog.h"
 #include "lithe/activity/errors.h"
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/testing/conformance.h"
 
 using lithe::Params;
@@ -41,13 +42,14 @@ const char* kTiny = R"((define (problem tiny_0) (:domain igibson)
 
 TEST_CASE("bddl plugin: serves every shared activity, each passing the conformance suite",
           "[activity][bddl]") {
-  const auto names = BddlActivity::list(params());
+  const auto plugin = lithe::host::test::plugin_under_test();
+  const auto names = plugin.list_activities("bddl", params());
   REQUIRE(names.size() == 100);
   REQUIRE(std::is_sorted(names.begin(), names.end()));
   for (const auto& name : names) {
-    BddlActivity a(named(name));
-    REQUIRE(a.data().name == name);
-    const auto report = lithe::testing::check_activity(a.data());
+    const auto a = plugin.make_activity("bddl", named(name));
+    REQUIRE(a->data().name == name);
+    const auto report = lithe::testing::check_activity(a->data());
     INFO(report.text());
     REQUIRE(report.ok());
   }

@@ -1,10 +1,9 @@
-#include "breakfast_activity.h"
-
 #include <catch2/catch.hpp>
 
 #include "lithe/activity/catalog.h"
 #include "lithe/activity/complete.h"
 #include "lithe/activity/goal.h"
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/world/planner.h"
 #include "lithe/world/simulator.h"
@@ -14,7 +13,6 @@ using lithe::ActivityData;
 using lithe::Literal;
 using lithe::Params;
 using lithe::Predicate;
-using lithe::plugins::BreakfastActivity;
 namespace act = lithe::activity;
 
 namespace {
@@ -22,8 +20,8 @@ namespace {
 ActivityData completed(int64_t settings) {
   Params given;
   given.set("place_settings", settings);
-  BreakfastActivity plugin(Params::with_defaults(BreakfastActivity::info().params, given));
-  ActivityData a = plugin.data();
+  const auto plugin = lithe::host::test::plugin_under_test().make_activity("breakfast", given);
+  ActivityData a = plugin->data();
   static const act::Taxonomy taxonomy = act::Taxonomy::load(act::default_taxonomy_file());
   act::complete_activity(a, &taxonomy);
   return a;

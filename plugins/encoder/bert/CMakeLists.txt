@@ -9,8 +9,9 @@ set(bert_libs Eigen3::Eigen ICU::uc nlohmann_json::nlohmann_json)
 lithe_add_plugin(encoder bert SOURCES ${bert_sources} LIBS ${bert_libs} ISA_VARIANTS)
 
 if(LITHE_BUILD_TESTS)
-  lithe_add_test(bert_encoder_test bert_encoder_test.cpp ${bert_sources}
-                 LIBS lithe_sdk_testing ${bert_libs})
+  lithe_add_test(bert_encoder_test bert_encoder_test.cpp
+                 LIBS lithe_encoder_bert_objects lithe_host_test_support lithe_sdk_testing
+                 PLUGINS lithe_encoder_bert)
   target_compile_definitions(bert_encoder_test PRIVATE
     BERT_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 endif()

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/testing/conformance.h"
 #include "safetensors.h"
 
@@ -142,10 +143,11 @@ TEST_CASE("bert encoder: agrees with the PyTorch reference on both layouts and a
 }
 
 TEST_CASE("bert encoder passes the encoder conformance suite", "[encoder][bert]") {
+  const auto plugin = lithe::host::test::plugin_under_test();
   for (const char* model : {"tiny_bert", "tiny_distilbert"}) {
     INFO(model);
-    BertEncoder enc(params(kFixtures / model, "mean"));
-    auto report = lithe::testing::check_encoder(enc);
+    auto enc = plugin.make_encoder("bert", params(kFixtures / model, "mean"));
+    auto report = lithe::testing::check_encoder(*enc);
     INFO(report.text());
     REQUIRE(report.ok());
   }

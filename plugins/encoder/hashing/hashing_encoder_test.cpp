@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/testing/conformance.h"
 
 using lithe::Params;
@@ -15,8 +16,9 @@ Params defaults(Params given = {}) {
 }  // namespace
 
 TEST_CASE("hashing encoder passes the encoder conformance suite", "[encoder][hashing]") {
-  HashingEncoder enc(defaults());
-  auto report = lithe::testing::check_encoder(enc);
+  const auto plugin = lithe::host::test::plugin_under_test();
+  auto enc = plugin.make_encoder("hashing", defaults());
+  auto report = lithe::testing::check_encoder(*enc);
   INFO(report.text());
   REQUIRE(report.ok());
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/testing/conformance.h"
 
 using lithe::Params;
@@ -33,8 +34,9 @@ const char* kCrockery = "n03133538";
 }  // namespace
 
 TEST_CASE("wordnet encoder passes the encoder conformance suite", "[encoder][wordnet]") {
-  WordNetEncoder enc(defaults());
-  auto report = lithe::testing::check_encoder(enc);
+  const auto plugin = lithe::host::test::plugin_under_test();
+  auto enc = plugin.make_encoder("wordnet", defaults());
+  auto report = lithe::testing::check_encoder(*enc);
   INFO(report.text());
   REQUIRE(report.ok());
 }

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/testing/switches.h"
 #include "ppo_test_support.h"
@@ -22,9 +23,10 @@ TEST_CASE("ppo passes the learner conformance suite", "[ppo]") {
   testing::SwitchesSource envs;
   testing::LearnerCheck opt;
   opt.scratch_dir = std::filesystem::temp_directory_path().string();
+  const auto plugin = lithe::host::test::plugin_under_test();
   auto report = testing::check_learner(
-      [] {
-        return std::make_unique<PpoLearner>(ppo_params({{"n_steps", int64_t{32}}}));
+      [&] {
+        return plugin.make_learner("ppo", ppo_params({{"n_steps", int64_t{32}}}));
       },
       envs, encoder, opt);
   INFO(report.text());

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/testing/switches.h"
 
@@ -34,8 +35,9 @@ TEST_CASE("random learner passes the learner conformance suite", "[learner][rand
   testing::SwitchesSource envs;
   testing::LearnerCheck opt;
   opt.scratch_dir = std::filesystem::temp_directory_path().string();
+  const auto plugin = lithe::host::test::plugin_under_test();
   auto report = testing::check_learner(
-      [] { return std::make_unique<RandomLearner>(learner_params(false, 0)); }, envs, encoder, opt);
+      [&] { return plugin.make_learner("random", learner_params(false, 0)); }, envs, encoder, opt);
   INFO(report.text());
   REQUIRE(report.ok());
 }

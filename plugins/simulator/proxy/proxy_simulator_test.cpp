@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/testing/conformance.h"
 
 using namespace lithe;
@@ -31,7 +32,11 @@ std::vector<std::pair<int, int>> goals(const std::string& text) {
 TEST_CASE("proxy passes the simulator conformance suite", "[proxy]") {
   // Every episode starts with all phases 0; seeds vary the goals only, so no seed variation
   // of the first state is expected.
-  auto report = testing::check_simulator([] { return make_proxy(); });
+  const auto plugin = lithe::host::test::plugin_under_test();
+  auto report = testing::check_simulator([&] {
+    return plugin.make_simulator("proxy", Params::with_defaults(ProxySimulator::info().params),
+                                 ActivityData{});
+  });
   INFO(report.text());
   REQUIRE(report.ok());
 }

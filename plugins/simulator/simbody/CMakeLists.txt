@@ -29,6 +29,8 @@ lithe_target_defaults(lithe_simbody_physics_bench)
 if(LITHE_BUILD_TESTS)
   lithe_add_test(simbody_physics_test physics_test.cpp LIBS lithe_simbody_physics)
   lithe_add_test(simbody_scene_test scene_test.cpp LIBS lithe_simbody_scene)
-  lithe_add_test(simbody_simulator_test simbody_simulator_test.cpp simbody_simulator.cpp
-                 LIBS lithe_simbody_scene lithe_world lithe_activity lithe_sdk_testing)
+  lithe_add_test(simbody_simulator_test simbody_simulator_test.cpp
+                 LIBS lithe_simulator_simbody_objects lithe_world_test_support lithe_host_test_support
+                      lithe_sdk_testing
+                 PLUGINS lithe_simulator_simbody)
 endif()

@@ -8,12 +8,13 @@
 #include <fstream>
 #include <random>
 
-#include "../../../core/world/test/fixtures.h"
-#include "../../../core/world/test/shared_activities.h"
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/sdk/error.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/world/planner.h"
 #include "lithe/world/symbolic.h"
+#include "lithe/world/test/fixtures.h"
+#include "lithe/world/test/shared_activities.h"
 #include "shapes.h"
 
 using namespace lithe;
@@ -46,12 +47,13 @@ TEST_CASE("simbody passes the simulator conformance suite", "[simulator][simbody
   std::vector<ActivityData> activities = {world::fixtures::microwave(), world::fixtures::pantry()};
   for (const char* name : {"storing_food", "locking_every_window"})
     activities.push_back(shared_activity(name));
+  const auto plugin = lithe::host::test::plugin_under_test();
   for (const auto& activity : activities) {
     testing::SimulatorCheck check;
     check.episodes = 3;
     check.expect_seed_variation = true;
     auto report = testing::check_simulator(
-        [&] { return std::make_unique<SimbodySimulator>(activity, defaults()); }, check);
+        [&] { return plugin.make_simulator("simbody", defaults(), activity); }, check);
     INFO(activity.name << ": " << report.text());
     REQUIRE(report.ok());
   }

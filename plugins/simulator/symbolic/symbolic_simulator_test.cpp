@@ -2,10 +2,11 @@
 
 #include <catch2/catch.hpp>
 
-#include "../../../core/world/test/fixtures.h"
-#include "../../../core/world/test/shared_activities.h"
+#include "lithe/host/test/plugin_under_test.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/world/planner.h"
+#include "lithe/world/test/fixtures.h"
+#include "lithe/world/test/shared_activities.h"
 
 using lithe::Params;
 using lithe::plugins::SymbolicSimulator;
@@ -18,13 +19,14 @@ Params defaults(Params given = {}) {
 
 TEST_CASE("symbolic passes the simulator conformance suite on hand-made activities",
           "[simulator][symbolic]") {
+  const auto plugin = lithe::host::test::plugin_under_test();
   for (const auto& activity :
        {lithe::world::fixtures::microwave(), lithe::world::fixtures::pantry()}) {
     lithe::testing::SimulatorCheck check;
     check.episodes = 6;
     check.expect_seed_variation = true;
     auto report = lithe::testing::check_simulator(
-        [&] { return std::make_unique<SymbolicSimulator>(activity, defaults()); }, check);
+        [&] { return plugin.make_simulator("symbolic", defaults(), activity); }, check);
     INFO(activity.name << ": " << report.text());
     REQUIRE(report.ok());
   }
@@ -32,12 +34,13 @@ TEST_CASE("symbolic passes the simulator conformance suite on hand-made activiti
 
 TEST_CASE("symbolic passes the conformance suite on the paper's seven activities",
           "[simulator][symbolic]") {
+  const auto plugin = lithe::host::test::plugin_under_test();
   for (const auto& name : lithe::world::fixtures::paper_activities()) {
     const auto activity = lithe::world::fixtures::shared_activity(name);
     lithe::testing::SimulatorCheck check;
     check.expect_seed_variation = true;
     auto report = lithe::testing::check_simulator(
-        [&] { return std::make_unique<SymbolicSimulator>(activity, defaults()); }, check);
+        [&] { return plugin.make_simulator("symbolic", defaults(), activity); }, check);
     INFO(name << ": " << report.text());
     CHECK(report.ok());
   }

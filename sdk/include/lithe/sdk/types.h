@@ -2,7 +2,7 @@
 // actions, observations and step results. Layouts of Action, Fact and Literal match their C
 // counterparts in abi.h so the bridge can pass arrays of them without copying.
 //
-// This header (like every SDK header) compiles as C++17: the Simbody plugin needs that.
+// This header (like every SDK header) compiles as C++17 (sdk/CMakeLists.txt says why).
 #ifndef LITHE_SDK_TYPES_H_
 #define LITHE_SDK_TYPES_H_
 

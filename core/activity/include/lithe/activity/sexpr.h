@@ -3,7 +3,7 @@
 // characters that are neither whitespace nor parentheses), plus what upstream lacks: source
 // locations, and limits that turn hostile input into errors instead of crashes or hangs.
 //
-// Public lithe_activity headers compile as C++17 (the Simbody plugin includes them).
+// Not installed: C++20 like the rest of lithe (only the SDK headers keep to C++17).
 #ifndef LITHE_ACTIVITY_SEXPR_H_
 #define LITHE_ACTIVITY_SEXPR_H_
 

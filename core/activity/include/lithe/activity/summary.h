@@ -1,5 +1,5 @@
 // One activity as a line of JSON: the keys and spelling of upstream bddl's parity fixture
-// (tests/activity/oracle_ground_options.jsonl), what `lithe activities --jsonl` prints.
+// (core/activity/test/oracle_ground_options.jsonl), what `lithe activities --jsonl` prints.
 #ifndef LITHE_ACTIVITY_SUMMARY_H_
 #define LITHE_ACTIVITY_SUMMARY_H_
 

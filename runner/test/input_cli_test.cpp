@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "../support/run_lithe.h"
+#include "run_lithe.h"
 
 using lithe::test::run_lithe;
 namespace fs = std::filesystem;

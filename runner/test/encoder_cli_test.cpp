@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "../support/run_lithe.h"
+#include "run_lithe.h"
 
 using lithe::test::run_lithe;
 

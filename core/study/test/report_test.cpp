@@ -11,7 +11,7 @@
 
 #include "lithe/sdk/error.h"
 #include "lithe/study/report.h"
-#include "synthetic_study.h"
+#include "lithe/study/test/synthetic_study.h"
 
 using namespace lithe::study;
 namespace fs = std::filesystem;

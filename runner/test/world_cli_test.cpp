@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "../support/run_lithe.h"
+#include "run_lithe.h"
 
 using lithe::test::run_lithe;
 namespace fs = std::filesystem;

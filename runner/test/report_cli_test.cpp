@@ -5,8 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "../study/synthetic_study.h"
-#include "../support/run_lithe.h"
+#include "lithe/study/test/synthetic_study.h"
+#include "run_lithe.h"
 #include "lithe/study/report.h"
 
 using lithe::test::read_file;

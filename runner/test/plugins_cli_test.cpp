@@ -4,7 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "../support/run_lithe.h"
+#include "run_lithe.h"
 #include "lithe/sdk/abi.h"
 
 using lithe::test::run_lithe;

@@ -1,6 +1,6 @@
 # An independent re-implementation of the documented bootstrap (docs/analysis.md) in plain Python:
 # splitmix64 draws, groups resampled in order, linear-interpolated percentiles. Its output is
-# written down in stats_test.cpp; run: python3 tests/study/bootstrap_reference.py
+# written down in stats_test.cpp; run: python3 core/study/test/bootstrap_reference.py
 M=(1<<64)-1
 class R:
     def __init__(s,seed): s.s=seed

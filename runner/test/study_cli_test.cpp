@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "../support/run_lithe.h"
+#include "run_lithe.h"
 
 using lithe::test::read_file;
 using lithe::test::run_lithe;

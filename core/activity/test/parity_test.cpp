@@ -17,7 +17,7 @@ namespace act = lithe::activity;
 
 namespace {
 
-const char* const kOracleFile = LITHE_SOURCE_DIR "/tests/activity/oracle_ground_options.jsonl";
+const char* const kOracleFile = LITHE_SOURCE_DIR "/core/activity/test/oracle_ground_options.jsonl";
 
 const char* const kKeys[] = {"activity",
                              "problem_file",
@@ -128,7 +128,7 @@ TEST_CASE("cli: activity show prints the three texts and unknown names exit with
                Catch::Contains("collect_misplaced_items") && Catch::Contains("storing_food"));
   REQUIRE(listed.find("collect_misplaced_items") < listed.find("storing_food"));
   const std::string bad = run(lithe_binary() + " activities --bddl " +
-                                  std::string(LITHE_SOURCE_DIR) + "/tests/activity/malformed 2>&1",
+                                  std::string(LITHE_SOURCE_DIR) + "/core/activity/test/malformed 2>&1",
                               status);
   REQUIRE(WEXITSTATUS(status) == 2);
   REQUIRE_THAT(bad, Catch::Contains("unbalanced_open"));

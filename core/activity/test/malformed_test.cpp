@@ -1,5 +1,5 @@
 // Bad input gives "file:line:col: what was expected", never a crash or a hang. Every case in
-// tests/activity/malformed/<case>/problem0.bddl states its message on its first line:
+// core/activity/test/malformed/<case>/problem0.bddl states its message on its first line:
 //   ; expect: <line>:<col>: <message>
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kCorpus = fs::path(LITHE_SOURCE_DIR) / "tests/activity/malformed";
+const fs::path kCorpus = fs::path(LITHE_SOURCE_DIR) / "core/activity/test/malformed";
 
 std::string expectation(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);

@@ -84,7 +84,7 @@ TEST_CASE("bootstrap is deterministic for a seed and differs across seeds", "[st
   CHECK((a.low != c.low || a.high != c.high));
   CHECK(a.low < a.value);
   CHECK(a.value < a.high);
-  // python3 tests/study/bootstrap_reference.py (an independent implementation of the documented
+  // python3 core/study/test/bootstrap_reference.py (an independent implementation of the documented
   // procedure) prints -0.10000000000000009 4.266666666666666.
   CHECK(a.low == Approx(-0.10000000000000009));
   CHECK(a.high == Approx(4.266666666666666));
