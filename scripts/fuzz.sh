@@ -5,10 +5,10 @@
 # --set), starting from tests/fuzz/spec_seeds; and the plugin descriptor checks
 # (PluginLibrary::check_descriptor), starting from tests/fuzz/descriptor_seeds. Exits nonzero on
 # a finding; the input is left in build/clang/crashes/. Turn every finding into a test: fix the
-# bug, then add the input as a case (BDDL: tests/activity/malformed/<case>/problem0.bddl with its
+# bug, then add the input as a case (BDDL: core/activity/test/malformed/<case>/problem0.bddl with its
 # "; expect:" line; specs: tests/fuzz/spec_seeds/regression_<what>.yaml, which
-# tests/study/spec_test.cpp reads too; descriptors: tests/fuzz/descriptor_seeds/regression_<what>,
-# which tests/host/descriptor_replay_test.cpp replays).
+# core/study/test/spec_test.cpp reads too; descriptors: tests/fuzz/descriptor_seeds/regression_<what>,
+# which core/host/test/descriptor_replay_test.cpp replays).
 #
 #   scripts/fuzz.sh [SECONDS]
 set -euo pipefail
@@ -32,7 +32,7 @@ build="$root/build/clang"
 seeds="$build/seeds"
 rm -rf "$seeds"
 mkdir -p "$seeds" "$build/corpus" "$build/spec_corpus" "$build/descriptor_corpus" "$build/crashes"
-for f in "$root"/tests/activity/malformed/*/problem0.bddl "$root"/data/behavior100/activities/*/problem0.bddl; do
+for f in "$root"/core/activity/test/malformed/*/problem0.bddl "$root"/data/behavior100/activities/*/problem0.bddl; do
   cp "$f" "$seeds/$(basename "$(dirname "$f")").bddl"
 done
 

@@ -2,7 +2,7 @@
 // (PluginLibrary::check_descriptor, the checks open() runs after loading). A refusal is a
 // LoadError; anything else (another exception, a crash, a sanitizer report) is a finding.
 // Found inputs go to tests/fuzz/descriptor_seeds/regression_<what>, which
-// tests/host/descriptor_replay_test.cpp replays.
+// core/host/test/descriptor_replay_test.cpp replays.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>

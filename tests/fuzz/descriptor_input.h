@@ -5,7 +5,7 @@
 // choices. Exhausted bytes decode to a valid descriptor, so an empty input is accepted.
 //
 // Shared by tests/fuzz/descriptor_fuzz.cpp and the replay of the kept inputs
-// (tests/host/descriptor_replay_test.cpp).
+// (core/host/test/descriptor_replay_test.cpp).
 #ifndef LITHE_TESTS_FUZZ_DESCRIPTOR_INPUT_H_
 #define LITHE_TESTS_FUZZ_DESCRIPTOR_INPUT_H_
 

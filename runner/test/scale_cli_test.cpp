@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "../support/run_lithe.h"
+#include "run_lithe.h"
 
 extern char** environ;
 
