@@ -15,8 +15,8 @@ namespace lithe::runner {
 
 // Exit codes (docs/cli.md).
 constexpr int kExitOk = 0;
-constexpr int kExitRunFailure = 1;  // the work itself failed (a plugin threw while running)
-constexpr int kExitUsage = 2;       // bad command line, spec, plugin name or parameter
+constexpr int kExitRunFailure = 1;     // the work itself failed (a plugin threw while running)
+constexpr int kExitUsage = 2;          // bad command line, spec, plugin name or parameter
 constexpr int kExitInterrupted = 130;  // stopped by SIGINT/SIGTERM; rerunning resumes (128 + 2)
 
 struct Context {

@@ -64,9 +64,8 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
       if (!args->windows.empty()) options.windows = args->windows;
       if (args->resamples) options.bootstrap.resamples = args->resamples;
       if (args->seed >= 0) options.bootstrap.seed = static_cast<uint64_t>(args->seed);
-      auto out =
-          study::write_outputs(dir, data, options, provenance, ctx.quiet ? nullptr : &std::cerr,
-                               metrics);
+      auto out = study::write_outputs(dir, data, options, provenance,
+                                      ctx.quiet ? nullptr : &std::cerr, metrics);
       std::cout << "report: " << (dir / "report.html").string() << " (" << out.figures.size()
                 << " figures, " << out.analysis.missing.size() << " missing item(s))\n";
       return kExitOk;

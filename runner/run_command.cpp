@@ -135,7 +135,7 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
         if (study::mpi_size() > 1) {
           std::cerr << "error: " << e.what() << "\n";
           study::abort_ranks(dynamic_cast<const host::SpecError*>(&e) ? kExitUsage
-                                                                       : kExitRunFailure);
+                                                                      : kExitRunFailure);
         }
         throw;
       }

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "run_lithe.h"
 #include "lithe/sdk/abi.h"
+#include "run_lithe.h"
 
 using lithe::test::run_lithe;
 

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "lithe/study/report.h"
 #include "lithe/study/test/synthetic_study.h"
 #include "run_lithe.h"
-#include "lithe/study/report.h"
 
 using lithe::test::read_file;
 using lithe::test::run_lithe;

@@ -32,8 +32,8 @@ inline Run run_lithe(const std::string& args, const std::string& env = "") {
   const fs::path dir = fs::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const fs::path out = dir / ("lithe_cli_out_" + tag), err = dir / ("lithe_cli_err_" + tag);
-  const std::string cmd = env + " " + std::string(LITHE_BINARY_DIR) + "/bin/lithe " + args +
-                          " >" + out.string() + " 2>" + err.string();
+  const std::string cmd = env + " " + std::string(LITHE_BINARY_DIR) + "/bin/lithe " + args + " >" +
+                          out.string() + " 2>" + err.string();
   Run r;
   const int status = std::system(cmd.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

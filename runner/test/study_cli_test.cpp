@@ -218,7 +218,8 @@ TEST_CASE("lithe run: a transfer study with a failing run exits 1 and reports it
   CHECK(read_file(out / "results.json") == results);
 }
 
-TEST_CASE("lithe run: a spec error stops the study before anything runs", "[cli][study][transfer]") {
+TEST_CASE("lithe run: a spec error stops the study before anything runs",
+          "[cli][study][transfer]") {
   const fs::path dir = scratch("transfer_error");
   const fs::path spec = dir / "bad.yaml";
   std::ofstream(spec) << "lithe: 1\nname: bad\nstudy: transfer\n"
@@ -233,8 +234,8 @@ TEST_CASE("lithe run: a spec error stops the study before anything runs", "[cli]
                                                     "is not one of the study's activities"));
   CHECK_FALSE(fs::exists(dir / "out"));
   const std::string fixed = read_file(spec);
-  std::ofstream(spec, std::ios::trunc) << fixed.substr(0, fixed.find("  targets:")) +
-                                              "  variants: {v: {biass: 1}}\n";
+  std::ofstream(spec, std::ios::trunc)
+      << fixed.substr(0, fixed.find("  targets:")) + "  variants: {v: {biass: 1}}\n";
   const auto v = run_lithe(plugins + "validate " + spec.string());
   CHECK(v.exit_code == 2);
   CHECK_THAT(v.err, Catch::Contains(spec.string() + ":10:14: transfer.variants.v: learner "

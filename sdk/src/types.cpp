@@ -9,19 +9,36 @@ constexpr std::array<std::string_view, 4> kKindNames = {"simulator", "activity",
                                                         "learner"};
 
 // Indexed by lithe_predicate.
-constexpr std::array<std::string_view, kNumPredicates> kPredicateNames = {
-    "inside",  "nextto",   "ontop",    "under",   "onfloor",           "touching",
-    "inroom",  "open",     "toggled_on", "dusty", "stained",           "soaked",
-    "cooked",  "frozen",   "sliced",   "burnt",   "broken",            "perished",
-    "screwed", "timeset",  "in_reach_of_robot", "in_same_room_as_robot", "in_fov_of_robot",
-    "in_hand_of_robot"};
+constexpr std::array<std::string_view, kNumPredicates> kPredicateNames = {"inside",
+                                                                          "nextto",
+                                                                          "ontop",
+                                                                          "under",
+                                                                          "onfloor",
+                                                                          "touching",
+                                                                          "inroom",
+                                                                          "open",
+                                                                          "toggled_on",
+                                                                          "dusty",
+                                                                          "stained",
+                                                                          "soaked",
+                                                                          "cooked",
+                                                                          "frozen",
+                                                                          "sliced",
+                                                                          "burnt",
+                                                                          "broken",
+                                                                          "perished",
+                                                                          "screwed",
+                                                                          "timeset",
+                                                                          "in_reach_of_robot",
+                                                                          "in_same_room_as_robot",
+                                                                          "in_fov_of_robot",
+                                                                          "in_hand_of_robot"};
 
 // Indexed by bit position of lithe_ability; spelled as in the BEHAVIOR taxonomy.
 constexpr std::array<std::string_view, kNumAbilities> kAbilityNames = {
-    "breakable",  "burnable",   "cleaningTool", "coldSource", "cookable",   "dustyable",
-    "freezable",  "heatSource", "liquid",       "openable",   "perishable", "screwable",
-    "sliceable",  "slicer",     "soakable",     "stainable",  "timeSetable", "toggleable",
-    "waterSource"};
+    "breakable",  "burnable",  "cleaningTool", "coldSource", "cookable",   "dustyable", "freezable",
+    "heatSource", "liquid",    "openable",     "perishable", "screwable",  "sliceable", "slicer",
+    "soakable",   "stainable", "timeSetable",  "toggleable", "waterSource"};
 
 constexpr std::array<std::string_view, kNumPrimitives> kPrimitiveNames = {
     "GRASP", "TOGGLE_ON", "TOGGLE_OFF", "OPEN", "CLOSE", "PLACE_INSIDE", "PLACE_ON_TOP"};

@@ -127,9 +127,10 @@ TEST_CASE("cli: activity show prints the three texts and unknown names exit with
   REQUIRE_THAT(listed,
                Catch::Contains("collect_misplaced_items") && Catch::Contains("storing_food"));
   REQUIRE(listed.find("collect_misplaced_items") < listed.find("storing_food"));
-  const std::string bad = run(lithe_binary() + " activities --bddl " +
-                                  std::string(LITHE_SOURCE_DIR) + "/core/activity/test/malformed 2>&1",
-                              status);
+  const std::string bad =
+      run(lithe_binary() + " activities --bddl " + std::string(LITHE_SOURCE_DIR) +
+              "/core/activity/test/malformed 2>&1",
+          status);
   REQUIRE(WEXITSTATUS(status) == 2);
   REQUIRE_THAT(bad, Catch::Contains("unbalanced_open"));
   // A valid goal over the cap is a run failure, and the plugins get the command's cap.

@@ -123,9 +123,10 @@ struct NotReentrant : LetterCountEncoder {
 
 }  // namespace
 
-TEST_CASE("encoder cache: batches, single texts and fits from many threads never overlap "
-          "inside the wrapped encoder",
-          "[encoder][cache][threads]") {
+TEST_CASE(
+    "encoder cache: batches, single texts and fits from many threads never overlap "
+    "inside the wrapped encoder",
+    "[encoder][cache][threads]") {
   auto owned = std::make_unique<NotReentrant>();
   NotReentrant& inner = *owned;
   CachedEncoder cache(std::move(owned), 16);

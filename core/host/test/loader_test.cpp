@@ -44,7 +44,8 @@ TEST_CASE("loader refuses a plugin built against another SDK ABI version", "[hos
   std::string msg = refusal(fixture("bad_abi_version"));
   CHECK_THAT(msg, Catch::Contains("libbad_abi_version.so"));
   CHECK_THAT(msg, Catch::Contains("ABI version 999"));
-  CHECK_THAT(msg, Catch::Contains("this lithe has version " + std::to_string(LITHE_SDK_ABI_VERSION)));
+  CHECK_THAT(msg,
+             Catch::Contains("this lithe has version " + std::to_string(LITHE_SDK_ABI_VERSION)));
 }
 
 TEST_CASE("loader refuses a descriptor of the wrong size", "[host][loader]") {
@@ -76,7 +77,8 @@ TEST_CASE("loader refuses files that are not libraries", "[host][loader]") {
   fs::path tmp = fs::temp_directory_path() / "lithe_loader_test_garbage.so";
   {
     std::ofstream out(tmp, std::ios::binary);
-    out << "\x7f" "ELF but not really, just some garbage bytes";
+    out << "\x7f"
+           "ELF but not really, just some garbage bytes";
   }
   CHECK_THAT(refusal(tmp), Catch::Contains("not a shared library"));
   CHECK_THAT(refusal(tmp.string() + ".missing"), Catch::Contains("no such file"));

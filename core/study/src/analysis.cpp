@@ -200,8 +200,8 @@ Analysis analyze(const StudyData& data, const AnalysisOptions& opt) {
       a.missing.push_back("similarity under encoder " + f.variant + " failed: " + f.reason);
     else
       a.missing.push_back(f.study + " " + (f.source.empty() ? "" : f.source + " -> ") + f.target +
-                        (f.variant.empty() ? "" : " (" + f.variant + ")") + " run " +
-                        std::to_string(f.run) + " failed: " + f.reason);
+                          (f.variant.empty() ? "" : " (" + f.variant + ")") + " run " +
+                          std::to_string(f.run) + " failed: " + f.reason);
 
   const size_t ns = a.sources.size(), nt = a.targets.size();
   // pairs[variant][window]: the measured pairs.

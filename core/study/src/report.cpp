@@ -511,7 +511,8 @@ StudyData read_scratch_runs(const fs::path& dir) {
     }
     std::sort(runs.begin(), runs.end());
     for (const auto& entry : runs) {
-      // Not a structured binding: clang before 16 cannot capture one in a lambda (the clang preset).
+      // Not a structured binding: clang before 16 cannot capture one in a lambda (the clang
+      // preset).
       const uint64_t k = entry.first;
       const fs::path& run = entry.second;
       if (!fs::exists(run / "result.json")) {

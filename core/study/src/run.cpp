@@ -365,13 +365,15 @@ Verified verify_run(const fs::path& dir, const RunIdentity& want, bool check_sou
       if (!fs::exists(f)) return Verified{std::nullopt, {}, f.string() + " is missing"};
       const std::string sum = host::checksum(f);
       if (sum != j.at(key))
-        return Verified{std::nullopt, {},
+        return Verified{std::nullopt,
+                        {},
                         f.string() + " does not match the checksum its result.json records (" +
                             sum + ", recorded " + j.at(key).get<std::string>() +
                             "): truncated or replaced"};
     }
     if (check_source && j.value("source_policy_checksum", "") != want.source_checksum)
-      return Verified{std::nullopt, {},
+      return Verified{std::nullopt,
+                      {},
                       file.string() + " was trained from another source policy (" +
                           j.value("source_policy_checksum", "none") + ", now " +
                           want.source_checksum + ")"};
@@ -436,8 +438,8 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
     RegistryEnvSource envs(reg, spec.simulator, activity);
     auto learner = reg.make_learner(spec.learner.name, p.learner);
     if (transfer) learner->init_from(p.source_policy, *p.init_options);
-    Recorder recorder(dir / "episodes.csv", p.label, p.budget.max_episodes,
-                      opt.progress != nullptr, cache);
+    Recorder recorder(dir / "episodes.csv", p.label, p.budget.max_episodes, opt.progress != nullptr,
+                      cache);
     const auto start = std::chrono::steady_clock::now();
     learner->train(envs, *encoder, p.budget, recorder);
     const double seconds =
@@ -468,9 +470,8 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                           {"wall_seconds", seconds}};
     if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
     host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
-    return nlohmann::json{{"reused", false},
-                          {"stats", result["stats"]},
-                          {"encoder_cache", result["encoder_cache"]}}
+    return nlohmann::json{
+        {"reused", false}, {"stats", result["stats"]}, {"encoder_cache", result["encoder_cache"]}}
         .dump();
   } catch (const std::exception& e) {
     if (stop_requested()) throw;  // interrupted, not failed: no error.txt
@@ -593,8 +594,12 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
         p.dir = opt.out / "runs" / choice->label / ("run_" + std::to_string(k));
         p.activity = choice;
         p.learner = learner_params(spec, reg, k);
-        p.id = RunIdentity{digest, "scratch/" + choice->label + "/run_" + std::to_string(k),
-                           choice->label, k, run_seed(spec, p.learner, k), ""};
+        p.id = RunIdentity{digest,
+                           "scratch/" + choice->label + "/run_" + std::to_string(k),
+                           choice->label,
+                           k,
+                           run_seed(spec, p.learner, k),
+                           ""};
         p.budget = Budget{spec.train.steps, spec.train.episodes};
         p.label = "scratch " + choice->label + " run " + std::to_string(k);
         scratch.push_back(std::move(p));
@@ -633,8 +638,8 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
           p.source = pr.first;
           p.variant = v.name;
           p.init_options = &v.options;
-          p.dir = opt.out / "transfer" / v.name / pr.first / pr.second /
-                  ("seed_" + std::to_string(k));
+          p.dir =
+              opt.out / "transfer" / v.name / pr.first / pr.second / ("seed_" + std::to_string(k));
           p.id.job = "transfer/" + v.name + "/" + pr.first + "/" + pr.second + "/seed_" +
                      std::to_string(k);
           p.label = "transfer " + pr.first + " -> " + pr.second + " (" + v.name + ") seed " +
@@ -659,10 +664,9 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
     std::vector<Job> jobs;
     for (const RunPlan& p : plans) {
       const RunPlan* plan = &p;
-      jobs.push_back(
-          {job_id(p), [plan, &spec, &reg, taxonomy, &opt] {
-             return do_run(*plan, spec, reg, taxonomy, opt);
-           }});
+      jobs.push_back({job_id(p), [plan, &spec, &reg, taxonomy, &opt] {
+                        return do_run(*plan, spec, reg, taxonomy, opt);
+                      }});
     }
     return jobs;
   };
@@ -721,7 +725,8 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
         }
       if (finals.empty()) continue;
       const Curve* best = runs[best_run(finals)];
-      const fs::path file = opt.out / "runs" / source / ("run_" + std::to_string(best->run)) / "policy";
+      const fs::path file =
+          opt.out / "runs" / source / ("run_" + std::to_string(best->run)) / "policy";
       policy[source] = {file, host::checksum(file)};
     }
     for (RunPlan& p : transfer) {
@@ -792,10 +797,9 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
     }
     write_inputs(opt.out, data);
     nlohmann::json metrics{{"encoder_cache", cache_totals}};
-    ReportOutcome r =
-        write_outputs(opt.out, data, analysis_options(spec),
-                      study_provenance(spec, reg, resolved, scratch, transfer), opt.progress,
-                      metrics);
+    ReportOutcome r = write_outputs(opt.out, data, analysis_options(spec),
+                                    study_provenance(spec, reg, resolved, scratch, transfer),
+                                    opt.progress, metrics);
     outcome.missing = r.analysis.missing;
     outcome.figures = r.figures.size();
     outcome.figures_note = r.figures_note;

@@ -26,8 +26,8 @@ const std::vector<std::string> kTopKeys = {
     "lithe",   "name",  "seed",     "study",   "activity", "activities", "simulator", "encoder",
     "learner", "train", "taxonomy", "threads", "encoders", "transfer",   "analysis"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
-const std::vector<std::string> kTransferKeys = {"sources", "targets",  "episodes",
-                                                "windows", "seeds",    "variants"};
+const std::vector<std::string> kTransferKeys = {"sources", "targets", "episodes",
+                                                "windows", "seeds",   "variants"};
 const std::vector<std::string> kAnalysisKeys = {"resamples", "seed", "reward_floor",
                                                 "head_episodes"};
 
@@ -78,10 +78,9 @@ std::string read_string(const host::YamlDoc& doc, const YAML::Node& n, const std
 
 // A name used as a folder and a CSV field: letters, digits, '_', '-', '.'; not "." or "..".
 bool is_folder_name(const std::string& s) {
-  return !s.empty() && s != "." && s != ".." &&
-         std::all_of(s.begin(), s.end(), [](char c) {
-           return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-         });
+  return !s.empty() && s != "." && s != ".." && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  });
 }
 
 // A value of an option set whose specification the host does not have (a learner's init_from
@@ -112,7 +111,8 @@ ParamValue untyped_value(const host::YamlDoc& doc, const YAML::Node& n, const st
 
 // A list of activity labels, each one of `valid`; `what` names them in errors.
 std::vector<std::string> read_labels(const host::YamlDoc& doc, const YAML::Node& n,
-                                     const std::string& key, const std::vector<std::string>& valid) {
+                                     const std::string& key,
+                                     const std::vector<std::string>& valid) {
   if (!n.IsSequence() || n.size() == 0)
     fail(doc, n, key, "expected a non-empty list of activities, e.g. [" + valid.front() + "]");
   std::vector<std::string> out;
@@ -349,7 +349,8 @@ void read_transfer(const host::YamlDoc& doc, const YAML::Node& t, Spec& s) {
   if (t["windows"]) {
     const YAML::Node& w = t["windows"];
     if (!w.IsSequence() || w.size() == 0)
-      fail(doc, w, "transfer.windows", "expected a non-empty list of episode counts, e.g. [80, 160]");
+      fail(doc, w, "transfer.windows",
+           "expected a non-empty list of episode counts, e.g. [80, 160]");
     x.windows.clear();
     for (size_t i = 0; i < w.size(); ++i) {
       const std::string k = "transfer.windows[" + std::to_string(i) + "]";
@@ -383,7 +384,8 @@ void read_transfer(const host::YamlDoc& doc, const YAML::Node& t, Spec& s) {
              std::string("'") + kScratchVariant + "' names the scratch baseline; choose another");
       const YAML::Node& o = kv.second;
       if (!o.IsNull() && !o.IsMap())
-        fail(doc, o, key, "expected a mapping of init_from options, e.g. {freeze_trunk_updates: 4}");
+        fail(doc, o, key,
+             "expected a mapping of init_from options, e.g. {freeze_trunk_updates: 4}");
       if (o.IsMap())
         for (const auto& ov : o) {
           const std::string ok = key + "." + ov.first.Scalar();
@@ -427,7 +429,8 @@ void read_analysis(const host::YamlDoc& doc, const YAML::Node& a, Spec& s) {
   if (a["resamples"])
     s.analysis.resamples =
         static_cast<uint64_t>(read_int(doc, a["resamples"], "analysis.resamples", 1));
-  if (a["seed"]) s.analysis.seed = static_cast<uint64_t>(read_int(doc, a["seed"], "analysis.seed", 0));
+  if (a["seed"])
+    s.analysis.seed = static_cast<uint64_t>(read_int(doc, a["seed"], "analysis.seed", 0));
   if (a["head_episodes"])
     s.analysis.head_episodes =
         static_cast<uint64_t>(read_int(doc, a["head_episodes"], "analysis.head_episodes", 1));
@@ -449,9 +452,8 @@ std::vector<std::pair<std::string, std::string>> TransferSpec::pairs() const {
 std::vector<const ActivityChoice*> Spec::scratch_activities() const {
   std::vector<const ActivityChoice*> out;
   for (const auto& a : activities)
-    if (study != "transfer" ||
-        std::find(transfer.sources.begin(), transfer.sources.end(), a.label) !=
-            transfer.sources.end())
+    if (study != "transfer" || std::find(transfer.sources.begin(), transfer.sources.end(),
+                                         a.label) != transfer.sources.end())
       out.push_back(&a);
   return out;
 }

@@ -45,8 +45,11 @@ study::Spec spec(const std::string& learner = "{name: random}", const std::strin
       "activities: [locking_every_window, cleaning_microwave_oven]\n"
       "simulator: {name: symbolic}\n"
       "encoder: {name: hashing}\n"
-      "learner: " + learner + "\n"
-      "train: {episodes: 6, runs: 2}\n" + extra,
+      "learner: " +
+          learner +
+          "\n"
+          "train: {episodes: 6, runs: 2}\n" +
+          extra,
       "run_test.yaml");
   return study::load_spec(doc, registry());
 }
@@ -99,9 +102,9 @@ TEST_CASE("a study writes its results, resumes, and reproduces", "[study][run]")
 
   // Another spec into the same folder is refused, saying what differs.
   auto other = spec("{name: random, use_mask: true}");
-  CHECK_THROWS_WITH(study::run_study(other, registry(), opt),
-                    Catch::Contains("holds results of a different spec") &&
-                        Catch::Contains("use_mask"));
+  CHECK_THROWS_WITH(
+      study::run_study(other, registry(), opt),
+      Catch::Contains("holds results of a different spec") && Catch::Contains("use_mask"));
   fs::remove_all(out);
   fs::remove_all(again);
 }

@@ -220,8 +220,10 @@ TEST_CASE("spec: a transfer study reads with its defaults and variants", "[study
   CHECK(emit(study::resolved_spec(s, registry())) == emit(study::resolved_spec(t, registry())));
   // The default variant is the learner's own rule, named paper.
   auto plain = host::load_yaml_string(
-      replace(kTransfer, "  variants:\n    paper: {}\n    frozen: {freeze_trunk_updates: 4, "
-                         "kl_to_source: 0.5}\n", ""),
+      replace(kTransfer,
+              "  variants:\n    paper: {}\n    frozen: {freeze_trunk_updates: 4, "
+              "kl_to_source: 0.5}\n",
+              ""),
       "spec.yaml");
   study::Spec p = study::load_spec(plain, registry());
   REQUIRE(p.transfer.variants.size() == 1);
@@ -258,9 +260,9 @@ TEST_CASE("spec: study-kind and transfer mistakes are found before anything runs
              Catch::Contains("transfer.variants.scratch: 'scratch' names the scratch baseline"));
   CHECK_THAT(error_of(replace(kTransfer, "  episodes: 20", "  episode: 20")),
              Catch::Contains("transfer.episode: unknown key; did you mean 'episodes'?"));
-  CHECK_THAT(error_of(replace(kTransfer, "study: transfer", "study: transfr")),
-             Catch::Contains("study:") && Catch::Contains("similarity") &&
-                 Catch::Contains("paper"));
+  CHECK_THAT(
+      error_of(replace(kTransfer, "study: transfer", "study: transfr")),
+      Catch::Contains("study:") && Catch::Contains("similarity") && Catch::Contains("paper"));
   // Each kind reads its own blocks.
   CHECK_THAT(error_of(replace(kTransfer, "study: transfer", "study: scratch")),
              Catch::Contains("spec.yaml:10:3: transfer: study scratch does not use 'transfer' "

@@ -11,8 +11,9 @@ PluginInfo HashingEncoder::info() {
   return {/*short_name=*/"hashing",
           /*long_name=*/"Feature-hashing bag of word n-grams",
           /*version=*/"1.0.0",
-          /*description=*/"Signed hashing of word n-grams into a fixed number of buckets; "
-                          "dense and sparse, no fitting.",
+          /*description=*/
+          "Signed hashing of word n-grams into a fixed number of buckets; "
+          "dense and sparse, no fitting.",
           /*params=*/
           {param_int("dim", 512, "number of hash buckets (vector dimension)", 1, 1 << 24),
            param_int("ngrams", 2, "longest word n-gram that is hashed", 1, 3),

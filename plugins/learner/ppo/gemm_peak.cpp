@@ -5,9 +5,9 @@
 //
 //   ppo_gemm_peak_x86-64-v4 [WIDTH INPUT BATCH]   (default 256 768 64)
 #include <Eigen/Dense>
-#include <cstdio>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 

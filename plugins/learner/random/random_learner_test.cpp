@@ -52,7 +52,8 @@ TEST_CASE("random learner: the mask matters, and runs reproduce from the seed",
     learner.train(envs, encoder, Budget{0, 50}, c);
     return c.eps;
   };
-  auto unmasked = run(false, 1), masked = run(true, 1), again = run(false, 1), other = run(false, 2);
+  auto unmasked = run(false, 1), masked = run(true, 1), again = run(false, 1),
+       other = run(false, 2);
   double invalid_unmasked = 0, invalid_masked = 0, reward_unmasked = 0, reward_masked = 0;
   for (const auto& e : unmasked) invalid_unmasked += e.invalid_actions, reward_unmasked += e.reward;
   for (const auto& e : masked) invalid_masked += e.invalid_actions, reward_masked += e.reward;

@@ -176,9 +176,7 @@ TEST_CASE("the window's sash opens and closes its 5% band") {
   Scene scene(k.act.data, k.act.specs, SceneConfig{});
   Rng rng(2);
   scene.reset(rng);
-  auto window = [&]() -> const Body& {
-    return scene.bodies()[scene.body_of(k.window)];
-  };
+  auto window = [&]() -> const Body& { return scene.bodies()[scene.body_of(k.window)]; };
   CHECK_FALSE(window().joints[0].is_open());
   const double closed_z = window().part_frame(1).p.z;
   scene.set_open(k.window, true);

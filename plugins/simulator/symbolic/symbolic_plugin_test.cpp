@@ -1,10 +1,10 @@
 // The symbolic simulator through the plugin boundary, as the host and learners use it.
 #include <catch2/catch.hpp>
 
-#include "lithe/world/test/shared_activities.h"
 #include "lithe/host/registry.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/world/planner.h"
+#include "lithe/world/test/shared_activities.h"
 
 using namespace lithe;
 

@@ -370,7 +370,7 @@ typedef struct lithe_fact {
 } lithe_fact;
 
 typedef struct lithe_spaces {
-  uint32_t struct_size; /* sizeof as the maker saw it; the receiver refuses another */
+  uint32_t struct_size;    /* sizeof as the maker saw it; the receiver refuses another */
   uint32_t autoreset_mode; /* LITHE_AUTORESET_* */
   int32_t n_primitives;
   int32_t n_objects; /* action objects: the activity's objects minus the agent */

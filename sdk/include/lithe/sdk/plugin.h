@@ -75,8 +75,8 @@ class DescriptorStorage {
 template <class T, class = void>
 struct HasList : std::false_type {};
 template <class T>
-struct HasList<T, std::void_t<decltype(T::list(std::declval<const Params&>()))>>
-    : std::true_type {};
+struct HasList<T, std::void_t<decltype(T::list(std::declval<const Params&>()))>> : std::true_type {
+};
 
 template <class T>
 struct SimulatorPlugin {
@@ -188,9 +188,9 @@ struct LearnerPlugin {
 }  // namespace lithe
 
 // The library's one exported symbol. Use the kind-specific macros below.
-#define LITHE_DEFINE_PLUGIN_ENTRY(...)                                                  \
-  extern "C" LITHE_EXPORT const lithe_plugin_descriptor* lithe_plugin_entry(void) {     \
-    return __VA_ARGS__::descriptor();                                                   \
+#define LITHE_DEFINE_PLUGIN_ENTRY(...)                                              \
+  extern "C" LITHE_EXPORT const lithe_plugin_descriptor* lithe_plugin_entry(void) { \
+    return __VA_ARGS__::descriptor();                                               \
   }
 
 #define LITHE_SIMULATOR_PLUGIN(T) LITHE_DEFINE_PLUGIN_ENTRY(::lithe::detail::SimulatorPlugin<T>)

@@ -104,9 +104,7 @@ struct Fact {
   Predicate predicate = Predicate::Inside;
   int32_t a = 0;
   int32_t b = -1;
-  bool operator==(const Fact& o) const {
-    return predicate == o.predicate && a == o.a && b == o.b;
-  }
+  bool operator==(const Fact& o) const { return predicate == o.predicate && a == o.a && b == o.b; }
   bool operator!=(const Fact& o) const { return !(*this == o); }
 };
 

@@ -50,7 +50,7 @@ class Registry {
   // The plugin, or UnknownPlugin listing what there is.
   const PluginLibrary& get(Kind kind, std::string_view name) const;
   const PluginLibrary* find(Kind kind, std::string_view name) const;
-  std::vector<std::string> names(Kind kind) const;  // sorted
+  std::vector<std::string> names(Kind kind) const;                       // sorted
   std::vector<std::shared_ptr<PluginLibrary>> plugins(Kind kind) const;  // sorted by name
   const std::vector<Problem>& problems() const { return problems_; }
 
@@ -65,7 +65,6 @@ class Registry {
   std::vector<std::string> list_activities(std::string_view name, const Params& params) const;
   std::unique_ptr<Encoder> make_encoder(std::string_view name, const Params& params) const;
   std::unique_ptr<Learner> make_learner(std::string_view name, const Params& params) const;
-
 
  private:
   std::shared_ptr<PluginLibrary> lookup(Kind kind, std::string_view name) const;

@@ -10,9 +10,9 @@
 namespace lithe::host {
 
 struct SourceLocation {
-  std::string file;  // "" when the input did not come from a file (e.g. --set)
-  int line = 0;      // 1-based; 0 = unknown
-  int column = 0;    // 1-based; 0 = unknown
+  std::string file;         // "" when the input did not come from a file (e.g. --set)
+  int line = 0;             // 1-based; 0 = unknown
+  int column = 0;           // 1-based; 0 = unknown
   std::string str() const;  // "file:line:col", "file", or "<input>"
 };
 

@@ -97,10 +97,11 @@ struct StudyOutcome {
   size_t runs_interrupted = 0;        // not finished because of it (redone on resume)
 };
 
-// Runs `spec`, its runs on `spec.threads` threads (and over MPI ranks, executor.h). Throws SpecError when `out` holds results of a different spec, or a result.json
-// that is not JSON or not this run's; lithe::Error when another process holds the folder;
-// host::WriteError when the spec cannot be written. A run whose files cannot be written is a
-// failed run, and a summary that cannot be written a failure too (both in `failures`).
+// Runs `spec`, its runs on `spec.threads` threads (and over MPI ranks, executor.h). Throws
+// SpecError when `out` holds results of a different spec, or a result.json that is not JSON or not
+// this run's; lithe::Error when another process holds the folder; host::WriteError when the spec
+// cannot be written. A run whose files cannot be written is a failed run, and a summary that cannot
+// be written a failure too (both in `failures`).
 StudyOutcome run_study(const Spec& spec, const host::Registry& registry, const RunOptions& options);
 
 }  // namespace lithe::study

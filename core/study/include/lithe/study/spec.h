@@ -97,14 +97,16 @@ struct Spec {
   PluginChoice simulator, encoder, learner;
   TrainBudget train;
   std::string taxonomy;  // "" = the shared hierarchy_owned.json
-  int threads = 0;  // runs at once (per MPI rank); 0 = the cores. Left out of resolved_spec:
-                   // any count resumes any other's folder
+  int threads = 0;       // runs at once (per MPI rank); 0 = the cores. Left out of resolved_spec:
+                         // any count resumes any other's folder
   std::vector<EncoderChoice> encoders;  // similarity, paper (optional for transfer)
   TransferSpec transfer;                // transfer, paper
   AnalysisSpec analysis;
 
   // What the study kind runs.
-  bool runs_scratch() const { return study == "scratch" || study == "transfer" || study == "paper"; }
+  bool runs_scratch() const {
+    return study == "scratch" || study == "transfer" || study == "paper";
+  }
   bool runs_transfer() const { return study == "transfer" || study == "paper"; }
   // The activities whose scratch runs the study trains: all (scratch, paper), or the transfer
   // sources only (transfer: they give the source policies).

@@ -39,7 +39,7 @@ class HouseholdSimulator : public Simulator {
 
  private:
   void observe(uint32_t parts);
-  void changed();                    // the state changed: every observation part is stale
+  void changed();  // the state changed: every observation part is stale
   ConfiguredWorld model_;
   const World& world_ = model_.world();
   std::unique_ptr<Kinematics> kinematics_;

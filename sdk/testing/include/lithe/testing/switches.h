@@ -54,8 +54,7 @@ class Switches : public Simulator {
   }
 
   const StepResult& step(Action a, uint32_t parts) override {
-    if (on_.empty() || (done_ && fault_ != Fault::NoStateError))
-      throw StateError("reset first");
+    if (on_.empty() || (done_ && fault_ != Fault::NoStateError)) throw StateError("reset first");
     if (a.primitive < 0 || a.primitive >= kNumPrimitives || a.object < 0 || a.object >= n_)
       throw InvalidArgument("action out of range");
     const auto i = static_cast<size_t>(a.object);
@@ -92,7 +91,8 @@ class Switches : public Simulator {
       if (!on_[static_cast<size_t>(i)]) continue;
       res_.observation.facts.push_back(Fact{Predicate::ToggledOn, i, -1});
       if ((parts & kObsText) || fault_ == Fault::IgnoresParts)
-        res_.observation.state_text += spaces_.object_names[static_cast<size_t>(i)] + " is toggled on. ";
+        res_.observation.state_text +=
+            spaces_.object_names[static_cast<size_t>(i)] + " is toggled on. ";
     }
     if ((parts & kObsText) || fault_ == Fault::IgnoresParts) {
       res_.observation.state_text += "the robot is here.";
