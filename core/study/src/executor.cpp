@@ -508,6 +508,33 @@ Message decode(const std::string& buf) {
   return m;
 }
 
+// Rank 0's outcomes to every rank (a barrier too: every job of the batch has finished when it
+// returns), so a study's next batch can be planned from them on every rank alike.
+std::vector<JobOutcome> share_outcomes(std::vector<JobOutcome> outcomes, size_t count) {
+  std::string buf;
+  if (g_rank == 0)
+    for (const auto& o : outcomes) {
+      put(buf, static_cast<uint8_t>(o.ok));
+      put_text(buf, o.id);
+      put_text(buf, o.summary);
+      put_text(buf, o.error);
+    }
+  uint64_t size = buf.size();
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  buf.resize(size);
+  MPI_Bcast(buf.data(), static_cast<int>(size), MPI_BYTE, 0, MPI_COMM_WORLD);
+  if (g_rank == 0) return outcomes;
+  std::vector<JobOutcome> all(count);
+  size_t at = 0;
+  for (auto& o : all) {
+    o.ok = get<uint8_t>(buf, at) != 0;
+    o.id = get_text(buf, at);
+    o.summary = get_text(buf, at);
+    o.error = get_text(buf, at);
+  }
+  return all;
+}
+
 uint64_t fnv1a(const std::vector<Job>& jobs) {
   uint64_t h = 1469598103934665603ull;
   for (const auto& j : jobs) {
@@ -557,7 +584,7 @@ std::vector<JobOutcome> execute_mpi(const std::vector<Job>& jobs, const ExecOpti
         pool.emplace_back([&jobs, t] { remote_worker(jobs, static_cast<int32_t>(t)); });
       for (auto& t : pool) t.join();
     }
-    return {};
+    return share_outcomes({}, jobs.size());
   }
 
   size_t remote = 0;
@@ -608,7 +635,7 @@ std::vector<JobOutcome> execute_mpi(const std::vector<Job>& jobs, const ExecOpti
   for (auto& t : pool) t.join();
   watch.poll();  // a stop that came after the last wait is still announced
   progress.end();
-  return board.outcomes();
+  return share_outcomes(board.outcomes(), jobs.size());
 }
 
 #endif  // LITHE_WITH_MPI

@@ -50,17 +50,19 @@ class Script {
   std::string data(const std::string& name, const std::string& text) {
     const fs::path p = data_ / name;
     write_atomically(p, text);
-    return gq(p.string());
+    // Relative to the figures folder, where gnuplot runs: the script names no absolute path,
+    // so a folder is the same wherever it was made (and moved).
+    return gq((data_.filename() / name).string());
   }
 
   // `body` draws the figure; it is run once per terminal.
-  void figure(const fs::path& dir, const Figure& f, int width, int height,
-              const std::string& body) {
+  void figure(const fs::path& /*dir: the figures folder, where gnuplot runs*/, const Figure& f,
+              int width, int height, const std::string& body) {
     for (const auto& [term, ext] :
          {std::pair{"svg dynamic", "svg"}, std::pair{"pngcairo", "png"}}) {
       text_ << "set terminal " << term << " size " << width << "," << height
             << " font 'Sans,12' noenhanced background '#ffffff'\n"
-            << "set output " << gq((dir / (f.name + "." + ext)).string()) << "\n"
+            << "set output " << gq(f.name + "." + ext) << "\n"
             << "reset\n"
             << body << "unset output\n";
     }
@@ -271,9 +273,12 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
   const fs::path script = figdir / "data" / "figures.gp";
   const fs::path log = figdir / "data" / "gnuplot.log";
   write_atomically(script, sc.text());
-  const int status = std::system((shell_quote(program()) + " " + shell_quote(script.string()) +
-                                  " >" + shell_quote(log.string()) + " 2>&1")
-                                     .c_str());
+  // Run in the figures folder: the script's paths are relative to it.
+  const int status =
+      std::system(("cd " + shell_quote(figdir.string()) + " && " + shell_quote(program()) + " " +
+                   shell_quote((fs::path("data") / "figures.gp").string()) + " >" +
+                   shell_quote(fs::absolute(log).string()) + " 2>&1")
+                      .c_str());
   if (status != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw Error("gnuplot failed on " + script.string() + ":\n" + read_text(log));
   for (const auto& f : sc.figures())

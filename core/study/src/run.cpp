@@ -705,7 +705,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
   if (!scratch.empty()) {
     ExecOptions eo;
     eo.threads = spec.threads;
-    eo.label = spec.name + " (scratch runs)";
+    eo.label = spec.name + " (scratch)";
     eo.progress = opt.progress;
     collect(scratch, execute_jobs(jobs_of(scratch), eo), scratch_curves);
   }
@@ -741,7 +741,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
     }
     ExecOptions eo;
     eo.threads = spec.threads;
-    eo.label = spec.name + " (transfer runs)";
+    eo.label = spec.name + " (transfer)";
     eo.progress = opt.progress;
     collect(transfer, execute_jobs(jobs_of(transfer), eo), transfer_curves);
   }

@@ -195,9 +195,9 @@ TEST_CASE("a failing run on a thread pool is recorded while the others finish",
   CHECK(o.runs_done == 2);
   REQUIRE(o.failures.size() == 2);
   // In job order, whichever thread finished first.
-  CHECK_THAT(o.failures[0], Catch::StartsWith("locking_every_window run 0: ") &&
+  CHECK_THAT(o.failures[0], Catch::StartsWith("scratch locking_every_window run 0: ") &&
                                 Catch::Contains("failed on purpose in episode 1"));
-  CHECK_THAT(o.failures[1], Catch::StartsWith("cleaning_microwave_oven run 0: "));
+  CHECK_THAT(o.failures[1], Catch::StartsWith("scratch cleaning_microwave_oven run 0: "));
   CHECK(fs::exists(out / "runs/locking_every_window/run_1/result.json"));
   CHECK(fs::exists(out / "runs/cleaning_microwave_oven/run_1/result.json"));
   CHECK_THAT(slurp(out / "runs/cleaning_microwave_oven/run_0/error.txt"),

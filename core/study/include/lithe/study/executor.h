@@ -43,8 +43,9 @@ struct ExecOptions {
 };
 
 // Runs every job; outcomes come back in the order of `jobs`, whatever order they finished in.
-// With MPI every rank calls it with the same jobs; rank 0 returns all outcomes, the others an
-// empty vector.
+// With MPI every rank calls it with the same jobs and every rank gets all outcomes (rank 0
+// gathers and broadcasts them after the last job: the call is a barrier), so a study plans its
+// next batch (the transfer runs, from the chosen sources) alike on every rank.
 std::vector<JobOutcome> execute_jobs(const std::vector<Job>& jobs, const ExecOptions& options);
 
 // True on the process that writes study-level files (always, without MPI; rank 0 with it).
