@@ -45,6 +45,7 @@ double median(std::vector<double> v) {
 template <class F>
 double median_ms(int repeats, F&& f) {
   std::vector<double> t;
+  t.reserve(static_cast<size_t>(repeats));
   for (int r = 0; r < repeats; ++r) t.push_back(seconds(f) * 1e3);
   return median(t);
 }

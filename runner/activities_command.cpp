@@ -70,6 +70,7 @@ void report(const Error& err, int& code) {
 // Prints that no entry is named `wanted`, with a did-you-mean among them; the exit code for it.
 int unknown_activity(const std::string& wanted, const std::vector<Entry>& entries) {
   std::vector<std::string> known;
+  known.reserve(entries.size());
   for (const auto& e : entries) known.push_back(e.name);
   const std::string guess = host::did_you_mean(wanted, known);
   std::cerr << "error: unknown activity '" << wanted << "'"

@@ -85,7 +85,7 @@ ActivityDiagnosis diagnose(const ActivityData& completed, const std::string& cat
     d.errors = world::missing_categories(completed, table);
     d.notes = table.overrides();
   } catch (const Error& e) {
-    d.errors.push_back(e.what());
+    d.errors.emplace_back(e.what());
   }
   if (taxonomy)
     for (auto& note : activity::categories_without_abilities(completed, *taxonomy))

@@ -101,9 +101,9 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
     }
     a.encoder.params.push_back("checkpoint=" + folder.string());
   }
-  if (param(a.encoder, "cache_size").empty()) a.encoder.params.push_back("cache_size=0");
+  if (param(a.encoder, "cache_size").empty()) a.encoder.params.emplace_back("cache_size=0");
   if (bert && param(a.encoder, "pooling").empty())
-    a.encoder.params.push_back("pooling=cls_before_pooler");
+    a.encoder.params.emplace_back("pooling=cls_before_pooler");
   const size_t count = a.texts ? a.texts : bert ? 32 : 448;
   const std::vector<std::string> texts = state_texts(ctx, count, a.seed);
   std::vector<std::string_view> views(texts.begin(), texts.end());

@@ -31,6 +31,7 @@ std::vector<BddlFile> find_bddl_files(const std::vector<std::filesystem::path>& 
     }
   }
   std::vector<BddlFile> out;
+  out.reserve(found.size());
   for (auto& [name, file] : found) out.push_back({name, std::move(file)});
   return out;
 }
@@ -80,7 +81,7 @@ fs::path data_folder() {
   std::string looked;
   // The installed layout, relative: from <prefix>/bin and from <prefix>/lib/lithe/plugins.
   for (const char* relative : {LITHE_DATA_FROM_BINDIR, LITHE_DATA_FROM_PLUGINDIR}) {
-    const fs::path candidate = (binary.parent_path() / relative).lexically_normal();
+    fs::path candidate = (binary.parent_path() / relative).lexically_normal();
     if (usable(candidate)) return candidate;
     looked += (looked.empty() ? "" : ", ") + candidate.string();
   }

@@ -14,7 +14,7 @@ BddlError::BddlError(std::string file, Location where, std::string message)
       message_(std::move(message)) {}
 
 LimitError::LimitError(std::string file, Location where, std::string message)
-    : Error(location_prefix(file, where) + message, LITHE_ERROR_RUNTIME),
+    : Error(location_prefix(file, where) + std::move(message), LITHE_ERROR_RUNTIME),
       file_(std::move(file)),
       where_(where) {}
 

@@ -200,6 +200,7 @@ class Grounder {
   std::vector<std::vector<size_t>> tuples(const Formula& at,
                                           const std::vector<const Options*>& parts) const {
     std::vector<size_t> sizes;
+    sizes.reserve(parts.size());
     for (const auto* p : parts) sizes.push_back(p->size());
     TruncatedProduct tp = truncated_product(sizes);
     if (tp.raises) {
@@ -239,6 +240,7 @@ class Grounder {
 
   static std::vector<const Options*> pointers(const std::vector<Options>& v) {
     std::vector<const Options*> out;
+    out.reserve(v.size());
     for (const auto& o : v) out.push_back(&o);
     return out;
   }

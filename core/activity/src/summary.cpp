@@ -23,6 +23,7 @@ ActivitySummary summarize(const ActivityData& a) {
   for (const auto& option : a.options) {
     s.option_sizes.push_back(option.size());
     std::vector<std::string> literals;
+    literals.reserve(option.size());
     for (const auto& l : option) literals.push_back(literal_sexpr(a, l));
     s.options.push_back(std::move(literals));
   }

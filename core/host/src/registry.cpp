@@ -150,6 +150,7 @@ std::vector<std::shared_ptr<PluginLibrary>> Registry::plugins(Kind kind) const {
 Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
                        const std::string& owner) {
   std::vector<std::string> valid;
+  valid.reserve(specs.size());
   for (const auto& s : specs) valid.push_back(s.name);
   for (const auto& entry : given.values()) {
     // Not a structured binding: clang before 16 cannot capture one in a lambda (the clang preset).

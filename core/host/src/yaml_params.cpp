@@ -300,6 +300,7 @@ Params params_from_yaml(const YamlDoc& doc, const YAML::Node& node, const std::s
   if (!node.IsMap())
     fail(doc, node, key_path, std::string("expected a mapping, got ") + node_kind(node));
   std::vector<std::string> valid;
+  valid.reserve(specs.size());
   for (const auto& s : specs) valid.push_back(s.name);
   for (const auto& kv : node) {
     const std::string key = kv.first.Scalar();

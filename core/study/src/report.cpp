@@ -429,7 +429,7 @@ Block table(Table t) { return {Block::TableBlock, "", {}, std::move(t), {}}; }
 
 Table matrix_table(const Analysis& a, const EstimateMatrix& m, int digits) {
   Table t;
-  t.header.push_back("source \\ target");
+  t.header.emplace_back("source \\ target");
   for (const auto& c : a.targets) t.header.push_back(short_name(c));
   for (size_t s = 0; s < a.sources.size(); ++s) {
     std::vector<std::string> row{short_name(a.sources[s])};
@@ -846,7 +846,7 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
     doc.push_back(heading(2, "Similarity"));
     for (const auto& s : data.similarity) {
       Table t;
-      t.header.push_back("");
+      t.header.emplace_back("");
       for (const auto& n : s.activities) t.header.push_back(short_name(n));
       for (size_t r = 0; r < s.activities.size(); ++r) {
         std::vector<std::string> row{short_name(s.activities[r])};

@@ -219,6 +219,7 @@ std::vector<int> run(std::vector<Body>& bodies, const std::vector<int>& awake,
   // The step is capped so that no probe moves more than max_travel in one: a fast body could
   // otherwise pass the middle of a thin panel within a step and be pushed out through it.
   std::vector<double> radius;
+  radius.reserve(movers.size());
   for (const auto& m : movers)
     radius.push_back(0.5 * norm(bodies[static_cast<size_t>(m.body)].local_aabb().size()));
   auto step_cap = [&](const SimTK::State& st) {

@@ -28,7 +28,8 @@ int choice(const std::vector<int>& v, ObjectIndex o) {
 
 }  // namespace
 
-Scene::Scene(const ActivityData& activity, std::vector<ObjectSpec> specs, const SceneConfig& config)
+Scene::Scene(const ActivityData& activity, const std::vector<ObjectSpec>& specs,
+             const SceneConfig& config)
     : config_(config) {
   build(activity, specs);
 }
@@ -129,6 +130,7 @@ std::string Scene::explain(Predicate p, int a, int b) const {
 SettleReport Scene::settle(const std::vector<BodyIndex>& awake) {
   // The physics works on the plain body vector.
   std::vector<int> ids;
+  ids.reserve(awake.size());
   for (BodyIndex b : awake) ids.push_back(b.value());
   SettleReport r = simbody::settle(bodies_.vector(), ids, ignored_.vector(), config_.physics);
   if (!r.awake.empty()) ++stats_.settles;

@@ -73,7 +73,8 @@ class Scene {
  public:
   // specs[i] for activity object i (ignored for the agent). Throws InvalidArgument for a
   // shape an object cannot take (a furniture shape for a movable object, ...).
-  Scene(const ActivityData& activity, std::vector<ObjectSpec> specs, const SceneConfig& config);
+  Scene(const ActivityData& activity, const std::vector<ObjectSpec>& specs,
+        const SceneConfig& config);
 
   // New episode: lays out the rooms, samples poses for the initial literals, settles, and
   // resamples until every initial kinematic literal holds as measured. Throws lithe::Error

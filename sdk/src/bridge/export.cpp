@@ -31,7 +31,7 @@ H* new_handle(T* object, bool owned) {
   auto h = std::make_unique<H>(object, false);
   h->ready();
   h->owned = owned;
-  keep.release();
+  (void)keep.release();  // owned by the handle now
   return h.release();
 }
 
