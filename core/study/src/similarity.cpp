@@ -12,17 +12,18 @@ std::vector<std::vector<double>> cosine_similarity(Encoder& enc,
   const size_t d = enc.dim(), n = texts.size();
   std::vector<float> v(n * d);
   if (n > 0) enc.encode(views.data(), n, v.data());
+  // Each text's squared norm once, not once per pair (same sums, same order: same numbers).
+  auto dot = [&](size_t i, size_t j) {
+    double s = 0;
+    for (size_t k = 0; k < d; ++k) s += double(v[i * d + k]) * v[j * d + k];
+    return s;
+  };
+  std::vector<double> norm2(n);
+  for (size_t i = 0; i < n; ++i) norm2[i] = dot(i, i);
   std::vector<std::vector<double>> m(n, std::vector<double>(n));
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) {
-      double dot = 0, ni = 0, nj = 0;
-      for (size_t k = 0; k < d; ++k) {
-        dot += double(v[i * d + k]) * v[j * d + k];
-        ni += double(v[i * d + k]) * v[i * d + k];
-        nj += double(v[j * d + k]) * v[j * d + k];
-      }
-      m[i][j] = ni > 0 && nj > 0 ? dot / std::sqrt(ni * nj) : 0.0;
-    }
+    for (size_t j = 0; j < n; ++j)
+      m[i][j] = norm2[i] > 0 && norm2[j] > 0 ? dot(i, j) / std::sqrt(norm2[i] * norm2[j]) : 0.0;
   return m;
 }
 
