@@ -672,6 +672,9 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
   };
   StudyData data;
   nlohmann::json cache_totals = nlohmann::json::object();
+  // Per activity, its finished scratch runs' statistics (the table lithe run prints), taken from
+  // the job summaries rather than by reading every episodes.csv again.
+  std::map<std::string, std::vector<RunStats>> scratch_stats;
   auto collect = [&](const std::vector<RunPlan>& plans, const std::vector<JobOutcome>& outs,
                      std::vector<Curve>& curves) {
     for (size_t i = 0; i < plans.size(); ++i) {
@@ -689,6 +692,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
       }
       const auto j = nlohmann::json::parse(o.summary);
       ++(j.value("reused", false) ? outcome.runs_resumed : outcome.runs_done);
+      if (p.study == "scratch") scratch_stats[p.target].push_back(stats_from_json(j.at("stats")));
       curves.push_back(read_curve(p));
       const auto& c = j.at("encoder_cache");
       if (c.is_object()) {
@@ -785,14 +789,9 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
   }
 
   try {
-    // Per activity over its scratch runs (the table lithe run prints).
-    std::map<std::string, std::vector<RunStats>> by_activity;
-    for (const RunPlan& p : scratch)
-      if (fs::exists(p.dir / "result.json"))
-        by_activity[p.target].push_back(stats_of(p.dir / "episodes.csv"));
     if (spec.runs_scratch()) {
       for (const ActivityChoice* a : spec.scratch_activities())
-        outcome.summary.push_back(summarize(a->label, by_activity[a->label]));
+        outcome.summary.push_back(summarize(a->label, scratch_stats[a->label]));
       write_summary(opt.out, outcome.summary);
     }
     write_inputs(opt.out, data);
