@@ -3,7 +3,9 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <type_traits>
+#include <utility>
 
 #include "lithe/sdk/error.h"
 
@@ -12,6 +14,7 @@ namespace lithe::ppo {
 namespace {
 
 constexpr char kMagic[8] = {'L', 'I', 'T', 'H', 'E', 'P', 'P', 'O'};
+constexpr size_t kHeader = sizeof kMagic + sizeof(uint32_t) + sizeof(uint64_t);
 
 uint64_t fnv1a(const std::string& bytes) {
   uint64_t h = 0xcbf29ce484222325ull;
@@ -19,53 +22,81 @@ uint64_t fnv1a(const std::string& bytes) {
   return h;
 }
 
-// Fields appended to a byte string; x86-64 and aarch64 are little-endian, which the file is.
+template <class T>
+constexpr bool kIsVector = false;
+template <class T>
+constexpr bool kIsVector<std::vector<T>> = true;
+
+// How each kind of field is stored: bools as one byte, enums as their int32, numbers as
+// themselves, strings and arrays as a u64 count and the elements, parameters as a count and
+// (name, type tag, value) triples. x86-64 and aarch64 are little-endian, which the file is.
 class Writer {
  public:
   template <class T>
-  void pod(T v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  void str(const std::string& s) {
-    pod<uint64_t>(s.size());
-    out += s;
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    pod<uint64_t>(v.size());
-    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  void field(const T& v) {
+    if constexpr (std::is_same_v<T, bool>) {
+      field<uint8_t>(v ? 1 : 0);
+    } else if constexpr (std::is_enum_v<T>) {
+      field(static_cast<std::underlying_type_t<T>>(v));
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      out.append(reinterpret_cast<const char*>(&v), sizeof v);
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      field<uint64_t>(v.size());
+      out += v;
+    } else if constexpr (std::is_same_v<T, Params>) {
+      field<uint64_t>(v.size());
+      for (const auto& [name, value] : v.values()) {
+        field(name);
+        field(static_cast<uint32_t>(param_type_of(value)));
+        std::visit([this](const auto& x) { field(x); }, value);
+      }
+    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+      field<uint64_t>(v.size());
+      for (const auto& s : v) field(s);
+    } else {
+      static_assert(kIsVector<T> && std::is_arithmetic_v<typename T::value_type>);
+      field<uint64_t>(v.size());
+      if (!v.empty()) out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
+    }
   }
   std::string out;
 };
 
+// The same fields read back; anything that runs past the payload is a corrupt file.
 class Reader {
  public:
   Reader(const std::string& bytes, const std::string& path) : in_(bytes), path_(path) {}
   template <class T>
-  T pod() {
-    need(sizeof(T));
-    T v;
-    std::memcpy(&v, in_.data() + pos_, sizeof v);
-    pos_ += sizeof v;
-    return v;
-  }
-  std::string str() {
-    const auto n = pod<uint64_t>();
-    need(n);
-    std::string s = in_.substr(pos_, n);
-    pos_ += n;
-    return s;
-  }
-  template <class T>
-  std::vector<T> vec() {
-    const auto n = pod<uint64_t>();
-    if (n > (in_.size() - pos_) / sizeof(T)) fail("an array runs past the end of the payload");
-    std::vector<T> v(n);
-    // An empty vector's data() may be null, which memcpy must not get even for 0 bytes.
-    if (n > 0) std::memcpy(v.data(), in_.data() + pos_, n * sizeof(T));
-    pos_ += n * sizeof(T);
-    return v;
+  void field(T& v) {
+    if constexpr (std::is_same_v<T, bool>) {
+      v = pod<uint8_t>() != 0;
+    } else if constexpr (std::is_enum_v<T>) {
+      v = static_cast<T>(pod<std::underlying_type_t<T>>());
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      v = pod<T>();
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      const size_t n = count(1);
+      v = in_.substr(pos_, n);
+      pos_ += n;
+    } else if constexpr (std::is_same_v<T, Params>) {
+      v = Params();
+      for (size_t i = count(sizeof(uint64_t) + sizeof(uint32_t)); i > 0; --i) {
+        std::string name;
+        field(name);
+        ParamValue value = blank(pod<uint32_t>(), name);
+        std::visit([this](auto& x) { field(x); }, value);
+        v.set(std::move(name), std::move(value));
+      }
+    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+      v.resize(count(sizeof(uint64_t)));
+      for (auto& s : v) field(s);
+    } else {
+      static_assert(kIsVector<T> && std::is_arithmetic_v<typename T::value_type>);
+      v.resize(count(sizeof(v[0])));
+      // An empty vector's data() may be null, which memcpy must not get even for 0 bytes.
+      if (!v.empty()) std::memcpy(v.data(), in_.data() + pos_, v.size() * sizeof(v[0]));
+      pos_ += v.size() * sizeof(v[0]);
+    }
   }
   bool done() const { return pos_ == in_.size(); }
   [[noreturn]] void fail(const std::string& what) const {
@@ -73,109 +104,113 @@ class Reader {
   }
 
  private:
-  void need(size_t n) const {
-    if (n > in_.size() - pos_) fail("a field runs past the end of the payload");
+  template <class T>
+  T pod() {
+    if (sizeof(T) > in_.size() - pos_) fail("a field runs past the end of the payload");
+    T v;
+    std::memcpy(&v, in_.data() + pos_, sizeof v);
+    pos_ += sizeof v;
+    return v;
+  }
+  // A count of elements of at least `bytes` each that must fit in the rest of the payload
+  // (a corrupt count fails here instead of allocating).
+  size_t count(size_t bytes) {
+    const auto n = pod<uint64_t>();
+    if (n > (in_.size() - pos_) / bytes) fail("an array runs past the end of the payload");
+    return static_cast<size_t>(n);
+  }
+  // A value of the type a tag names (ParamType = the variant's alternative index + 1).
+  ParamValue blank(uint32_t tag, const std::string& name) const {
+    if (tag < 1 || tag > std::variant_size_v<ParamValue>)
+      fail("unknown parameter type for '" + name + "'");
+    return blank_of(tag - 1, std::make_index_sequence<std::variant_size_v<ParamValue>>());
+  }
+  template <size_t... I>
+  static ParamValue blank_of(size_t index, std::index_sequence<I...> /*unused*/) {
+    ParamValue v;
+    ((I == index ? (void)v.emplace<I>() : (void)0), ...);
+    return v;
   }
   const std::string& in_;
   const std::string& path_;
   size_t pos_ = 0;
 };
 
-void write_params(Writer& w, const Params& p) {
-  w.pod<uint64_t>(p.size());
-  for (const auto& [name, value] : p.values()) {
-    w.str(name);
-    w.pod<uint32_t>(static_cast<uint32_t>(param_type_of(value)));
-    std::visit(
-        [&](const auto& v) {
-          using V = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<V, std::string>) {
-            w.str(v);
-          } else if constexpr (std::is_same_v<V, std::vector<std::string>>) {
-            w.pod<uint64_t>(v.size());
-            for (const auto& s : v) w.str(s);
-          } else if constexpr (std::is_same_v<V, bool>) {
-            w.pod<uint8_t>(v ? 1 : 0);
-          } else if constexpr (std::is_arithmetic_v<V>) {
-            w.pod(v);
-          } else {
-            w.vec(v);
-          }
-        },
-        value);
+// Everything that differs between format versions. Version 2 added the joint action head flag
+// (after the architecture's other fields) and a transfer in progress (at the end of the
+// payload); a version 1 file is read as a factored policy with no transfer.
+struct Format {
+  uint32_t version;
+  bool has_joint_flag() const { return version >= 2; }
+  bool has_transfer() const { return version >= 2; }
+  // Why this version cannot hold `c`, or nothing.
+  std::optional<std::string> cannot_hold(const Checkpoint& c) const {
+    if ((c.arch.joint_action && !has_joint_flag()) || (c.transferred && !has_transfer()))
+      return "ppo checkpoint version " + std::to_string(version) +
+             " cannot hold a joint action head or a transfer in progress";
+    return std::nullopt;
+  }
+};
+
+// The payload's fields in file order, written (IO = Writer, const checkpoint) and read
+// (IO = Reader) by the same lines, so the two cannot drift apart.
+template <class IO, class A>
+void arch_fields(IO& io, A& a, Format f) {
+  io.field(a.input_dim);
+  io.field(a.pi);
+  io.field(a.vf);
+  io.field(a.share_features);
+  io.field(a.activation);
+  io.field(a.n_primitives);
+  io.field(a.n_objects);
+  io.field(a.object_head);
+  io.field(a.name_dim);
+  if (f.has_joint_flag()) io.field(a.joint_action);
+}
+
+template <class IO, class C>
+void payload_fields(IO& io, C& c, Format f) {
+  arch_fields(io, c.arch, f);
+  io.field(c.hyperparameters);
+  io.field(c.params);
+  io.field(c.adam_m);
+  io.field(c.adam_v);
+  io.field(c.adam_steps);
+  io.field(c.num_timesteps);
+  io.field(c.episodes);
+  io.field(c.n_updates);
+  io.field(c.iterations);
+  io.field(c.rng_state);
+  io.field(c.encoder_dim);
+  io.field(c.encoder_fingerprint);
+  if (!f.has_transfer()) return;
+  io.field(c.transferred);
+  auto& t = c.transfer;
+  io.field(t.keep_primitive_head);
+  io.field(t.reset_value_head);
+  io.field(t.freeze_trunk_updates);
+  io.field(t.critic_warmup_updates);
+  io.field(t.kl_to_source);
+  io.field(t.kl_decay);
+  io.field(t.learning_rate);
+  io.field(c.updates_since_transfer);
+  io.field(c.has_source);
+  if (c.has_source) {
+    arch_fields(io, c.source_arch, f);
+    io.field(c.source_params);
   }
 }
 
-Params read_params(Reader& r) {
-  Params p;
-  const auto n = r.pod<uint64_t>();
-  for (uint64_t i = 0; i < n; ++i) {
-    std::string name = r.str();
-    switch (static_cast<ParamType>(r.pod<uint32_t>())) {
-      case ParamType::Bool:
-        p.set(name, r.pod<uint8_t>() != 0);
-        break;
-      case ParamType::Int:
-        p.set(name, r.pod<int64_t>());
-        break;
-      case ParamType::Float:
-        p.set(name, r.pod<double>());
-        break;
-      case ParamType::String:
-        p.set(name, r.str());
-        break;
-      case ParamType::IntList:
-        p.set(name, r.vec<int64_t>());
-        break;
-      case ParamType::FloatList:
-        p.set(name, r.vec<double>());
-        break;
-      case ParamType::StringList: {
-        std::vector<std::string> v(r.pod<uint64_t>());
-        for (auto& s : v) s = r.str();
-        p.set(name, std::move(v));
-        break;
-      }
-      default:
-        r.fail("unknown parameter type for '" + name + "'");
-    }
-  }
-  return p;
-}
-
-void write_arch(Writer& w, const Architecture& a, uint32_t version) {
-  w.pod(a.input_dim);
-  w.vec(a.pi);
-  w.vec(a.vf);
-  w.pod<uint8_t>(a.share_features ? 1 : 0);
-  w.pod(static_cast<int32_t>(a.activation));
-  w.pod(a.n_primitives);
-  w.pod(a.n_objects);
-  w.pod(static_cast<int32_t>(a.object_head));
-  w.pod(a.name_dim);
-  if (version >= 2) w.pod<uint8_t>(a.joint_action ? 1 : 0);
-}
-
-Architecture read_arch(Reader& r, uint32_t version) {
-  Architecture a;
-  a.input_dim = r.pod<int32_t>();
-  a.pi = r.vec<int32_t>();
-  a.vf = r.vec<int32_t>();
-  a.share_features = r.pod<uint8_t>() != 0;
-  a.activation = static_cast<Activation>(r.pod<int32_t>());
-  a.n_primitives = r.pod<int32_t>();
-  a.n_objects = r.pod<int32_t>();
-  a.object_head = static_cast<ObjectHead>(r.pod<int32_t>());
-  a.name_dim = r.pod<int32_t>();
-  if (version >= 2) a.joint_action = r.pod<uint8_t>() != 0;
-  if (static_cast<int32_t>(a.activation) > 1 || static_cast<int32_t>(a.activation) < 0 ||
-      static_cast<int32_t>(a.object_head) > 1 || static_cast<int32_t>(a.object_head) < 0)
+// The number of parameters (and tensors) of a read architecture; a bad one is a corrupt file.
+size_t parameter_count(const Reader& r, const Architecture& a, size_t* tensors = nullptr) {
+  const auto activation = static_cast<int32_t>(a.activation);
+  const auto head = static_cast<int32_t>(a.object_head);
+  if (activation < 0 || activation > 1 || head < 0 || head > 1)
     r.fail("unknown activation or object head");
-  return a;
-}
-
-// The number of parameters of an architecture; a bad architecture is a corrupt file.
-size_t parameter_count(Reader& r, const Architecture& a, size_t* tensors = nullptr) {
+  bool sizes_ok = a.n_primitives >= 0 && a.n_objects >= 0 && a.name_dim >= 0;
+  for (const auto* widths : {&a.pi, &a.vf})
+    for (int32_t w : *widths) sizes_ok = sizes_ok && w > 0;
+  if (!sizes_ok) r.fail("a width below 1 or a head size below 0 in the architecture");
   try {
     const ActorCritic<float> shape(a);
     if (tensors) *tensors = shape.tensors().size();
@@ -188,44 +223,13 @@ size_t parameter_count(Reader& r, const Architecture& a, size_t* tensors = nullp
 }  // namespace
 
 void save_checkpoint(const std::string& path, const Checkpoint& c, uint32_t version) {
-  if (version != 1 && version != kCheckpointVersion)
+  if (version < 1 || version > kCheckpointVersion)
     throw InvalidArgument(path + ": cannot write ppo checkpoint version " +
                           std::to_string(version));
-  if (version == 1 && (c.arch.joint_action || c.transferred))
-    throw InvalidArgument(path +
-                          ": ppo checkpoint version 1 cannot hold a joint action head or a "
-                          "transfer in progress");
+  const Format format{version};
+  if (auto why = format.cannot_hold(c)) throw InvalidArgument(path + ": " + *why);
   Writer w;
-  write_arch(w, c.arch, version);
-  write_params(w, c.hyperparameters);
-  w.vec(c.params);
-  w.vec(c.adam_m);
-  w.vec(c.adam_v);
-  w.vec(c.adam_steps);
-  w.pod(c.num_timesteps);
-  w.pod(c.episodes);
-  w.pod(c.n_updates);
-  w.pod(c.iterations);
-  w.str(c.rng_state);
-  w.pod(c.encoder_dim);
-  w.pod(c.encoder_fingerprint);
-  if (version >= 2) {
-    w.pod<uint8_t>(c.transferred ? 1 : 0);
-    const TransferOptions& t = c.transfer;
-    w.pod<uint8_t>(t.keep_primitive_head ? 1 : 0);
-    w.pod<uint8_t>(t.reset_value_head ? 1 : 0);
-    w.pod(t.freeze_trunk_updates);
-    w.pod(t.critic_warmup_updates);
-    w.pod(t.kl_to_source);
-    w.pod(t.kl_decay);
-    w.pod(t.learning_rate);
-    w.pod(c.updates_since_transfer);
-    w.pod<uint8_t>(c.has_source ? 1 : 0);
-    if (c.has_source) {
-      write_arch(w, c.source_arch, version);
-      w.vec(c.source_params);
-    }
-  }
+  payload_fields(w, c, format);
 
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw Error("cannot write " + path);
@@ -242,7 +246,6 @@ Checkpoint load_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidArgument("cannot read " + path);
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  constexpr size_t kHeader = sizeof kMagic + sizeof(uint32_t) + sizeof(uint64_t);
   if (file.size() < sizeof kMagic || std::memcmp(file.data(), kMagic, sizeof kMagic) != 0)
     throw InvalidArgument(path + " is not a ppo checkpoint (no LITHEPPO header)");
   if (file.size() < kHeader) throw InvalidArgument(path + ": truncated ppo checkpoint (header)");
@@ -254,10 +257,15 @@ Checkpoint load_checkpoint(const std::string& path) {
     throw InvalidArgument(path + ": ppo checkpoint format version " + std::to_string(version) +
                           ", this learner reads versions 1 to " +
                           std::to_string(kCheckpointVersion));
-  if (file.size() != kHeader + length + sizeof(uint64_t))
-    throw InvalidArgument(path + ": truncated ppo checkpoint (" + std::to_string(file.size()) +
-                          " bytes, the header announces " +
-                          std::to_string(kHeader + length + sizeof(uint64_t)) + ")");
+  // Compared without adding to `length`, which a corrupt header could make overflow.
+  const size_t body = file.size() - kHeader;  // payload and checksum
+  const bool short_file = body < sizeof(uint64_t) || length > body - sizeof(uint64_t);
+  if (short_file || length != body - sizeof(uint64_t))
+    throw InvalidArgument(
+        path + ": " +
+        (short_file ? "truncated ppo checkpoint" : "ppo checkpoint with bytes after its checksum") +
+        " (" + std::to_string(file.size()) + " bytes, the header announces a payload of " +
+        std::to_string(length) + " bytes)");
   const std::string payload = file.substr(kHeader, length);
   uint64_t sum;
   std::memcpy(&sum, file.data() + kHeader + length, sizeof sum);
@@ -265,44 +273,15 @@ Checkpoint load_checkpoint(const std::string& path) {
 
   Reader r(payload, path);
   Checkpoint c;
-  c.arch = read_arch(r, version);
-  c.hyperparameters = read_params(r);
-  c.params = r.vec<float>();
-  c.adam_m = r.vec<float>();
-  c.adam_v = r.vec<float>();
-  c.adam_steps = r.vec<int64_t>();
-  c.num_timesteps = r.pod<uint64_t>();
-  c.episodes = r.pod<uint64_t>();
-  c.n_updates = r.pod<uint64_t>();
-  c.iterations = r.pod<uint64_t>();
-  c.rng_state = r.str();
-  c.encoder_dim = r.pod<uint32_t>();
-  c.encoder_fingerprint = r.pod<uint64_t>();
-  if (version >= 2) {
-    c.transferred = r.pod<uint8_t>() != 0;
-    TransferOptions& t = c.transfer;
-    t.keep_primitive_head = r.pod<uint8_t>() != 0;
-    t.reset_value_head = r.pod<uint8_t>() != 0;
-    t.freeze_trunk_updates = r.pod<int64_t>();
-    t.critic_warmup_updates = r.pod<int64_t>();
-    t.kl_to_source = r.pod<double>();
-    t.kl_decay = r.pod<double>();
-    t.learning_rate = r.pod<double>();
-    c.updates_since_transfer = r.pod<uint64_t>();
-    c.has_source = r.pod<uint8_t>() != 0;
-    if (c.has_source) {
-      c.source_arch = read_arch(r, version);
-      c.source_params = r.vec<float>();
-      if (c.source_params.size() != parameter_count(r, c.source_arch))
-        r.fail("the source policy's weights do not match its architecture");
-    }
-  }
+  payload_fields(r, c, Format{version});
   if (!r.done()) r.fail("bytes left after the last field");
   size_t tensors = 0;
   const size_t n = parameter_count(r, c.arch, &tensors);
   if (c.params.size() != n || c.adam_m.size() != n || c.adam_v.size() != n ||
       c.adam_steps.size() != tensors)
     r.fail("weight or optimiser arrays do not match the architecture");
+  if (c.has_source && c.source_params.size() != parameter_count(r, c.source_arch))
+    r.fail("the source policy's weights do not match its architecture");
   return c;
 }
 

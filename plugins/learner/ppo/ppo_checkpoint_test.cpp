@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lithe/sdk/error.h"
 #include "lithe/testing/switches.h"
 #include "ppo_learner.h"
 #include "ppo_test_support.h"
@@ -17,6 +18,16 @@ namespace {
 
 std::string scratch(const std::string& name) {
   return (fs::temp_directory_path() / ("lithe_ppo_" + name)).string();
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string write_bytes(const std::string& path, const std::string& data) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << data;
+  return path;
 }
 
 class SwitchesOf : public EnvSource {
@@ -88,25 +99,21 @@ TEST_CASE("ppo checkpoint: save then load gives the same actions, values and tra
 
 TEST_CASE("ppo checkpoint: bad files are clear errors naming the file", "[ppo][checkpoint]") {
   const std::string good = source_policy("good");
-  std::ifstream in(good, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto write = [](const std::string& path, const std::string& data) {
-    std::ofstream(path, std::ios::binary | std::ios::trunc) << data;
-    return path;
-  };
+  const std::string bytes = read_bytes(good);
   PpoLearner l(ppo_params());
-  const std::string truncated = write(scratch("truncated"), bytes.substr(0, bytes.size() / 2));
+  const std::string truncated =
+      write_bytes(scratch("truncated"), bytes.substr(0, bytes.size() / 2));
   CHECK_THROWS_WITH(l.load(truncated), Catch::Contains(truncated) && Catch::Contains("truncated"));
   std::string flipped = bytes;
   flipped[flipped.size() / 2] ^= 0x10;
-  const std::string corrupt = write(scratch("corrupt"), flipped);
+  const std::string corrupt = write_bytes(scratch("corrupt"), flipped);
   CHECK_THROWS_WITH(l.load(corrupt), Catch::Contains(corrupt) && Catch::Contains("checksum"));
-  const std::string other = write(scratch("other"), "lithe-random-policy 1\nseed 0\n");
+  const std::string other = write_bytes(scratch("other"), "lithe-random-policy 1\nseed 0\n");
   CHECK_THROWS_WITH(l.load(other),
                     Catch::Contains(other) && Catch::Contains("not a ppo checkpoint"));
   std::string v3 = bytes;
   v3[8] = 3;
-  const std::string version = write(scratch("version"), v3);
+  const std::string version = write_bytes(scratch("version"), v3);
   CHECK_THROWS_WITH(l.load(version), Catch::Contains(version) &&
                                          Catch::Contains("format version 3") &&
                                          Catch::Contains("reads versions 1 to 2"));
@@ -268,10 +275,7 @@ TEST_CASE("ppo checkpoint: version 1 files still load", "[ppo][checkpoint]") {
   const std::string v2 = scratch("v2"), v1 = scratch("v1");
   a.save(v2);
   ppo::save_checkpoint(v1, ppo::load_checkpoint(v2), 1);  // the old layout of the same state
-  std::ifstream in(v1, std::ios::binary);
-  std::string head(12, '\0');
-  in.read(head.data(), 12);
-  CHECK(head[8] == 1);
+  CHECK(read_bytes(v1).at(8) == 1);
   PpoLearner b(ppo_params()), d(ppo_params());
   b.load(v1);
   d.load(v2);
@@ -351,4 +355,254 @@ TEST_CASE("ppo checkpoint and init_from with action_head joint", "[ppo][checkpoi
   CHECK_THROWS_WITH((factored.init_from(path, {}), build(factored, four, enc)),
                     Catch::Contains(path) && Catch::Contains("action_head"));
   fs::remove(path);
+}
+
+// ---- the file format itself ----------------------------------------------------------------
+
+namespace {
+
+std::string hex(const std::string& bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string h;
+  for (unsigned char c : bytes) {
+    h += digits[c >> 4];
+    h += digits[c & 15];
+  }
+  return h;
+}
+
+std::string unhex(const std::string& h) {
+  std::string bytes;
+  for (size_t i = 0; i + 1 < h.size(); i += 2)
+    bytes += static_cast<char>(std::stoi(h.substr(i, 2), nullptr, 16));
+  return bytes;
+}
+
+// A file of `version` around `payload` with the right length and checksum (checkpoint.h's
+// layout), for payloads the writer would never produce.
+std::string frame(uint32_t version, const std::string& payload) {
+  uint64_t sum = 0xcbf29ce484222325ull;  // FNV-1a-64
+  for (unsigned char c : payload) sum = (sum ^ c) * 0x100000001b3ull;
+  const uint64_t length = payload.size();
+  std::string f = "LITHEPPO";
+  f.append(reinterpret_cast<const char*>(&version), sizeof version);
+  f.append(reinterpret_cast<const char*>(&length), sizeof length);
+  f += payload;
+  f.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  return f;
+}
+
+constexpr size_t kHeaderBytes = 8 + 4 + 8, kSumBytes = 8;
+
+// The smallest architecture (one unit per layer, one primitive, one object), every kind of
+// hyperparameter, distinct numbers in every field; with `transfer`, a transfer in progress with
+// a source policy of another object count.
+ppo::Checkpoint tiny_checkpoint(bool transfer) {
+  ppo::Checkpoint c;
+  c.arch.input_dim = 1;
+  c.arch.pi = {1};
+  c.arch.vf = {1};
+  c.arch.n_primitives = 1;
+  c.arch.n_objects = 1;
+  c.hyperparameters.set("b", true);
+  c.hyperparameters.set("f", 0.5);
+  c.hyperparameters.set("fl", std::vector<double>{0.25, -1.0});
+  c.hyperparameters.set("i", int64_t{-3});
+  c.hyperparameters.set("il", std::vector<int64_t>{64, 64});
+  c.hyperparameters.set("s", std::string("tanh"));
+  c.hyperparameters.set("sl", std::vector<std::string>{"a", "bc"});
+  const ppo::ActorCritic<float> shape(c.arch);
+  for (size_t i = 0; i < shape.size(); ++i) {
+    c.params.push_back(0.25f * static_cast<float>(i) - 1.f);
+    c.adam_m.push_back(0.5f * static_cast<float>(i));
+    c.adam_v.push_back(0.125f * static_cast<float>(i));
+  }
+  for (size_t t = 0; t < shape.tensors().size(); ++t) c.adam_steps.push_back(int64_t(t) + 1);
+  c.num_timesteps = 4096;
+  c.episodes = 64;
+  c.n_updates = 20;
+  c.iterations = 2;
+  c.rng_state = "42 7";
+  c.encoder_dim = 1;
+  c.encoder_fingerprint = 0x0123456789abcdefull;
+  if (transfer) {
+    c.transferred = true;
+    c.transfer.keep_primitive_head = true;
+    c.transfer.freeze_trunk_updates = 3;
+    c.transfer.critic_warmup_updates = 1;
+    c.transfer.kl_to_source = 0.5;
+    c.transfer.kl_decay = 0.75;
+    c.transfer.learning_rate = 1e-4;
+    c.updates_since_transfer = 2;
+    c.has_source = true;
+    c.source_arch = c.arch;
+    c.source_arch.n_objects = 2;
+    const ppo::ActorCritic<float> source(c.source_arch);
+    for (size_t i = 0; i < source.size(); ++i) c.source_params.push_back(-0.5f * float(i));
+  }
+  return c;
+}
+
+void check_same(const ppo::Checkpoint& a, const ppo::Checkpoint& b) {
+  CHECK(a.arch == b.arch);
+  CHECK(a.hyperparameters == b.hyperparameters);
+  CHECK(a.params == b.params);
+  CHECK(a.adam_m == b.adam_m);
+  CHECK(a.adam_v == b.adam_v);
+  CHECK(a.adam_steps == b.adam_steps);
+  CHECK(a.num_timesteps == b.num_timesteps);
+  CHECK(a.episodes == b.episodes);
+  CHECK(a.n_updates == b.n_updates);
+  CHECK(a.iterations == b.iterations);
+  CHECK(a.rng_state == b.rng_state);
+  CHECK(a.encoder_dim == b.encoder_dim);
+  CHECK(a.encoder_fingerprint == b.encoder_fingerprint);
+  CHECK(a.transferred == b.transferred);
+  CHECK(a.transfer.keep_primitive_head == b.transfer.keep_primitive_head);
+  CHECK(a.transfer.reset_value_head == b.transfer.reset_value_head);
+  CHECK(a.transfer.freeze_trunk_updates == b.transfer.freeze_trunk_updates);
+  CHECK(a.transfer.critic_warmup_updates == b.transfer.critic_warmup_updates);
+  CHECK(a.transfer.kl_to_source == b.transfer.kl_to_source);
+  CHECK(a.transfer.kl_decay == b.transfer.kl_decay);
+  CHECK(a.transfer.learning_rate == b.transfer.learning_rate);
+  CHECK(a.updates_since_transfer == b.updates_since_transfer);
+  CHECK(a.has_source == b.has_source);
+  CHECK(a.source_arch == b.source_arch);
+  CHECK(a.source_params == b.source_params);
+}
+
+// The bytes of tiny_checkpoint(false) in format 1 and tiny_checkpoint(true) in format 2, as the
+// writer of 2026-12-16 (before reading and writing shared one field list) produced them: files
+// written then must load, and the same state must give the same bytes.
+const char* const kTinyV1 =
+    "4c4954484550504f010000001f02000000000000010000000100000000000000010000000100000000000000"
+    "0100000000000000000100000001000000000000000000000007000000000000000100000000000000620100"
+    "00000101000000000000006603000000000000000000e03f0200000000000000666c06000000020000000000"
+    "0000000000000000d03f000000000000f0bf01000000000000006902000000fdffffffffffffff0200000000"
+    "000000696c050000000200000000000000400000000000000040000000000000000100000000000000730400"
+    "0000040000000000000074616e680200000000000000736c0700000002000000000000000100000000000000"
+    "61020000000000000062630a00000000000000000080bf000040bf000000bf000080be000000000000803e00"
+    "00003f0000403f0000803f0000a03f0a00000000000000000000000000003f0000803f0000c03f0000004000"
+    "002040000040400000604000008040000090400a00000000000000000000000000003e0000803e0000c03e00"
+    "00003f0000203f0000403f0000603f0000803f0000903f0a0000000000000001000000000000000200000000"
+    "0000000300000000000000040000000000000005000000000000000600000000000000070000000000000008"
+    "0000000000000009000000000000000a00000000000000001000000000000040000000000000001400000000"
+    "000000020000000000000004000000000000003432203701000000efcdab896745230130a6c7c286227e64";
+const char* const kTinyV2 =
+    "4c4954484550504f02000000be02000000000000010000000100000000000000010000000100000000000000"
+    "0100000000000000000100000001000000000000000000000000070000000000000001000000000000006201"
+    "0000000101000000000000006603000000000000000000e03f0200000000000000666c060000000200000000"
+    "000000000000000000d03f000000000000f0bf01000000000000006902000000fdffffffffffffff02000000"
+    "00000000696c0500000002000000000000004000000000000000400000000000000001000000000000007304"
+    "000000040000000000000074616e680200000000000000736c07000000020000000000000001000000000000"
+    "0061020000000000000062630a00000000000000000080bf000040bf000000bf000080be000000000000803e"
+    "0000003f0000403f0000803f0000a03f0a00000000000000000000000000003f0000803f0000c03f00000040"
+    "00002040000040400000604000008040000090400a00000000000000000000000000003e0000803e0000c03e"
+    "0000003f0000203f0000403f0000603f0000803f0000903f0a00000000000000010000000000000002000000"
+    "0000000003000000000000000400000000000000050000000000000006000000000000000700000000000000"
+    "080000000000000009000000000000000a000000000000000010000000000000400000000000000014000000"
+    "00000000020000000000000004000000000000003432203701000000efcdab89674523010101000300000000"
+    "0000000100000000000000000000000000e03f000000000000e83f2d431cebe2361a3f020000000000000001"
+    "0100000001000000000000000100000001000000000000000100000000000000000100000002000000000000"
+    "0000000000000c0000000000000000000080000000bf000080bf0000c0bf000000c0000020c0000040c00000"
+    "60c0000080c0000090c00000a0c00000b0c0ce5e6a65b87199ff";
+
+}  // namespace
+
+TEST_CASE("ppo checkpoint: the bytes of formats 1 and 2 are fixed, both load",
+          "[ppo][checkpoint]") {
+  for (const uint32_t version : {1u, 2u}) {
+    INFO("format " << version);
+    const ppo::Checkpoint c = tiny_checkpoint(version == 2);
+    const std::string path = scratch("tiny_v" + std::to_string(version));
+    ppo::save_checkpoint(path, c, version);
+    const std::string golden = unhex(version == 1 ? kTinyV1 : kTinyV2);
+    CHECK(hex(read_bytes(path)) == hex(golden));
+    write_bytes(path, golden);
+    check_same(ppo::load_checkpoint(path), c);
+    fs::remove(path);
+  }
+}
+
+TEST_CASE("ppo checkpoint: inconsistent contents behind a valid checksum are clear errors",
+          "[ppo][checkpoint]") {
+  const std::string golden = unhex(kTinyV1);
+  const std::string payload = golden.substr(kHeaderBytes, golden.size() - kHeaderBytes - kSumBytes);
+  const std::string path = scratch("inconsistent");
+  auto load_error = [&](const std::string& file) {
+    write_bytes(path, file);
+    try {
+      ppo::load_checkpoint(path);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // A macro, not a lambda: Catch's combined matchers refer to their parts, which must outlive
+  // the check.
+#define CHECK_CORRUPT(error, what)                                                        \
+  CHECK_THAT(error, Catch::Contains(path) && Catch::Contains("corrupt ppo checkpoint") && \
+                        Catch::Contains(what))
+  CHECK_CORRUPT(load_error(frame(1, payload + "x")), "bytes left after the last field");
+  // the last field (the encoder's fingerprint, 8 bytes) cut short
+  CHECK_CORRUPT(load_error(frame(1, payload.substr(0, payload.size() - 3))),
+                "a field runs past the end");
+  // adam_steps announces its tensors but holds one: the tail after it is 4 counters, the
+  // generator's state (length + "42 7"), the encoder's dimension and fingerprint
+  const size_t tail = 4 * 8 + (8 + 4) + 4 + 8;
+  const size_t tensors = tiny_checkpoint(false).adam_steps.size();
+  const size_t steps_at = payload.size() - tail - (8 + 8 * tensors);
+  CHECK_CORRUPT(load_error(frame(1, payload.substr(0, steps_at + 8 + 8))),
+                "an array runs past the end");
+  // the first hyperparameter's type tag (after the architecture's 49 bytes, the count, the
+  // name "b")
+  std::string bad_type = payload;
+  bad_type[49 + 8 + 8 + 1] = 99;
+  CHECK_CORRUPT(load_error(frame(1, bad_type)), "unknown parameter type for 'b'");
+  // the file longer or shorter than its header says, the header itself cut short
+  CHECK_THAT(
+      load_error(golden + "x"),
+      Catch::Contains(path) && Catch::Contains("bytes after its checksum") &&
+          Catch::Contains("header announces a payload of " + std::to_string(payload.size())));
+  CHECK_THAT(load_error(golden.substr(0, golden.size() - 1)),
+             Catch::Contains(path) && Catch::Contains("truncated"));
+  CHECK_THAT(load_error(golden.substr(0, 10)),
+             Catch::Contains(path) && Catch::Contains("truncated ppo checkpoint (header)"));
+
+  // contents the writer takes as given but the reader checks
+  auto saved_error = [&](const ppo::Checkpoint& c) {
+    ppo::save_checkpoint(path, c);
+    return load_error(read_bytes(path));
+  };
+  ppo::Checkpoint c = tiny_checkpoint(true);
+  c.params.pop_back();
+  CHECK_CORRUPT(saved_error(c), "do not match the architecture");
+  c = tiny_checkpoint(true);
+  c.adam_steps.push_back(1);
+  CHECK_CORRUPT(saved_error(c), "do not match the architecture");
+  c = tiny_checkpoint(true);
+  c.source_params.pop_back();
+  CHECK_CORRUPT(saved_error(c), "the source policy's weights");
+  c = tiny_checkpoint(false);
+  c.arch.activation = static_cast<ppo::Activation>(7);
+  CHECK_CORRUPT(saved_error(c), "unknown activation");
+  c = tiny_checkpoint(true);
+  c.source_arch.object_head = static_cast<ppo::ObjectHead>(-1);
+  CHECK_CORRUPT(saved_error(c), "unknown activation or object head");
+  c = tiny_checkpoint(false);
+  c.arch.vf = {};
+  CHECK_CORRUPT(saved_error(c), "bad architecture: net_arch needs at least one hidden layer");
+  c = tiny_checkpoint(false);
+  c.arch.pi = {-4};
+  CHECK_CORRUPT(saved_error(c), "a width below 1");
+
+  // what the writer refuses
+  c = tiny_checkpoint(false);
+  c.arch.joint_action = true;
+  CHECK_THROWS_WITH(ppo::save_checkpoint(path, c, 1), Catch::Contains("version 1 cannot hold"));
+  CHECK_THROWS_WITH(
+      ppo::save_checkpoint(path, tiny_checkpoint(false), 3),
+      Catch::Contains(path) && Catch::Contains("cannot write ppo checkpoint version 3"));
+  fs::remove(path);
+#undef CHECK_CORRUPT
 }
