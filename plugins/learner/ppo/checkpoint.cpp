@@ -48,7 +48,7 @@ class Writer {
       for (const auto& [name, value] : v.values()) {
         field(name);
         field(static_cast<uint32_t>(param_type_of(value)));
-        std::visit([this](const auto& x) { field(x); }, value);
+        std::visit([this](const auto& x) { this->field(x); }, value);
       }
     } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
       field<uint64_t>(v.size());
@@ -84,7 +84,7 @@ class Reader {
         std::string name;
         field(name);
         ParamValue value = blank(pod<uint32_t>(), name);
-        std::visit([this](auto& x) { field(x); }, value);
+        std::visit([this](auto& x) { this->field(x); }, value);
         v.set(std::move(name), std::move(value));
       }
     } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
