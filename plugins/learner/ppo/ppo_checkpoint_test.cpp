@@ -179,6 +179,16 @@ TEST_CASE("ppo init_from: keep_primitive_head, reset_value_head, learning_rate",
   bad.set("keep_actor", true);
   CHECK_THROWS_WITH(t.init_from(path, bad), Catch::Contains("unknown option 'keep_actor'") &&
                                                 Catch::Contains("freeze_trunk_updates"));
+  // values are checked against the options' specs: bounds and types, naming the option
+  Params decay;
+  decay.set("kl_decay", 1.5);
+  CHECK_THROWS_WITH(t.init_from(path, decay), Catch::Contains("ppo init_from") &&
+                                                  Catch::Contains("'kl_decay'") &&
+                                                  Catch::Contains("out of range"));
+  Params frozen;
+  frozen.set("freeze_trunk_updates", std::string("two"));
+  CHECK_THROWS_WITH(t.init_from(path, frozen),
+                    Catch::Contains("'freeze_trunk_updates' must be an int"));
   fs::remove(path);
 }
 

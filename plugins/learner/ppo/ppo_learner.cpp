@@ -995,7 +995,10 @@ void PpoLearner::load(const std::string& path) {
 
 void PpoLearner::init_from(const std::string& path, const Params& options) {
   const auto specs = TransferOptions::specs();
-  // Not a structured binding: clang before 16 cannot capture one in a lambda (preset clang).
+  // Unknown keys by hand: the SDK checks one value against its spec (check_param) and fills
+  // defaults (with_defaults), but the check of the keys themselves is the host's
+  // complete_params, which plugins do not link. Not a structured binding: clang before 16 cannot
+  // capture one in a lambda (preset clang).
   for (const auto& entry : options.values()) {
     const auto& key = entry.first;
     const auto& value = entry.second;
