@@ -24,8 +24,8 @@ uint64_t fnv1a(const std::string& bytes) {
 
 template <class T>
 constexpr bool kIsVector = false;
-template <class T>
-constexpr bool kIsVector<std::vector<T>> = true;
+template <class T, class A>
+constexpr bool kIsVector<std::vector<T, A>> = true;
 
 // How each kind of field is stored: bools as one byte, enums as their int32, numbers as
 // themselves, strings and arrays as a u64 count and the elements, parameters as a count and

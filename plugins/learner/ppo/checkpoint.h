@@ -36,7 +36,7 @@ struct TransferOptions {
 struct Checkpoint {
   Architecture arch;
   Params hyperparameters;  // the learner's parameters when saved
-  std::vector<float> params, adam_m, adam_v;
+  Buffer<float> params, adam_m, adam_v;
   std::vector<int64_t> adam_steps;  // per tensor (frozen tensors do not step)
   uint64_t num_timesteps = 0, episodes = 0, n_updates = 0, iterations = 0;
   std::string rng_state;  // std::mt19937_64 in its standard text form
@@ -49,7 +49,7 @@ struct Checkpoint {
   uint64_t updates_since_transfer = 0;
   bool has_source = false;
   Architecture source_arch;
-  std::vector<float> source_params;
+  Buffer<float> source_params;
 };
 
 // Throws lithe::Error naming the file on any I/O failure. `version` 1 writes the old layout (for

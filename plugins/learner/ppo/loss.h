@@ -81,7 +81,7 @@ LossStats ppo_loss(const Forward<T>& f, const Minibatch<T>& mb, const LossConfig
   g.primitive_logits.setZero(np, B);
   g.object_logits.setZero(no, B);
   g.value.setZero(1, B);
-  std::vector<T> adv(mb.advantage, mb.advantage + B);
+  Buffer<T> adv(mb.advantage, mb.advantage + B);
   if (cfg.normalize_advantage && B > 1) {
     double mean = 0, var = 0;
     for (T a : adv) mean += a;
@@ -90,8 +90,7 @@ LossStats ppo_loss(const Forward<T>& f, const Minibatch<T>& mb, const LossConfig
     const double sd = std::sqrt(var / static_cast<double>(B - 1));  // torch's unbiased std
     for (T& a : adv) a = static_cast<T>((a - mean) / (sd + 1e-8));
   }
-  std::vector<T> lp(static_cast<size_t>(np)), lo(static_cast<size_t>(no)),
-      raw(static_cast<size_t>(np));
+  Buffer<T> lp(static_cast<size_t>(np)), lo(static_cast<size_t>(no)), raw(static_cast<size_t>(np));
   LossStats s;
   const T inv_b = T(1) / static_cast<T>(B);
   const T clip = static_cast<T>(cfg.clip_range);
@@ -115,7 +114,7 @@ LossStats ppo_loss(const Forward<T>& f, const Minibatch<T>& mb, const LossConfig
     const T d_logp = surr1 <= surr2 ? -a * ratio * inv_b : T(0);
     // entropy term: loss += ent_coef * (-(hp + ho)) / B; dH/dz_j = -p_j (log p_j + H).
     const T d_ent = static_cast<T>(cfg.ent_coef) * inv_b;
-    auto head = [&](const std::vector<T>& l, T h, int32_t taken, auto col) {
+    auto head = [&](const Buffer<T>& l, T h, int32_t taken, auto col) {
       for (Eigen::Index j = 0; j < col.size(); ++j) {
         if (std::isinf(l[static_cast<size_t>(j)])) continue;
         const T p = std::exp(l[static_cast<size_t>(j)]);

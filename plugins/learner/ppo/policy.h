@@ -26,6 +26,13 @@ template <class T>
 using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 template <class T>
 using Row = Eigen::Matrix<T, 1, Eigen::Dynamic>;
+// Every buffer the learner maps into Eigen is allocated at Eigen's packet alignment. Eigen splits
+// a map into a scalar head, packets and a scalar tail at a place that depends on the address,
+// and the two paths round differently (FMA against multiply-add, and the order of reductions),
+// so with std::vector's heap-dependent addresses the same seed gave different last bits from run
+// to run. Aligned, the split is the same in every run.
+template <class T>
+using Buffer = std::vector<T, Eigen::aligned_allocator<T>>;
 
 enum class Activation : int32_t { Tanh = 0, Relu = 1 };
 enum class ObjectHead : int32_t { Index = 0, Name = 1 };
@@ -78,7 +85,7 @@ struct Batch {
   Mat<T> dense;                 // D x B when dense
   std::vector<int64_t> start;   // sparse: column b is [start[b], start[b+1])
   std::vector<uint32_t> index;  // row indices
-  std::vector<T> value;
+  Buffer<T> value;
   Eigen::Index cols() const {
     return sparse ? static_cast<Eigen::Index>(start.size()) - 1 : dense.cols();
   }
@@ -167,8 +174,8 @@ class ActorCritic {
 
   const Architecture& arch() const { return arch_; }
   const std::vector<Tensor>& tensors() const { return tensors_; }
-  std::vector<T>& params() { return params_; }
-  const std::vector<T>& params() const { return params_; }
+  Buffer<T>& params() { return params_; }
+  const Buffer<T>& params() const { return params_; }
   size_t size() const { return params_.size(); }
   bool actor_uses(Role r) const {
     return r == Role::ActorTrunk || r == Role::SharedTrunk || r == Role::PrimitiveHead ||
@@ -255,7 +262,7 @@ class ActorCritic {
 
   // Backward pass: accumulates d(loss)/d(params) into grad (same layout as params()).
   void backward(const Batch<T>& x, const Forward<T>& f, const OutputGrad<T>& g,
-                std::vector<T>& grad) const {
+                Buffer<T>& grad) const {
     if (grad.size() != params_.size()) grad.assign(params_.size(), T(0));
     const size_t n_trunk = 2 * (arch_.pi.size() + (arch_.share_features ? 0 : arch_.vf.size()));
     size_t ti = n_trunk;
@@ -323,11 +330,11 @@ class ActorCritic {
     if (!arch_.share_features) back_trunk(2 * arch_.pi.size(), f.critic, d_critic);
   }
 
-  static Eigen::Map<Mat<T>> map(std::vector<T>& buf, const Tensor& t) {
+  static Eigen::Map<Mat<T>> map(Buffer<T>& buf, const Tensor& t) {
     return {buf.data() + t.offset, static_cast<Eigen::Index>(t.rows),
             static_cast<Eigen::Index>(t.cols)};
   }
-  static Eigen::Map<const Mat<T>> cmap(const std::vector<T>& buf, const Tensor& t) {
+  static Eigen::Map<const Mat<T>> cmap(const Buffer<T>& buf, const Tensor& t) {
     return {buf.data() + t.offset, static_cast<Eigen::Index>(t.rows),
             static_cast<Eigen::Index>(t.cols)};
   }
@@ -373,7 +380,7 @@ class ActorCritic {
 
   Architecture arch_;
   std::vector<Tensor> tensors_;
-  std::vector<T> params_;
+  Buffer<T> params_;
   Mat<T> names_;
 };
 

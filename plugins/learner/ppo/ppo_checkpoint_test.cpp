@@ -20,11 +20,6 @@ std::string scratch(const std::string& name) {
   return (fs::temp_directory_path() / ("lithe_ppo_" + name)).string();
 }
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 std::string write_bytes(const std::string& path, const std::string& data) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << data;
   return path;

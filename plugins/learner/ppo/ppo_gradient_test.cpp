@@ -64,7 +64,7 @@ ActorCritic<double> random_net(const Architecture& a, std::mt19937_64& rng) {
 
 // Central differences of f at every parameter against the analytic gradient.
 template <class F>
-void check_gradient(ActorCritic<double>& net, const std::vector<double>& analytic, F f) {
+void check_gradient(ActorCritic<double>& net, const Buffer<double>& analytic, F f) {
   for (const Tensor& t : net.tensors()) {
     double worst = 0;
     for (size_t i = t.offset; i < t.offset + t.size(); ++i) {
@@ -114,7 +114,7 @@ TEST_CASE("ppo network: backward matches finite differences for every tensor", "
     };
     Forward<double> out;
     net.forward(x, out);
-    std::vector<double> grad;
+    Buffer<double> grad;
     net.backward(x, out, w, grad);
     check_gradient(net, grad, f);
   }
@@ -137,7 +137,7 @@ TEST_CASE("ppo network: the sparse first layer equals the dense one", "[ppo][gra
   CHECK((fs.value - fd.value).cwiseAbs().maxCoeff() < 1e-12);
   OutputGrad<double> g{Mat<double>::Ones(a.n_primitives, 4), Mat<double>::Ones(a.n_objects, 4),
                        Row<double>::Ones(4)};
-  std::vector<double> gs, gd;
+  Buffer<double> gs, gd;
   net.backward(sp, fs, g, gs);
   net.backward(dn, fd, g, gd);
   double worst = 0;
@@ -211,7 +211,7 @@ TEST_CASE("ppo loss: the whole loss's gradient matches finite differences", "[pp
       OutputGrad<double> g;
       const LossStats st = ppo_loss(f, mb, cfg, g);
       CHECK(st.clip_fraction > 0);  // the clipped branch is exercised
-      std::vector<double> grad;
+      Buffer<double> grad;
       net.backward(x, f, g, grad);
       check_gradient(net, grad, loss);
     }

@@ -309,12 +309,12 @@ void PpoLearner::set_names(const Spaces& spaces, Encoder& encoder) {
 
 struct PpoLearner::EnvSlot {
   std::unique_ptr<Simulator> sim;
-  std::vector<float> dense;  // current observation vector
+  ppo::Buffer<float> dense;  // current observation vector
   std::vector<uint32_t> index;
-  std::vector<float> value;
+  ppo::Buffer<float> value;
   std::string goal_text;  // the goal's encoding is cached: goals rarely change in an episode
   bool goal_ready = false;
-  std::vector<float> goal_dense;
+  ppo::Buffer<float> goal_dense;
   SparseVector goal_sparse;
   std::vector<uint8_t> mask;
   double reward = 0;
@@ -351,7 +351,7 @@ void PpoLearner::encode(const Observation& obs, Encoder& encoder, EnvSlot& slot)
   slot.value.clear();
   if (!cfg_->sum_texts) {
     slot.index = st.indices;
-    slot.value = st.values;
+    slot.value.assign(st.values.begin(), st.values.end());
     for (size_t k = 0; k < slot.goal_sparse.indices.size(); ++k) {
       slot.index.push_back(slot.goal_sparse.indices[k] + static_cast<uint32_t>(dim));
       slot.value.push_back(slot.goal_sparse.values[k]);
@@ -377,7 +377,7 @@ void PpoLearner::encode(const Observation& obs, Encoder& encoder, EnvSlot& slot)
 namespace {
 
 void append(Batch<float>& batch, const std::vector<uint32_t>& index,
-            const std::vector<float>& value) {
+            const ppo::Buffer<float>& value) {
   batch.index.insert(batch.index.end(), index.begin(), index.end());
   batch.value.insert(batch.value.end(), value.begin(), value.end());
   batch.start.push_back(static_cast<int64_t>(batch.index.size()));
@@ -402,9 +402,9 @@ struct PpoLearner::Rollout {
   bool sparse = false, masked = false;
   Batch<float> obs;  // dense D x n, or sparse
   std::vector<int32_t> primitive, object;
-  std::vector<float> log_prob, value, reward, advantage, returns;
+  ppo::Buffer<float> log_prob, value, reward, advantage, returns;
   std::vector<uint8_t> episode_start, primitive_mask, object_mask;
-  std::vector<float> source_log_prob;
+  ppo::Buffer<float> source_log_prob;
   void reset(size_t size, int32_t dim, int32_t p, int32_t o, bool sp, bool m) {
     n = size;
     used = 0;
@@ -482,7 +482,7 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
   Rollout buf;
   Batch<float> cur;
   ppo::Forward<float> fw;
-  std::vector<float> lp(static_cast<size_t>(head)), lo(static_cast<size_t>(no));
+  ppo::Buffer<float> lp(static_cast<size_t>(head)), lo(static_cast<size_t>(no));
   auto current_batch = [&](Batch<float>& b) {
     b.sparse = sparse;
     if (sparse) {
@@ -722,10 +722,10 @@ void PpoLearner::update(Rollout& r, double progress, std::vector<Metric>& metric
   Batch<float> x;
   ppo::Forward<float> f;
   ppo::OutputGrad<float> g;
-  std::vector<float> old_log_prob, advantage, returns, old_value;
+  ppo::Buffer<float> old_log_prob, advantage, returns, old_value;
   std::vector<int32_t> prim, obj;
   std::vector<uint8_t> pmask, omask;
-  std::vector<float> src;
+  ppo::Buffer<float> src;
   double pg_sum = 0, value_sum = 0, ent_sum = 0, clip_sum = 0, kl_src_sum = 0, last_loss = 0;
   double approx_kl_epoch = 0;
   size_t minibatches = 0, epoch_minibatches = 0;
@@ -835,7 +835,7 @@ void PpoLearner::update(Rollout& r, double progress, std::vector<Metric>& metric
 void PpoLearner::adam_step(double lr, const std::vector<uint8_t>& frozen) {
   using Arr = Eigen::Map<Eigen::ArrayXf>;
   const auto& tensors = policy_->tensors();
-  auto view = [](std::vector<float>& v, const ppo::Tensor& t) {
+  auto view = [](ppo::Buffer<float>& v, const ppo::Tensor& t) {
     return Arr(v.data() + t.offset, static_cast<Eigen::Index>(t.size()));
   };
   double sq = 0;
@@ -894,7 +894,7 @@ Action PpoLearner::act(const Spaces& spaces, const Observation& observation, con
   const bool masked = cfg_->use_mask &&
                       info.action_mask.size() == static_cast<size_t>(np) * static_cast<size_t>(no);
   if (cfg_->joint_action) {
-    std::vector<float> la(static_cast<size_t>(np) * static_cast<size_t>(no));
+    ppo::Buffer<float> la(static_cast<size_t>(np) * static_cast<size_t>(no));
     ppo::log_softmax<float>(f.primitive_logits.col(0), masked ? info.action_mask.data() : nullptr,
                             la.data());
     const int32_t a = deterministic ? argmax(la.data(), np * no) : sample(la.data(), np * no, rng_);
@@ -902,7 +902,7 @@ Action PpoLearner::act(const Spaces& spaces, const Observation& observation, con
   }
   std::vector<uint8_t> pm(static_cast<size_t>(np));
   if (masked) primitive_mask(info.action_mask, np, no, pm.data());
-  std::vector<float> lp(static_cast<size_t>(np)), lo(static_cast<size_t>(no));
+  ppo::Buffer<float> lp(static_cast<size_t>(np)), lo(static_cast<size_t>(no));
   ppo::log_softmax<float>(f.primitive_logits.col(0), masked ? pm.data() : nullptr, lp.data());
   const int32_t ap = deterministic ? argmax(lp.data(), np) : sample(lp.data(), np, rng_);
   ppo::log_softmax<float>(f.object_logits.col(0),
@@ -976,7 +976,7 @@ void PpoLearner::load_state(const ppo::Checkpoint& c) {
 
 // The source policy kl_to_source pulls towards; only its primitive head is read, so a name
 // head gets placeholder name vectors.
-void PpoLearner::set_source(const Architecture& arch, const std::vector<float>& params) {
+void PpoLearner::set_source(const Architecture& arch, const ppo::Buffer<float>& params) {
   source_policy_.emplace(arch);
   source_policy_->params() = params;
   if (arch.object_head == ppo::ObjectHead::Name)

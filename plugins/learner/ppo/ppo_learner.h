@@ -58,12 +58,12 @@ class PpoLearner : public Learner {
   ppo::Batch<float> single(const Observation& observation, Encoder& encoder);
   void adam_step(double lr, const std::vector<uint8_t>& frozen);
   void load_state(const ppo::Checkpoint& c);
-  void set_source(const ppo::Architecture& arch, const std::vector<float>& params);
+  void set_source(const ppo::Architecture& arch, const ppo::Buffer<float>& params);
 
   Params params_;
   std::shared_ptr<const Config> cfg_;
   std::optional<ppo::ActorCritic<float>> policy_;
-  std::vector<float> grad_, adam_m_, adam_v_;
+  ppo::Buffer<float> grad_, adam_m_, adam_v_;
   std::vector<int64_t> adam_steps_;
   std::mt19937_64 rng_;
   uint64_t num_timesteps_ = 0, episodes_ = 0, n_updates_ = 0, iterations_ = 0;

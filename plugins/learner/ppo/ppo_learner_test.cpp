@@ -124,6 +124,39 @@ TEST_CASE("ppo: the same seed trains bit-identically, another seed differently",
   CHECK(two.first == two_again.first);
 }
 
+// Through the built .so, so with the kernels the loader picks for this CPU (AVX-512 packets are
+// 64 bytes; malloc promises 16): blocks of 16 to 112 bytes held alive before each run move the
+// addresses the learner's buffers get. Those buffers are aligned, so the runs are the same bit
+// for bit; with std::vector's addresses the last bits of the weights differed from run to run.
+TEST_CASE("ppo through its plugin trains bit-identically wherever the heap puts its buffers",
+          "[ppo]") {
+  const auto plugin = lithe::host::test::plugin_under_test();
+  WordEncoder encoder;
+  testing::SwitchesSource envs;
+  const auto dir = std::filesystem::temp_directory_path() / "ppo_heap_layout";
+  std::filesystem::create_directories(dir);
+  auto run = [&](int shift, const std::string& input) {
+    std::vector<std::unique_ptr<char[]>> held;
+    for (int i = 0; i <= shift; ++i) held.emplace_back(new char[static_cast<size_t>(16 * (i + 1))]);
+    auto learner = plugin.make_learner(
+        "ppo", fast_params({{"seed", int64_t{5}}, {"input", input}, {"n_envs", int64_t{2}}}));
+    Collect c;
+    learner->train(envs, encoder, Budget{600, 0}, c);
+    const auto path = (dir / ("policy_" + input + std::to_string(shift))).string();
+    learner->save(path);
+    return read_bytes(path);
+  };
+  for (const std::string input : {"dense", "sparse"}) {
+    INFO(input);
+    const std::string first = run(0, input);
+    for (int shift = 1; shift < 8; ++shift) {
+      INFO(shift);
+      CHECK(run(shift, input) == first);
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("ppo: step and episode budgets, callbacks stop cleanly, SB3's metric keys", "[ppo]") {
   WordEncoder encoder;
   testing::SwitchesSource envs;

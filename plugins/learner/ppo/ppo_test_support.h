@@ -3,6 +3,8 @@
 #ifndef LITHE_PLUGINS_LEARNER_PPO_PPO_TEST_SUPPORT_H_
 #define LITHE_PLUGINS_LEARNER_PPO_PPO_TEST_SUPPORT_H_
 
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
@@ -160,6 +162,11 @@ struct Collect : TrainCallbacks {
     return n ? s / static_cast<double>(n) : 0;
   }
 };
+
+inline std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 inline Params ppo_params(std::vector<std::pair<std::string, ParamValue>> given = {}) {
   Params p;
