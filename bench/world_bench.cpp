@@ -7,8 +7,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "../runner/bench_loop.h"
 #include "lithe/host/registry.h"
+#include "lithe/runner/bench_loop.h"
 #include "lithe/study/run.h"
 #include "lithe/world/simulator.h"
 #include "lithe/world/symbolic.h"

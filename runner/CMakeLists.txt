@@ -1,7 +1,12 @@
+# The simulator benchmark loop and CPU clocks, shared by `lithe bench` and bench/world_bench.
+add_library(lithe_bench_loop STATIC bench_loop.cpp)
+target_include_directories(lithe_bench_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lithe_bench_loop PUBLIC lithe_sdk PRIVATE lithe_world)
+lithe_target_defaults(lithe_bench_loop)
+
 add_executable(lithe
   activities_command.cpp
   bench_command.cpp
-  bench_loop.cpp
   activity_source.cpp
   encoder_bench.cpp
   encoder_choice.cpp
@@ -14,7 +19,7 @@ add_executable(lithe
   scene_command.cpp
   simulator_choice.cpp
   solve_command.cpp)
-target_link_libraries(lithe PRIVATE lithe_study lithe_host lithe_activity lithe_world lithe_sdk_testing CLI11::CLI11
+target_link_libraries(lithe PRIVATE lithe_bench_loop lithe_study lithe_host lithe_activity lithe_world lithe_sdk_testing CLI11::CLI11
                       nlohmann_json::nlohmann_json Eigen3::Eigen)
 lithe_target_defaults(lithe)
 

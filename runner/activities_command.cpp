@@ -374,7 +374,7 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
   check_cmd->add_option("NAME", check_args->name, "the activity")->required();
   check_args->source.add_to(check_cmd);
   add_simulator_options(check_cmd, check_args->simulator, "simulator plugin to play it in");
-  check_cmd->add_option("--seed", check_args->seed, "episode seed")->capture_default_str();
+  add_seed_option(check_cmd, check_args->seed, "episode seed");
   check_cmd->callback(
       [&ctx, &run, check_args] { run = [&ctx, check_args] { return check(ctx, *check_args); }; });
 }

@@ -1,11 +1,11 @@
 // lithe bench simulator: primitive steps per second of a simulator plugin, measured through
-// the plugin boundary as learners use it (the loop is in bench_loop.h).
+// the plugin boundary as learners use it (the loop is in lithe/runner/bench_loop.h).
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "activity_source.h"
-#include "bench_loop.h"
 #include "cli.h"
+#include "lithe/runner/bench_loop.h"
 #include "lithe/study/run.h"
 #include "lithe/world/planner.h"
 #include "simulator_choice.h"
@@ -94,9 +94,7 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run) {
   sim->add_option("--steps", args->steps, "steps to time")
       ->capture_default_str()
       ->check(whole_number(1));
-  sim->add_option("--seed", args->seed, "seed of the episodes and actions")
-      ->capture_default_str()
-      ->check(whole_number());
+  add_seed_option(sim, args->seed, "seed of the episodes and actions");
   sim->add_flag("--text", args->text, "render the state text every step");
   sim->add_flag("--plan", args->plan,
                 "replay the activity's solution plans (lithe solve) over and over instead of "

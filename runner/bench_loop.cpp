@@ -1,4 +1,4 @@
-#include "bench_loop.h"
+#include "lithe/runner/bench_loop.h"
 
 #include <time.h>
 
@@ -8,29 +8,27 @@
 #include <optional>
 #include <vector>
 
+#include "lithe/sdk/random.h"
 #include "lithe/world/planner.h"
 
 namespace lithe::runner {
 
 namespace {
-double thread_cpu_seconds() {
+double cpu_seconds(clockid_t clock) {
   timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  clock_gettime(clock, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 }  // namespace
 
+double thread_cpu_seconds() { return cpu_seconds(CLOCK_THREAD_CPUTIME_ID); }
+double process_cpu_seconds() { return cpu_seconds(CLOCK_PROCESS_CPUTIME_ID); }
+
 ActionSource random_actions(const Spaces& s, uint64_t seed) {
-  auto state = std::make_shared<uint64_t>(seed * 0x9E3779B97F4A7C15ull + 1);
+  auto state = std::make_shared<uint64_t>(seed * kSplitmix64Gamma + 1);
   auto executable = std::make_shared<std::vector<int32_t>>();
   return [s, state, executable](const StepResult& r) -> lithe::Action {
-    auto next = [&] {  // splitmix64: cheap next to a simulator step
-      uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-      return z ^ (z >> 31);
-    };
-    const uint64_t x = next();
+    const uint64_t x = splitmix64_next(*state);  // cheap next to a simulator step
     if (x & 1u) {
       executable->clear();
       const auto& mask = r.info.action_mask;

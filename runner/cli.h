@@ -53,6 +53,11 @@ inline CLI::Validator whole_number(uint64_t min = 0) {
       min > 0 ? "INT>=" + std::to_string(min) : "INT>=0");
 }
 
+// --seed: a whole number (whole_number), its default shown in the help.
+inline CLI::Option* add_seed_option(CLI::App* cmd, uint64_t& seed, const std::string& what) {
+  return cmd->add_option("--seed", seed, what)->capture_default_str()->check(whole_number());
+}
+
 // Each subcommand registers itself and sets `run` when it was chosen.
 using Action = std::function<int()>;
 void add_plugins_commands(CLI::App& app, Context& ctx, Action& run);

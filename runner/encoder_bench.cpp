@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "bench_loop.h"
 #include "cli.h"
 #include "encoder_choice.h"
 #include "lithe/activity/catalog.h"
+#include "lithe/runner/bench_loop.h"
 #include "lithe/sdk/encoder_cache.h"
 #include "lithe/study/run.h"
 
@@ -213,7 +213,7 @@ void add_encoder_bench(CLI::App* bench, Context& ctx, Action& run) {
   cmd->add_flag("--torch,!--no-torch", args->torch, "bert: compare with PyTorch (default) or not");
   cmd->add_flag("--cache,!--no-cache", args->cache_check,
                 "also time the host's cache on the same texts (default) or not");
-  cmd->add_option("--seed", args->seed, "seed of the episodes the texts come from");
+  add_seed_option(cmd, args->seed, "seed of the episodes the texts come from");
   cmd->callback([&ctx, &run, args] { run = [&ctx, args] { return bench_encoder(ctx, *args); }; });
 }
 

@@ -6,15 +6,16 @@
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
+#include "activity_source.h"
 #include "cli.h"
-#include "lithe/study/run.h"
+#include "encoder_choice.h"
+#include "lithe/runner/bench_loop.h"
 #include "simulator_choice.h"
 
 namespace lithe::runner {
@@ -26,19 +27,13 @@ struct LearnerBenchArgs {
   std::string net = "64,64";
   uint64_t steps = 20480;
   uint64_t seed = 0;
+  ActivitySource source;
   std::string activity;
   SimulatorChoice simulator{"symbolic", {}};
-  std::string encoder = "hashing";
+  EncoderChoice encoder;                    // its name only: --param is the simulator's
   std::vector<std::string> learner_params;  // --ppo NAME=VALUE (integers and words)
   std::string curve;                        // --curve FILE: one line per episode
 };
-
-// CPU seconds of this process (the bench runs one thread), the fair clock on a shared machine.
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // The anchor's observation: fixed random vectors (N(0, 1) / sqrt(768)) for the bias, each
 // (object, phase) of the state and each (object, phase) goal, summed over the proxy
@@ -118,9 +113,9 @@ double gemm_peak_gflops(int width, int input) {
   double best = 0;
   for (int rep = 0; rep < 5; ++rep) {
     const int n = 200;
-    const double t0 = cpu_seconds();
+    const double t0 = process_cpu_seconds();
     for (int i = 0; i < n; ++i) z.noalias() = w * x;
-    const double s = cpu_seconds() - t0;
+    const double s = process_cpu_seconds() - t0;
     best = std::max(best, 2.0 * width * input * 64 * n / s * 1e-9);
   }
   if (!std::isfinite(z.sum())) throw std::runtime_error("gemm produced a non-finite value");
@@ -166,8 +161,9 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
   } else if (args.workload == "activity") {
     if (args.activity.empty())
       throw std::runtime_error("--workload activity needs --activity NAME");
-    activity = std::make_unique<ActivityData>(study::load_activity(reg, args.activity));
-    encoder = reg.make_encoder(args.encoder, {});
+    activity = std::make_unique<ActivityData>(args.source.load(ctx, args.activity));
+    check_categories(ctx, args.simulator, *activity);
+    encoder = make_encoder(ctx, args.encoder);
     make = [&ctx, &args, &activity] { return make_simulator(ctx, args.simulator, *activity); };
   } else {
     throw std::runtime_error("--workload " + args.workload + ": expected proxy or activity");
@@ -199,11 +195,12 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
     curve << "r,l,steps\n";
     rec.curve = &curve;
   }
-  const double cpu0 = cpu_seconds();
+  // CPU time of the process (the bench runs one thread), the fair clock on a shared machine.
+  const double cpu0 = process_cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   learner->train(envs, *encoder, Budget{args.steps, 0}, rec);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double cpu = cpu_seconds() - cpu0;
+  const double cpu = process_cpu_seconds() - cpu0;
   if (curve.is_open()) {
     curve.close();
     if (!curve) throw std::runtime_error("--curve " + args.curve + ": writing failed");
@@ -231,7 +228,7 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
   if (activity && args.workload == "activity") {
     j["activity"] = activity->name;
     j["simulator"] = args.simulator.name;
-    j["encoder"] = args.encoder;
+    j["encoder"] = args.encoder.name;
   }
   std::cout << j.dump() << "\n";
   return kExitOk;
@@ -251,11 +248,12 @@ void add_learner_bench(CLI::App* bench_cmd, Context& ctx, Action& run) {
   cmd->add_option("--net", args->net, "hidden widths of pi and vf, e.g. 256,256")
       ->capture_default_str();
   cmd->add_option("--steps", args->steps, "training budget in steps (whole rollouts, as SB3)")
-      ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "learner seed (the proxy's tables stay fixed)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number(1));
+  add_seed_option(cmd, args->seed, "learner seed (the proxy's tables stay fixed)");
   cmd->add_option("--activity", args->activity, "activity name (workload activity)");
-  cmd->add_option("--encoder", args->encoder, "encoder plugin (workload activity)")
+  args->source.add_to(cmd);
+  cmd->add_option("--encoder", args->encoder.name, "encoder plugin (workload activity)")
       ->capture_default_str();
   cmd->add_option("--ppo", args->learner_params, "a ppo parameter NAME=VALUE (repeatable)");
   cmd->add_option("--curve", args->curve,

@@ -413,7 +413,7 @@ void add_scene_commands(CLI::App& app, Context& ctx, Action& run) {
   r->add_option("activity", args->activity, "activity name")->required();
   add_simulator_options(r, args->simulator, "simulator plugin");
   args->source.add_to(r);
-  r->add_option("--seed", args->seed, "episode seed")->capture_default_str()->check(whole_number());
+  add_seed_option(r, args->seed, "episode seed");
   r->add_flag("--after-plan", args->after_plan,
               "run the world model's plan first (as lithe solve does), picture the end");
   r->add_option("--out", args->out, "output file, .svg or .png")->required();

@@ -2,8 +2,6 @@
 
 #include <iostream>
 
-#include "activity_source.h"
-#include "lithe/host/spec_error.h"
 #include "lithe/host/yaml_params.h"
 
 namespace lithe::runner {
@@ -38,9 +36,18 @@ world::Config world_config(Context& ctx, const SimulatorChoice& choice) {
 }
 
 void check_categories(Context& ctx, const SimulatorChoice& choice, const ActivityData& activity) {
-  const ActivityDiagnosis d = diagnose(activity, world_config(ctx, choice).categories, nullptr);
-  for (const auto& n : d.notes) std::cerr << "note: " << n << "\n";
-  if (!d.errors.empty()) throw world::Unhostable(activity.name, host::join(d.errors, "\n"));
+  const std::string file = world_config(ctx, choice).categories;
+  const world::CategoryTable table = [&] {
+    try {
+      return world::CategoryTable::for_activity(activity, file);
+    } catch (const Error& e) {  // a bad categories file: the activity cannot run either
+      throw world::Unhostable(activity.name, e.what());
+    }
+  }();
+  for (const auto& n : table.overrides()) std::cerr << "note: " << n << "\n";
+  // The world's own reason, as the simulator would refuse the activity.
+  if (const std::string why = world::unhostable_reason(activity, table); !why.empty())
+    throw world::Unhostable(activity.name, why);
 }
 
 PlanningWorld::PlanningWorld(Context& ctx, const SimulatorChoice& choice,

@@ -32,7 +32,8 @@ std::unique_ptr<Simulator> make_simulator(Context& ctx, const SimulatorChoice& c
 world::Config world_config(Context& ctx, const SimulatorChoice& choice);
 
 // Before anything runs: prints the notes on the activity's categories (overridden entries)
-// and throws InvalidArgument naming every category the chosen simulator's table lacks.
+// and throws world::Unhostable with the world's reason (world::unhostable_reason: too many
+// objects, or every category the chosen simulator's table lacks) or the table's load error.
 void check_categories(Context& ctx, const SimulatorChoice& choice, const ActivityData& activity);
 
 // The world model with the shared world parameters (max_steps, grasp limits, category table,

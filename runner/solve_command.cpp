@@ -126,9 +126,7 @@ void add_solve_command(CLI::App& app, Context& ctx, Action& run) {
   cmd->add_option("activity", args->activity, "activity name, e.g. storing_food")->required();
   add_simulator_options(cmd, args->simulator, "simulator plugin that executes the plan");
   args->source.add_to(cmd);
-  cmd->add_option("--seed", args->seed, "episode seed")
-      ->capture_default_str()
-      ->check(whole_number());
+  add_seed_option(cmd, args->seed, "episode seed");
   cmd->add_option("--max-expansions", args->max_expansions, "give up after this many states")
       ->capture_default_str()
       ->check(whole_number(1));

@@ -72,6 +72,17 @@ TEST_CASE("an unknown category stops a command before it runs, a categories file
   CHECK(unknown.exit_code == 2);
   CHECK_THAT(unknown.err, Catch::Contains("'watering_can.n.01' (objects watering_can.n.01_1)") &&
                               Catch::Contains("size: [x, y, z] (m), mass (kg)"));
+  // The same reason from every command that runs it (the world's, world::unhostable_reason),
+  // before any learner is made.
+  const auto learner =
+      run_lithe("bench learner --workload activity --activity watering_sink" + bddl);
+  CHECK(learner.exit_code == 2);
+  CHECK_THAT(learner.err, Catch::Contains("error: activity 'watering_sink': category not in the "
+                                          "category table") &&
+                              Catch::Contains("'watering_can.n.01' (objects watering_can.n.01_1)"));
+  const auto bench = run_lithe("bench simulator --activity watering_sink" + bddl);
+  CHECK(bench.exit_code == 2);
+  CHECK_THAT(bench.err, Catch::EndsWith(learner.err));
   const auto shown = run_lithe("activity show watering_sink" + bddl);
   CHECK(shown.exit_code == 2);  // shown, and flagged
   CHECK_THAT(shown.out, Catch::Contains("watering_can_1"));

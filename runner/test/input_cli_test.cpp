@@ -70,6 +70,15 @@ TEST_CASE("negative counts and seeds are refused, not wrapped", "[cli][input]") 
   const auto seed = run_lithe("solve locking_every_window --simulator symbolic --seed -1");
   CHECK(seed.exit_code == 2);
   CHECK_THAT(seed.err, Catch::Contains("--seed"));
+  for (const std::string bench :
+       {"bench learner", "bench encoder", "bench simulator --activity storing_food"}) {
+    const auto r = run_lithe(bench + " --seed -1", "timeout 60");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("--seed: expected a whole number, got '-1'"));
+  }
+  const auto budget = run_lithe("bench learner --steps 0");
+  CHECK(budget.exit_code == 2);
+  CHECK_THAT(budget.err, Catch::Contains("--steps: expected a whole number of at least 1"));
   const auto cap = run_lithe("activities --option-cap 0");
   CHECK(cap.exit_code == 2);
   CHECK_THAT(cap.err,

@@ -5,14 +5,11 @@
 #include <cstddef>
 #include <numeric>
 
+#include "lithe/sdk/random.h"
+
 namespace lithe::study::stats {
 
-uint64_t Rng::next() {
-  uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+uint64_t Rng::next() { return splitmix64_next(state_); }
 
 size_t Rng::below(size_t n) {
   // Reject the top sliver of the range that does not divide evenly by n.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "lithe/sdk/error.h"
@@ -130,20 +131,32 @@ const Category* CategoryTable::find(std::string_view name) const {
 
 namespace {
 
-std::string missing_message(std::string_view category, const std::string& objects,
-                            const std::string& origin) {
-  return "category '" + std::string(category) + "'" + objects + " is not in the category table (" +
-         origin +
-         "); declare it in the activity (ActivityData::introduced_categories) or in a simulator's "
-         "`categories` file with size: [x, y, z] (m), mass (kg) and the roles that apply "
-         "(surface, container, under_space, floor, source: inside|ontop, shape); docs/world.md";
+// How to add a category the table lacks: the end of every message about one.
+const char* const kHowToDeclare =
+    "in the activity (ActivityData::introduced_categories) or in a simulator's `categories` file "
+    "with size: [x, y, z] (m), mass (kg) and the roles that apply (surface, container, "
+    "under_space, floor, source: inside|ontop, shape); docs/world.md";
+
+// `named` is the category as the message names it: quoted, perhaps with its objects.
+std::string missing_message(const std::string& named, const std::string& origin) {
+  return "category " + named + " is not in the category table (" + origin + "); declare it " +
+         kHowToDeclare;
+}
+
+// "'<category>' (objects <name>, <name>)"
+std::string with_objects(const ActivityData& activity, const std::string& category) {
+  std::string objects;
+  for (int32_t i : activity.objects_of(category))
+    objects +=
+        (objects.empty() ? " (objects " : ", ") + activity.objects[static_cast<size_t>(i)].name;
+  return "'" + category + "'" + objects + ")";
 }
 
 }  // namespace
 
 const Category& CategoryTable::at(std::string_view name) const {
   if (const Category* c = find(name)) return *c;
-  throw InvalidArgument(missing_message(name, "", origin_));
+  throw InvalidArgument(missing_message("'" + std::string(name) + "'", origin_));
 }
 
 std::vector<std::string> CategoryTable::names() const {
@@ -161,15 +174,24 @@ std::vector<Category> CategoryTable::entries() const {
 std::vector<std::string> missing_categories(const ActivityData& activity,
                                             const CategoryTable& table) {
   std::vector<std::string> out;
-  for (const std::string& category : activity.categories()) {
-    if (table.find(category)) continue;
-    std::string objects;
-    for (int32_t i : activity.objects_of(category))
-      objects +=
-          (objects.empty() ? " (objects " : ", ") + activity.objects[static_cast<size_t>(i)].name;
-    out.push_back(missing_message(category, objects + ")", table.origin()));
-  }
+  for (const std::string& category : activity.categories())
+    if (!table.find(category))
+      out.push_back(missing_message(with_objects(activity, category), table.origin()));
   return out;
+}
+
+std::string missing_categories_reason(const ActivityData& activity, const CategoryTable& table) {
+  std::set<std::string> missing;  // sorted: the same text whatever the objects' order
+  for (const std::string& category : activity.categories())
+    if (!table.find(category)) missing.insert(category);
+  if (missing.empty()) return "";
+  std::string named;
+  for (const auto& category : missing)
+    named += (named.empty() ? "" : ", ") + with_objects(activity, category);
+  const bool one = missing.size() == 1;
+  return std::string(one ? "category" : "categories") + " not in the category table (" +
+         table.origin() + "): " + named + (one ? "; declare it " : "; declare each ") +
+         kHowToDeclare;
 }
 
 }  // namespace lithe::world

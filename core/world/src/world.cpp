@@ -66,15 +66,7 @@ std::string unhostable_reason(const ActivityData& activity, const CategoryTable&
   if (n > static_cast<size_t>(kMaxObjects))
     return "it has " + std::to_string(n) + " objects; the household world supports at most " +
            std::to_string(kMaxObjects);
-  std::set<std::string> missing;
-  for (const ObjectInfo& o : activity.objects)
-    if (categories.find(o.category) == nullptr) missing.insert(o.category);
-  if (missing.empty()) return "";
-  std::string names;
-  for (const auto& c : missing) names += (names.empty() ? "" : ", ") + c;
-  return "categories not in the category table (" + categories.origin() + "): " + names +
-         "; declare each in the activity or a simulator's `categories` file with size: [x, y, z] "
-         "(m), mass (kg) and the roles that apply (docs/world.md)";
+  return missing_categories_reason(activity, categories);
 }
 
 std::string support_problem(const ActivityData& activity, const CategoryTable& categories,

@@ -3,16 +3,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "lithe/sdk/random.h"
+
 namespace lithe::plugins {
 
 namespace {
-
-uint64_t splitmix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 uint64_t hash_observation(uint64_t seed, const Observation& obs) {
   uint64_t h = splitmix64(seed);

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "lithe/host/test/plugin_under_test.h"
+#include "lithe/sdk/random.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/testing/switches.h"
 
@@ -94,4 +95,18 @@ TEST_CASE("random learner: load refuses a file of another kind", "[learner][rand
   RandomLearner learner(learner_params(false, 0));
   CHECK_THROWS_WITH(learner.load(path.string()), Catch::Contains("not a random-policy file"));
   std::filesystem::remove(path);
+}
+
+TEST_CASE("splitmix64 (lithe/sdk/random.h) gives the numbers of the reference implementation",
+          "[learner][random]") {
+  // Vigna's splitmix64.c (prng.di.unimi.it) from state 0.
+  uint64_t state = 0;
+  CHECK(splitmix64_next(state) == 0xe220a8397b1dcdafull);
+  CHECK(splitmix64_next(state) == 0x6e789e6aa1b965f4ull);
+  CHECK(splitmix64_next(state) == 0x06c45d188009454full);
+  CHECK(splitmix64_next(state) == 0xf88bb8a8724c81ecull);
+  CHECK(state == 4 * kSplitmix64Gamma);
+  // The stateless form is the output for the state before its argument (episode seeds).
+  CHECK(splitmix64(0) == 0xe220a8397b1dcdafull);
+  CHECK(splitmix64(kSplitmix64Gamma) == 0x6e789e6aa1b965f4ull);
 }

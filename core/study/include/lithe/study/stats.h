@@ -27,7 +27,7 @@ struct BootstrapOptions {
   double confidence = 0.95;
 };
 
-// splitmix64: a small generator whose sequence is fixed by its seed on every platform.
+// splitmix64 (lithe/sdk/random.h): a generator whose sequence its seed fixes on every platform.
 class Rng {
  public:
   explicit Rng(uint64_t seed) : state_(seed) {}

@@ -58,6 +58,9 @@ class CategoryTable {
 // objects and the fields the entry needs (empty: every category is known).
 std::vector<std::string> missing_categories(const ActivityData& activity,
                                             const CategoryTable& table);
+// The same in one line, every missing category named with its objects (empty: none is
+// missing): the text of unhostable_reason, and so of every command refusing the activity.
+std::string missing_categories_reason(const ActivityData& activity, const CategoryTable& table);
 
 }  // namespace lithe::world
 
