@@ -70,9 +70,9 @@ TEST_CASE("negative counts and seeds are refused, not wrapped", "[cli][input]") 
   const auto seed = run_lithe("solve locking_every_window --simulator symbolic --seed -1");
   CHECK(seed.exit_code == 2);
   CHECK_THAT(seed.err, Catch::Contains("--seed"));
-  for (const std::string bench :
+  for (const char* bench :
        {"bench learner", "bench encoder", "bench simulator --activity storing_food"}) {
-    const auto r = run_lithe(bench + " --seed -1", "timeout 60");
+    const auto r = run_lithe(std::string(bench) + " --seed -1", "timeout 60");
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("--seed: expected a whole number, got '-1'"));
   }
