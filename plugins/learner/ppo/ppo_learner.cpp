@@ -10,6 +10,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "lithe/sdk/random.h"
+
 namespace lithe::plugins {
 
 using ppo::ActorCritic;
@@ -19,13 +21,6 @@ using ppo::Mat;
 using ppo::Role;
 
 namespace {
-
-uint64_t splitmix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 // CPU seconds of the calling thread: on a shared machine the fair clock for where time goes.
 double thread_cpu_seconds() {
