@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh clang
-ctest --preset clang -E '^ppo_end_to_end_test:|^cli:mpi_two_ranks$'
+ctest --preset clang -E '^ppo_end_to_end_test:|^cli:mpi_'
 # ppo_end_to_end_test (30k PPO steps through the study runner) runs in the release suite only:
-# under the sanitizers it would take minutes. cli:mpi_two_ranks too: Open MPI's own allocations
+# under the sanitizers it would take minutes. The cli:mpi_* tests too: Open MPI's own allocations
 # are reported as leaks (scripts/sanitize.sh).

@@ -1,6 +1,6 @@
 # The `lithe` command line, run as a user runs it (run_lithe.h starts the built binary).
 lithe_add_test(cli_test plugins_cli_test.cpp study_cli_test.cpp scale_cli_test.cpp input_cli_test.cpp
-               LIBS nlohmann_json::nlohmann_json)
+               LIBS lithe_study_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
                                            LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test lithe lithe_fixture_plugins lithe_simulator_symbolic lithe_activity_bddl
@@ -22,15 +22,23 @@ lithe_add_test(report_cli_test report_cli_test.cpp
 add_dependencies(report_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl lithe_encoder_hashing
                  lithe_learner_random)
 
-# lithe run over 2 MPI ranks gives one process's files (docs/cluster.md).
-if(LITHE_WITH_MPI AND LITHE_MPIEXEC)
-  add_test(NAME cli:mpi_two_ranks
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_test.sh ${PROJECT_BINARY_DIR}
-                   ${PROJECT_BINARY_DIR}/tests/mpi_two_ranks ${LITHE_MPIEXEC})
-else()
-  add_test(NAME cli:mpi_two_ranks
-           COMMAND ${CMAKE_COMMAND} -E echo
-                   "skipped: built without MPI (LITHE_WITH_MPI=OFF or no mpirun); install libopenmpi-dev openmpi-bin and reconfigure")
-  set_tests_properties(cli:mpi_two_ranks PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: built without MPI")
-endif()
-set_tests_properties(cli:mpi_two_ranks PROPERTIES TIMEOUT 300)
+# lithe run over 2 MPI ranks gives one process's files (docs/cluster.md): a scratch study, and a
+# ppo transfer study (its second batch planned from the sources every rank chose).
+foreach(study scratch transfer)
+  if(study STREQUAL "scratch")
+    set(test cli:mpi_two_ranks)
+  else()
+    set(test cli:mpi_${study}_two_ranks)
+  endif()
+  if(LITHE_WITH_MPI AND LITHE_MPIEXEC)
+    add_test(NAME ${test}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_test.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_BINARY_DIR}/tests/mpi_${study}_two_ranks ${LITHE_MPIEXEC} ${study})
+  else()
+    add_test(NAME ${test}
+             COMMAND ${CMAKE_COMMAND} -E echo
+                     "skipped: built without MPI (LITHE_WITH_MPI=OFF or no mpirun); install libopenmpi-dev openmpi-bin and reconfigure")
+    set_tests_properties(${test} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: built without MPI")
+  endif()
+  set_tests_properties(${test} PROPERTIES TIMEOUT 300)
+endforeach()

@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
 # lithe run over 2 MPI ranks writes exactly the files one process writes, and both ranks ran
-# runs (dynamic assignment). Arguments: BUILD_DIR WORK_DIR MPIRUN
+# runs (dynamic assignment). Arguments: BUILD_DIR WORK_DIR MPIRUN [STUDY]
+#   STUDY scratch (default): 2 activities x 3 runs of the random learner.
+#   STUDY transfer: ppo, 2 activities each the other's source (4 scratch runs, then 4 baselines
+#   and 4 transfer runs from the sources rank 0 and rank 1 chose alike), 2 seeds.
 set -euo pipefail
-build=$1 work=$2 mpirun=$3
+build=$1 work=$2 mpirun=$3 study=${4:-scratch}
 lithe="$build/bin/lithe"
 rm -rf "$work"
 mkdir -p "$work"
-cat >"$work/spec.yaml" <<'SPEC'
+case "$study" in
+  scratch)
+    runs=6
+    cat >"$work/spec.yaml" <<'SPEC'
 lithe: 1
 name: mpi_study
 activities: [locking_every_window, cleaning_microwave_oven]
@@ -16,6 +22,29 @@ learner: {name: random}
 train: {episodes: 200, runs: 3}
 threads: 1
 SPEC
+    ;;
+  transfer)
+    runs=12
+    cat >"$work/spec.yaml" <<'SPEC'
+lithe: 1
+name: mpi_transfer
+study: transfer
+seed: 3
+activities: [locking_every_window, cleaning_microwave_oven]
+simulator: {name: symbolic}
+encoder: {name: hashing, dim: 32}
+learner: {name: ppo, n_steps: 64, batch_size: 32, n_epochs: 2, net_arch_pi: [16], net_arch_vf: [16]}
+train: {episodes: 10, runs: 2}
+transfer: {episodes: 8, windows: [4, 8], seeds: 2}
+analysis: {resamples: 200, head_episodes: 2}
+threads: 1
+SPEC
+    ;;
+  *)
+    echo "unknown study '$study' (scratch or transfer)" >&2
+    exit 2
+    ;;
+esac
 
 "$lithe" -q run "$work/spec.yaml" --out "$work/one" >"$work/one.out"
 "$lithe" -q report "$work/one" >/dev/null
@@ -37,27 +66,54 @@ if [ "$(grep -c '^activity' "$work/two.out")" != 1 ]; then
   cat "$work/two.out" >&2
   fail=1
 fi
-grep -q "6 runs done, 0 resumed, 0 failed" "$work/two.out" || {
-  echo "rank 0 did not report all 6 runs:" >&2
+grep -q "$runs runs done, 0 resumed, 0 failed" "$work/two.out" || {
+  echo "rank 0 did not report all $runs runs:" >&2
   cat "$work/two.out" >&2
   fail=1
 }
 grep -q "on 2 MPI ranks" "$work/two.err" || { echo "no MPI progress line" >&2; fail=1; }
 for rank in 0 1; do
-  grep -q ": scratch/[a-z_]*/run_[0-9]* done in .* on rank $rank" "$work/two.err" || {
+  grep -q ": [a-z]*/[a-z_/]*[0-9]* done in .* on rank $rank" "$work/two.err" || {
     echo "rank $rank ran no run (assignment is not dynamic?):" >&2
     cat "$work/two.err" >&2
     fail=1
   }
 done
-# Every result file identical (result.json records wall time; the lock and figures are not results).
-diff -r -x .lock -x result.json -x figures "$work/one" "$work/two" >"$work/diff" || {
+# Every result file identical (result.json records wall time; the lock and figures are not
+# results; progress.csv is compared without its wall and CPU clocks, the time/ columns, below).
+diff -r -x .lock -x result.json -x figures -x progress.csv "$work/one" "$work/two" >"$work/diff" || {
   echo "2 ranks differ from 1 process:" >&2
   head -40 "$work/diff" >&2
   fail=1
 }
-for f in results.json summary.csv summary.json; do
+without_clocks() {
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /^time\// }
+           { line = ""; sep = ""
+             for (i = 1; i <= NF; i++) if (keep[i]) { line = line sep $i; sep = "," }
+             print line }' "$1"
+}
+progress=0
+while IFS= read -r f; do
+  progress=$((progress + 1))
+  other="$work/two/${f#"$work/one/"}"
+  if [ ! -f "$other" ] || ! cmp -s <(without_clocks "$f") <(without_clocks "$other"); then
+    echo "2 ranks differ from 1 process in $other (time/ columns aside)" >&2
+    fail=1
+  fi
+done < <(find "$work/one" -name progress.csv | sort)
+if [ "$(find "$work/two" -name progress.csv | wc -l)" != "$progress" ]; then
+  echo "2 ranks wrote another number of progress.csv files than 1 process ($progress)" >&2
+  fail=1
+fi
+if [ "$study" = transfer ]; then
+  # Every run of the study has its learner's metrics (ppo updates every 64 steps), so the
+  # comparison above covered them; and the transfer measures are numbers, not all missing.
+  [ "$progress" = "$runs" ] || { echo "expected $runs progress.csv files, got $progress" >&2; fail=1; }
+  grep -q '"ratio"' "$work/two/results.json" || { echo "results.json has no transfer ratio" >&2; fail=1; }
+  [ -s "$work/two/matrices/ratio_paper_W8.csv" ] || { echo "missing matrices/ratio_paper_W8.csv" >&2; fail=1; }
+fi
+for f in results.json summary.csv summary.json curves.csv; do
   [ -s "$work/two/$f" ] || { echo "missing $f" >&2; fail=1; }
 done
-[ "$fail" = 0 ] && echo "mpi: 2 ranks identical to 1 process"
+[ "$fail" = 0 ] && echo "mpi: 2 ranks identical to 1 process ($study study, $runs runs)"
 exit "$fail"

@@ -17,11 +17,13 @@
 #include <thread>
 #include <vector>
 
+#include "lithe/study/test/study_files.h"
 #include "run_lithe.h"
 
 extern char** environ;
 
 using lithe::test::read_file;
+using lithe::test::result_files;
 using lithe::test::run_lithe;
 namespace fs = std::filesystem;
 
@@ -45,18 +47,8 @@ fs::path write_spec(const fs::path& dir, int episodes, int threads) {
   return spec;
 }
 
-// Every file that holds results, by path: not the lock, not result.json (its wall_seconds).
-std::map<std::string, std::string> result_files(const fs::path& out) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(out)) {
-    const std::string name = e.path().filename().string();
-    if (!e.is_regular_file() || name == ".lock" || name == "result.json") continue;
-    const std::string rel = fs::relative(e.path(), out).string();
-    if (rel.rfind("figures/", 0) == 0) continue;  // pictures of the numbers, and their scripts
-    files[rel] = read_file(e.path());
-  }
-  return files;
-}
+// Results compared without figures/: pictures of the numbers, and their scripts.
+constexpr auto kNoFigures = lithe::test::Figures::left_out;
 
 size_t complete_runs(const fs::path& out) {
   size_t n = 0;
@@ -119,7 +111,7 @@ TEST_CASE("killed or interrupted midway, the same command again gives the uninte
   const auto ref = run_lithe("-q run " + spec.string() + " --out " + whole.string());
   REQUIRE(ref.exit_code == 0);
   REQUIRE(run_lithe("-q report " + whole.string()).exit_code == 0);
-  const auto want = result_files(whole);
+  const auto want = result_files(whole, kNoFigures);
   REQUIRE(want.count("results.json") == 1);
   REQUIRE(want.count("runs/cleaning_microwave_oven/run_2/episodes.csv") == 1);
 
@@ -157,7 +149,7 @@ TEST_CASE("killed or interrupted midway, the same command again gives the uninte
     CHECK_THAT(again.out, Catch::Contains(std::to_string(6 - done_before) + " runs done, " +
                                           std::to_string(done_before) + " resumed, 0 failed"));
     REQUIRE(run_lithe("-q report " + out.string()).exit_code == 0);
-    const auto got = result_files(out);
+    const auto got = result_files(out, kNoFigures);
     CHECK(got.size() == want.size());
     for (const auto& [name, text] : want) {
       INFO(name);
@@ -175,7 +167,7 @@ TEST_CASE("the thread count changes no result", "[cli][study][threads]") {
     const fs::path out = dir / ("out_" + std::to_string(threads));
     REQUIRE(run_lithe("-q run " + spec.string() + " --out " + out.string()).exit_code == 0);
     REQUIRE(run_lithe("-q report " + out.string()).exit_code == 0);
-    const auto files = result_files(out);
+    const auto files = result_files(out, kNoFigures);
     CHECK(files.count("results.json") == 1);
     if (first.empty())
       first = files;

@@ -111,8 +111,10 @@ void sync_tree(const fs::path& path) {
   sync_dir(path.parent_path());
 }
 
-AppendFile::AppendFile(const fs::path& path) : path_(path), fail_(injected_failure(path)) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+AppendFile::AppendFile(const fs::path& path, Mode mode)
+    : path_(path), fail_(injected_failure(path)) {
+  const int how = mode == Mode::extend ? O_APPEND : O_TRUNC;
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | how | O_CLOEXEC, 0644);
   if (fd_ < 0) throw WriteError(path, os_error(errno));
 }
 

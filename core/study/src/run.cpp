@@ -13,6 +13,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "csv_number.h"
 #include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/encoder_cache.h"
@@ -46,12 +47,6 @@ constexpr const char* kEpisodesHeader =
     "episode,total_steps,reward,length,success,truncated,invalid_actions,subgoals_satisfied,"
     "subgoals_total";
 
-std::string format_reward(double r) {
-  std::ostringstream os;
-  os << std::setprecision(10) << r;
-  return os.str();
-}
-
 // Progress lines from runs that may execute at once on several threads: one line at a time.
 void say(std::ostream* os, const std::string& line) {
   if (!os) return;
@@ -79,7 +74,7 @@ class Recorder : public TrainCallbacks {
   bool on_episode(const EpisodeSummary& e) override {
     // Written through at once: a killed study keeps every finished episode.
     out_.append(std::to_string(e.episode) + "," + std::to_string(e.total_steps) + "," +
-                format_reward(e.reward) + "," + std::to_string(e.length) + "," +
+                detail::csv_number(e.reward) + "," + std::to_string(e.length) + "," +
                 (e.success ? "1" : "0") + "," + (e.truncated ? "1" : "0") + "," +
                 std::to_string(e.invalid_actions) + "," + std::to_string(e.subgoals_satisfied) +
                 "," + std::to_string(e.subgoals_total) + "\n");
@@ -291,10 +286,10 @@ void write_summary(const fs::path& out, const std::vector<ActivitySummary>& rows
       "invalid_action_rate\n";
   nlohmann::json json = nlohmann::json::array();
   for (const auto& r : rows) {
-    csv += r.activity + "," + std::to_string(r.runs) + "," + format_reward(r.mean_reward) + "," +
-           format_reward(r.mean_reward_sd) + "," + format_reward(r.final_reward) + "," +
-           format_reward(r.final_reward_sd) + "," + format_reward(r.success_rate) + "," +
-           format_reward(r.invalid_action_rate) + "\n";
+    csv += r.activity + "," + std::to_string(r.runs) + "," + detail::csv_number(r.mean_reward) +
+           "," + detail::csv_number(r.mean_reward_sd) + "," + detail::csv_number(r.final_reward) +
+           "," + detail::csv_number(r.final_reward_sd) + "," + detail::csv_number(r.success_rate) +
+           "," + detail::csv_number(r.invalid_action_rate) + "\n";
     json.push_back({{"activity", r.activity},
                     {"runs", r.runs},
                     {"mean_reward", r.mean_reward},

@@ -7,8 +7,10 @@ target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE
 add_dependencies(study_test lithe_fixture_plugins lithe_simulator_symbolic lithe_activity_bddl
                  lithe_encoder_hashing lithe_encoder_wordnet lithe_learner_random lithe_learner_ppo)
 
-# A synthetic study, input for the report writers' tests here and `lithe report`'s in runner/test:
-# #include "lithe/study/test/synthetic_study.h".
+# Shared by the study tests here and the command-line tests in runner/test:
+# "lithe/study/test/synthetic_study.h" (a synthetic study, input for the report writers' tests and
+# `lithe report`'s), "study_files.h" (reading and comparing results folders), "study_registry.h"
+# (the plugins, with the flaky fixture learner, and specs from YAML text).
 add_library(lithe_study_test_support INTERFACE)
 target_include_directories(lithe_study_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lithe_study_test_support INTERFACE lithe_study)

@@ -11,25 +11,17 @@
 
 #include "lithe/sdk/error.h"
 #include "lithe/study/report.h"
+#include "lithe/study/test/study_files.h"
 #include "lithe/study/test/synthetic_study.h"
 
 using namespace lithe::study;
+using lithe::test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 fs::path scratch_dir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("lithe_report_test_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
+  return lithe::test::fresh_dir("report_test_" + name);
 }
 
 AnalysisOptions quick() {

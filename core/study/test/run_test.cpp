@@ -2,44 +2,25 @@
 // spec gives the same numbers, and a failing run neither loses its episodes nor stops the rest.
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "lithe/host/spec_error.h"
 #include "lithe/study/run.h"
+#include "lithe/study/test/study_files.h"
+#include "lithe/study/test/study_registry.h"
 
 using namespace lithe;
+using test::count_lines;
+using test::result_files;
+using test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
 
-const host::Registry& registry() {
-  static host::Registry reg = [] {
-    host::Registry r;
-    r.scan({LITHE_PLUGIN_DIR, fs::path(LITHE_FIXTURE_DIR) / "flaky_learner"});
-    return r;
-  }();
-  return reg;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-size_t lines(const fs::path& p) {
-  std::ifstream in(p);
-  size_t n = 0;
-  std::string l;
-  while (std::getline(in, l)) ++n;
-  return n;
-}
+const host::Registry& registry() { return test::fixture_registry(); }
 
 study::Spec spec(const std::string& learner = "{name: random}", const std::string& extra = "") {
-  auto doc = host::load_yaml_string(
+  return test::spec_from_yaml(
       "lithe: 1\n"
       "name: run_test\n"
       "activities: [locking_every_window, cleaning_microwave_oven]\n"
@@ -50,15 +31,10 @@ study::Spec spec(const std::string& learner = "{name: random}", const std::strin
           "\n"
           "train: {episodes: 6, runs: 2}\n" +
           extra,
-      "run_test.yaml");
-  return study::load_spec(doc, registry());
+      "run_test.yaml", registry());
 }
 
-fs::path scratch(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("lithe_run_test_" + name);
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return test::fresh_dir("run_test_" + name); }
 
 }  // namespace
 
@@ -74,12 +50,12 @@ TEST_CASE("a study writes its results, resumes, and reproduces", "[study][run]")
   for (const char* act : {"locking_every_window", "cleaning_microwave_oven"}) {
     for (int k = 0; k < 2; ++k) {
       fs::path dir = out / "runs" / act / ("run_" + std::to_string(k));
-      CHECK(lines(dir / "episodes.csv") == 7);  // header + 6 episodes
+      CHECK(count_lines(dir / "episodes.csv") == 7);  // header + 6 episodes
       CHECK(fs::exists(dir / "result.json"));
       CHECK(fs::exists(dir / "policy"));
     }
   }
-  CHECK(lines(out / "summary.csv") == 3);
+  CHECK(count_lines(out / "summary.csv") == 3);
   // The version recorded is the project's (CMakeLists.txt project(VERSION)).
   CHECK_THAT(slurp(out / "spec.yaml"), Catch::Contains("lithe_version: " LITHE_PROJECT_VERSION));
 
@@ -121,28 +97,12 @@ TEST_CASE("a run that throws keeps its episodes and the study goes on", "[study]
   CHECK_THAT(o.failures[0], Catch::Contains("locking_every_window run 1") &&
                                 Catch::Contains("failed on purpose in episode 2"));
   fs::path failed = out / "runs/locking_every_window/run_1";
-  CHECK(lines(failed / "episodes.csv") == 3);  // the 2 episodes before the failure survive
+  CHECK(count_lines(failed / "episodes.csv") == 3);  // the 2 episodes before the failure survive
   CHECK_THAT(slurp(failed / "error.txt"), Catch::Contains("failed on purpose"));
   CHECK_FALSE(fs::exists(failed / "result.json"));
   CHECK(fs::exists(out / "runs/cleaning_microwave_oven/run_0/result.json"));
   fs::remove_all(out);
 }
-
-namespace {
-
-// Every file of a study folder that holds results (not the lock, not timings), by path.
-std::map<std::string, std::string> result_files(const fs::path& out) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(out)) {
-    if (!e.is_regular_file()) continue;
-    const std::string name = e.path().filename().string();
-    if (name == ".lock" || name == "result.json") continue;  // result.json has wall_seconds
-    files[fs::relative(e.path(), out).string()] = slurp(e.path());
-  }
-  return files;
-}
-
-}  // namespace
 
 TEST_CASE("results are the same on any number of threads", "[study][run][threads]") {
   REQUIRE(registry().find(Kind::Simulator, "symbolic") != nullptr);

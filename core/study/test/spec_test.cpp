@@ -6,20 +6,14 @@
 #include "lithe/host/spec_error.h"
 #include "lithe/study/run.h"
 #include "lithe/study/spec.h"
+#include "lithe/study/test/study_registry.h"
 
 using namespace lithe;
 namespace fs = std::filesystem;
 
 namespace {
 
-const host::Registry& registry() {
-  static host::Registry reg = [] {
-    host::Registry r;
-    r.scan({LITHE_PLUGIN_DIR});
-    return r;
-  }();
-  return reg;
-}
+const host::Registry& registry() { return test::plugin_registry(); }
 
 const std::string kGood =
     "lithe: 1\n"

@@ -38,7 +38,10 @@ void sync_tree(const std::filesystem::path& path);
 // killed process keeps what was appended; errors throw WriteError; close() syncs and checks.
 class AppendFile {
  public:
-  explicit AppendFile(const std::filesystem::path& path);  // created or truncated
+  // create: the file is created or truncated. extend: appends follow what it holds (created if
+  // missing), e.g. after write_file_atomic put its first part in place whole.
+  enum class Mode { create, extend };
+  explicit AppendFile(const std::filesystem::path& path, Mode mode = Mode::create);
   ~AppendFile();
   AppendFile(const AppendFile&) = delete;
   AppendFile& operator=(const AppendFile&) = delete;

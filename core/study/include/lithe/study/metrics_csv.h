@@ -2,7 +2,8 @@
 // update, columns in the order the keys first appeared, as SB3's CSV logger writes them.
 // Rows are appended as they come (written through, constant memory); only when a key appears
 // that the header lacks is the file rewritten, from disk, with the new column (empty in the
-// rows before it).
+// rows before it), and replaced whole (host::write_file_atomic): a killed run leaves the file
+// as it was before the new key or after, never a part of it. Numbers as in episodes.csv.
 #ifndef LITHE_STUDY_METRICS_CSV_H_
 #define LITHE_STUDY_METRICS_CSV_H_
 
