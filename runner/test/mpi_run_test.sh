@@ -2,8 +2,9 @@
 # lithe run over 2 MPI ranks writes exactly the files one process writes, and both ranks ran
 # runs (dynamic assignment). Arguments: BUILD_DIR WORK_DIR MPIRUN [STUDY]
 #   STUDY scratch (default): 2 activities x 3 runs of the random learner.
-#   STUDY transfer: ppo, 2 activities each the other's source (4 scratch runs, then 4 baselines
-#   and 4 transfer runs from the sources rank 0 and rank 1 chose alike), 2 seeds.
+#   STUDY transfer: ppo, 2 activities each the other's source, 2 variants, 2 seeds: 4 scratch
+#   runs, then 4 baselines and 8 transfer runs from the sources both ranks chose alike (a large
+#   learning rate, so that a transfer run's episodes depend on its source policy).
 set -euo pipefail
 build=$1 work=$2 mpirun=$3 study=${4:-scratch}
 lithe="$build/bin/lithe"
@@ -24,7 +25,7 @@ threads: 1
 SPEC
     ;;
   transfer)
-    runs=12
+    runs=16
     cat >"$work/spec.yaml" <<'SPEC'
 lithe: 1
 name: mpi_transfer
@@ -33,9 +34,11 @@ seed: 3
 activities: [locking_every_window, cleaning_microwave_oven]
 simulator: {name: symbolic}
 encoder: {name: hashing, dim: 32}
-learner: {name: ppo, n_steps: 64, batch_size: 32, n_epochs: 2, net_arch_pi: [16], net_arch_vf: [16]}
+learner: {name: ppo, n_steps: 64, batch_size: 32, n_epochs: 4, learning_rate: 0.003,
+          net_arch_pi: [16], net_arch_vf: [16]}
 train: {episodes: 10, runs: 2}
-transfer: {episodes: 8, windows: [4, 8], seeds: 2}
+transfer: {episodes: 8, windows: [4, 8], seeds: 2,
+           variants: {paper: {}, keep: {keep_primitive_head: true}}}
 analysis: {resamples: 200, head_episodes: 2}
 threads: 1
 SPEC
@@ -79,38 +82,47 @@ for rank in 0 1; do
     fail=1
   }
 done
-# Every result file identical (result.json records wall time; the lock and figures are not
-# results; progress.csv is compared without its wall and CPU clocks, the time/ columns, below).
-diff -r -x .lock -x result.json -x figures -x progress.csv "$work/one" "$work/two" >"$work/diff" || {
+# Every result file identical: result.json records wall time; the lock and figures are not
+# results. ppo's saved weights and the losses in its progress.csv are not bit-identical between
+# processes (its Eigen kernels round differently with the heap's alignment: study_test's
+# "[!mayfail]" case), so for them the files must exist alike, progress.csv with the same header
+# and number of updates; what the study reports (episodes, curves, matrices, results.json) must
+# be identical byte for byte.
+diff -r -x .lock -x result.json -x figures -x progress.csv -x policy "$work/one" "$work/two" \
+  >"$work/diff" || {
   echo "2 ranks differ from 1 process:" >&2
   head -40 "$work/diff" >&2
   fail=1
 }
-without_clocks() {
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /^time\// }
-           { line = ""; sep = ""
-             for (i = 1; i <= NF; i++) if (keep[i]) { line = line sep $i; sep = "," }
-             print line }' "$1"
-}
+shape() { echo "$(head -1 "$1") x$(wc -l <"$1")"; }
+listed() { (cd "$1" && find . \( -name progress.csv -o -name policy \) | sort); }
+if [ "$(listed "$work/one")" != "$(listed "$work/two")" ]; then
+  echo "2 ranks wrote other policy or progress.csv files than 1 process" >&2
+  fail=1
+fi
 progress=0
 while IFS= read -r f; do
   progress=$((progress + 1))
   other="$work/two/${f#"$work/one/"}"
-  if [ ! -f "$other" ] || ! cmp -s <(without_clocks "$f") <(without_clocks "$other"); then
-    echo "2 ranks differ from 1 process in $other (time/ columns aside)" >&2
+  if [ ! -f "$other" ] || [ "$(shape "$f")" != "$(shape "$other")" ]; then
+    echo "2 ranks differ from 1 process in the columns or updates of $other" >&2
     fail=1
   fi
 done < <(find "$work/one" -name progress.csv | sort)
-if [ "$(find "$work/two" -name progress.csv | wc -l)" != "$progress" ]; then
-  echo "2 ranks wrote another number of progress.csv files than 1 process ($progress)" >&2
-  fail=1
-fi
 if [ "$study" = transfer ]; then
-  # Every run of the study has its learner's metrics (ppo updates every 64 steps), so the
-  # comparison above covered them; and the transfer measures are numbers, not all missing.
+  # Rank 1 trained transfer runs too: it planned them from the same source choice as rank 0 (a
+  # different one would show in the files compared above).
+  grep -q ": transfer/[a-z_/]*[0-9]* done in .* on rank 1" "$work/two.err" || {
+    echo "rank 1 ran no transfer run:" >&2
+    cat "$work/two.err" >&2
+    fail=1
+  }
+  # Every run updated (ppo updates every 64 steps), and the transfer measures were written.
   [ "$progress" = "$runs" ] || { echo "expected $runs progress.csv files, got $progress" >&2; fail=1; }
   grep -q '"ratio"' "$work/two/results.json" || { echo "results.json has no transfer ratio" >&2; fail=1; }
-  [ -s "$work/two/matrices/ratio_paper_W8.csv" ] || { echo "missing matrices/ratio_paper_W8.csv" >&2; fail=1; }
+  for m in ratio_paper_W8 ratio_keep_W8 jump_start_keep; do
+    [ -s "$work/two/matrices/$m.csv" ] || { echo "missing matrices/$m.csv" >&2; fail=1; }
+  done
 fi
 for f in results.json summary.csv summary.json curves.csv; do
   [ -s "$work/two/$f" ] || { echo "missing $f" >&2; fail=1; }

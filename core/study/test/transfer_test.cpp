@@ -298,14 +298,19 @@ TEST_CASE("progress.csv: a rewrite that fails leaves the file as it was", "[stud
 namespace {
 
 // A small ppo transfer study: two activities, each the other's source; 4 scratch runs, 4
-// baselines, 4 transfer runs.
+// baselines, 4 transfer runs. A large step size, so that a transfer run's episodes depend on
+// its source policy within a few updates.
+const std::string kFastPpo =
+    "{name: ppo, n_steps: 64, batch_size: 32, n_epochs: 4, learning_rate: 0.003, net_arch_pi: "
+    "[16], net_arch_vf: [16], input: dense}";
+
 study::Spec ppo_study(int threads) {
   study::Spec s = test::spec_from_yaml(
       "lithe: 1\nname: ppo_threads\nseed: 5\nstudy: transfer\n"
       "activities: [locking_every_window, cleaning_microwave_oven]\n"
       "simulator: {name: symbolic}\nencoder: {name: hashing, dim: 32}\n"
       "learner: " +
-          kPpo +
+          kFastPpo +
           "\n"
           "train: {episodes: 8, runs: 2}\n"
           "transfer: {episodes: 6, windows: [3, 6], seeds: 2}\n"
@@ -388,11 +393,9 @@ TEST_CASE("a ppo transfer study reports the same on 1 and 2 threads and resumes 
              Catch::Contains("train/value_loss") && !Catch::Contains("time/fps"));
   CHECK(first.at("runs/locking_every_window/run_0/episodes.csv") !=
         first.at("runs/locking_every_window/run_1/episodes.csv"));
-  // (A transfer run's first episodes may equal its baseline's: the output layer is new, near
-  // uniform in both, and the sampling seeds are the same; the copied critic's losses differ.)
   CHECK(
-      first.at("baseline/locking_every_window/seed_0/progress.csv") !=
-      first.at("transfer/paper/cleaning_microwave_oven/locking_every_window/seed_0/progress.csv"));
+      first.at("baseline/locking_every_window/seed_0/episodes.csv") !=
+      first.at("transfer/paper/cleaning_microwave_oven/locking_every_window/seed_0/episodes.csv"));
 
   // The 1-thread folder loses a baseline and a transfer run and is finished on 2 threads.
   fs::remove(one / "baseline/cleaning_microwave_oven/seed_0/result.json");
