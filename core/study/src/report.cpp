@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "lithe/host/files.h"
 #include "lithe/sdk/abi.h"
 #include "lithe/sdk/error.h"
 #include "lithe_git_revision.h"
@@ -40,14 +41,7 @@ namespace detail {
 
 void write_atomically(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc | std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) throw Error("cannot write " + path.string());
-  }
-  fs::rename(tmp, path);
+  host::write_file_atomic(path, text);
 }
 
 std::string read_text(const fs::path& path) {

@@ -9,7 +9,8 @@
 
 namespace lithe::study::detail {
 
-// Writes `text` to a temporary file and renames it over `path`: complete or absent.
+// Makes `path`'s folder and writes `text` there with host::write_file_atomic: complete or
+// absent, synced; a failure is a host::WriteError naming the file and the OS error.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
 std::string read_text(const std::filesystem::path& path);
 
