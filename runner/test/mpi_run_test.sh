@@ -82,30 +82,31 @@ for rank in 0 1; do
     fail=1
   }
 done
-# Every result file identical: result.json records wall time; the lock and figures are not
-# results. ppo's saved weights and the losses in its progress.csv are not bit-identical between
-# processes (its Eigen kernels round differently with the heap's alignment: study_test's
-# "[!mayfail]" case), so for them the files must exist alike, progress.csv with the same header
-# and number of updates; what the study reports (episodes, curves, matrices, results.json) must
-# be identical byte for byte.
-diff -r -x .lock -x result.json -x figures -x progress.csv -x policy "$work/one" "$work/two" \
-  >"$work/diff" || {
+# Every result file identical, the saved policies too (result.json records wall time; the lock
+# and figures are not results); progress.csv without its wall and CPU clocks (the time/ columns),
+# so ppo's losses are compared as well.
+diff -r -x .lock -x result.json -x figures -x progress.csv "$work/one" "$work/two" >"$work/diff" || {
   echo "2 ranks differ from 1 process:" >&2
   head -40 "$work/diff" >&2
   fail=1
 }
-shape() { echo "$(head -1 "$1") x$(wc -l <"$1")"; }
-listed() { (cd "$1" && find . \( -name progress.csv -o -name policy \) | sort); }
+without_clocks() {
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /^time\// }
+           { line = ""; sep = ""
+             for (i = 1; i <= NF; i++) if (keep[i]) { line = line sep $i; sep = "," }
+             print line }' "$1"
+}
+listed() { (cd "$1" && find . -name progress.csv | sort); }
 if [ "$(listed "$work/one")" != "$(listed "$work/two")" ]; then
-  echo "2 ranks wrote other policy or progress.csv files than 1 process" >&2
+  echo "2 ranks wrote other progress.csv files than 1 process" >&2
   fail=1
 fi
 progress=0
 while IFS= read -r f; do
   progress=$((progress + 1))
   other="$work/two/${f#"$work/one/"}"
-  if [ ! -f "$other" ] || [ "$(shape "$f")" != "$(shape "$other")" ]; then
-    echo "2 ranks differ from 1 process in the columns or updates of $other" >&2
+  if [ ! -f "$other" ] || ! cmp -s <(without_clocks "$f") <(without_clocks "$other"); then
+    echo "2 ranks differ from 1 process in $other (time/ columns aside)" >&2
     fail=1
   fi
 done < <(find "$work/one" -name progress.csv | sort)

@@ -2,7 +2,6 @@
 // ppo learners start from them on every target against a scratch baseline with the same
 // seeds, and the study writes every input, matrix, figure and report, results.json last; a
 // rerun resumes to the same results.json; a failing run is recorded and named in the report.
-#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -337,25 +336,6 @@ bool ends_with(const std::string& s, const std::string& end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
-// What the study reports (episodes, curves, matrices, results.json, report) stays; the saved
-// policies go, and each progress.csv is cut to its header and number of updates: ppo's weights
-// and losses are not bit-identical between runs in different heap layouts (see the next test).
-std::map<std::string, std::string> reported(std::map<std::string, std::string> files) {
-  for (auto it = files.begin(); it != files.end();) {
-    if (ends_with(it->first, "/policy")) {
-      it = files.erase(it);
-      continue;
-    }
-    if (ends_with(it->first, "/progress.csv")) {
-      const std::string header = it->second.substr(0, it->second.find('\n'));
-      it->second =
-          header + " x" + std::to_string(std::count(it->second.begin(), it->second.end(), '\n'));
-    }
-    ++it;
-  }
-  return files;
-}
-
 // Per file, so that a failure names it.
 void check_same_files(const std::map<std::string, std::string>& got,
                       const std::map<std::string, std::string>& want) {
@@ -373,7 +353,7 @@ void check_same_files(const std::map<std::string, std::string>& got,
 
 }  // namespace
 
-TEST_CASE("a ppo transfer study reports the same on 1 and 2 threads and resumes on either",
+TEST_CASE("a ppo transfer study gives the same files on 1 and 2 threads and resumes on either",
           "[study][transfer][threads]") {
   REQUIRE(registry().find(Kind::Learner, "ppo") != nullptr);
   const fs::path one = scratch("ppo_threads_1"), two = scratch("ppo_threads_2");
@@ -386,7 +366,7 @@ TEST_CASE("a ppo transfer study reports the same on 1 and 2 threads and resumes 
     INFO(f);
     CHECK(first.count(f) == 1);
   }
-  check_same_files(reported(ppo_study_files(2, two)), reported(first));
+  check_same_files(ppo_study_files(2, two), first);  // policies and losses too
   fs::remove_all(two);
   // The comparison means something: the learner updated, and runs differ by seed and source.
   CHECK_THAT(first.at("runs/locking_every_window/run_0/progress.csv"),
@@ -397,8 +377,10 @@ TEST_CASE("a ppo transfer study reports the same on 1 and 2 threads and resumes 
       first.at("baseline/locking_every_window/seed_0/episodes.csv") !=
       first.at("transfer/paper/cleaning_microwave_oven/locking_every_window/seed_0/episodes.csv"));
 
-  // The 1-thread folder loses a baseline and a transfer run and is finished on 2 threads.
-  fs::remove(one / "baseline/cleaning_microwave_oven/seed_0/result.json");
+  // The 1-thread folder loses a source's scratch run and a transfer run and is finished on 2
+  // threads: the scratch run comes out the same, policy included, so the transfer runs that
+  // started from it are kept.
+  fs::remove(one / "runs/cleaning_microwave_oven/run_0/result.json");
   fs::remove(one /
              "transfer/paper/locking_every_window/cleaning_microwave_oven/seed_1/result.json");
   study::RunOptions opt;
@@ -406,21 +388,6 @@ TEST_CASE("a ppo transfer study reports the same on 1 and 2 threads and resumes 
   auto resumed = study::run_study(ppo_study(2), registry(), opt);
   CHECK(resumed.runs_done == 2);
   CHECK(resumed.runs_resumed == 10);
-  check_same_files(reported(test::result_files(one)), reported(first));
+  check_same_files(test::result_files(one), first);
   fs::remove_all(one);
-}
-
-// Known to fail (so [!mayfail]: reported, not failing the suite): ppo's Eigen kernels run over
-// std::vector buffers whose alignment depends on the heap's history (which earlier runs and their
-// string lengths shaped), and Eigen splits an unaligned map into scalar head, packets and scalar
-// tail at an alignment-dependent place, computed differently; the last bits of the weights and
-// losses then differ from run to run (with EIGEN_DONT_VECTORIZE they do not). A single run in a
-// fresh process is reproducible. Passes once the buffers are aligned alike in every run.
-TEST_CASE("a ppo study's policies and losses are bit-identical on 1 and 2 threads",
-          "[study][transfer][threads][!mayfail]") {
-  REQUIRE(registry().find(Kind::Learner, "ppo") != nullptr);
-  const fs::path one = scratch("ppo_bits_1"), two = scratch("ppo_bits_2");
-  check_same_files(ppo_study_files(2, two), ppo_study_files(1, one));
-  fs::remove_all(one);
-  fs::remove_all(two);
 }
