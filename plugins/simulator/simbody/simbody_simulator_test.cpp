@@ -5,7 +5,12 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "lithe/host/test/plugin_under_test.h"
@@ -41,7 +46,114 @@ std::string why(SimbodySimulator& sim, const Literal& l) {
   return out.empty() ? "no geometry decides it" : out;
 }
 
+// The random play of "random play keeps every object above the floors" on
+// putting_away_Halloween_decorations (where a first run once saw sheet_1 elsewhere at step 37),
+// recorded bit for bit: after every step the reward, the flags and every body's pose and joint
+// positions. Two equal records are two identical trajectories.
+class RandomPlay {
+ public:
+  static constexpr int kSteps = 300;
+
+  RandomPlay()
+      : sim_(shared_activity("putting_away_Halloween_decorations"), defaults()),
+        rng_(7),
+        r_(&sim_.reset(1)) {}
+
+  // One step; appends what it recorded to `out`.
+  void step(int step, std::vector<uint64_t>& out) {
+    if (r_->terminated || r_->truncated) r_ = &sim_.reset(static_cast<uint64_t>(step));
+    std::vector<int32_t> executable;
+    for (size_t i = 0; i < r_->info.action_mask.size(); ++i)
+      if (r_->info.action_mask[i]) executable.push_back(static_cast<int32_t>(i));
+    r_ = &sim_.step(sim_.spaces().unflat(executable[rng_() % executable.size()]));
+    record(r_->reward, out);
+    out.push_back((r_->terminated ? 1u : 0u) | (r_->truncated ? 2u : 0u));
+    for (const simbody::Body& b : sim_.scene().bodies()) {
+      for (int i = 0; i < 3; ++i) record(b.pose.p[i], out);
+      for (const simbody::V3& row : b.pose.R.r)
+        for (int i = 0; i < 3; ++i) record(row[i], out);
+      for (const simbody::Joint& j : b.joints) record(j.q, out);
+    }
+  }
+  // Values recorded per step (the same every step: the scene's bodies are fixed).
+  size_t per_step() {
+    size_t n = 2;
+    for (const simbody::Body& b : sim_.scene().bodies()) n += 12 + b.joints.size();
+    return n;
+  }
+
+  static std::vector<uint64_t> run() {
+    RandomPlay play;
+    std::vector<uint64_t> out;
+    for (int step = 0; step < kSteps; ++step) play.step(step, out);
+    return out;
+  }
+
+ private:
+  static void record(double x, std::vector<uint64_t>& out) {
+    uint64_t bits = 0;
+    std::memcpy(&bits, &x, sizeof bits);
+    out.push_back(bits);
+  }
+
+  SimbodySimulator sim_;
+  std::mt19937_64 rng_;
+  const StepResult* r_;
+};
+
+// The first step at which two records differ, or -1.
+int first_difference(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b,
+                     size_t per_step) {
+  const size_t n = std::min(a.size(), b.size());
+  for (size_t i = 0; i < n; ++i)
+    if (a[i] != b[i]) return static_cast<int>(i / per_step);
+  return a.size() == b.size() ? -1 : static_cast<int>(n / per_step);
+}
+
 }  // namespace
+
+// Not run by itself: the next test runs it in a child process, which writes its record to
+// LITHE_SIMBODY_TRAJECTORY.
+TEST_CASE("simbody random play record for another process", "[.][simbody_trajectory]") {
+  const char* path = std::getenv("LITHE_SIMBODY_TRAJECTORY");
+  REQUIRE(path != nullptr);
+  const std::vector<uint64_t> record = RandomPlay::run();
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(record.data()),
+            static_cast<std::streamsize>(record.size() * sizeof(uint64_t)));
+  REQUIRE(out.good());
+}
+
+TEST_CASE("fresh simbody simulators give bit-identical trajectories for a seed",
+          "[simulator][simbody]") {
+  // One instance alone, then two alive at once stepped in turn (shared or static state would
+  // leak between them), then a fresh process (another heap and address layout: uninitialised
+  // memory or pointer order would show).
+  const std::vector<uint64_t> alone = RandomPlay::run();
+  RandomPlay a, b;
+  std::vector<uint64_t> in_a, in_b;
+  for (int step = 0; step < RandomPlay::kSteps; ++step) {
+    a.step(step, in_a);
+    b.step(step, in_b);
+  }
+  const size_t per_step = a.per_step();
+  REQUIRE(alone.size() == RandomPlay::kSteps * per_step);
+  CHECK(first_difference(alone, in_a, per_step) == -1);
+  CHECK(first_difference(alone, in_b, per_step) == -1);
+
+  const std::string path = std::string(LITHE_BINARY_DIR) + "/simbody_trajectory.bin";
+  std::remove(path.c_str());
+  // This test binary again (in the shell, /proc/self/exe would be the shell).
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string cmd = "LITHE_SIMBODY_TRAJECTORY='" + path + "' '" + self +
+                          "' '[simbody_trajectory]' >/dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::vector<uint64_t> child(bytes.size() / sizeof(uint64_t));
+  if (!child.empty()) std::memcpy(child.data(), bytes.data(), child.size() * sizeof(uint64_t));
+  CHECK(first_difference(alone, child, per_step) == -1);
+}
 
 TEST_CASE("simbody passes the simulator conformance suite", "[simulator][simbody]") {
   std::vector<ActivityData> activities = {world::fixtures::microwave(), world::fixtures::pantry()};
