@@ -125,9 +125,15 @@ bool PoseSampler::sample_in(const Group& g, const std::vector<Region>& regions, 
     }
     const Region& reg = regions[opt->region];
     // Into a cavity every other try goes square to its walls, so long things fit.
-    const double yaw = cavity && (t % 2 == 1) ? M_PI / 2 * static_cast<double>(rng() % 4) +
-                                                    0.05 * (2 * uniform(rng) - 1)
-                                              : 2 * M_PI * uniform(rng);
+    // The two draws of a square yaw in a stated order: as operands of one `+` their order
+    // would be the compiler's choice, and GCC and clang would sample different poses.
+    double yaw = 0;
+    if (cavity && t % 2 == 1) {
+      const double quarter = static_cast<double>(rng() % 4);
+      yaw = M_PI / 2 * quarter + 0.05 * (2 * uniform(rng) - 1);
+    } else {
+      yaw = 2 * M_PI * uniform(rng);
+    }
     const M3 turn = M3::rot_z(yaw) * orientations[opt->orientation];
     const Aabb box = group_box(turn);
     const V3 c = box.center(), e = 0.5 * box.size();
