@@ -126,7 +126,7 @@ bool PoseSampler::sample_in(const Group& g, const std::vector<Region>& regions, 
     const Region& reg = regions[opt->region];
     // Into a cavity every other try goes square to its walls, so long things fit.
     // The two draws of a square yaw in a stated order: as operands of one `+` their order
-    // would be the compiler's choice, and GCC and clang would sample different poses.
+    // would be the compiler's choice, and two compilers could sample different poses.
     double yaw = 0;
     if (cavity && t % 2 == 1) {
       const double quarter = static_cast<double>(rng() % 4);
