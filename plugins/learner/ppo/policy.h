@@ -26,11 +26,12 @@ template <class T>
 using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 template <class T>
 using Row = Eigen::Matrix<T, 1, Eigen::Dynamic>;
-// Every buffer the learner maps into Eigen is allocated at Eigen's packet alignment. Eigen splits
-// a map into a scalar head, packets and a scalar tail at a place that depends on the address,
-// and the two paths round differently (FMA against multiply-add, and the order of reductions),
-// so with std::vector's heap-dependent addresses the same seed gave different last bits from run
-// to run. Aligned, the split is the same in every run.
+// The learner's float buffers, allocated at Eigen's packet alignment. Eigen splits a map into a
+// scalar head, packets and a scalar tail at a place that depends on the address, and the two
+// paths round differently (FMA against multiply-add, and the order of reductions), so with
+// std::vector's heap-dependent addresses the same seed gave different last bits from run to run.
+// Aligned, the split is the same in every run. (Buffers only scalar loops read use it too: one
+// type for all of them, rather than a choice per buffer.)
 template <class T>
 using Buffer = std::vector<T, Eigen::aligned_allocator<T>>;
 
