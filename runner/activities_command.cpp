@@ -72,7 +72,7 @@ int unknown_activity(const std::string& wanted, const std::vector<Entry>& entrie
   std::vector<std::string> known;
   known.reserve(entries.size());
   for (const auto& e : entries) known.push_back(e.name);
-  const std::string guess = host::did_you_mean(wanted, known);
+  const std::string guess = did_you_mean(wanted, known);
   std::cerr << "error: unknown activity '" << wanted << "'"
             << (guess.empty() ? "" : "; did you mean '" + guess + "'?") << "\n";
   return kExitUsage;

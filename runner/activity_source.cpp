@@ -56,7 +56,7 @@ study::ActivityChoice ActivitySource::choose(Context& ctx, const std::string& na
       return catalog.find(name);  // throws: none or several plugins serve it
     } catch (const InvalidArgument& e) {
       if (bddl.empty()) throw;
-      throw InvalidArgument("no folder of --bddl " + host::join(bddl) + " holds '" + name +
+      throw InvalidArgument("no folder of --bddl " + join(bddl) + " holds '" + name +
                             "/problem0.bddl', and " + e.what());
     }
   }

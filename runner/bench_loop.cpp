@@ -1,28 +1,16 @@
 #include "lithe/runner/bench_loop.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "lithe/sdk/cpu_clock.h"
 #include "lithe/sdk/random.h"
 #include "lithe/world/planner.h"
 
 namespace lithe::runner {
-
-namespace {
-double cpu_seconds(clockid_t clock) {
-  timespec t{};
-  clock_gettime(clock, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-}  // namespace
-
-double thread_cpu_seconds() { return cpu_seconds(CLOCK_THREAD_CPUTIME_ID); }
-double process_cpu_seconds() { return cpu_seconds(CLOCK_PROCESS_CPUTIME_ID); }
 
 ActionSource random_actions(const Spaces& s, uint64_t seed) {
   auto state = std::make_shared<uint64_t>(seed * kSplitmix64Gamma + 1);

@@ -16,6 +16,7 @@
 #include "cli.h"
 #include "encoder_choice.h"
 #include "lithe/runner/bench_loop.h"
+#include "lithe/sdk/cpu_clock.h"
 #include "simulator_choice.h"
 
 namespace lithe::runner {

@@ -28,7 +28,7 @@ std::unique_ptr<Simulator> make_simulator(Context& ctx, const SimulatorChoice& c
 
 world::Config world_config(Context& ctx, const SimulatorChoice& choice) {
   const auto& lib = ctx.registry().get(Kind::Simulator, choice.name);
-  const Params full = host::complete_params(lib.params(), checked_params(ctx, choice), lib.label());
+  const Params full = Params::checked(lib.params(), checked_params(ctx, choice), lib.label());
   Params shared;
   for (const auto& spec : world::Config::param_specs())
     if (full.has(spec.name)) shared.set(spec.name, full.at(spec.name));

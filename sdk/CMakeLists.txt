@@ -19,6 +19,7 @@ add_library(lithe_sdk STATIC
   src/bridge/proxies.cpp
   src/encoder_cache.cpp
   src/params.cpp
+  src/suggest.cpp
   src/types.cpp
   src/validate.cpp)
 add_library(lithe::sdk ALIAS lithe_sdk)

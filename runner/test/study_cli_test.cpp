@@ -226,7 +226,7 @@ TEST_CASE("lithe run: a spec error stops the study before anything runs",
                          "activities: [locking_every_window, cleaning_microwave_oven]\n"
                          "simulator: {name: symbolic}\nencoder: {name: hashing, dim: 32}\n"
                          "learner: {name: flaky}\ntrain: {episodes: 4}\n"
-                         "transfer:\n  targets: [storing_food]\n  variants: {v: {bias: 1}}\n";
+                         "transfer:\n  targets: [storing_food]\n  variants: {v: {bias: 1.0}}\n";
   const std::string plugins = std::string("--plugin-path ") + LITHE_FIXTURE_DIR + "/flaky_learner ";
   const auto r = run_lithe(plugins + run_args(spec, dir / "out"));
   CHECK(r.exit_code == 2);
@@ -240,5 +240,5 @@ TEST_CASE("lithe run: a spec error stops the study before anything runs",
   CHECK(v.exit_code == 2);
   CHECK_THAT(v.err, Catch::Contains(spec.string() + ":10:14: transfer.variants.v: learner "
                                                     "'flaky' refuses these init_from options") &&
-                        Catch::Contains("valid: bias"));
+                        Catch::Contains("did you mean 'bias'? Valid parameters: bias"));
 }

@@ -1,10 +1,12 @@
 #include "lithe/sdk/params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "lithe/sdk/error.h"
+#include "lithe/sdk/suggest.h"
 
 namespace lithe {
 
@@ -246,6 +248,27 @@ Params Params::with_defaults(const std::vector<ParamSpec>& specs, const Params& 
   for (const auto& s : specs) out.set(s.name, s.default_value);
   for (const auto& [k, v] : given.values()) out.set(k, v);
   return out;
+}
+
+Params Params::checked(const std::vector<ParamSpec>& specs, const Params& given,
+                       const std::string& owner) {
+  std::vector<std::string> valid;
+  valid.reserve(specs.size());
+  for (const auto& s : specs) valid.push_back(s.name);
+  for (const auto& entry : given.values()) {
+    // Not a structured binding: clang before 16 cannot capture one in a lambda (the clang preset).
+    const std::string& name = entry.first;
+    auto it = std::find_if(specs.begin(), specs.end(),
+                           [&](const ParamSpec& s) { return s.name == name; });
+    if (it == specs.end()) {
+      std::string msg = "unknown parameter '" + name + "' for " + owner;
+      const std::string guess = did_you_mean_clause(name, valid);
+      msg += guess.empty() ? "." : guess;  // the guess ends in '?'
+      throw InvalidArgument(msg + " Valid parameters: " + join(valid));
+    }
+    if (auto err = check_param(*it, entry.second)) throw InvalidArgument(owner + ": " + *err);
+  }
+  return with_defaults(specs, given);
 }
 
 }  // namespace lithe

@@ -147,28 +147,6 @@ std::vector<std::shared_ptr<PluginLibrary>> Registry::plugins(Kind kind) const {
   return out;
 }
 
-Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
-                       const std::string& owner) {
-  std::vector<std::string> valid;
-  valid.reserve(specs.size());
-  for (const auto& s : specs) valid.push_back(s.name);
-  for (const auto& entry : given.values()) {
-    // Not a structured binding: clang before 16 cannot capture one in a lambda (the clang preset).
-    const std::string& name = entry.first;
-    const ParamValue& value = entry.second;
-    auto it = std::find_if(specs.begin(), specs.end(),
-                           [&](const ParamSpec& s) { return s.name == name; });
-    if (it == specs.end()) {
-      std::string msg = "unknown parameter '" + name + "' for " + owner;
-      const std::string guess = did_you_mean_clause(name, valid);
-      msg += guess.empty() ? "." : guess;  // the guess ends in '?'
-      throw InvalidArgument(msg + " Valid parameters: " + join(valid));
-    }
-    if (auto err = check_param(*it, value)) throw InvalidArgument(owner + ": " + *err);
-  }
-  return Params::with_defaults(specs, given);
-}
-
 namespace {
 
 // A new plugin instance: destroyed through its api table when its proxy dies, and its library
@@ -182,7 +160,7 @@ bridge::Owned<Ref> owned(Ref ref, const std::shared_ptr<PluginLibrary>& lib) {
 // are checked and completed with defaults.
 template <class Api, class Self, class... Extra>
 Self* create_raw(const PluginLibrary& lib, const Params& params, Extra... extra) {
-  Params full = complete_params(lib.params(), params, lib.label());
+  Params full = Params::checked(lib.params(), params, lib.label());
   bridge::CParams c(full);
   Self* self = nullptr;
   bridge::ErrorCollector ec;
@@ -215,7 +193,7 @@ std::unique_ptr<Activity> Registry::make_activity(std::string_view name,
 std::vector<std::string> Registry::list_activities(std::string_view name,
                                                    const Params& params) const {
   auto lib = lookup(Kind::Activity, name);
-  Params full = complete_params(lib->params(), params, lib->label());
+  Params full = Params::checked(lib->params(), params, lib->label());
   bridge::CParams c(full);
   bridge::StringCollector names;
   bridge::ErrorCollector ec;
@@ -229,7 +207,7 @@ std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Par
   auto proxy = std::make_unique<bridge::EncoderProxy>(
       owned(lithe_encoder_ref{self, lib->api<lithe_encoder_api>()}, lib), lib->label());
   const auto cache =
-      complete_params(lib->params(), params, lib->label()).get_int(kEncoderCacheParam);
+      Params::checked(lib->params(), params, lib->label()).get_int(kEncoderCacheParam);
   if (cache == 0) return proxy;
   return std::make_unique<CachedEncoder>(std::move(proxy), static_cast<size_t>(cache));
 }

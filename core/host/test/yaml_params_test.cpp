@@ -3,6 +3,9 @@
 #include <cmath>
 
 #include "lithe/host/yaml_params.h"
+#include "lithe/sdk/error.h"
+#include "lithe/sdk/params.h"
+#include "lithe/sdk/suggest.h"
 
 using namespace lithe;
 using lithe::host::SpecError;
@@ -123,4 +126,60 @@ TEST_CASE("yaml params: non-finite floats only where a parameter allows them", "
   CHECK((std::isinf(l[0]) && l[0] < 0));
   CHECK(std::isnan(l[1]));
   CHECK(l[2] == 2.0);
+}
+
+// The same check on values that did not come from YAML (a plugin's own parameters, a learner's
+// init_from options): lithe::Params::checked, in the SDK.
+std::string checked_error(const Params& given) {
+  try {
+    Params::checked(kSpecs, given, "learner 'ppo'");
+  } catch (const InvalidArgument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_CASE("Params::checked: names, values and defaults in one check", "[host][params]") {
+  const Params none = Params::checked(kSpecs, {}, "learner 'ppo'");
+  CHECK(none == Params::with_defaults(kSpecs));
+  Params given;
+  given.set("n_steps", int64_t{4});
+  const Params full = Params::checked(kSpecs, given, "learner 'ppo'");
+  CHECK(full.get_int("n_steps") == 4);
+  CHECK(full.get_string("mode") == "option0");
+  CHECK(full.size() == kSpecs.size());
+
+  Params typo;
+  typo.set("n_step", int64_t{4});
+  CHECK(checked_error(typo) ==
+        "unknown parameter 'n_step' for learner 'ppo'; did you mean 'n_steps'? Valid parameters: "
+        "use_mask, n_steps, learning_rate, mode, net_arch, weights, folders");
+  Params stranger;
+  stranger.set("zzz", true);
+  CHECK(checked_error(stranger) ==
+        "unknown parameter 'zzz' for learner 'ppo'. Valid parameters: use_mask, n_steps, "
+        "learning_rate, mode, net_arch, weights, folders");
+  Params wrong_type;
+  wrong_type.set("n_steps", std::string("four"));
+  CHECK_THAT(checked_error(wrong_type),
+             Catch::StartsWith("learner 'ppo': ") && Catch::Contains("'n_steps'"));
+  Params out_of_range;
+  out_of_range.set("n_steps", int64_t{0});
+  CHECK_THAT(checked_error(out_of_range),
+             Catch::StartsWith("learner 'ppo': ") && Catch::Contains("out of range"));
+  Params not_a_choice;
+  not_a_choice.set("mode", std::string("bset"));
+  CHECK_THAT(checked_error(not_a_choice),
+             Catch::StartsWith("learner 'ppo': ") && Catch::Contains("option0"));
+}
+
+TEST_CASE("did_you_mean: typos and prefixes, nothing for a stranger", "[host][params]") {
+  const std::vector<std::string> names = {"symbolic", "simbody", "proxy"};
+  CHECK(did_you_mean("simbo", names) == "simbody");
+  CHECK(did_you_mean("Symbolik", names) == "symbolic");
+  CHECK(did_you_mean("physics", names).empty());
+  CHECK(did_you_mean_clause("proxi", names) == "; did you mean 'proxy'?");
+  CHECK(did_you_mean_clause("physics", names).empty());
+  CHECK(join({}) == "none");
+  CHECK(join(names, " | ") == "symbolic | simbody | proxy");
 }

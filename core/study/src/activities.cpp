@@ -28,13 +28,13 @@ ActivityChoice ActivityCatalog::find(const std::string& name) const {
     std::vector<std::string> all;
     for (const auto& served : served_) all.push_back(served.first);
     std::string msg = "no activity plugin serves '" + name + "'";
-    msg += host::did_you_mean_clause(name, all);
+    msg += did_you_mean_clause(name, all);
     throw InvalidArgument(msg + " (" + std::to_string(all.size()) +
                           " activities are available: lithe activities lists them)");
   }
   if (plugins.size() > 1)
-    throw InvalidArgument("'" + name + "' is served by several activity plugins (" +
-                          host::join(plugins) + "); write {name: PLUGIN, activity: " + name +
+    throw InvalidArgument("'" + name + "' is served by several activity plugins (" + join(plugins) +
+                          "); write {name: PLUGIN, activity: " + name +
                           "} in a spec, or --activity-plugin PLUGIN on the command line");
   return find(name, plugins[0]);
 }
@@ -43,7 +43,7 @@ ActivityChoice ActivityCatalog::find(const std::string& name, const std::string&
   const std::vector<std::string> plugins = serving(name);
   if (std::find(plugins.begin(), plugins.end(), plugin) == plugins.end())
     throw InvalidArgument("activity plugin '" + plugin + "' does not serve '" + name + "'" +
-                          (plugins.empty() ? std::string() : "; " + host::join(plugins) + " does"));
+                          (plugins.empty() ? std::string() : "; " + join(plugins) + " does"));
   ActivityChoice c;
   c.label = name;
   c.plugin.name = plugin;

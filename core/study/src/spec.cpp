@@ -58,9 +58,8 @@ void check_keys(const host::YamlDoc& doc, const YAML::Node& map, const std::stri
     const std::string key = kv.first.Scalar();
     if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
     std::string msg = "unknown key";
-    msg += host::did_you_mean_clause(key, valid);
-    fail(doc, kv.first, path.empty() ? key : path + "." + key,
-         msg + " Valid keys: " + host::join(valid));
+    msg += did_you_mean_clause(key, valid);
+    fail(doc, kv.first, path.empty() ? key : path + "." + key, msg + " Valid keys: " + join(valid));
   }
 }
 
@@ -122,7 +121,7 @@ std::vector<std::string> read_labels(const host::YamlDoc& doc, const YAML::Node&
     if (std::find(valid.begin(), valid.end(), name) == valid.end())
       fail(doc, n[i], k,
            "'" + name + "' is not one of the study's activities" +
-               host::did_you_mean_clause(name, valid) + " Valid: " + host::join(valid));
+               did_you_mean_clause(name, valid) + " Valid: " + join(valid));
     if (std::find(out.begin(), out.end(), name) != out.end())
       fail(doc, n[i], k, "'" + name + "' is listed twice");
     out.push_back(name);
@@ -181,7 +180,7 @@ PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const st
   if (!n["name"])
     fail(doc, n, key,
          "missing 'name': which " + std::string(kind_name(kind)) +
-             "? Available: " + host::join(reg.names(kind)));
+             "? Available: " + join(reg.names(kind)));
   c.name = read_string(doc, n["name"], key + ".name");
   host::check_name_length(host::location(doc, n["name"]), key + ".name", c.name);
   try {
@@ -213,7 +212,7 @@ ActivityChoice read_activity(const host::YamlDoc& doc, const YAML::Node& n, cons
       if (std::find(names.begin(), names.end(), a.label) == names.end()) {
         std::string msg =
             "activity plugin '" + a.plugin.name + "' does not serve '" + a.label + "'";
-        msg += host::did_you_mean_clause(a.label, names);
+        msg += did_you_mean_clause(a.label, names);
         fail(doc, n["activity"], key + ".activity", msg);
       }
     } else if (names.size() == 1) {
@@ -514,14 +513,14 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
       }
       fail(doc, root[block], block,
            "study " + s.study + " does not use '" + block + "' (read by study " +
-               host::join(readers, " and ") + "); remove it or change 'study'");
+               join(readers, " and ") + "); remove it or change 'study'");
     }
     if (!root[block] && needed) {
       std::string hint;
       if (block == "encoder" || block == "encoders")
-        hint = "; available encoders: " + host::join(reg.names(Kind::Encoder));
+        hint = "; available encoders: " + join(reg.names(Kind::Encoder));
       else if (block == "learner")
-        hint = "; available learners: " + host::join(reg.names(Kind::Learner));
+        hint = "; available learners: " + join(reg.names(Kind::Learner));
       else if (block == "train")
         hint = ", the budget of a scratch run, e.g. train: {episodes: 64, runs: 3}";
       else if (block == "transfer")
@@ -559,8 +558,7 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
     if (!reg.find(Kind::Simulator, s.simulator.name))
       fail(doc, root, "simulator",
            std::string("no simulator given and the default '") + kDefaultSimulator +
-               "' is not available; available simulators: " +
-               host::join(reg.names(Kind::Simulator)));
+               "' is not available; available simulators: " + join(reg.names(Kind::Simulator)));
   }
   if (root["encoder"]) s.encoder = read_plugin(doc, root["encoder"], "encoder", Kind::Encoder, reg);
   if (root["learner"]) s.learner = read_plugin(doc, root["learner"], "learner", Kind::Learner, reg);
@@ -618,7 +616,7 @@ YAML::Node plugin_yaml(const PluginChoice& c, Kind kind, const host::Registry& r
   n["name"] = c.name;
   n["version"] = lib.version();
   YAML::Node params(YAML::NodeType::Map);
-  Params full = host::complete_params(lib.params(), c.params, lib.label());
+  Params full = Params::checked(lib.params(), c.params, lib.label());
   for (const auto& [k, v] : full.values()) params[k] = value_yaml(v);
   n["params"] = params;
   return n;

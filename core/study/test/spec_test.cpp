@@ -234,7 +234,8 @@ TEST_CASE("spec: study-kind and transfer mistakes are found before anything runs
   CHECK_THAT(error_of(replace(kTransfer, "freeze_trunk_updates: 4", "freeze_trunk: 4")),
              Catch::Contains("spec.yaml:15:5: transfer.variants.frozen: learner 'ppo' refuses "
                              "these init_from options") &&
-                 Catch::Contains("unknown option 'freeze_trunk'") &&
+                 Catch::Contains("unknown parameter 'freeze_trunk' for ppo init_from; did you mean "
+                                 "'freeze_trunk_updates'?") &&
                  Catch::Contains("freeze_trunk_updates"));
   CHECK_THAT(error_of(replace(kTransfer, "kl_to_source: 0.5", "kl_to_source: -1.0")),
              Catch::Contains("transfer.variants.frozen") && Catch::Contains("kl_to_source"));

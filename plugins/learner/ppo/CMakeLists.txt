@@ -20,7 +20,7 @@ endif()
 # The GEMM peak per ISA level (docs/benchmarks.md), built on demand.
 foreach(level ${LITHE_ISA_LEVELS})
   add_executable(ppo_gemm_peak_${level} EXCLUDE_FROM_ALL gemm_peak.cpp)
-  target_link_libraries(ppo_gemm_peak_${level} PRIVATE Eigen3::Eigen)
+  target_link_libraries(ppo_gemm_peak_${level} PRIVATE Eigen3::Eigen lithe_sdk)
   target_compile_options(ppo_gemm_peak_${level} PRIVATE -march=${level} -Wno-maybe-uninitialized)
   lithe_target_defaults(ppo_gemm_peak_${level})
 endforeach()

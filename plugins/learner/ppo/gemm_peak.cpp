@@ -9,17 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 
-namespace {
-
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-}  // namespace
+#include "lithe/sdk/cpu_clock.h"
 
 int main(int argc, char** argv) {
   const int width = argc > 1 ? std::atoi(argv[1]) : 256;
@@ -37,13 +28,13 @@ int main(int argc, char** argv) {
   double forward = 0, weight_grad = 0;  // best GFLOP/s per CPU second
   for (int rep = 0; rep < 5; ++rep) {
     const int n = 200;
-    double t0 = cpu_seconds();
+    double t0 = lithe::process_cpu_seconds();
     for (int i = 0; i < n; ++i) z.noalias() = w * x;  // the forward product
-    double s = cpu_seconds() - t0;
+    double s = lithe::process_cpu_seconds() - t0;
     forward = std::max(forward, 2.0 * width * input * batch * n / s * 1e-9);
-    t0 = cpu_seconds();
+    t0 = lithe::process_cpu_seconds();
     for (int i = 0; i < n; ++i) dw.noalias() += d * x.transpose();  // the weight gradient
-    s = cpu_seconds() - t0;
+    s = lithe::process_cpu_seconds() - t0;
     weight_grad = std::max(weight_grad, 2.0 * width * input * batch * n / s * 1e-9);
   }
   if (!std::isfinite(z.sum() + dw.sum())) return 1;

@@ -172,8 +172,9 @@ TEST_CASE("ppo init_from: keep_primitive_head, reset_value_head, learning_rate",
   CHECK(c.updates.at(0).at("train/learning_rate") == 1e-5);
   Params bad;
   bad.set("keep_actor", true);
-  CHECK_THROWS_WITH(t.init_from(path, bad), Catch::Contains("unknown option 'keep_actor'") &&
-                                                Catch::Contains("freeze_trunk_updates"));
+  CHECK_THROWS_WITH(t.init_from(path, bad),
+                    Catch::Contains("unknown parameter 'keep_actor' for ppo init_from") &&
+                        Catch::Contains("freeze_trunk_updates"));
   // values are checked against the options' specs: bounds and types, naming the option
   Params decay;
   decay.set("kl_decay", 1.5);

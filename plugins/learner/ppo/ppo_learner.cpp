@@ -5,11 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <deque>
 #include <numeric>
 #include <sstream>
 
+#include "lithe/sdk/cpu_clock.h"
 #include "lithe/sdk/random.h"
 
 namespace lithe::plugins {
@@ -21,13 +21,6 @@ using ppo::Mat;
 using ppo::Role;
 
 namespace {
-
-// CPU seconds of the calling thread: on a shared machine the fair clock for where time goes.
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
@@ -989,24 +982,7 @@ void PpoLearner::load(const std::string& path) {
 }
 
 void PpoLearner::init_from(const std::string& path, const Params& options) {
-  const auto specs = TransferOptions::specs();
-  // Unknown keys by hand: the SDK checks one value against its spec (check_param) and fills
-  // defaults (with_defaults), but the check of the keys themselves is the host's
-  // complete_params, which plugins do not link. Not a structured binding: clang before 16 cannot
-  // capture one in a lambda (preset clang).
-  for (const auto& entry : options.values()) {
-    const auto& key = entry.first;
-    const auto& value = entry.second;
-    auto it =
-        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
-    if (it == specs.end()) {
-      std::string valid;
-      for (const auto& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;
-      throw InvalidArgument("ppo init_from: unknown option '" + key + "' (valid: " + valid + ")");
-    }
-    if (auto err = check_param(*it, value)) throw InvalidArgument("ppo init_from: " + *err);
-  }
-  const Params o = Params::with_defaults(specs, options);
+  const Params o = Params::checked(TransferOptions::specs(), options, "ppo init_from");
   transfer_.keep_primitive_head = o.get_bool("keep_primitive_head");
   transfer_.reset_value_head = o.get_bool("reset_value_head");
   transfer_.freeze_trunk_updates = o.get_int("freeze_trunk_updates");

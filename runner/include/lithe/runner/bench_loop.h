@@ -1,7 +1,7 @@
 // The simulator benchmark loop shared by `lithe bench simulator` and bench/world_bench (library
 // lithe_bench_loop): it takes its actions from an ActionSource, so other load patterns (plan
-// replay, latency distributions of one primitive) plug in next to the random one. Also the CPU
-// clocks the `lithe bench` commands report.
+// replay, latency distributions of one primitive) plug in next to the random one. Its CPU clocks
+// are lithe/sdk/cpu_clock.h's (the ppo plugin times itself with them too).
 #ifndef LITHE_RUNNER_BENCH_LOOP_H_
 #define LITHE_RUNNER_BENCH_LOOP_H_
 
@@ -43,11 +43,6 @@ struct Measured {
 // with seed_cycle > 0 the episode seeds repeat: seed + episodes % seed_cycle.
 Measured measure(Simulator& sim, const ActionSource& next, uint64_t steps, uint64_t seed,
                  uint32_t obs_parts, uint64_t seed_cycle = 0);
-
-// CPU seconds used so far by the calling thread, or by the whole process: on a shared machine
-// the fair clocks for how fast code runs.
-double thread_cpu_seconds();
-double process_cpu_seconds();
 
 // Mean, median, 90th, 99th percentile and maximum of a sample (0 when empty).
 struct Distribution {

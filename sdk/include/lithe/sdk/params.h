@@ -96,6 +96,13 @@ class Params {
 
   // Every spec'd name set to its default, then overridden by `given`. Does not validate.
   static Params with_defaults(const std::vector<ParamSpec>& specs, const Params& given = {});
+  // `given` checked against `specs` (every name declared, every value its type, in bounds, one
+  // of its choices), then with_defaults. Throws lithe::InvalidArgument naming `owner`, the
+  // value's problem, or for an undeclared name a guess and the valid names. What the host does
+  // to a plugin's parameters before create(); a plugin calls it for options of its own (a
+  // learner's init_from options) so that they are refused in the same words.
+  static Params checked(const std::vector<ParamSpec>& specs, const Params& given,
+                        const std::string& owner);
 
  private:
   std::map<std::string, ParamValue, std::less<>> values_;

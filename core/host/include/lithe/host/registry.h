@@ -72,11 +72,6 @@ class Registry {
   std::vector<Problem> problems_;
 };
 
-// Checks `given` against `specs` and fills in defaults. Throws InvalidArgument naming `owner`
-// ("simulator 'symbolic'"), the parameter and the valid choices.
-Params complete_params(const std::vector<ParamSpec>& specs, const Params& given,
-                       const std::string& owner);
-
 }  // namespace lithe::host
 
 #endif  // LITHE_HOST_REGISTRY_H_

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lithe/sdk/error.h"
+#include "lithe/sdk/suggest.h"  // did_you_mean and join: most users of these errors want them
 
 namespace lithe::host {
 
@@ -42,14 +43,6 @@ class LoadError : public Error {
   std::string path_;
   std::string reason_;
 };
-
-// The closest candidate to `word` if it is plausibly a typo of it, else "".
-std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
-// The same as a clause for an error message: "; did you mean 'x'?", or "" when there is none.
-std::string did_you_mean_clause(const std::string& word,
-                                const std::vector<std::string>& candidates);
-// "a, b, c" (or "none").
-std::string join(const std::vector<std::string>& items, const std::string& sep = ", ");
 
 }  // namespace lithe::host
 
