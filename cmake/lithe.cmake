@@ -113,5 +113,10 @@ function(lithe_add_test name)
     endif()
   endif()
   lithe_target_defaults(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
+  # Each build's tests get a temporary folder of their own: tests keep their files under fixed
+  # names in temp_directory_path(), so two builds' suites running at once (release beside debug,
+  # a clean clone beside the checkout) would otherwise write into each other's files.
+  set(tmp "${lithe_BINARY_DIR}/test-tmp")
+  file(MAKE_DIRECTORY "${tmp}")
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600 ENVIRONMENT "TMPDIR=${tmp}")
 endfunction()
