@@ -156,11 +156,14 @@ bridge::Owned<Ref> owned(Ref ref, const std::shared_ptr<PluginLibrary>& lib) {
   return bridge::Owned<Ref>::destroyed(ref, lib);
 }
 
-// A raw instance from the plugin's create(params, extra..., &self, err), after the parameters
-// are checked and completed with defaults.
+// The user's parameters for `lib`, checked and completed with defaults.
+Params completed(const PluginLibrary& lib, const Params& params) {
+  return Params::checked(lib.params(), params, lib.label());
+}
+
+// A raw instance from the plugin's create(params, extra..., &self, err); `full` is completed().
 template <class Api, class Self, class... Extra>
-Self* create_raw(const PluginLibrary& lib, const Params& params, Extra... extra) {
-  Params full = Params::checked(lib.params(), params, lib.label());
+Self* create_raw(const PluginLibrary& lib, const Params& full, Extra... extra) {
   bridge::CParams c(full);
   Self* self = nullptr;
   bridge::ErrorCollector ec;
@@ -177,7 +180,8 @@ std::unique_ptr<Simulator> Registry::make_simulator(std::string_view name, const
                                                     const ActivityData& activity) const {
   auto lib = lookup(Kind::Simulator, name);
   bridge::CActivity act(activity);
-  auto* self = create_raw<lithe_simulator_api, lithe_simulator>(*lib, params, act.get());
+  auto* self =
+      create_raw<lithe_simulator_api, lithe_simulator>(*lib, completed(*lib, params), act.get());
   return std::make_unique<bridge::SimulatorProxy>(
       owned(lithe_simulator_ref{self, lib->api<lithe_simulator_api>()}, lib), lib->label());
 }
@@ -185,7 +189,7 @@ std::unique_ptr<Simulator> Registry::make_simulator(std::string_view name, const
 std::unique_ptr<Activity> Registry::make_activity(std::string_view name,
                                                   const Params& params) const {
   auto lib = lookup(Kind::Activity, name);
-  auto* self = create_raw<lithe_activity_api, lithe_activity>(*lib, params);
+  auto* self = create_raw<lithe_activity_api, lithe_activity>(*lib, completed(*lib, params));
   return std::make_unique<bridge::ActivityProxy>(
       owned(bridge::ActivityRef{self, lib->api<lithe_activity_api>()}, lib), lib->label());
 }
@@ -193,8 +197,8 @@ std::unique_ptr<Activity> Registry::make_activity(std::string_view name,
 std::vector<std::string> Registry::list_activities(std::string_view name,
                                                    const Params& params) const {
   auto lib = lookup(Kind::Activity, name);
-  Params full = Params::checked(lib->params(), params, lib->label());
-  bridge::CParams c(full);
+  const Params full = completed(*lib, params);
+  bridge::CParams c(full);  // a view: `full` outlives it
   bridge::StringCollector names;
   bridge::ErrorCollector ec;
   ec.check(lib->api<lithe_activity_api>()->list(c.get(), names.sink(), ec.sink()), lib->label());
@@ -203,18 +207,18 @@ std::vector<std::string> Registry::list_activities(std::string_view name,
 
 std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Params& params) const {
   auto lib = lookup(Kind::Encoder, name);
-  auto* self = create_raw<lithe_encoder_api, lithe_encoder>(*lib, params);
+  const Params full = completed(*lib, params);
+  auto* self = create_raw<lithe_encoder_api, lithe_encoder>(*lib, full);
   auto proxy = std::make_unique<bridge::EncoderProxy>(
       owned(lithe_encoder_ref{self, lib->api<lithe_encoder_api>()}, lib), lib->label());
-  const auto cache =
-      Params::checked(lib->params(), params, lib->label()).get_int(kEncoderCacheParam);
+  const auto cache = full.get_int(kEncoderCacheParam);
   if (cache == 0) return proxy;
   return std::make_unique<CachedEncoder>(std::move(proxy), static_cast<size_t>(cache));
 }
 
 std::unique_ptr<Learner> Registry::make_learner(std::string_view name, const Params& params) const {
   auto lib = lookup(Kind::Learner, name);
-  auto* self = create_raw<lithe_learner_api, lithe_learner>(*lib, params);
+  auto* self = create_raw<lithe_learner_api, lithe_learner>(*lib, completed(*lib, params));
   return std::make_unique<bridge::LearnerProxy>(
       owned(bridge::LearnerRef{self, lib->api<lithe_learner_api>()}, lib), lib->label());
 }
