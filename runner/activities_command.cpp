@@ -14,6 +14,7 @@
 #include "lithe/activity/summary.h"
 #include "lithe/activity/text.h"
 #include "lithe/host/spec_error.h"
+#include "lithe/sdk/suggest.h"
 #include "lithe/study/run.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/world/categories.h"
@@ -72,9 +73,8 @@ int unknown_activity(const std::string& wanted, const std::vector<Entry>& entrie
   std::vector<std::string> known;
   known.reserve(entries.size());
   for (const auto& e : entries) known.push_back(e.name);
-  const std::string guess = did_you_mean(wanted, known);
-  std::cerr << "error: unknown activity '" << wanted << "'"
-            << (guess.empty() ? "" : "; did you mean '" + guess + "'?") << "\n";
+  std::cerr << "error: unknown activity '" << wanted << "'" << did_you_mean_clause(wanted, known)
+            << "\n";
   return kExitUsage;
 }
 

@@ -5,6 +5,7 @@
 #include "lithe/activity/catalog.h"
 #include "lithe/activity/complete.h"
 #include "lithe/host/spec_error.h"
+#include "lithe/sdk/suggest.h"
 #include "lithe/study/run.h"
 #include "lithe/world/categories.h"
 

@@ -204,10 +204,9 @@ std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& 
 const ParamValue& Params::at(std::string_view name) const {
   auto it = values_.find(name);
   if (it == values_.end()) {
-    std::string known;
-    for (const auto& [k, v] : values_) known += (known.empty() ? "" : ", ") + k;
-    throw InvalidArgument("no parameter '" + std::string(name) +
-                          "' (have: " + (known.empty() ? std::string("none") : known) + ")");
+    std::vector<std::string> known;
+    for (const auto& [k, v] : values_) known.push_back(k);
+    throw InvalidArgument("no parameter '" + std::string(name) + "' (have: " + join(known) + ")");
   }
   return it->second;
 }

@@ -8,6 +8,7 @@
 #include "lithe/sdk/detail/c_views.h"
 #include "lithe/sdk/detail/proxy.h"
 #include "lithe/sdk/encoder_cache.h"
+#include "lithe/sdk/suggest.h"
 
 #ifndef LITHE_PLUGIN_RELDIR
 #define LITHE_PLUGIN_RELDIR "../lib/lithe/plugins"

@@ -1,4 +1,5 @@
 #include "lithe/host/yaml_params.h"
+#include "lithe/sdk/suggest.h"
 
 #include <algorithm>
 #include <cmath>

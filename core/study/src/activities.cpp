@@ -5,6 +5,7 @@
 #include "lithe/activity/complete.h"
 #include "lithe/activity/taxonomy.h"
 #include "lithe/host/spec_error.h"
+#include "lithe/sdk/suggest.h"
 #include "lithe/study/run.h"
 
 namespace lithe::study {

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "lithe/host/spec_error.h"
+#include "lithe/sdk/suggest.h"
 #include "lithe/study/analysis.h"
 #include "lithe/study/run.h"
 

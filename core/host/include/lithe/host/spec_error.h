@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "lithe/sdk/error.h"
-#include "lithe/sdk/suggest.h"  // did_you_mean and join: most users of these errors want them
 
 namespace lithe::host {
 
