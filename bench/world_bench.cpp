@@ -9,7 +9,7 @@
 
 #include "lithe/host/registry.h"
 #include "lithe/runner/bench_loop.h"
-#include "lithe/study/run.h"
+#include "lithe/study/activities.h"
 #include "lithe/world/simulator.h"
 #include "lithe/world/symbolic.h"
 #include "lithe/world/test/shared_activities.h"

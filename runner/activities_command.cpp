@@ -15,7 +15,7 @@
 #include "lithe/activity/text.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/suggest.h"
-#include "lithe/study/run.h"
+#include "lithe/study/activities.h"
 #include "lithe/testing/conformance.h"
 #include "lithe/world/categories.h"
 #include "lithe/world/planner.h"

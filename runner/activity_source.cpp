@@ -6,7 +6,7 @@
 #include "lithe/activity/complete.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/suggest.h"
-#include "lithe/study/run.h"
+#include "lithe/study/activities.h"
 #include "lithe/world/categories.h"
 
 namespace lithe::runner {

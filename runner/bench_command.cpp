@@ -6,7 +6,7 @@
 #include "activity_source.h"
 #include "cli.h"
 #include "lithe/runner/bench_loop.h"
-#include "lithe/study/run.h"
+#include "lithe/study/activities.h"
 #include "lithe/world/planner.h"
 #include "simulator_choice.h"
 

@@ -16,7 +16,7 @@
 #include "lithe/activity/catalog.h"
 #include "lithe/runner/bench_loop.h"
 #include "lithe/sdk/encoder_cache.h"
-#include "lithe/study/run.h"
+#include "lithe/study/activities.h"
 
 namespace lithe::runner {
 

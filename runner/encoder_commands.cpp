@@ -9,7 +9,7 @@
 #include "cli.h"
 #include "encoder_choice.h"
 #include "lithe/activity/catalog.h"
-#include "lithe/study/run.h"
+#include "lithe/study/activities.h"
 #include "lithe/study/similarity.h"
 
 namespace lithe::runner {

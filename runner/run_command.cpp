@@ -63,7 +63,7 @@ bool check_activities(Context& ctx, const study::Spec& s) {
 std::string describe(const study::Spec& s, const host::Registry& reg) {
   std::ostringstream os;
   auto v = [&](Kind k, const std::string& n) { return n + " " + reg.get(k, n).version(); };
-  os << s.study << " study '" << s.name << "': " << s.activities.size() << " activit"
+  os << study::name(s.study) << " study '" << s.name << "': " << s.activities.size() << " activit"
      << (s.activities.size() == 1 ? "y" : "ies");
   if (s.runs_scratch()) {
     const size_t n = s.scratch_activities().size();

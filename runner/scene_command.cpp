@@ -23,7 +23,7 @@
 #include "activity_source.h"
 #include "cli.h"
 #include "lithe/host/files.h"
-#include "lithe/study/run.h"
+#include "lithe/study/activities.h"
 #include "lithe/world/planner.h"
 #include "simulator_choice.h"
 

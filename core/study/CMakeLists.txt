@@ -3,13 +3,21 @@ add_library(lithe_study STATIC
   src/activities.cpp
   src/analysis.cpp
   src/executor.cpp
+  src/kinds.cpp
   src/metrics_csv.cpp
   src/report.cpp
+  src/report_document.cpp
   src/report_figures.cpp
+  src/report_util.cpp
   src/run.cpp
+  src/run_files.cpp
+  src/run_plan.cpp
   src/similarity.cpp
   src/spec.cpp
-  src/stats.cpp)
+  src/stats.cpp
+  src/study_files.cpp
+  src/study_inputs.cpp
+  src/transfer_measures.cpp)
 target_include_directories(lithe_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lithe_study PUBLIC lithe_host lithe_activity nlohmann_json::nlohmann_json)
 target_compile_definitions(lithe_study PRIVATE LITHE_VERSION="${PROJECT_VERSION}")

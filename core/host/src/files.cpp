@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <vector>
 
 namespace lithe::host {
@@ -179,6 +180,14 @@ std::string checksum(const fs::path& path) {
     h = fnv1a_file(h, f);
   }
   return hex(h);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read " + path.string() + ": " + os_error(errno));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error("cannot read " + path.string() + ": " + os_error(errno));
+  return text;
 }
 
 FolderLock::FolderLock(const fs::path& dir) {

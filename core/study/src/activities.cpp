@@ -1,3 +1,4 @@
+#include "lithe/study/activities.h"
 
 #include <algorithm>
 
@@ -6,7 +7,6 @@
 #include "lithe/activity/taxonomy.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/suggest.h"
-#include "lithe/study/run.h"
 
 namespace lithe::study {
 

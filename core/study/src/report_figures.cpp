@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "lithe/host/files.h"
 #include "lithe/sdk/error.h"
 #include "lithe/study/report.h"
 #include "report_util.h"
@@ -180,7 +181,7 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
     std::vector<Series> s;
     for (const auto& r : a.scratch)
       s.push_back({short_name(r.activity),
-                   curve_band(data, "scratch", "", r.activity, kScratchVariant, kSmoothing)});
+                   curve_band(data, Phase::scratch, "", r.activity, kScratchVariant, kSmoothing)});
     curves(sc, figdir,
            {"scratch_curves", "Scratch learning curves (mean over runs, band: min..max)"}, s);
   }
@@ -207,10 +208,11 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
 
   for (const auto& v : a.variants)
     for (const auto& t : a.targets) {
-      std::vector<Series> s{
-          {"scratch", curve_band(data, "transfer", "", t, kScratchVariant, kSmoothing), "#000000"}};
+      std::vector<Series> s{{"scratch",
+                             curve_band(data, Phase::transfer, "", t, kScratchVariant, kSmoothing),
+                             "#000000"}};
       for (const auto& src : a.sources) {
-        Band b = curve_band(data, "transfer", src, t, v, kSmoothing);
+        Band b = curve_band(data, Phase::transfer, src, t, v, kSmoothing);
         if (!b.mean.empty()) s.push_back({"from " + short_name(src), std::move(b)});
       }
       curves(sc, figdir,
@@ -280,7 +282,7 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
                    shell_quote(fs::absolute(log).string()) + " 2>&1")
                       .c_str());
   if (status != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw Error("gnuplot failed on " + script.string() + ":\n" + read_text(log));
+    throw Error("gnuplot failed on " + script.string() + ":\n" + host::read_text(log));
   for (const auto& f : sc.figures())
     for (const char* ext : {".svg", ".png"})
       if (!fs::exists(figdir / (f.name + ext)) || fs::file_size(figdir / (f.name + ext)) == 0)

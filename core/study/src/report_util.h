@@ -12,7 +12,6 @@ namespace lithe::study::detail {
 // Makes `path`'s folder and writes `text` there with host::write_file_atomic: complete or
 // absent, synced; a failure is a host::WriteError naming the file and the OS error.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
-std::string read_text(const std::filesystem::path& path);
 
 // A number for files: shortest round-trip-safe text ("" for NaN in CSV, "nan" in labels).
 std::string number(double v);
@@ -29,7 +28,7 @@ std::string short_name(const std::string& activity);
 struct Band {
   std::vector<double> mean, low, high;  // per episode, over the runs that reached it
 };
-Band curve_band(const StudyData& data, const std::string& study, const std::string& source,
+Band curve_band(const StudyData& data, Phase study, const std::string& source,
                 const std::string& target, const std::string& variant, size_t smoothing);
 
 }  // namespace lithe::study::detail

@@ -9,15 +9,17 @@
 
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/suggest.h"
+#include "lithe/study/activities.h"
 #include "lithe/study/analysis.h"
-#include "lithe/study/run.h"
 
 namespace lithe::study {
 
 using host::SpecError;
 
 const std::vector<std::string>& study_kinds() {
-  static const std::vector<std::string> kinds = {"scratch", "similarity", "transfer", "paper"};
+  static const std::vector<std::string> kinds = {name(StudyKind::scratch),
+                                                 name(StudyKind::similarity),
+                                                 name(StudyKind::transfer), name(StudyKind::paper)};
   return kinds;
 }
 
@@ -36,12 +38,13 @@ const std::vector<std::string> kAnalysisKeys = {"resamples", "seed", "reward_flo
 struct KindKeys {
   std::vector<std::string> required, optional;
 };
-const KindKeys& kind_keys(const std::string& kind) {
-  static const std::map<std::string, KindKeys> table{
-      {"scratch", {{"encoder", "learner", "train"}, {"simulator"}}},
-      {"similarity", {{"encoders"}, {}}},
-      {"transfer", {{"encoder", "learner", "train", "transfer"}, {"simulator", "encoders"}}},
-      {"paper", {{"encoder", "learner", "train", "transfer", "encoders"}, {"simulator"}}}};
+const KindKeys& kind_keys(StudyKind kind) {
+  static const std::map<StudyKind, KindKeys> table{
+      {StudyKind::scratch, {{"encoder", "learner", "train"}, {"simulator"}}},
+      {StudyKind::similarity, {{"encoders"}, {}}},
+      {StudyKind::transfer,
+       {{"encoder", "learner", "train", "transfer"}, {"simulator", "encoders"}}},
+      {StudyKind::paper, {{"encoder", "learner", "train", "transfer", "encoders"}, {"simulator"}}}};
   return table.at(kind);
 }
 // Blocks a study kind may not be given (it would ignore them silently otherwise).
@@ -452,8 +455,8 @@ std::vector<std::pair<std::string, std::string>> TransferSpec::pairs() const {
 std::vector<const ActivityChoice*> Spec::scratch_activities() const {
   std::vector<const ActivityChoice*> out;
   for (const auto& a : activities)
-    if (study != "transfer" || std::find(transfer.sources.begin(), transfer.sources.end(),
-                                         a.label) != transfer.sources.end())
+    if (study != StudyKind::transfer || std::find(transfer.sources.begin(), transfer.sources.end(),
+                                                  a.label) != transfer.sources.end())
       out.push_back(&a);
   return out;
 }
@@ -464,12 +467,10 @@ const ActivityChoice& Spec::activity(const std::string& label) const {
   throw InvalidArgument("no activity '" + label + "' in the spec");
 }
 
-Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
-  const YAML::Node& root = doc.root;
-  if (!root.IsMap()) fail(doc, root, "", "a spec is a YAML mapping (see docs/specs.md)");
-  check_keys(doc, root, "", kTopKeys);
-  Spec s;
-  s.file = doc.file;
+namespace {
+
+// The spec version, name, seed, study kind and thread count.
+void read_header(const host::YamlDoc& doc, const YAML::Node& root, Spec& s) {
   if (!root["lithe"])
     fail(doc, root, "lithe", "missing the spec version: add 'lithe: 1' at the top");
   const int64_t version = read_int(doc, root["lithe"], "lithe", 1);
@@ -490,14 +491,17 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
     fail(doc, root["name"], "name",
          "'" + s.name + "' is not a folder name of its own; name the study");
   if (root["seed"]) s.seed = static_cast<uint64_t>(read_int(doc, root["seed"], "seed", 0));
-  if (root["study"]) s.study = read_string(doc, root["study"], "study", study_kinds());
+  if (root["study"]) s.study = *study_kind(read_string(doc, root["study"], "study", study_kinds()));
   if (root["threads"]) {
     const int64_t t = read_int(doc, root["threads"], "threads", 0);
     if (t > 4096) fail(doc, root["threads"], "threads", "at most 4096 (0 = the cores)");
     s.threads = static_cast<int>(t);
   }
+}
 
-  // Each kind reads its own blocks: one it would ignore is an error, not a silent no-op.
+// Each kind reads its own blocks: one it would ignore is an error, not a silent no-op.
+void check_kind_blocks(const host::YamlDoc& doc, const YAML::Node& root, const host::Registry& reg,
+                       const Spec& s) {
   const KindKeys& kk = kind_keys(s.study);
   for (const auto& block : kKindBlocks) {
     const bool needed =
@@ -507,13 +511,13 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
     if (root[block] && !allowed) {
       std::vector<std::string> readers;
       for (const auto& k : study_kinds()) {
-        const KindKeys& o = kind_keys(k);
+        const KindKeys& o = kind_keys(*study_kind(k));
         if (std::find(o.required.begin(), o.required.end(), block) != o.required.end() ||
             std::find(o.optional.begin(), o.optional.end(), block) != o.optional.end())
           readers.push_back(k);
       }
       fail(doc, root[block], block,
-           "study " + s.study + " does not use '" + block + "' (read by study " +
+           "study " + name(s.study) + " does not use '" + block + "' (read by study " +
                join(readers, " and ") + "); remove it or change 'study'");
     }
     if (!root[block] && needed) {
@@ -526,10 +530,14 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
         hint = ", the budget of a scratch run, e.g. train: {episodes: 64, runs: 3}";
       else if (block == "transfer")
         hint = ", e.g. transfer: {sources: [locking_every_window], episodes: 160}";
-      fail(doc, root, block, "missing (study " + s.study + " needs it)" + hint);
+      fail(doc, root, block, "missing (study " + name(s.study) + " needs it)" + hint);
     }
   }
+}
 
+// `activity` or `activities`: names or plugin blocks, each listed once.
+void read_activities(const host::YamlDoc& doc, const YAML::Node& root, const host::Registry& reg,
+                     Spec& s) {
   if (root["activity"] && root["activities"])
     fail(doc, root["activity"], "activity", "give either 'activity' or 'activities', not both");
   std::optional<ActivityCatalog> catalog;
@@ -551,10 +559,53 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
   } else {
     fail(doc, root, "activities", "missing: which activities? e.g. activities: [storing_food]");
   }
+}
 
+// The `train` block: the budget of each scratch run and their number.
+void read_train(const host::YamlDoc& doc, const YAML::Node& t, Spec& s) {
+  if (!t.IsMap()) fail(doc, t, "train", "expected a mapping like {episodes: 64, runs: 3}");
+  check_keys(doc, t, "train", kTrainKeys);
+  if (t["episodes"])
+    s.train.episodes = static_cast<uint64_t>(read_int(doc, t["episodes"], "train.episodes", 1));
+  if (t["steps"])
+    s.train.steps = static_cast<uint64_t>(read_int(doc, t["steps"], "train.steps", 1));
+  if (t["runs"]) s.train.runs = static_cast<uint64_t>(read_int(doc, t["runs"], "train.runs", 1));
+  if (s.train.episodes == 0 && s.train.steps == 0)
+    fail(doc, t, "train", "give a budget: episodes, steps, or both");
+}
+
+// Run k (and transfer seed k) gets seed + k: the last seed must still be an int64, for
+// validate as for run.
+void check_seeds(const host::YamlDoc& doc, const YAML::Node& root, const Spec& s) {
+  const uint64_t count = std::max<uint64_t>(s.train.runs, s.runs_transfer() ? s.transfer.seeds : 1);
+  const uint64_t last = count - 1;
+  auto check_seed = [&](const YAML::Node& n, const std::string& key, int64_t seed) {
+    if (seed >= 0 && static_cast<uint64_t>(seed) > static_cast<uint64_t>(INT64_MAX) - last)
+      fail(doc, n, key,
+           "run k uses seed + k, and with " + std::to_string(count) +
+               " runs the last seed would exceed " + std::to_string(INT64_MAX) +
+               "; use a seed of at most " +
+               std::to_string(static_cast<uint64_t>(INT64_MAX) - last));
+  };
+  if (root["seed"]) check_seed(root["seed"], "seed", static_cast<int64_t>(s.seed));
+  if (root["learner"] && s.learner.params.has("seed"))
+    check_seed(root["learner"]["seed"], "learner.seed", s.learner.params.get_int("seed"));
+}
+
+}  // namespace
+
+Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
+  const YAML::Node& root = doc.root;
+  if (!root.IsMap()) fail(doc, root, "", "a spec is a YAML mapping (see docs/specs.md)");
+  check_keys(doc, root, "", kTopKeys);
+  Spec s;
+  s.file = doc.file;
+  read_header(doc, root, s);
+  check_kind_blocks(doc, root, reg, s);
+  read_activities(doc, root, reg, s);
   if (root["simulator"]) {
     s.simulator = read_plugin(doc, root["simulator"], "simulator", Kind::Simulator, reg);
-  } else if (s.study != "similarity") {
+  } else if (s.study != StudyKind::similarity) {
     s.simulator.name = kDefaultSimulator;
     if (!reg.find(Kind::Simulator, s.simulator.name))
       fail(doc, root, "simulator",
@@ -572,36 +623,11 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
       fail(doc, root["taxonomy"], "taxonomy",
            "no such file '" + s.taxonomy + "' (a bddl hierarchy JSON such as hierarchy_all.json)");
   }
-  if (root["train"]) {
-    const YAML::Node& t = root["train"];
-    if (!t.IsMap()) fail(doc, t, "train", "expected a mapping like {episodes: 64, runs: 3}");
-    check_keys(doc, t, "train", kTrainKeys);
-    if (t["episodes"])
-      s.train.episodes = static_cast<uint64_t>(read_int(doc, t["episodes"], "train.episodes", 1));
-    if (t["steps"])
-      s.train.steps = static_cast<uint64_t>(read_int(doc, t["steps"], "train.steps", 1));
-    if (t["runs"]) s.train.runs = static_cast<uint64_t>(read_int(doc, t["runs"], "train.runs", 1));
-    if (s.train.episodes == 0 && s.train.steps == 0)
-      fail(doc, t, "train", "give a budget: episodes, steps, or both");
-  }
+  if (root["train"]) read_train(doc, root["train"], s);
   if (root["transfer"]) read_transfer(doc, root["transfer"], s);
   if (root["analysis"]) read_analysis(doc, root["analysis"], s);
 
-  // Run k (and transfer seed k) gets seed + k: the last seed must still be an int64, for
-  // validate as for run.
-  const uint64_t count = std::max<uint64_t>(s.train.runs, s.runs_transfer() ? s.transfer.seeds : 1);
-  const uint64_t last = count - 1;
-  auto check_seed = [&](const YAML::Node& n, const std::string& key, int64_t seed) {
-    if (seed >= 0 && static_cast<uint64_t>(seed) > static_cast<uint64_t>(INT64_MAX) - last)
-      fail(doc, n, key,
-           "run k uses seed + k, and with " + std::to_string(count) +
-               " runs the last seed would exceed " + std::to_string(INT64_MAX) +
-               "; use a seed of at most " +
-               std::to_string(static_cast<uint64_t>(INT64_MAX) - last));
-  };
-  if (root["seed"]) check_seed(root["seed"], "seed", static_cast<int64_t>(s.seed));
-  if (root["learner"] && s.learner.params.has("seed"))
-    check_seed(root["learner"]["seed"], "learner.seed", s.learner.params.get_int("seed"));
+  check_seeds(doc, root, s);
   if (s.runs_transfer()) check_variants(s, reg);
   return s;
 }
@@ -632,7 +658,7 @@ YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
   n["sdk_abi_version"] = LITHE_SDK_ABI_VERSION;
   n["name"] = s.name;
   n["seed"] = s.seed;
-  n["study"] = s.study;
+  n["study"] = name(s.study);
   for (const auto& a : s.activities) {
     YAML::Node an = plugin_yaml(a.plugin, Kind::Activity, reg);
     an["activity"] = a.label;

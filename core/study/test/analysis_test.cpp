@@ -13,7 +13,7 @@ namespace {
 // A curve of `n` episodes: `early` for the first `k`, `late` afterwards.
 Curve curve(std::string study, std::string source, std::string target, std::string variant,
             uint64_t run, size_t n, double late, size_t k = 0, double early = 0) {
-  Curve c{std::move(study), std::move(source), std::move(target), std::move(variant), run, {}, {}};
+  Curve c{*phase(study), std::move(source), std::move(target), std::move(variant), run, {}, {}};
   for (size_t e = 0; e < n; ++e) {
     c.reward.push_back(e < k ? early : late);
     c.steps.push_back(10 * (e + 1));
@@ -108,7 +108,7 @@ TEST_CASE("runs shorter than a window and missing baselines are reported", "[ana
   d.curves.push_back(curve("transfer", "", "t", kScratchVariant, 0, 100, -54));
   d.curves.push_back(curve("transfer", "s", "t", "default", 0, 100, -50));
   d.curves.push_back(curve("transfer", "s", "u", "default", 0, 160, -50));  // no baseline for u
-  d.failures.push_back({"transfer", "s", "t", "default", 1, "NaN loss"});
+  d.failures.push_back({Phase::transfer, "s", "t", "default", 1, "NaN loss"});
   Analysis a = analyze(d, options());
   CHECK(!std::isnan(a.transfer[0].ratio.at(80)[0][0].value));
   CHECK(std::isnan(a.transfer[0].ratio.at(160)[0][0].value));

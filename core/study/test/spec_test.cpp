@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "lithe/host/spec_error.h"
-#include "lithe/study/run.h"
+#include "lithe/study/activities.h"
 #include "lithe/study/spec.h"
 #include "lithe/study/test/study_registry.h"
 
@@ -192,7 +192,7 @@ TEST_CASE("spec: a transfer study reads with its defaults and variants", "[study
   REQUIRE(registry().find(Kind::Learner, "ppo") != nullptr);
   auto doc = host::load_yaml_string(kTransfer, "spec.yaml");
   study::Spec s = study::load_spec(doc, registry());
-  CHECK(s.study == "transfer");
+  CHECK(s.study == study::StudyKind::transfer);
   CHECK(s.transfer.sources == std::vector<std::string>{"locking_every_window"});
   CHECK(s.transfer.targets.size() == 3);  // default: every activity
   CHECK(s.transfer.pairs().size() == 2);  // source != target

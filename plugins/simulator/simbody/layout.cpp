@@ -50,6 +50,8 @@ RoomIndex Layout::room_at(V3 p) const {
   return RoomIndex{};
 }
 
+// Over the size limit, not split yet (issue 24 left the simbody plugin alone; docs/development.md).
+// NOLINTNEXTLINE(readability-function-size)
 Layout lay_out(Bodies& bodies, const std::vector<Piece>& pieces,
                const IndexedVector<RoomIndex, BodyIndex>& floors, BodyIndex ground,
                const IndexedVector<RoomIndex, std::string>& room_names,

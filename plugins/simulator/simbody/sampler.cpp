@@ -62,6 +62,8 @@ bool PoseSampler::collides(const Group& g, const std::vector<Collider>& others) 
   return false;
 }
 
+// Over the size limit, not split yet (issue 24 left the simbody plugin alone; docs/development.md).
+// NOLINTNEXTLINE(readability-function-size)
 bool PoseSampler::sample_in(const Group& g, const std::vector<Region>& regions, BodyIndex owner,
                             SampleRules rules, Rng& rng, int tries) {
   const bool cavity = rules.cavity;

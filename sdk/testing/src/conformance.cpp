@@ -81,6 +81,9 @@ void check_result(Report& r, const Spaces& s, const StepResult& res, uint32_t pa
 
 }  // namespace
 
+// Over the size limit: a checklist of the simulator contract read top to bottom, one short check
+// after another (docs/development.md).
+// NOLINTNEXTLINE(readability-function-size)
 Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
                        const SimulatorCheck& opt) {
   Report r("simulator");

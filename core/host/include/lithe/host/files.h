@@ -60,6 +60,10 @@ class AppendFile {
 std::string checksum(const std::filesystem::path& path);
 std::string checksum_text(std::string_view text);
 
+// The whole of a file's bytes. Throws lithe::Error "cannot read FILE: <OS error>" when it cannot
+// be opened or read (a missing file is an error, never "").
+std::string read_text(const std::filesystem::path& path);
+
 // An exclusive lock on a folder: flock(2) on `<dir>/.lock`, which holds the owner's pid. The
 // kernel releases it when the process ends, however it ends, so a stale lock cannot exist.
 class FolderLock {

@@ -11,15 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "lithe/study/kinds.h"
 #include "lithe/study/stats.h"
 
 namespace lithe::study {
 
 // One run's learning curve, one value per finished episode.
 struct Curve {
-  std::string study;    // "scratch" or "transfer"
-  std::string source;   // transfer: the source activity; "" for a scratch learner
-  std::string target;   // the activity trained on
+  Phase study = Phase::scratch;  // the scratch study, or a transfer study (baseline or learner)
+  std::string source;            // transfer: the source activity; "" for a scratch learner
+  std::string target;            // the activity trained on
   std::string variant;  // transfer: the variant's name; kScratchVariant for scratch learners
   uint64_t run = 0;     // run (scratch study) or seed index (transfer study)
   std::vector<double> reward;
@@ -39,7 +40,8 @@ struct SimilarityMatrix {
 
 // A run that did not finish, and why (reported, never silently dropped).
 struct Failure {
-  std::string study, source, target, variant;
+  Phase study = Phase::scratch;
+  std::string source, target, variant;
   uint64_t run = 0;
   std::string reason;
 };

@@ -28,6 +28,7 @@
 #include "lithe/host/registry.h"
 #include "lithe/host/yaml_params.h"
 #include "lithe/sdk/params.h"
+#include "lithe/study/kinds.h"
 
 namespace lithe::study {
 
@@ -92,7 +93,7 @@ struct Spec {
   std::string file;
   std::string name;
   uint64_t seed = 0;
-  std::string study = "scratch";
+  StudyKind study = StudyKind::scratch;
   std::vector<ActivityChoice> activities;
   PluginChoice simulator, encoder, learner;
   TrainBudget train;
@@ -104,17 +105,15 @@ struct Spec {
   AnalysisSpec analysis;
 
   // What the study kind runs.
-  bool runs_scratch() const {
-    return study == "scratch" || study == "transfer" || study == "paper";
-  }
-  bool runs_transfer() const { return study == "transfer" || study == "paper"; }
+  bool runs_scratch() const { return lithe::study::runs_scratch(study); }
+  bool runs_transfer() const { return lithe::study::runs_transfer(study); }
   // The activities whose scratch runs the study trains: all (scratch, paper), or the transfer
   // sources only (transfer: they give the source policies).
   std::vector<const ActivityChoice*> scratch_activities() const;
   const ActivityChoice& activity(const std::string& label) const;
 };
 
-// The study kinds this lithe runs.
+// The names of the study kinds this lithe runs (kinds.h), for messages and the spec reader.
 const std::vector<std::string>& study_kinds();
 
 // Applies `--set key.path=value` overrides to the document before it is read; a value is

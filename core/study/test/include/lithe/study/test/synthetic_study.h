@@ -22,7 +22,7 @@ inline study::StudyData synthetic_study() {
   auto noise = [&] { return static_cast<double>(rng.below(1000)) / 100.0 - 5.0; };
   auto make = [&](const std::string& st, const std::string& src, const std::string& tgt,
                   const std::string& variant, uint64_t run, size_t n, double boost) {
-    Curve c{st, src, tgt, variant, run, {}, {}};
+    Curve c{*study::phase(st), src, tgt, variant, run, {}, {}};
     uint64_t steps = 0;
     for (size_t e = 0; e < n; ++e) {
       c.reward.push_back(-40.0 + 0.3 * static_cast<double>(e) +
@@ -43,8 +43,8 @@ inline study::StudyData synthetic_study() {
         d.curves.push_back(
             make("transfer", acts[s], acts[t], "default", k, 40, 25 * hashing[s][t]));
         if (s == 2 && t == 1 && k == 2) {
-          d.failures.push_back(
-              {"transfer", acts[s], acts[t], "freeze_trunk", k, "NaN loss, at update 3"});
+          d.failures.push_back({study::Phase::transfer, acts[s], acts[t], "freeze_trunk", k,
+                                "NaN loss, at update 3"});
           continue;
         }
         d.curves.push_back(

@@ -1,0 +1,342 @@
+// report.md and report.html (report.h): the report built once as a small document model, then
+// rendered as Markdown and as self-contained HTML.
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "lithe/host/files.h"
+#include "lithe/sdk/error.h"
+#include "lithe/study/report.h"
+#include "report_util.h"
+
+namespace lithe::study {
+
+namespace fs = std::filesystem;
+using stats::Estimate;
+using namespace detail;
+
+namespace {
+
+// --- report document -------------------------------------------------------------------------
+
+// The report as a small document model, rendered once as Markdown and once as HTML.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+struct Block {
+  enum Kind { Heading, Paragraph, Bullets, TableBlock, FigureBlock } kind;
+  std::string text;
+  std::vector<std::string> items;
+  Table table;
+  Figure figure;
+};
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+std::string base64(const std::string& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const uint32_t v = (uint8_t(in[i]) << 16) | (uint8_t(in[i + 1]) << 8) | uint8_t(in[i + 2]);
+    for (int s = 18; s >= 0; s -= 6) out += k[(v >> s) & 63];
+  }
+  if (i < in.size()) {
+    uint32_t v = uint8_t(in[i]) << 16;
+    if (i + 1 < in.size()) v |= uint8_t(in[i + 1]) << 8;
+    out += k[(v >> 18) & 63];
+    out += k[(v >> 12) & 63];
+    out += i + 1 < in.size() ? k[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string render_markdown(const std::vector<Block>& doc) {
+  std::string md;
+  for (const auto& b : doc) {
+    switch (b.kind) {
+      case Block::Heading:
+        md += b.text + "\n\n";
+        break;
+      case Block::Paragraph:
+        md += b.text + "\n\n";
+        break;
+      case Block::Bullets:
+        for (const auto& i : b.items) md += "- " + i + "\n";
+        md += "\n";
+        break;
+      case Block::TableBlock: {
+        auto row = [](const std::vector<std::string>& cells) {
+          std::string s = "|";
+          for (const auto& c : cells) s += " " + c + " |";
+          return s + "\n";
+        };
+        md += row(b.table.header);
+        md += row(std::vector<std::string>(b.table.header.size(), "---"));
+        for (const auto& r : b.table.rows) md += row(r);
+        md += "\n";
+        break;
+      }
+      case Block::FigureBlock:
+        md += "![" + b.figure.caption + "](figures/" + b.figure.name + ".svg)\n\n*" +
+              b.figure.caption + "*\n\n";
+        break;
+    }
+  }
+  return md;
+}
+
+std::string render_html(const std::vector<Block>& doc, const fs::path& dir,
+                        const std::string& title) {
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
+      html_escape(title) +
+      "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 "
+      "1em;color:#222}table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid "
+      "#bbb;padding:.25em .6em;text-align:right}th{background:#eee}td:first-child{text-align:"
+      "left}figure{margin:1.5em 0}img{max-width:100%}figcaption{font-style:italic}</style>"
+      "</head><body>\n";
+  for (const auto& b : doc) {
+    switch (b.kind) {
+      case Block::Heading: {
+        const size_t level = b.text.find(' ');
+        const std::string tag = "h" + std::to_string(level);
+        h += "<" + tag + ">" + html_escape(b.text.substr(level + 1)) + "</" + tag + ">\n";
+        break;
+      }
+      case Block::Paragraph:
+        h += "<p>" + html_escape(b.text) + "</p>\n";
+        break;
+      case Block::Bullets:
+        h += "<ul>";
+        for (const auto& i : b.items) h += "<li>" + html_escape(i) + "</li>";
+        h += "</ul>\n";
+        break;
+      case Block::TableBlock:
+        h += "<table><tr>";
+        for (const auto& c : b.table.header) h += "<th>" + html_escape(c) + "</th>";
+        h += "</tr>\n";
+        for (const auto& r : b.table.rows) {
+          h += "<tr>";
+          for (const auto& c : r) h += "<td>" + html_escape(c) + "</td>";
+          h += "</tr>\n";
+        }
+        h += "</table>\n";
+        break;
+      case Block::FigureBlock: {
+        const fs::path png = dir / "figures" / (b.figure.name + ".png");
+        h += "<figure><img alt=\"" + html_escape(b.figure.caption) +
+             "\" src=\"data:image/png;base64," + base64(host::read_text(png)) + "\"><figcaption>" +
+             html_escape(b.figure.caption) + "</figcaption></figure>\n";
+        break;
+      }
+    }
+  }
+  return h + "</body></html>\n";
+}
+
+Block heading(int level, const std::string& text) {
+  return {Block::Heading, std::string(static_cast<size_t>(level), '#') + " " + text, {}, {}, {}};
+}
+Block paragraph(const std::string& text) { return {Block::Paragraph, text, {}, {}, {}}; }
+Block bullets(std::vector<std::string> items) {
+  return {Block::Bullets, "", std::move(items), {}, {}};
+}
+Block table(Table t) { return {Block::TableBlock, "", {}, std::move(t), {}}; }
+
+Table matrix_table(const Analysis& a, const EstimateMatrix& m, int digits) {
+  Table t;
+  t.header.emplace_back("source \\ target");
+  for (const auto& c : a.targets) t.header.push_back(short_name(c));
+  for (size_t s = 0; s < a.sources.size(); ++s) {
+    std::vector<std::string> row{short_name(a.sources[s])};
+    for (size_t c = 0; c < a.targets.size(); ++c) row.push_back(with_interval(m[s][c], digits));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+std::string study_name(const nlohmann::json& provenance) {
+  if (provenance.contains("name") && provenance["name"].is_string()) return provenance["name"];
+  return "study";
+}
+
+}  // namespace
+
+// --- report ----------------------------------------------------------------------------------
+
+void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
+                  const std::vector<Figure>& figures, const std::string& figures_note,
+                  const nlohmann::json& provenance) {
+  const std::string title = "lithe study report: " + study_name(provenance);
+  std::vector<Block> doc;
+  auto figure = [&](const std::string& prefix) {
+    for (const auto& f : figures)
+      if (f.name.rfind(prefix, 0) == 0) doc.push_back({Block::FigureBlock, "", {}, {}, f});
+  };
+  doc.push_back(heading(1, title));
+  const auto& o = a.options;
+  std::ostringstream opts;
+  opts << "Confidence intervals: " << fixed(100 * o.bootstrap.confidence, 0)
+       << "% percentile bootstrap, " << o.bootstrap.resamples << " resamples (seed "
+       << o.bootstrap.seed << "), transfer and scratch seeds resampled independently per pair. "
+       << "Rewards shifted by the lowest possible episode reward " << number(o.reward_floor)
+       << " for the transfer ratio; jump-start and final-window gain over " << o.head_episodes
+       << " episodes. Formulas: docs/analysis.md.";
+  doc.push_back(paragraph(opts.str()));
+
+  doc.push_back(heading(2, "Missing"));
+  if (a.missing.empty())
+    doc.push_back(
+        paragraph("Nothing: every run the data names finished and every measure was computed."));
+  else
+    doc.push_back(bullets(a.missing));
+
+  doc.push_back(heading(2, "Scratch: final mean reward"));
+  if (a.scratch.empty()) {
+    doc.push_back(paragraph("No scratch runs in this folder."));
+  } else {
+    Table t{{"activity", "runs", "chosen run", "final (chosen run)", "mean over runs [95% CI]",
+             "paper Table 1"},
+            {}};
+    for (const auto& s : a.scratch) {
+      std::string paper = "–";
+      for (const auto& p : paper_table1())
+        if (s.activity == p.activity) paper = fixed(p.final_reward, 1);
+      t.rows.push_back({s.activity, std::to_string(s.runs.size()),
+                        s.runs.empty() ? "–" : std::to_string(s.chosen_run),
+                        fixed(s.final_mean_reward, 1), with_interval(s.final_over_runs, 1), paper});
+    }
+    doc.push_back(table(t));
+    doc.push_back(paragraph("Final = mean episode reward over a run's last " +
+                            fixed(100 * o.final_fraction, 0) +
+                            "% of episodes; the run with the highest final is the activity's "
+                            "source policy (the paper reports the top policy's)."));
+    figure("scratch");
+  }
+
+  if (!data.similarity.empty()) {
+    doc.push_back(heading(2, "Similarity"));
+    for (const auto& s : data.similarity) {
+      Table t;
+      t.header.emplace_back("");
+      for (const auto& n : s.activities) t.header.push_back(short_name(n));
+      for (size_t r = 0; r < s.activities.size(); ++r) {
+        std::vector<std::string> row{short_name(s.activities[r])};
+        for (double v : s.values[r]) row.push_back(fixed(v, 2));
+        t.rows.push_back(row);
+      }
+      doc.push_back(heading(3, "Encoder " + s.encoder));
+      doc.push_back(table(t));
+    }
+    figure("similarity");
+  }
+
+  if (!a.transfer.empty()) {
+    doc.push_back(heading(2, "Transfer"));
+    for (const auto& m : a.transfer) {
+      for (const auto& [w, mat] : m.ratio) {
+        doc.push_back(heading(3, "Transfer ratio, variant " + m.variant + ", first " +
+                                     std::to_string(w) + " episodes"));
+        doc.push_back(table(matrix_table(a, mat, 2)));
+        if (m.ratio_iqm.count(w))
+          doc.push_back(paragraph(
+              "Interquartile mean over pairs: " + with_interval(m.ratio_iqm.at(w), 2) + "."));
+        figure("ratio_" + m.variant + "_W" + std::to_string(w));
+      }
+      doc.push_back(heading(3, "Jump-start (mean reward of the first " +
+                                   std::to_string(o.head_episodes) +
+                                   " episodes, transfer minus scratch), variant " + m.variant));
+      doc.push_back(table(matrix_table(a, m.jump_start, 1)));
+      for (const auto& [w, mat] : m.final_gain) {
+        doc.push_back(heading(3, "Final-window gain (mean reward of episodes " +
+                                     std::to_string(w - std::min(w, o.head_episodes) + 1) + "-" +
+                                     std::to_string(w) + ", transfer minus scratch), variant " +
+                                     m.variant));
+        doc.push_back(table(matrix_table(a, mat, 1)));
+      }
+      for (const auto& [w, mat] : m.forgetting) {
+        doc.push_back(heading(3, "Forgetting by episode " + std::to_string(w) +
+                                     " (jump-start minus final-window gain), variant " +
+                                     m.variant));
+        doc.push_back(table(matrix_table(a, mat, 1)));
+      }
+    }
+    figure("curves_");
+  }
+
+  if (!a.improvement.empty()) {
+    doc.push_back(heading(2, "Probability of improvement"));
+    Table t{{"better", "than", "window", "pairs", "P(better) [95% CI]"}, {}};
+    for (const auto& i : a.improvement)
+      t.rows.push_back({i.better, i.worse, std::to_string(i.window), std::to_string(i.pairs),
+                        with_interval(i.probability, 2)});
+    doc.push_back(table(t));
+  }
+
+  if (!a.correlation.empty()) {
+    doc.push_back(heading(2, "Similarity against transfer ratio"));
+    Table t{{"encoder", "variant", "window", "target", "pairs", "Spearman [95% CI]",
+             "Pearson [95% CI]"},
+            {}};
+    for (const auto& c : a.correlation)
+      t.rows.push_back({c.encoder, c.variant, std::to_string(c.window),
+                        c.target.empty() ? "pooled" : short_name(c.target),
+                        std::to_string(c.points), with_interval(c.spearman, 2),
+                        with_interval(c.pearson, 2)});
+    doc.push_back(table(t));
+    figure("scatter_");
+  }
+
+  if (!a.selection.empty()) {
+    doc.push_back(heading(2, "Source selection by similarity"));
+    Table t{{"encoder", "variant", "window", "targets", "top-1", "random top-1", "regret",
+             "random regret"},
+            {}};
+    for (const auto& s : a.selection)
+      t.rows.push_back({s.encoder, s.variant, std::to_string(s.window),
+                        std::to_string(s.rows.size()), fixed(s.top1, 2), fixed(s.random_top1, 2),
+                        fixed(s.regret, 3), fixed(s.random_regret, 3)});
+    doc.push_back(table(t));
+    doc.push_back(paragraph(
+        "top-1: how often the most similar measured source is a best measured source; regret: the "
+        "best ratio minus the chosen source's; random: the exact expectation for a source chosen "
+        "uniformly among the measured ones."));
+  }
+
+  if (figures.empty()) {
+    doc.push_back(heading(2, "Figures"));
+    doc.push_back(paragraph(figures_note.empty() ? "No figures." : figures_note));
+  }
+  write_atomically(dir / "report.md", render_markdown(doc));
+  write_atomically(dir / "report.html", render_html(doc, dir, title));
+}
+
+}  // namespace lithe::study

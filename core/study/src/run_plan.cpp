@@ -1,0 +1,153 @@
+#include "run_plan.h"
+
+#include <map>
+#include <utility>
+
+#include "lithe/host/files.h"
+
+namespace lithe::study::detail {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+Params learner_params(const Spec& spec, const host::Registry& reg, uint64_t run) {
+  Params p = spec.learner.params;
+  const auto& lib = reg.get(Kind::Learner, spec.learner.name);
+  for (const auto& s : lib.params()) {
+    if (s.name != "seed" || s.type != ParamType::Int) continue;
+    // Run k uses seed + k: of the learner block if given there, else of the spec.
+    const int64_t base = p.has("seed") ? p.get_int("seed") : static_cast<int64_t>(spec.seed);
+    p.set("seed", base + static_cast<int64_t>(run));  // load_spec checked that it fits
+  }
+  return p;
+}
+
+// The seed run k gets (docs/specs.md): the learner's `seed` + k, else the spec's seed + k.
+int64_t run_seed(const Spec& spec, const Params& learner, uint64_t run) {
+  return learner.has("seed") ? learner.get_int("seed")
+                             : static_cast<int64_t>(spec.seed) + static_cast<int64_t>(run);
+}
+
+std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, const fs::path& out,
+                                  const std::string& digest) {
+  std::vector<RunPlan> scratch;
+  for (const ActivityChoice* choice : spec.scratch_activities())
+    for (uint64_t k = 0; k < spec.train.runs; ++k) {
+      RunPlan p;
+      p.study = Phase::scratch;
+      p.target = choice->label;
+      p.variant = kScratchVariant;
+      p.index = k;
+      p.dir = out / "runs" / choice->label / ("run_" + std::to_string(k));
+      p.activity = choice;
+      p.learner = learner_params(spec, reg, k);
+      p.id = RunIdentity{digest,
+                         "scratch/" + choice->label + "/run_" + std::to_string(k),
+                         choice->label,
+                         k,
+                         run_seed(spec, p.learner, k),
+                         ""};
+      p.budget = Budget{spec.train.steps, spec.train.episodes};
+      p.label = "scratch " + choice->label + " run " + std::to_string(k);
+      scratch.push_back(std::move(p));
+    }
+  return scratch;
+}
+
+// A transfer study's run on `target` with seed index k, before its kind is set.
+RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const std::string& digest,
+                  const std::string& target, uint64_t k) {
+  RunPlan p;
+  p.study = Phase::transfer;
+  p.target = target;
+  p.index = k;
+  p.activity = &spec.activity(target);
+  p.learner = learner_params(spec, reg, k);
+  p.budget = Budget{0, spec.transfer.episodes};
+  p.id = RunIdentity{digest, "", target, k, run_seed(spec, p.learner, k), ""};
+  return p;
+}
+
+std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, const fs::path& out,
+                                   const std::string& digest) {
+  std::vector<RunPlan> transfer;
+  const TransferSpec& t = spec.transfer;
+  // Baselines first, targets in spec order: the analysis orders activities by first sight.
+  for (const auto& target : t.targets) {
+    bool has_pair = false;
+    for (const auto& pr : t.pairs()) has_pair = has_pair || pr.second == target;
+    if (!has_pair) continue;
+    for (uint64_t k = 0; k < t.seeds; ++k) {
+      RunPlan p = seed_plan(spec, reg, digest, target, k);
+      p.variant = kScratchVariant;
+      p.dir = out / "baseline" / target / ("seed_" + std::to_string(k));
+      p.id.job = "baseline/" + target + "/seed_" + std::to_string(k);
+      p.label = "baseline " + target + " seed " + std::to_string(k);
+      transfer.push_back(std::move(p));
+    }
+  }
+  for (const auto& v : t.variants)
+    for (const auto& pr : t.pairs())
+      for (uint64_t k = 0; k < t.seeds; ++k) {
+        RunPlan p = seed_plan(spec, reg, digest, pr.second, k);
+        p.source = pr.first;
+        p.variant = v.name;
+        p.init_options = &v.options;
+        p.dir = out / "transfer" / v.name / pr.first / pr.second / ("seed_" + std::to_string(k));
+        p.id.job =
+            "transfer/" + v.name + "/" + pr.first + "/" + pr.second + "/seed_" + std::to_string(k);
+        p.label = "transfer " + pr.first + " -> " + pr.second + " (" + v.name + ") seed " +
+                  std::to_string(k);
+        transfer.push_back(std::move(p));
+      }
+  return transfer;
+}
+
+}  // namespace
+
+StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path& out,
+                     const std::string& digest) {
+  StudyPlan plan;
+  if (spec.runs_scratch()) plan.scratch = plan_scratch(spec, reg, out, digest);
+  if (spec.runs_transfer()) plan.transfer = plan_transfer(spec, reg, out, digest);
+  return plan;
+}
+
+void verify_earlier_runs(const StudyPlan& plan) {
+  for (const auto* plans : {&plan.scratch, &plan.transfer})
+    for (const RunPlan& p : *plans)
+      if (fs::exists(p.dir / "result.json")) verify_run(p.dir, p.id, false);
+}
+
+void choose_source_policies(const Spec& spec, const fs::path& out,
+                            const std::vector<Curve>& scratch_curves,
+                            std::vector<RunPlan>& transfer) {
+  const double fraction = AnalysisOptions().final_fraction;
+  std::map<std::string, std::pair<fs::path, std::string>> policy;  // source -> (file, checksum)
+  for (const auto& source : spec.transfer.sources) {
+    std::vector<double> finals;
+    std::vector<const Curve*> runs;
+    for (const Curve& c : scratch_curves)
+      if (c.target == source && !c.reward.empty()) {
+        finals.push_back(final_reward(c.reward, fraction));
+        runs.push_back(&c);
+      }
+    if (finals.empty()) continue;
+    const Curve* best = runs[best_run(finals)];
+    const fs::path file = out / "runs" / source / ("run_" + std::to_string(best->run)) / "policy";
+    policy[source] = {file, host::checksum(file)};
+  }
+  for (RunPlan& p : transfer) {
+    if (p.source.empty()) continue;
+    auto it = policy.find(p.source);
+    if (it == policy.end()) {
+      p.no_source = "no source policy: no scratch run of " + p.source + " finished";
+      continue;
+    }
+    p.source_policy = it->second.first.string();
+    p.id.source_checksum = it->second.second;
+  }
+}
+
+}  // namespace lithe::study::detail

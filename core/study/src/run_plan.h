@@ -1,0 +1,59 @@
+// The plan of a study (run.h): every run, fixed before any starts, and the source policy of
+// each transfer run, fixed once the scratch runs are done.
+#ifndef LITHE_STUDY_SRC_RUN_PLAN_H_
+#define LITHE_STUDY_SRC_RUN_PLAN_H_
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "lithe/host/registry.h"
+#include "lithe/study/analysis.h"
+#include "lithe/study/spec.h"
+#include "run_files.h"
+
+namespace lithe::study::detail {
+
+// One run of the study: a scratch run, a scratch baseline of a transfer target, or a transfer
+// learner. Everything it needs is fixed before any run starts (but the source policy, fixed
+// after the scratch runs), so jobs share nothing mutable.
+struct RunPlan {
+  Phase study = Phase::scratch;
+  std::string source, target, variant;  // as in curves.csv
+  uint64_t index = 0;                   // run k, or seed index k
+  std::filesystem::path dir;
+  RunIdentity id;
+  const ActivityChoice* activity = nullptr;  // the activity trained on
+  Params learner;
+  Budget budget;
+  const Params* init_options = nullptr;  // transfer: the variant's init_from options
+  std::string source_policy;             // transfer: the source policy's file
+  std::string no_source;                 // transfer: why there is no source policy
+  std::string label;                     // for progress lines
+};
+
+struct StudyPlan {
+  std::vector<RunPlan> scratch;   // the scratch study's runs, activity by activity
+  std::vector<RunPlan> transfer;  // the baselines first (targets in spec order), then transfer
+};
+
+// Every run of `spec` into the folder `out`, its seeds from (spec seed, run index) alone;
+// `digest` is the resolved spec's checksum each result.json records.
+StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const std::filesystem::path& out,
+                     const std::string& digest);
+
+// Verifies every complete run found (throws SpecError on one that is not this study's), before
+// anything is written, so a refused folder is left as it was.
+void verify_earlier_runs(const StudyPlan& plan);
+
+// The source policy of each source activity: its scratch run with the highest final reward (mean
+// over the last 10% of its episodes; the lowest run index on ties). Sets each transfer run's
+// source_policy and source checksum, or no_source when the source has no finished scratch run.
+void choose_source_policies(const Spec& spec, const std::filesystem::path& out,
+                            const std::vector<Curve>& scratch_curves,
+                            std::vector<RunPlan>& transfer);
+
+}  // namespace lithe::study::detail
+
+#endif  // LITHE_STUDY_SRC_RUN_PLAN_H_
