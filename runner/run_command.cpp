@@ -89,6 +89,8 @@ std::string describe(const study::Spec& s, const host::Registry& reg) {
   if (!s.learner.name.empty())
     os << "\n  simulator " << v(Kind::Simulator, s.simulator.name) << ", encoder "
        << v(Kind::Encoder, s.encoder.name) << ", learner " << v(Kind::Learner, s.learner.name);
+  const study::RunCount runs = s.run_count();
+  os << "\n  runs: " << runs.total() << " in all (the limit max_runs is " << s.max_runs << ")";
   os << "\n  activities:";
   for (const auto& a : s.activities) os << " " << a.label;
   return os.str();

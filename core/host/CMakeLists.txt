@@ -4,6 +4,7 @@ add_library(lithe_host STATIC
   src/library.cpp
   src/registry.cpp
   src/spec_error.cpp
+  src/yaml_load.cpp
   src/yaml_params.cpp)
 add_library(lithe::host ALIAS lithe_host)
 target_include_directories(lithe_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

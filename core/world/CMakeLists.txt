@@ -20,7 +20,7 @@ add_library(lithe_world STATIC
   ${LITHE_CATEGORIES_CPP})
 add_library(lithe::world ALIAS lithe_world)
 target_include_directories(lithe_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(lithe_world PUBLIC lithe_sdk lithe_activity PRIVATE yaml-cpp)
+target_link_libraries(lithe_world PUBLIC lithe_sdk lithe_activity PRIVATE lithe_host yaml-cpp)
 lithe_target_defaults(lithe_world)
 
 # The world tests' support library is also the benchmarks' (bench/world_bench.cpp), so the

@@ -114,6 +114,55 @@ TEST_CASE("duplicate keys are an error naming both lines", "[cli][input]") {
   CHECK_THAT(nested.err, Catch::Contains("train.episodes: duplicate key"));
 }
 
+TEST_CASE("YAML that would not end is refused at once, naming the line", "[cli][input]") {
+  // Ten levels of ten aliases ("billion laughs"), under a key nothing reads: 10^10 values.
+  std::string laughs = "unread:\n  a0: &a0 lol\n";
+  for (int i = 1; i <= 10; ++i) {
+    laughs += "  a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) laughs += (j ? ", *a" : "*a") + std::to_string(i - 1);
+    laughs += "]\n";
+  }
+  const std::string spec = spec_file("laughs", "lithe: 1\nname: a\n" + laughs);
+  const auto r = run_lithe("validate " + spec, "timeout 60");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains(spec + ":10:") && Catch::Contains("alias *a5") &&
+                        Catch::Contains("1000000 values"));
+  // An endless file: read up to the limit, then refused.
+  const auto zero = run_lithe("validate /dev/zero", "timeout 60");
+  CHECK(zero.exit_code == 2);
+  CHECK_THAT(zero.err, Catch::Contains("/dev/zero: larger than 4194304 bytes"));
+}
+
+TEST_CASE("a second YAML document in a spec is refused", "[cli][input]") {
+  const std::string spec = spec_file("two_docs", "lithe: 1\nname: a\n",
+                                     "train: {episodes: 2}\n"
+                                     "---\nseed: 3\n");
+  const auto r = run_lithe("validate " + spec);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains(spec + ":8:") && Catch::Contains("a second YAML document"));
+  const auto set = run_lithe("validate " + spec_file("one_doc", "lithe: 1\nname: a\n") +
+                             " --set 'seed=1\n---\n2'");
+  CHECK(set.exit_code == 2);
+  CHECK_THAT(set.err, Catch::Contains("--set seed=1") && Catch::Contains("a second YAML document"));
+}
+
+TEST_CASE("a plan of more runs than max_runs is refused with the count", "[cli][input]") {
+  const std::string spec =
+      spec_file("runs", "lithe: 1\nname: a\n", "train: {episodes: 2, runs: 9223372036854775807}\n");
+  for (const char* command : {"validate ", "run "}) {
+    INFO(command);
+    // Before the limit, run filled memory until std::bad_alloc.
+    const auto r = run_lithe(command + spec, "timeout 60");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(spec + ":7:") &&
+                          Catch::Contains("the study plans 9223372036854775807 runs") &&
+                          Catch::Contains("more than max_runs (100000)"));
+  }
+  const auto ok = run_lithe("validate " + spec + " --set train.runs=3");
+  CHECK(ok.exit_code == 0);
+  CHECK_THAT(ok.out, Catch::Contains("runs: 3 in all (the limit max_runs is 100000)"));
+}
+
 TEST_CASE("a study name is one folder name", "[cli][input]") {
   for (const char* name : {"\".\"", "\"..\"", "a/b"}) {
     INFO(name);

@@ -3,11 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <map>
 #include <set>
-#include <sstream>
 #include <string_view>
 
 namespace lithe::host {
@@ -49,58 +46,6 @@ SourceLocation location(const YamlDoc& doc, const YAML::Node& node) {
     }
   }
   return loc;
-}
-
-namespace {
-
-// yaml-cpp keeps every pair of a mapping with a repeated key and answers lookups with the
-// first: a second `seed:` would be ignored without a word.
-void check_duplicate_keys(const YamlDoc& doc, const YAML::Node& node, const std::string& path) {
-  if (node.IsSequence()) {
-    for (size_t i = 0; i < node.size(); ++i)
-      check_duplicate_keys(doc, node[i], path + "[" + std::to_string(i) + "]");
-    return;
-  }
-  if (!node.IsMap()) return;
-  std::map<std::string, YAML::Node> seen;
-  for (const auto& kv : node) {
-    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
-    const std::string key_path = path.empty() ? key : path + "." + key;
-    if (kv.first.IsScalar()) {
-      auto [it, fresh] = seen.emplace(key, kv.first);
-      if (!fresh)
-        throw SpecError(
-            location(doc, kv.first), key_path,
-            "duplicate key (first on line " + std::to_string(location(doc, it->second).line) + ")");
-    }
-    check_duplicate_keys(doc, kv.second, key_path);
-  }
-}
-
-}  // namespace
-
-YamlDoc load_yaml_string(const std::string& text, const std::string& file) {
-  YamlDoc doc{file, {}, {}};
-  try {
-    doc.root = YAML::Load(text);
-  } catch (const YAML::DeepRecursion& e) {
-    throw SpecError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1}, "",
-                    "nested too deeply: the YAML reader stops at " + std::to_string(kMaxYamlDepth) +
-                        " levels of lists and mappings");
-  } catch (const YAML::Exception& e) {
-    throw SpecError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1}, "",
-                    "YAML syntax error: " + e.msg);
-  }
-  check_duplicate_keys(doc, doc.root, "");
-  return doc;
-}
-
-YamlDoc load_yaml_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecError(SourceLocation{path, 0, 0}, "", "cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_yaml_string(ss.str(), path);
 }
 
 namespace {

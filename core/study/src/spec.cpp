@@ -25,7 +25,7 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {
     "lithe",   "name",  "seed",     "study",   "activity", "activities", "simulator", "encoder",
-    "learner", "train", "taxonomy", "threads", "encoders", "transfer",   "analysis"};
+    "learner", "train", "taxonomy", "threads", "max_runs", "encoders",   "transfer",  "analysis"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
 const std::vector<std::string> kTransferKeys = {"sources", "targets", "episodes",
                                                 "windows", "seeds",   "variants"};
@@ -458,11 +458,77 @@ std::vector<const ActivityChoice*> Spec::scratch_activities() const {
   return out;
 }
 
+namespace {
+uint64_t saturating_product(std::initializer_list<uint64_t> factors) {
+  uint64_t p = 1;
+  for (uint64_t f : factors)
+    if (__builtin_mul_overflow(p, f, &p)) return UINT64_MAX;
+  return p;
+}
+uint64_t saturating_sum(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+}  // namespace
+
+uint64_t RunCount::total() const {
+  return saturating_sum(saturating_sum(scratch, baselines), transfers);
+}
+
+RunCount Spec::run_count() const {
+  RunCount c;
+  if (runs_scratch()) c.scratch = saturating_product({scratch_activities().size(), train.runs});
+  if (runs_transfer()) {
+    const auto pairs = transfer.pairs();
+    std::set<std::string> targets;
+    for (const auto& pr : pairs) targets.insert(pr.second);
+    c.baselines = saturating_product({targets.size(), transfer.seeds});
+    c.transfers = saturating_product({transfer.variants.size(), pairs.size(), transfer.seeds});
+  }
+  return c;
+}
+
 const ActivityChoice& Spec::activity(const std::string& label) const {
   for (const auto& a : activities)
     if (a.label == label) return a;
   throw InvalidArgument("no activity '" + label + "' in the spec");
 }
+
+namespace {
+
+// Refuses a plan of more than max_runs runs, at the key of the largest count that multiplies
+// into it, before anything is planned: a huge train.runs would fill memory in run_study.
+void check_run_count(const host::YamlDoc& doc, const Spec& s) {
+  const RunCount c = s.run_count();
+  if (c.total() <= s.max_runs) return;
+  // Point at the larger of the counts the user gave (they multiply), else at the spec.
+  const YAML::Node& root = doc.root;
+  const bool runs = root["train"] && root["train"].IsMap() && root["train"]["runs"];
+  const bool seeds = root["transfer"] && root["transfer"].IsMap() && root["transfer"]["seeds"];
+  YAML::Node at = root;
+  std::string key = "max_runs";
+  if (seeds && (!runs || s.transfer.seeds > s.train.runs)) {
+    at = root["transfer"]["seeds"];
+    key = "transfer.seeds";
+  } else if (runs) {
+    at = root["train"]["runs"];
+    key = "train.runs";
+  }
+  auto n = [](uint64_t v) {
+    return std::to_string(v) + (v == UINT64_MAX ? " or more" : "");  // saturated
+  };
+  std::string parts = n(c.scratch) + " scratch (" + std::to_string(s.scratch_activities().size()) +
+                      " activities x train.runs " + std::to_string(s.train.runs) + ")";
+  if (s.runs_transfer())
+    parts += " + " + n(c.baselines) + " baselines + " + n(c.transfers) + " transfer (" +
+             std::to_string(s.transfer.variants.size()) + " variants x " +
+             std::to_string(s.transfer.pairs().size()) + " pairs x transfer.seeds " +
+             std::to_string(s.transfer.seeds) + ")";
+  fail(doc, at, key,
+       "the study plans " + n(c.total()) + " runs: " + parts + ", more than max_runs (" +
+           std::to_string(s.max_runs) +
+           "); lower the counts, or raise the limit with max_runs: N " +
+           "(or --set max_runs=N) if the machine can hold the plan");
+}
+
+}  // namespace
 
 Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
   const YAML::Node& root = doc.root;
@@ -496,6 +562,8 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
     if (t > 4096) fail(doc, root["threads"], "threads", "at most 4096 (0 = the cores)");
     s.threads = static_cast<int>(t);
   }
+  if (root["max_runs"])
+    s.max_runs = static_cast<uint64_t>(read_int(doc, root["max_runs"], "max_runs", 1));
 
   // Each kind reads its own blocks: one it would ignore is an error, not a silent no-op.
   const KindKeys& kk = kind_keys(s.study);
@@ -587,6 +655,7 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
   if (root["transfer"]) read_transfer(doc, root["transfer"], s);
   if (root["analysis"]) read_analysis(doc, root["analysis"], s);
 
+  check_run_count(doc, s);
   // Run k (and transfer seed k) gets seed + k: the last seed must still be an int64, for
   // validate as for run.
   const uint64_t count = std::max<uint64_t>(s.train.runs, s.runs_transfer() ? s.transfer.seeds : 1);

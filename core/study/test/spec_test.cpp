@@ -35,6 +35,12 @@ std::string error_of(const std::string& yaml, const std::vector<std::string>& se
   return "";
 }
 
+std::string emit(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << n;
+  return std::string(e.c_str());
+}
+
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   s.replace(s.find(from), from.size(), to);
   return s;
@@ -206,11 +212,6 @@ TEST_CASE("spec: a transfer study reads with its defaults and variants", "[study
   auto threaded = host::load_yaml_string(kTransfer + "threads: 2\n", "spec.yaml");
   study::Spec t = study::load_spec(threaded, registry());
   CHECK(t.threads == 2);
-  auto emit = [](const YAML::Node& n) {
-    YAML::Emitter e;
-    e << n;
-    return std::string(e.c_str());
-  };
   CHECK(emit(study::resolved_spec(s, registry())) == emit(study::resolved_spec(t, registry())));
   // The default variant is the learner's own rule, named paper.
   auto plain = host::load_yaml_string(
@@ -224,6 +225,37 @@ TEST_CASE("spec: a transfer study reads with its defaults and variants", "[study
   CHECK(p.transfer.variants[0].name == "paper");
   CHECK(p.transfer.variants[0].options.values().empty());
   CHECK(p.transfer.windows == std::vector<uint64_t>{10, 20});
+}
+
+TEST_CASE("spec: the runs a study plans are counted and a plan above max_runs refused",
+          "[study][spec]") {
+  study::Spec s = study::load_spec(host::load_yaml_string(kTransfer, "spec.yaml"), registry());
+  // 1 source x 2 runs; 2 targets x 3 seeds; 2 variants x 2 pairs x 3 seeds.
+  CHECK(s.run_count().scratch == 2);
+  CHECK(s.run_count().baselines == 6);
+  CHECK(s.run_count().transfers == 12);
+  CHECK(s.run_count().total() == 20);
+  CHECK(s.max_runs == study::kDefaultMaxRuns);
+  // int64's largest train.runs was read, then filled memory in run_study: refused at the key,
+  // with the count and the limit.
+  const std::string huge = std::to_string(INT64_MAX);
+  CHECK_THAT(error_of(kGood, {"train.runs=" + huge}),
+             Catch::StartsWith("--set train.runs=" + huge + ": train.runs: the study plans " +
+                               std::to_string(2 * static_cast<uint64_t>(INT64_MAX)) + " runs") &&
+                 Catch::Contains("2 activities x train.runs " + huge) &&
+                 Catch::Contains("more than max_runs (100000)"));
+  // Counts whose product passes 2^64 saturate rather than wrap to something small.
+  CHECK_THAT(error_of(kTransfer, {"transfer.seeds=" + huge, "train.runs=" + huge}),
+             Catch::Contains("the study plans 18446744073709551615 or more runs"));
+  // The limit is the spec's to raise (or lower), and leaves the resolved spec alone.
+  CHECK(error_of(kGood, {"train.runs=60000", "max_runs=120000"}).empty());
+  CHECK_THAT(error_of(kGood, {"max_runs=3"}),
+             Catch::Contains("spec.yaml:7:") && Catch::Contains("the study plans 4 runs"));
+  CHECK_THAT(error_of(kGood, {"max_runs=0"}), Catch::Contains("max_runs"));
+  auto limited = host::load_yaml_string(kTransfer + "max_runs: 20\n", "spec.yaml");
+  const study::Spec l = study::load_spec(limited, registry());
+  CHECK(l.max_runs == 20);
+  CHECK(emit(study::resolved_spec(s, registry())) == emit(study::resolved_spec(l, registry())));
 }
 
 TEST_CASE("spec: study-kind and transfer mistakes are found before anything runs",

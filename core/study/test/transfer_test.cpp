@@ -90,6 +90,7 @@ TEST_CASE("a paper study writes every file, resumes to the same results.json",
   auto o = study::run_study(s, registry(), opt);
   // 3 activities x 2 scratch runs, 3 targets x 2 baseline seeds, 4 pairs x 2 seeds.
   CHECK(o.runs_total == 6 + 6 + 8);
+  CHECK(s.run_count().total() == o.runs_total);  // what validate counts is what runs
   CHECK(o.runs_done == 20);
   CHECK(o.failures.empty());
   for (const char* f : {"spec.yaml", "summary.csv", "curves.csv", "similarity.csv", "report.md",
@@ -199,6 +200,8 @@ TEST_CASE("a failing run is recorded, the study goes on and the report names it"
   auto o = study::run_study(spec("{name: flaky, fail_seed: 4, fail_after: 2}", "transfer"),
                             registry(), opt);
   CHECK(o.runs_total == 4 + 6 + 8);
+  CHECK(spec("{name: flaky, fail_seed: 4, fail_after: 2}", "transfer").run_count().total() ==
+        o.runs_total);
   CHECK(o.failures.size() == 2 + 3 + 4);
   CHECK(o.runs_done == 9);
   const std::string failures = slurp(out / "failures.csv");

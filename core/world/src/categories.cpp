@@ -3,10 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "lithe/host/yaml_params.h"
 #include "lithe/sdk/error.h"
 
 namespace lithe::world {
@@ -64,13 +63,9 @@ Category parse_entry(const std::string& name, const YAML::Node& node, const std:
 
 }  // namespace
 
-CategoryTable CategoryTable::parse(std::string_view text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw InvalidArgument(origin + ": " + e.what());
-  }
+namespace {
+
+CategoryTable table_of(const YAML::Node& root, const std::string& origin) {
   const YAML::Node cats = root["categories"];
   if (!cats || !cats.IsMap()) throw InvalidArgument(origin + ": no 'categories' mapping");
   std::vector<Category> entries;
@@ -81,6 +76,18 @@ CategoryTable CategoryTable::parse(std::string_view text, const std::string& ori
   CategoryTable t;
   t.add(entries, origin);
   return t;
+}
+
+}  // namespace
+
+// Through lithe's one YAML reader (size, alias and document limits, duplicate keys), its
+// SpecError ("file:line:col: ...") passed on as this table's InvalidArgument.
+CategoryTable CategoryTable::parse(std::string_view text, const std::string& origin) {
+  try {
+    return table_of(host::load_yaml_string(std::string(text), origin).root, origin);
+  } catch (const host::SpecError& e) {
+    throw InvalidArgument(e.what());
+  }
 }
 
 void CategoryTable::add(const std::vector<Category>& entries, const std::string& origin) {
@@ -111,11 +118,11 @@ CategoryTable CategoryTable::for_activity(const ActivityData& activity, const st
 }
 
 CategoryTable CategoryTable::load(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InvalidArgument("cannot read category table " + path.string());
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path.string());
+  try {
+    return table_of(host::load_yaml_file(path.string()).root, path.string());
+  } catch (const host::SpecError& e) {
+    throw InvalidArgument(std::string("category table ") + e.what());
+  }
 }
 
 const CategoryTable& CategoryTable::builtin() {

@@ -58,6 +58,26 @@ TEST_CASE("a category table with a bad entry names it", "[world]") {
                     Catch::Contains("positive size and mass"));
 }
 
+TEST_CASE("a category table is read within lithe's YAML limits", "[world]") {
+  // The same reader as specs: a second document, alias bombs, a duplicate key and an endless
+  // file are refused naming the table and the line.
+  const std::string cup = "  cup.n.01: {size: [1, 1, 1], mass: 1}\n";
+  CHECK_THROWS_WITH(CategoryTable::parse("categories:\n" + cup + "---\ncategories: {}\n", "t"),
+                    Catch::StartsWith("t:3:") && Catch::Contains("a second YAML document"));
+  std::string laughs = "x0: &x0 a\n";
+  for (int i = 1; i <= 10; ++i) {
+    laughs += "x" + std::to_string(i) + ": &x" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) laughs += (j ? ", *x" : "*x") + std::to_string(i - 1);
+    laughs += "]\n";
+  }
+  CHECK_THROWS_WITH(CategoryTable::parse("categories:\n" + cup + laughs, "t"),
+                    Catch::Contains("once aliases are expanded"));
+  CHECK_THROWS_WITH(CategoryTable::parse("categories:\n" + cup + cup, "t"),
+                    Catch::StartsWith("t:3:") && Catch::Contains("duplicate key"));
+  CHECK_THROWS_WITH(CategoryTable::load("/dev/zero"),
+                    Catch::Contains("/dev/zero") && Catch::Contains("larger than"));
+}
+
 TEST_CASE("a simulator's categories file and the activity's categories add to the table",
           "[world]") {
   const std::filesystem::path file =

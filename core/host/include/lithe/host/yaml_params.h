@@ -13,6 +13,7 @@
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ namespace lithe::host {
 constexpr size_t kMaxNameLength = 200;   // names: keys, plugins, activities, the study's name
 constexpr size_t kMaxNumberLength = 64;  // characters of an int or float literal
 constexpr int kMaxYamlDepth = 500;       // yaml-cpp's own bound (2000 parser steps, ~4 a level)
+constexpr size_t kMaxYamlBytes = size_t{4} << 20;  // of one YAML file or value (4 MiB)
+// Values (scalars, lists, mappings) of one document with every alias expanded: the bound on
+// "billion laughs" (aliases of aliases), far above any real spec.
+constexpr uint64_t kMaxYamlValues = 1000000;
 
 // A YAML document and the file it came from, so errors can point into it. `overrides` are the
 // nodes a command-line argument (--set K=V, --param K=V) put there: errors about them cite the
@@ -34,8 +39,10 @@ struct YamlDoc {
   YAML::Node root;
   std::vector<std::pair<YAML::Node, std::string>> overrides;
 };
-// Parses a YAML file. Syntax errors, nesting deeper than kMaxYamlDepth, duplicate keys (naming
-// both lines) and unreadable files throw SpecError.
+// Parses a YAML file, the one way lithe reads YAML. Syntax errors, nesting deeper than
+// kMaxYamlDepth, duplicate keys (naming both lines), more than kMaxYamlBytes, more than
+// kMaxYamlValues values once aliases are expanded (naming the alias), an alias inside the node it
+// names, a second document ('---') and unreadable files throw SpecError.
 YamlDoc load_yaml_file(const std::string& path);
 YamlDoc load_yaml_string(const std::string& text, const std::string& file = "");
 

@@ -11,6 +11,7 @@
 //   train: {episodes: 64, runs: 3} # budget per run (episodes and/or steps)
 //   taxonomy: path/hierarchy.json  # optional: abilities for activities the host completes
 //   threads: 0                     # runs at once (0 = the core count); not part of the results
+//   max_runs: 100000               # refuse a plan of more runs; not part of the results
 //   encoders: [{name: wordnet}]    # similarity / paper: the description encoders
 //   transfer: {sources: [...], targets: [...], episodes: 160, windows: [80, 160], seeds: 3,
 //              variants: {paper: {}, frozen: {freeze_trunk_updates: 4}}}
@@ -33,6 +34,10 @@ namespace lithe::study {
 
 constexpr int kSpecVersion = 1;
 constexpr const char* kDefaultSimulator = "simbody";
+// The most runs a spec may plan unless its `max_runs` says otherwise: run_study holds every
+// run's plan in memory before the first starts. A paper study of 100 activities with 3 seeds
+// plans about 30000.
+constexpr uint64_t kDefaultMaxRuns = 100000;
 
 // One `{name: X, key: value, ...}` block: a plugin and the parameters the user gave.
 struct PluginChoice {
@@ -88,6 +93,14 @@ struct AnalysisSpec {
   uint64_t head_episodes = 10;
 };
 
+// The runs a study plans (run_study makes exactly these), each count saturating at UINT64_MAX.
+struct RunCount {
+  uint64_t scratch = 0;    // scratch activities x train.runs
+  uint64_t baselines = 0;  // transfer targets (of some pair) x transfer.seeds
+  uint64_t transfers = 0;  // variants x (source, target) pairs x transfer.seeds
+  uint64_t total() const;
+};
+
 struct Spec {
   std::string file;
   std::string name;
@@ -99,6 +112,7 @@ struct Spec {
   std::string taxonomy;  // "" = the shared hierarchy_owned.json
   int threads = 0;       // runs at once (per MPI rank); 0 = the cores. Left out of resolved_spec:
                          // any count resumes any other's folder
+  uint64_t max_runs = kDefaultMaxRuns;  // the plan's limit; also left out of resolved_spec
   std::vector<EncoderChoice> encoders;  // similarity, paper (optional for transfer)
   TransferSpec transfer;                // transfer, paper
   AnalysisSpec analysis;
@@ -112,6 +126,7 @@ struct Spec {
   // sources only (transfer: they give the source policies).
   std::vector<const ActivityChoice*> scratch_activities() const;
   const ActivityChoice& activity(const std::string& label) const;
+  RunCount run_count() const;
 };
 
 // The study kinds this lithe runs.

@@ -1,0 +1,8 @@
+lithe: 1
+name: a
+seed: 0
+activities: [locking_every_window]
+simulator: {name: symbolic}
+encoder: {name: hashing, dim: 32}
+learner: {name: random}
+train: {episodes: 2, runs: 9223372036854775807}
