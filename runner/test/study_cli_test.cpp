@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "lithe/host/files.h"
 #include "run_lithe.h"
 
 using lithe::test::read_file;
@@ -179,9 +180,36 @@ TEST_CASE("resume verifies what it finds", "[cli][study][resume]") {
     CHECK(j["activity"] == "locking_every_window");
     CHECK(j["run"] == 1);
     CHECK(j["seed"] == 1);
-    CHECK(j["spec_digest"].get<std::string>().size() == 16);
-    CHECK(j["episodes_checksum"].get<std::string>().size() == 16);
-    CHECK(j["policy_checksum"].get<std::string>().size() == 16);
+    // SHA-256, named: a standard tool recomputes a file's (docs/specs.md).
+    CHECK(j["spec_digest"] == lithe::host::checksum(out / "spec.yaml"));
+    CHECK(j["episodes_checksum"] ==
+          lithe::host::checksum_text(read_file(run_dir(out, 1) / "episodes.csv")));
+    CHECK_THAT(j["policy_checksum"].get<std::string>(), Catch::Matches("sha256:[0-9a-f]{64}"));
+  }
+  SECTION("a folder with the checksums earlier versions wrote still resumes") {
+    // Rewritten as lithe before SHA-256 left it: 16 hex digits, no algorithm name.
+    const std::string legacy = "0000000000000000";
+    for (int k = 0; k < 2; ++k) {
+      const fs::path run = run_dir(out, k);
+      auto j = nlohmann::json::parse(read_file(run / "result.json"));
+      j["spec_digest"] = lithe::host::checksum(out / "spec.yaml", legacy);
+      j["episodes_checksum"] = lithe::host::checksum(run / "episodes.csv", legacy);
+      j["policy_checksum"] = lithe::host::checksum(run / "policy", legacy);
+      std::ofstream(run / "result.json", std::ios::trunc) << j.dump(2) << "\n";
+    }
+    const fs::path f = run_dir(out, 1) / "episodes.csv";
+    const std::string good = read_file(f);
+    const std::string again = "run " + spec.string() + " --out " + out.string();
+    auto r = run_lithe(again);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("0 runs done, 2 resumed, 0 failed"));
+    // And they are still checked: a truncated file is found in the old algorithm too.
+    std::ofstream(f, std::ios::trunc) << good.substr(0, good.size() / 2);
+    r = run_lithe(again);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.err, Catch::Contains(f.string()) && Catch::Contains("checksum"));
+    CHECK_THAT(r.out, Catch::Contains("1 runs done, 1 resumed, 0 failed"));
+    CHECK(read_file(f) == good);
   }
 }
 

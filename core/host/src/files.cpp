@@ -9,7 +9,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <vector>
+
+#include "sha256.h"
 
 namespace lithe::host {
 
@@ -137,22 +140,59 @@ void AppendFile::close() {
 }
 
 namespace {
-constexpr uint64_t kFnvOffset = 1469598103934665603ull, kFnvPrime = 1099511628211ull;
 
-uint64_t fnv1a(uint64_t h, std::string_view bytes) {
-  for (unsigned char c : bytes) h = (h ^ c) * kFnvPrime;
-  return h;
-}
-
-uint64_t fnv1a_file(uint64_t h, const fs::path& path) {
+// Reads `path` in pieces into `sink`.
+template <class Sink>
+void read_file(const fs::path& path, Sink&& sink) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot read " + path.string());
   std::vector<char> buf(1 << 16);
   while (in) {
     in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    h = fnv1a(h, std::string_view(buf.data(), static_cast<size_t>(in.gcount())));
+    sink(std::string_view(buf.data(), static_cast<size_t>(in.gcount())));
   }
   if (in.bad()) throw Error("cannot read " + path.string());
+}
+
+// The regular files below a folder, by relative name.
+std::vector<fs::path> files_below(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files.push_back(e.path());
+  return files;
+}
+
+constexpr std::string_view kSha256 = "sha256:";
+
+std::string sha256_file(const fs::path& path) {
+  Sha256 h;
+  read_file(path, [&](std::string_view b) { h.update(b); });
+  return h.hex_digest();
+}
+
+// A folder's SHA-256 is that of its `sha256sum` listing: "<digest>  <relative name>\n" per
+// file, sorted by name byte for byte (LC_ALL=C sort), so standard tools can recompute it.
+std::string sha256_folder(const fs::path& dir) {
+  std::vector<std::string> lines;
+  for (const auto& f : files_below(dir)) lines.push_back(fs::relative(f, dir).generic_string());
+  std::sort(lines.begin(), lines.end());
+  Sha256 h;
+  for (const auto& name : lines) h.update(sha256_file(dir / name) + "  " + name + "\n");
+  return h.hex_digest();
+}
+
+// What lithe wrote before: FNV-1a 64's prime with an offset basis one digit short of the
+// standard 14695981039346656037, as 16 hex digits. Only read, so older folders still verify.
+namespace legacy {
+constexpr uint64_t kOffset = 1469598103934665603ull, kPrime = 1099511628211ull;
+
+uint64_t fnv(uint64_t h, std::string_view bytes) {
+  for (unsigned char c : bytes) h = (h ^ c) * kPrime;
+  return h;
+}
+
+uint64_t fnv_file(uint64_t h, const fs::path& path) {
+  read_file(path, [&](std::string_view b) { h = fnv(h, b); });
   return h;
 }
 
@@ -162,23 +202,67 @@ std::string hex(uint64_t h) {
   for (int i = 15; i >= 0; --i, h >>= 4) s[static_cast<size_t>(i)] = digits[h & 15];
   return s;
 }
-}  // namespace
-
-std::string checksum_text(std::string_view text) { return hex(fnv1a(kFnvOffset, text)); }
 
 std::string checksum(const fs::path& path) {
-  if (!fs::is_directory(path)) return hex(fnv1a_file(kFnvOffset, path));
-  std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(path))
-    if (e.is_regular_file()) files.push_back(e.path());
-  std::sort(files.begin(), files.end());  // a folder's checksum does not depend on listing order
-  uint64_t h = kFnvOffset;
+  if (!fs::is_directory(path)) return hex(fnv_file(kOffset, path));
+  std::vector<fs::path> files = files_below(path);
+  std::sort(files.begin(), files.end());
+  uint64_t h = kOffset;
   for (const auto& f : files) {
-    h = fnv1a(h, fs::relative(f, path).generic_string());
-    h = fnv1a(h, std::string_view("\0", 1));
-    h = fnv1a_file(h, f);
+    h = fnv(h, fs::relative(f, path).generic_string());
+    h = fnv(h, std::string_view("\0", 1));
+    h = fnv_file(h, f);
   }
   return hex(h);
+}
+
+bool is_checksum(std::string_view s) {
+  return s.size() == 16 && std::all_of(s.begin(), s.end(), [](char c) {
+           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+         });
+}
+}  // namespace legacy
+
+bool known_algorithm(std::string_view recorded) {
+  return recorded.substr(0, kSha256.size()) == kSha256 || legacy::is_checksum(recorded);
+}
+
+void check_algorithm(std::string_view recorded, const std::string& what) {
+  if (!known_algorithm(recorded))
+    throw Error("cannot verify " + what + ": its recorded checksum '" +
+                std::string(recorded.substr(0, 80)) +
+                "' names no algorithm this lithe reads (sha256:<64 hex digits>, or the 16 hex "
+                "digits earlier versions wrote)");
+}
+
+}  // namespace
+
+std::string checksum_text(std::string_view text) {
+  Sha256 h;
+  h.update(text);
+  return std::string(kSha256) + h.hex_digest();
+}
+
+std::string checksum(const fs::path& path) {
+  return std::string(kSha256) + (fs::is_directory(path) ? sha256_folder(path) : sha256_file(path));
+}
+
+std::string checksum_text(std::string_view text, std::string_view like) {
+  check_algorithm(like, "a text");
+  if (!legacy::is_checksum(like)) return checksum_text(text);
+  return legacy::hex(legacy::fnv(legacy::kOffset, text));
+}
+
+std::string checksum(const fs::path& path, std::string_view like) {
+  check_algorithm(like, path.string());
+  return legacy::is_checksum(like) ? legacy::checksum(path) : checksum(path);
+}
+
+TextChecksum::TextChecksum(std::string text)
+    : text_(std::make_shared<const std::string>(std::move(text))), sum_(checksum_text(*text_)) {}
+
+bool TextChecksum::matches(std::string_view recorded) const {
+  return text_ && known_algorithm(recorded) && checksum_text(*text_, recorded) == recorded;
 }
 
 FolderLock::FolderLock(const fs::path& dir) {

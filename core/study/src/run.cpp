@@ -305,7 +305,8 @@ void write_summary(const fs::path& out, const std::vector<ActivitySummary>& rows
 
 // What a complete run says it is; resume checks a result.json against it.
 struct RunIdentity {
-  std::string spec_digest, job, activity;
+  host::TextChecksum spec_digest;  // of the resolved spec
+  std::string job, activity;
   uint64_t run = 0;
   int64_t seed = 0;
   std::string source_checksum;  // transfer runs: the source policy they started from
@@ -350,15 +351,15 @@ Verified verify_run(const fs::path& dir, const RunIdentity& want, bool check_sou
       return refuse("belongs to run " + j.at("run").dump() + " with seed " + j.at("seed").dump() +
                     ", not run " + std::to_string(want.run) + " with seed " +
                     std::to_string(want.seed));
-    if (j.at("spec_digest") != want.spec_digest)
+    if (!want.spec_digest.matches(j.at("spec_digest").get<std::string>()))
       return refuse("made with a different spec (digest " + j.at("spec_digest").get<std::string>() +
-                    ", this spec " + want.spec_digest + ")");
+                    ", this spec " + want.spec_digest.str() + ")");
     for (const auto& [name, key] :
          {std::pair<std::string, std::string>{"episodes.csv", "episodes_checksum"},
           {"policy", "policy_checksum"}}) {
       const fs::path f = dir / name;
       if (!fs::exists(f)) return Verified{std::nullopt, {}, f.string() + " is missing"};
-      const std::string sum = host::checksum(f);
+      const std::string sum = host::checksum(f, j.at(key).get<std::string>());
       if (sum != j.at(key))
         return Verified{std::nullopt,
                         {},
@@ -448,7 +449,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
     host::sync_tree(dir / "policy");
     recorder.print(true);
     RunStats st = stats_of(dir / "episodes.csv");
-    nlohmann::json result{{"spec_digest", p.id.spec_digest},
+    nlohmann::json result{{"spec_digest", p.id.spec_digest.str()},
                           {"job", p.id.job},
                           {"study", p.study},
                           {"source", p.source},
@@ -558,7 +559,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
   // study-level files, the others only run jobs into their run folders.
   const bool writer = writes_results();
   const std::string resolved = emit(resolved_spec(spec, reg));
-  const std::string digest = host::checksum_text(resolved);
+  const host::TextChecksum digest(resolved);
   const fs::path spec_file = opt.out / "spec.yaml";
   std::optional<host::FolderLock> lock;
   if (writer) {

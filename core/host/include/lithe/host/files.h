@@ -11,6 +11,7 @@
 #define LITHE_HOST_FILES_H_
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -54,11 +55,32 @@ class AppendFile {
   bool fail_ = false;  // the test hook names this file
 };
 
-// A 64-bit FNV-1a checksum of a file's bytes (of every file's relative name and bytes, for a
-// folder), as 16 hex digits. It finds truncated, replaced or swapped files; it is no defence
-// against someone forging them. Throws lithe::Error when the path cannot be read.
+// Checksums name their algorithm: "sha256:<64 hex digits>", the SHA-256 (FIPS 180-4) of a file's
+// bytes, or for a folder of its `sha256sum` listing (docs/specs.md says how to recompute both with
+// standard tools). They find truncated, replaced or swapped files. Throws lithe::Error when the
+// path cannot be read.
 std::string checksum(const std::filesystem::path& path);
 std::string checksum_text(std::string_view text);
+// The checksum in the algorithm that `like` (a recorded checksum) names, to compare with it:
+// sha256, or the 16 hex digits without a name that lithe wrote before (FNV-1a 64's prime with a
+// non-standard offset basis), so older results folders still verify. Throws lithe::Error naming
+// `path` when `like` names no algorithm lithe reads.
+std::string checksum(const std::filesystem::path& path, std::string_view like);
+std::string checksum_text(std::string_view text, std::string_view like);
+
+// A text (a resolved spec) and its checksum, which can be compared with a checksum recorded in
+// any algorithm lithe reads. Copies share the text.
+class TextChecksum {
+ public:
+  TextChecksum() = default;
+  explicit TextChecksum(std::string text);
+  const std::string& str() const { return sum_; }  // in the algorithm lithe writes
+  bool matches(std::string_view recorded) const;   // false for an unknown algorithm
+
+ private:
+  std::shared_ptr<const std::string> text_;
+  std::string sum_;
+};
 
 // An exclusive lock on a folder: flock(2) on `<dir>/.lock`, which holds the owner's pid. The
 // kernel releases it when the process ends, however it ends, so a stale lock cannot exist.
