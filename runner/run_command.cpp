@@ -60,6 +60,21 @@ bool check_activities(Context& ctx, const study::Spec& s) {
   return ok;
 }
 
+// The results folder must be a folder or not exist yet: create_directories would otherwise
+// say only "File exists" (a dangling symbolic link, a file).
+void check_out_folder(const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  const host::SourceLocation where{"--out " + out.string(), 0, 0};
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(out, ec)) && !fs::exists(out, ec))
+    throw host::SpecError(where, "",
+                          "a symbolic link to " + fs::read_symlink(out, ec).string() +
+                              ", which does not exist; create the folder it points to or choose "
+                              "another --out");
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw host::SpecError(where, "", "exists and is not a folder; choose another --out");
+}
+
 std::string describe(const study::Spec& s, const host::Registry& reg) {
   std::ostringstream os;
   auto v = [&](Kind k, const std::string& n) { return n + " " + reg.get(k, n).version(); };
@@ -123,6 +138,7 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
       study::RunOptions opt;
       opt.out = rargs->out.empty() ? std::filesystem::path("results") / s.name
                                    : std::filesystem::path(rargs->out);
+      check_out_folder(opt.out);
       // With MPI, rank 0 speaks for the study; the other ranks only run.
       const bool speaks = study::writes_results();
       opt.progress = ctx.quiet || !speaks ? nullptr : &std::cerr;

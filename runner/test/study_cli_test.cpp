@@ -129,6 +129,26 @@ TEST_CASE("a second lithe run on the same folder fails at once naming the holder
   CHECK(third.exit_code == 0);
 }
 
+TEST_CASE("an --out that is no folder is named, not 'File exists'", "[cli][study]") {
+  const fs::path dir = scratch("out_link");
+  const fs::path spec = write_spec(dir);
+  fs::create_symlink(dir / "gone", dir / "link");
+  const auto dangling = run_lithe(run_args(spec, dir / "link"));
+  CHECK(dangling.exit_code == 2);
+  CHECK_THAT(dangling.err, Catch::Contains("--out " + (dir / "link").string()) &&
+                               Catch::Contains("symbolic link to " + (dir / "gone").string()) &&
+                               Catch::Contains("does not exist"));
+  std::ofstream(dir / "file") << "x";
+  const auto file = run_lithe(run_args(spec, dir / "file"));
+  CHECK(file.exit_code == 2);
+  CHECK_THAT(file.err, Catch::Contains("exists and is not a folder"));
+  // A link to a folder is a folder.
+  fs::create_directories(dir / "real");
+  fs::create_symlink(dir / "real", dir / "good_link");
+  CHECK(run_lithe(run_args(spec, dir / "good_link")).exit_code == 0);
+  CHECK(fs::exists(dir / "real" / "summary.csv"));
+}
+
 TEST_CASE("resume verifies what it finds", "[cli][study][resume]") {
   const fs::path dir = scratch("resume");
   const fs::path spec = write_spec(dir);
