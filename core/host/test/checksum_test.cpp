@@ -47,11 +47,10 @@ TEST_CASE("checksums: a file's is of its bytes, a folder's of its sha256sum list
   CHECK(host::checksum(dir / "policy" / "sub.txt") == host::checksum_text(small));
   CHECK(host::checksum(dir / "policy" / "sub" / "weights.bin") == host::checksum_text(big));
   // `sha256sum` lines sorted byte for byte ("sub.txt" before "sub/...": '.' < '/'), which
-  // (cd policy && find . -type f -printf '%P\0' | LC_ALL=C sort -z | xargs -0 sha256sum) | sha256sum
-  // recomputes.
-  const std::string listing =
-      host::checksum_text(small).substr(7) + "  sub.txt\n" + host::checksum_text(big).substr(7) +
-      "  sub/weights.bin\n";
+  // (cd policy && find . -type f -printf '%P\0' | LC_ALL=C sort -z | xargs -0 sha256sum) |
+  // sha256sum recomputes.
+  const std::string listing = host::checksum_text(small).substr(7) + "  sub.txt\n" +
+                              host::checksum_text(big).substr(7) + "  sub/weights.bin\n";
   CHECK(host::checksum(dir / "policy") == host::checksum_text(listing));
   CHECK_THROWS_AS(host::checksum(dir / "missing"), lithe::Error);
   fs::remove_all(dir);

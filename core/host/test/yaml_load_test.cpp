@@ -31,8 +31,7 @@ std::string laughs(int levels) {
 
 }  // namespace
 
-TEST_CASE("yaml load: aliases expanding past the bound are refused at the alias",
-          "[host][yaml]") {
+TEST_CASE("yaml load: aliases expanding past the bound are refused at the alias", "[host][yaml]") {
   // 10^5 values: read, and the aliases are the anchored values.
   const host::YamlDoc doc = host::load_yaml_string(laughs(5), "spec.yaml");
   CHECK(doc.root["a5"][9][9][9][9][9].Scalar() == "lol");
@@ -68,7 +67,7 @@ TEST_CASE("yaml load: a file or value larger than the limit is refused", "[host]
     FAIL("/dev/zero was read");
   } catch (const SpecError& e) {
     CHECK_THAT(std::string(e.what()),
-               Catch::StartsWith("/dev/zero: ") && Catch::Contains("larger than " +
-                                                                  std::to_string(host::kMaxYamlBytes)));
+               Catch::StartsWith("/dev/zero: ") &&
+                   Catch::Contains("larger than " + std::to_string(host::kMaxYamlBytes)));
   }
 }
