@@ -127,7 +127,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
     host::sync_tree(dir / "policy");
     recorder.print(true);
     RunStats st = stats_of(dir / "episodes.csv");
-    nlohmann::json result{{"spec_digest", p.id.spec_digest},
+    nlohmann::json result{{"spec_digest", p.id.spec_digest.str()},
                           {"job", p.id.job},
                           {"study", name(p.study)},
                           {"source", p.source},
@@ -262,7 +262,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
     lock.emplace(opt.out);
     check_same_spec(spec, opt.out, spec_file, resolved);
   }
-  StudyPlan plan = plan_study(spec, reg, opt.out, host::checksum_text(resolved));
+  StudyPlan plan = plan_study(spec, reg, opt.out, host::TextChecksum(resolved));
   verify_earlier_runs(plan);
   if (writer && !fs::exists(spec_file)) host::write_file_atomic(spec_file, resolved);
 
