@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -263,6 +264,14 @@ TextChecksum::TextChecksum(std::string text)
 
 bool TextChecksum::matches(std::string_view recorded) const {
   return text_ && known_algorithm(recorded) && checksum_text(*text_, recorded) == recorded;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read " + path.string() + ": " + os_error(errno));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error("cannot read " + path.string() + ": " + os_error(errno));
+  return text;
 }
 
 FolderLock::FolderLock(const fs::path& dir) {
