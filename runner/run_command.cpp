@@ -20,6 +20,7 @@ struct SpecArgs {
   std::string file;
   std::vector<std::string> sets;
   std::string out;
+  bool trace = false;  // run only
 };
 
 void add_spec_args(CLI::App* cmd, SpecArgs& a) {
@@ -114,6 +115,9 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
   add_spec_args(runcmd, *rargs);
   runcmd->add_option("--out", rargs->out, "output folder (default: results/<spec name>)")
       ->type_name("DIR");
+  runcmd->add_flag("--trace", rargs->trace,
+                   "every run it trains also writes steps.csv: each step's action, reward and "
+                   "the facts it changed (docs/specs.md, \"Traces\")");
   runcmd->callback([&ctx, &run, rargs] {
     run = [&ctx, rargs] {
       study::Spec s = read_spec(ctx, *rargs);
@@ -125,6 +129,7 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
       const bool speaks = study::writes_results();
       opt.progress = ctx.quiet || !speaks ? nullptr : &std::cerr;
       opt.warnings = speaks ? &std::cerr : nullptr;
+      opt.trace = rargs->trace;
       if (!ctx.quiet && speaks)
         std::cerr << describe(s, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
       study::StudyOutcome o;

@@ -9,7 +9,8 @@ add_library(lithe_study STATIC
   src/run.cpp
   src/similarity.cpp
   src/spec.cpp
-  src/stats.cpp)
+  src/stats.cpp
+  src/step_trace.cpp)
 target_include_directories(lithe_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lithe_study PUBLIC lithe_host lithe_activity nlohmann_json::nlohmann_json)
 target_compile_definitions(lithe_study PRIVATE LITHE_VERSION="${PROJECT_VERSION}")

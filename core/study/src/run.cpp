@@ -21,6 +21,7 @@
 #include "lithe/study/metrics_csv.h"
 #include "lithe/study/report.h"
 #include "lithe/study/similarity.h"
+#include "step_trace.h"
 
 namespace lithe::study {
 
@@ -28,19 +29,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Makes simulators of one activity for a learner.
+// Makes simulators of one activity for a learner; with a trace, each records its steps there.
 class RegistryEnvSource : public EnvSource {
  public:
-  RegistryEnvSource(const host::Registry& reg, const PluginChoice& sim, const ActivityData& act)
-      : reg_(reg), sim_(sim), activity_(act) {}
+  RegistryEnvSource(const host::Registry& reg, const PluginChoice& sim, const ActivityData& act,
+                    std::shared_ptr<detail::StepTrace> trace)
+      : reg_(reg), sim_(sim), activity_(act), trace_(std::move(trace)) {}
   std::unique_ptr<Simulator> make() override {
-    return reg_.make_simulator(sim_.name, sim_.params, activity_);
+    auto sim = reg_.make_simulator(sim_.name, sim_.params, activity_);
+    if (!trace_) return sim;
+    return std::make_unique<detail::TracingSimulator>(std::move(sim), trace_, made_++);
   }
 
  private:
   const host::Registry& reg_;
   const PluginChoice& sim_;
   const ActivityData& activity_;
+  std::shared_ptr<detail::StepTrace> trace_;
+  int made_ = 0;
 };
 
 constexpr const char* kEpisodesHeader =
@@ -425,12 +431,14 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
   // Not complete while it is redone.
   fs::remove(dir / "result.json");
   fs::remove(dir / "error.txt");
+  fs::remove(dir / "steps.csv");
   try {
     if (transfer && p.source_policy.empty()) throw Error(p.no_source);
     const ActivityData activity = load_activity(reg, *p.activity, taxonomy);
     auto encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
     const auto* cache = dynamic_cast<const CachedEncoder*>(encoder.get());
-    RegistryEnvSource envs(reg, spec.simulator, activity);
+    auto trace = opt.trace ? std::make_shared<detail::StepTrace>(dir / "steps.csv") : nullptr;
+    RegistryEnvSource envs(reg, spec.simulator, activity, trace);
     auto learner = reg.make_learner(spec.learner.name, p.learner);
     if (transfer) learner->init_from(p.source_policy, *p.init_options);
     Recorder recorder(dir / "episodes.csv", p.label, p.budget.max_episodes, opt.progress != nullptr,
@@ -440,6 +448,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     recorder.close();
+    if (trace) trace->close();
     // Stopped by a signal: what is on disk is partial, so it never gets a result.json.
     if (recorder.stopped())
       throw Error(std::string(kInterrupted) + ": stopped after " +

@@ -73,6 +73,7 @@ struct RunOptions {
   std::filesystem::path out;         // output folder
   std::ostream* progress = nullptr;  // progress lines (nullptr = silent)
   std::ostream* warnings = nullptr;  // runs found damaged and redone (nullptr = silent)
+  bool trace = false;                // every run it trains writes steps.csv (docs/specs.md)
 };
 
 // One activity's figures over its complete runs (the rows of summary.csv).
