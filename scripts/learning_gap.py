@@ -2,7 +2,10 @@
 """Summarises the traced runs of a study: what a learner did, block by block of episodes.
 
     scripts/learning_gap.py RESULTS_DIR [--activity NAME] [--block 64]
-        [--watch '+soaked(rag_1)' ...] [--try 'TOGGLE_ON sink_1' ...]
+        [--watch '+soaked(rag_1)' ...] [--watch='-dusty(microwave_1)' ...]
+        [--try 'TOGGLE_ON sink_1' ...]
+
+(a pattern that starts with '-' is given with '=', or it reads as an option)
 
 RESULTS_DIR is a folder `lithe run SPEC --trace` wrote (docs/specs.md, "Traces"); every run of
 it with a steps.csv is read: the scratch runs (runs/<activity>/run_<k>), the baselines and the

@@ -5,7 +5,8 @@ lithe_add_test(study_test spec_test.cpp run_test.cpp executor_test.cpp stats_tes
 target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
                                              LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(study_test lithe_fixture_plugins lithe_simulator_symbolic lithe_activity_bddl
-                 lithe_encoder_hashing lithe_encoder_wordnet lithe_learner_random lithe_learner_ppo)
+                 lithe_encoder_hashing lithe_encoder_wordnet lithe_learner_random lithe_learner_ppo
+                 lithe_simulator_simbody)
 
 # Shared by the study tests here and the command-line tests in runner/test:
 # "lithe/study/test/synthetic_study.h" (a synthetic study, input for the report writers' tests and
