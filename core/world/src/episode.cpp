@@ -274,6 +274,9 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
       const bool turning_on = p == Primitive::ToggleOn;
       on = turning_on ? (on | bit(o)) : (on & ~bit(o));
       feedback.assign("toggled ").append(name).append(turning_on ? " on" : " off");
+      // The hand works the tap with what it holds, in the running water (docs/world.md, 1.).
+      if (test(world_.water_sources, o))
+        state_.unary[pid(Predicate::Soaked)] |= rel_.carried & world_.soakable;
       break;
     }
   }

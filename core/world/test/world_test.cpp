@@ -234,7 +234,31 @@ TEST_CASE("the planner finds a shortest plan, and it reaches the goal", "[world]
     CHECK(total == Approx(200.0));
   }
   World w(fixtures::microwave(), CategoryTable::builtin(), Config{});
-  CHECK(plan(w, 1).actions.size() == 5);  // toggle on, grasp, place in sink, grasp, wipe
+  CHECK(plan(w, 1).actions.size() == 3);  // grasp, toggle the tap on with it, wipe
+}
+
+TEST_CASE("the hand working a sink's tap soaks what it holds, as iGibson's stream does",
+          "[world]") {
+  // docs/world.md, Household processes 1: TOGGLE_ON/OFF of a water source puts the hand at the
+  // tap while the water runs; anything else near a running sink stays dry.
+  auto sim = make(fixtures::microwave(), SymbolicConfig{1.0, 1.0});
+  sim->reset(1);
+  StepResult r = sim->step(act(*sim, Primitive::ToggleOn, "sink_1"));
+  CHECK_FALSE(has(r.observation.state_text, "rag_1 is soaked"));  // the rag lies on the counter
+  r = sim->step(act(*sim, Primitive::Grasp, "rag_1"));
+  CHECK_FALSE(has(r.observation.state_text, "rag_1 is soaked"));  // held at the running sink
+  r = sim->step(act(*sim, Primitive::ToggleOff, "sink_1"));
+  CHECK(has(r.observation.state_text, "rag_1 is soaked"));
+  r = sim->step(act(*sim, Primitive::PlaceOnTop, "microwave_1"));  // one wipe: dust and stain
+  CHECK(r.reward == Approx(200.0));
+  CHECK(r.info.success);
+  // Toggling another appliance with the rag in hand does not wet it.
+  sim->reset(2);
+  sim->step(act(*sim, Primitive::Grasp, "rag_1"));
+  r = sim->step(act(*sim, Primitive::ToggleOn, "microwave_1"));
+  CHECK_FALSE(has(r.observation.state_text, "rag_1 is soaked"));
+  r = sim->step(act(*sim, Primitive::PlaceOnTop, "microwave_1"));
+  CHECK(r.info.subgoals_satisfied == 1);  // the dust only
 }
 
 TEST_CASE("execute repairs slipped grasps and dropped placements, and stops on divergence",
