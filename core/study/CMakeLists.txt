@@ -15,6 +15,7 @@ add_library(lithe_study STATIC
   src/similarity.cpp
   src/spec.cpp
   src/stats.cpp
+  src/step_trace.cpp
   src/study_files.cpp
   src/study_inputs.cpp
   src/transfer_measures.cpp)
