@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "lithe/host/files.h"
+#include "lithe/host/yaml_params.h"
 #include "lithe/sdk/abi.h"
 #include "lithe/sdk/error.h"
 #include "lithe_git_revision.h"
@@ -127,9 +128,9 @@ nlohmann::json folder_provenance(const fs::path& dir) {
   if (!fs::exists(spec)) return p;
   p["spec"] = host::read_text(spec);
   try {
-    const YAML::Node n = YAML::LoadFile(spec.string());
+    const YAML::Node n = host::load_yaml_file(spec.string()).root;  // bounded, as every spec
     if (n["name"]) p["name"] = n["name"].as<std::string>();
-  } catch (const YAML::Exception&) {
+  } catch (const std::exception&) {  // lithe::Error (limits) or YAML::Exception
     // The text is kept as it is; only the title falls back to "study".
   }
   return p;

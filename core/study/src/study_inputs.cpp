@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "lithe/host/files.h"
+#include "lithe/host/yaml_params.h"
 #include "lithe/sdk/error.h"
 #include "lithe/study/report.h"
 #include "report_util.h"
@@ -154,9 +155,10 @@ StudyData read_scratch_runs(const fs::path& dir) {
   std::vector<std::string> activities;
   if (fs::exists(dir / "spec.yaml")) {
     try {
-      for (const auto& a : YAML::LoadFile((dir / "spec.yaml").string())["activities"])
+      const YAML::Node spec = host::load_yaml_file((dir / "spec.yaml").string()).root;
+      for (const auto& a : spec["activities"])
         if (a["activity"]) activities.push_back(a["activity"].as<std::string>());
-    } catch (const YAML::Exception&) {
+    } catch (const std::exception&) {  // lithe::Error (limits) or YAML::Exception
       activities.clear();  // the folders alone still say which runs exist
     }
   }
