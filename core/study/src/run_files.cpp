@@ -121,15 +121,15 @@ Verified verify_run(const fs::path& dir, const RunIdentity& want, bool check_sou
       return refuse("belongs to run " + j.at("run").dump() + " with seed " + j.at("seed").dump() +
                     ", not run " + std::to_string(want.run) + " with seed " +
                     std::to_string(want.seed));
-    if (j.at("spec_digest") != want.spec_digest)
+    if (!want.spec_digest.matches(j.at("spec_digest").get<std::string>()))
       return refuse("made with a different spec (digest " + j.at("spec_digest").get<std::string>() +
-                    ", this spec " + want.spec_digest + ")");
+                    ", this spec " + want.spec_digest.str() + ")");
     for (const auto& [name, key] :
          {std::pair<std::string, std::string>{"episodes.csv", "episodes_checksum"},
           {"policy", "policy_checksum"}}) {
       const fs::path f = dir / name;
       if (!fs::exists(f)) return Verified{std::nullopt, {}, f.string() + " is missing"};
-      const std::string sum = host::checksum(f);
+      const std::string sum = host::checksum(f, j.at(key).get<std::string>());
       if (sum != j.at(key))
         return Verified{std::nullopt,
                         {},

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "lithe/host/files.h"
 #include "lithe/study/analysis.h"
 
 namespace lithe::study::detail {
@@ -30,7 +31,8 @@ RunStats stats_from_json(const nlohmann::json& j);
 
 // What a complete run says it is; resume checks a result.json against it.
 struct RunIdentity {
-  std::string spec_digest, job, activity;
+  host::TextChecksum spec_digest;  // of the resolved spec
+  std::string job, activity;
   uint64_t run = 0;
   int64_t seed = 0;
   std::string source_checksum;  // transfer runs: the source policy they started from

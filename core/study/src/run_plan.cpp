@@ -30,7 +30,7 @@ int64_t run_seed(const Spec& spec, const Params& learner, uint64_t run) {
 }
 
 std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, const fs::path& out,
-                                  const std::string& digest) {
+                                  const host::TextChecksum& digest) {
   std::vector<RunPlan> scratch;
   for (const ActivityChoice* choice : spec.scratch_activities())
     for (uint64_t k = 0; k < spec.train.runs; ++k) {
@@ -56,7 +56,7 @@ std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, c
 }
 
 // A transfer study's run on `target` with seed index k, before its kind is set.
-RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const std::string& digest,
+RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const host::TextChecksum& digest,
                   const std::string& target, uint64_t k) {
   RunPlan p;
   p.study = Phase::transfer;
@@ -70,7 +70,7 @@ RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const std::string
 }
 
 std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, const fs::path& out,
-                                   const std::string& digest) {
+                                   const host::TextChecksum& digest) {
   std::vector<RunPlan> transfer;
   const TransferSpec& t = spec.transfer;
   // Baselines first, targets in spec order: the analysis orders activities by first sight.
@@ -107,7 +107,7 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
 }  // namespace
 
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path& out,
-                     const std::string& digest) {
+                     const host::TextChecksum& digest) {
   StudyPlan plan;
   if (spec.runs_scratch()) plan.scratch = plan_scratch(spec, reg, out, digest);
   if (spec.runs_transfer()) plan.transfer = plan_transfer(spec, reg, out, digest);

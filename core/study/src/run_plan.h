@@ -41,7 +41,7 @@ struct StudyPlan {
 // Every run of `spec` into the folder `out`, its seeds from (spec seed, run index) alone;
 // `digest` is the resolved spec's checksum each result.json records.
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const std::filesystem::path& out,
-                     const std::string& digest);
+                     const host::TextChecksum& digest);
 
 // Verifies every complete run found (throws SpecError on one that is not this study's), before
 // anything is written, so a refused folder is left as it was.
