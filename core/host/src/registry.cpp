@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <cstdlib>
+#include <mutex>
 
+#include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/detail/c_views.h"
 #include "lithe/sdk/detail/proxy.h"
@@ -17,6 +19,37 @@
 namespace lithe::host {
 
 namespace fs = std::filesystem;
+
+struct Registry::EncodingStores {
+  std::mutex mutex;
+  std::map<std::string, std::shared_ptr<EncodingStore>> by_key;
+  // path -> (its files' names, sizes and times; its content checksum): the checksum is computed
+  // again only when a file changed.
+  std::map<std::string, std::pair<std::string, std::string>> digests;
+};
+
+namespace {
+
+// Names, sizes and modification times of a file or of every file under a folder.
+std::string file_signature(const fs::path& path) {
+  std::vector<fs::path> files;
+  if (fs::is_directory(path)) {
+    for (const auto& e : fs::recursive_directory_iterator(path))
+      if (e.is_regular_file()) files.push_back(e.path());
+  } else {
+    files.push_back(path);
+  }
+  std::sort(files.begin(), files.end());
+  std::string s;
+  for (const auto& f : files)
+    s += f.string() + " " + std::to_string(fs::file_size(f)) + " " +
+         std::to_string(fs::last_write_time(f).time_since_epoch().count()) + "\n";
+  return s;
+}
+
+}  // namespace
+
+Registry::Registry() : stores_(std::make_shared<EncodingStores>()) {}
 
 fs::path builtin_plugin_dir() {
   fs::path exe = boost::dll::program_location();
@@ -214,7 +247,37 @@ std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Par
       owned(lithe_encoder_ref{self, lib->api<lithe_encoder_api>()}, lib), lib->label());
   const auto cache = full.get_int(kEncoderCacheParam);
   if (cache == 0) return proxy;
-  return std::make_unique<CachedEncoder>(std::move(proxy), static_cast<size_t>(cache));
+  const bool shared = full.get_bool(kEncoderCacheSharedParam) && !proxy->needs_fit();
+  auto store = shared ? encoding_store(*lib, full, proxy->dim()) : nullptr;
+  return std::make_unique<CachedEncoder>(std::move(proxy), static_cast<size_t>(cache),
+                                         std::move(store));
+}
+
+// The key of an encoder configuration: the library, its version, every parameter, and the
+// content checksum of every file or folder a string parameter names (a checkpoint replaced by
+// another under the same name is another configuration).
+std::shared_ptr<EncodingStore> Registry::encoding_store(const PluginLibrary& lib,
+                                                        const Params& full, size_t dim) const {
+  std::lock_guard<std::mutex> lock(stores_->mutex);
+  std::string key = lib.path().string() + "\n" + lib.version() + "\n" + std::to_string(dim);
+  for (const auto& [name, value] : full.values()) {
+    key += "\n" + name + "=" + param_to_string(value);
+    const auto* text = std::get_if<std::string>(&value);
+    std::error_code ec;
+    if (!text || text->empty() || !fs::exists(*text, ec)) continue;
+    const std::string path = fs::absolute(*text, ec).lexically_normal().string();
+    auto& [signature, digest] = stores_->digests[path];
+    if (std::string now = file_signature(path); now != signature) {
+      digest = checksum(path);
+      signature = std::move(now);
+    }
+    key += " content " + digest;
+  }
+  auto& store = stores_->by_key[key];
+  if (!store)
+    store =
+        std::make_shared<EncodingStore>(dim, static_cast<size_t>(full.get_int(kEncoderCacheParam)));
+  return store;
 }
 
 std::unique_ptr<Learner> Registry::make_learner(std::string_view name, const Params& params) const {

@@ -191,3 +191,47 @@ TEST_CASE("encoder cache: every encoder the host makes has cache_size, 0 turns i
   off.set("cache_size", int64_t{0});
   CHECK(dynamic_cast<CachedEncoder*>(reg.make_encoder("hashing", off).get()) == nullptr);
 }
+
+TEST_CASE(
+    "encoder cache: sharers of one store encode a text once between them, each counting "
+    "its own view",
+    "[encoder][cache]") {
+  auto store = std::make_shared<lithe::EncodingStore>(LetterCountEncoder().dim(), 16);
+  auto a_inner = std::make_unique<CountingEncoder>(), b_inner = std::make_unique<CountingEncoder>();
+  CountingEncoder &a_count = *a_inner, &b_count = *b_inner;
+  CachedEncoder a(std::move(a_inner), 16, store), b(std::move(b_inner), 16, store);
+  LetterCountEncoder reference;
+  CHECK(a.encode_one("cup") == reference.encode_one("cup"));
+  CHECK(b.encode_one("cup") == reference.encode_one("cup"));  // from the store
+  CHECK(a_count.encoded == 1);
+  CHECK(b_count.encoded == 0);
+  // Each counts against its own view, as without sharing: b's first "cup" is its miss.
+  CHECK(a.stats().misses == 1);
+  CHECK(b.stats().misses == 1);
+  CHECK(b.encode_one("cup") == reference.encode_one("cup"));
+  CHECK(b.stats().hits == 1);
+  const auto s = store->stats();
+  CHECK(s.misses == 1);  // encoded once
+  CHECK(s.hits == 1);    // b's first "cup"
+  CHECK(s.size == 1);
+  CHECK(s.bytes == 3 + a.dim() * sizeof(float));
+}
+
+TEST_CASE("encoder cache: the registry shares a store per plugin, parameters and file content",
+          "[encoder][cache]") {
+  lithe::host::Registry reg;
+  reg.scan({LITHE_PLUGIN_DIR});
+  auto store_of = [&](const lithe::Params& p) {
+    auto enc = reg.make_encoder("hashing", p);
+    auto* c = dynamic_cast<CachedEncoder*>(enc.get());
+    REQUIRE(c != nullptr);
+    c->encode_one("the cup is on the table");
+    return c->store();
+  };
+  const lithe::Params none;
+  lithe::Params wide;
+  wide.set("dim", int64_t{64});
+  CHECK(store_of(none) == store_of(none));
+  CHECK(store_of(none) != store_of(wide));
+  CHECK(store_of(none)->stats().hits >= 1);  // the second encoder found the first's vector
+}

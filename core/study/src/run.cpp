@@ -401,8 +401,28 @@ struct RunPlan {
   std::string label;                     // for progress lines
 };
 
-nlohmann::json cache_json(const CachedEncoder::Stats& c) {
-  return {{"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}};
+// A run's cache counters (its own view: the same on any thread and rank count), and what the
+// encoder cache shared by the process's runs held and saved when it ended (those depend on what
+// ran before and beside it, so they stay in result.json, out of results.json).
+nlohmann::json cache_json(const CachedEncoder& cache) {
+  const CachedEncoder::Stats c = cache.stats();
+  nlohmann::json j{
+      {"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}, {"bytes", c.bytes}};
+  if (const EncodingStore* store = cache.store()) {
+    const EncodingStore::Stats s = store->stats();
+    j["shared"] = {{"hits", s.hits}, {"encoded", s.misses}, {"texts", s.size}, {"bytes", s.bytes}};
+  }
+  return j;
+}
+
+// A run's cache counters added to its phase's (scratch, baseline, transfer) in results.json.
+void add_to_phase(nlohmann::json& phase, const nlohmann::json& run) {
+  if (phase.is_null()) phase = nlohmann::json::object();
+  phase["runs"] = phase.value("runs", 0) + 1;
+  phase["hits"] = phase.value("hits", uint64_t{0}) + run.at("hits").get<uint64_t>();
+  phase["misses"] = phase.value("misses", uint64_t{0}) + run.at("misses").get<uint64_t>();
+  phase["max_bytes"] =
+      std::max(phase.value("max_bytes", uint64_t{0}), run.value("bytes", uint64_t{0}));
 }
 
 // The job of a run: reuse a verified complete one, else train, and write result.json last.
@@ -461,7 +481,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                           {"episodes_checksum", host::checksum(dir / "episodes.csv")},
                           {"policy_checksum", host::checksum(dir / "policy")},
                           {"stats", stats_json(st)},
-                          {"encoder_cache", cache ? cache_json(cache->stats()) : nlohmann::json()},
+                          {"encoder_cache", cache ? cache_json(*cache) : nlohmann::json()},
                           {"wall_seconds", seconds}};
     if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
     host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
@@ -696,6 +716,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
         total["runs"] = total.value("runs", 0) + 1;
         total["hits"] = total.value("hits", uint64_t{0}) + c.at("hits").get<uint64_t>();
         total["misses"] = total.value("misses", uint64_t{0}) + c.at("misses").get<uint64_t>();
+        add_to_phase(total["phases"][p.study], c);
       }
     }
   };
@@ -765,7 +786,8 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
         auto enc = reg.make_encoder(e.plugin.name, e.plugin.params);
         SimilarityMatrix m{e.label, names, cosine_similarity(*enc, texts)};
         if (const auto* cache = dynamic_cast<const CachedEncoder*>(enc.get())) {
-          nlohmann::json j = cache_json(cache->stats());
+          nlohmann::json j = cache_json(*cache);
+          j.erase("shared");
           j["encoder"] = e.plugin.name;
           j["runs"] = 1;
           cache_totals["similarity"][e.label] = j;
@@ -781,6 +803,10 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
     auto& total = cache_totals["policy"];
     const double h = total.value("hits", 0.0), m = total.value("misses", 0.0);
     total["hit_rate"] = h + m > 0 ? h / (h + m) : 0.0;
+    for (auto& [phase, t] : total["phases"].items()) {
+      const double ph = t.value("hits", 0.0), pm = t.value("misses", 0.0);
+      t["hit_rate"] = ph + pm > 0 ? ph / (ph + pm) : 0.0;
+    }
   }
 
   try {

@@ -60,6 +60,22 @@ bert::TokenizerOptions tokenizer_options(const fs::path& folder) {
   return o;
 }
 
+// Older Hugging Face folders hold only pytorch_model.bin, a pickle (reading one runs code, so the
+// encoder never does): say how to convert it once.
+void refuse_pickle_only(const fs::path& folder) {
+  if (fs::exists(folder / "model.safetensors") || !fs::exists(folder / "pytorch_model.bin")) return;
+  const std::string dir = folder.string();
+  throw InvalidArgument(
+      "bert: " + dir +
+      " has pytorch_model.bin but no model.safetensors; convert it once with lithe's converter "
+      "(Debian's python3-torch, no transformers): scripts/convert_pytorch_bin.py " +
+      dir +
+      " (installed: <prefix>/share/lithe/tools/bert/convert_pytorch_bin.py), or with "
+      "transformers: python3 -c \"from transformers import AutoModel; "
+      "AutoModel.from_pretrained('" +
+      dir + "').save_pretrained('" + dir + "', safe_serialization=True)\"");
+}
+
 }  // namespace
 
 BertEncoder::BertEncoder(const Params& p)
@@ -73,6 +89,7 @@ BertEncoder::BertEncoder(const Params& p)
   const fs::path folder(folder_name);
   if (!fs::is_directory(folder))
     throw InvalidArgument("bert: checkpoint '" + folder_name + "' is not a folder");
+  refuse_pickle_only(folder);
   try {
     const bert::BertConfig config = bert::read_config((folder / "config.json").string());
     tokenizer_ = std::make_unique<bert::WordPieceTokenizer>((folder / "vocab.txt").string(),

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lithe/host/test/plugin_under_test.h"
+#include "lithe/sdk/encoder_cache.h"
 #include "lithe/testing/conformance.h"
 #include "safetensors.h"
 
@@ -41,9 +42,10 @@ std::vector<int32_t> ids(const std::string& text, size_t max_length = 32,
 
 using Ids = std::vector<int32_t>;
 
-// A scratch copy of a fixture checkpoint, to break one thing in it.
-fs::path scratch_copy(const std::string& model) {
-  const fs::path dir = fs::temp_directory_path() / ("lithe_bert_test_" + model);
+// A scratch copy of a fixture checkpoint, to break one thing in it; `tag` keeps the copies of
+// tests that CTest runs at once apart.
+fs::path scratch_copy(const std::string& model, const std::string& tag = "errors") {
+  const fs::path dir = fs::temp_directory_path() / ("lithe_bert_test_" + model + "_" + tag);
   fs::remove_all(dir);
   fs::copy(kFixtures / model, dir);
   return dir;
@@ -242,5 +244,112 @@ TEST_CASE("bert encoder: clear errors for bad checkpoints", "[encoder][bert]") {
   REQUIRE_THAT(load_error(dir), Contains("dtype I32 is not a float type"));
   fs::remove(weights);
   REQUIRE_THAT(load_error(dir), Contains("model.safetensors: cannot open"));
+  // Only torch's pickle: the message names the converter and the one-line conversion.
+  std::ofstream(dir / "pytorch_model.bin") << "a pickle";
+  REQUIRE_THAT(load_error(dir), Contains("has pytorch_model.bin but no model.safetensors") &&
+                                    Contains("scripts/convert_pytorch_bin.py " + dir.string()) &&
+                                    Contains("save_pretrained("));
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// The fixture's safetensors file split into header (JSON) and data, and put back together.
+struct SafetensorsBytes {
+  nlohmann::json header;
+  std::string data;
+
+  explicit SafetensorsBytes(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    const std::string bytes(std::istreambuf_iterator<char>(in), {});
+    uint64_t len = 0;
+    for (int i = 7; i >= 0; --i) len = (len << 8) | uint8_t(bytes[size_t(i)]);
+    header = nlohmann::json::parse(bytes.substr(8, len));
+    data = bytes.substr(8 + len);
+  }
+  void write(const fs::path& file) const {
+    std::string text = header.dump();
+    text.resize((text.size() + 7) / 8 * 8, ' ');
+    std::string len(8, '\0');
+    for (int i = 0; i < 8; ++i) len[size_t(i)] = char((text.size() >> (8 * i)) & 0xFF);
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << len << text << data;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("bert encoder: a tensor shape whose byte count overflows is refused before allocating",
+          "[encoder][bert]") {
+  using Catch::Matchers::Contains;
+  const fs::path dir = scratch_copy("tiny_bert", "overflow"), weights = dir / "model.safetensors";
+  const SafetensorsBytes good(weights);
+  const std::string name = "bert.embeddings.word_embeddings.weight";
+  for (const auto& shape : {nlohmann::json::array({(int64_t(1) << 60) + 89, 16}),
+                            nlohmann::json::array({int64_t(1) << 62, int64_t(1) << 62}),
+                            nlohmann::json::array({16, (int64_t(1) << 62) + 1})}) {
+    SafetensorsBytes f = good;
+    f.header[name]["shape"] = shape;
+    f.write(weights);
+    const std::string error = load_error(dir);
+    CAPTURE(shape.dump());
+    REQUIRE_THAT(error, Contains(weights.string()) && Contains("tensor '" + name + "'") &&
+                            Contains("shape [") && Contains("needs more bytes than the"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("bert encoder: tensors over the same or overlapping bytes, or holes, are refused",
+          "[encoder][bert]") {
+  using Catch::Matchers::Contains;
+  const fs::path dir = scratch_copy("tiny_bert", "overlap"), weights = dir / "model.safetensors";
+  const SafetensorsBytes good(weights);
+  // Two tensors of the same shape: the second pointed at the first's bytes, then half over them.
+  const std::string a = "bert.encoder.layer.0.attention.self.query.weight";
+  const std::string b = "bert.encoder.layer.0.attention.self.key.weight";
+  REQUIRE(good.header[a]["shape"] == good.header[b]["shape"]);
+  SafetensorsBytes same = good;
+  same.header[b]["data_offsets"] = good.header[a]["data_offsets"];
+  same.write(weights);
+  REQUIRE_THAT(load_error(dir), Contains(weights.string()) && Contains("overlap") &&
+                                    Contains("'" + a + "'") && Contains("'" + b + "'"));
+
+  SafetensorsBytes shifted = good;
+  const auto begin = good.header[a]["data_offsets"][0].get<uint64_t>();
+  const auto end = good.header[a]["data_offsets"][1].get<uint64_t>();
+  shifted.header[b]["data_offsets"] = {begin + (end - begin) / 2, end + (end - begin) / 2};
+  shifted.write(weights);
+  REQUIRE_THAT(load_error(dir), Contains("overlap"));
+
+  SafetensorsBytes trailing = good;  // bytes no tensor claims
+  trailing.data += std::string(64, '\0');
+  trailing.write(weights);
+  REQUIRE_THAT(load_error(dir), Contains("belong to no tensor"));
+
+  good.write(weights);  // the rewritten original still loads
+  REQUIRE_THAT(load_error(dir), Contains("no error"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("bert encoder: the host shares a cache per checkpoint content, not per folder name",
+          "[encoder][bert][cache]") {
+  const auto plugin = lithe::host::test::plugin_under_test();
+  const fs::path dir = scratch_copy("tiny_distilbert", "cache");
+  auto store_of = [&] {
+    auto enc = plugin.make_encoder("bert", params(dir, "mean"));
+    auto* cached = dynamic_cast<lithe::CachedEncoder*>(enc.get());
+    REQUIRE(cached != nullptr);
+    cached->encode_one("the cup is inside the cabinet");
+    return cached->store();  // the registry keeps it
+  };
+  const lithe::EncodingStore* first = store_of();
+  REQUIRE(first != nullptr);
+  CHECK(store_of() == first);
+  CHECK(first->stats().misses == 1);  // the second encoder took the first's vector
+  CHECK(first->stats().hits == 1);
+  // Other weights under the same folder name: another configuration, another store.
+  SafetensorsBytes weights(dir / "model.safetensors");
+  weights.data[weights.data.size() / 2] ^= 0x40;
+  weights.write(dir / "model.safetensors");
+  CHECK(store_of() != first);
   fs::remove_all(dir);
 }

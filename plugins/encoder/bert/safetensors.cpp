@@ -1,5 +1,6 @@
 #include "safetensors.h"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -74,31 +75,81 @@ SafetensorsFile::SafetensorsFile(std::string path) : path_(std::move(path)) {
   if (!j.is_object()) fail("corrupt header: not a JSON object");
   for (const auto& [name, t] : j.items()) {
     if (name == "__metadata__") continue;
-    const std::string where = "tensor '" + name + "': ";
     try {
-      Entry e;
-      e.dtype = t.at("dtype").get<std::string>();
-      e.shape = t.at("shape").get<std::vector<int64_t>>();
-      const auto offsets = t.at("data_offsets").get<std::vector<uint64_t>>();
-      if (offsets.size() != 2 || offsets[0] > offsets[1] || offsets[1] > data_size)
-        fail(where + "data_offsets outside the file's " + std::to_string(data_size) +
-             " data bytes (truncated file?)");
-      e.begin = offsets[0];
-      e.end = offsets[1];
-      uint64_t count = 1;
-      for (int64_t d : e.shape) {
-        if (d < 0) fail(where + "negative dimension in shape " + shape_text(e.shape));
-        count *= static_cast<uint64_t>(d);
-      }
-      if (const size_t bytes = dtype_size(e.dtype); bytes != 0 && count * bytes != e.end - e.begin)
-        fail(where + "shape " + shape_text(e.shape) + " of " + e.dtype + " needs " +
-             std::to_string(count * bytes) + " bytes, data_offsets give " +
-             std::to_string(e.end - e.begin));
-      entries_.emplace(name, std::move(e));
+      entries_.emplace(name, checked_entry(name, t, data_size));
     } catch (const nlohmann::json::exception& ex) {
-      fail("corrupt header: " + where + ex.what());
+      fail("corrupt header: tensor '" + name + "': " + ex.what());
     }
   }
+  check_layout(data_size);
+}
+
+// One tensor's header entry, its shape's byte count checked against its offsets without
+// overflowing: a shape such as [2^60 + 89, 16] is refused here, before anything is allocated.
+SafetensorsFile::Entry SafetensorsFile::checked_entry(const std::string& name,
+                                                      const nlohmann::json& t,
+                                                      uint64_t data_size) const {
+  const std::string where = path_ + ": tensor '" + name + "': ";
+  auto fail = [&](const std::string& what) { throw std::runtime_error(where + what); };
+  Entry e;
+  e.dtype = t.at("dtype").get<std::string>();
+  e.shape = t.at("shape").get<std::vector<int64_t>>();
+  const auto offsets = t.at("data_offsets").get<std::vector<uint64_t>>();
+  if (offsets.size() != 2 || offsets[0] > offsets[1] || offsets[1] > data_size)
+    fail("data_offsets outside the file's " + std::to_string(data_size) +
+         " data bytes (truncated file?)");
+  e.begin = offsets[0];
+  e.end = offsets[1];
+  const size_t bytes = dtype_size(e.dtype);
+  if (bytes == 0) return e;  // refused when read, so that unused tensors of other types pass
+  // The byte count, bounded by the data section's size at every step (no wrap-around).
+  uint64_t count = bytes;
+  for (int64_t d : e.shape) {
+    if (d < 0) fail("negative dimension in shape " + shape_text(e.shape));
+    if (d != 0 && count > data_size / static_cast<uint64_t>(d))
+      fail("shape " + shape_text(e.shape) + " of " + e.dtype + " needs more bytes than the " +
+           std::to_string(data_size) + " of the file's data section");
+    count *= static_cast<uint64_t>(d);
+  }
+  if (count != e.end - e.begin)
+    fail("shape " + shape_text(e.shape) + " of " + e.dtype + " needs " + std::to_string(count) +
+         " bytes, data_offsets give " + std::to_string(e.end - e.begin));
+  return e;
+}
+
+// The format's rule: the tensors' byte ranges cover the data section exactly, none overlapping
+// another and no byte left over (which keeps a file from being two things at once). Overlaps
+// are looked for first: a tensor moved over another's bytes leaves a hole too, and the overlap
+// is the cause.
+void SafetensorsFile::check_layout(uint64_t data_size) const {
+  std::vector<std::pair<const std::string*, const Entry*>> order;
+  for (const auto& [name, e] : entries_) order.emplace_back(&name, &e);
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+    return std::pair(a.second->begin, a.second->end) < std::pair(b.second->begin, b.second->end);
+  });
+  auto range = [](const Entry& e) {
+    return "[" + std::to_string(e.begin) + ", " + std::to_string(e.end) + ")";
+  };
+  for (size_t i = 1; i < order.size(); ++i) {
+    const auto& [name, e] = order[i];
+    const auto& [before, b] = order[i - 1];
+    if (e->begin < b->end)
+      throw std::runtime_error(path_ + ": tensors '" + *before + "' " + range(*b) + " and '" +
+                               *name + "' " + range(*e) +
+                               " overlap in data_offsets (the format refuses overlapping tensors)");
+  }
+  uint64_t covered = 0;
+  for (const auto& [name, e] : order) {
+    if (e->begin > covered)
+      throw std::runtime_error(path_ + ": data bytes [" + std::to_string(covered) + ", " +
+                               std::to_string(e->begin) + ") belong to no tensor (before '" +
+                               *name + "'; the format refuses holes)");
+    covered = e->end;
+  }
+  if (covered != data_size)
+    throw std::runtime_error(path_ + ": data bytes [" + std::to_string(covered) + ", " +
+                             std::to_string(data_size) +
+                             ") belong to no tensor (the format refuses trailing bytes)");
 }
 
 std::vector<float> SafetensorsFile::read(const std::string& name,

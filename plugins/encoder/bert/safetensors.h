@@ -3,13 +3,16 @@
 // model.safetensors. Tensors are read one at a time, converted to float32 (from F32, F16 or
 // BF16), so a base-size checkpoint is never held twice. Every inconsistency is an error naming
 // the file and the tensor: a truncated or corrupt header, offsets outside the file or not
-// matching the shape, an unsupported dtype.
+// matching the shape (sizes checked without overflow before anything is allocated), tensors
+// whose bytes overlap or leave holes (the format's specification refuses both), an unsupported
+// dtype.
 #ifndef LITHE_PLUGINS_ENCODER_BERT_SAFETENSORS_H_
 #define LITHE_PLUGINS_ENCODER_BERT_SAFETENSORS_H_
 
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -32,6 +35,9 @@ class SafetensorsFile {
   std::vector<float> read(const std::string& name, const std::vector<int64_t>& shape);
 
  private:
+  Entry checked_entry(const std::string& name, const nlohmann::json& t, uint64_t data_size) const;
+  void check_layout(uint64_t data_size) const;
+
   std::string path_;
   std::ifstream in_;
   uint64_t data_start_ = 0;

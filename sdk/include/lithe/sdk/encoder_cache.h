@@ -7,9 +7,17 @@
 // batching still pays), and a hit returns exactly the vector stored, so a deterministic encoder
 // stays deterministic and a batch still equals single calls. Least recently used texts go
 // first. fit() clears the cache: the vectors change. encode_sparse() is passed through.
+//
+// Several CachedEncoders of one encoder configuration can share an EncodingStore (the host's
+// registry hands one out per plugin, parameters and content digest of the files they name): a
+// text one of them encoded is then never encoded again by another, on any thread. Each
+// CachedEncoder still counts its hits and misses against its own least-recently-used view of
+// the texts it was asked for, so its counters (and a study's results) are the same whatever
+// the others did; the store's counters say what the sharing saved.
 #ifndef LITHE_SDK_ENCODER_CACHE_H_
 #define LITHE_SDK_ENCODER_CACHE_H_
 
+#include <algorithm>
 #include <cstdint>
 #include <list>
 #include <memory>
@@ -26,17 +34,67 @@ namespace lithe {
 // The parameter the host adds to every encoder: name, default, bounds.
 inline constexpr const char* kEncoderCacheParam = "cache_size";
 ParamSpec encoder_cache_param();
+// And whether the cache is shared with the process's other encoders of the same configuration.
+inline constexpr const char* kEncoderCacheSharedParam = "cache_shared";
+ParamSpec encoder_cache_shared_param();
+
+using StoredVector = std::shared_ptr<const std::vector<float>>;
+
+// Texts and their vectors in least-recently-used order, bounded (not thread-safe by itself).
+class TextLru {
+ public:
+  explicit TextLru(size_t capacity) : capacity_(std::max<size_t>(capacity, 1)) {}
+  StoredVector find(std::string_view text);  // null when absent; marks it recent
+  void insert(std::string_view text, StoredVector v);
+  void clear();
+  size_t size() const { return lru_.size(); }
+  size_t capacity() const { return capacity_; }
+  size_t text_bytes() const { return text_bytes_; }
+
+ private:
+  struct Entry {
+    std::string text;
+    StoredVector vector;
+  };
+  size_t capacity_, text_bytes_ = 0;
+  std::list<Entry> lru_;  // most recently used first
+  std::unordered_map<std::string_view, std::list<Entry>::iterator> index_;  // views into lru_
+};
+
+// One encoder configuration's vectors, shared by the CachedEncoders made for it; thread-safe.
+class EncodingStore {
+ public:
+  struct Stats {
+    uint64_t hits = 0, misses = 0;  // lookups by every sharer (a miss is then encoded)
+    size_t size = 0, capacity = 0;
+    size_t bytes = 0;  // texts and vectors held
+  };
+  EncodingStore(size_t dim, size_t capacity) : dim_(dim), lru_(capacity) {}
+  StoredVector find(std::string_view text);
+  // Stores v unless the text is there already (encoded meanwhile by a sharer); returns the stored.
+  StoredVector insert(std::string_view text, std::vector<float> v);
+  Stats stats() const;
+
+ private:
+  size_t dim_;
+  mutable std::mutex mutex_;
+  TextLru lru_;
+  uint64_t hits_ = 0, misses_ = 0;
+};
 
 class CachedEncoder final : public Encoder {
  public:
   struct Stats {
     uint64_t hits = 0, misses = 0;
     size_t size = 0, capacity = 0;
+    size_t bytes = 0;  // the texts and vectors this cache's view holds (shared ones counted too)
     double hit_rate() const { return hits + misses ? double(hits) / double(hits + misses) : 0.0; }
   };
 
-  // capacity: texts kept (at least 1).
-  CachedEncoder(std::unique_ptr<Encoder> inner, size_t capacity);
+  // capacity: texts kept (at least 1). store: shared with other CachedEncoders of the same
+  // configuration (null: none); ignored for an encoder that needs fit (its vectors change).
+  CachedEncoder(std::unique_ptr<Encoder> inner, size_t capacity,
+                std::shared_ptr<EncodingStore> store = nullptr);
 
   size_t dim() const override { return dim_; }
   void encode(const std::string_view* texts, size_t n, float* out) override;
@@ -46,18 +104,18 @@ class CachedEncoder final : public Encoder {
   void fit(const std::string_view* texts, size_t n) override;
 
   Stats stats() const;
+  // The shared store, or null.
+  const EncodingStore* store() const { return store_.get(); }
   Encoder& inner() { return *inner_; }
 
  private:
-  struct Entry {
-    std::string text;
-    std::vector<float> vector;
-  };
+  std::vector<StoredVector> encode_missing(const std::vector<std::string_view>& texts);
+
   std::unique_ptr<Encoder> inner_;
-  size_t dim_, capacity_;
+  std::shared_ptr<EncodingStore> store_;
+  size_t dim_;
   mutable std::mutex mutex_;
-  std::list<Entry> lru_;  // most recently used first
-  std::unordered_map<std::string_view, std::list<Entry>::iterator> index_;  // views into lru_
+  TextLru own_;
   uint64_t hits_ = 0, misses_ = 0;
 };
 

@@ -16,6 +16,10 @@
 #include "lithe/sdk/params.h"
 #include "lithe/sdk/simulator.h"
 
+namespace lithe {
+class EncodingStore;  // lithe/sdk/encoder_cache.h
+}  // namespace lithe
+
 namespace lithe::host {
 
 // The folder of in-tree plugins relative to the running executable (bin/../lib/lithe/plugins).
@@ -35,6 +39,7 @@ class UnknownPlugin : public Error {
 
 class Registry {
  public:
+  Registry();
   struct Problem {
     std::filesystem::path path;
     std::string message;
@@ -63,12 +68,20 @@ class Registry {
                                             const ActivityData& activity) const;
   std::unique_ptr<Activity> make_activity(std::string_view name, const Params& params) const;
   std::vector<std::string> list_activities(std::string_view name, const Params& params) const;
+  // Encoders with a cache (cache_size > 0) made for the same plugin, parameters and content of
+  // the files their parameters name share one EncodingStore (lithe/sdk/encoder_cache.h) for as
+  // long as this registry lives: a study's runs encode a state text once between them.
   std::unique_ptr<Encoder> make_encoder(std::string_view name, const Params& params) const;
   std::unique_ptr<Learner> make_learner(std::string_view name, const Params& params) const;
 
  private:
   std::shared_ptr<PluginLibrary> lookup(Kind kind, std::string_view name) const;
+  struct EncodingStores;  // the shared encoder caches, by configuration
+  std::shared_ptr<EncodingStore> encoding_store(const PluginLibrary& lib, const Params& full,
+                                                size_t dim) const;
+
   std::map<std::pair<Kind, std::string>, std::shared_ptr<PluginLibrary>> plugins_;
+  std::shared_ptr<EncodingStores> stores_;
   std::vector<Problem> problems_;
 };
 

@@ -4,6 +4,7 @@
 #ifndef LITHE_TESTS_STUDY_STUDY_FILES_H_
 #define LITHE_TESTS_STUDY_STUDY_FILES_H_
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -36,8 +37,9 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
 }
 
 // A progress.csv without its time/ columns (time/fps, time/update_seconds, ...): they are wall
-// and CPU clocks, the rest are the learner's numbers.
-inline std::string without_timings(const std::string& csv) {
+// and CPU clocks, the rest are the learner's numbers (or without the columns of other prefixes).
+inline std::string without_timings(const std::string& csv,
+                                   const std::vector<std::string>& prefixes = {"time/"}) {
   std::istringstream in(csv);
   std::string line, out;
   std::vector<bool> keep;
@@ -47,7 +49,9 @@ inline std::string without_timings(const std::string& csv) {
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
     if (!line.empty() && line.back() == ',') cells.emplace_back();  // a last empty cell
     if (keep.empty())
-      for (const auto& c : cells) keep.push_back(c.rfind("time/", 0) != 0);
+      for (const auto& c : cells)
+        keep.push_back(std::none_of(prefixes.begin(), prefixes.end(),
+                                    [&](const std::string& p) { return c.rfind(p, 0) == 0; }));
     bool first = true;
     for (size_t i = 0; i < cells.size(); ++i) {
       if (i < keep.size() && !keep[i]) continue;

@@ -1,0 +1,1 @@
+../plugins/encoder/bert/convert_pytorch_bin.py
