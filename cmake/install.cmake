@@ -25,5 +25,7 @@ install(FILES "${PROJECT_BINARY_DIR}/litheConfig.cmake" "${PROJECT_BINARY_DIR}/l
 install(DIRECTORY data/behavior100 DESTINATION ${LITHE_DATA_SUBDIR} COMPONENT runtime)
 install(DIRECTORY configs DESTINATION ${LITHE_DATA_SUBDIR} COMPONENT runtime)
 install(PROGRAMS plugins/encoder/bert/make_fixtures.py plugins/encoder/bert/bench_torch.sh
+                 plugins/encoder/bert/convert_pytorch_bin.py plugins/encoder/bert/bench_ort.sh
+                 plugins/encoder/bert/bench_ort.py plugins/encoder/bert/bench_ort.js
                  plugins/encoder/bert/bench_torch.py
         DESTINATION ${LITHE_DATA_SUBDIR}/tools/bert COMPONENT runtime)

@@ -1,8 +1,10 @@
 // lithe bench encoder: texts per second of an encoder on the state texts of the paper's
 // activities (random episodes of the symbolic simulator), through the plugin boundary, with the
-// host's cache off. For bert also tokens/s and GFLOP/s, next to PyTorch on one thread with the
-// same checkpoint and texts in the same run (plugins/encoder/bert/bench_torch.sh), and with
-// --model a randomly initialised base-size checkpoint made at bench time.
+// host's cache off. For bert also tokens/s and GFLOP/s, and when asked, ONNX Runtime (--ort,
+// plugins/encoder/bert/bench_ort.sh) and PyTorch (--torch, bench_torch.sh) on one thread with the
+// same checkpoint and texts in the same run, and the GEMM peak of the kernels the plugin runs
+// (ppo_gemm_peak_<level> beside bin/lithe, when built); with --model a randomly initialised
+// base-size checkpoint made at bench time. Nothing runs PyTorch or fetches anything unasked.
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -30,7 +32,7 @@ struct EncoderBenchArgs {
   std::vector<size_t> batches = {1, 32};
   std::string model;  // bert: bert-base | distilbert-base
   std::string tools;  // default: share/lithe/tools/bert beside bin/lithe (installed or built)
-  bool torch = true;
+  bool torch = false, ort = false;
   uint64_t seed = 0;
   bool cache_check = true;
 };
@@ -83,6 +85,48 @@ std::string param(const EncoderChoice& c, const std::string& name) {
   return "";
 }
 
+// Runs a reference script of the bert tools on the same checkpoint and texts; its JSON.
+nlohmann::json reference_run(const EncoderBenchArgs& a, const std::string& script,
+                             const fs::path& texts, const fs::path& work) {
+  std::string command = quoted(tools_folder(a) + "/" + script) + " " +
+                        quoted(param(a.encoder, "checkpoint")) + " " + quoted(texts.string());
+  for (size_t b : a.batches) command += " --batch " + std::to_string(b);
+  if (!param(a.encoder, "max_length").empty())
+    command += " --max-length " + param(a.encoder, "max_length");
+  const fs::path result = work / (script + ".json");
+  if (run_shell(command + " > " + quoted(result.string())) != 0)
+    throw std::runtime_error("the reference failed: " + command);
+  std::ifstream in(result);
+  return nlohmann::json::parse(in);
+}
+
+// The float GEMM peak of the kernels the bert plugin runs, at a feed-forward shape, from
+// ppo_gemm_peak_<level> beside this program (built on demand: `cmake --build --preset release
+// --target ppo_gemm_peak_<level>`); null with the command to build it when it is not there.
+nlohmann::json lithe_gemm_peak() {
+  std::error_code ec;
+  const fs::path bin = fs::read_symlink("/proc/self/exe", ec).parent_path();
+  const char* pinned = std::getenv("LITHE_ISA");
+  for (const char* level : {"x86-64-v4", "x86-64-v3", "x86-64"}) {
+    if (pinned && std::string(pinned) != level) continue;
+    if (level == std::string("x86-64-v4") && !__builtin_cpu_supports("avx512f")) continue;
+    if (level == std::string("x86-64-v3") && !__builtin_cpu_supports("avx2")) continue;
+    const fs::path exe = bin / ("ppo_gemm_peak_" + std::string(level));
+    if (!fs::exists(exe))
+      return {{"missing", exe.string()},
+              {"build", "cmake --build --preset release --target " + exe.filename().string()}};
+    const fs::path out = fs::temp_directory_path() / "lithe_bench_encoder" / "gemm_peak.json";
+    if (run_shell(quoted(exe.string()) + " 3072 768 256 > " + quoted(out.string())) != 0)
+      return nullptr;
+    std::ifstream in(out);
+    nlohmann::json j = nlohmann::json::parse(in);
+    j["level"] = level;
+    j["shape"] = "3072x768 by 768x256";
+    return j;
+  }
+  return nullptr;
+}
+
 int bench_encoder(Context& ctx, EncoderBenchArgs a) {
   const bool bert = a.encoder.name == "bert";
   const fs::path work = fs::temp_directory_path() / "lithe_bench_encoder";
@@ -113,29 +157,28 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
 
   nlohmann::json j{
       {"encoder", a.encoder.name}, {"params", a.encoder.params}, {"texts", texts.size()}};
-  nlohmann::json torch;
-  if (bert && a.torch) {
+  // The references, each on the same texts: {name, script}; their JSON has tokens, flops and
+  // seconds per batch size.
+  std::vector<std::pair<std::string, nlohmann::json>> refs;
+  if (bert && (a.torch || a.ort)) {
     const fs::path file = work / "texts.txt";
     {
       std::ofstream f(file);
       for (const auto& t : texts) f << t << "\n";
     }
-    std::string command = quoted(tools_folder(a) + "/bench_torch.sh") + " " +
-                          quoted(param(a.encoder, "checkpoint")) + " " + quoted(file.string());
-    for (size_t b : a.batches) command += " --batch " + std::to_string(b);
-    if (!param(a.encoder, "max_length").empty())
-      command += " --max-length " + param(a.encoder, "max_length");
-    const fs::path result = work / "torch.json";
-    if (run_shell(command + " > " + quoted(result.string())) != 0)
-      throw std::runtime_error("the PyTorch side failed: " + command);
-    std::ifstream in(result);
-    torch = nlohmann::json::parse(in);
+    if (a.ort) refs.emplace_back("onnxruntime", reference_run(a, "bench_ort.sh", file, work));
+    if (a.torch) refs.emplace_back("torch", reference_run(a, "bench_torch.sh", file, work));
+    const nlohmann::json& first = refs.front().second;
     size_t tokens = 0;
-    for (size_t t : torch["tokens"].get<std::vector<size_t>>()) tokens += t;
+    for (size_t t : first["tokens"].get<std::vector<size_t>>()) tokens += t;
     j["tokens"] = tokens;
-    j["flops"] = torch["flops"];
-    j["gemm_peak_gflops"] = torch["gemm_peak_gflops"];
+    j["flops"] = first["flops"];
+    for (const auto& [name, r] : refs) {
+      if (r.contains("gemm_peak_gflops")) j["torch_gemm_peak_gflops"] = r["gemm_peak_gflops"];
+      if (r.contains("onnxruntime_version")) j["onnxruntime_version"] = r["onnxruntime_version"];
+    }
   }
+  if (bert) j["gemm_peak"] = lithe_gemm_peak();
   enc->encode(views.data(), std::min<size_t>(views.size(), 2), out.data());  // warm up
   // Passes over the texts in batches of b; fast encoders repeat for a second at least.
   auto timed = [&](Encoder& e, size_t b, size_t min_passes, size_t& passes) {
@@ -160,11 +203,14 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
     if (j.contains("tokens")) {
       row["tokens_per_second"] = j["tokens"].get<double>() / seconds;
       row["gflops"] = j["flops"].get<double>() / seconds / 1e9;
-      const double torch_seconds = torch["seconds"][std::to_string(b)];
-      row["torch"] = {{"seconds", torch_seconds},
-                      {"tokens_per_second", j["tokens"].get<double>() / torch_seconds},
-                      {"gflops", j["flops"].get<double>() / torch_seconds / 1e9}};
-      row["speed_vs_torch"] = torch_seconds / seconds;
+      for (const auto& [name, r] : refs) {
+        const double ref_seconds = r["seconds"][std::to_string(b)];
+        row[name] = {{"seconds", ref_seconds},
+                     {"texts_per_second", double(texts.size()) / ref_seconds},
+                     {"tokens_per_second", j["tokens"].get<double>() / ref_seconds},
+                     {"gflops", j["flops"].get<double>() / ref_seconds / 1e9}};
+        row["speed_vs_" + name] = ref_seconds / seconds;
+      }
     }
     j["runs"].push_back(row);
   }
@@ -199,7 +245,7 @@ void add_encoder_bench(CLI::App* bench, Context& ctx, Action& run) {
   auto* cmd = bench->add_subcommand(
       "encoder",
       "texts/s of an encoder on the paper activities' state texts (bert: tokens/s, "
-      "GFLOP/s and PyTorch beside), as JSON");
+      "GFLOP/s, ONNX Runtime or PyTorch beside when asked), as JSON");
   add_encoder_options(cmd, args->encoder);
   cmd->add_option("--texts", args->texts, "state texts to encode (default 448; bert 32)");
   cmd->add_option("--batch", args->batches, "batch sizes (default 1 and 32)")
@@ -207,10 +253,14 @@ void add_encoder_bench(CLI::App* bench, Context& ctx, Action& run) {
   cmd->add_option("--model", args->model,
                   "bert: a randomly initialised bert-base or distilbert-base checkpoint, made now");
   cmd->add_option("--tools", args->tools,
-                  "folder of make_fixtures.py and bench_torch.sh (default: "
+                  "folder of make_fixtures.py, bench_ort.sh and bench_torch.sh (default: "
                   "<prefix>/share/lithe/tools/bert)")
       ->capture_default_str();
-  cmd->add_flag("--torch,!--no-torch", args->torch, "bert: compare with PyTorch (default) or not");
+  cmd->add_flag("--ort", args->ort,
+                "bert: time ONNX Runtime 1.20 beside lithe (npm onnxruntime-node, installed on "
+                "first use; export with Debian's python3-torch)");
+  cmd->add_flag("--torch,!--no-torch", args->torch,
+                "bert: time PyTorch beside lithe (Debian's python3-torch with OpenBLAS)");
   cmd->add_flag("--cache,!--no-cache", args->cache_check,
                 "also time the host's cache on the same texts (default) or not");
   add_seed_option(cmd, args->seed, "seed of the episodes the texts come from");
