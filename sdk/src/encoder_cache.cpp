@@ -1,6 +1,13 @@
 #include "lithe/sdk/encoder_cache.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <thread>
 
 namespace lithe {
 
@@ -14,6 +21,12 @@ ParamSpec encoder_cache_shared_param() {
   return param_bool(kEncoderCacheSharedParam, true,
                     "share the cache with the other encoders of this plugin, parameters and files "
                     "in the process (a study's runs)");
+}
+
+ParamSpec encoder_cache_folder_param() {
+  return param_string(kEncoderCacheFolderParam, "",
+                      "folder keeping the vectors for other processes of the same configuration "
+                      "(MPI ranks, later studies); empty = none");
 }
 
 StoredVector TextLru::find(std::string_view text) {
@@ -40,9 +53,34 @@ void TextLru::clear() {
   text_bytes_ = 0;
 }
 
+namespace {
+
+constexpr char kVectorMagic[8] = {'l', 'i', 't', 'h', 'e', 'v', 'e', 'c'};
+
+// The file of a text in a cache folder: its 64-bit FNV-1a hash (the text itself is in the file).
+std::string vector_file(const std::string& folder, std::string_view text) {
+  uint64_t h = 14695981039346656037ull;
+  for (char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char name[32];
+  std::snprintf(name, sizeof name, "%016llx.vec", static_cast<unsigned long long>(h));
+  return folder + "/" + name;
+}
+
+}  // namespace
+
+EncodingStore::EncodingStore(size_t dim, size_t capacity, std::string folder)
+    : dim_(dim), folder_(std::move(folder)), lru_(capacity) {
+  std::error_code ec;
+  if (!folder_.empty()) std::filesystem::create_directories(folder_, ec);
+}
+
 StoredVector EncodingStore::find(std::string_view text) {
   std::lock_guard<std::mutex> lock(mutex_);
   StoredVector v = lru_.find(text);
+  if (!v && !folder_.empty() && (v = read_file(text))) {
+    ++folder_hits_;
+    lru_.insert(text, v);
+  }
   ++(v ? hits_ : misses_);
   return v;
 }
@@ -52,13 +90,70 @@ StoredVector EncodingStore::insert(std::string_view text, std::vector<float> v) 
   if (StoredVector there = lru_.find(text)) return there;
   auto stored = std::make_shared<const std::vector<float>>(std::move(v));
   lru_.insert(text, stored);
+  if (!folder_.empty()) write_file(text, *stored);
   return stored;
+}
+
+// A vector file: the magic, the dimension and the text's length (uint64 each), the text, the
+// floats. Anything else (another text under the same hash, a short file) is a miss.
+StoredVector EncodingStore::read_file(std::string_view text) {
+  std::ifstream in(vector_file(folder_, text), std::ios::binary);
+  if (!in) return nullptr;
+  char magic[8];
+  uint64_t dim = 0, length = 0;
+  in.read(magic, 8);
+  in.read(reinterpret_cast<char*>(&dim), 8);
+  in.read(reinterpret_cast<char*>(&length), 8);
+  if (!in || std::memcmp(magic, kVectorMagic, 8) != 0 || dim != dim_ || length != text.size())
+    return nullptr;
+  std::string stored(length, '\0');
+  auto v = std::make_shared<std::vector<float>>(dim_);
+  in.read(stored.data(), static_cast<std::streamsize>(length));
+  in.read(reinterpret_cast<char*>(v->data()), static_cast<std::streamsize>(dim_ * sizeof(float)));
+  if (!in || stored != text || in.peek() != std::char_traits<char>::eof()) return nullptr;
+  return v;
+}
+
+// Written whole to a name of this process and thread, then renamed over the final name: a
+// reader sees no file or a complete one, whoever else writes the same text at the same time.
+void EncodingStore::write_file(std::string_view text, const std::vector<float>& v) {
+  const std::string path = vector_file(folder_, text);
+  const std::string temp = path + ".tmp." + std::to_string(::getpid()) + "." +
+                           std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id()));
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    const uint64_t dim = dim_, length = text.size();
+    out.write(kVectorMagic, 8);
+    out.write(reinterpret_cast<const char*>(&dim), 8);
+    out.write(reinterpret_cast<const char*>(&length), 8);
+    out.write(text.data(), static_cast<std::streamsize>(length));
+    out.write(reinterpret_cast<const char*>(v.data()),
+              static_cast<std::streamsize>(v.size() * sizeof(float)));
+    out.close();
+    if (!out) {
+      ++folder_errors_;
+      std::remove(temp.c_str());
+      return;
+    }
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    ++folder_errors_;
+    std::remove(temp.c_str());
+    return;
+  }
+  ++folder_writes_;
 }
 
 EncodingStore::Stats EncodingStore::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return {hits_, misses_, lru_.size(), lru_.capacity(),
-          lru_.text_bytes() + lru_.size() * dim_ * sizeof(float)};
+  return {hits_,
+          misses_,
+          lru_.size(),
+          lru_.capacity(),
+          lru_.text_bytes() + lru_.size() * dim_ * sizeof(float),
+          folder_hits_,
+          folder_writes_,
+          folder_errors_};
 }
 
 CachedEncoder::CachedEncoder(std::unique_ptr<Encoder> inner, size_t capacity,

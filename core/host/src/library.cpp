@@ -222,12 +222,14 @@ std::shared_ptr<PluginLibrary> PluginLibrary::check_descriptor(const lithe_plugi
   if (self->kind_ == Kind::Encoder) {
     // The host caches every encoder's vectors (lithe/sdk/encoder_cache.h); the cache's size is
     // a parameter of each encoder, so specs and `lithe plugins` show it where users look.
-    for (const char* reserved : {kEncoderCacheParam, kEncoderCacheSharedParam})
+    for (const char* reserved :
+         {kEncoderCacheParam, kEncoderCacheSharedParam, kEncoderCacheFolderParam})
       if (seen.count(reserved))
         throw LoadError(file, std::string("parameter '") + reserved +
                                   "' is reserved: the host caches every encoder's vectors");
     self->params_.push_back(encoder_cache_param());
     self->params_.push_back(encoder_cache_shared_param());
+    self->params_.push_back(encoder_cache_folder_param());
   }
   return self;
 }

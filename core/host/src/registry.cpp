@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <cstdlib>
+#include <fstream>
 #include <mutex>
 
 #include "lithe/host/files.h"
@@ -45,6 +46,21 @@ std::string file_signature(const fs::path& path) {
     s += f.string() + " " + std::to_string(fs::file_size(f)) + " " +
          std::to_string(fs::last_write_time(f).time_since_epoch().count()) + "\n";
   return s;
+}
+
+// The ISA variant of a plugin built with ISA_VARIANTS that this process loaded
+// (<folder>/<target>.isa/<level>.so, found among the mapped files), or "" for another plugin:
+// variants may differ in the last bits, so their vectors are not interchangeable.
+std::string loaded_variant(const fs::path& library) {
+  std::string target = library.stem().string();
+  if (target.rfind("lib", 0) == 0) target.erase(0, 3);
+  const std::string marker = "/" + target + ".isa/";
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);) {
+    const auto at = line.find(marker);
+    if (at != std::string::npos) return fs::path(line.substr(at + marker.size())).stem().string();
+  }
+  return "";
 }
 
 }  // namespace
@@ -259,8 +275,12 @@ std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Par
 std::shared_ptr<EncodingStore> Registry::encoding_store(const PluginLibrary& lib,
                                                         const Params& full, size_t dim) const {
   std::lock_guard<std::mutex> lock(stores_->mutex);
-  std::string key = lib.path().string() + "\n" + lib.version() + "\n" + std::to_string(dim);
+  std::string key = lib.short_name() + " " + lib.version() + " " + loaded_variant(lib.path()) +
+                    " dim " + std::to_string(dim);
   for (const auto& [name, value] : full.values()) {
+    if (name == kEncoderCacheParam || name == kEncoderCacheSharedParam ||
+        name == kEncoderCacheFolderParam)
+      continue;  // how vectors are kept, not which
     key += "\n" + name + "=" + param_to_string(value);
     const auto* text = std::get_if<std::string>(&value);
     std::error_code ec;
@@ -273,10 +293,16 @@ std::shared_ptr<EncodingStore> Registry::encoding_store(const PluginLibrary& lib
     }
     key += " content " + digest;
   }
-  auto& store = stores_->by_key[key];
+  // In a cache folder, each configuration has a folder of its own named by the key's checksum.
+  const std::string& root = full.get_string(kEncoderCacheFolderParam);
+  const std::string folder =
+      root.empty() ? "" : (fs::path(root) / (lib.short_name() + "-" + checksum_text(key))).string();
+  auto& store = stores_->by_key[key + "\nfolder " + folder];
   if (!store)
-    store =
-        std::make_shared<EncodingStore>(dim, static_cast<size_t>(full.get_int(kEncoderCacheParam)));
+    store = std::make_shared<EncodingStore>(
+        dim, static_cast<size_t>(full.get_int(kEncoderCacheParam)), folder);
+  if (!folder.empty() && !fs::exists(fs::path(folder) / "configuration.txt"))
+    write_file_atomic(fs::path(folder) / "configuration.txt", key + "\n");
   return store;
 }
 

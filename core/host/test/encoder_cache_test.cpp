@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <thread>
 
 #include "lithe/host/registry.h"
@@ -234,4 +235,87 @@ TEST_CASE("encoder cache: the registry shares a store per plugin, parameters and
   CHECK(store_of(none) == store_of(none));
   CHECK(store_of(none) != store_of(wide));
   CHECK(store_of(none)->stats().hits >= 1);  // the second encoder found the first's vector
+}
+
+TEST_CASE("encoder cache: a cache folder hands vectors to another process's store, safely under "
+          "concurrent writers",
+          "[encoder][cache]") {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::temp_directory_path() / "lithe_encoder_cache_folder";
+  fs::remove_all(folder);
+  LetterCountEncoder reference;
+  const size_t dim = reference.dim();
+  // Eight stores (as eight processes would have) write the same texts into one folder at once.
+  std::vector<std::thread> writers;
+  std::atomic<int> wrong{0};
+  for (int t = 0; t < 8; ++t)
+    writers.emplace_back([&] {
+      lithe::EncodingStore store(dim, 64, folder.string());
+      for (int i = 0; i < 40; ++i) {
+        const std::string text = "the cup " + std::to_string(i);
+        if (!store.find(text)) store.insert(text, reference.encode_one(text));
+      }
+      for (int i = 0; i < 40; ++i) {
+        const std::string text = "the cup " + std::to_string(i);
+        if (*store.find(text) != reference.encode_one(text)) ++wrong;
+      }
+    });
+  for (auto& w : writers) w.join();
+  CHECK(wrong == 0);
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    CHECK(e.path().extension() == ".vec");  // no temporary left behind
+    ++files;
+  }
+  CHECK(files == 40);
+  // A fresh store (the next process) encodes nothing: every vector comes from the folder.
+  auto inner = std::make_unique<CountingEncoder>();
+  CountingEncoder& count = *inner;
+  CachedEncoder later(std::move(inner), 64,
+                      std::make_shared<lithe::EncodingStore>(dim, 64, folder.string()));
+  for (int i = 0; i < 40; ++i) {
+    const std::string text = "the cup " + std::to_string(i);
+    CHECK(later.encode_one(text) == reference.encode_one(text));
+  }
+  CHECK(count.encoded == 0);
+  CHECK(later.store()->stats().folder_hits == 40);
+  // A file that is not the text's (a hash collision, a cut-short file) is a miss, not a vector.
+  for (const auto& e : fs::directory_iterator(folder)) fs::resize_file(e.path(), 20);
+  lithe::EncodingStore damaged(dim, 64, folder.string());
+  CHECK(damaged.find("the cup 3") == nullptr);
+  CHECK(damaged.stats().folder_hits == 0);
+  fs::remove_all(folder);
+}
+
+TEST_CASE("encoder cache: the registry names a configuration's cache folder by its key",
+          "[encoder][cache]") {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / "lithe_encoder_cache_root";
+  fs::remove_all(root);
+  lithe::Params p;
+  p.set("cache_folder", root.string());
+  {
+    lithe::host::Registry first;  // one process
+    first.scan({LITHE_PLUGIN_DIR});
+    first.make_encoder("hashing", p)->encode_one("the bowl is in the sink");
+  }
+  lithe::host::Registry second;  // the next
+  second.scan({LITHE_PLUGIN_DIR});
+  auto enc = second.make_encoder("hashing", p);
+  enc->encode_one("the bowl is in the sink");
+  const auto* cached = dynamic_cast<CachedEncoder*>(enc.get());
+  REQUIRE(cached != nullptr);
+  CHECK(cached->store()->stats().folder_hits == 1);
+  size_t configurations = 0;
+  for (const auto& e : fs::directory_iterator(root)) {
+    CHECK(e.path().filename().string().rfind("hashing-", 0) == 0);
+    CHECK(fs::exists(e.path() / "configuration.txt"));
+    ++configurations;
+  }
+  CHECK(configurations == 1);
+  lithe::Params wide = p;  // other parameters: another folder
+  wide.set("dim", int64_t{64});
+  second.make_encoder("hashing", wide)->encode_one("the bowl is in the sink");
+  CHECK(std::distance(fs::directory_iterator(root), fs::directory_iterator()) == 2);
+  fs::remove_all(root);
 }

@@ -14,6 +14,11 @@
 // CachedEncoder still counts its hits and misses against its own least-recently-used view of
 // the texts it was asked for, so its counters (and a study's results) are the same whatever
 // the others did; the store's counters say what the sharing saved.
+//
+// A store may also keep its vectors in a folder (the host's `cache_folder` parameter), one file
+// a text, for other processes of the same configuration: MPI ranks, the next study. A file is
+// written to a temporary name and renamed, so concurrent writers (all writing the same bytes)
+// never leave a partial one, and it is used only when it names the same text and dimension.
 #ifndef LITHE_SDK_ENCODER_CACHE_H_
 #define LITHE_SDK_ENCODER_CACHE_H_
 
@@ -37,6 +42,9 @@ ParamSpec encoder_cache_param();
 // And whether the cache is shared with the process's other encoders of the same configuration.
 inline constexpr const char* kEncoderCacheSharedParam = "cache_shared";
 ParamSpec encoder_cache_shared_param();
+// And a folder keeping the vectors for other processes ("" = none).
+inline constexpr const char* kEncoderCacheFolderParam = "cache_folder";
+ParamSpec encoder_cache_folder_param();
 
 using StoredVector = std::shared_ptr<const std::vector<float>>;
 
@@ -67,19 +75,25 @@ class EncodingStore {
   struct Stats {
     uint64_t hits = 0, misses = 0;  // lookups by every sharer (a miss is then encoded)
     size_t size = 0, capacity = 0;
-    size_t bytes = 0;  // texts and vectors held
+    size_t bytes = 0;                                                // texts and vectors held
+    uint64_t folder_hits = 0, folder_writes = 0, folder_errors = 0;  // of the cache folder
   };
-  EncodingStore(size_t dim, size_t capacity) : dim_(dim), lru_(capacity) {}
+  // folder: "" for none, else created when missing.
+  EncodingStore(size_t dim, size_t capacity, std::string folder = "");
   StoredVector find(std::string_view text);
   // Stores v unless the text is there already (encoded meanwhile by a sharer); returns the stored.
   StoredVector insert(std::string_view text, std::vector<float> v);
   Stats stats() const;
 
  private:
+  StoredVector read_file(std::string_view text);
+  void write_file(std::string_view text, const std::vector<float>& v);
+
   size_t dim_;
+  std::string folder_;
   mutable std::mutex mutex_;
   TextLru lru_;
-  uint64_t hits_ = 0, misses_ = 0;
+  uint64_t hits_ = 0, misses_ = 0, folder_hits_ = 0, folder_writes_ = 0, folder_errors_ = 0;
 };
 
 class CachedEncoder final : public Encoder {
