@@ -237,9 +237,10 @@ TEST_CASE("encoder cache: the registry shares a store per plugin, parameters and
   CHECK(store_of(none)->stats().hits >= 1);  // the second encoder found the first's vector
 }
 
-TEST_CASE("encoder cache: a cache folder hands vectors to another process's store, safely under "
-          "concurrent writers",
-          "[encoder][cache]") {
+TEST_CASE(
+    "encoder cache: a cache folder hands vectors to another process's store, safely under "
+    "concurrent writers",
+    "[encoder][cache]") {
   namespace fs = std::filesystem;
   const fs::path folder = fs::temp_directory_path() / "lithe_encoder_cache_folder";
   fs::remove_all(folder);

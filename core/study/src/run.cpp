@@ -410,9 +410,12 @@ nlohmann::json cache_json(const CachedEncoder& cache) {
       {"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}, {"bytes", c.bytes}};
   if (const EncodingStore* store = cache.store()) {
     const EncodingStore::Stats s = store->stats();
-    j["shared"] = {{"hits", s.hits},         {"encoded", s.misses},
-                   {"texts", s.size},        {"bytes", s.bytes},
-                   {"folder_hits", s.folder_hits}, {"folder_writes", s.folder_writes},
+    j["shared"] = {{"hits", s.hits},
+                   {"encoded", s.misses},
+                   {"texts", s.size},
+                   {"bytes", s.bytes},
+                   {"folder_hits", s.folder_hits},
+                   {"folder_writes", s.folder_writes},
                    {"folder_errors", s.folder_errors}};
   }
   return j;

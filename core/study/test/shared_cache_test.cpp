@@ -40,8 +40,8 @@ std::map<std::string, std::string> learnt(const fs::path& out) {
   for (auto& [name, text] : test::result_files(out)) {
     const bool run_file = name.rfind("runs/", 0) == 0 || name.rfind("baseline/", 0) == 0 ||
                           name.rfind("transfer/", 0) == 0;
-    const bool analysis = name == "curves.csv" || name.rfind("summary.", 0) == 0 ||
-                          name.rfind("matrices/", 0) == 0;
+    const bool analysis =
+        name == "curves.csv" || name.rfind("summary.", 0) == 0 || name.rfind("matrices/", 0) == 0;
     if (!run_file && !analysis) continue;
     kept[name] = name.size() >= 12 && name.compare(name.size() - 12, 12, "progress.csv") == 0
                      ? test::without_timings(text, {"time/", "encoder/"})
