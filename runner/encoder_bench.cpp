@@ -17,6 +17,7 @@
 #include "encoder_choice.h"
 #include "lithe/activity/catalog.h"
 #include "lithe/runner/bench_loop.h"
+#include "lithe/sdk/cpu_clock.h"
 #include "lithe/sdk/encoder_cache.h"
 #include "lithe/study/run.h"
 
@@ -178,11 +179,13 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
       if (r.contains("onnxruntime_version")) j["onnxruntime_version"] = r["onnxruntime_version"];
     }
   }
-  if (bert) j["gemm_peak"] = lithe_gemm_peak();
+  if (!refs.empty()) j["gemm_peak"] = lithe_gemm_peak();  // beside the references' GFLOP/s
   enc->encode(views.data(), std::min<size_t>(views.size(), 2), out.data());  // warm up
   // Passes over the texts in batches of b; fast encoders repeat for a second at least.
+  double cpu_seconds = 0;  // of the last timed(): this thread's CPU time
   auto timed = [&](Encoder& e, size_t b, size_t min_passes, size_t& passes) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_seconds();
     double seconds = 0;
     for (passes = 0; passes < min_passes || (!bert && seconds < 1.0); ++passes) {
       for (size_t first = 0; first < views.size(); first += b)
@@ -190,15 +193,18 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
                  out.data() + first * e.dim());
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
+    cpu_seconds = thread_cpu_seconds() - cpu_start;
     return seconds;
   };
   for (size_t b : a.batches) {
     size_t passes = 0;
     const double total = timed(*enc, b, 1, passes);
     const double seconds = total / double(passes);  // one pass
+    const double cpu = cpu_seconds / double(passes);
     nlohmann::json row{{"batch", b},
                        {"passes", passes},
                        {"seconds", seconds},
+                       {"cpu_seconds", cpu},
                        {"texts_per_second", double(texts.size()) / seconds}};
     if (j.contains("tokens")) {
       row["tokens_per_second"] = j["tokens"].get<double>() / seconds;
@@ -209,8 +215,16 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
                      {"texts_per_second", double(texts.size()) / ref_seconds},
                      {"tokens_per_second", j["tokens"].get<double>() / ref_seconds},
                      {"gflops", j["flops"].get<double>() / ref_seconds / 1e9}};
-        row["speed_vs_" + name] = ref_seconds / seconds;
+        row["speed_vs_" + name + "_wall"] = ref_seconds / seconds;
+        // On a shared machine CPU time is the fair clock (both run one thread).
+        if (r.contains("cpu_seconds")) {
+          const double ref_cpu = r["cpu_seconds"][std::to_string(b)];
+          row[name]["cpu_seconds"] = ref_cpu;
+          row[name]["gflops_per_cpu_second"] = j["flops"].get<double>() / ref_cpu / 1e9;
+          row["speed_vs_" + name] = ref_cpu / cpu;
+        }
       }
+      row["gflops_per_cpu_second"] = j["flops"].get<double>() / cpu / 1e9;
     }
     j["runs"].push_back(row);
   }

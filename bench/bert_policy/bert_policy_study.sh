@@ -11,7 +11,8 @@
 # CHECKPOINT defaults to a random DistilBERT-sized one made in $WORK (make_fixtures.py --base
 # --layout distilbert, Debian's python3-torch); EPISODES (default 64) per scratch run, half per
 # transfer run. LITHE (default build/release/bin/lithe), WORK (default /tmp/lithe_bert_policy),
-# THREADS (default 2).
+# THREADS (default 2), CONFIGS (default "false true": the cache_shared values to run; the
+# comparison of the two folders needs both).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
@@ -24,7 +25,8 @@ mkdir -p "$WORK"
 if [ ! -f "$CKPT/model.safetensors" ]; then
   /usr/bin/python3 "$ROOT/plugins/encoder/bert/make_fixtures.py" --base --layout distilbert "$CKPT"
 fi
-for shared in false true; do
+CONFIGS=${CONFIGS:-false true}
+for shared in $CONFIGS; do
   out="$WORK/out_shared_$shared"
   rm -rf "$out"
   cat >"$WORK/spec_$shared.yaml" <<YAML
@@ -59,6 +61,7 @@ print(json.dumps({"cache_shared": shared == "true", "wall_seconds": round(end - 
 PY
 done
 a="$WORK/out_shared_false" b="$WORK/out_shared_true"
+[ -d "$a" ] && [ -d "$b" ] || exit 0
 if diff -r -x .lock -x result.json -x figures -x progress.csv -x spec.yaml -x results.json \
      -x 'report.*' -x provenance.json "$a" "$b" >"$WORK/diff"; then
   echo '{"identical": true}'

@@ -8,7 +8,9 @@ add_dependencies(cli_test lithe lithe_fixture_plugins lithe_simulator_symbolic l
 
 lithe_add_test(encoder_cli_test encoder_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(encoder_cli_test lithe lithe_activity_bddl lithe_encoder_hashing
-                 lithe_encoder_wordnet)
+                 lithe_encoder_wordnet lithe_encoder_bert lithe_simulator_symbolic)
+target_compile_definitions(encoder_cli_test PRIVATE
+  BERT_FIXTURES="${PROJECT_SOURCE_DIR}/plugins/encoder/bert/fixtures")
 lithe_add_test(world_cli_test world_cli_test.cpp activity_cli_test.cpp
                LIBS nlohmann_json::nlohmann_json)
 add_dependencies(world_cli_test lithe lithe_simulator_symbolic lithe_activity_bddl

@@ -1,4 +1,4 @@
-// lithe encode and lithe similarity, run as a user runs them.
+// lithe encode, lithe similarity and lithe bench encoder, run as a user runs them.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -48,4 +48,26 @@ TEST_CASE("lithe similarity gives a symmetric matrix with ones on the diagonal",
   CHECK(two.exit_code == 0);
   CHECK_THAT(two.out, Catch::Contains("[2] locking_every_window"));
   CHECK(run_lithe("similarity --activity no_such_activity").exit_code == 2);
+}
+
+TEST_CASE("lithe bench encoder runs no reference and fetches nothing unless asked",
+          "[cli][encoder][bench]") {
+  // The tools' folder does not exist: any Python or npm step would fail the command.
+  const std::string bench = std::string("bench encoder --encoder bert --param checkpoint=") +
+                            BERT_FIXTURES + "/tiny_bert --texts 3 --batch 2 --no-cache " +
+                            "--tools /nonexistent/lithe_tools";
+  const auto r = run_lithe(bench);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["runs"].size() == 1);
+  CHECK(j["runs"][0]["batch"] == 2);
+  CHECK(j["runs"][0]["texts_per_second"].get<double>() > 0);
+  CHECK_FALSE(j["runs"][0].contains("torch"));
+  CHECK_FALSE(j["runs"][0].contains("onnxruntime"));
+  CHECK_FALSE(j.contains("gemm_peak"));  // measured beside a reference's GFLOP/s only
+  // Asked for, a reference runs (and here fails, naming its command).
+  const auto ort = run_lithe(bench + " --ort");
+  CHECK(ort.exit_code != 0);
+  CHECK_THAT(ort.err, Catch::Contains("/nonexistent/lithe_tools/bench_ort.sh"));
 }

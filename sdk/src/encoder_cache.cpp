@@ -74,23 +74,67 @@ EncodingStore::EncodingStore(size_t dim, size_t capacity, std::string folder)
   if (!folder_.empty()) std::filesystem::create_directories(folder_, ec);
 }
 
-StoredVector EncodingStore::find(std::string_view text) {
-  std::lock_guard<std::mutex> lock(mutex_);
+StoredVector EncodingStore::find_locked(std::string_view text) {
   StoredVector v = lru_.find(text);
   if (!v && !folder_.empty() && (v = read_file(text))) {
     ++folder_hits_;
     lru_.insert(text, v);
   }
+  return v;
+}
+
+StoredVector EncodingStore::find(std::string_view text) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  StoredVector v = find_locked(text);
   ++(v ? hits_ : misses_);
   return v;
 }
 
-StoredVector EncodingStore::insert(std::string_view text, std::vector<float> v) {
+EncodingStore::Lookup EncodingStore::lookup(std::string_view text, StoredVector& v) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (StoredVector there = lru_.find(text)) return there;
-  auto stored = std::make_shared<const std::vector<float>>(std::move(v));
-  lru_.insert(text, stored);
-  if (!folder_.empty()) write_file(text, *stored);
+  if ((v = find_locked(text))) {
+    ++hits_;
+    return Lookup::Found;
+  }
+  if (claimed_.count(std::string(text))) return Lookup::Busy;
+  claimed_.emplace(text);
+  ++misses_;
+  return Lookup::Claimed;
+}
+
+EncodingStore::Lookup EncodingStore::wait(std::string_view text, StoredVector& v) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const std::string key(text);
+  done_.wait(lock, [&] { return claimed_.count(key) == 0; });
+  if ((v = find_locked(text))) {
+    ++hits_;
+    return Lookup::Found;
+  }
+  claimed_.insert(key);  // the other sharer failed, or the vector was evicted: ours to encode
+  ++misses_;
+  return Lookup::Claimed;
+}
+
+void EncodingStore::release(std::string_view text) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    claimed_.erase(std::string(text));
+  }
+  done_.notify_all();
+}
+
+StoredVector EncodingStore::insert(std::string_view text, std::vector<float> v) {
+  StoredVector stored;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    claimed_.erase(std::string(text));
+    if (!(stored = lru_.find(text))) {
+      stored = std::make_shared<const std::vector<float>>(std::move(v));
+      lru_.insert(text, stored);
+      if (!folder_.empty()) write_file(text, *stored);
+    }
+  }
+  done_.notify_all();
   return stored;
 }
 
@@ -163,29 +207,46 @@ CachedEncoder::CachedEncoder(std::unique_ptr<Encoder> inner, size_t capacity,
       dim_(inner_->dim()),
       own_(capacity) {}
 
-// The vectors of distinct texts neither this cache nor the store holds, encoded in one call.
-// The wrapped encoder runs with only this cache's lock held, so sharers encode in parallel.
+// The vectors of distinct texts this cache does not hold: from the store, else encoded here in
+// one call (texts a sharer is encoding meanwhile are waited for afterwards). The wrapped encoder
+// runs with only this cache's lock held, so sharers encode in parallel.
 std::vector<StoredVector> CachedEncoder::encode_missing(
     const std::vector<std::string_view>& texts) {
   std::vector<StoredVector> got(texts.size());
-  std::vector<std::string_view> todo;
-  std::vector<size_t> slot;
+  std::vector<size_t> mine, busy;
   for (size_t k = 0; k < texts.size(); ++k) {
-    if (store_) got[k] = store_->find(texts[k]);
-    if (!got[k]) {
-      todo.push_back(texts[k]);
-      slot.push_back(k);
-    }
+    const auto found = store_ ? store_->lookup(texts[k], got[k]) : EncodingStore::Lookup::Claimed;
+    if (found == EncodingStore::Lookup::Claimed) mine.push_back(k);
+    if (found == EncodingStore::Lookup::Busy) busy.push_back(k);
   }
-  if (todo.empty()) return got;
+  encode_claimed(texts, mine, got);
+  for (size_t k : busy)
+    if (store_->wait(texts[k], got[k]) == EncodingStore::Lookup::Claimed)
+      encode_claimed(texts, {k}, got);
+  return got;
+}
+
+// Encodes texts[which] (claimed in the store, if any) in one call and stores them; a failure
+// gives the claims up, so that sharers waiting for them encode them themselves.
+void CachedEncoder::encode_claimed(const std::vector<std::string_view>& texts,
+                                   const std::vector<size_t>& which,
+                                   std::vector<StoredVector>& got) {
+  if (which.empty()) return;
+  std::vector<std::string_view> todo;
+  for (size_t k : which) todo.push_back(texts[k]);
   std::vector<float> fresh(todo.size() * dim_);
-  inner_->encode(todo.data(), todo.size(), fresh.data());
+  try {
+    inner_->encode(todo.data(), todo.size(), fresh.data());
+  } catch (...) {
+    if (store_)
+      for (auto t : todo) store_->release(t);
+    throw;
+  }
   for (size_t j = 0; j < todo.size(); ++j) {
     std::vector<float> v(fresh.begin() + long(j * dim_), fresh.begin() + long((j + 1) * dim_));
-    got[slot[j]] = store_ ? store_->insert(todo[j], std::move(v))
-                          : std::make_shared<const std::vector<float>>(std::move(v));
+    got[which[j]] = store_ ? store_->insert(todo[j], std::move(v))
+                           : std::make_shared<const std::vector<float>>(std::move(v));
   }
-  return got;
 }
 
 void CachedEncoder::encode(const std::string_view* texts, size_t n, float* out) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <filesystem>
+#include <stdexcept>
 #include <thread>
 
 #include "lithe/host/registry.h"
@@ -319,4 +321,57 @@ TEST_CASE("encoder cache: the registry names a configuration's cache folder by i
   second.make_encoder("hashing", wide)->encode_one("the bowl is in the sink");
   CHECK(std::distance(fs::directory_iterator(root), fs::directory_iterator()) == 2);
   fs::remove_all(root);
+}
+
+namespace {
+
+// Slow, so that sharers asking for the same text at once overlap; counts across instances.
+struct SlowCounting : LetterCountEncoder {
+  std::atomic<int>* encoded;
+  bool fail = false;
+  std::atomic<bool> entered{false};
+  explicit SlowCounting(std::atomic<int>* count, bool fails = false)
+      : encoded(count), fail(fails) {}
+  void encode(const std::string_view* texts, size_t n, float* out) override {
+    entered = true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (fail) throw std::runtime_error("failed on purpose");
+    *encoded += static_cast<int>(n);
+    LetterCountEncoder::encode(texts, n, out);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("encoder cache: sharers asking for one text at the same moment encode it once",
+          "[encoder][cache][threads]") {
+  auto store = std::make_shared<lithe::EncodingStore>(LetterCountEncoder().dim(), 16);
+  std::atomic<int> encoded{0};
+  std::vector<std::unique_ptr<CachedEncoder>> sharers;
+  for (int t = 0; t < 4; ++t)
+    sharers.push_back(
+        std::make_unique<CachedEncoder>(std::make_unique<SlowCounting>(&encoded), 16, store));
+  LetterCountEncoder reference;
+  std::atomic<int> wrong{0};
+  std::vector<std::thread> threads;
+  for (auto& s : sharers)
+    threads.emplace_back([&, enc = s.get()] {
+      if (enc->encode_one("the same state") != reference.encode_one("the same state")) ++wrong;
+    });
+  for (auto& th : threads) th.join();
+  CHECK(wrong == 0);
+  CHECK(encoded == 1);
+  CHECK(store->stats().misses == 1);
+  CHECK(store->stats().hits == 3);
+
+  // The one encoding fails: its claim is given up, and a sharer waiting for it encodes it.
+  std::atomic<int> unused{0};
+  auto failing_inner = std::make_unique<SlowCounting>(&unused, true);
+  SlowCounting& failing_state = *failing_inner;
+  CachedEncoder failing(std::move(failing_inner), 16, store);
+  std::thread first([&] { CHECK_THROWS(failing.encode_one("another state")); });
+  while (!failing_state.entered) std::this_thread::yield();  // it holds the claim now
+  CHECK(sharers[0]->encode_one("another state") == reference.encode_one("another state"));
+  first.join();
+  CHECK(encoded == 2);
 }

@@ -4,7 +4,8 @@ texts as lithe, exported to ONNX with Debian's torch (make_fixtures' torch.nn mo
 bench_torch.py, so both layouts), then timed by bench_ort.js in ONNX Runtime (npm
 onnxruntime-node) on one intra-op thread with every graph optimisation. Batches are sorted by
 length, padded to their longest text and masked (ONNX Runtime's best case; lithe needs no
-padding). Prints one JSON object: tokens per text, FLOPs of the products, seconds per batch size.
+padding). Prints one JSON object: tokens per text, FLOPs of the products, wall and CPU seconds
+per batch size.
 
     bench_ort.py CHECKPOINT TEXTS_FILE ORT_NODE_MODULES --batch 1 --batch 32 [--max-length N]
 """
@@ -76,7 +77,8 @@ def main():
     ort = json.loads(run.stdout)
     lengths = [len(i) for i in ids]
     print(json.dumps({"tokens": lengths, "flops": bt.flops(lengths, h, layers, inter),
-                      "onnxruntime_version": ort["version"], "seconds": ort["seconds"]}))
+                      "onnxruntime_version": ort["version"], "seconds": ort["seconds"],
+                      "cpu_seconds": ort["cpu_seconds"]}))
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 """The PyTorch side of `lithe bench encoder --encoder bert`: the same checkpoint and texts, one
 thread, batches padded to their longest text with the padding masked (as Hugging Face runs
 BERT). Prints one JSON object: tokens per text, FLOPs of the forward pass, the single-core
-GEMM peak torch reaches on this machine, and seconds per batch size.
+GEMM peak torch reaches on this machine, and wall and CPU seconds per batch size.
 
     bench_torch.py CHECKPOINT TEXTS_FILE --batch 1 --batch 32
 """
@@ -80,13 +80,14 @@ def main():
     out = {"tokens": [len(i) for i in ids], "flops": flops([len(i) for i in ids], h, layers, inter),
            "gemm_peak_gflops": gemm_peak(), "torch_version": torch.__version__,
            "blas": os.environ.get("LD_LIBRARY_PATH", "").split(":")[0],
-           "seconds": {}}
+           "seconds": {}, "cpu_seconds": {}}
     with torch.no_grad():
         for batch in a.batch:
-            t = time.perf_counter()
+            t, cpu = time.perf_counter(), time.process_time()
             for first in range(0, len(ids), batch):
                 model.hidden_batch(ids[first:first + batch])
             out["seconds"][str(batch)] = time.perf_counter() - t
+            out["cpu_seconds"][str(batch)] = time.process_time() - cpu
     print(json.dumps(out))
 
 

@@ -23,12 +23,14 @@
 #define LITHE_SDK_ENCODER_CACHE_H_
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstdint>
 #include <list>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "lithe/sdk/encoder.h"
@@ -82,16 +84,31 @@ class EncodingStore {
   EncodingStore(size_t dim, size_t capacity, std::string folder = "");
   StoredVector find(std::string_view text);
   // Stores v unless the text is there already (encoded meanwhile by a sharer); returns the stored.
+  // Ends the caller's claim on the text.
   StoredVector insert(std::string_view text, std::vector<float> v);
+
+  // A text's vector for a sharer that will encode it when missing: Found (v set), Claimed (the
+  // caller encodes it and insert()s or release()s it; sharers asking meanwhile are told Busy),
+  // or Busy (another sharer is encoding it: wait() for it after encoding your own claims, so
+  // that nobody waits while holding a claim). Sharers stepping in lockstep (runs of the same
+  // seeds) so encode a text once, not once each.
+  enum class Lookup { Found, Claimed, Busy };
+  Lookup lookup(std::string_view text, StoredVector& v);
+  Lookup wait(std::string_view text, StoredVector& v);  // Found or Claimed
+  void release(std::string_view text);                  // a claim given up (encoding failed)
   Stats stats() const;
 
  private:
   StoredVector read_file(std::string_view text);
   void write_file(std::string_view text, const std::vector<float>& v);
 
+  StoredVector find_locked(std::string_view text);
+
   size_t dim_;
   std::string folder_;
   mutable std::mutex mutex_;
+  std::condition_variable done_;             // a claimed text was inserted or released
+  std::unordered_set<std::string> claimed_;  // texts a sharer is encoding now
   TextLru lru_;
   uint64_t hits_ = 0, misses_ = 0, folder_hits_ = 0, folder_writes_ = 0, folder_errors_ = 0;
 };
@@ -124,6 +141,8 @@ class CachedEncoder final : public Encoder {
 
  private:
   std::vector<StoredVector> encode_missing(const std::vector<std::string_view>& texts);
+  void encode_claimed(const std::vector<std::string_view>& texts, const std::vector<size_t>& which,
+                      std::vector<StoredVector>& got);
 
   std::unique_ptr<Encoder> inner_;
   std::shared_ptr<EncodingStore> store_;
