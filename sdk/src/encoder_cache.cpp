@@ -233,6 +233,7 @@ void CachedEncoder::encode_claimed(const std::vector<std::string_view>& texts,
                                    std::vector<StoredVector>& got) {
   if (which.empty()) return;
   std::vector<std::string_view> todo;
+  todo.reserve(which.size());
   for (size_t k : which) todo.push_back(texts[k]);
   std::vector<float> fresh(todo.size() * dim_);
   try {
