@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
 #include <thread>
 
 #include "lithe/host/registry.h"
@@ -190,4 +193,185 @@ TEST_CASE("encoder cache: every encoder the host makes has cache_size, 0 turns i
   lithe::Params off;
   off.set("cache_size", int64_t{0});
   CHECK(dynamic_cast<CachedEncoder*>(reg.make_encoder("hashing", off).get()) == nullptr);
+}
+
+TEST_CASE(
+    "encoder cache: sharers of one store encode a text once between them, each counting "
+    "its own view",
+    "[encoder][cache]") {
+  auto store = std::make_shared<lithe::EncodingStore>(LetterCountEncoder().dim(), 16);
+  auto a_inner = std::make_unique<CountingEncoder>(), b_inner = std::make_unique<CountingEncoder>();
+  CountingEncoder &a_count = *a_inner, &b_count = *b_inner;
+  CachedEncoder a(std::move(a_inner), 16, store), b(std::move(b_inner), 16, store);
+  LetterCountEncoder reference;
+  CHECK(a.encode_one("cup") == reference.encode_one("cup"));
+  CHECK(b.encode_one("cup") == reference.encode_one("cup"));  // from the store
+  CHECK(a_count.encoded == 1);
+  CHECK(b_count.encoded == 0);
+  // Each counts against its own view, as without sharing: b's first "cup" is its miss.
+  CHECK(a.stats().misses == 1);
+  CHECK(b.stats().misses == 1);
+  CHECK(b.encode_one("cup") == reference.encode_one("cup"));
+  CHECK(b.stats().hits == 1);
+  const auto s = store->stats();
+  CHECK(s.misses == 1);  // encoded once
+  CHECK(s.hits == 1);    // b's first "cup"
+  CHECK(s.size == 1);
+  CHECK(s.bytes == 3 + a.dim() * sizeof(float));
+}
+
+TEST_CASE("encoder cache: the registry shares a store per plugin, parameters and file content",
+          "[encoder][cache]") {
+  lithe::host::Registry reg;
+  reg.scan({LITHE_PLUGIN_DIR});
+  auto store_of = [&](const lithe::Params& p) {
+    auto enc = reg.make_encoder("hashing", p);
+    auto* c = dynamic_cast<CachedEncoder*>(enc.get());
+    REQUIRE(c != nullptr);
+    c->encode_one("the cup is on the table");
+    return c->store();
+  };
+  const lithe::Params none;
+  lithe::Params wide;
+  wide.set("dim", int64_t{64});
+  CHECK(store_of(none) == store_of(none));
+  CHECK(store_of(none) != store_of(wide));
+  CHECK(store_of(none)->stats().hits >= 1);  // the second encoder found the first's vector
+}
+
+TEST_CASE(
+    "encoder cache: a cache folder hands vectors to another process's store, safely under "
+    "concurrent writers",
+    "[encoder][cache]") {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::temp_directory_path() / "lithe_encoder_cache_folder";
+  fs::remove_all(folder);
+  LetterCountEncoder reference;
+  const size_t dim = reference.dim();
+  // Eight stores (as eight processes would have) write the same texts into one folder at once.
+  std::vector<std::thread> writers;
+  std::atomic<int> wrong{0};
+  for (int t = 0; t < 8; ++t)
+    writers.emplace_back([&] {
+      lithe::EncodingStore store(dim, 64, folder.string());
+      for (int i = 0; i < 40; ++i) {
+        const std::string text = "the cup " + std::to_string(i);
+        if (!store.find(text)) store.insert(text, reference.encode_one(text));
+      }
+      for (int i = 0; i < 40; ++i) {
+        const std::string text = "the cup " + std::to_string(i);
+        if (*store.find(text) != reference.encode_one(text)) ++wrong;
+      }
+    });
+  for (auto& w : writers) w.join();
+  CHECK(wrong == 0);
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    CHECK(e.path().extension() == ".vec");  // no temporary left behind
+    ++files;
+  }
+  CHECK(files == 40);
+  // A fresh store (the next process) encodes nothing: every vector comes from the folder.
+  auto inner = std::make_unique<CountingEncoder>();
+  CountingEncoder& count = *inner;
+  CachedEncoder later(std::move(inner), 64,
+                      std::make_shared<lithe::EncodingStore>(dim, 64, folder.string()));
+  for (int i = 0; i < 40; ++i) {
+    const std::string text = "the cup " + std::to_string(i);
+    CHECK(later.encode_one(text) == reference.encode_one(text));
+  }
+  CHECK(count.encoded == 0);
+  CHECK(later.store()->stats().folder_hits == 40);
+  // A file that is not the text's (a hash collision, a cut-short file) is a miss, not a vector.
+  for (const auto& e : fs::directory_iterator(folder)) fs::resize_file(e.path(), 20);
+  lithe::EncodingStore damaged(dim, 64, folder.string());
+  CHECK(damaged.find("the cup 3") == nullptr);
+  CHECK(damaged.stats().folder_hits == 0);
+  fs::remove_all(folder);
+}
+
+TEST_CASE("encoder cache: the registry names a configuration's cache folder by its key",
+          "[encoder][cache]") {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / "lithe_encoder_cache_root";
+  fs::remove_all(root);
+  lithe::Params p;
+  p.set("cache_folder", root.string());
+  {
+    lithe::host::Registry first;  // one process
+    first.scan({LITHE_PLUGIN_DIR});
+    first.make_encoder("hashing", p)->encode_one("the bowl is in the sink");
+  }
+  lithe::host::Registry second;  // the next
+  second.scan({LITHE_PLUGIN_DIR});
+  auto enc = second.make_encoder("hashing", p);
+  enc->encode_one("the bowl is in the sink");
+  const auto* cached = dynamic_cast<CachedEncoder*>(enc.get());
+  REQUIRE(cached != nullptr);
+  CHECK(cached->store()->stats().folder_hits == 1);
+  size_t configurations = 0;
+  for (const auto& e : fs::directory_iterator(root)) {
+    CHECK(e.path().filename().string().rfind("hashing-", 0) == 0);
+    CHECK(fs::exists(e.path() / "configuration.txt"));
+    ++configurations;
+  }
+  CHECK(configurations == 1);
+  lithe::Params wide = p;  // other parameters: another folder
+  wide.set("dim", int64_t{64});
+  second.make_encoder("hashing", wide)->encode_one("the bowl is in the sink");
+  CHECK(std::distance(fs::directory_iterator(root), fs::directory_iterator()) == 2);
+  fs::remove_all(root);
+}
+
+namespace {
+
+// Slow, so that sharers asking for the same text at once overlap; counts across instances.
+struct SlowCounting : LetterCountEncoder {
+  std::atomic<int>* encoded;
+  bool fail = false;
+  std::atomic<bool> entered{false};
+  explicit SlowCounting(std::atomic<int>* count, bool fails = false)
+      : encoded(count), fail(fails) {}
+  void encode(const std::string_view* texts, size_t n, float* out) override {
+    entered = true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (fail) throw std::runtime_error("failed on purpose");
+    *encoded += static_cast<int>(n);
+    LetterCountEncoder::encode(texts, n, out);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("encoder cache: sharers asking for one text at the same moment encode it once",
+          "[encoder][cache][threads]") {
+  auto store = std::make_shared<lithe::EncodingStore>(LetterCountEncoder().dim(), 16);
+  std::atomic<int> encoded{0};
+  std::vector<std::unique_ptr<CachedEncoder>> sharers;
+  for (int t = 0; t < 4; ++t)
+    sharers.push_back(
+        std::make_unique<CachedEncoder>(std::make_unique<SlowCounting>(&encoded), 16, store));
+  LetterCountEncoder reference;
+  std::atomic<int> wrong{0};
+  std::vector<std::thread> threads;
+  for (auto& s : sharers)
+    threads.emplace_back([&, enc = s.get()] {
+      if (enc->encode_one("the same state") != reference.encode_one("the same state")) ++wrong;
+    });
+  for (auto& th : threads) th.join();
+  CHECK(wrong == 0);
+  CHECK(encoded == 1);
+  CHECK(store->stats().misses == 1);
+  CHECK(store->stats().hits == 3);
+
+  // The one encoding fails: its claim is given up, and a sharer waiting for it encodes it.
+  std::atomic<int> unused{0};
+  auto failing_inner = std::make_unique<SlowCounting>(&unused, true);
+  SlowCounting& failing_state = *failing_inner;
+  CachedEncoder failing(std::move(failing_inner), 16, store);
+  std::thread first([&] { CHECK_THROWS(failing.encode_one("another state")); });
+  while (!failing_state.entered) std::this_thread::yield();  // it holds the claim now
+  CHECK(sharers[0]->encode_one("another state") == reference.encode_one("another state"));
+  first.join();
+  CHECK(encoded == 2);
 }

@@ -86,8 +86,24 @@ void check_same_spec(const Spec& spec, const fs::path& out, const fs::path& spec
             first_difference(before, resolved) + "); choose another --out or delete the folder");
 }
 
-nlohmann::json cache_json(const CachedEncoder::Stats& c) {
-  return {{"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}};
+// A run's cache counters (its own view: the same on any thread and rank count), and what the
+// encoder cache shared by the process's runs held and saved when it ended (those depend on what
+// ran before and beside it, so they stay in result.json, out of results.json).
+nlohmann::json cache_json(const CachedEncoder& cache) {
+  const CachedEncoder::Stats c = cache.stats();
+  nlohmann::json j{
+      {"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}, {"bytes", c.bytes}};
+  if (const EncodingStore* store = cache.store()) {
+    const EncodingStore::Stats s = store->stats();
+    j["shared"] = {{"hits", s.hits},
+                   {"encoded", s.misses},
+                   {"texts", s.size},
+                   {"bytes", s.bytes},
+                   {"folder_hits", s.folder_hits},
+                   {"folder_writes", s.folder_writes},
+                   {"folder_errors", s.folder_errors}};
+  }
+  return j;
 }
 
 // The job of a run: reuse a verified complete one, else train, and write result.json last.
@@ -149,7 +165,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                           {"episodes_checksum", host::checksum(dir / "episodes.csv")},
                           {"policy_checksum", host::checksum(dir / "policy")},
                           {"stats", stats_json(st)},
-                          {"encoder_cache", cache ? cache_json(cache->stats()) : nlohmann::json()},
+                          {"encoder_cache", cache ? cache_json(*cache) : nlohmann::json()},
                           {"wall_seconds", seconds}};
     if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
     host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
@@ -218,7 +234,7 @@ class Collector {
       results_.scratch_stats[p.target].push_back(stats_from_json(j.at("stats")));
     curves.push_back(
         read_curve(p.dir, Curve{p.study, p.source, p.target, p.variant, p.index, {}, {}}));
-    results_.cache.add_run(spec_.encoder.name, j.at("encoder_cache"));
+    results_.cache.add_run(spec_.encoder.name, p.study, j.at("encoder_cache"));
   }
 
   const Spec& spec_;
@@ -278,7 +294,24 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
   std::optional<activity::Taxonomy> taxonomy_store;
   if (!spec.taxonomy.empty()) taxonomy_store = activity::Taxonomy::load(spec.taxonomy);
   const activity::Taxonomy* taxonomy = taxonomy_store ? &*taxonomy_store : nullptr;
-  outcome.runs_total = plan.scratch.size() + plan.transfer.size();
+// A run's cache counters (its own view: the same on any thread and rank count), and what the
+// encoder cache shared by the process's runs held and saved when it ended (those depend on what
+// ran before and beside it, so they stay in result.json, out of results.json).
+nlohmann::json cache_json(const CachedEncoder& cache) {
+  const CachedEncoder::Stats c = cache.stats();
+  nlohmann::json j{
+      {"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}, {"bytes", c.bytes}};
+  if (const EncodingStore* store = cache.store()) {
+    const EncodingStore::Stats s = store->stats();
+    j["shared"] = {{"hits", s.hits},
+                   {"encoded", s.misses},
+                   {"texts", s.size},
+                   {"bytes", s.bytes},
+                   {"folder_hits", s.folder_hits},
+                   {"folder_writes", s.folder_writes},
+                   {"folder_errors", s.folder_errors}};
+  }
+  return j;
 
   StudyResults results;
   Collector collector(spec, reg, taxonomy, opt, results, outcome);
@@ -298,8 +331,24 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
   for (auto& c : transfer_curves)
     if (!c.source.empty()) curves.push_back(std::move(c));
 
-  add_similarity(spec, reg, taxonomy, results, outcome);
-  write_study_files(opt.out, spec, reg, resolved, plan, results, opt.progress, outcome);
+// A run's cache counters (its own view: the same on any thread and rank count), and what the
+// encoder cache shared by the process's runs held and saved when it ended (those depend on what
+// ran before and beside it, so they stay in result.json, out of results.json).
+nlohmann::json cache_json(const CachedEncoder& cache) {
+  const CachedEncoder::Stats c = cache.stats();
+  nlohmann::json j{
+      {"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}, {"bytes", c.bytes}};
+  if (const EncodingStore* store = cache.store()) {
+    const EncodingStore::Stats s = store->stats();
+    j["shared"] = {{"hits", s.hits},
+                   {"encoded", s.misses},
+                   {"texts", s.size},
+                   {"bytes", s.bytes},
+                   {"folder_hits", s.folder_hits},
+                   {"folder_writes", s.folder_writes},
+                   {"folder_errors", s.folder_errors}};
+  }
+  return j;
   return outcome;
 }
 

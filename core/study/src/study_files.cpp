@@ -120,17 +120,29 @@ nlohmann::json count_json(const CacheCount& c) {
 
 }  // namespace
 
-void CacheTotals::add_run(const std::string& encoder, const nlohmann::json& counters) {
+void CacheTotals::add_run(const std::string& encoder, Phase phase, const nlohmann::json& counters) {
   if (!counters.is_object()) return;
   if (!policy) policy = CacheCount{encoder, 0, 0, 0};
-  ++policy->runs;
-  policy->hits += counters.at("hits").get<uint64_t>();
-  policy->misses += counters.at("misses").get<uint64_t>();
+  CacheCount& in_phase = phases[name(phase)];
+  for (CacheCount* c : {&*policy, &in_phase}) {
+    ++c->runs;
+    c->hits += counters.at("hits").get<uint64_t>();
+    c->misses += counters.at("misses").get<uint64_t>();
+    c->max_bytes = std::max(c->max_bytes, counters.value("bytes", uint64_t{0}));
+  }
 }
 
 nlohmann::json CacheTotals::json() const {
   nlohmann::json j = nlohmann::json::object();
-  if (policy) j["policy"] = count_json(*policy);
+  if (policy) {
+    j["policy"] = count_json(*policy);
+    for (const auto& [phase, c] : phases) {
+      nlohmann::json pj = count_json(c);
+      pj.erase("encoder");
+      pj["max_bytes"] = c.max_bytes;
+      j["policy"]["phases"][phase] = pj;
+    }
+  }
   for (const auto& [label, c] : similarity) j["similarity"][label] = count_json(c);
   return j;
 }

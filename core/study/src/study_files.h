@@ -22,15 +22,18 @@ namespace lithe::study::detail {
 struct CacheCount {
   std::string encoder;
   uint64_t runs = 0, hits = 0, misses = 0;
+  uint64_t max_bytes = 0;  // the largest cache one run held
 };
 
 // The encoder cache's counters of a study (results.json's metrics.encoder_cache): summed over the
 // policy runs, and per similarity encoder (by label).
 struct CacheTotals {
   std::optional<CacheCount> policy;
+  std::map<std::string, CacheCount> phases;  // the policy runs' counters per phase
   std::map<std::string, CacheCount> similarity;
-  // A run's "encoder_cache" (its hits and misses; not an object: the encoder has no cache).
-  void add_run(const std::string& encoder, const nlohmann::json& counters);
+  // A run's "encoder_cache" (its hits, misses and bytes; not an object: the encoder has no
+  // cache), counted in the study's total and in its phase's.
+  void add_run(const std::string& encoder, Phase phase, const nlohmann::json& counters);
   nlohmann::json json() const;
 };
 

@@ -332,7 +332,7 @@ TEST_CASE("spec: the shipped configs are valid, and paper.yaml is the paper's de
   std::vector<std::string> seven = hard;
   seven.insert(seven.end(), {"locking_every_window", "cleaning_microwave_oven"});
   // Every activity a source, window and microwave "only used as source tasks": 7 x 5 - 5 pairs.
-  CHECK(paper.study == "paper");
+  CHECK(paper.study == StudyKind::paper);
   CHECK(paper.transfer.sources == seven);
   CHECK(paper.transfer.targets == hard);
   CHECK(paper.transfer.pairs().size() == 30);
