@@ -294,24 +294,7 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOpt
   std::optional<activity::Taxonomy> taxonomy_store;
   if (!spec.taxonomy.empty()) taxonomy_store = activity::Taxonomy::load(spec.taxonomy);
   const activity::Taxonomy* taxonomy = taxonomy_store ? &*taxonomy_store : nullptr;
-// A run's cache counters (its own view: the same on any thread and rank count), and what the
-// encoder cache shared by the process's runs held and saved when it ended (those depend on what
-// ran before and beside it, so they stay in result.json, out of results.json).
-nlohmann::json cache_json(const CachedEncoder& cache) {
-  const CachedEncoder::Stats c = cache.stats();
-  nlohmann::json j{
-      {"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}, {"bytes", c.bytes}};
-  if (const EncodingStore* store = cache.store()) {
-    const EncodingStore::Stats s = store->stats();
-    j["shared"] = {{"hits", s.hits},
-                   {"encoded", s.misses},
-                   {"texts", s.size},
-                   {"bytes", s.bytes},
-                   {"folder_hits", s.folder_hits},
-                   {"folder_writes", s.folder_writes},
-                   {"folder_errors", s.folder_errors}};
-  }
-  return j;
+  outcome.runs_total = plan.scratch.size() + plan.transfer.size();
 
   StudyResults results;
   Collector collector(spec, reg, taxonomy, opt, results, outcome);
@@ -331,24 +314,8 @@ nlohmann::json cache_json(const CachedEncoder& cache) {
   for (auto& c : transfer_curves)
     if (!c.source.empty()) curves.push_back(std::move(c));
 
-// A run's cache counters (its own view: the same on any thread and rank count), and what the
-// encoder cache shared by the process's runs held and saved when it ended (those depend on what
-// ran before and beside it, so they stay in result.json, out of results.json).
-nlohmann::json cache_json(const CachedEncoder& cache) {
-  const CachedEncoder::Stats c = cache.stats();
-  nlohmann::json j{
-      {"hits", c.hits}, {"misses", c.misses}, {"hit_rate", c.hit_rate()}, {"bytes", c.bytes}};
-  if (const EncodingStore* store = cache.store()) {
-    const EncodingStore::Stats s = store->stats();
-    j["shared"] = {{"hits", s.hits},
-                   {"encoded", s.misses},
-                   {"texts", s.size},
-                   {"bytes", s.bytes},
-                   {"folder_hits", s.folder_hits},
-                   {"folder_writes", s.folder_writes},
-                   {"folder_errors", s.folder_errors}};
-  }
-  return j;
+  add_similarity(spec, reg, taxonomy, results, outcome);
+  write_study_files(opt.out, spec, reg, resolved, plan, results, opt.progress, outcome);
   return outcome;
 }
 
