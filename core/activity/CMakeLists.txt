@@ -7,6 +7,7 @@ add_library(lithe_activity STATIC
   src/complete.cpp
   src/errors.cpp
   src/goal.cpp
+  src/pairs_check.cpp
   src/grounding.cpp
   src/sexpr.cpp
   src/summary.cpp

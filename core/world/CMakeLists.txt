@@ -12,6 +12,7 @@ add_custom_command(
 add_library(lithe_world STATIC
   src/categories.cpp
   src/episode.cpp
+  src/failure.cpp
   src/goal.cpp
   src/planner.cpp
   src/simulator.cpp

@@ -13,8 +13,10 @@ class GoalCompiler {
   using Kind = GroundGoal::Kind;
   using Node = GroundGoal::Node;
 
-  GoalCompiler(const ActivityData& activity, size_t max_nodes)
-      : a_(activity), max_nodes_(max_nodes), bindings_(activity) {}
+  GoalCompiler(const ActivityData& activity, size_t max_nodes, PairsSemantics pairs)
+      : a_(activity), max_nodes_(max_nodes), bindings_(activity) {
+    g_.pairs_ = pairs;
+  }
 
   GroundGoal run() {
     for (const Formula* c : a_.conjuncts()) g_.conjuncts_.push_back(build(*c));
@@ -125,6 +127,12 @@ class GoalCompiler {
     n.kind = Kind::Pairs;
     n.rows = static_cast<uint32_t>(grid.size());
     n.cols = grid.empty() ? 0 : static_cast<uint32_t>(grid[0].size());
+    n.same = f.categories[0] == f.categories[1];
+    if (g_.pairs_ == PairsSemantics::Matching &&
+        std::max(n.rows, n.cols + (n.same ? 1 : 0)) > kMaxMatchingSide)
+      throw LimitError(a_.source, {f.line, f.column},
+                       "a matching over more than " + std::to_string(kMaxMatchingSide) +
+                           " instances a side (lithe's limit for goal_semantics matching)");
     n.count = f.op == Op::ForPairs ? static_cast<int32_t>(std::min(n.rows, n.cols)) : f.count;
     return add(f, n, kids);
   }
@@ -135,8 +143,14 @@ class GoalCompiler {
   GroundGoal g_;
 };
 
-GroundGoal compile_goal(const ActivityData& activity, size_t max_nodes) {
-  return GoalCompiler(activity, max_nodes).run();
+GroundGoal compile_goal(const ActivityData& activity, size_t max_nodes, PairsSemantics pairs) {
+  return GoalCompiler(activity, max_nodes, pairs).run();
+}
+
+PairsSemantics pairs_semantics_from_name(const std::string& name) {
+  if (name == "upstream") return PairsSemantics::Cover;
+  if (name == "matching") return PairsSemantics::Matching;
+  throw InvalidArgument("unknown goal semantics '" + name + "' (known: upstream, matching)");
 }
 
 namespace {

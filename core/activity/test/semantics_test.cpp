@@ -6,6 +6,7 @@
 #include "lithe/activity/errors.h"
 #include "lithe/activity/goal.h"
 #include "lithe/activity/grounding.h"
+#include "lithe/activity/pairs_check.h"
 #include "lithe/activity/text.h"
 
 using lithe::ActivityData;
@@ -52,6 +53,19 @@ ActivityData bowls_on_tables(const std::string& quantifier) {
                           "(and (" + quantifier +
                               " (?bowl.n.01 - bowl.n.01) (?table.n.02 - table.n.02) "
                               "(ontop ?bowl.n.01 ?table.n.02)))"));
+}
+
+// Three bowls, three tables, (forpairs (?bowl.n.01 - bowl.n.01) (?table.n.02 - table.n.02)
+// (ontop ?bowl.n.01 ?table.n.02)).
+ActivityData three_bowls_three_tables() {
+  return complete(problem(kBowls + kTables, "",
+                          "(and (forpairs (?bowl.n.01 - bowl.n.01) (?table.n.02 - table.n.02) "
+                          "(ontop ?bowl.n.01 ?table.n.02)))"));
+}
+
+// "(ontop bowl.n.01_<b> table.n.02_<t>)".
+std::string on(int b, int t) {
+  return "(ontop bowl.n.01_" + std::to_string(b) + " table.n.02_" + std::to_string(t) + ")";
 }
 
 }  // namespace
@@ -118,13 +132,7 @@ TEST_CASE("forn: exactly N, and every N-combination as an option", "[activity][s
 }
 
 TEST_CASE("forpairs: the row/column cover test, not a matching", "[activity][semantics]") {
-  const ActivityData a =
-      complete(problem(kBowls + kTables, "",
-                       "(and (forpairs (?bowl.n.01 - bowl.n.01) (?table.n.02 - table.n.02) "
-                       "(ontop ?bowl.n.01 ?table.n.02)))"));
-  auto on = [](int b, int t) {
-    return "(ontop bowl.n.01_" + std::to_string(b) + " table.n.02_" + std::to_string(t) + ")";
-  };
+  const ActivityData a = three_bowls_three_tables();
   // Bowl 1 on every table, bowls 2 and 3 on table 1: every row and column covered, though no
   // one-to-one assignment exists.
   REQUIRE(holds(a, {on(1, 1), on(1, 2), on(1, 3), on(2, 1), on(3, 1)}));
@@ -299,4 +307,61 @@ TEST_CASE("the expanded goal is bounded too", "[activity][semantics]") {
               "(nextto ?a ?b)))))"));
   REQUIRE_THROWS_AS(act::compile_goal(a, 10000), act::LimitError);
   REQUIRE(act::compile_goal(a).atoms().size() == 1600);
+}
+
+TEST_CASE("forpairs under PairsSemantics::Matching: disjoint pairs, not a cover",
+          "[activity][semantics]") {
+  const ActivityData a = three_bowls_three_tables();
+  const act::GroundGoal matching = act::compile_goal(a, act::PairsSemantics::Matching);
+  auto matches = [&](const std::vector<std::string>& atoms) {
+    return matching.holds(state(a, atoms));
+  };
+  const std::vector<std::string> cover = {on(1, 1), on(1, 2), on(1, 3), on(2, 1), on(3, 1)};
+  REQUIRE(holds(a, cover));
+  CHECK_FALSE(matches(cover));  // at most two disjoint pairs
+  CHECK(matches({on(1, 2), on(2, 3), on(3, 1)}));
+  CHECK(matches({on(1, 2), on(2, 3), on(3, 1), on(1, 1), on(2, 1)}));
+  CHECK_FALSE(matches({on(1, 2), on(2, 3)}));
+  // The augmenting path: 1-1 taken first must be undone for 3, which only fits table 1.
+  CHECK(matches({on(1, 1), on(1, 2), on(2, 2), on(2, 3), on(3, 1)}));
+  CHECK(act::compile_goal(a).pairs_semantics() == act::PairsSemantics::Cover);
+  CHECK(act::pairs_semantics_from_name("matching") == act::PairsSemantics::Matching);
+  CHECK_THROWS_WITH(act::pairs_semantics_from_name("strict"),
+                    Catch::Contains("upstream, matching"));
+}
+
+TEST_CASE("matching over one category pairs objects, not positions", "[activity][semantics]") {
+  const ActivityData a = complete(
+      problem(kBowls, "",
+              "(and (forpairs (?bowl.n.01 - bowl.n.01) (?x - bowl.n.01) (nextto ?bowl.n.01 ?x)))"));
+  const std::string n12 = "(nextto bowl.n.01_1 bowl.n.01_2)",
+                    n21 = "(nextto bowl.n.01_2 bowl.n.01_1)";
+  const act::GroundGoal matching = act::compile_goal(a, act::PairsSemantics::Matching);
+  // Upstream refuses it (both hits in column position 0); two disjoint pairs exist.
+  REQUIRE_FALSE(holds(a, {n12, n21}));
+  CHECK(matching.holds(state(a, {n12, n21})));
+  CHECK_FALSE(matching.holds(state(a, {n12})));
+}
+
+TEST_CASE("pairs_disagreements lists quantifiers with L >= 3, with a state showing it",
+          "[activity][semantics]") {
+  const auto goal = [](const std::string& bowls) {
+    return complete(problem(bowls + kTables, "",
+                            "(and (ontop bowl.n.01_1 table.n.02_1) (forpairs (?bowl.n.01 - "
+                            "bowl.n.01) (?table.n.02 - table.n.02) (ontop ?bowl.n.01 "
+                            "?table.n.02)))"));
+  };
+  const ActivityData three = goal(kBowls);
+  const auto found = act::pairs_disagreements(three);
+  REQUIRE(found.size() == 1);
+  CHECK(found[0].conjunct == 1);
+  CHECK(found[0].threshold == 3);
+  REQUIRE(found[0].state.size() == 4);
+  CHECK(found[0].upstream_holds);
+  CHECK_FALSE(found[0].matching_holds);
+  const act::AtomSet s(found[0].state);
+  CHECK(act::compile_goal(three).conjunct_holds(1, s));
+  CHECK_FALSE(act::compile_goal(three, act::PairsSemantics::Matching).conjunct_holds(1, s));
+  // Two bowls: L = 2, where a cover is always a matching.
+  CHECK(act::pairs_disagreements(goal("bowl.n.01_1 bowl.n.01_2 - bowl.n.01 ")).empty());
 }

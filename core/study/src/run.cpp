@@ -78,6 +78,7 @@ class Recorder : public TrainCallbacks {
                 (e.success ? "1" : "0") + "," + (e.truncated ? "1" : "0") + "," +
                 std::to_string(e.invalid_actions) + "," + std::to_string(e.subgoals_satisfied) +
                 "," + std::to_string(e.subgoals_total) + "\n");
+    add_metrics(metric_sums_, e.metrics);
     recent_[episodes_ % kWindow] = e.reward;
     ++episodes_;
     total_steps_ = e.total_steps;
@@ -93,6 +94,12 @@ class Recorder : public TrainCallbacks {
 
   bool stopped() const { return stopped_; }
   uint64_t episodes() const { return episodes_; }
+  // The episodes' metrics (a simulator's failure/<code> counts), summed over the run.
+  nlohmann::json metric_sums() const {
+    nlohmann::json j = nlohmann::json::object();
+    for (const Metric& m : metric_sums_) j[m.key] = m.value;
+    return j;
+  }
 
   // Syncs and closes the files; throws WriteError when they could not be written completely.
   void close() {
@@ -137,6 +144,7 @@ class Recorder : public TrainCallbacks {
   bool stopped_ = false;
   std::chrono::steady_clock::time_point last_print_;
   std::array<double, kWindow> recent_{};
+  std::vector<Metric> metric_sums_;
   uint64_t episodes_ = 0, total_steps_ = 0;
 };
 
@@ -462,6 +470,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                           {"policy_checksum", host::checksum(dir / "policy")},
                           {"stats", stats_json(st)},
                           {"encoder_cache", cache ? cache_json(cache->stats()) : nlohmann::json()},
+                          {"episode_metrics", recorder.metric_sums()},
                           {"wall_seconds", seconds}};
     if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
     host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");

@@ -1,5 +1,8 @@
 #include "lithe/world/episode.h"
 
+#include <initializer_list>
+#include <string_view>
+
 #include "lithe/sdk/error.h"
 
 namespace lithe::world {
@@ -136,9 +139,14 @@ ActionSets Episode::executable() const {
   return s;
 }
 
-void Episode::why_not(Primitive p, int o, std::string& out) const {
+Failure Episode::why_not(Primitive p, int o, std::string& out) const {
   const ObjectModel& m = world_.object(o);
   const Category& c = *m.category;
+  // Appends the sentence's end and returns its code.
+  auto say = [&out](Failure f, std::initializer_list<std::string_view> words) {
+    for (std::string_view w : words) out.append(w);
+    return f;
+  };
   auto enclosure = [&]() -> const std::string& {
     const Bits closed = world_.openable & ~state_.unary[pid(Predicate::Open)];
     const Bits around = rel_.rows[pid(Predicate::Inside)][static_cast<size_t>(o)] & closed;
@@ -146,51 +154,40 @@ void Episode::why_not(Primitive p, int o, std::string& out) const {
   };
   const bool is_hidden = test(hidden_, o);
   const int h = state_.holding;
+  const auto hs = static_cast<size_t>(h);
   switch (p) {
     case Primitive::Grasp:
-      if (h == o) {
-        out += "it is already in the hand";
-      } else if (h >= 0) {
-        out.append("the hand already holds ").append(world_.object(h).display);
-      } else if (test(world_.floors, o)) {
-        out += "it is a floor";
-      } else if (m.fixed) {
-        out += "it is fixed furniture";
-      } else if (c.mass > world_.config().grasp_max_mass) {
-        out += "it is too heavy to carry";
-      } else if (!m.graspable) {
-        out += "it is too large to carry";
-      } else if (is_hidden) {
-        out.append("it is inside closed ").append(enclosure());
-      }
-      return;
+      if (h == o) return say(Failure::AlreadyInHand, {"it is already in the hand"});
+      if (h >= 0)
+        return say(Failure::HandFull, {"the hand already holds ", world_.object(h).display});
+      if (test(world_.floors, o)) return say(Failure::Floor, {"it is a floor"});
+      if (m.fixed) return say(Failure::FixedFurniture, {"it is fixed furniture"});
+      if (c.mass > world_.config().grasp_max_mass)
+        return say(Failure::TooHeavy, {"it is too heavy to carry"});
+      if (!m.graspable) return say(Failure::TooLarge, {"it is too large to carry"});
+      if (is_hidden) return say(Failure::Enclosed, {"it is inside closed ", enclosure()});
+      return Failure::None;
     case Primitive::PlaceOnTop:
     case Primitive::PlaceInside: {
       const bool inside = p == Primitive::PlaceInside;
-      if (h < 0) {
-        out += "the hand is empty";
-      } else if (h == o) {
-        out += "it is the object in the hand";
-      } else if (test(rel_.carried, o)) {
-        out.append("it rests on or in ")
-            .append(world_.object(h).display)
-            .append(", which is in the hand");
-      } else if (is_hidden) {
-        out.append("it is inside closed ").append(enclosure());
-      } else if (!inside && !test(world_.on_top_targets[static_cast<size_t>(h)], o)) {
-        out += "it is not a surface";
-      } else if (inside && !test(world_.containers | world_.under_spaces, o)) {
-        out += "it is not a container";
-      } else if (inside && test(world_.containers, o) &&
-                 !test(world_.fits_inside[static_cast<size_t>(h)], o)) {
-        out.append(world_.object(h).display).append(" does not fit inside it");
-      } else if (inside && test(world_.under_spaces, o) &&
-                 !test(world_.fits_under[static_cast<size_t>(h)], o)) {
-        out.append(world_.object(h).display).append(" does not fit beneath it");
-      } else if (inside && test(world_.openable & ~state_.unary[pid(Predicate::Open)], o)) {
-        out += "it is closed";
-      }
-      return;
+      if (h < 0) return say(Failure::HandEmpty, {"the hand is empty"});
+      if (h == o) return say(Failure::TargetInHand, {"it is the object in the hand"});
+      if (test(rel_.carried, o))
+        return say(Failure::TargetCarried,
+                   {"it rests on or in ", world_.object(h).display, ", which is in the hand"});
+      if (is_hidden) return say(Failure::Enclosed, {"it is inside closed ", enclosure()});
+      if (!inside && !test(world_.on_top_targets[hs], o))
+        return say(Failure::NotASurface, {"it is not a surface"});
+      if (!inside) return Failure::None;
+      if (!test(world_.containers | world_.under_spaces, o))
+        return say(Failure::NotAContainer, {"it is not a container"});
+      if (test(world_.containers, o) && !test(world_.fits_inside[hs], o))
+        return say(Failure::TooBigToFit, {world_.object(h).display, " does not fit inside it"});
+      if (test(world_.under_spaces, o) && !test(world_.fits_under[hs], o))
+        return say(Failure::TooBigToFit, {world_.object(h).display, " does not fit beneath it"});
+      if (test(world_.openable & ~state_.unary[pid(Predicate::Open)], o))
+        return say(Failure::ContainerClosed, {"it is closed"});
+      return Failure::None;
     }
     case Primitive::Open:
     case Primitive::Close:
@@ -200,17 +197,19 @@ void Episode::why_not(Primitive p, int o, std::string& out) const {
       const bool door = p == Primitive::Open || p == Primitive::Close;
       const bool wanted = p == Primitive::Open || p == Primitive::ToggleOn;
       const bool now = test(state_.unary[pid(door ? Predicate::Open : Predicate::ToggledOn)], o);
-      if (!test(door ? world_.openable : world_.toggleable, o)) {
-        out += door ? "it cannot be opened or closed" : "it has no switch";
-      } else if (is_hidden) {
-        out.append("it is inside closed ").append(enclosure());
-      } else if (now == wanted) {
-        out.append("it is already ")
-            .append(door ? (now ? "open" : "closed") : (now ? "on" : "off"));
-      }
-      return;
+      if (!test(door ? world_.openable : world_.toggleable, o))
+        return door ? say(Failure::NotOpenable, {"it cannot be opened or closed"})
+                    : say(Failure::NoSwitch, {"it has no switch"});
+      if (is_hidden) return say(Failure::Enclosed, {"it is inside closed ", enclosure()});
+      if (now != wanted) return Failure::None;
+      if (door)
+        return now ? say(Failure::AlreadyOpen, {"it is already open"})
+                   : say(Failure::AlreadyClosed, {"it is already closed"});
+      return now ? say(Failure::AlreadyOn, {"it is already on"})
+                 : say(Failure::AlreadyOff, {"it is already off"});
     }
   }
+  return Failure::None;
 }
 
 Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
@@ -219,51 +218,23 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
   if (!test(can[static_cast<size_t>(p)], o)) {
     feedback.assign("cannot ").append(kRefused[static_cast<size_t>(p)]);
     feedback.append(name).append(": ");
-    why_not(p, o, feedback);
-    return {false, false};
+    const Failure why = why_not(p, o, feedback);
+    return {false, false, why};
   }
-  Outcome out{true, true};
   kin_.navigate(o);
-  Bits& open = state_.unary[pid(Predicate::Open)];
-  Bits& on = state_.unary[pid(Predicate::ToggledOn)];
+  Outcome out{true, true, Failure::None};
   switch (p) {
     case Primitive::Grasp:
-      out.succeeded = kin_.grasp(o, rng_);
-      if (out.succeeded) {
-        state_.holding = o;
-        feedback.assign("grasped ").append(name);
-      } else {
-        feedback.assign("tried to grasp ").append(name).append(" but it slipped");
-      }
+      out.failure = grasp(o, name, feedback);
       break;
     case Primitive::PlaceOnTop:
-    case Primitive::PlaceInside: {
-      const int h = state_.holding;
-      const bool inside = p == Primitive::PlaceInside;
-      const Placement how =
-          inside ? (test(world_.containers, o) ? Placement::Inside : Placement::Beneath)
-                 : (test(world_.floors, o) ? Placement::OnFloor : Placement::OnTop);
-      const PlaceOutcome r = kin_.place(h, o, how, rng_);
-      const std::string& held = world_.object(h).display;
-      const char* where = how == Placement::Inside    ? " inside "
-                          : how == Placement::Beneath ? " under "
-                          : how == Placement::OnFloor ? " on "
-                                                      : " on top of ";
-      if (r != PlaceOutcome::Kept) state_.holding = -1;
-      out.succeeded = r == PlaceOutcome::Placed;
-      if (r == PlaceOutcome::Placed) {
-        feedback.assign("placed ").append(held).append(where).append(name);
-      } else if (r == PlaceOutcome::Dropped) {
-        feedback.assign("tried to place ").append(held).append(where).append(name);
-        feedback.append(" but it fell to the floor");
-      } else {
-        feedback.assign("found no room to place ").append(held).append(where).append(name);
-      }
+    case Primitive::PlaceInside:
+      out.failure = place(p == Primitive::PlaceInside, o, name, feedback);
       break;
-    }
     case Primitive::Open:
     case Primitive::Close: {
       const bool opening = p == Primitive::Open;
+      Bits& open = state_.unary[pid(Predicate::Open)];
       kin_.set_open(o, opening);
       open = opening ? (open | bit(o)) : (open & ~bit(o));
       feedback.assign(opening ? "opened " : "closed ").append(name);
@@ -272,14 +243,63 @@ Episode::Outcome Episode::apply(Primitive p, int o, std::string& feedback) {
     case Primitive::ToggleOn:
     case Primitive::ToggleOff: {
       const bool turning_on = p == Primitive::ToggleOn;
+      Bits& on = state_.unary[pid(Predicate::ToggledOn)];
       on = turning_on ? (on | bit(o)) : (on & ~bit(o));
       feedback.assign("toggled ").append(name).append(turning_on ? " on" : " off");
       break;
     }
   }
-  measure();
+  if (p != Primitive::PlaceOnTop && p != Primitive::PlaceInside) measure();
+  out.succeeded = out.failure == Failure::None;
   run_processes();
   return out;
+}
+
+Failure Episode::grasp(int o, const std::string& name, std::string& feedback) {
+  switch (kin_.grasp(o, rng_)) {
+    case GraspOutcome::Held:
+      state_.holding = o;
+      feedback.assign("grasped ").append(name);
+      return Failure::None;
+    case GraspOutcome::Slipped:
+      feedback.assign("tried to grasp ").append(name).append(" but it slipped");
+      return Failure::Slipped;
+    case GraspOutcome::Blocked:
+      break;
+  }
+  feedback.assign("tried to grasp ").append(name).append(" but something was in the way");
+  return Failure::Blocked;
+}
+
+// Places the held object; measures the result (whether a dropped object reached the floor).
+Failure Episode::place(bool inside, int o, const std::string& name, std::string& feedback) {
+  const int h = state_.holding;
+  const Placement how = inside
+                            ? (test(world_.containers, o) ? Placement::Inside : Placement::Beneath)
+                            : (test(world_.floors, o) ? Placement::OnFloor : Placement::OnTop);
+  const PlaceOutcome r = kin_.place(h, o, how, rng_);
+  const std::string& held = world_.object(h).display;
+  const char* where = how == Placement::Inside    ? " inside "
+                      : how == Placement::Beneath ? " under "
+                      : how == Placement::OnFloor ? " on "
+                                                  : " on top of ";
+  if (r != PlaceOutcome::Kept) state_.holding = -1;
+  measure();
+  if (r == PlaceOutcome::Placed) {
+    feedback.assign("placed ").append(held).append(where).append(name);
+    return Failure::None;
+  }
+  if (r == PlaceOutcome::Kept) {
+    feedback.assign("found no room to place ").append(held).append(where).append(name);
+    return Failure::NoFreeSpot;
+  }
+  feedback.assign("tried to place ").append(held).append(where).append(name);
+  if (rel_.rows[pid(Predicate::OnFloor)][static_cast<size_t>(h)] & world_.floors) {
+    feedback.append(" but it fell to the floor");
+    return Failure::Fell;
+  }
+  feedback.append(" but it slid off");
+  return Failure::SlidOff;
 }
 
 // Discrete versions of iGibson's object-state updates (docs/world.md "Household processes"),

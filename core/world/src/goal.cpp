@@ -2,8 +2,9 @@
 
 namespace lithe::world {
 
-GoalModel::GoalModel(const ActivityData& activity, RewardOption mode)
-    : goal_(activity::compile_goal(activity)), options_(activity.options), mode_(mode) {}
+GoalModel::GoalModel(const ActivityData& activity, RewardOption mode,
+                     activity::PairsSemantics pairs)
+    : goal_(activity::compile_goal(activity, pairs)), options_(activity.options), mode_(mode) {}
 
 namespace {
 int count(const Episode& e, const std::vector<Literal>& option) {

@@ -1,9 +1,11 @@
 #include "lithe/world/planner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <deque>
 #include <queue>
+#include <sstream>
 #include <unordered_map>
 
 #include "lithe/world/episode.h"
@@ -43,8 +45,8 @@ std::string key_of(const SymbolicState& kin, const SharedState& shared, int n) {
 // distinct literals of all options are evaluated once per state.
 class Guide {
  public:
-  Guide(const World& world, const GoalModel& goal) : world_(world) {
-    for (const auto& option : goal.options()) {
+  Guide(const World& world, const std::vector<std::vector<Literal>>& options) : world_(world) {
+    for (const auto& option : options) {
       std::vector<uint32_t> ids;
       for (const Literal& l : option) {
         auto it = std::find(literals_.begin(), literals_.end(), l);
@@ -136,15 +138,34 @@ class Guide {
   uint32_t stamp_ = 0;
 };
 
+// What one search aims for and how long it may take.
+struct Target {
+  bool full_reward = false;  // the reward's counted option must hold too
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+};
+
+// The options the reward counts (docs/world.md "Reward"): option 0 for `first`, all for `best`.
+std::vector<std::vector<Literal>> counted_options(const World& world) {
+  const auto& all = world.activity().options;
+  if (world.config().reward_option == RewardOption::Best || all.empty()) return all;
+  return {all[0]};
+}
+
 }  // namespace
 
-static PlanResult search(const World& world, uint64_t seed, const PlanOptions& options) {
+static PlanResult search(const World& world, uint64_t seed, const PlanOptions& options,
+                         const Target& target) {
   PlanResult out;
   out.optimal = options.weight == 1 || options.breadth_first;
   SymbolicKinematics kin(world, SymbolicConfig{1.0, 1.0});
   Episode e(world, kin);
-  GoalModel goal(world.activity(), RewardOption::First);
+  GoalModel goal(world.activity(), world.config().reward_option, world.config().pairs);
   e.reset(seed);
+  auto reached = [&] {
+    if (!goal.holds(e)) return false;
+    const GoalModel::Progress p = goal.progress(e);
+    return !target.full_reward || p.satisfied == p.total;
+  };
   const int n = world.n();
 
   // A deque: nodes stay where they are as it grows, so a node is used in place while its
@@ -153,7 +174,7 @@ static PlanResult search(const World& world, uint64_t seed, const PlanOptions& o
   std::unordered_map<std::string, int32_t> best_g;      // key -> node index with the smallest g
   using Entry = std::tuple<int32_t, int32_t, int32_t>;  // f, -g, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  Guide guide(world, goal);
+  Guide guide(world, target.full_reward ? counted_options(world) : goal.options());
   auto h_of = [&] { return options.breadth_first ? 0 : options.weight * guide(e); };
 
   nodes.push_back(Node{kin.state(),
@@ -172,8 +193,9 @@ static PlanResult search(const World& world, uint64_t seed, const PlanOptions& o
     if (*node.best != id) continue;  // a shorter path to this state came later
     kin.set_state(node.kin);
     e.restore(node.shared);
-    if (goal.holds(e)) {
+    if (reached()) {
       out.found = true;
+      out.full_reward = target.full_reward;
       for (int32_t i = id; nodes[static_cast<size_t>(i)].parent >= 0;
            i = nodes[static_cast<size_t>(i)].parent)
         out.actions.push_back(nodes[static_cast<size_t>(i)].action);
@@ -182,6 +204,14 @@ static PlanResult search(const World& world, uint64_t seed, const PlanOptions& o
     }
     if (++out.expanded > options.max_expansions) {
       out.reason = "gave up after " + std::to_string(options.max_expansions) + " states";
+      out.out_of_budget = true;
+      return out;
+    }
+    if ((out.expanded & 1023) == 1 && std::chrono::steady_clock::now() > target.deadline) {
+      std::ostringstream why;
+      why << "gave up after " << options.max_seconds << " s (" << out.expanded << " states)";
+      out.reason = why.str();
+      out.out_of_budget = true;
       return out;
     }
     const ActionSets can = e.executable();
@@ -212,25 +242,79 @@ static PlanResult search(const World& world, uint64_t seed, const PlanOptions& o
   return out;
 }
 
+// A* for `target`, then the weighted search when A* ran out of states; both count against
+// `options.max_expansions` together.
+static PlanResult search_with_fallback(const World& world, uint64_t seed,
+                                       const PlanOptions& options, const Target& target) {
+  PlanResult first = search(world, seed, options, target);
+  const bool timed_out = first.out_of_budget && first.expanded <= options.max_expansions;
+  if (first.found || !first.out_of_budget || timed_out || options.breadth_first ||
+      options.weight > 1)
+    return first;
+  PlanOptions greedy = options;
+  greedy.weight = kFallbackWeight;
+  PlanResult second = search(world, seed, greedy, target);
+  second.expanded += first.expanded;
+  if (!second.found) second.reason = first.reason + ", and so did the weighted search";
+  return second;
+}
+
+// Why no grounding the reward counts can be satisfied, when the world says so at once.
+static std::string reward_unreachable(const World& world) {
+  std::string why;
+  for (const auto& option : counted_options(world)) {
+    const auto lits = world.unreachable_literals(option);
+    if (lits.empty()) return "";
+    if (why.empty())
+      for (const auto& l : lits) why += (why.empty() ? "" : "; ") + l;
+  }
+  return why;
+}
+
 PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options) {
   if (std::string why = world.unsolvable_reason(); !why.empty()) {
     PlanResult out;
     out.reason = kUnsolvable + why;
     return out;
   }
-  PlanResult first = search(world, seed, options);
-  if (first.found || first.expanded <= options.max_expansions || options.breadth_first ||
-      options.weight > 1)
-    return first;
-  PlanOptions greedy = options;
-  greedy.weight = kFallbackWeight;
-  PlanResult second = search(world, seed, greedy);
-  second.expanded += first.expanded;
-  if (!second.found) second.reason = first.reason + ", and so did the weighted search";
-  return second;
+  Target target;
+  if (options.max_seconds > 0)
+    target.deadline = std::chrono::steady_clock::now() +
+                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(options.max_seconds));
+  const char* counted = world.config().reward_option == RewardOption::Best
+                            ? "any ground goal option the reward counts (reward_option best)"
+                            : "ground goal option 0, the one the reward counts (reward_option "
+                              "first)";
+  std::string reward_reason;
+  if (options.full_reward) {
+    reward_reason = reward_unreachable(world);
+    if (reward_reason.empty()) {
+      target.full_reward = true;
+      PlanResult rewarded = search_with_fallback(world, seed, options, target);
+      if (rewarded.found) return rewarded;
+      reward_reason = rewarded.out_of_budget ? "no plan satisfying " + std::string(counted) +
+                                                   " within the budget (" + rewarded.reason + ")"
+                                             : "no sequence of primitives satisfies " +
+                                                   std::string(counted) + " together with the goal";
+    } else {
+      reward_reason = std::string(counted) + " cannot be satisfied: " + reward_reason;
+    }
+  }
+  target.full_reward = false;
+  PlanResult goal_only = search_with_fallback(world, seed, options, target);
+  goal_only.reward_reason = reward_reason;
+  return goal_only;
 }
 
 namespace {
+std::string failure_code_of(const Info& info) {
+  const std::string prefix = "failure/";
+  for (const Metric& m : info.metrics)
+    if (m.key.rfind(prefix, 0) == 0) return m.key.substr(prefix.size());
+  return "unknown";
+}
+
 bool in_hand(const StepResult& r, int32_t object) {
   for (const Fact& f : r.observation.facts)
     if (f.predicate == Predicate::InHandOfRobot && f.a == object) return true;
@@ -283,6 +367,8 @@ Execution execute(Simulator& sim, uint64_t seed, const std::vector<Action>& plan
     r = &sim.step(*a, kParts);
     out.actions.push_back(*a);
     out.reward += r->reward;
+    if (!r->info.action_executable || !r->info.action_succeeded)
+      out.failed.push_back({out.actions.size(), *a, failure_code_of(r->info), r->info.feedback});
   }
   out.failures = follow.failures();
   out.diverged = follow.diverged();

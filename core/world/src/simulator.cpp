@@ -10,7 +10,7 @@ HouseholdSimulator::HouseholdSimulator(const ActivityData& activity, const Confi
     : model_(activity, config),
       kinematics_(make_kinematics(world_)),
       episode_(world_, *kinematics_),
-      goal_(world_.activity(), config.reward_option) {
+      goal_(world_.activity(), config.reward_option, config.pairs) {
   spaces_.n_primitives = kNumPrimitives;
   spaces_.n_objects = world_.n_actions_objects();
   for (int p = 0; p < kNumPrimitives; ++p)
@@ -37,6 +37,8 @@ const StepResult& HouseholdSimulator::reset(uint64_t seed, const Params&, uint32
   info.subgoals_total = p.total;
   info.success = goal_.holds(episode_);
   info.episode_step = 0;
+  last_failure_ = Failure::None;
+  set_failure_metric(Failure::None);
   observe(parts);
   return result_;
 }
@@ -58,6 +60,8 @@ const StepResult& HouseholdSimulator::step(Action action, uint32_t parts) {
   ++info.episode_step;
   info.action_executable = out.executable;
   info.action_succeeded = out.succeeded;
+  last_failure_ = out.failure;
+  set_failure_metric(out.failure);
   if (out.executable) {
     changed();
     const GoalModel::Progress p = goal_.progress(episode_);
@@ -101,7 +105,16 @@ void HouseholdSimulator::observe(uint32_t parts) {
     if (!text_fresh_) {
       activity::render_facts(text_facts_.data(), text_facts_.size(), spaces_.object_names,
                              obs.state_text);
+      facts_text_size_ = obs.state_text.size();
       text_fresh_ = true;
+    }
+    if (world_.config().feedback_in_state) {
+      obs.state_text.resize(facts_text_size_);
+      if (last_failure_ != Failure::None)
+        obs.state_text.append(obs.state_text.empty() ? "" : " ")
+            .append("The last action failed: ")
+            .append(result_.info.feedback)
+            .append(".");
     }
     // The goal text never changes: copied when text is asked for after it was not.
     if (obs.goal_text.empty()) obs.goal_text = world_.activity().goal_text;
@@ -119,6 +132,18 @@ void HouseholdSimulator::observe(uint32_t parts) {
       for (size_t j = 0; j < n; ++j) mask[p * n + j] = test(sets[p], act[j]) ? 1 : 0;
     mask_fresh_ = true;
   }
+}
+
+// The step's metrics: failure/<code> = 1 for a failure, else none. The key's buffer is kept
+// between steps (moved out before the vector is cleared, moved back in), so steps allocate
+// nothing once a key of each length has been seen.
+void HouseholdSimulator::set_failure_metric(Failure f) {
+  std::vector<Metric>& m = result_.info.metrics;
+  if (!m.empty()) spare_key_ = std::move(m.front().key);
+  m.clear();
+  if (f == Failure::None) return;
+  spare_key_.assign(failure_metric(f));
+  m.push_back(Metric{std::move(spare_key_), 1.0});
 }
 
 void HouseholdSimulator::changed() {

@@ -302,8 +302,8 @@ void SymbolicKinematics::navigate(int target) {
   s_.robot_room = static_cast<int8_t>(room_of(s_.robot_at >= 0 ? s_.robot_at : target));
 }
 
-bool SymbolicKinematics::grasp(int object, Rng& rng) {
-  if (uniform(rng) >= config_.grasp_success) return false;
+GraspOutcome SymbolicKinematics::grasp(int object, Rng& rng) {
+  if (uniform(rng) >= config_.grasp_success) return GraspOutcome::Slipped;
   const Resting old = s_.rest[static_cast<size_t>(object)];
   // What lay beside or beneath the object now lies where the object lay.
   const int8_t inherited = rests_on_floor(old.rel) ? old.anchor : int8_t{-1};
@@ -317,7 +317,7 @@ bool SymbolicKinematics::grasp(int object, Rng& rng) {
   if (s_.robot_at == object)
     s_.robot_at = inherited >= 0 ? static_cast<int8_t>(place_of(inherited)) : -1;
   s_.rest[static_cast<size_t>(object)] = Resting{Rest::Held, -1, -1, -1, 0};
-  return true;
+  return GraspOutcome::Held;
 }
 
 PlaceOutcome SymbolicKinematics::place(int held, int target, Placement how, Rng& rng) {

@@ -24,6 +24,14 @@ std::vector<ParamSpec> Config::param_specs() {
                    "category table (YAML, as share/lithe/categories.yaml) whose entries are "
                    "added over the built-in table (and the activity's own categories over "
                    "both); empty = none"),
+      param_bool("feedback_in_state", d.feedback_in_state,
+                 "append why the last action failed to the state text (\"The last action "
+                 "failed: cannot open cabinet_1: it is already open.\"); off in the paper"),
+      param_string("goal_semantics", "upstream",
+                   "how forpairs / fornpairs decide success: upstream bddl's row/column cover "
+                   "(upstream) or a one-to-one pairing (matching), which agrees with the "
+                   "reward's ground options (docs/bddl.md)",
+                   {"upstream", "matching"}),
   };
 }
 
@@ -36,6 +44,8 @@ Config Config::from_params(const Params& p) {
   c.grasp_max_mass = p.get_float("grasp_max_mass");
   c.grasp_max_size = p.get_float("grasp_max_size");
   c.categories = p.get_string("categories");
+  c.feedback_in_state = p.get_bool("feedback_in_state");
+  c.pairs = activity::pairs_semantics_from_name(p.get_string("goal_semantics"));
   return c;
 }
 

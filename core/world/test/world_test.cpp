@@ -504,3 +504,127 @@ TEST_CASE("cleaning_sneakers is reachable: wipe, then two shoes under and two be
   CHECK(has(r.observation.state_text, "gym_shoe_3 is next to table_1."));
   CHECK(has(r.observation.state_text, "brush_1 is next to towel_1."));
 }
+
+namespace {
+// The failure/<code> metrics of a step.
+std::vector<std::string> failure_codes(const StepResult& r) {
+  std::vector<std::string> out;
+  for (const Metric& m : r.info.metrics)
+    if (m.key.rfind("failure/", 0) == 0 && m.value == 1.0) out.push_back(m.key.substr(8));
+  return out;
+}
+using Codes = std::vector<std::string>;
+}  // namespace
+
+TEST_CASE("a failed step carries its reason code in its metrics and its sentence in feedback",
+          "[world][failure]") {
+  auto sim = make(fixtures::microwave());
+  CHECK(failure_codes(sim->reset(3)).empty());
+  const StepResult& fixed = sim->step(act(*sim, Primitive::Grasp, "countertop_1"));
+  CHECK(failure_codes(fixed) == Codes{"fixed_furniture"});
+  CHECK(failure_codes(sim->step(act(*sim, Primitive::PlaceInside, "sink_1"))) ==
+        Codes{"hand_empty"});
+  CHECK(failure_codes(sim->step(act(*sim, Primitive::ToggleOff, "sink_1"))) ==
+        Codes{"already_off"});
+  CHECK(failure_codes(sim->step(act(*sim, Primitive::Open, "rag_1"))) == Codes{"not_openable"});
+  CHECK(failure_codes(sim->step(act(*sim, Primitive::ToggleOn, "rag_1"))) == Codes{"no_switch"});
+  const StepResult& grasped = sim->step(act(*sim, Primitive::Grasp, "rag_1"));
+  REQUIRE(grasped.info.action_executable);
+  // An executed step that did what it should has no failure metric; one that did not has one.
+  CHECK(failure_codes(grasped) == (grasped.info.action_succeeded ? Codes{} : Codes{"slipped"}));
+  if (grasped.info.action_succeeded) {
+    CHECK(failure_codes(sim->step(act(*sim, Primitive::Grasp, "ashcan_1"))) == Codes{"hand_full"});
+    CHECK(failure_codes(sim->step(act(*sim, Primitive::PlaceOnTop, "rag_1"))) ==
+          Codes{"target_in_hand"});
+    CHECK(failure_codes(sim->step(act(*sim, Primitive::PlaceInside, "cabinet_1"))) ==
+          Codes{"container_closed"});
+  }
+  // Codes and kinds are named for every id.
+  for (int f = 1; f < kNumFailures; ++f) {
+    CHECK(std::string(failure_kind(Failure(f))).size() > 0);
+    CHECK(failure_metric(Failure(f)) == std::string("failure/") + failure_code(Failure(f)));
+  }
+}
+
+TEST_CASE("physical failures: a slipped grasp, a placement that fell", "[world][failure]") {
+  auto slips = make(fixtures::microwave(), SymbolicConfig{0.0, 1.0});
+  slips->reset(0);
+  const StepResult& slip = slips->step(act(*slips, Primitive::Grasp, "rag_1"));
+  CHECK(slip.info.action_executable);
+  CHECK_FALSE(slip.info.action_succeeded);
+  CHECK(failure_codes(slip) == Codes{"slipped"});
+  CHECK(slip.info.feedback == "tried to grasp rag_1 but it slipped");
+  auto drops = make(fixtures::microwave(), SymbolicConfig{1.0, 0.0});
+  drops->reset(0);
+  REQUIRE(failure_codes(drops->step(act(*drops, Primitive::Grasp, "rag_1"))).empty());
+  const StepResult& fell = drops->step(act(*drops, Primitive::PlaceOnTop, "countertop_1"));
+  CHECK(failure_codes(fell) == Codes{"fell"});
+  CHECK(has(fell.info.feedback, "fell to the floor"));
+}
+
+TEST_CASE("feedback_in_state appends a failed step's sentence to the state text, off by default",
+          "[world][failure]") {
+  Config on;
+  on.feedback_in_state = true;
+  auto plain = make(fixtures::microwave());
+  auto told = make(fixtures::microwave(), {}, on);
+  CHECK(told->reset(3).observation.state_text == plain->reset(3).observation.state_text);
+  const Action fixed = act(*plain, Primitive::Grasp, "countertop_1");
+  const std::string base = plain->step(fixed).observation.state_text;
+  CHECK_FALSE(has(base, "failed"));
+  const std::string text = told->step(fixed).observation.state_text;
+  CHECK(text ==
+        base + " The last action failed: cannot grasp countertop_1: it is fixed furniture.");
+  // A successful step says nothing more, and the state text is the plain one again.
+  const Action open = act(*plain, Primitive::Open, "cabinet_1");
+  CHECK(told->step(open).observation.state_text == plain->step(open).observation.state_text);
+}
+
+TEST_CASE("the planner plans for the reward reward_option counts", "[world][planner]") {
+  // cleaning_kitchen_cupboard: option 0 wants the cups in cabinet 1 and the bowls in cabinet 2;
+  // the goal also holds with the cabinets swapped.
+  const ActivityData a = fixtures::shared_activity("cleaning_kitchen_cupboard");
+  World first(a, CategoryTable::builtin(), Config{});
+  Config best_cfg;
+  best_cfg.reward_option = RewardOption::Best;
+  World best(a, CategoryTable::builtin(), best_cfg);
+  PlanOptions goal_only;
+  goal_only.full_reward = false;
+  int differs = 0;
+  for (uint64_t seed = 0; seed < 6; ++seed) {
+    const PlanResult rewarded = plan(first, seed);
+    REQUIRE(rewarded.found);
+    CHECK(rewarded.full_reward);
+    CHECK(rewarded.reward_reason.empty());
+    auto sim = make(a, SymbolicConfig{1.0, 1.0});
+    sim->reset(seed);
+    StepResult r;
+    for (const Action& x : rewarded.actions) r = sim->step(x);
+    CHECK(r.terminated);
+    CHECK(r.info.subgoals_satisfied == r.info.subgoals_total);
+    const PlanResult any = plan(first, seed, goal_only);
+    REQUIRE(any.found);
+    CHECK(any.actions.size() <= rewarded.actions.size());
+    CHECK(plan(best, seed).actions.size() == any.actions.size());
+    differs += any.actions.size() < rewarded.actions.size();
+  }
+  INFO("seeds where the shortest plan to the goal earns less than the full reward");
+  CHECK(differs > 0);
+}
+
+TEST_CASE("the planner stops at its budget and says so", "[world][planner]") {
+  const ActivityData a = fixtures::shared_activity("storing_food");
+  World w(a, CategoryTable::builtin(), Config{});
+  PlanOptions few;
+  few.max_expansions = 3;  // fewer than the plan has actions, for every search
+  const PlanResult states = plan(w, 0, few);
+  CHECK_FALSE(states.found);
+  CHECK(states.out_of_budget);
+  PlanOptions instant;
+  instant.max_seconds = 1e-9;
+  const PlanResult timed = plan(w, 0, instant);
+  CHECK_FALSE(timed.found);
+  CHECK(timed.out_of_budget);
+  CHECK(has(timed.reason, " s ("));
+  CHECK(plan(w, 0).found);
+}

@@ -307,6 +307,7 @@ struct PpoLearner::EnvSlot {
   std::vector<uint8_t> mask;
   double reward = 0;
   int32_t length = 0, invalid = 0;
+  std::vector<Metric> metrics;  // the episode's step metrics, summed
   bool sparse = false;
 };
 
@@ -460,6 +461,7 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
     ++episodes_;
     s.reward = 0;
     s.length = s.invalid = 0;
+    s.metrics.clear();
     s.sparse = sparse;
     encode(r.observation, encoder, s);
     s.mask = r.info.action_mask;
@@ -548,6 +550,7 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
         s.reward += r.reward;
         ++s.length;
         if (!r.info.action_executable) ++s.invalid;
+        add_metrics(s.metrics, r.info.metrics);
         double reward = r.reward;
         const bool done = r.terminated || r.truncated;
         if (!done) {
@@ -565,6 +568,7 @@ void PpoLearner::train(EnvSource& envs, Encoder& encoder, const Budget& budget,
           sum.invalid_actions = s.invalid;
           sum.subgoals_satisfied = r.info.subgoals_satisfied;
           sum.subgoals_total = r.info.subgoals_total;
+          sum.metrics = s.metrics;
           if (sum.truncated) {
             // SB3: a timeout is bootstrapped through the reward with the terminal state's value.
             encode(r.observation, encoder, s);

@@ -74,6 +74,7 @@ void RandomLearner::train(EnvSource& envs, Encoder& /*encoder*/, const Budget& b
       ++e.length;
       e.reward += r->reward;
       if (!r->info.action_executable) ++e.invalid_actions;
+      add_metrics(e.metrics, r->info.metrics);
     }
     ++episodes_done_;
     steps_done_ += static_cast<uint64_t>(e.length);

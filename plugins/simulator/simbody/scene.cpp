@@ -401,7 +401,7 @@ Group Scene::group_of(ObjectIndex object, const Measurer& m) const {
   return g;
 }
 
-bool Scene::grasp(int held_object, Rng& rng) {
+world::GraspOutcome Scene::grasp(int held_object, Rng& rng) {
   const ObjectIndex object{held_object};
   const BodyIndex body = body_of(object);
   const Body& b = bodies_[body];
@@ -422,8 +422,8 @@ bool Scene::grasp(int held_object, Rng& rng) {
   const bool from_above = !hits_other(top, {0, 0, 1}, config_.grasp_headroom);
   const bool from_side =
       dist < 1e-9 || !hits_other(b.pose.p, (1.0 / dist) * towards, std::min(dist, 1.0));
-  if (!from_above && !from_side) return false;
-  if (uniform(rng) >= config_.grasp_success) return false;
+  if (!from_above && !from_side) return world::GraspOutcome::Blocked;
+  if (uniform(rng) >= config_.grasp_success) return world::GraspOutcome::Slipped;
 
   const Group g = group_of(object, m);
   // What leaned on the group but does not travel with it is left to settle.
@@ -442,7 +442,7 @@ bool Scene::grasp(int held_object, Rng& rng) {
   carried_ = g;
   move_robot(robot_);
   if (!neighbours.empty()) settle(neighbours);
-  return true;
+  return world::GraspOutcome::Held;
 }
 
 PlaceOutcome Scene::place(int held_object, int target_object, Placement how, Rng& rng) {

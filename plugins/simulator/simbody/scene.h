@@ -85,10 +85,10 @@ class Scene {
   void measure(world::Relations& out) const;
   int robot_room() const { return robot_room_.value(); }
   void navigate(int target);
-  // True if the object (and what rests on or in it) is now in the hand. Fails when the
-  // object is blocked (no headroom above it and something between it and the robot) or by
-  // the grasp model.
-  bool grasp(int object, Rng& rng);
+  // Held when the object (and what rests on or in it) is now in the hand; Blocked when there
+  // is no headroom above it and something between it and the robot; Slipped by the grasp
+  // model.
+  world::GraspOutcome grasp(int object, Rng& rng);
   world::PlaceOutcome place(int held, int target, world::Placement how, Rng& rng);
   // Moves every joint of the object to its open end or its closed end; whatever the moving
   // parts now push is settled.

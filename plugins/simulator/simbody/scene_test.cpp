@@ -12,6 +12,7 @@
 using namespace lithe;
 using namespace lithe::simbody;
 using lithe::simbody::test::Kitchen;
+using lithe::world::GraspOutcome;
 using lithe::world::Placement;
 using lithe::world::PlaceOutcome;
 using lithe::world::Relations;
@@ -115,7 +116,7 @@ TEST_CASE("grasp, then place inside the open cabinet") {
   scene.set_open(k.cabinet, true);
   for (int item : k.items) {
     scene.navigate(item);
-    REQUIRE(scene.grasp(item, rng));
+    REQUIRE(scene.grasp(item, rng) == GraspOutcome::Held);
     Relations r = measured(scene);
     CHECK((r.carried >> item) & 1u);
     CHECK((r.in_reach >> item) & 1u);
@@ -139,11 +140,11 @@ TEST_CASE("place on the floor beside the robot and beneath the table") {
   scene.reset(rng);
   const int item = k.items[1];
   scene.navigate(item);
-  REQUIRE(scene.grasp(item, rng));
+  REQUIRE(scene.grasp(item, rng) == GraspOutcome::Held);
   CHECK(scene.place(item, k.floor, Placement::OnFloor, rng) == PlaceOutcome::Placed);
   Relations r = measured(scene);
   CHECK(r.holds(Predicate::OnFloor, item, k.floor));
-  REQUIRE(scene.grasp(item, rng));
+  REQUIRE(scene.grasp(item, rng) == GraspOutcome::Held);
   scene.navigate(k.table);
   CHECK(scene.place(item, k.table, Placement::Beneath, rng) == PlaceOutcome::Placed);
   r = measured(scene);
@@ -157,10 +158,10 @@ TEST_CASE("a stack travels with the object under it") {
   scene.reset(rng);
   const int plate = k.items[3], apple = k.items[2];
   scene.navigate(apple);
-  REQUIRE(scene.grasp(apple, rng));
+  REQUIRE(scene.grasp(apple, rng) == GraspOutcome::Held);
   scene.navigate(plate);
   REQUIRE(scene.place(apple, plate, Placement::OnTop, rng) == PlaceOutcome::Placed);
-  REQUIRE(scene.grasp(plate, rng));
+  REQUIRE(scene.grasp(plate, rng) == GraspOutcome::Held);
   Relations r = measured(scene);
   CHECK((r.carried >> apple) & 1u);
   CHECK(r.holds(Predicate::OnTop, apple, plate));
@@ -218,10 +219,10 @@ TEST_CASE("a grasp is blocked with no headroom above and something in front") {
   V3 towards{robot.x - at.p.x, robot.y - at.p.y, 0};
   towards = (1.0 / norm(towards)) * towards;
   scene.teleport(oatmeal, Frame::at(at.p + 0.2 * towards + V3{0, 0, -0.04}));
-  CHECK_FALSE(scene.grasp(chip, rng));
+  CHECK(scene.grasp(chip, rng) == GraspOutcome::Blocked);
   // With the way to the robot clear it can be taken from the side.
   scene.teleport(oatmeal, Frame::at(at.p + V3{0, 0, 1.0}));
-  CHECK(scene.grasp(chip, rng));
+  CHECK(scene.grasp(chip, rng) == GraspOutcome::Held);
 }
 
 TEST_CASE("the initial plan places supports first and refuses what it cannot sample") {

@@ -80,7 +80,7 @@ PluginInfo SimbodySimulator::info() {
       param_float("max_step", d.physics.max_step, "largest integrator step, s", 1e-5, 0.01));
   params.push_back(param_float("max_settle_time", d.physics.max_time,
                                "simulated seconds a settle may take at most", 0.01, 60.0));
-  return {"simbody", "Physical household world (Simbody)", "1.1.0",
+  return {"simbody", "Physical household world (Simbody)", "1.2.0",
           "BEHAVIOR activities in physical scenes: bodies settled by Simbody, predicates "
           "measured on the geometry, the seven primitives acting physically",
           std::move(params)};

@@ -23,6 +23,9 @@
 //
 // Version history: 1.0.0 first version. 1.1.0: the `categories` file adds to the built-in
 // table instead of replacing it, and an activity's introduced categories are merged over both.
+// 1.2.0: a failed step's reason code in its metrics (failure/<code>), A grasp is `blocked` when
+// nothing can reach it. parameters feedback_in_state and goal_semantics (both off by default: the
+// same episodes as 1.1.0).
 #ifndef LITHE_PLUGINS_SIMULATOR_SIMBODY_SIMBODY_SIMULATOR_H_
 #define LITHE_PLUGINS_SIMULATOR_SIMBODY_SIMBODY_SIMULATOR_H_
 
@@ -46,7 +49,9 @@ class SimbodyKinematics final : public world::Kinematics {
   void reset(world::Rng& rng) override;
   void measure(world::Relations& out) const override { scene_.measure(out); }
   void navigate(int target) override { scene_.navigate(target); }
-  bool grasp(int object, world::Rng& rng) override { return scene_.grasp(object, rng); }
+  world::GraspOutcome grasp(int object, world::Rng& rng) override {
+    return scene_.grasp(object, rng);
+  }
   world::PlaceOutcome place(int held, int target, world::Placement how, world::Rng& rng) override {
     return scene_.place(held, target, how, rng);
   }

@@ -7,7 +7,7 @@ namespace lithe::plugins {
 PluginInfo SymbolicSimulator::info() {
   std::vector<ParamSpec> params = world::Config::param_specs();
   for (auto& s : world::SymbolicConfig::param_specs()) params.push_back(std::move(s));
-  return {"symbolic", "Symbolic household world", "1.1.0",
+  return {"symbolic", "Symbolic household world", "1.2.0",
           "BEHAVIOR activities over logical predicates: seven primitives, text state, the "
           "paper's reward; millions of steps per second",
           std::move(params)};

@@ -19,6 +19,8 @@
 //
 // Version history: 1.0.0 first version. 1.1.0: the `categories` file adds to the built-in
 // table instead of replacing it, and an activity's introduced categories are merged over both.
+// 1.2.0: a failed step's reason code in its metrics (failure/<code>), parameters
+// feedback_in_state and goal_semantics (both off by default: the same episodes as 1.1.0).
 #ifndef LITHE_PLUGINS_SIMULATOR_SYMBOLIC_SYMBOLIC_SIMULATOR_H_
 #define LITHE_PLUGINS_SIMULATOR_SYMBOLIC_SYMBOLIC_SIMULATOR_H_
 

@@ -35,8 +35,24 @@ struct EpisodeSummary {
   int32_t invalid_actions = 0;
   int32_t subgoals_satisfied = 0;
   int32_t subgoals_total = 0;
+  // The episode's step metrics (Info::metrics), each key summed over its steps: a household
+  // simulator's failure/<code> counts (docs/world.md "Why an action failed").
   std::vector<Metric> metrics;
 };
+
+// Adds a step's metrics to an episode's sums, key by key (EpisodeSummary::metrics). Steps
+// carry few metrics, usually none, so a linear search is the fastest.
+inline void add_metrics(std::vector<Metric>& sums, const std::vector<Metric>& step) {
+  for (const Metric& m : step) {
+    auto it = sums.begin();
+    while (it != sums.end() && it->key != m.key) ++it;
+    if (it == sums.end()) {
+      sums.push_back(m);
+    } else {
+      it->value += m.value;
+    }
+  }
+}
 
 struct Budget {
   uint64_t max_steps = 0;     // 0 = no step limit

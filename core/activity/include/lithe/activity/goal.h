@@ -7,7 +7,11 @@
 //    category2 (a pair of one object with itself is skipped, so with equal categories each
 //    row has one entry fewer and columns are positions, not objects) and hold when at least L
 //    rows and at least L columns contain a true entry, L = min(#rows, #entries of row 0) for
-//    forpairs and L = N for fornpairs. A cover test, not a matching.
+//    forpairs and L = N for fornpairs. A cover test, not a matching: a->x,y,z; b->x; c->x
+//    passes with L = 3 though no three disjoint pairs exist (BEHAVIOR-1K #2333).
+//    PairsSemantics::Matching (not upstream; off unless asked for) reads them as a one-to-one
+//    pairing instead: at least L disjoint (row, column) pairs whose body holds, a maximum
+//    bipartite matching. That is what the ground goal options (and so the reward) count.
 //  - imply a b = (not a) or b.
 //
 // Usage: compile once per activity, then evaluate against any state through a callable
@@ -25,11 +29,18 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "lithe/sdk/activity.h"
 
 namespace lithe::activity {
+
+// How forpairs / fornpairs are read (above): upstream's cover test, or a bipartite matching.
+enum class PairsSemantics : uint8_t { Cover, Matching };
+
+// Most instances of either category of a forpairs / fornpairs under PairsSemantics::Matching.
+constexpr uint32_t kMaxMatchingSide = 64;
 
 class GroundGoal {
  public:
@@ -40,7 +51,7 @@ class GroundGoal {
     Or,       // some child (exists, imply; false with no children)
     Not,      // !child
     Count,    // exactly `count` children (forn)
-    Pairs,    // rows x cols children, row-major; the cover test with threshold `count`
+    Pairs,    // rows x cols children, row-major; the cover test (or matching) of size `count`
   };
   struct Node {
     Kind kind = Kind::And;
@@ -50,7 +61,10 @@ class GroundGoal {
     uint32_t first = 0;  // index of the first child in child_index()
     uint32_t n = 0;      // number of children
     uint32_t rows = 0, cols = 0;
+    bool same = false;  // Pairs over one category: row i's entries skip column object i
   };
+
+  PairsSemantics pairs_semantics() const { return pairs_; }
 
   // True iff every top-level conjunct holds (the full goal; iGibson's success).
   template <class AtomFn>
@@ -120,7 +134,7 @@ class GroundGoal {
         return hits == n.count;
       }
       case Kind::Pairs:
-        return cover(n, kids, atom);
+        return pairs_ == PairsSemantics::Cover ? cover(n, kids, atom) : matching(n, kids, atom);
     }
     return false;
   }
@@ -131,6 +145,38 @@ class GroundGoal {
     const auto need = static_cast<uint32_t>(n.count);
     return lines_hit(n.rows, n.cols, n.cols, 1, need, kids, atom) >= need &&
            lines_hit(n.cols, n.rows, 1, n.cols, need, kids, atom) >= need;
+  }
+
+  // A matching of at least `count` (row, column object) pairs whose entry holds (Kuhn's
+  // augmenting paths over bit rows; both sides at most kMaxMatchingSide, checked at compile).
+  template <class AtomFn>
+  bool matching(const Node& n, const uint32_t* kids, AtomFn& atom) const {
+    const auto need = static_cast<uint32_t>(n.count);
+    if (need == 0) return true;
+    uint64_t adj[kMaxMatchingSide] = {};
+    for (uint32_t r = 0; r < n.rows; ++r)
+      for (uint32_t e = 0; e < n.cols; ++e)
+        if (eval(kids[r * n.cols + e], atom))
+          adj[r] |= uint64_t{1} << (n.same && e >= r ? e + 1 : e);
+    int32_t owner[kMaxMatchingSide + 1];
+    for (int32_t& o : owner) o = -1;
+    uint32_t size = 0;
+    for (uint32_t r = 0; r < n.rows && size + (n.rows - r) >= need; ++r) {
+      uint64_t seen = 0;
+      if (augment(r, adj, owner, seen) && ++size >= need) return true;
+    }
+    return false;
+  }
+  static bool augment(uint32_t r, const uint64_t* adj, int32_t* owner, uint64_t& seen) {
+    for (uint64_t free = adj[r] & ~seen; free; free = adj[r] & ~seen) {
+      const int c = __builtin_ctzll(free);
+      seen |= uint64_t{1} << c;
+      if (owner[c] < 0 || augment(static_cast<uint32_t>(owner[c]), adj, owner, seen)) {
+        owner[c] = static_cast<int32_t>(r);
+        return true;
+      }
+    }
+    return false;
   }
 
   // How many of `lines` lines (each `len` entries; entry (l, e) at kids[l * line_step +
@@ -155,6 +201,7 @@ class GroundGoal {
   std::vector<uint32_t> children_;
   std::vector<uint32_t> conjuncts_;
   std::vector<Literal> atoms_;
+  PairsSemantics pairs_ = PairsSemantics::Cover;
 };
 
 // Default bound on the expanded goal's size (nodes). BEHAVIOR goals expand to < 1000.
@@ -163,7 +210,16 @@ constexpr size_t kDefaultMaxGoalNodes = size_t{1} << 20;
 // Expands every quantifier over the declared instances. The activity must be structurally
 // valid (validate_activity, complete.h). Throws LimitError if the expansion would exceed
 // `max_nodes` nodes.
-GroundGoal compile_goal(const ActivityData& activity, size_t max_nodes = kDefaultMaxGoalNodes);
+// Under PairsSemantics::Matching a forpairs / fornpairs over more than kMaxMatchingSide
+// instances on a side is a LimitError.
+GroundGoal compile_goal(const ActivityData& activity, size_t max_nodes = kDefaultMaxGoalNodes,
+                        PairsSemantics pairs = PairsSemantics::Cover);
+inline GroundGoal compile_goal(const ActivityData& activity, PairsSemantics pairs) {
+  return compile_goal(activity, kDefaultMaxGoalNodes, pairs);
+}
+
+// "upstream" / "matching": the names a simulator's goal_semantics parameter takes.
+PairsSemantics pairs_semantics_from_name(const std::string& name);
 
 // One ground literal under its nots: atom(p, a, b), negated when `negations` is odd.
 template <class AtomFn>

@@ -11,6 +11,7 @@
 
 #include "lithe/activity/goal.h"
 #include "lithe/sdk/types.h"
+#include "lithe/world/failure.h"
 #include "lithe/world/kinematics.h"
 #include "lithe/world/world.h"
 
@@ -34,15 +35,16 @@ class Episode {
   // lithe::Error naming the literal otherwise). `seed` fixes every random choice.
   void reset(uint64_t seed);
 
-  // Appends to `out` why `p` on activity object `o` is not executable now, as the end of a
-  // sentence ("it is fixed furniture"); nothing when it is executable. Appending lets a step
-  // write its feedback line without a temporary string.
-  void why_not(Primitive p, int o, std::string& out) const;
+  // Why `p` on activity object `o` is not executable now: its code, and the end of a sentence
+  // ("it is fixed furniture") appended to `out`; Failure::None and nothing appended when it
+  // is executable. Appending lets a step write its feedback line without a temporary string.
+  Failure why_not(Primitive p, int o, std::string& out) const;
   ActionSets executable() const;
 
   struct Outcome {
     bool executable = false;
     bool succeeded = false;
+    Failure failure = Failure::None;  // why not executable, or why it did not succeed
   };
   // Applies `p` to activity object `o`: a non-executable action changes nothing. `feedback`
   // gets one line saying what happened or why not. Household processes run after every
@@ -73,6 +75,8 @@ class Episode {
   void facts(std::vector<Fact>& out, std::vector<Fact>* text = nullptr) const;
 
  private:
+  Failure grasp(int o, const std::string& name, std::string& feedback);
+  Failure place(bool inside, int o, const std::string& name, std::string& feedback);
   void run_processes();
   void measure();  // relations and hidden objects of the current configuration
   bool initial_literals_hold(std::string& failed) const;

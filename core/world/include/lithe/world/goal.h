@@ -14,7 +14,8 @@ namespace lithe::world {
 
 class GoalModel {
  public:
-  GoalModel(const ActivityData& activity, RewardOption mode);
+  GoalModel(const ActivityData& activity, RewardOption mode,
+            activity::PairsSemantics pairs = activity::PairsSemantics::Cover);
 
   struct Progress {
     int satisfied = 0;  // literals of the counted option that hold

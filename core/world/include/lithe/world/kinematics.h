@@ -67,6 +67,12 @@ enum class Placement {
   Beneath,  // PLACE_INSIDE on under_space furniture: into the space beneath it
 };
 
+enum class GraspOutcome {
+  Held,     // the object (and what rests on or in it) is in the hand
+  Slipped,  // the grasp model's dice: the hand closed on nothing
+  Blocked,  // no approach: no headroom above it and something between it and the robot
+};
+
 enum class PlaceOutcome {
   Placed,   // the relation the primitive aims for now holds
   Dropped,  // the object left the hand but ended somewhere else (on the floor)
@@ -81,8 +87,8 @@ class Kinematics {
   virtual void measure(Relations& out) const = 0;
   // Moves the robot so that `target` is in reach, if it is not.
   virtual void navigate(int target) = 0;
-  // The hand is empty and `object` graspable and not enclosed; true if it is now held.
-  virtual bool grasp(int object, Rng& rng) = 0;
+  // The hand is empty and `object` graspable and not enclosed.
+  virtual GraspOutcome grasp(int object, Rng& rng) = 0;
   // `held` is in the hand; `target` can receive it as `how` says.
   virtual PlaceOutcome place(int held, int target, Placement how, Rng& rng) = 0;
   // An openable object's doors or lid move (the shared logic keeps the Open state).

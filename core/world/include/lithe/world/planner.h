@@ -29,12 +29,22 @@ struct PlanResult {
   bool optimal = false;         // found by A* with the lower bound: a shortest plan
   size_t expanded = 0;          // states expanded
   std::string reason;           // why nothing was found
+  // The plan ends where the reward counts every subgoal (the reward option's grounding is
+  // satisfied, not only the goal formula): its episode return is the most the reward gives.
+  bool full_reward = false;
+  std::string reward_reason;   // a plan without full_reward: why none earns it
+  bool out_of_budget = false;  // the search stopped at its budget without deciding
 };
 
 struct PlanOptions {
   size_t max_expansions = 400000;  // give up after this many states
+  double max_seconds = 0;          // and after this much wall time; 0 = no limit
   bool breadth_first = false;      // ignore the heuristic (for checking optimality)
   int weight = 1;                  // f = g + weight * h; 1 = A*
+  // Plan for the reward: reach a state where the goal holds AND the grounded subgoals the
+  // world's reward_option counts all hold (option 0 for `first`); when no such plan exists,
+  // a plan for the goal alone with PlanResult::reward_reason. false: the goal alone.
+  bool full_reward = true;
 };
 
 // When A* runs out of states, a weighted search (f = g + kFallbackWeight * h) looks for some
@@ -42,7 +52,8 @@ struct PlanOptions {
 constexpr int kFallbackWeight = 4;
 
 // Plans from the start of the episode `seed` (the same start the symbolic simulator has for
-// that seed and world).
+// that seed and world). The budget (max_expansions, max_seconds) is shared by every search
+// plan() runs: A*, the weighted fallback, the goal-only search.
 PlanResult plan(const World& world, uint64_t seed, const PlanOptions& options = {});
 
 // Follows a plan through a simulator's step results, repairing the failures the planner
@@ -69,12 +80,21 @@ class PlanFollower {
   int failures_ = 0;
 };
 
+// A step of an execution that failed: its reason code (the step's failure/<code> metric,
+// "unknown" from a simulator that reports none) and its feedback sentence.
+struct FailedStep {
+  size_t step = 0;  // 1-based
+  Action action;
+  std::string code, feedback;
+};
+
 struct Execution {
-  std::vector<Action> actions;  // what was executed, repairs included
-  double reward = 0;            // episode return
-  int failures = 0;             // executable actions that did not have their effect
-  bool success = false;         // the goal formula held at the end
-  bool diverged = false;        // the plan met a state it did not foresee and was abandoned
+  std::vector<Action> actions;     // what was executed, repairs included
+  std::vector<FailedStep> failed;  // steps not executable or without their effect
+  double reward = 0;               // episode return
+  int failures = 0;                // executable actions that did not have their effect
+  bool success = false;            // the goal formula held at the end
+  bool diverged = false;           // the plan met a state it did not foresee and was abandoned
   bool truncated = false;
 };
 

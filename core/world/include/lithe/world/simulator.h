@@ -6,7 +6,7 @@
 // Reward: -1 for a non-executable action; otherwise c * (g(s') - g(s)) / |subgoals|, where g
 // counts satisfied literals of the grounded subgoals (upstream's option 0, or the option with
 // the largest satisfied fraction). Terminated when the full goal formula holds; truncated after
-// max_steps steps.
+// max_steps steps. A failed step's reason is its metric failure/<code> = 1 (failure.h).
 #ifndef LITHE_WORLD_SIMULATOR_H_
 #define LITHE_WORLD_SIMULATOR_H_
 
@@ -40,6 +40,8 @@ class HouseholdSimulator : public Simulator {
  private:
   void observe(uint32_t parts);
   void changed();  // the state changed: every observation part is stale
+  void set_failure_metric(Failure f);
+  std::string spare_key_;
   ConfiguredWorld model_;
   const World& world_ = model_.world();
   std::unique_ptr<Kinematics> kinematics_;
@@ -50,6 +52,8 @@ class HouseholdSimulator : public Simulator {
   std::vector<Fact> scratch_facts_, text_facts_;
   // Which observation parts describe the current state (a non-executable step keeps them).
   bool facts_fresh_ = false, text_facts_fresh_ = false, text_fresh_ = false, mask_fresh_ = false;
+  size_t facts_text_size_ = 0;  // state_text's length without the feedback sentence
+  Failure last_failure_ = Failure::None;
   bool active_ = false;
   double progress_ = 0;  // g(s) / |subgoals|
 };

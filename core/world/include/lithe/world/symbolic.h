@@ -61,7 +61,7 @@ class SymbolicKinematics final : public Kinematics {
   void reset(Rng& rng) override;
   void measure(Relations& out) const override;
   void navigate(int target) override;
-  bool grasp(int object, Rng& rng) override;
+  GraspOutcome grasp(int object, Rng& rng) override;
   PlaceOutcome place(int held, int target, Placement how, Rng& rng) override;
   void set_open(int, bool) override {}  // doors have no geometry here
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "lithe/activity/goal.h"
 #include "lithe/sdk/activity.h"
 #include "lithe/sdk/error.h"
 #include "lithe/sdk/params.h"
@@ -35,6 +36,11 @@ struct Config {
   double grasp_max_mass = 10.0;  // kg; heavier objects cannot be grasped
   double grasp_max_size = 2.0;   // m; longest side of a graspable object
   std::string categories;        // category table YAML file added over the built-in one; "" = none
+  // A failed or non-executable action's feedback sentence appended to the next state text
+  // (off: the paper's observation).
+  bool feedback_in_state = false;
+  // How forpairs / fornpairs are read for success (upstream's cover test: the paper's).
+  activity::PairsSemantics pairs = activity::PairsSemantics::Cover;
 
   // The shared parameters as plugin parameter specs, and back.
   static std::vector<ParamSpec> param_specs();
