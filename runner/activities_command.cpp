@@ -1,9 +1,14 @@
 // lithe activities [--bddl DIR]... [--activity NAME]... [--jsonl], lithe activity show NAME and
 // lithe activity check NAME: the activities lithe can run, from BDDL folders or from the
 // activity plugins, and the conformance check of one.
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "activity_source.h"
 #include "cli.h"
@@ -11,6 +16,7 @@
 #include "lithe/activity/catalog.h"
 #include "lithe/activity/complete.h"
 #include "lithe/activity/errors.h"
+#include "lithe/activity/pairs_check.h"
 #include "lithe/activity/summary.h"
 #include "lithe/activity/text.h"
 #include "lithe/host/spec_error.h"
@@ -176,6 +182,34 @@ void print_table(const std::vector<ActivityData>& acts, const std::vector<std::s
   for (const auto& r : reasons) std::cout << "  " << r << "\n";
 }
 
+// The activities whose forpairs / fornpairs read differently under upstream's cover test and a
+// matching, each with a state showing it (act::pairs_disagreements); the count of them.
+size_t print_semantics(const std::vector<ActivityData>& acts) {
+  size_t listed = 0;
+  std::cout << "forpairs / fornpairs that upstream's cover test and a matching (goal_semantics "
+               "matching) can read differently (docs/bddl.md):\n";
+  for (const auto& a : acts) {
+    const auto found = act::pairs_disagreements(a);
+    if (found.empty()) continue;
+    ++listed;
+    const auto conjuncts = a.conjuncts();
+    for (const auto& d : found) {
+      std::cout << a.name << ": goal conjunct " << d.conjunct + 1 << " (L = " << d.threshold
+                << ")\n  " << act::formula_sexpr(a, *conjuncts[d.conjunct]) << "\n";
+      if (d.state.empty()) {
+        std::cout << "  (no state built: its body is not made true by atoms alone)\n";
+        continue;
+      }
+      std::cout << "  in the state where only these hold:";
+      for (const auto& l : d.state) std::cout << " " << act::literal_sexpr(a, l);
+      std::cout << "\n  upstream: " << (d.upstream_holds ? "satisfied" : "not satisfied")
+                << "; matching: " << (d.matching_holds ? "satisfied" : "not satisfied") << "\n";
+    }
+  }
+  std::cout << listed << " of " << acts.size() << " activities\n";
+  return listed;
+}
+
 // Continuation lines of a multi-line text under the first one.
 std::string indented(const std::string& text) {
   std::string out;
@@ -208,11 +242,53 @@ void show(const ActivityData& a, const std::string& origin, size_t max_options) 
             << "\n\ndescription:\n  " << indented(a.description_text) << "\n";
 }
 
+// How long the solvability check's plan search may run (--budget): a number of states, or
+// seconds ("5s") with the planner's default state cap as well.
+struct SearchBudget {
+  size_t states = world::PlanOptions{}.max_expansions;
+  double seconds = 5;
+  std::string text() const {
+    std::ostringstream os;
+    if (seconds > 0) {
+      os << seconds << " s";
+    } else {
+      os << states << " states";
+    }
+    return os.str();
+  }
+};
+
+// "5s", "0.5s": seconds; "200000": states.
+std::string parse_budget(const std::string& text, SearchBudget& out) {
+  const std::string usage =
+      "expected seconds (5s) or a number of states (200000), got '" + text.substr(0, 40) + "'";
+  const bool secs = !text.empty() && text.back() == 's';
+  const std::string number = secs ? text.substr(0, text.size() - 1) : text;
+  if (number.empty() || number.size() > 20 ||
+      number.find_first_not_of("0123456789.") != std::string::npos)
+    return usage;
+  try {
+    if (secs) {
+      out.seconds = std::stod(number);
+      if (!(out.seconds > 0) || out.seconds > 1e6) return usage;
+    } else {
+      if (number.find('.') != std::string::npos) return usage;
+      out.states = std::stoull(number);
+      out.seconds = 0;
+      if (out.states == 0) return usage;
+    }
+  } catch (const std::exception&) {
+    return usage;
+  }
+  return "";
+}
+
 struct CheckArgs {
   std::string name;
   ActivitySource source;
-  SimulatorChoice simulator{"symbolic", {}};
+  SimulatorChoice simulator{study::kDefaultSimulator, {}};
   uint64_t seed = 0;
+  SearchBudget budget;
 };
 
 // After a reset every movable object rests somewhere: some kinematic fact relates it.
@@ -237,13 +313,25 @@ testing::Report check_placed(Simulator& sim, const ActivityData& activity, uint6
   return r;
 }
 
-// A plan on the world model reaches the goal when executed in the simulator.
+// A plan on the world model reaches the goal when executed in the simulator; `undecided`
+// when the search spent its budget without finding one or proving there is none.
 testing::Report check_solvable(Context& ctx, const CheckArgs& args, Simulator& sim,
-                               const ActivityData& activity) {
+                               const ActivityData& activity, bool& undecided) {
   testing::Report r("plan for '" + activity.name + "'");
   const PlanningWorld planning(ctx, args.simulator, activity);
-  const world::PlanResult plan = world::plan(planning.world(), args.seed);
+  world::PlanOptions options;
+  options.max_expansions = args.budget.states;
+  options.max_seconds = args.budget.seconds;
+  const world::PlanResult plan = world::plan(planning.world(), args.seed, options);
+  undecided = !plan.found && plan.out_of_budget;
+  if (undecided) {
+    r.fail("not shown solvable within the budget of " + args.budget.text() + ": " + plan.reason +
+           " without finding a plan or proving there is none (--budget to search longer)");
+    return r;
+  }
   if (!r.expect(plan.found, "no plan: " + plan.reason)) return r;
+  if (!plan.full_reward)
+    std::cerr << "note: the plan does not earn the full reward: " << plan.reward_reason << "\n";
   const world::Execution run = world::execute(sim, args.seed, plan.actions);
   r.expect(run.success, "the plan of " + std::to_string(plan.actions.size()) +
                             " actions did not reach the goal in simulator '" + args.simulator.name +
@@ -251,13 +339,30 @@ testing::Report check_solvable(Context& ctx, const CheckArgs& args, Simulator& s
   return r;
 }
 
+// One check's report and how long it took.
+struct Timed {
+  std::string what;
+  testing::Report report;
+  double seconds = 0;
+};
+
+template <class F>
+void timed(std::vector<Timed>& out, const std::string& what, F&& check) {
+  const auto start = std::chrono::steady_clock::now();
+  testing::Report report = check();
+  out.push_back({what, std::move(report),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+}
+
 int check(Context& ctx, const CheckArgs& args) {
   const auto& reg = ctx.registry();
   const study::ActivityChoice choice = args.source.choose(ctx, args.name);
-  std::vector<std::pair<std::string, testing::Report>> reports;
-  const ActivityData raw = reg.make_activity(choice.plugin.name, choice.plugin.params)->data();
-  reports.emplace_back("as plugin '" + choice.plugin.name + "' gives it",
-                       testing::check_activity(raw, /*expect_completed=*/false));
+  std::vector<Timed> reports;
+  ActivityData raw;
+  timed(reports, "as plugin '" + choice.plugin.name + "' gives it", [&] {
+    raw = reg.make_activity(choice.plugin.name, choice.plugin.params)->data();
+    return testing::check_activity(raw, /*expect_completed=*/false);
+  });
   const ActivityData completed = study::load_activity(reg, choice);
   const std::string categories = world_config(ctx, args.simulator).categories;
   const act::Taxonomy taxonomy = act::Taxonomy::load(act::default_taxonomy_file());
@@ -267,24 +372,84 @@ int check(Context& ctx, const CheckArgs& args) {
   full.known_categories = world::CategoryTable::builtin().names();
   if (categories_ok)  // the file loads
     full.known_categories = world::CategoryTable::for_activity(completed, categories).names();
-  reports.emplace_back("completed", testing::check_activity(completed, full));
+  timed(reports, "completed", [&] { return testing::check_activity(completed, full); });
+  bool undecided = false;
   if (categories_ok) {
     const auto make = [&] { return make_simulator(ctx, args.simulator, completed); };
     testing::SimulatorCheck sim_check;
     sim_check.seed = args.seed;
-    reports.emplace_back("in simulator '" + args.simulator.name + "'",
-                         testing::check_simulator(make, sim_check));
+    timed(reports, "in simulator '" + args.simulator.name + "'",
+          [&] { return testing::check_simulator(make, sim_check); });
     auto sim = make();
-    reports.emplace_back("placement", check_placed(*sim, completed, args.seed));
-    reports.emplace_back("solvable", check_solvable(ctx, args, *sim, completed));
+    timed(reports, "placement", [&] { return check_placed(*sim, completed, args.seed); });
+    timed(reports, "solvable",
+          [&] { return check_solvable(ctx, args, *sim, completed, undecided); });
   }
   bool ok = categories_ok;
-  for (const auto& [what, report] : reports) {
-    std::cout << what << ": " << report.text() << "\n";
-    ok = ok && report.ok();
+  std::ostringstream checked;
+  for (const Timed& t : reports) {
+    std::cout << t.what << " (" << std::fixed << std::setprecision(2) << t.seconds << " s)"
+              << std::defaultfloat << ": " << t.report.text() << "\n";
+    const bool is_undecided = undecided && &t == &reports.back();
+    if (!is_undecided) ok = ok && t.report.ok();
+    if (!is_undecided && t.report.ok()) checked << (checked.tellp() > 0 ? ", " : "") << t.what;
+  }
+  if (ok && undecided) {
+    std::cout << "activity '" << args.name << "': not shown solvable within the budget of "
+              << args.budget.text() << " (passed: " << checked.str() << ")\n";
+    return kExitUndecided;
   }
   std::cout << "activity '" << args.name << "': " << (ok ? "OK" : "FAILED") << "\n";
   return ok ? kExitOk : kExitRunFailure;
+}
+
+// --simulator, --param, --seed and --budget of check and validate.
+void add_check_options(CLI::App* cmd, CheckArgs& args) {
+  add_simulator_options(cmd, args.simulator, "simulator plugin to play it in");
+  add_seed_option(cmd, args.seed, "episode seed");
+  cmd->add_option_function<std::string>(
+         "--budget",
+         [&args](const std::string& text) {
+           const std::string why = parse_budget(text, args.budget);
+           if (!why.empty()) throw CLI::ValidationError("--budget", why);
+         },
+         "how long the plan search of the solvability check may run: seconds (5s) or states "
+         "(200000); past it the check ends 'not shown solvable within the budget', exit 3")
+      ->type_name("SECONDSs|STATES")
+      ->default_str("5s");
+}
+
+// lithe activity validate FILE.bddl: the file parsed where it is (errors cite it), then
+// checked as the activity of a --bddl folder: its own <activity>/ folder's parent, or a
+// private folder linking it (and the categories.yaml beside it) as <stem>/problem0.bddl.
+int validate_file(Context& ctx, CheckArgs args, const std::string& file) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::absolute(file);
+  if (!fs::is_regular_file(path))
+    throw InvalidArgument("no BDDL file " + file + (fs::exists(path) ? " (not a file)" : ""));
+  act::load_problem(path);  // a malformed file fails here, naming its line
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      if (!dir.empty()) fs::remove_all(dir, ec);
+    }
+  } cleanup;
+  if (path.filename() == "problem0.bddl") {
+    args.name = path.parent_path().filename().string();
+    args.source.bddl = {path.parent_path().parent_path().string()};
+  } else {
+    args.name = path.stem().string();
+    cleanup.dir = fs::temp_directory_path() / ("lithe_validate_" + std::to_string(::getpid()));
+    const fs::path folder = cleanup.dir / args.name;
+    fs::create_directories(folder);
+    fs::create_symlink(path, folder / "problem0.bddl");
+    const fs::path categories = path.parent_path() / act::kCategoriesFileName;
+    if (fs::exists(categories)) fs::create_symlink(categories, folder / act::kCategoriesFileName);
+    args.source.bddl = {cleanup.dir.string()};
+  }
+  args.source.plugin.clear();
+  return check(ctx, args);
 }
 
 }  // namespace
@@ -294,13 +459,17 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
   auto src = std::make_shared<Sources>();
   auto names = std::make_shared<std::vector<std::string>>();
   auto jsonl = std::make_shared<bool>(false);
+  auto semantics = std::make_shared<bool>(false);
   src->add_to(list);
   list->add_option("--activity", *names, "only this activity; repeatable")->type_name("NAME");
   list->add_flag("--jsonl", *jsonl,
                  "one JSON object per line: counts, ground goal options and whether the goal "
                  "holds at init (the keys of bddl's parity fixture)");
-  list->callback([&ctx, &run, src, names, jsonl] {
-    run = [&ctx, src, names, jsonl] {
+  list->add_flag("--check-semantics", *semantics,
+                 "instead of the table: the activities whose forpairs / fornpairs upstream's "
+                 "cover test and a matching read differently, with a state where they do");
+  list->callback([&ctx, &run, src, names, jsonl, semantics] {
+    run = [&ctx, src, names, jsonl, semantics] {
       int code = kExitOk;
       // First: without its data lithe stops here with one error, before asking the plugins.
       const auto taxonomy = taxonomy_of(*src);
@@ -324,7 +493,11 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
           origins.push_back(e.origin);
         }
       }
-      if (!*jsonl) print_table(acts, origins);
+      if (*semantics) {
+        print_semantics(acts);
+      } else if (!*jsonl) {
+        print_table(acts, origins);
+      }
       return code;
     };
   });
@@ -373,10 +546,23 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
   auto check_args = std::make_shared<CheckArgs>();
   check_cmd->add_option("NAME", check_args->name, "the activity")->required();
   check_args->source.add_to(check_cmd);
-  add_simulator_options(check_cmd, check_args->simulator, "simulator plugin to play it in");
-  add_seed_option(check_cmd, check_args->seed, "episode seed");
+  add_check_options(check_cmd, *check_args);
   check_cmd->callback(
       [&ctx, &run, check_args] { run = [&ctx, check_args] { return check(ctx, *check_args); }; });
+
+  auto* validate_cmd = activity->add_subcommand(
+      "validate",
+      "lithe activity check on one BDDL file (an <activity>/problem0.bddl, or any FILE.bddl, "
+      "named after the file), with the categories.yaml beside it");
+  auto validate_args = std::make_shared<CheckArgs>();
+  auto file = std::make_shared<std::string>();
+  validate_cmd->add_option("FILE", *file, "the BDDL problem file")
+      ->required()
+      ->type_name("FILE.bddl");
+  add_check_options(validate_cmd, *validate_args);
+  validate_cmd->callback([&ctx, &run, validate_args, file] {
+    run = [&ctx, validate_args, file] { return validate_file(ctx, *validate_args, *file); };
+  });
 }
 
 }  // namespace lithe::runner

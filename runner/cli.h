@@ -17,6 +17,7 @@ namespace lithe::runner {
 constexpr int kExitOk = 0;
 constexpr int kExitRunFailure = 1;     // the work itself failed (a plugin threw while running)
 constexpr int kExitUsage = 2;          // bad command line, spec, plugin name or parameter
+constexpr int kExitUndecided = 3;      // a bounded check ran out of budget without deciding
 constexpr int kExitInterrupted = 130;  // stopped by SIGINT/SIGTERM; rerunning resumes (128 + 2)
 
 struct Context {

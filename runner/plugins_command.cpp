@@ -5,11 +5,17 @@
 
 #include "cli.h"
 #include "lithe/host/library.h"
+#include "lithe/study/spec.h"
 #include "version.h"
 
 namespace lithe::runner {
 
 namespace {
+
+// The simulator every command and spec uses when none is named (docs/cli.md).
+bool is_default(const host::PluginLibrary& p) {
+  return p.kind() == Kind::Simulator && p.short_name() == study::kDefaultSimulator;
+}
 
 nlohmann::json value_json(const ParamValue& v) {
   return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
@@ -33,11 +39,13 @@ nlohmann::json plugin_json(const host::PluginLibrary& p) {
           {"version", p.version()},
           {"description", p.description()},
           {"path", p.path().string()},
+          {"default", is_default(p)},
           {"parameters", std::move(params)}};
 }
 
 void print_plugin(std::ostream& os, const host::PluginLibrary& p, bool with_path) {
-  os << "  " << p.short_name() << " " << p.version() << "  " << p.long_name() << "\n";
+  os << "  " << p.short_name() << " " << p.version() << "  " << p.long_name()
+     << (is_default(p) ? "  (default)" : "") << "\n";
   os << "      " << p.description() << "\n";
   if (with_path) os << "      library: " << p.path().string() << "\n";
   for (const auto& s : p.params()) {

@@ -34,7 +34,7 @@ namespace {
 struct SceneArgs {
   ActivitySource source;
   std::string activity;
-  SimulatorChoice simulator{"simbody", {}};
+  SimulatorChoice simulator{study::kDefaultSimulator, {}};
   uint64_t seed = 0;
   bool after_plan = false;
   std::string out;
@@ -182,10 +182,16 @@ class Svg {
          << "\"/>\n";
   }
   void text(P2 p, const std::string& s, double size, const std::string& anchor = "middle",
-            bool bold = false) {
+            bool bold = false, const char* css_class = nullptr) {
     out_ << "<text x=\"" << p.x << "\" y=\"" << p.y << "\" font-size=\"" << size
          << "\" font-family=\"sans-serif\" text-anchor=\"" << anchor << "\""
-         << (bold ? " font-weight=\"bold\"" : "") << ">" << s << "</text>\n";
+         << (bold ? " font-weight=\"bold\"" : "")
+         << (css_class ? std::string(" class=\"") + css_class + "\"" : std::string()) << ">" << s
+         << "</text>\n";
+  }
+  void line(P2 a, P2 b, const std::string& stroke) {
+    out_ << "<line x1=\"" << a.x << "\" y1=\"" << a.y << "\" x2=\"" << b.x << "\" y2=\"" << b.y
+         << "\" stroke=\"" << stroke << "\" stroke-width=\"0.6\"/>\n";
   }
   std::string document(double w, double h) const {
     std::ostringstream d;
@@ -222,6 +228,56 @@ class FactIndex {
 
 std::string color(int i) { return kPalette[static_cast<size_t>(i) % 10]; }
 
+// A label's box: centred text at (x, baseline y), `size` px; glyphs taken as 0.62 em wide
+// (DejaVu Sans, rsvg's sans-serif, averages under that on names like "countertop_1").
+struct Box {
+  double x0, y0, x1, y1;
+  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+Box label_box(P2 at, size_t chars, double size) {
+  const double w = 0.62 * size * static_cast<double>(chars);
+  return {at.x - 0.5 * w, at.y - 0.8 * size, at.x + 0.5 * w, at.y + 0.25 * size};
+}
+
+// Labels of the floor plan placed so that none overlaps another or a room's name: each at its
+// anchor if free, else at the nearest free spot on rings of candidates around it, inside
+// `bounds`; greedy, in the order given (furniture first, so it keeps its place).
+class LabelPlacer {
+ public:
+  explicit LabelPlacer(Box bounds) : bounds_(bounds) {}
+  void block(Box b) { taken_.push_back(b); }
+  P2 place(P2 anchor, size_t chars, double size) {
+    const double step = 1.1 * size;
+    for (int ring = 0; ring < 60; ++ring) {
+      const int per_ring = ring == 0 ? 1 : 8 * ring;
+      for (int k = 0; k < per_ring; ++k) {
+        // Around the ring from straight up (a label stays above its thing when it can).
+        const double a = -M_PI / 2 + 2 * M_PI * k / per_ring;
+        const P2 at{anchor.x + ring * step * 1.6 * std::cos(a),
+                    anchor.y + ring * step * std::sin(a)};
+        const Box b = label_box(at, chars, size);
+        if (b.x0 < bounds_.x0 || b.x1 > bounds_.x1 || b.y0 < bounds_.y0 || b.y1 > bounds_.y1)
+          continue;
+        if (std::none_of(taken_.begin(), taken_.end(),
+                         [&](const Box& t) { return t.overlaps(b); })) {
+          taken_.push_back(b);
+          return at;
+        }
+      }
+    }
+    // A crowded plan: below everything placed so far.
+    double bottom = bounds_.y0;
+    for (const Box& t : taken_) bottom = std::max(bottom, t.y1);
+    const P2 at{anchor.x, bottom + size};
+    taken_.push_back(label_box(at, chars, size));
+    return at;
+  }
+
+ private:
+  Box bounds_;
+  std::vector<Box> taken_;
+};
+
 // Each solid of a thing as the hull of its outline, projected by `to_2d` (world point to
 // picture point); furniture in wood colours with `fixed_opacity`, movable things in their own.
 template <class Project>
@@ -250,24 +306,45 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
   svg.text({margin, 22}, title, 15, "start", true);
   const FactIndex rel(r.observation.facts);
 
-  // Floor plan from above.
+  // Floor plan from above; the labels go on top once every shape is drawn.
+  const P2 plan_lo = top(x0, y1), plan_hi = top(x1, y0);
+  LabelPlacer labels(
+      {plan_lo.x - margin + 2, plan_lo.y - 4, plan_hi.x + margin - 2, plan_hi.y + margin - 2});
   for (const auto& [i, room] : pic.rooms) {
     const P2 a = top(room.x0, room.y1);
     svg.rect(a.x, a.y, (room.x1 - room.x0) * scale, (room.y1 - room.y0) * scale, "#f7f3ea", "#555");
-    svg.text({a.x + 6, a.y + 14}, room.name, 12, "start", true);
+    labels.block(
+        {a.x + 6, a.y + 2, a.x + 6 + 0.7 * 12 * static_cast<double>(room.name.size()), a.y + 17});
   }
+  struct Label {
+    P2 anchor;
+    std::string text;
+    double size;
+  };
+  std::vector<Label> wanted;
   for (int pass = 0; pass < 2; ++pass)  // furniture first, movable things over it
     for (const auto& [i, t] : pic.things) {
       if (t.fixed != (pass == 0) || t.solids.empty()) continue;
       if (t.hi[2] < 1e-3) continue;  // floors are the rooms
       draw_thing(svg, t, i, 0.6, [&](const std::array<double, 3>& w) { return top(w[0], w[1]); });
       const P2 c = top(0.5 * (t.lo[0] + t.hi[0]), 0.5 * (t.lo[1] + t.hi[1]));
-      svg.text({c.x, c.y + (t.fixed ? 4 : -6)}, spaces.object_names[static_cast<size_t>(i)],
-               t.fixed ? 10 : 8);
+      wanted.push_back({{c.x, c.y + (t.fixed ? 4 : -6)},
+                        spaces.object_names[static_cast<size_t>(i)],
+                        t.fixed ? 10.0 : 8.0});
     }
   const P2 robot = top(pic.robot.x, pic.robot.y);
   svg.circle(robot, 0.22 * scale, "#4a90d9");
-  svg.text({robot.x, robot.y + 4}, "robot", 9);
+  wanted.push_back({{robot.x, robot.y + 4}, "robot", 9});
+  for (const Label& l : wanted) {
+    const P2 at = labels.place(l.anchor, l.text.size(), l.size);
+    if (std::hypot(at.x - l.anchor.x, at.y - l.anchor.y) > 1.5 * l.size)
+      svg.line({at.x, at.y + 0.25 * l.size}, {l.anchor.x, l.anchor.y - 0.3 * l.size}, "#777");
+    svg.text(at, l.text, l.size, "middle", false, "plan-label");
+  }
+  for (const auto& [i, room] : pic.rooms) {  // over the furniture, which may stand in a corner
+    const P2 a = top(room.x0, room.y1);
+    svg.text({a.x + 6, a.y + 14}, room.name, 12, "start", true);
+  }
 
   // A front view of each piece of furniture with what is over its footprint or related to it.
   const double panel_w = 300;

@@ -16,7 +16,7 @@ namespace {
 struct SolveArgs {
   ActivitySource source;
   std::string activity;
-  SimulatorChoice simulator{"symbolic", {}};
+  SimulatorChoice simulator{study::kDefaultSimulator, {}};
   uint64_t seed = 0;
   size_t max_expansions = world::PlanOptions{}.max_expansions;
   bool json = false;
@@ -90,6 +90,18 @@ int solve(Context& ctx, const SolveArgs& args) {
       j["truncated"] = run.truncated;
       j["goal_reached"] = run.success;
       j["reward"] = run.reward;
+      j["full_reward"] = plan.full_reward;
+      if (!plan.full_reward) j["reward_reason"] = plan.reward_reason;
+      j["failed_steps"] = nlohmann::json::array();
+      nlohmann::json counts = nlohmann::json::object();
+      for (const world::FailedStep& f : run.failed) {
+        j["failed_steps"].push_back({{"step", f.step},
+                                     {"action", action_text(s, f.action)},
+                                     {"reason", f.code},
+                                     {"feedback", f.feedback}});
+        counts[f.code] = counts.value(f.code, 0) + 1;
+      }
+      j["failure_counts"] = counts;
     } else {
       j["reason"] = plan.reason;
       j["goal_reached"] = false;
@@ -111,8 +123,13 @@ int solve(Context& ctx, const SolveArgs& args) {
     std::cout << "executed: " << run.actions.size() << " steps, " << run.failures
               << " failed and repaired" << (run.diverged ? ", diverged from the plan" : "")
               << (run.truncated ? ", truncated" : "") << "\n";
+    for (const world::FailedStep& f : run.failed)
+      std::cout << "  step " << f.step << ". " << action_text(s, f.action) << " failed (" << f.code
+                << "): " << f.feedback << "\n";
     std::cout << "goal reached: " << (run.success ? "yes" : "no") << "\n";
-    std::cout << "episode reward: " << run.reward << "\nresult: " << result_of(plan, run) << "\n";
+    std::cout << "episode reward: " << run.reward;
+    if (!plan.full_reward) std::cout << " (not the full reward: " << plan.reward_reason << ")";
+    std::cout << "\nresult: " << result_of(plan, run) << "\n";
   }
   return plan.found && run.success ? kExitOk : kExitRunFailure;
 }

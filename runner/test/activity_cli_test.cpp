@@ -49,12 +49,13 @@ struct AuthorFolder {
 TEST_CASE("lithe solve and bench take --bddl, and a name served twice is reported", "[cli][bddl]") {
   const AuthorFolder f;
   const std::string bddl = " --bddl " + f.bddl.string();
-  const auto twice = run_lithe("solve storing_food" + bddl);
+  const auto twice = run_lithe("solve storing_food --simulator symbolic" + bddl);
   CHECK(twice.exit_code == 0);
   CHECK_THAT(twice.err, Catch::Contains("served by 2 sources") &&
                             Catch::Contains((f.bddl / "storing_food").string()) &&
                             Catch::Contains("--activity-plugin bddl"));
-  const auto chosen = run_lithe("solve storing_food --activity-plugin bddl" + bddl);
+  const auto chosen =
+      run_lithe("solve storing_food --simulator symbolic --activity-plugin bddl" + bddl);
   CHECK(chosen.exit_code == 0);
   CHECK(chosen.err.empty());
   CHECK(run_lithe("solve watering_sink").exit_code == 2);  // not without its folder
@@ -68,7 +69,7 @@ TEST_CASE("an unknown category stops a command before it runs, a categories file
           "[cli][categories]") {
   const AuthorFolder f;
   const std::string bddl = " --bddl " + f.bddl.string();
-  const auto unknown = run_lithe("solve watering_sink" + bddl);
+  const auto unknown = run_lithe("solve watering_sink --simulator symbolic" + bddl);
   CHECK(unknown.exit_code == 2);
   CHECK_THAT(unknown.err, Catch::Contains("'watering_can.n.01' (objects watering_can.n.01_1)") &&
                               Catch::Contains("size: [x, y, z] (m), mass (kg)"));
@@ -91,7 +92,8 @@ TEST_CASE("an unknown category stops a command before it runs, a categories file
                             Catch::Contains("no abilities"));
 
   const std::string with_file = " --param categories=" + f.categories.string();
-  const auto solved = run_lithe("solve watering_sink --json" + bddl + with_file);
+  const auto solved =
+      run_lithe("solve watering_sink --simulator symbolic --json" + bddl + with_file);
   CHECK(solved.exit_code == 0);
   CHECK_THAT(solved.out, Catch::Contains("\"goal_reached\": true"));
   CHECK_THAT(solved.err, Catch::Contains("'sink.n.01' of " + f.categories.string() +
@@ -100,7 +102,8 @@ TEST_CASE("an unknown category stops a command before it runs, a categories file
 
 TEST_CASE("lithe activity check runs the activity and simulator suites and plays it",
           "[cli][check]") {
-  const auto breakfast = run_lithe("activity check setting_the_breakfast_table");
+  const auto breakfast =
+      run_lithe("activity check setting_the_breakfast_table --simulator symbolic");
   INFO(breakfast.out << breakfast.err);
   CHECK(breakfast.exit_code == 0);
   CHECK_THAT(breakfast.out, Catch::Contains("as plugin 'breakfast' gives it") &&
@@ -108,11 +111,12 @@ TEST_CASE("lithe activity check runs the activity and simulator suites and plays
                                 Catch::Contains("placement") && Catch::Contains("solvable") &&
                                 Catch::EndsWith("'setting_the_breakfast_table': OK\n"));
   const AuthorFolder f;
-  const auto unknown = run_lithe("activity check watering_sink --bddl " + f.bddl.string());
+  const auto unknown =
+      run_lithe("activity check watering_sink --simulator symbolic --bddl " + f.bddl.string());
   CHECK(unknown.exit_code == 1);
   CHECK_THAT(unknown.out,
              Catch::Contains("neither in lithe's category table") && Catch::EndsWith("FAILED\n"));
-  CHECK(run_lithe("activity check watering_sink --bddl " + f.bddl.string() +
+  CHECK(run_lithe("activity check watering_sink --simulator symbolic --bddl " + f.bddl.string() +
                   " --param categories=" + f.categories.string())
             .exit_code == 0);
 }
@@ -157,4 +161,58 @@ TEST_CASE("global options come after the subcommand too, and lithe plugins shows
   CHECK(show.exit_code == 0);
   const auto message = run_lithe("solve storing_food --param bogus=1");
   CHECK_THAT(message.err, Catch::Contains("'symbolic'. Valid parameters:"));
+}
+
+TEST_CASE("lithe activity check is bounded by --budget, and validate takes one file",
+          "[cli][check]") {
+  // Ten states cannot show storing_food solvable: exit 3, what passed, each check timed.
+  const auto short_budget =
+      run_lithe("activity check storing_food --simulator symbolic --budget 10");
+  INFO(short_budget.out << short_budget.err);
+  CHECK(short_budget.exit_code == 3);
+  CHECK_THAT(short_budget.out,
+             Catch::Contains("not shown solvable within the budget of 10 states") &&
+                 Catch::Contains("(passed: as plugin 'bddl' gives it, completed, in simulator "
+                                 "'symbolic', placement)") &&
+                 Catch::Matches("(.|\n)*placement \\([0-9]+\\.[0-9]{2} s\\): (.|\n)*"));
+  CHECK(
+      run_lithe("activity check storing_food --simulator symbolic --budget 0.000001s").exit_code ==
+      3);
+  CHECK(run_lithe("activity check storing_food --simulator symbolic --budget 30s").exit_code == 0);
+  const auto bad = run_lithe("activity check storing_food --budget soon");
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("expected seconds (5s) or a number of states"));
+
+  const AuthorFolder f;
+  // Any FILE.bddl, named after the file; a categories.yaml beside it is used.
+  fs::copy_file(f.bddl / "watering_sink/problem0.bddl", f.root / "my_sink.bddl");
+  fs::copy_file(f.categories, f.root / "categories.yaml");
+  const auto file = run_lithe("activity validate " + (f.root / "my_sink.bddl").string() +
+                              " --simulator symbolic");
+  INFO(file.out << file.err);
+  CHECK(file.exit_code == 0);
+  CHECK_THAT(file.out, Catch::EndsWith("activity 'my_sink': OK\n"));
+  const auto in_folder =
+      run_lithe("activity validate " + (f.bddl / "storing_food/problem0.bddl").string() +
+                " --simulator symbolic --budget 10");
+  CHECK(in_folder.exit_code == 3);
+  CHECK_THAT(in_folder.out, Catch::Contains("activity 'storing_food': not shown solvable"));
+  std::ofstream(f.root / "broken.bddl")
+      << "(define (problem broken_0)\n (:domain igibson)\n (:objects";
+  const auto broken = run_lithe("activity validate " + (f.root / "broken.bddl").string());
+  CHECK(broken.exit_code == 2);
+  CHECK_THAT(broken.err, Catch::Contains((f.root / "broken.bddl").string() + ":"));
+  CHECK(run_lithe("activity validate " + (f.root / "none.bddl").string()).exit_code == 2);
+}
+
+TEST_CASE("lithe activities --check-semantics shows where forpairs readings differ",
+          "[cli][semantics]") {
+  const auto r = run_lithe("activities --check-semantics");
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("assembling_gift_baskets: goal conjunct") &&
+                        Catch::Contains("(forpairs") &&
+                        Catch::Contains("upstream: satisfied; matching: not satisfied") &&
+                        Catch::EndsWith(" of 100 activities\n"));
+  CHECK_THAT(r.out, !Catch::Contains("storing_food:"));
 }

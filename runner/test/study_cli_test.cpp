@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -241,4 +242,47 @@ TEST_CASE("lithe run: a spec error stops the study before anything runs",
   CHECK_THAT(v.err, Catch::Contains(spec.string() + ":10:14: transfer.variants.v: learner "
                                                     "'flaky' refuses these init_from options") &&
                         Catch::Contains("did you mean 'bias'? Valid parameters: bias"));
+}
+
+TEST_CASE("a run's result.json counts its episodes' failures per reason code",
+          "[cli][study][failure]") {
+  const fs::path dir = scratch("failures");
+  std::ofstream(dir / "spec.yaml")
+      << "lithe: 1\nname: failures\nactivities: [storing_food]\nsimulator: {name: symbolic}\n"
+         "encoder: {name: hashing, dim: 32}\nlearner: {name: random, use_mask: false}\n"
+         "train: {episodes: 4, runs: 1}\n";
+  const auto r =
+      run_lithe("run " + (dir / "spec.yaml").string() + " --out " + (dir / "out").string());
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  fs::path result;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "out"))
+    if (e.path().filename() == "result.json") result = e.path();
+  REQUIRE_FALSE(result.empty());
+  const auto j = nlohmann::json::parse(read_file(result));
+  const auto& m = j.at("episode_metrics");
+  INFO(m.dump(2));
+  // Random unmasked actions: mostly not executable, each counted under its precondition code.
+  double preconditions = 0;
+  for (const char* code : {"hand_empty", "fixed_furniture", "not_a_surface", "not_a_container"})
+    preconditions += m.value(std::string("failure/") + code, 0.0);
+  CHECK(preconditions > 10);
+  // Every not-executable step has exactly one precondition code: their sum is invalid_actions.
+  double invalid = 0;
+  std::ifstream csv(result.parent_path() / "episodes.csv");
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    invalid += std::stod(cells.at(6));
+  }
+  double all_preconditions = 0;
+  for (const auto& [key, value] : m.items())
+    if (key != "failure/slipped" && key != "failure/fell" && key != "failure/blocked" &&
+        key != "failure/slid_off" && key != "failure/no_free_spot")
+      all_preconditions += value.get<double>();
+  CHECK(all_preconditions == invalid);
+  fs::remove_all(dir);
 }

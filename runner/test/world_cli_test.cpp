@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]") {
   for (const char* name : {"putting_away_Halloween_decorations", "locking_every_window"}) {
     // Truncation far beyond 64 steps, so that the step bound below is checked, not enforced.
-    const auto r =
-        run_lithe(std::string("solve ") + name + " --seed 2 --json --param max_steps=1000");
+    const auto r = run_lithe(std::string("solve ") + name +
+                             " --simulator symbolic --seed 2 --json --param max_steps=1000");
     const auto j = nlohmann::json::parse(r.out);
     INFO(j.dump(2));
     CHECK(r.exit_code == 0);
@@ -49,7 +49,8 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
       bddl.replace(at, 12, "moon_rock.n.01");
     std::ofstream(folder / "storing_food" / "problem0.bddl") << bddl;
   }
-  const auto bare = run_lithe("solve storing_food --json --bddl " + folder.string());
+  const auto bare =
+      run_lithe("solve storing_food --simulator symbolic --json --bddl " + folder.string());
   CHECK(bare.exit_code == 2);
   const auto b = nlohmann::json::parse(bare.out);
   CHECK(b["result"] == "unsupported");
@@ -60,7 +61,8 @@ TEST_CASE("lithe solve plans and executes the paper's activities", "[cli][solve]
 
 TEST_CASE("lithe solve plans with the --param values the simulator gets", "[cli][solve]") {
   // Nothing in storing_food weighs under 100 g, so nothing can be grasped and no plan exists.
-  const auto light = run_lithe("solve storing_food --json --param grasp_max_mass=0.1");
+  const auto light =
+      run_lithe("solve storing_food --simulator symbolic --json --param grasp_max_mass=0.1");
   const auto j = nlohmann::json::parse(light.out);
   CHECK(j["plan_found"] == false);
   CHECK_THAT(j["reason"].get<std::string>(), Catch::Contains("cannot be grasped"));
@@ -176,5 +178,95 @@ TEST_CASE("lithe scene render into a read-only folder fails naming the file", "[
   CHECK_THAT(r.out, !Catch::Contains("wrote"));
   if (mounted) ::umount(dir.c_str());
   fs::permissions(dir, fs::perms::owner_all);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("lithe solve plans for the reward and lists every failed step with its reason",
+          "[cli][solve][failure]") {
+  // The shortest plan to this goal goes through a grounding reward_option first does not count;
+  // the plan for the reward earns the full 200 less what the start already satisfied.
+  const auto r = run_lithe(
+      "solve cleaning_kitchen_cupboard --simulator symbolic --json --param grasp_success=1 "
+      "--param place_success=1");
+  const auto j = nlohmann::json::parse(r.out);
+  INFO(j.dump(2));
+  CHECK(j["goal_reached"] == true);
+  CHECK(j["full_reward"] == true);
+  CHECK(j["reward"].get<double>() > 0);
+  CHECK(j["failed_steps"].empty());
+  // Grasps that slip half the time: each failure named, counted, and repaired.
+  const auto slips = run_lithe(
+      "solve storing_food --simulator symbolic --json --seed 1 --param grasp_success=0.5 "
+      "--param place_success=1 --param max_steps=200");
+  const auto s = nlohmann::json::parse(slips.out);
+  INFO(s.dump(2));
+  REQUIRE(s["failed_steps"].size() > 0);
+  for (const auto& f : s["failed_steps"]) {
+    CHECK(f["reason"] == "slipped");
+    CHECK_THAT(f["feedback"].get<std::string>(), Catch::Contains("but it slipped"));
+  }
+  CHECK(s["failure_counts"]["slipped"] == s["failed_steps"].size());
+  CHECK(s["failures"] == s["failed_steps"].size());
+  const auto text = run_lithe(
+      "solve storing_food --simulator symbolic --seed 1 --param grasp_success=0.5 --param "
+      "place_success=1 --param max_steps=200");
+  CHECK_THAT(text.out, Catch::Contains(" failed (slipped): tried to grasp "));
+}
+
+TEST_CASE("one default simulator: simbody, for solve and as lithe plugins marks it",
+          "[cli][solve]") {
+  CHECK_THAT(run_lithe("solve locking_every_window").out, Catch::Contains("simulator: simbody"));
+  CHECK_THAT(run_lithe("plugins").out, Catch::Contains("simbody 1.2.0  Physical household world "
+                                                       "(Simbody)  (default)"));
+  CHECK_THAT(run_lithe("solve --help").out + run_lithe("scene render --help").out,
+             Catch::Contains("--simulator TEXT=simbody"));
+}
+
+namespace {
+struct LabelBox {
+  std::string text;
+  double x0, y0, x1, y1;
+};
+
+// The floor plan's labels (class "plan-label") of an SVG, with the boxes lithe gives them:
+// centred, 0.62 em a glyph, from 0.8 em above the baseline to 0.25 em below it.
+std::vector<LabelBox> plan_labels(const std::string& svg) {
+  std::vector<LabelBox> out;
+  auto attr = [](const std::string& tag, const std::string& name) {
+    const size_t at = tag.find(" " + name + "=\"") + name.size() + 3;
+    return std::stod(tag.substr(at, tag.find('"', at) - at));
+  };
+  for (size_t at = 0; (at = svg.find("<text ", at)) != std::string::npos; ++at) {
+    const size_t close = svg.find('>', at), end = svg.find("</text>", at);
+    const std::string tag = svg.substr(at, close - at);
+    if (tag.find("class=\"plan-label\"") == std::string::npos) continue;
+    const std::string text = svg.substr(close + 1, end - close - 1);
+    const double x = attr(tag, "x"), y = attr(tag, "y"), size = attr(tag, "font-size");
+    const double w = 0.62 * size * static_cast<double>(text.size());
+    out.push_back({text, x - w / 2, y - 0.8 * size, x + w / 2, y + 0.25 * size});
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("lithe scene render places the floor plan's labels so that none overlap",
+          "[cli][scene]") {
+  const fs::path dir = fs::temp_directory_path() / ("lithe_labels_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // cleaning_kitchen_cupboard put bowl_2 over cabinet_2 and bowl_1 over countertop_1.
+  for (const char* name :
+       {"cleaning_kitchen_cupboard", "storing_food", "collect_misplaced_items"}) {
+    const fs::path svg = dir / (std::string(name) + ".svg");
+    REQUIRE(run_lithe(std::string("scene render ") + name + " --out " + svg.string()).exit_code ==
+            0);
+    const auto labels = plan_labels(lithe::test::read_file(svg));
+    CHECK(labels.size() > 3);
+    for (size_t i = 0; i < labels.size(); ++i)
+      for (size_t k = i + 1; k < labels.size(); ++k) {
+        const LabelBox &a = labels[i], &b = labels[k];
+        INFO(name << ": " << a.text << " and " << b.text);
+        CHECK_FALSE((a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1));
+      }
+  }
   fs::remove_all(dir);
 }
