@@ -174,7 +174,7 @@ TEST_CASE("lithe activity check is bounded by --budget, and validate takes one f
              Catch::Contains("not shown solvable within the budget of 10 states") &&
                  Catch::Contains("(passed: as plugin 'bddl' gives it, completed, in simulator "
                                  "'symbolic', placement)") &&
-                 Catch::Matches("(.|\n)*placement \\([0-9]+\\.[0-9]{2} s\\): (.|\n)*"));
+                 Catch::Contains("\nplacement (0.") && Catch::Contains(" s): reset of"));
   CHECK(
       run_lithe("activity check storing_food --simulator symbolic --budget 0.000001s").exit_code ==
       3);
