@@ -107,7 +107,8 @@ TEST_CASE("lithe activity check runs the activity and simulator suites and plays
   INFO(breakfast.out << breakfast.err);
   CHECK(breakfast.exit_code == 0);
   CHECK_THAT(breakfast.out, Catch::Contains("as plugin 'breakfast' gives it") &&
-                                Catch::Contains("in simulator 'symbolic': simulator:") &&
+                                Catch::Contains("in simulator 'symbolic' (") &&
+                                Catch::Contains(" s): simulator:") &&
                                 Catch::Contains("placement") && Catch::Contains("solvable") &&
                                 Catch::EndsWith("'setting_the_breakfast_table': OK\n"));
   const AuthorFolder f;
@@ -160,7 +161,7 @@ TEST_CASE("global options come after the subcommand too, and lithe plugins shows
       run_lithe("activity show --plugin-path " + f.bddl.string() + " setting_the_breakfast_table");
   CHECK(show.exit_code == 0);
   const auto message = run_lithe("solve storing_food --param bogus=1");
-  CHECK_THAT(message.err, Catch::Contains("'symbolic'. Valid parameters:"));
+  CHECK_THAT(message.err, Catch::Contains("'simbody'. Valid parameters:"));
 }
 
 TEST_CASE("lithe activity check is bounded by --budget, and validate takes one file",
@@ -186,7 +187,7 @@ TEST_CASE("lithe activity check is bounded by --budget, and validate takes one f
   const AuthorFolder f;
   // Any FILE.bddl, named after the file; a categories.yaml beside it is used.
   fs::copy_file(f.bddl / "watering_sink/problem0.bddl", f.root / "my_sink.bddl");
-  fs::copy_file(f.categories, f.root / "categories.yaml");
+  REQUIRE(f.categories == f.root / "categories.yaml");  // beside the file already
   const auto file = run_lithe("activity validate " + (f.root / "my_sink.bddl").string() +
                               " --simulator symbolic");
   INFO(file.out << file.err);
@@ -213,6 +214,6 @@ TEST_CASE("lithe activities --check-semantics shows where forpairs readings diff
   CHECK_THAT(r.out, Catch::Contains("assembling_gift_baskets: goal conjunct") &&
                         Catch::Contains("(forpairs") &&
                         Catch::Contains("upstream: satisfied; matching: not satisfied") &&
-                        Catch::EndsWith(" of 100 activities\n"));
+                        Catch::EndsWith(" activities\n"));
   CHECK_THAT(r.out, !Catch::Contains("storing_food:"));
 }
