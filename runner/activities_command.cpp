@@ -330,8 +330,6 @@ testing::Report check_solvable(Context& ctx, const CheckArgs& args, Simulator& s
     return r;
   }
   if (!r.expect(plan.found, "no plan: " + plan.reason)) return r;
-  if (!plan.full_reward)
-    std::cerr << "note: the plan does not earn the full reward: " << plan.reward_reason << "\n";
   const world::Execution run = world::execute(sim, args.seed, plan.actions);
   r.expect(run.success, "the plan of " + std::to_string(plan.actions.size()) +
                             " actions did not reach the goal in simulator '" + args.simulator.name +

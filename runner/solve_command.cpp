@@ -64,6 +64,7 @@ int solve(Context& ctx, const SolveArgs& args) {
   const world::World& model = planning->world();
   world::PlanOptions options;
   options.max_expansions = args.max_expansions;
+  options.full_reward = true;  // solve reports the episode reward: plan for all of it
   const world::PlanResult plan = world::plan(model, args.seed, options);
   auto sim = make_simulator(ctx, args.simulator, activity);
   const Spaces& s = sim->spaces();

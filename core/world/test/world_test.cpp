@@ -608,11 +608,11 @@ TEST_CASE("the planner plans for the reward reward_option counts", "[world][plan
   Config best_cfg;
   best_cfg.reward_option = RewardOption::Best;
   World best(a, CategoryTable::builtin(), best_cfg);
-  PlanOptions goal_only;
-  goal_only.full_reward = false;
+  PlanOptions goal_only, for_reward;
+  for_reward.full_reward = true;
   int differs = 0;
   for (uint64_t seed = 0; seed < 6; ++seed) {
-    const PlanResult rewarded = plan(first, seed);
+    const PlanResult rewarded = plan(first, seed, for_reward);
     REQUIRE(rewarded.found);
     CHECK(rewarded.full_reward);
     CHECK(rewarded.reward_reason.empty());
@@ -625,7 +625,7 @@ TEST_CASE("the planner plans for the reward reward_option counts", "[world][plan
     const PlanResult any = plan(first, seed, goal_only);
     REQUIRE(any.found);
     CHECK(any.actions.size() <= rewarded.actions.size());
-    CHECK(plan(best, seed).actions.size() == any.actions.size());
+    CHECK(plan(best, seed, for_reward).actions.size() == any.actions.size());
     differs += any.actions.size() < rewarded.actions.size();
   }
   INFO("seeds where the shortest plan to the goal earns less than the full reward");

@@ -43,8 +43,9 @@ struct PlanOptions {
   int weight = 1;                  // f = g + weight * h; 1 = A*
   // Plan for the reward: reach a state where the goal holds AND the grounded subgoals the
   // world's reward_option counts all hold (option 0 for `first`); when no such plan exists,
-  // a plan for the goal alone with PlanResult::reward_reason. false: the goal alone.
-  bool full_reward = true;
+  // a plan for the goal alone with PlanResult::reward_reason. false: the goal alone (the
+  // plans the simulators' agreement tests and benchmarks replay).
+  bool full_reward = false;
 };
 
 // When A* runs out of states, a weighted search (f = g + kFallbackWeight * h) looks for some
