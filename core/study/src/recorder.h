@@ -46,6 +46,7 @@ class Recorder : public TrainCallbacks {
                 (e.success ? "1" : "0") + "," + (e.truncated ? "1" : "0") + "," +
                 std::to_string(e.invalid_actions) + "," + std::to_string(e.subgoals_satisfied) +
                 "," + std::to_string(e.subgoals_total) + "\n");
+    add_metrics(metric_sums_, e.metrics);
     recent_[episodes_ % kWindow] = e.reward;
     ++episodes_;
     total_steps_ = e.total_steps;
@@ -61,6 +62,12 @@ class Recorder : public TrainCallbacks {
 
   bool stopped() const { return stopped_; }
   uint64_t episodes() const { return episodes_; }
+  // The episodes' metrics (a simulator's failure/<code> counts), summed over the run.
+  nlohmann::json metric_sums() const {
+    nlohmann::json j = nlohmann::json::object();
+    for (const Metric& m : metric_sums_) j[m.key] = m.value;
+    return j;
+  }
 
   // Syncs and closes the files; throws WriteError when they could not be written completely.
   void close() {
@@ -105,6 +112,7 @@ class Recorder : public TrainCallbacks {
   bool stopped_ = false;
   std::chrono::steady_clock::time_point last_print_;
   std::array<double, kWindow> recent_{};
+  std::vector<Metric> metric_sums_;
   uint64_t episodes_ = 0, total_steps_ = 0;
 };
 

@@ -166,6 +166,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                           {"policy_checksum", host::checksum(dir / "policy")},
                           {"stats", stats_json(st)},
                           {"encoder_cache", cache ? cache_json(*cache) : nlohmann::json()},
+                          {"episode_metrics", recorder.metric_sums()},
                           {"wall_seconds", seconds}};
     if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
     host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
