@@ -1,8 +1,9 @@
 # GCC 12 reports a false maybe-uninitialized inside its own AVX-512 intrinsics as Eigen uses
 # them (the -march=x86-64-v4 variant).
-set_source_files_properties(ppo_learner.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(ppo_learner.cpp rollout.cpp update.cpp adam.cpp PROPERTIES COMPILE_OPTIONS
                             $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-lithe_add_plugin(learner ppo SOURCES ppo_learner.cpp checkpoint.cpp LIBS Eigen3::Eigen ISA_VARIANTS)
+lithe_add_plugin(learner ppo SOURCES ppo_learner.cpp config.cpp rollout.cpp update.cpp adam.cpp transfer.cpp
+                 checkpoint.cpp LIBS Eigen3::Eigen ISA_VARIANTS)
 
 if(LITHE_BUILD_TESTS)
   lithe_add_test(ppo_learner_test ppo_learner_test.cpp ppo_gradient_test.cpp ppo_checkpoint_test.cpp

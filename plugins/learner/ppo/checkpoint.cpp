@@ -1,9 +1,14 @@
 #include "checkpoint.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <optional>
+#include <sstream>
 #include <type_traits>
 #include <utility>
 
@@ -59,6 +64,11 @@ class Writer {
       if (!v.empty()) out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
     }
   }
+  void field(const std::mt19937_64& rng) {
+    std::ostringstream text;
+    text << rng;
+    field(text.str());
+  }
   std::string out;
 };
 
@@ -98,7 +108,15 @@ class Reader {
       pos_ += v.size() * sizeof(v[0]);
     }
   }
+  void field(std::mt19937_64& rng) {
+    std::string text;
+    field(text);
+    std::istringstream in(text);
+    in >> rng;
+    if (!in) fail("the random generator's state is not a std::mt19937_64 state");
+  }
   bool done() const { return pos_ == in_.size(); }
+  size_t remaining() const { return in_.size() - pos_; }
   [[noreturn]] void fail(const std::string& what) const {
     throw InvalidArgument(path_ + ": corrupt ppo checkpoint: " + what);
   }
@@ -144,16 +162,17 @@ struct Format {
   bool has_joint_flag() const { return version >= 2; }
   bool has_transfer() const { return version >= 2; }
   // Why this version cannot hold `c`, or nothing.
-  std::optional<std::string> cannot_hold(const Checkpoint& c) const {
-    if ((c.arch.joint_action && !has_joint_flag()) || (c.transferred && !has_transfer()))
+  std::optional<std::string> cannot_hold(const LearnerState& s) const {
+    const bool joint = s.policy && s.policy->arch().joint_action;
+    if ((joint && !has_joint_flag()) || (s.transferred && !has_transfer()))
       return "ppo checkpoint version " + std::to_string(version) +
              " cannot hold a joint action head or a transfer in progress";
     return std::nullopt;
   }
 };
 
-// The payload's fields in file order, written (IO = Writer, const checkpoint) and read
-// (IO = Reader) by the same lines, so the two cannot drift apart.
+// A network is stored as its architecture's fields and, later in the payload, its weights.
+// Writing a state always has a policy (save() refuses before one exists).
 template <class IO, class A>
 void arch_fields(IO& io, A& a, Format f) {
   io.field(a.input_dim);
@@ -168,41 +187,20 @@ void arch_fields(IO& io, A& a, Format f) {
   if (f.has_joint_flag()) io.field(a.joint_action);
 }
 
-template <class IO, class C>
-void payload_fields(IO& io, C& c, Format f) {
-  arch_fields(io, c.arch, f);
-  io.field(c.hyperparameters);
-  io.field(c.params);
-  io.field(c.adam_m);
-  io.field(c.adam_v);
-  io.field(c.adam_steps);
-  io.field(c.num_timesteps);
-  io.field(c.episodes);
-  io.field(c.n_updates);
-  io.field(c.iterations);
-  io.field(c.rng_state);
-  io.field(c.encoder_dim);
-  io.field(c.encoder_fingerprint);
-  if (!f.has_transfer()) return;
-  io.field(c.transferred);
-  auto& t = c.transfer;
-  io.field(t.keep_primitive_head);
-  io.field(t.reset_value_head);
-  io.field(t.freeze_trunk_updates);
-  io.field(t.critic_warmup_updates);
-  io.field(t.kl_to_source);
-  io.field(t.kl_decay);
-  io.field(t.learning_rate);
-  io.field(c.updates_since_transfer);
-  io.field(c.has_source);
-  if (c.has_source) {
-    arch_fields(io, c.source_arch, f);
-    io.field(c.source_params);
-  }
+void architecture(Writer& w, const std::optional<ActorCritic<float>>& net, Format f) {
+  arch_fields(w, net->arch(), f);
 }
 
-// The number of parameters (and tensors) of a read architecture; a bad one is a corrupt file.
-size_t parameter_count(const Reader& r, const Architecture& a, size_t* tensors = nullptr) {
+void weights(Writer& w, const std::optional<ActorCritic<float>>& net, const char* /*what*/) {
+  w.field(net->params());
+}
+
+// Reads an architecture and makes its network, after checking that every tensor it declares
+// fits in what is left of the file (its weights must follow): a corrupt or hostile size fails
+// here, naming the tensor and the fields it comes from, instead of allocating gigabytes.
+void architecture(Reader& r, std::optional<ActorCritic<float>>& net, Format f) {
+  Architecture a;
+  arch_fields(r, a, f);
   const auto activation = static_cast<int32_t>(a.activation);
   const auto head = static_cast<int32_t>(a.object_head);
   if (activation < 0 || activation > 1 || head < 0 || head > 1)
@@ -211,38 +209,111 @@ size_t parameter_count(const Reader& r, const Architecture& a, size_t* tensors =
   for (const auto* widths : {&a.pi, &a.vf})
     for (int32_t w : *widths) sizes_ok = sizes_ok && w > 0;
   if (!sizes_ok) r.fail("a width below 1 or a head size below 0 in the architecture");
+  std::vector<Tensor> tensors;
   try {
-    const ActorCritic<float> shape(a);
-    if (tensors) *tensors = shape.tensors().size();
-    return shape.size();
+    tensors = ActorCritic<float>::layout(a);
   } catch (const std::invalid_argument& e) {
     r.fail(std::string("bad architecture: ") + e.what());
   }
+  // Each tensor's size is a product of two int32 fields, so it cannot overflow 64 bits; the
+  // running total stays below the file's size.
+  const uint64_t room = r.remaining() / sizeof(float);
+  uint64_t total = 0;
+  for (const Tensor& t : tensors) {
+    total += t.size();
+    if (t.size() > room || total > room)
+      r.fail("the architecture (input_dim " + std::to_string(a.input_dim) + ", pi " +
+             widths_text(a.pi) + ", vf " + widths_text(a.vf) + ", " +
+             std::to_string(a.n_primitives) + " primitives, " + std::to_string(a.n_objects) +
+             " objects, name_dim " + std::to_string(a.name_dim) +
+             ") declares more weights than the file holds: up to " + t.name + " (" +
+             std::to_string(t.rows) + " x " + std::to_string(t.cols) + ") they need " +
+             std::to_string(total * sizeof(float)) + " bytes, " + std::to_string(r.remaining()) +
+             " are left");
+  }
+  net.emplace(a);
+}
+
+void weights(Reader& r, std::optional<ActorCritic<float>>& net, const char* what) {
+  Buffer<float> w;
+  r.field(w);
+  if (w.size() != net->size()) r.fail(what);
+  net->params() = std::move(w);
+}
+
+// The payload's fields in file order, written (IO = Writer, const state) and read
+// (IO = Reader) by the same lines, so the two cannot drift apart.
+template <class IO, class S>
+void payload_fields(IO& io, S& s, Format f) {
+  architecture(io, s.policy, f);
+  io.field(s.hyperparameters);
+  weights(io, s.policy, "weight or optimiser arrays do not match the architecture");
+  io.field(s.adam.m);
+  io.field(s.adam.v);
+  io.field(s.adam.steps);
+  io.field(s.num_timesteps);
+  io.field(s.episodes);
+  io.field(s.n_updates);
+  io.field(s.iterations);
+  io.field(s.rng);
+  io.field(s.encoder_dim);
+  io.field(s.encoder_fingerprint);
+  if (!f.has_transfer()) return;
+  io.field(s.transferred);
+  auto& t = s.transfer;
+  io.field(t.keep_primitive_head);
+  io.field(t.reset_value_head);
+  io.field(t.freeze_trunk_updates);
+  io.field(t.critic_warmup_updates);
+  io.field(t.kl_to_source);
+  io.field(t.kl_decay);
+  io.field(t.learning_rate);
+  io.field(s.updates_since_transfer);
+  bool has_source = s.source.has_value();
+  io.field(has_source);
+  if (has_source) {
+    architecture(io, s.source, f);
+    weights(io, s.source, "the source policy's weights do not match its architecture");
+  }
+}
+
+// Writes every byte or throws naming the file and the OS's reason (a full disk: ENOSPC).
+void write_whole(const std::string& path, const std::string& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error("cannot write " + path + ": " + std::strerror(errno));
+  int err = 0;
+  for (size_t done = 0; done < bytes.size() && err == 0;) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n >= 0)
+      done += static_cast<size_t>(n);
+    else if (errno != EINTR)
+      err = errno;
+  }
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) throw Error("writing " + path + " failed: " + std::strerror(err));
 }
 
 }  // namespace
 
-void save_checkpoint(const std::string& path, const Checkpoint& c, uint32_t version) {
+void save_checkpoint(const std::string& path, const LearnerState& s, uint32_t version) {
   if (version < 1 || version > kCheckpointVersion)
     throw InvalidArgument(path + ": cannot write ppo checkpoint version " +
                           std::to_string(version));
   const Format format{version};
-  if (auto why = format.cannot_hold(c)) throw InvalidArgument(path + ": " + *why);
+  if (auto why = format.cannot_hold(s)) throw InvalidArgument(path + ": " + *why);
+  if (!s.policy) throw StateError(path + ": a ppo state without a policy cannot be saved");
   Writer w;
-  payload_fields(w, c, format);
-
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error("cannot write " + path);
-  out.write(kMagic, sizeof kMagic);
+  payload_fields(w, s, format);
+  std::string file(kMagic, sizeof kMagic);
   const uint64_t length = w.out.size(), sum = fnv1a(w.out);
-  out.write(reinterpret_cast<const char*>(&version), sizeof version);
-  out.write(reinterpret_cast<const char*>(&length), sizeof length);
-  out.write(w.out.data(), static_cast<std::streamsize>(w.out.size()));
-  out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
-  if (!out) throw Error("writing " + path + " failed");
+  file.append(reinterpret_cast<const char*>(&version), sizeof version);
+  file.append(reinterpret_cast<const char*>(&length), sizeof length);
+  file += w.out;
+  file.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  write_whole(path, file);
 }
 
-Checkpoint load_checkpoint(const std::string& path) {
+LearnerState load_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidArgument("cannot read " + path);
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -272,17 +343,14 @@ Checkpoint load_checkpoint(const std::string& path) {
   if (sum != fnv1a(payload)) throw InvalidArgument(path + ": ppo checkpoint checksum mismatch");
 
   Reader r(payload, path);
-  Checkpoint c;
-  payload_fields(r, c, Format{version});
+  LearnerState s;
+  payload_fields(r, s, Format{version});
   if (!r.done()) r.fail("bytes left after the last field");
-  size_t tensors = 0;
-  const size_t n = parameter_count(r, c.arch, &tensors);
-  if (c.params.size() != n || c.adam_m.size() != n || c.adam_v.size() != n ||
-      c.adam_steps.size() != tensors)
+  const size_t n = s.policy->size();
+  if (s.adam.m.size() != n || s.adam.v.size() != n ||
+      s.adam.steps.size() != s.policy->tensors().size())
     r.fail("weight or optimiser arrays do not match the architecture");
-  if (c.has_source && c.source_params.size() != parameter_count(r, c.source_arch))
-    r.fail("the source policy's weights do not match its architecture");
-  return c;
+  return s;
 }
 
 }  // namespace lithe::ppo

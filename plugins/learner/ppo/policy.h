@@ -60,6 +60,13 @@ struct Architecture {
   }
 };
 
+// "[64, 64]": hidden widths as messages show them.
+inline std::string widths_text(const std::vector<int32_t>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "]";
+}
+
 // What a tensor is, for initialisation gains, transfer and freezing.
 enum class Role : int32_t {
   ActorTrunk,   // hidden layers only the actor uses
@@ -117,7 +124,15 @@ template <class T>
 class ActorCritic {
  public:
   ActorCritic() = default;
-  explicit ActorCritic(const Architecture& arch) : arch_(arch) {
+  explicit ActorCritic(const Architecture& arch) : arch_(arch), tensors_(layout(arch)) {
+    const Tensor& last = tensors_.back();
+    params_.assign(last.offset + last.size(), T(0));
+  }
+
+  // The tensors an architecture has, in buffer order, without allocating them (the checkpoint
+  // reader checks their sizes against the file first). Throws std::invalid_argument for an
+  // architecture no network has.
+  static std::vector<Tensor> layout(const Architecture& arch) {
     if (arch.input_dim <= 0) throw std::invalid_argument("input dimension must be positive");
     if (arch.pi.empty() || (!arch.share_features && arch.vf.empty()))
       throw std::invalid_argument("net_arch needs at least one hidden layer for pi and vf");
@@ -127,9 +142,10 @@ class ActorCritic {
       throw std::invalid_argument("object_head name needs the encoder's dimension");
     if (arch.joint_action && arch.object_head != ObjectHead::Index)
       throw std::invalid_argument("a joint action head needs object_head index");
+    std::vector<Tensor> tensors;
     size_t off = 0;
     auto add = [&](std::string name, Role role, size_t rows, size_t cols, bool bias) {
-      tensors_.push_back({std::move(name), role, off, rows, cols, bias});
+      tensors.push_back({std::move(name), role, off, rows, cols, bias});
       off += rows * cols;
     };
     auto trunk = [&](const char* tag, Role role, const std::vector<int32_t>& widths) {
@@ -150,7 +166,7 @@ class ActorCritic {
     const auto hp = static_cast<size_t>(arch.pi.back());
     const auto hv = static_cast<size_t>(arch.share_features ? arch.pi.back() : arch.vf.back());
     if (arch.joint_action) {
-      const auto na = static_cast<size_t>(arch.first_head_size());
+      const auto na = static_cast<size_t>(arch.n_primitives) * static_cast<size_t>(arch.n_objects);
       add("action_net.weight", Role::ActionHead, na, hp, false);
       add("action_net.bias", Role::ActionHead, na, 1, true);
     } else {
@@ -170,7 +186,7 @@ class ActorCritic {
     }
     add("value_net.weight", Role::ValueHead, 1, hv, false);
     add("value_net.bias", Role::ValueHead, 1, 1, true);
-    params_.assign(off, T(0));
+    return tensors;
   }
 
   const Architecture& arch() const { return arch_; }

@@ -1,9 +1,12 @@
 // ppo checkpoints (bit-identical round trip, clear errors for bad files) and transfer with
 // init_from: the paper's rule and every option.
 #include <catch2/catch.hpp>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
+#include "checkpoint.h"
 #include "lithe/sdk/error.h"
 #include "lithe/testing/switches.h"
 #include "ppo_learner.h"
@@ -403,13 +406,14 @@ constexpr size_t kHeaderBytes = 8 + 4 + 8, kSumBytes = 8;
 // The smallest architecture (one unit per layer, one primitive, one object), every kind of
 // hyperparameter, distinct numbers in every field; with `transfer`, a transfer in progress with
 // a source policy of another object count.
-ppo::Checkpoint tiny_checkpoint(bool transfer) {
-  ppo::Checkpoint c;
-  c.arch.input_dim = 1;
-  c.arch.pi = {1};
-  c.arch.vf = {1};
-  c.arch.n_primitives = 1;
-  c.arch.n_objects = 1;
+ppo::LearnerState tiny_checkpoint(bool transfer) {
+  ppo::LearnerState c;
+  ppo::Architecture arch;
+  arch.input_dim = 1;
+  arch.pi = {1};
+  arch.vf = {1};
+  arch.n_primitives = 1;
+  arch.n_objects = 1;
   c.hyperparameters.set("b", true);
   c.hyperparameters.set("f", 0.5);
   c.hyperparameters.set("fl", std::vector<double>{0.25, -1.0});
@@ -417,18 +421,18 @@ ppo::Checkpoint tiny_checkpoint(bool transfer) {
   c.hyperparameters.set("il", std::vector<int64_t>{64, 64});
   c.hyperparameters.set("s", std::string("tanh"));
   c.hyperparameters.set("sl", std::vector<std::string>{"a", "bc"});
-  const ppo::ActorCritic<float> shape(c.arch);
-  for (size_t i = 0; i < shape.size(); ++i) {
-    c.params.push_back(0.25f * static_cast<float>(i) - 1.f);
-    c.adam_m.push_back(0.5f * static_cast<float>(i));
-    c.adam_v.push_back(0.125f * static_cast<float>(i));
+  auto& net = c.policy.emplace(arch);
+  for (size_t i = 0; i < net.size(); ++i) {
+    net.params()[i] = 0.25f * static_cast<float>(i) - 1.f;
+    c.adam.m.push_back(0.5f * static_cast<float>(i));
+    c.adam.v.push_back(0.125f * static_cast<float>(i));
   }
-  for (size_t t = 0; t < shape.tensors().size(); ++t) c.adam_steps.push_back(int64_t(t) + 1);
+  for (size_t t = 0; t < net.tensors().size(); ++t) c.adam.steps.push_back(int64_t(t) + 1);
   c.num_timesteps = 4096;
   c.episodes = 64;
   c.n_updates = 20;
   c.iterations = 2;
-  c.rng_state = "42 7";
+  c.rng.seed(42);
   c.encoder_dim = 1;
   c.encoder_fingerprint = 0x0123456789abcdefull;
   if (transfer) {
@@ -440,27 +444,32 @@ ppo::Checkpoint tiny_checkpoint(bool transfer) {
     c.transfer.kl_decay = 0.75;
     c.transfer.learning_rate = 1e-4;
     c.updates_since_transfer = 2;
-    c.has_source = true;
-    c.source_arch = c.arch;
-    c.source_arch.n_objects = 2;
-    const ppo::ActorCritic<float> source(c.source_arch);
-    for (size_t i = 0; i < source.size(); ++i) c.source_params.push_back(-0.5f * float(i));
+    ppo::Architecture source_arch = arch;
+    source_arch.n_objects = 2;
+    auto& source = c.source.emplace(source_arch);
+    for (size_t i = 0; i < source.size(); ++i) source.params()[i] = -0.5f * float(i);
   }
   return c;
 }
 
-void check_same(const ppo::Checkpoint& a, const ppo::Checkpoint& b) {
-  CHECK(a.arch == b.arch);
+std::string rng_text(const std::mt19937_64& rng) {
+  std::ostringstream s;
+  s << rng;
+  return s.str();
+}
+
+void check_same(const ppo::LearnerState& a, const ppo::LearnerState& b) {
+  CHECK(a.policy->arch() == b.policy->arch());
   CHECK(a.hyperparameters == b.hyperparameters);
-  CHECK(a.params == b.params);
-  CHECK(a.adam_m == b.adam_m);
-  CHECK(a.adam_v == b.adam_v);
-  CHECK(a.adam_steps == b.adam_steps);
+  CHECK(a.policy->params() == b.policy->params());
+  CHECK(a.adam.m == b.adam.m);
+  CHECK(a.adam.v == b.adam.v);
+  CHECK(a.adam.steps == b.adam.steps);
   CHECK(a.num_timesteps == b.num_timesteps);
   CHECK(a.episodes == b.episodes);
   CHECK(a.n_updates == b.n_updates);
   CHECK(a.iterations == b.iterations);
-  CHECK(a.rng_state == b.rng_state);
+  CHECK(a.rng == b.rng);
   CHECK(a.encoder_dim == b.encoder_dim);
   CHECK(a.encoder_fingerprint == b.encoder_fingerprint);
   CHECK(a.transferred == b.transferred);
@@ -472,9 +481,11 @@ void check_same(const ppo::Checkpoint& a, const ppo::Checkpoint& b) {
   CHECK(a.transfer.kl_decay == b.transfer.kl_decay);
   CHECK(a.transfer.learning_rate == b.transfer.learning_rate);
   CHECK(a.updates_since_transfer == b.updates_since_transfer);
-  CHECK(a.has_source == b.has_source);
-  CHECK(a.source_arch == b.source_arch);
-  CHECK(a.source_params == b.source_params);
+  CHECK(a.source.has_value() == b.source.has_value());
+  if (a.source && b.source) {
+    CHECK(a.source->arch() == b.source->arch());
+    CHECK(a.source->params() == b.source->params());
+  }
 }
 
 // The bytes of tiny_checkpoint(false) in format 1 and tiny_checkpoint(true) in format 2, as the
@@ -513,16 +524,36 @@ const char* const kTinyV2 =
     "0000000000000c0000000000000000000080000000bf000080bf0000c0bf000000c0000020c0000040c00000"
     "60c0000080c0000090c00000a0c00000b0c0ce5e6a65b87199ff";
 
+// A golden file with its generator state: the goldens hold the text "42 7" there (the writer
+// took any text then), the learner's state now a std::mt19937_64, whose standard text is spliced
+// in (length and checksum recomputed); every other byte is the golden's.
+std::string golden_file(const char* golden_hex, uint32_t version) {
+  const std::string golden = unhex(golden_hex);
+  std::string payload = golden.substr(kHeaderBytes, golden.size() - kHeaderBytes - kSumBytes);
+  const std::string old_field = std::string("\x04\0\0\0\0\0\0\0", 8) + "42 7";
+  const size_t at = payload.find(old_field);
+  REQUIRE(at != std::string::npos);
+  const std::string text = rng_text(tiny_checkpoint(false).rng);
+  const uint64_t length = text.size();
+  payload.replace(at, old_field.size(),
+                  std::string(reinterpret_cast<const char*>(&length), sizeof length) + text);
+  return frame(version, payload);
+}
+
+void patch_i32(std::string& bytes, size_t at, int32_t value) {
+  std::memcpy(&bytes[at], &value, sizeof value);
+}
+
 }  // namespace
 
 TEST_CASE("ppo checkpoint: the bytes of formats 1 and 2 are fixed, both load",
           "[ppo][checkpoint]") {
   for (const uint32_t version : {1u, 2u}) {
     INFO("format " << version);
-    const ppo::Checkpoint c = tiny_checkpoint(version == 2);
+    const ppo::LearnerState c = tiny_checkpoint(version == 2);
     const std::string path = scratch("tiny_v" + std::to_string(version));
     ppo::save_checkpoint(path, c, version);
-    const std::string golden = unhex(version == 1 ? kTinyV1 : kTinyV2);
+    const std::string golden = golden_file(version == 1 ? kTinyV1 : kTinyV2, version);
     CHECK(hex(read_bytes(path)) == hex(golden));
     write_bytes(path, golden);
     check_same(ppo::load_checkpoint(path), c);
@@ -532,7 +563,7 @@ TEST_CASE("ppo checkpoint: the bytes of formats 1 and 2 are fixed, both load",
 
 TEST_CASE("ppo checkpoint: inconsistent contents behind a valid checksum are clear errors",
           "[ppo][checkpoint]") {
-  const std::string golden = unhex(kTinyV1);
+  const std::string golden = golden_file(kTinyV1, 1);
   const std::string payload = golden.substr(kHeaderBytes, golden.size() - kHeaderBytes - kSumBytes);
   const std::string path = scratch("inconsistent");
   auto load_error = [&](const std::string& file) {
@@ -555,8 +586,8 @@ TEST_CASE("ppo checkpoint: inconsistent contents behind a valid checksum are cle
                 "a field runs past the end");
   // adam_steps announces its tensors but holds one: the tail after it is 4 counters, the
   // generator's state (length + "42 7"), the encoder's dimension and fingerprint
-  const size_t tail = 4 * 8 + (8 + 4) + 4 + 8;
-  const size_t tensors = tiny_checkpoint(false).adam_steps.size();
+  const size_t tail = 4 * 8 + (8 + rng_text(tiny_checkpoint(false).rng).size()) + 4 + 8;
+  const size_t tensors = tiny_checkpoint(false).adam.steps.size();
   const size_t steps_at = payload.size() - tail - (8 + 8 * tensors);
   CHECK_CORRUPT(load_error(frame(1, payload.substr(0, steps_at + 8 + 8))),
                 "an array runs past the end");
@@ -576,39 +607,102 @@ TEST_CASE("ppo checkpoint: inconsistent contents behind a valid checksum are cle
              Catch::Contains(path) && Catch::Contains("truncated ppo checkpoint (header)"));
 
   // contents the writer takes as given but the reader checks
-  auto saved_error = [&](const ppo::Checkpoint& c) {
+  auto saved_error = [&](const ppo::LearnerState& c) {
     ppo::save_checkpoint(path, c);
     return load_error(read_bytes(path));
   };
-  ppo::Checkpoint c = tiny_checkpoint(true);
-  c.params.pop_back();
+  ppo::LearnerState c = tiny_checkpoint(true);
+  c.policy->params().pop_back();
   CHECK_CORRUPT(saved_error(c), "do not match the architecture");
   c = tiny_checkpoint(true);
-  c.adam_steps.push_back(1);
+  c.adam.steps.push_back(1);
   CHECK_CORRUPT(saved_error(c), "do not match the architecture");
   c = tiny_checkpoint(true);
-  c.source_params.pop_back();
+  c.source->params().pop_back();
   CHECK_CORRUPT(saved_error(c), "the source policy's weights");
-  c = tiny_checkpoint(false);
-  c.arch.activation = static_cast<ppo::Activation>(7);
-  CHECK_CORRUPT(saved_error(c), "unknown activation");
-  c = tiny_checkpoint(true);
-  c.source_arch.object_head = static_cast<ppo::ObjectHead>(-1);
-  CHECK_CORRUPT(saved_error(c), "unknown activation or object head");
-  c = tiny_checkpoint(false);
-  c.arch.vf = {};
-  CHECK_CORRUPT(saved_error(c), "bad architecture: net_arch needs at least one hidden layer");
-  c = tiny_checkpoint(false);
-  c.arch.pi = {-4};
-  CHECK_CORRUPT(saved_error(c), "a width below 1");
+  // architectures no network has, patched into the payload (the tiny architecture's fields:
+  // input_dim at 0, pi's count at 4 and width at 12, vf's at 16 and 24, activation at 29)
+  std::string bad = payload;
+  patch_i32(bad, 29, 7);
+  CHECK_CORRUPT(load_error(frame(1, bad)), "unknown activation");
+  bad = payload;
+  patch_i32(bad, 12, -4);
+  CHECK_CORRUPT(load_error(frame(1, bad)), "a width below 1");
+  bad = payload;
+  bad[16] = 0;       // vf's count 0
+  bad.erase(24, 4);  // and its one width gone
+  CHECK_CORRUPT(load_error(frame(1, bad)),
+                "bad architecture: net_arch needs at least one hidden layer");
+  {
+    // the source policy's object head: its architecture's 50 bytes (format 2) end before its
+    // weights (a count and the floats) at the end of the payload
+    const std::string v2 = golden_file(kTinyV2, 2);
+    bad = v2.substr(kHeaderBytes, v2.size() - kHeaderBytes - kSumBytes);
+    const size_t weights = 8 + 4 * tiny_checkpoint(true).source->size();
+    patch_i32(bad, bad.size() - weights - 50 + 41, -1);
+    CHECK_CORRUPT(load_error(frame(2, bad)), "unknown activation or object head");
+  }
 
   // what the writer refuses
   c = tiny_checkpoint(false);
-  c.arch.joint_action = true;
+  ppo::Architecture joint = c.policy->arch();
+  joint.joint_action = true;
+  c.policy.emplace(joint);
   CHECK_THROWS_WITH(ppo::save_checkpoint(path, c, 1), Catch::Contains("version 1 cannot hold"));
   CHECK_THROWS_WITH(
       ppo::save_checkpoint(path, tiny_checkpoint(false), 3),
       Catch::Contains(path) && Catch::Contains("cannot write ppo checkpoint version 3"));
   fs::remove(path);
 #undef CHECK_CORRUPT
+}
+
+TEST_CASE("ppo checkpoint: an architecture larger than its file is refused before allocating",
+          "[ppo][checkpoint]") {
+  // Valid length and checksum, but the architecture declares gigabytes of weights: the reader
+  // names the file, the tensor and the fields instead of ending in std::bad_alloc.
+  const std::string golden = golden_file(kTinyV1, 1);
+  const std::string payload = golden.substr(kHeaderBytes, golden.size() - kHeaderBytes - kSumBytes);
+  const std::string path = scratch("huge");
+  auto load_error = [&](const std::string& bytes) {
+    write_bytes(path, frame(1, bytes));
+    try {
+      ppo::load_checkpoint(path);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string wide = payload;
+  patch_i32(wide, 12, 46341);  // pi: [46341]
+  patch_i32(wide, 24, 46341);  // vf: [46341]
+  CHECK_THAT(load_error(wide), Catch::Contains(path) && Catch::Contains("corrupt ppo checkpoint") &&
+                                   Catch::Contains("pi [46341]") &&
+                                   Catch::Contains("pi.0.weight (46341 x 1)") &&
+                                   Catch::Contains("more weights than the file holds"));
+  std::string deep = payload;
+  patch_i32(deep, 0, 2147483647);  // input_dim 2^31 - 1
+  CHECK_THAT(load_error(deep), Catch::Contains(path) && Catch::Contains("input_dim 2147483647") &&
+                                   Catch::Contains("pi.0.weight (1 x 2147483647)") &&
+                                   Catch::Contains("8589934588 bytes"));
+  // the joint head's pairs, whose product does not fit an int32
+  std::string pairs = golden_file(kTinyV2, 2);
+  pairs = pairs.substr(kHeaderBytes, pairs.size() - kHeaderBytes - kSumBytes);
+  patch_i32(pairs, 33, 2000000000);  // n_primitives
+  patch_i32(pairs, 37, 2000000000);  // n_objects
+  pairs[49] = 1;                     // joint_action
+  write_bytes(path, frame(2, pairs));
+  CHECK_THROWS_WITH(ppo::load_checkpoint(path),
+                    Catch::Contains(path) && Catch::Contains("action_net.weight"));
+  fs::remove(path);
+}
+
+TEST_CASE("ppo save: a full disk names the file and the OS error", "[ppo][checkpoint]") {
+  WordEncoder enc;
+  SwitchesOf envs(3);
+  PpoLearner l(fast_params());
+  Collect c;
+  l.train(envs, enc, Budget{64, 0}, c);
+  // /dev/full fails every write with ENOSPC, as a full disk does
+  CHECK_THROWS_WITH(l.save("/dev/full"),
+                    Catch::Contains("/dev/full") && Catch::Contains("No space left on device"));
 }
