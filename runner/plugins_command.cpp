@@ -1,4 +1,5 @@
 // lithe plugins [--json] and lithe plugin info FILE.so: the catalogue.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -15,48 +16,93 @@ nlohmann::json value_json(const ParamValue& v) {
   return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
 }
 
-nlohmann::json plugin_json(const host::PluginLibrary& p) {
-  nlohmann::json params = nlohmann::json::array();
-  for (const auto& s : p.params()) {
+nlohmann::json specs_json(const std::vector<ParamSpec>& specs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& s : specs) {
     nlohmann::json j{{"name", s.name},
                      {"type", std::string(param_type_name(s.type))},
                      {"default", value_json(s.default_value)},
                      {"doc", s.doc}};
     if (!s.choices.empty()) j["choices"] = s.choices;
-    if (s.min) j["min"] = *s.min;
-    if (s.max) j["max"] = *s.max;
-    params.push_back(std::move(j));
+    const bool integral = s.type == ParamType::Int || s.type == ParamType::IntList;
+    auto bound = [&](double b) {
+      return integral && std::abs(b) < 9.2e18 ? nlohmann::json(static_cast<int64_t>(b))
+                                              : nlohmann::json(b);
+    };
+    if (s.min) j["min"] = bound(*s.min);
+    if (s.max) j["max"] = bound(*s.max);
+    out.push_back(std::move(j));
   }
-  return {{"kind", std::string(kind_name(p.kind()))},
-          {"name", p.short_name()},
-          {"long_name", p.long_name()},
-          {"version", p.version()},
-          {"description", p.description()},
-          {"path", p.path().string()},
-          {"parameters", std::move(params)}};
+  return out;
 }
 
-void print_plugin(std::ostream& os, const host::PluginLibrary& p, bool with_path) {
-  os << "  " << p.short_name() << " " << p.version() << "  " << p.long_name() << "\n";
-  os << "      " << p.description() << "\n";
-  if (with_path) os << "      library: " << p.path().string() << "\n";
-  for (const auto& s : p.params()) {
-    os << "      " << std::left << std::setw(22) << s.name << " " << std::setw(14)
+nlohmann::json plugin_json(const host::PluginLibrary& p) {
+  nlohmann::json j{{"kind", std::string(kind_name(p.kind()))},
+                   {"name", p.short_name()},
+                   {"long_name", p.long_name()},
+                   {"version", p.version()},
+                   {"description", p.description()},
+                   {"path", p.path().string()},
+                   {"parameters", specs_json(p.params())}};
+  if (p.kind() == Kind::Learner) j["init_from_options"] = specs_json(p.init_from_options());
+  return j;
+}
+
+void print_specs(std::ostream& os, const std::vector<ParamSpec>& specs, const std::string& indent) {
+  for (const auto& s : specs) {
+    os << indent << std::left << std::setw(22) << s.name << " " << std::setw(14)
        << param_type_name(s.type) << " = " << param_to_string(s.default_value);
     if (!s.choices.empty()) {
       os << "  {";
       for (size_t i = 0; i < s.choices.size(); ++i) os << (i ? ", " : "") << s.choices[i];
       os << "}";
     }
-    if (s.min || s.max) {  // inclusive bounds, as check_param applies them
-      os << "  in [";
-      s.min ? os << *s.min : os << "-inf";
-      os << ", ";
-      s.max ? os << *s.max : os << "inf";
-      os << "]";
-    }
-    os << "\n        " << s.doc << "\n";
+    // inclusive bounds, as check_param applies them
+    if (s.min || s.max) os << "  in " << param_range_text(s);
+    os << "\n" << indent << "  " << s.doc << "\n";
   }
+}
+
+void print_plugin(std::ostream& os, const host::PluginLibrary& p, bool with_path) {
+  os << "  " << p.short_name() << " " << p.version() << "  " << p.long_name() << "\n";
+  os << "      " << p.description() << "\n";
+  if (with_path) os << "      library: " << p.path().string() << "\n";
+  print_specs(os, p.params(), "      ");
+  if (!p.init_from_options().empty()) {
+    os << "      init_from options:\n";
+    print_specs(os, p.init_from_options(), "        ");
+  }
+}
+
+// Markdown: "|" and line breaks would end a table cell.
+std::string cell(std::string s) {
+  std::string out;
+  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+// One table per plugin (and one of a learner's init_from options), each between markers that
+// scripts/docs_tables.py finds in docs/*.md: the docs' parameter tables are this output.
+void print_markdown_table(std::ostream& os, const std::string& marker,
+                          const std::vector<ParamSpec>& specs) {
+  os << "<!-- lithe plugins: " << marker << " -->\n";
+  os << "| name | type | default | allowed | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& s : specs) {
+    std::string allowed = param_range_text(s);
+    for (size_t i = 0; i < s.choices.size(); ++i) allowed += (i ? ", " : "") + s.choices[i];
+    os << "| `" << s.name << "` | " << param_type_name(s.type) << " | "
+       << cell(param_to_string(s.default_value)) << " | " << cell(allowed) << " | " << cell(s.doc)
+       << " |\n";
+  }
+  os << "<!-- end -->\n";
+}
+
+void print_markdown(std::ostream& os, const host::PluginLibrary& p) {
+  const std::string name = std::string(kind_name(p.kind())) + " " + p.short_name();
+  os << "<!-- lithe plugins: " << name << " version -->\n" << p.version() << "\n<!-- end -->\n";
+  print_markdown_table(os, name + " parameters", p.params());
+  if (p.kind() == Kind::Learner)
+    print_markdown_table(os, name + " init_from options", p.init_from_options());
 }
 
 }  // namespace
@@ -64,10 +110,19 @@ void print_plugin(std::ostream& os, const host::PluginLibrary& p, bool with_path
 void add_plugins_commands(CLI::App& app, Context& ctx, Action& run) {
   auto* list = app.add_subcommand("plugins", "list the plugins lithe can load, by kind");
   auto json = std::make_shared<bool>(false);
+  auto markdown = std::make_shared<bool>(false);
   list->add_flag("--json", *json, "print the catalogue as JSON");
-  list->callback([&ctx, &run, json] {
-    run = [&ctx, json] {
+  list->add_flag("--markdown", *markdown,
+                 "print every plugin's parameter tables as Markdown, between the markers the "
+                 "docs' tables sit in (scripts/docs_tables.py)");
+  list->callback([&ctx, &run, json, markdown] {
+    run = [&ctx, json, markdown] {
       const auto& reg = ctx.registry();
+      if (*markdown) {
+        for (Kind k : kAllKinds)
+          for (const auto& p : reg.plugins(k)) print_markdown(std::cout, *p);
+        return kExitOk;
+      }
       if (*json) {
         nlohmann::json out{{"lithe_version", LITHE_VERSION},
                            {"sdk_abi_version", LITHE_SDK_ABI_VERSION},

@@ -4,7 +4,7 @@ lithe_add_test(cli_test plugins_cli_test.cpp study_cli_test.cpp scale_cli_test.c
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
                                            LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test lithe lithe_fixture_plugins lithe_simulator_symbolic lithe_activity_bddl
-                 lithe_encoder_hashing lithe_learner_random)
+                 lithe_encoder_hashing lithe_learner_random lithe_learner_ppo)
 
 lithe_add_test(encoder_cli_test encoder_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(encoder_cli_test lithe lithe_activity_bddl lithe_encoder_hashing
@@ -42,3 +42,8 @@ foreach(study scratch transfer)
   endif()
   set_tests_properties(${test} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The docs' plugin tables are `lithe plugins --markdown` (scripts/docs_tables.py --fix writes them).
+add_test(NAME docs:plugin_tables
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --lithe
+                 $<TARGET_FILE:lithe>)

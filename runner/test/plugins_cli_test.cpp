@@ -37,6 +37,32 @@ TEST_CASE("lithe plugins --json parses and lists the reference plugins with para
   CHECK(cat["problems"].empty());
 }
 
+TEST_CASE("lithe plugins lists a learner's init_from options and prints int bounds as ints",
+          "[cli]") {
+  auto r = run_lithe("plugins --json");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json cat = nlohmann::json::parse(r.out);
+  const auto* ppo = find_plugin(cat, "learner", "ppo");
+  REQUIRE(ppo != nullptr);
+  const nlohmann::json* freeze = nullptr;
+  for (const auto& o : (*ppo)["init_from_options"])
+    if (o["name"] == "freeze_trunk_updates") freeze = &o;
+  REQUIRE(freeze != nullptr);
+  CHECK((*freeze)["type"] == "int");
+  CHECK((*freeze)["min"] == 0);
+  CHECK((*freeze)["min"].is_number_integer());
+  CHECK((*ppo)["init_from_options"].size() == 7);
+  CHECK((*find_plugin(cat, "learner", "random"))["init_from_options"].empty());
+  auto text = run_lithe("plugins");
+  REQUIRE(text.exit_code == 0);
+  // hashing's dim is bounded by 1 << 24: printed as the integer, not 1.67772e+07
+  CHECK_THAT(text.out, Catch::Contains("in [1, 16777216]") &&
+                           Catch::Contains("init_from options:") &&
+                           Catch::Contains("kl_decay               float          = 1.0  in [0.0, "
+                                           "1.0]"));
+  CHECK(text.out.find("e+07") == std::string::npos);
+}
+
 TEST_CASE("lithe plugin info refuses a broken library with exit code 2", "[cli]") {
   auto r = run_lithe(std::string("plugin info ") + LITHE_FIXTURE_DIR +
                      "/bad_abi_version/libbad_abi_version.so");

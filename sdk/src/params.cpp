@@ -37,6 +37,16 @@ std::string param_type_phrase(ParamType t) {
 ParamType param_type_of(const ParamValue& v) { return static_cast<ParamType>(v.index() + 1); }
 
 namespace {
+std::string bound_text(const ParamSpec& spec, double b);
+}  // namespace
+
+std::string param_range_text(const ParamSpec& spec) {
+  if (!spec.min && !spec.max) return "";
+  return "[" + (spec.min ? bound_text(spec, *spec.min) : std::string("-inf")) + ", " +
+         (spec.max ? bound_text(spec, *spec.max) : std::string("inf")) + "]";
+}
+
+namespace {
 
 std::string format_double(double d) {
   // The shortest decimal that reads back as the same double (0.85, not 0.84999999999999998).
@@ -83,12 +93,18 @@ ParamSpec make_spec(std::string name, ParamType type, ParamValue value, std::str
   return s;
 }
 
+// An int parameter's bound as an integer (16777216, not 1.67772e+07), a float's as a float.
+std::string bound_text(const ParamSpec& spec, double b) {
+  const bool integral = spec.type == ParamType::Int || spec.type == ParamType::IntList;
+  if (integral && std::isfinite(b) && b == std::floor(b) && std::fabs(b) < 9.2e18)
+    return std::to_string(static_cast<int64_t>(b));
+  return format_double(b);
+}
+
 std::optional<std::string> check_bounds(const ParamSpec& spec, double x, const std::string& shown) {
-  if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
-    std::string range = "[" + (spec.min ? format_double(*spec.min) : std::string("-inf")) + ", " +
-                        (spec.max ? format_double(*spec.max) : std::string("inf")) + "]";
-    return "parameter '" + spec.name + "' = " + shown + " is out of range " + range;
-  }
+  if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max))
+    return "parameter '" + spec.name + "' = " + shown + " is out of range " +
+           param_range_text(spec);
   if (std::isnan(x) && !spec.allow_nonfinite) return "parameter '" + spec.name + "' is NaN";
   if (std::isinf(x) && !spec.allow_nonfinite)
     return "parameter '" + spec.name + "' = " + shown + " is not finite";

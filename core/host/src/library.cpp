@@ -118,6 +118,37 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
   return self;
 }
 
+namespace {
+
+// A specification table (parameters or init_from options) checked as docs/abi.md's check 7
+// says: snake_case unique names, valid types, defaults that pass their own bounds and choices.
+std::vector<ParamSpec> read_specs(const std::string& file, const lithe_param_spec* table,
+                                  uint64_t n, const std::string& what) {
+  // Found by tests/fuzz/descriptor_fuzz.cpp: a count without a table was read through null.
+  if (n > 0 && table == nullptr)
+    throw LoadError(file, "descriptor declares " + std::to_string(n) + " " + what +
+                              "s but has no " + what + " table");
+  std::vector<ParamSpec> specs;
+  std::set<std::string> seen;
+  for (uint64_t i = 0; i < n; ++i) {
+    const lithe_param_spec& c = table[i];
+    if (!snake_case(c.name))
+      throw LoadError(file, what + " name '" + (c.name ? c.name : "") + "' is not snake_case");
+    if (c.type < LITHE_PARAM_BOOL || c.type > LITHE_PARAM_STRING_LIST ||
+        c.default_value.type != c.type)
+      throw LoadError(file, what + " '" + c.name + "' has an invalid type");
+    ParamSpec spec = bridge::spec_from_c(c);
+    if (!seen.insert(spec.name).second)
+      throw LoadError(file, what + " '" + spec.name + "' is declared twice");
+    if (auto err = check_param(spec, spec.default_value))
+      throw LoadError(file, "default of " + *err);
+    specs.push_back(std::move(spec));
+  }
+  return specs;
+}
+
+}  // namespace
+
 std::shared_ptr<PluginLibrary> PluginLibrary::check_descriptor(const lithe_plugin_descriptor* d,
                                                                const std::filesystem::path& path) {
   const std::string file = path.string();
@@ -199,26 +230,11 @@ std::shared_ptr<PluginLibrary> PluginLibrary::check_descriptor(const lithe_plugi
   }
   self->api_ = d->api;
 
-  // Found by tests/fuzz/descriptor_fuzz.cpp: a count without a table was read through null.
-  if (d->n_params > 0 && d->params == nullptr)
-    throw LoadError(file, "descriptor declares " + std::to_string(d->n_params) +
-                              " parameters but has no parameter table");
+  self->params_ = read_specs(file, d->params, d->n_params, "parameter");
   std::set<std::string> seen;
-  for (uint64_t i = 0; i < d->n_params; ++i) {
-    const lithe_param_spec& c = d->params[i];
-    if (!snake_case(c.name))
-      throw LoadError(
-          file, std::string("parameter name '") + (c.name ? c.name : "") + "' is not snake_case");
-    if (c.type < LITHE_PARAM_BOOL || c.type > LITHE_PARAM_STRING_LIST ||
-        c.default_value.type != c.type)
-      throw LoadError(file, std::string("parameter '") + c.name + "' has an invalid type");
-    ParamSpec spec = bridge::spec_from_c(c);
-    if (!seen.insert(spec.name).second)
-      throw LoadError(file, "parameter '" + spec.name + "' is declared twice");
-    if (auto err = check_param(spec, spec.default_value))
-      throw LoadError(file, "default of " + *err);
-    self->params_.push_back(std::move(spec));
-  }
+  for (const auto& p : self->params_) seen.insert(p.name);
+  self->init_from_options_ =
+      read_specs(file, d->init_from_options, d->n_init_from_options, "init_from option");
   if (self->kind_ == Kind::Encoder) {
     // The host caches every encoder's vectors (lithe/sdk/encoder_cache.h); the cache's size is
     // a parameter of each encoder, so specs and `lithe plugins` show it where users look.

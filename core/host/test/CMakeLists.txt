@@ -1,6 +1,6 @@
 # lithe_host's tests: the loader and its checks, YAML parameters, and the SDK's bridge, encoder
 # cache and conformance suites as the host meets them (they load real and broken plugins).
-lithe_add_test(host_test loader_test.cpp yaml_params_test.cpp bridge_test.cpp
+lithe_add_test(host_test loader_test.cpp yaml_params_test.cpp param_table_test.cpp bridge_test.cpp
                bridge_errors_test.cpp encoder_cache_test.cpp descriptor_replay_test.cpp
                LIBS lithe_host lithe_sdk_testing)
 target_compile_definitions(host_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"

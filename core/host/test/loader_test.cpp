@@ -225,5 +225,5 @@ TEST_CASE("plugin parameters are checked against the specification", "[host][par
                     Catch::Contains("'dim' must be an int, got float 3.5"));
   lithe::Params range;
   range.set("ngrams", int64_t{7});
-  CHECK_THROWS_WITH(reg.make_encoder("hashing", range), Catch::Contains("out of range [1.0, 3.0]"));
+  CHECK_THROWS_WITH(reg.make_encoder("hashing", range), Catch::Contains("out of range [1, 3]"));
 }

@@ -87,7 +87,7 @@ TEST_CASE("yaml params: bounds, choices and shapes", "[host][yaml]") {
   CHECK_THAT(
       error_of("learner:\n  mode: worst\n"),
       Catch::Contains("learner.mode: parameter 'mode' = \"worst\" is not one of: option0, best"));
-  CHECK_THAT(error_of("learner:\n  n_steps: 0\n"), Catch::Contains("out of range [1.0, inf]"));
+  CHECK_THAT(error_of("learner:\n  n_steps: 0\n"), Catch::Contains("out of range [1, inf]"));
   CHECK_THAT(error_of("learner:\n  net_arch: 64\n"),
              Catch::Contains("expected a list of int like [1, 2], got a scalar"));
   CHECK_THAT(error_of("learner:\n  net_arch: [64, x]\n"),

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "lithe/sdk/param_table.h"
+
 namespace lithe::plugins {
 
 namespace {
@@ -30,12 +32,29 @@ Formula all_on(ActivityData& a, const std::string& category, Predicate p, int32_
 
 }  // namespace
 
+namespace {
+
+// The parameters, declared once: info() lists them, the constructor reads them.
+struct Settings {
+  int place_settings;
+};
+
+const ParamTable<Settings>& settings_table() {
+  static const ParamTable<Settings> declared = [] {
+    ParamTable<Settings> t;
+    t.add(param_int("place_settings", 2, "how many plates and mugs to set out", 1, 4),
+          &Settings::place_settings);
+    return t;
+  }();
+  return declared;
+}
+
+}  // namespace
+
 PluginInfo BreakfastActivity::info() {
-  return {"breakfast",
-          "Setting the breakfast table",
-          "1.0.0",
+  return {"breakfast", "Setting the breakfast table", "1.0.0",
           "Plates and mugs from the cabinet to the table, coffee maker on, cabinet closed.",
-          {param_int("place_settings", 2, "how many plates and mugs to set out", 1, 4)}};
+          settings_table().specs()};
 }
 
 BreakfastActivity::BreakfastActivity(const Params& params) {
@@ -47,7 +66,7 @@ BreakfastActivity::BreakfastActivity(const Params& params) {
   a.rooms = {"kitchen", "dining_room"};
   const int32_t kitchen = 0, dining_room = 1;
 
-  const auto settings = static_cast<int>(params.get_int("place_settings"));
+  const int settings = settings_table().read(params).place_settings;
   std::vector<int32_t> dishes;
   for (int k = 1; k <= settings; ++k) dishes.push_back(add_object(a, "plate.n.04", k));
   for (int k = 1; k <= settings; ++k) dishes.push_back(add_object(a, "mug.n.04", k));

@@ -18,8 +18,7 @@
 // The plugin links only the SDK (lithe::sdk); out of tree, build it with
 // find_package(lithe) and lithe_add_plugin_library(<target> <sources>).
 //
-// Parameters:
-//   place_settings  int  how many plates and mugs to set out, 1..4 (default 2)
+// Parameters: declared once in the .cpp, as a ParamTable (`lithe plugins`).
 //
 // Version history: 1.0.0 first version.
 #ifndef LITHE_PLUGINS_ACTIVITY_BREAKFAST_BREAKFAST_ACTIVITY_H_

@@ -14,20 +14,26 @@ PluginInfo HashingEncoder::info() {
           /*description=*/
           "Signed hashing of word n-grams into a fixed number of buckets; "
           "dense and sparse, no fitting.",
-          /*params=*/
-          {param_int("dim", 512, "number of hash buckets (vector dimension)", 1, 1 << 24),
-           param_int("ngrams", 2, "longest word n-gram that is hashed", 1, 3),
-           param_bool("normalize", true, "scale every vector to unit L2 norm"),
-           param_bool("sublinear_tf", true, "weight a feature by 1 + log(count)"),
-           param_int("seed", 0, "hash salt: another seed gives another bucket layout", 0)}};
+          /*params=*/table().specs()};
 }
 
-HashingEncoder::HashingEncoder(const Params& p)
-    : dim_(static_cast<size_t>(p.get_int("dim"))),
-      ngrams_(static_cast<int>(p.get_int("ngrams"))),
-      normalize_(p.get_bool("normalize")),
-      sublinear_(p.get_bool("sublinear_tf")),
-      seed_(static_cast<uint64_t>(p.get_int("seed"))) {}
+const ParamTable<HashingEncoder::Config>& HashingEncoder::table() {
+  static const ParamTable<Config> declared = [] {
+    ParamTable<Config> t;
+    t.add(param_int("dim", 512, "number of hash buckets (vector dimension)", 1, 1 << 24),
+          &Config::dim);
+    t.add(param_int("ngrams", 2, "longest word n-gram that is hashed", 1, 3), &Config::ngrams);
+    t.add(param_bool("normalize", true, "scale every vector to unit L2 norm"), &Config::normalize);
+    t.add(param_bool("sublinear_tf", true, "weight a feature by 1 + log(count)"),
+          &Config::sublinear_tf);
+    t.add(param_int("seed", 0, "hash salt: another seed gives another bucket layout", 0),
+          &Config::seed);
+    return t;
+  }();
+  return declared;
+}
+
+HashingEncoder::HashingEncoder(const Params& p) : cfg_(table().read(p)) {}
 
 namespace {
 
@@ -52,15 +58,15 @@ void HashingEncoder::features(std::string_view text) {
     i = j;
   }
   scratch_.clear();
-  const uint64_t base = 14695981039346656037ull ^ (seed_ * 0x9E3779B97F4A7C15ull);
+  const uint64_t base = 14695981039346656037ull ^ (cfg_.seed * 0x9E3779B97F4A7C15ull);
   for (size_t w = 0; w < words_.size(); ++w) {
     uint64_t h = base;
-    for (int n = 0; n < ngrams_ && w + static_cast<size_t>(n) < words_.size(); ++n) {
+    for (int n = 0; n < cfg_.ngrams && w + static_cast<size_t>(n) < words_.size(); ++n) {
       // n-grams of different lengths hash differently because the separator is mixed in.
       h = fnv1a(n == 0 ? h : fnv1a(h, "\x1f"), words_[w + static_cast<size_t>(n)]);
       uint64_t mixed = h ^ (static_cast<uint64_t>(n + 1) * 0xBF58476D1CE4E5B9ull);
       mixed ^= mixed >> 31;
-      const auto bucket = static_cast<uint32_t>(mixed % dim_);
+      const auto bucket = static_cast<uint32_t>(mixed % cfg_.dim);
       const float sign = ((mixed >> 63) & 1u) ? -1.0f : 1.0f;
       scratch_.emplace_back(bucket, sign);
     }
@@ -81,13 +87,13 @@ void HashingEncoder::features(std::string_view text) {
   scratch_.erase(std::remove_if(scratch_.begin(), scratch_.end(),
                                 [](const auto& f) { return f.second == 0.0f; }),
                  scratch_.end());
-  if (sublinear_) {
+  if (cfg_.sublinear_tf) {
     for (auto& f : scratch_) {
       const float c = std::fabs(f.second);
       f.second = std::copysign(1.0f + std::log(c), f.second);
     }
   }
-  if (normalize_) {
+  if (cfg_.normalize) {
     double norm = 0.0;
     for (const auto& f : scratch_) norm += static_cast<double>(f.second) * f.second;
     if (norm > 0.0) {
@@ -98,10 +104,10 @@ void HashingEncoder::features(std::string_view text) {
 }
 
 void HashingEncoder::encode(const std::string_view* texts, size_t n, float* out) {
-  std::fill(out, out + n * dim_, 0.0f);
+  std::fill(out, out + n * cfg_.dim, 0.0f);
   for (size_t i = 0; i < n; ++i) {
     features(texts[i]);
-    for (const auto& [bucket, weight] : scratch_) out[i * dim_ + bucket] = weight;
+    for (const auto& [bucket, weight] : scratch_) out[i * cfg_.dim + bucket] = weight;
   }
 }
 

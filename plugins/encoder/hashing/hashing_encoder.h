@@ -7,12 +7,7 @@
 // deterministic across machines, and has an exact sparse form. It is the baseline text
 // representation; learned encoders plug in behind the same interface.
 //
-// Parameters:
-//   dim          int    number of buckets (default 512)
-//   ngrams       int    longest word n-gram hashed, 1..3 (default 2)
-//   normalize    bool   scale each vector to unit L2 norm (default true)
-//   sublinear_tf bool   use 1 + log(count) instead of count (default true)
-//   seed         int    hash salt; different seeds give different bucket layouts (default 0)
+// Parameters: declared once in the .cpp (`lithe plugins`, docs/encoders.md's table).
 //
 // Version history: 1.0.0 first version.
 #ifndef LITHE_PLUGINS_ENCODER_HASHING_HASHING_ENCODER_H_
@@ -23,6 +18,7 @@
 #include <vector>
 
 #include "lithe/sdk/encoder.h"
+#include "lithe/sdk/param_table.h"
 #include "lithe/sdk/plugin.h"
 
 namespace lithe::plugins {
@@ -32,7 +28,7 @@ class HashingEncoder : public Encoder {
   static PluginInfo info();
   explicit HashingEncoder(const Params& params);
 
-  size_t dim() const override { return dim_; }
+  size_t dim() const override { return cfg_.dim; }
   void encode(const std::string_view* texts, size_t n, float* out) override;
   bool has_sparse() const override { return true; }
   SparseVector encode_sparse(std::string_view text) override;
@@ -40,11 +36,14 @@ class HashingEncoder : public Encoder {
  private:
   // Bucket -> weight for one text, in increasing bucket order.
   void features(std::string_view text);
-  size_t dim_;
-  int ngrams_;
-  bool normalize_;
-  bool sublinear_;
-  uint64_t seed_;
+  struct Config {
+    size_t dim;
+    int ngrams;
+    bool normalize, sublinear_tf;
+    uint64_t seed;
+  };
+  static const ParamTable<Config>& table();
+  const Config cfg_;
   std::vector<std::pair<uint32_t, float>> scratch_;
   std::vector<std::string_view> words_;
 };

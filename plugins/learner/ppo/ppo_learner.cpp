@@ -64,7 +64,7 @@ class Stopwatch {
 }  // namespace
 
 PluginInfo PpoLearner::info() {
-  return {
+  PluginInfo desc{
       /*short_name=*/"ppo",
       /*long_name=*/"Proximal Policy Optimization (Stable-Baselines3 semantics)",
       /*version=*/"1.1.0",
@@ -72,6 +72,8 @@ PluginInfo PpoLearner::info() {
       "SB3's PPO with its names and defaults: actor-critic MLPs on the encoded state and goal "
       "texts, (primitive, object) categorical heads, checkpoints and the paper's transfer rule.",
       /*params=*/ppo::Config::table().specs()};
+  desc.init_from_options = TransferOptions::specs();
+  return desc;
 }
 
 PpoLearner::PpoLearner(const Params& params) : cfg_(params) {

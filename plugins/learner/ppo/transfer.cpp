@@ -13,23 +13,36 @@ const ParamTable<TransferOptions>& options_table() {
   using T = TransferOptions;
   static const ParamTable<T> table = [] {
     ParamTable<T> t;
-    t.add(param_bool("keep_primitive_head", false, "copy the primitive head too"),
+    t.add(param_bool("keep_primitive_head", false,
+                     "also copy the primitive head (its size never changes)"),
           &T::keep_primitive_head);
-    t.add(param_bool("reset_value_head", false, "initialise the value head afresh"),
+    t.add(param_bool("reset_value_head", false,
+                     "initialise the value head afresh instead of copying it"),
           &T::reset_value_head);
-    t.add(param_int("freeze_trunk_updates", 0, "copied hidden layers fixed for the first K updates",
+    t.add(
+        param_int(
+            "freeze_trunk_updates", 0,
+            "the copied hidden layers do not change during the first K updates (linear probe, then "
+            "fine-tune)",
+            0),
+        &T::freeze_trunk_updates);
+    t.add(param_int("critic_warmup_updates", 0,
+                    "only the critic learns during the first K updates (actor trunk and heads "
+                    "fixed, shared "
+                    "trunk too), as PIRLNav before fine-tuning its actor",
                     0),
-          &T::freeze_trunk_updates);
+          &T::critic_warmup_updates);
     t.add(
-        param_int("critic_warmup_updates", 0, "only the critic learns for the first K updates", 0),
-        &T::critic_warmup_updates);
-    t.add(
-        param_float("kl_to_source", 0.0, "weight of KL(source || policy) on the primitive head", 0),
+        param_float(
+            "kl_to_source", 0.0,
+            "weight beta of KL(source || policy) over the primitive head's unmasked distributions, "
+            "added to the loss",
+            0),
         &T::kl_to_source);
-    t.add(param_float("kl_decay", 1.0, "factor applied to kl_to_source after each update", 0, 1),
+    t.add(param_float("kl_decay", 1.0, "beta is multiplied by this after every update", 0, 1),
           &T::kl_decay);
-    t.add(param_float("learning_rate", 0.0, "learning rate while fine-tuning (0 = the learner's)",
-                      0, 1),
+    t.add(param_float("learning_rate", 0.0,
+                      "learning rate of the fine-tuning (0 = the learner's own)", 0, 1),
           &T::learning_rate);
     return t;
   }();

@@ -27,17 +27,27 @@ PluginInfo RandomLearner::info() {
           /*long_name=*/"Uniformly random policy",
           /*version=*/"1.0.0",
           /*description=*/"Picks actions uniformly at random: the baseline every study reports.",
-          /*params=*/
-          {param_int("seed", 0, "seed of the action generator and the episode seeds", 0),
-           param_bool("use_mask", false,
-                      "choose among executable actions only (false = among all actions, "
-                      "as in the paper)")}};
+          /*params=*/table().specs()};
 }
 
-RandomLearner::RandomLearner(const Params& p)
-    : seed_(static_cast<uint64_t>(p.get_int("seed"))),
-      use_mask_(p.get_bool("use_mask")),
-      rng_(splitmix64(seed_ ^ 0x5eed)) {}
+const ParamTable<RandomLearner::Config>& RandomLearner::table() {
+  static const ParamTable<Config> declared = [] {
+    ParamTable<Config> t;
+    t.add(param_int("seed", 0, "seed of the action generator and the episode seeds", 0),
+          &Config::seed);
+    t.add(param_bool("use_mask", false,
+                     "choose among executable actions only (false = among all actions, as in "
+                     "the paper)"),
+          &Config::use_mask);
+    return t;
+  }();
+  return declared;
+}
+
+RandomLearner::RandomLearner(const Params& p) : RandomLearner(table().read(p)) {}
+
+RandomLearner::RandomLearner(const Config& c)
+    : seed_(c.seed), use_mask_(c.use_mask), rng_(splitmix64(seed_ ^ 0x5eed)) {}
 
 Action RandomLearner::sample(const Spaces& s, const Info& info, std::mt19937_64& rng) const {
   const auto n = static_cast<uint64_t>(s.n_actions());

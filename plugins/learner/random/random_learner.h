@@ -13,9 +13,7 @@
 // act(deterministic=true) is a fixed function of (seed, observation): the same observation
 // always gets the same action. act(deterministic=false) draws from the learner's generator.
 //
-// Parameters:
-//   seed      int   seed of the action generator and of the episode seeds (default 0)
-//   use_mask  bool  choose among executable actions only (default false)
+// Parameters: declared once in the .cpp (`lithe plugins`, docs/plugins.md's table).
 //
 // Save format: a small text file ("lithe-random-policy 1", then key value lines).
 // Version history: 1.0.0 first version.
@@ -27,6 +25,7 @@
 #include <string>
 
 #include "lithe/sdk/learner.h"
+#include "lithe/sdk/param_table.h"
 #include "lithe/sdk/plugin.h"
 
 namespace lithe::plugins {
@@ -45,6 +44,12 @@ class RandomLearner : public Learner {
 
  private:
   Action sample(const Spaces& spaces, const Info& info, std::mt19937_64& rng) const;
+  struct Config {
+    uint64_t seed;
+    bool use_mask;
+  };
+  static const ParamTable<Config>& table();
+  explicit RandomLearner(const Config& c);
   uint64_t seed_;
   bool use_mask_;
   uint64_t episodes_done_ = 0;  // over the learner's life, for episode seeds

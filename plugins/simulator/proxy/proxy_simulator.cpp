@@ -12,23 +12,35 @@ PluginInfo ProxySimulator::info() {
           /*description=*/
           "The tiny symbolic subgoal world SB3's PPO is measured on (objects with phases, three "
           "subgoals, 64 steps); ignores the activity.",
-          /*params=*/
-          {param_int("n_objects", 20, "objects", 1, 1000),
-           param_int("n_subgoals", 3, "subgoals per episode", 1, 1000),
-           param_int("n_phases", 4, "phases per object", 2, 100),
-           param_int("max_steps", 64, "steps after which an episode is truncated", 1),
-           param_int("table_seed", 0, "seed of the object types", 0)}};
+          /*params=*/table().specs()};
+}
+
+const ParamTable<ProxySimulator::Config>& ProxySimulator::table() {
+  static const ParamTable<Config> declared = [] {
+    ParamTable<Config> t;
+    t.add(param_int("n_objects", 20, "objects", 1, 1000), &Config::n_objects);
+    t.add(param_int("n_subgoals", 3, "subgoals per episode", 1, 1000), &Config::n_subgoals);
+    t.add(param_int("n_phases", 4, "phases per object", 2, 100), &Config::n_phases);
+    t.add(param_int("max_steps", 64, "steps after which an episode is truncated", 1),
+          &Config::max_steps);
+    t.add(param_int("table_seed", 0, "seed of the object types", 0), &Config::table_seed);
+    return t;
+  }();
+  return declared;
 }
 
 ProxySimulator::ProxySimulator(const ActivityData& /*activity*/, const Params& p)
-    : n_objects_(static_cast<int32_t>(p.get_int("n_objects"))),
-      n_subgoals_(static_cast<int32_t>(p.get_int("n_subgoals"))),
-      n_phases_(static_cast<int32_t>(p.get_int("n_phases"))),
-      max_steps_(static_cast<int32_t>(p.get_int("max_steps"))) {
+    : ProxySimulator(table().read(p)) {}
+
+ProxySimulator::ProxySimulator(const Config& c)
+    : n_objects_(c.n_objects),
+      n_subgoals_(c.n_subgoals),
+      n_phases_(c.n_phases),
+      max_steps_(c.max_steps) {
   if (n_subgoals_ > n_objects_)
     throw InvalidArgument("proxy: n_subgoals (" + std::to_string(n_subgoals_) +
                           ") exceeds n_objects (" + std::to_string(n_objects_) + ")");
-  std::mt19937_64 rng(static_cast<uint64_t>(p.get_int("table_seed")));
+  std::mt19937_64 rng(c.table_seed);
   for (int32_t o = 0; o < n_objects_; ++o)
     type_.push_back(static_cast<int32_t>(rng() % kNumPrimitives));
   spaces_.n_objects = n_objects_;

@@ -14,12 +14,7 @@
 // anchor's fixed random vectors (bias + sum of state vectors, sum of goal vectors); any other
 // encoder (hashing) can read them too.
 //
-// Parameters:
-//   n_objects   int  objects (default 20)
-//   n_subgoals  int  subgoals per episode (default 3)
-//   n_phases    int  phases per object (default 4)
-//   max_steps   int  truncation (default 64)
-//   table_seed  int  seed of the object types (default 0)
+// Parameters: declared once in the .cpp (`lithe plugins`, docs/plugins.md's table).
 //
 // Version history: 1.0.0 first version.
 #ifndef LITHE_PLUGINS_SIMULATOR_PROXY_PROXY_SIMULATOR_H_
@@ -28,6 +23,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "lithe/sdk/param_table.h"
 #include "lithe/sdk/plugin.h"
 #include "lithe/sdk/simulator.h"
 
@@ -45,6 +41,12 @@ class ProxySimulator : public Simulator {
  private:
   bool executable(int32_t primitive, int32_t object) const;
   void fill(uint32_t parts);
+  struct Config {
+    int32_t n_objects, n_subgoals, n_phases, max_steps;
+    uint64_t table_seed;
+  };
+  static const ParamTable<Config>& table();
+  explicit ProxySimulator(const Config& c);
   int32_t n_objects_, n_subgoals_, n_phases_, max_steps_;
   std::vector<int32_t> type_, phase_, goal_object_, goal_phase_;
   std::vector<uint8_t> achieved_;

@@ -13,6 +13,7 @@ const lithe_plugin_descriptor* DescriptorStorage::build(Kind kind, PluginInfo (*
   try {
     info_ = info();
     specs_ = std::make_unique<bridge::CParamSpecs>(info_.params);
+    options_ = std::make_unique<bridge::CParamSpecs>(info_.init_from_options);
     descriptor_.abi_version = LITHE_SDK_ABI_VERSION;
     descriptor_.descriptor_size = sizeof(lithe_plugin_descriptor);
     descriptor_.descriptor_align = alignof(lithe_plugin_descriptor);
@@ -25,6 +26,8 @@ const lithe_plugin_descriptor* DescriptorStorage::build(Kind kind, PluginInfo (*
     descriptor_.n_params = specs_->size();
     descriptor_.api = api;
     descriptor_.api_size = api_size;
+    descriptor_.init_from_options = options_->data();
+    descriptor_.n_init_from_options = options_->size();
     return &descriptor_;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lithe plugin: building the descriptor failed: %s\n", e.what());

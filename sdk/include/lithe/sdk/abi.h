@@ -33,7 +33,7 @@
 extern "C" {
 #endif
 
-#define LITHE_SDK_ABI_VERSION 2u
+#define LITHE_SDK_ABI_VERSION 3u
 
 /* The one symbol every plugin library exports. */
 #define LITHE_PLUGIN_ENTRY_SYMBOL "lithe_plugin_entry"
@@ -150,6 +150,9 @@ typedef struct lithe_plugin_descriptor {
   uint64_t n_params;
   const void* api;   /* points to lithe_<kind>_api */
   uint64_t api_size; /* sizeof that api struct as the plugin saw it */
+  /* Learners: the options init_from accepts, checked as params are (none for other kinds). */
+  const lithe_param_spec* init_from_options;
+  uint64_t n_init_from_options;
 } lithe_plugin_descriptor;
 
 typedef const lithe_plugin_descriptor* (*lithe_plugin_entry_fn)(void);

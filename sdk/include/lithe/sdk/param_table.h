@@ -4,14 +4,14 @@
 //
 //   struct Config { double grasp_success; Mode mode; };
 //   const lithe::ParamTable<Config>& table() {
-//     static const auto t = [] {
+//     static const auto declared = [] {
 //       lithe::ParamTable<Config> t;
 //       t.add(lithe::param_float("grasp_success", 0.8, "doc", 0, 1), &Config::grasp_success);
 //       t.add(lithe::param_string("mode", "fast", "doc", {"fast", "exact"}), &Config::mode,
 //             {Mode::Fast, Mode::Exact});
 //       return t;
 //     }();
-//     return t;
+//     return declared;
 //   }
 //   info().params = table().specs();  Config c = table().read(params);
 #ifndef LITHE_SDK_PARAM_TABLE_H_

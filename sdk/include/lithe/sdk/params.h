@@ -54,6 +54,10 @@ struct ParamSpec {
   bool allow_nonfinite = false;
 };
 
+// A spec's inclusive bounds, "[1, 16777216]" (an int's as integers) or "[0.0, inf]"; "" when it
+// has none.
+std::string param_range_text(const ParamSpec& spec);
+
 ParamSpec param_bool(std::string name, bool value, std::string doc);
 ParamSpec param_int(std::string name, int64_t value, std::string doc,
                     std::optional<double> min = std::nullopt,

@@ -52,6 +52,9 @@ struct PluginInfo {
   std::string version;      // the plugin's version, e.g. "1.0.0"
   std::string description;  // one line
   std::vector<ParamSpec> params;
+  // Learners: the options init_from accepts (the learner checks them, e.g. with
+  // Params::checked); `lithe plugins` lists them and the host checks them as it checks params.
+  std::vector<ParamSpec> init_from_options = {};
 };
 
 namespace detail {
@@ -68,7 +71,7 @@ class DescriptorStorage {
 
  private:
   PluginInfo info_;
-  std::unique_ptr<bridge::CParamSpecs> specs_;
+  std::unique_ptr<bridge::CParamSpecs> specs_, options_;
   lithe_plugin_descriptor descriptor_{};
 };
 

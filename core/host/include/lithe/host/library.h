@@ -38,6 +38,8 @@ class PluginLibrary {
   const std::string& version() const { return version_; }
   const std::string& description() const { return description_; }
   const std::vector<ParamSpec>& params() const { return params_; }
+  // A learner's init_from options (empty for other kinds and learners that declare none).
+  const std::vector<ParamSpec>& init_from_options() const { return init_from_options_; }
   // "simulator 'symbolic'"
   std::string label() const;
 
@@ -54,7 +56,7 @@ class PluginLibrary {
   std::filesystem::path path_;
   Kind kind_ = Kind::Simulator;
   std::string short_name_, long_name_, version_, description_;
-  std::vector<ParamSpec> params_;
+  std::vector<ParamSpec> params_, init_from_options_;
   const void* api_ = nullptr;
 };
 
