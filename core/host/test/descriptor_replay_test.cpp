@@ -65,6 +65,6 @@ TEST_CASE("an empty fuzz input decodes to a descriptor the loader accepts",
           "[host][loader][fuzz]") {
   CHECK(check({}) == "");
   // And the version gate refuses one that differs only in its ABI version.
-  std::vector<uint8_t> other_version = {1, 3, 0, 0, 0};
-  CHECK_THAT(check(other_version), Catch::Contains("ABI version 3"));
+  std::vector<uint8_t> other_version = {1, 9, 0, 0, 0};  // version 9, not this ABI
+  CHECK_THAT(check(other_version), Catch::Contains("ABI version 9"));
 }

@@ -12,8 +12,8 @@ enum class Mode { Fast, Exact };
 
 struct Settings {
   double rate = 0;
-  int32_t width = 0;    // from an int parameter
-  uint64_t seed = 0;    // from an int parameter
+  int32_t width = 0;  // from an int parameter
+  uint64_t seed = 0;  // from an int parameter
   std::vector<int32_t> widths;
   bool flag = false;
   Mode mode = Mode::Fast;
@@ -31,8 +31,9 @@ ParamTable<Settings> table() {
   t.add(param_string("mode", "exact", "a mode", {"fast", "exact"}), &Settings::mode,
         {Mode::Fast, Mode::Exact});
   t.add(param_string("name", "x", "a name"), &Settings::name);
-  t.add(param_int("twice", 2, "doubled"),
-        [](Settings& s, const ParamValue& v) { s.twice = 2 * static_cast<int>(std::get<int64_t>(v)); });
+  t.add(param_int("twice", 2, "doubled"), [](Settings& s, const ParamValue& v) {
+    s.twice = 2 * static_cast<int>(std::get<int64_t>(v));
+  });
   return t;
 }
 
@@ -42,8 +43,8 @@ TEST_CASE("ParamTable: the specs in declaration order, the config read from them
   const ParamTable<Settings> t = table();
   std::vector<std::string> names;
   for (const auto& s : t.specs()) names.push_back(s.name);
-  CHECK(names == std::vector<std::string>{"rate", "width", "seed", "widths", "flag", "mode",
-                                          "name", "twice"});
+  CHECK(names == std::vector<std::string>{"rate", "width", "seed", "widths", "flag", "mode", "name",
+                                          "twice"});
   const Settings d = t.read(Params::with_defaults(t.specs()));
   CHECK(d.rate == 0.5);
   CHECK(d.width == 3);
