@@ -45,3 +45,8 @@ foreach(study scratch transfer)
   endif()
   set_tests_properties(${test} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The docs' plugin tables are `lithe plugins --markdown` (scripts/docs_tables.py --fix writes them).
+add_test(NAME docs:plugin_tables
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --lithe
+                 $<TARGET_FILE:lithe>)
