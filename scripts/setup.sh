@@ -21,6 +21,10 @@ PACKAGES=(
   git                                        # the revision lithe --version names
   gnuplot-nox                                # study figures (heatmaps, curves, scatter) as SVG and PNG
   libopenmpi-dev openmpi-bin                 # studies over MPI ranks (mpirun; docs/cluster.md)
+  python3-dev pybind11-dev python3-numpy     # the Python package (python/, docs/python.md)
+  # The Python tests: Stable-Baselines3's PPO (its sources come from ../shared/reference/src)
+  # on Debian's torch, and SB3's runtime dependencies.
+  python3-torch python3-cloudpickle python3-pandas python3-matplotlib python3-typing-extensions
 )
 
 missing=()

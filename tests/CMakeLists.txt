@@ -21,7 +21,7 @@ set_tests_properties(install:third_party_author PROPERTIES TIMEOUT 300)
 add_test(NAME install:relocated
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/relocated_install_test.sh
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/relocated
-                 "${CMAKE_BUILD_TYPE}")
+                 "${CMAKE_BUILD_TYPE}" "${LITHE_BUILD_PYTHON}")
 set_tests_properties(install:relocated PROPERTIES TIMEOUT 300)
 
 # The Debian package of this build, unpacked into a scratch root.
@@ -42,5 +42,7 @@ add_test(NAME install:add_subdirectory
 set_tests_properties(install:add_subdirectory PROPERTIES TIMEOUT 300)
 # The examples build with this build's compiler too: a clang-sanitized runner cannot load a
 # GCC-sanitized plugin (two ASan runtimes).
-set_tests_properties(install:out_of_tree_plugin install:third_party_author install:deb_package
+set_tests_properties(install:out_of_tree_plugin install:third_party_author
                      install:add_subdirectory PROPERTIES ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER}")
+set_tests_properties(install:deb_package PROPERTIES ENVIRONMENT
+                     "CXX=${CMAKE_CXX_COMPILER};LITHE_BUILD_PYTHON=${LITHE_BUILD_PYTHON}")

@@ -15,12 +15,14 @@ add_library(lithe_activity STATIC
 add_library(lithe::activity ALIAS lithe_activity)
 target_include_directories(lithe_activity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lithe_activity PUBLIC lithe_sdk PRIVATE nlohmann_json::nlohmann_json)
-# The data folder relative to the runner's and the plugins' folders (catalog.cpp): no absolute
+# The data folder relative to the runner's, the plugins' and the Python module's folders (catalog.cpp): no absolute
 # path, so an installation can be moved.
 file(RELATIVE_PATH data_from_bindir "/${CMAKE_INSTALL_BINDIR}" "/${LITHE_DATA_SUBDIR}")
 file(RELATIVE_PATH data_from_plugindir "/${LITHE_PLUGIN_SUBDIR}" "/${LITHE_DATA_SUBDIR}")
+file(RELATIVE_PATH data_from_pythondir "/${LITHE_PYTHON_SUBDIR}/lithe" "/${LITHE_DATA_SUBDIR}")
 target_compile_definitions(lithe_activity PRIVATE
-  LITHE_DATA_FROM_BINDIR="${data_from_bindir}" LITHE_DATA_FROM_PLUGINDIR="${data_from_plugindir}")
+  LITHE_DATA_FROM_BINDIR="${data_from_bindir}" LITHE_DATA_FROM_PLUGINDIR="${data_from_plugindir}"
+  LITHE_DATA_FROM_PYTHONDIR="${data_from_pythondir}")
 lithe_target_defaults(lithe_activity)
 
 if(LITHE_BUILD_TESTS)

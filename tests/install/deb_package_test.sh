@@ -23,6 +23,11 @@ listed=$("$usr/bin/lithe" activities | grep -c "plugin 'bddl'")
 # (Output to files, then grep: grep -q closing the pipe early would fail the writer under pipefail.)
 "$usr/bin/lithe" --version > version.txt
 grep -q "^lithe $version$" version.txt
+# The Python package, where Debian's python3 looks (/usr/lib/python3/dist-packages).
+if [ "${LITHE_BUILD_PYTHON:-OFF}" = ON ]; then
+  PYTHONPATH="$usr/lib/python3/dist-packages" /usr/bin/python3 -c \
+    "import lithe; assert lithe.__version__ == '$version'; lithe.make('storing_food', simulator='symbolic').reset(seed=0)"
+fi
 # The example plugin, built against the SDK the package installs.
 launcher=()
 if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi

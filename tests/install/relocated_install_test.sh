@@ -4,7 +4,7 @@
 # must find the data, the plugins and the configs relative to where they are installed, and
 # nothing installed may name the source or build folder.
 set -euo pipefail
-build=$1 source=$2 work=$3 build_type=${4:-}
+build=$1 source=$2 work=$3 build_type=${4:-} python=${5:-OFF}
 rm -rf "$work"
 mkdir -p "$work/elsewhere"
 cmake --install "$build" --prefix "$work/installed" >/dev/null
@@ -22,6 +22,19 @@ listed=$("$prefix/bin/lithe" activities | grep -c "plugin 'bddl'")
   --set 'transfer.windows=[2, 4]' --set transfer.seeds=1 --set analysis.resamples=100
 [ "$(find results -name result.json | wc -l)" = 12 ] || { find results; exit 1; }
 [ -f results/results.json ] && [ -f results/report.html ] || { ls results; exit 1; }
+
+# The Python package, from the moved prefix: its plugins and data found relative to it.
+if [ "$python" = ON ]; then
+  PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
+import lithe, sys
+assert lithe.__file__.startswith('$prefix/'), lithe.__file__
+assert len(lithe.activities()) >= 100, len(lithe.activities())
+env = lithe.make('storing_food', simulator='symbolic', encoder='hashing')
+obs, info = env.reset(seed=0)
+assert obs.shape == (1024,) and info['action_mask'].any()
+print('python: lithe', lithe.__version__, 'from', lithe.__file__)
+" || { echo "import lithe from the moved prefix failed"; exit 1; }
+fi
 
 # With the data gone, one clear error naming where it looked and the variable.
 mv "$prefix/share/lithe/behavior100" "$work/hidden"

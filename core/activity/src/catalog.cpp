@@ -79,8 +79,10 @@ fs::path data_folder() {
   }
   const fs::path binary = this_binary();
   std::string looked;
-  // The installed layout, relative: from <prefix>/bin and from <prefix>/lib/lithe/plugins.
-  for (const char* relative : {LITHE_DATA_FROM_BINDIR, LITHE_DATA_FROM_PLUGINDIR}) {
+  // The installed layout, relative: from <prefix>/bin, from <prefix>/lib/lithe/plugins and from
+  // the Python module's <prefix>/lib/python3/dist-packages/lithe.
+  for (const char* relative :
+       {LITHE_DATA_FROM_BINDIR, LITHE_DATA_FROM_PLUGINDIR, LITHE_DATA_FROM_PYTHONDIR}) {
     fs::path candidate = (binary.parent_path() / relative).lexically_normal();
     if (usable(candidate)) return candidate;
     looked += (looked.empty() ? "" : ", ") + candidate.string();

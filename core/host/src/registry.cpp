@@ -23,8 +23,9 @@ fs::path builtin_plugin_dir() {
   return (exe.parent_path() / LITHE_PLUGIN_RELDIR).lexically_normal();
 }
 
-std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra) {
-  std::vector<fs::path> out{builtin_plugin_dir()};
+std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra,
+                                         const fs::path& builtin) {
+  std::vector<fs::path> out{builtin};
   for (const auto& p : extra) out.push_back(p);
   if (const char* env = std::getenv("LITHE_PLUGIN_PATH")) {
     std::string s(env);

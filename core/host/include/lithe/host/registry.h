@@ -20,10 +20,12 @@ namespace lithe::host {
 
 // The folder of in-tree plugins relative to the running executable (bin/../lib/lithe/plugins).
 std::filesystem::path builtin_plugin_dir();
-// Search order: the built-in folder, then `extra` (e.g. --plugin-path), then the folders in
-// LITHE_PLUGIN_PATH (colon-separated).
+// Search order: the built-in folder (`builtin`: the one beside the running executable unless
+// the caller, e.g. the Python module, lives elsewhere), then `extra` (e.g. --plugin-path), then
+// the folders in LITHE_PLUGIN_PATH (colon-separated).
 std::vector<std::filesystem::path> plugin_search_path(
-    const std::vector<std::filesystem::path>& extra = {});
+    const std::vector<std::filesystem::path>& extra = {},
+    const std::filesystem::path& builtin = builtin_plugin_dir());
 
 // Unknown plugin name; the message lists the valid names with a "did you mean", and says so
 // when the name belongs to a plugin of another kind (`other`, e.g. "encoder 'hashing'").
