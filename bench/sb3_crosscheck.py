@@ -169,6 +169,7 @@ def main():
                                                     "release", "bin", "lithe"))
     ap.add_argument("--report", action="store_true", help="only the tables and the figure")
     ap.add_argument("--sb3-only", action="store_true", help="skip lithe's runs")
+    ap.add_argument("--lithe-only", action="store_true", help="skip SB3's runs")
     ap.add_argument("--one", help="internal: ACTIVITY,SEED,PATH: one SB3 run in this process")
     a = ap.parse_args()
     if a.one:
@@ -180,7 +181,7 @@ def main():
     if not a.report:
         if not a.sb3_only:
             lithe_runs(a.lithe, activities, a.episodes, a.seeds, a.out)
-        for activity in activities:
+        for activity in [] if a.lithe_only else activities:
             os.makedirs(os.path.join(a.out, "sb3", activity), exist_ok=True)
             for k in range(a.seeds):
                 path = os.path.join(a.out, "sb3", activity, f"seed_{k}.csv")

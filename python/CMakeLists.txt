@@ -11,7 +11,7 @@ pybind11_add_module(_lithe MODULE NO_EXTRAS
   src/module.cpp
   src/session.cpp
   src/vector_core.cpp)
-target_link_libraries(_lithe PRIVATE lithe_study lithe_host lithe_activity lithe_sdk ${CMAKE_DL_LIBS})
+target_link_libraries(_lithe PRIVATE lithe_scene_picture lithe_study lithe_host lithe_activity lithe_sdk ${CMAKE_DL_LIBS})
 target_include_directories(_lithe PRIVATE ${LITHE_GENERATED_DIR})
 add_dependencies(_lithe lithe_git_revision)
 set(python_package_dir "${PROJECT_BINARY_DIR}/${LITHE_PYTHON_SUBDIR}/lithe")

@@ -4,6 +4,12 @@ target_include_directories(lithe_bench_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(lithe_bench_loop PUBLIC lithe_sdk PRIVATE lithe_world)
 lithe_target_defaults(lithe_bench_loop)
 
+# The scene picture (scene_picture.h): `lithe scene render` and the Python package's render().
+add_library(lithe_scene_picture STATIC scene_picture.cpp)
+target_include_directories(lithe_scene_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lithe_scene_picture PUBLIC lithe_sdk PRIVATE lithe_host)
+lithe_target_defaults(lithe_scene_picture)
+
 add_executable(lithe
   activities_command.cpp
   bench_command.cpp
@@ -19,7 +25,7 @@ add_executable(lithe
   scene_command.cpp
   simulator_choice.cpp
   solve_command.cpp)
-target_link_libraries(lithe PRIVATE lithe_bench_loop lithe_study lithe_host lithe_activity lithe_world lithe_sdk_testing CLI11::CLI11
+target_link_libraries(lithe PRIVATE lithe_bench_loop lithe_scene_picture lithe_study lithe_host lithe_activity lithe_world lithe_sdk_testing CLI11::CLI11
                       nlohmann_json::nlohmann_json Eigen3::Eigen)
 lithe_target_defaults(lithe)
 

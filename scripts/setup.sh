@@ -25,6 +25,7 @@ PACKAGES=(
   # The Python tests: Stable-Baselines3's PPO (its sources come from ../shared/reference/src)
   # on Debian's torch, and SB3's runtime dependencies.
   python3-torch python3-cloudpickle python3-pandas python3-matplotlib python3-typing-extensions
+  python3-pil                                # Env.render("rgb_array"): the scene PNG decoded
 )
 
 missing=()

@@ -3,6 +3,7 @@
 
 #include "bind.h"
 #include "convert.h"
+#include "lithe/runner/scene_picture.h"
 #include "session.h"
 #include "vector_core.h"
 
@@ -172,6 +173,9 @@ std::unique_ptr<VectorCore> make_vector(const py::list& configs, size_t threads)
 }  // namespace
 
 void bind_env(py::module_& m) {
+  m.def("svg_to_png", [](const std::string& svg) {
+    return py::bytes(runner::svg_to_png(svg, "the rendered scene"));
+  });
   py::class_<EnvCore>(m, "EnvCore")
       .def(py::init([](const py::dict& kw) {
         const EnvConfig c = config_from_python(kw);
@@ -187,6 +191,10 @@ void bind_env(py::module_& m) {
              py::dict d;
              d["state"] = o.state_text, d["goal"] = o.goal_text;
              return d;
+           })
+      .def("scene_svg",
+           [](EnvCore& e, const std::string& title) {
+             return runner::scene_svg(e.last(), e.spaces(), title);
            })
       .def("last", [](EnvCore& e) {
         return py::make_tuple(observation_to_python(e, e.last()), info_to_python(e.last().info));

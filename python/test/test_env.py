@@ -156,6 +156,34 @@ class EnvTest(unittest.TestCase):
         obs, _ = env.reset(seed=0)
         self.assertEqual(env.render(), obs["state"])
 
+    def test_step_metrics_reach_info(self):
+        # Whatever metrics the simulator reports arrive in info["metrics"], with no code naming
+        # them: simbody's scene geometry (reset option "geometry") here.
+        env = lithe.make("storing_food", simulator="simbody")
+        _, info = env.reset(seed=0, options={"geometry": True})
+        self.assertTrue(any(k.startswith("scene/") for k in info["metrics"]), info["metrics"])
+        self.assertTrue(all(isinstance(v, float) for v in info["metrics"].values()))
+        _, info = env.reset(seed=0)
+        self.assertFalse(any(k.startswith("scene/") for k in info["metrics"]))
+
+    def test_render_scene(self):
+        env = lithe.make("storing_food", simulator="simbody", render_mode="svg")
+        env.reset(seed=0)
+        svg = env.render()
+        self.assertTrue(svg.startswith("<"), svg[:80])
+        self.assertIn("countertop_1", svg)  # the labelled furniture
+        rgb = lithe.make("storing_food", simulator="simbody", render_mode="rgb_array")
+        rgb.reset(seed=0)
+        image = rgb.render()
+        self.assertEqual(image.dtype, np.uint8)
+        self.assertEqual(image.ndim, 3)
+        self.assertEqual(image.shape[2], 3)
+        self.assertGreater(len(np.unique(image.reshape(-1, 3), axis=0)), 4)  # a drawing
+        # No geometry (symbolic): the state text, as SVG.
+        text = lithe.make("storing_food", simulator="symbolic", render_mode="svg")
+        obs, _ = text.reset(seed=0)
+        self.assertIn(obs["state"].split(".")[0], text.render())
+
     def test_help_names_the_parameters(self):
         doc = lithe.make.__doc__
         for word in ("activity", "simulator", "encoder", "seed", "bddl", "plugin_path",
