@@ -13,7 +13,11 @@ symbolic simulator, EPISODES episodes, seeds 0..SEEDS-1 each, in the same run.
 Each SB3 run writes <out>/sb3/<activity>/seed_<k>.csv (one line per episode: reward, length)
 when it finishes; a rerun skips the runs already there, and --report uses what is there, so a
 partial run reports partial figures (the table says how many seeds each side has).
-Needs PYTHONPATH with the lithe module and the SB3 / Gymnasium sources (the reference folder).
+Needs PYTHONPATH with the lithe module and the SB3 / Gymnasium sources (the reference folder),
+and for SB3's speed an OpenBLAS on LD_LIBRARY_PATH as <reference>/sb3_ppo.sh unpacks it
+(Debian's torch without recommends falls back to the reference BLAS: 12x slower products
+measured here). --partial reports SB3 runs still going (their .partial files, written after
+every rollout), every run of an activity cut to the fewest episodes any has.
 """
 
 import argparse
@@ -54,20 +58,27 @@ def sb3_run(activity, seed, episodes, path):
                     rows.append((info["episode"]["r"], info["episode"]["l"]))
             return len(rows) < episodes
 
+        def _on_rollout_end(self):  # what is done so far, for a report of partial runs
+            write_episodes(path + ".partial", rows)
+
     start = time.time()
     model.learn(episodes * env.spec_info["max_episode_steps"] + model.n_steps,
                 callback=Episodes())
     seconds = time.time() - start
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write("reward,length\n")
-        for r, l in rows[:episodes]:
-            f.write(f"{r},{l}\n")
-    os.replace(tmp, path)
+    write_episodes(path, rows[:episodes])
     steps = sum(l for _, l in rows)
     print(f"sb3 {activity} seed {seed}: {len(rows)} episodes, {steps} steps, {seconds:.0f} s "
           f"({steps / seconds:.0f} steps/s), final {final(np.array([r for r, _ in rows])):.1f}",
           flush=True)
+
+
+def write_episodes(path, rows):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("reward,length\n")
+        for r, l in rows:
+            f.write(f"{r},{l}\n")
+    os.replace(tmp, path)
 
 
 def lithe_runs(lithe_bin, activities, episodes, seeds, out):
@@ -95,16 +106,23 @@ def read_rewards(path, column="reward"):
         return np.array([float(r[column]) for r in csv.DictReader(f)])
 
 
-def curves(out, activity, seeds):
-    """{side: [rewards of each seed's run]} for the runs that are there."""
+def curves(out, activity, seeds, partial=False):
+    """{side: [rewards of each seed's run]} for the runs that are there. With partial, SB3 runs
+    still going count with the episodes they have, and every run of the activity (both sides)
+    is cut to the fewest episodes any has, so the two sides are compared at the same budget."""
     sides = {"sb3": [], "lithe": []}
     for k in range(seeds):
         p = os.path.join(out, "sb3", activity, f"seed_{k}.csv")
         if os.path.exists(p):
             sides["sb3"].append(read_rewards(p))
+        elif partial and os.path.exists(p + ".partial"):
+            sides["sb3"].append(read_rewards(p + ".partial"))
         p = os.path.join(out, "lithe", "runs", activity, f"run_{k}", "episodes.csv")
         if os.path.exists(os.path.join(os.path.dirname(p), "result.json")):
             sides["lithe"].append(read_rewards(p))
+    if partial and sides["sb3"]:
+        n = min(len(r) for rs in sides.values() for r in rs)
+        sides = {side: [r[:n] for r in rs] for side, rs in sides.items()}
     return sides
 
 
@@ -113,20 +131,22 @@ def binned(rewards, width):
     return rewards[: n * width].reshape(n, width).mean(axis=1)
 
 
-def report(out, activities, seeds, episodes, width=32):
-    lines = ["| activity | paper (Table 1) | SB3 PPO final (seeds: range) | lithe ppo final "
-             "(seeds: range) |", "|---|---:|---:|---:|"]
+def report(out, activities, seeds, episodes, width=32, partial=False):
+    lines = ["| activity | paper (Table 1) | episodes | SB3 PPO final (seeds: range) | lithe ppo "
+             "final (seeds: range) |", "|---|---:|---:|---:|---:|"]
     data = os.path.join(out, "curves.dat")
     plotted = []
     with open(data, "w") as f:
         for activity in activities:
-            sides = curves(out, activity, seeds)
+            sides = curves(out, activity, seeds, partial)
             cells = []
             for side in ("sb3", "lithe"):
                 finals = [final(r) for r in sides[side]]
                 cells.append(f"{np.mean(finals):.1f} ({len(finals)}: {min(finals):.1f} to "
                              f"{max(finals):.1f})" if finals else "not run")
-            lines.append(f"| {activity} | {PAPER_TABLE1[activity]} | {cells[0]} | {cells[1]} |")
+            n = min((len(r) for rs in sides.values() for r in rs), default=0)
+            lines.append(f"| {activity} | {PAPER_TABLE1[activity]} | {n} | {cells[0]} | "
+                         f"{cells[1]} |")
             if not (sides["sb3"] and sides["lithe"]):
                 continue
             f.write(f"# {activity}\n")
@@ -168,6 +188,8 @@ def main():
     ap.add_argument("--lithe", default=os.path.join(os.path.dirname(__file__), "..", "build",
                                                     "release", "bin", "lithe"))
     ap.add_argument("--report", action="store_true", help="only the tables and the figure")
+    ap.add_argument("--partial", action="store_true",
+                    help="report: include SB3 runs still going, every run cut to the same length")
     ap.add_argument("--sb3-only", action="store_true", help="skip lithe's runs")
     ap.add_argument("--lithe-only", action="store_true", help="skip SB3's runs")
     ap.add_argument("--one", help="internal: ACTIVITY,SEED,PATH: one SB3 run in this process")
@@ -189,7 +211,7 @@ def main():
                     subprocess.run([sys.executable, __file__, "--out", a.out, "--episodes",
                                     str(a.episodes), "--one", f"{activity},{k},{path}"],
                                    check=True)
-    report(a.out, activities, a.seeds, a.episodes)
+    report(a.out, activities, a.seeds, a.episodes, partial=a.partial)
     with open(os.path.join(a.out, "settings.json"), "w") as f:
         json.dump(vars(a), f)
 

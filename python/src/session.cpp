@@ -131,7 +131,8 @@ struct ErrorTypes {
 };
 ErrorTypes errors{};
 
-void translate(std::exception_ptr p) {
+// pybind11 calls translators with the exception_ptr by value.
+void translate(std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
   try {
     if (p) std::rethrow_exception(p);
   } catch (const activity::BddlError& e) {
