@@ -2,6 +2,7 @@
 // suite accepts a correct simulator and catches broken ones.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 
 #include "lithe/host/registry.h"
 #include "lithe/sdk/bridge.h"
@@ -180,6 +181,90 @@ TEST_CASE("the random learner plugin trains on a host simulator through the C bo
                                               *encoder, opt);
   INFO(report.text());
   CHECK(report.ok());
+}
+
+namespace {
+
+// A learner that always plays the first action and transfers by copying nothing; `Fault` breaks
+// one rule of init_from on purpose.
+class FirstActionLearner : public Learner {
+ public:
+  enum class Fault { None, AcceptsAnyOption, KeepsSourceSpace };
+  explicit FirstActionLearner(Fault fault) : fault_(fault) {}
+  void train(EnvSource& envs, Encoder&, const Budget& budget, TrainCallbacks& cb) override {
+    auto sim = envs.make();
+    n_objects_ =
+        fault_ == Fault::KeepsSourceSpace && n_objects_ ? n_objects_ : sim->spaces().n_objects;
+    uint64_t steps = 0;
+    for (uint64_t e = 0; e < budget.max_episodes; ++e) {
+      const StepResult* r = &sim->reset(e, {}, kObsFacts);
+      EpisodeSummary s;
+      s.episode = e;
+      while (!r->terminated && !r->truncated) {
+        r = &sim->step({0, 0}, kObsFacts);
+        s.reward += r->reward;
+        ++s.length;
+      }
+      s.total_steps = steps += static_cast<uint64_t>(s.length);
+      if (!cb.on_episode(s)) return;
+    }
+  }
+  Action act(const Spaces&, const Observation&, const Info&, Encoder&, bool) override {
+    return {0, n_objects_ - 1};  // in range only for the space it trained on
+  }
+  void save(const std::string& path) override { std::ofstream(path) << n_objects_; }
+  void load(const std::string& path) override {
+    std::ifstream in(path);
+    if (!(in >> n_objects_)) throw InvalidArgument("cannot read '" + path + "'");
+  }
+  void init_from(const std::string& path, const Params& options) override {
+    if (fault_ != Fault::AcceptsAnyOption)
+      Params::checked({param_float("scale", 1.0, "a declared option")}, options, "first");
+    load(path);
+  }
+
+ private:
+  Fault fault_;
+  int32_t n_objects_ = 0;
+};
+
+struct TwoSwitches : EnvSource {
+  std::unique_ptr<Simulator> make() override { return std::make_unique<Switches>(2); }
+};
+
+// The suite's report on the learner: trained on 4 lights, transferred to 2.
+std::string check_first(FirstActionLearner::Fault fault) {
+  testing::LetterCountEncoder encoder;
+  testing::SwitchesSource envs;
+  TwoSwitches two;
+  testing::LearnerCheck opt;
+  opt.scratch_dir = std::filesystem::temp_directory_path().string();
+  opt.transfer_envs = &two;
+  auto r = testing::check_learner([&] { return std::make_unique<FirstActionLearner>(fault); }, envs,
+                                  encoder, opt);
+  return r.ok() ? std::string() : r.text();
+}
+
+}  // namespace
+
+TEST_CASE("conformance: check_learner checks init_from into another action space",
+          "[conformance][learner]") {
+  CHECK(check_first(FirstActionLearner::Fault::None).empty());
+  CHECK_THAT(check_first(FirstActionLearner::Fault::AcceptsAnyOption),
+             Catch::Contains("init_from accepted an option it does not declare"));
+  CHECK_THAT(check_first(FirstActionLearner::Fault::KeepsSourceSpace),
+             Catch::Contains("act returned an action outside the target's space"));
+  // A learner without transfer passes unless transfer is expected of it.
+  host::Registry reg;
+  reg.scan({LITHE_PLUGIN_DIR});
+  auto encoder = reg.make_encoder("hashing", {});
+  testing::SwitchesSource envs;
+  testing::LearnerCheck opt;
+  opt.scratch_dir = std::filesystem::temp_directory_path().string();
+  opt.expect_transfer = true;
+  auto report =
+      testing::check_learner([&] { return reg.make_learner("random", {}); }, envs, *encoder, opt);
+  CHECK_THAT(report.text(), Catch::Contains("init_from is not supported"));
 }
 
 TEST_CASE("conformance: check_activity catches unknown ids and deep goals without crashing",

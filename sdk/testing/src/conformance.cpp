@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
 
 #include "lithe/sdk/error.h"
+#include "lithe/testing/switches.h"
 
 namespace lithe::testing {
 
@@ -298,6 +300,75 @@ struct RecordingCallbacks : TrainCallbacks {
     return stop_after == 0 || episodes.size() < stop_after;
   }
 };
+// Six lights: a space of another size than the default SwitchesSource's four.
+struct SixSwitches : EnvSource {
+  std::unique_ptr<Simulator> make() override { return std::make_unique<Switches>(6); }
+};
+
+// Whether `f` throws, and its message ("" when it did not).
+template <class F>
+std::optional<std::string> error_of(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
+}
+
+// init_from of the policy saved at `path` (trained on a space of `source_actions` actions).
+void check_transfer(const std::function<std::unique_ptr<Learner>()>& make, const std::string& path,
+                    int source_actions, Encoder& encoder, const LearnerCheck& opt, Report& r) {
+  try {
+    make()->init_from(path, {});
+  } catch (const Error& e) {
+    if (e.code() == LITHE_ERROR_UNSUPPORTED) {
+      r.expect(!opt.expect_transfer, std::string("init_from is not supported: ") + e.what());
+      return;
+    }
+  } catch (const std::exception&) {
+  }  // the options below say what went wrong
+  SixSwitches six;
+  EnvSource& target = opt.transfer_envs ? *opt.transfer_envs : six;
+  auto sim = target.make();
+  const Spaces& s = sim->spaces();
+  r.expect(s.n_actions() != source_actions, "transfer_envs has the action space of envs (" +
+                                                std::to_string(source_actions) +
+                                                " actions): give one of another size");
+  StepResult first = sim->reset(3, {}, kObsAll);
+  for (const Params& options : opt.transfer_options) {
+    std::string label = "init_from with options {";
+    for (const auto& [key, value] : options.values())
+      label += (label.back() == '{' ? "" : ", ") + key + ": " + param_to_string(value);
+    label += "}: ";
+    try {
+      auto learner = make();
+      learner->init_from(path, options);
+      RecordingCallbacks cb;
+      learner->train(target, encoder, Budget{0, opt.episodes}, cb);
+      r.expect(cb.episodes.size() == opt.episodes,
+               label + "trained " + std::to_string(cb.episodes.size()) + " episodes on the target");
+      Action a = learner->act(s, first.observation, first.info, encoder, true);
+      r.expect(a.primitive >= 0 && a.primitive < s.n_primitives && a.object >= 0 &&
+                   a.object < s.n_objects,
+               label + "act returned an action outside the target's space");
+    } catch (const std::exception& e) {
+      r.fail(label + "threw: " + e.what());
+    }
+  }
+  Params unknown;
+  unknown.set("lithe_conformance_no_such_option", true);
+  const auto refused = error_of([&] { make()->init_from(path, unknown); });
+  r.expect(refused && refused->find("lithe_conformance_no_such_option") != std::string::npos,
+           "init_from accepted an option it does not declare, or its error does not name it" +
+               (refused ? " (" + *refused + ")" : std::string()));
+  const std::string missing = path + ".missing";
+  const auto absent = error_of([&] { make()->init_from(missing, {}); });
+  r.expect(absent && absent->find(missing) != std::string::npos,
+           "init_from of a missing file did not fail naming it" +
+               (absent ? " (" + *absent + ")" : std::string()));
+}
+
 }  // namespace
 
 Report check_learner(const std::function<std::unique_ptr<Learner>()>& make, EnvSource& envs,
@@ -342,6 +413,7 @@ Report check_learner(const std::function<std::unique_ptr<Learner>()>& make, EnvS
     loaded->load(path);
     Action b = loaded->act(s, first.observation, first.info, encoder, true);
     r.expect(a == b, "save then load into a fresh learner changed the deterministic action");
+    check_transfer(make, path, s.n_actions(), encoder, opt, r);
     std::filesystem::remove(path);
   } catch (const std::exception& e) {
     r.fail(std::string("threw: ") + e.what());

@@ -57,10 +57,20 @@ Report check_encoder(Encoder& encoder, const std::vector<std::string>& corpus = 
 struct LearnerCheck {
   uint64_t episodes = 3;          // training budget for the check
   std::string scratch_dir = ".";  // where save/load writes its file
+  // Transfer: the policy trained on `envs` is loaded with init_from into a fresh learner under
+  // each of `transfer_options`, which then trains and acts on `transfer_envs`, an action space
+  // of another size (default: Switches with 6 lights; the default `envs` have 4).
+  EnvSource* transfer_envs = nullptr;
+  std::vector<Params> transfer_options{Params{}};
+  // A learner without transfer throws lithe::Unsupported from init_from; true makes that a
+  // failure.
+  bool expect_transfer = false;
 };
 
 // Trains briefly, checks callbacks (episode order, early stop), act() stays in the action
-// space, and save -> load into a fresh instance gives the same deterministic actions.
+// space, and save -> load into a fresh instance gives the same deterministic actions. Then
+// init_from: the saved policy into a differently sized action space (train, act in range),
+// an undeclared option and a missing file refused with messages naming them.
 Report check_learner(const std::function<std::unique_ptr<Learner>()>& make, EnvSource& envs,
                      Encoder& encoder, const LearnerCheck& options = {});
 
