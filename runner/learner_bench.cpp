@@ -1,9 +1,11 @@
-// lithe bench learner: trains the ppo learner (through its plugin, as studies do) on the proxy
-// workload or a real activity with SB3's default hyperparameters, and prints one JSON object
-// with the rates of the whole run, of the rollouts and of the updates, the updates' GFLOP/s,
-// and a float GEMM peak measured in this process at the update's own shapes. `--curve FILE`
-// writes every episode (reward, length, steps so far) for learning-curve comparisons with SB3.
+// lithe bench learner: trains a learner (ppo by default, any with --learner; through its plugin,
+// as studies do) on the proxy workload or a real activity, and prints one JSON object with the
+// rate of the whole run. For ppo (SB3's default hyperparameters) also the rates of the rollouts
+// and of the updates, the updates' GFLOP/s, and a float GEMM peak measured in this process at
+// the update's own shapes. `--curve FILE` writes every episode (reward, length, steps so far)
+// for learning-curve comparisons with SB3.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -15,6 +17,7 @@
 #include "activity_source.h"
 #include "cli.h"
 #include "encoder_choice.h"
+#include "lithe/host/yaml_params.h"
 #include "lithe/runner/bench_loop.h"
 #include "lithe/sdk/cpu_clock.h"
 #include "simulator_choice.h"
@@ -31,8 +34,9 @@ struct LearnerBenchArgs {
   ActivitySource source;
   std::string activity;
   SimulatorChoice simulator{"symbolic", {}};
-  EncoderChoice encoder;                    // its name only: --param is the simulator's
-  std::vector<std::string> learner_params;  // --ppo NAME=VALUE (integers and words)
+  EncoderChoice encoder;  // --param is the simulator's: --encoder-param
+  std::string learner = "ppo";
+  std::vector<std::string> learner_params;  // --learner-param (or --ppo) NAME=VALUE
   std::string curve;                        // --curve FILE: one line per episode
 };
 
@@ -92,8 +96,14 @@ class BenchEnvs : public EnvSource {
 struct Record : TrainCallbacks {
   std::vector<Metric> last;
   std::ofstream* curve = nullptr;
+  uint64_t steps = 0;  // of the last finished episode: every learner reports it
+  double reward_sum = 0;
+  uint64_t episodes = 0;
   bool on_episode(const EpisodeSummary& e) override {
     if (curve) *curve << e.reward << ',' << e.length << ',' << e.total_steps << '\n';
+    steps = e.total_steps;
+    reward_sum += e.reward;
+    ++episodes;
     return true;
   }
   void on_update(const std::vector<Metric>& m) override { last = m; }
@@ -143,19 +153,56 @@ std::vector<int64_t> parse_net(const std::string& net) {
   return widths;
 }
 
+// The learner's parameters: the given ones (typed by its specification), and for ppo the bench's
+// workload settings unless given.
+Params learner_params(Context& ctx, const LearnerBenchArgs& args) {
+  const auto& lib = ctx.registry().get(Kind::Learner, args.learner);
+  Params lp = host::params_from_assignments(args.learner_params, lib.params(), lib.label());
+  auto set_default = [&](const std::string& key, ParamValue value) {
+    const auto& specs = lib.params();
+    const bool declared =
+        std::any_of(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == key; });
+    if (declared && !lp.has(key)) lp.set(key, std::move(value));
+  };
+  set_default("seed", static_cast<int64_t>(args.seed));
+  if (args.learner == "ppo") {
+    set_default("net_arch", parse_net(args.net));
+    if (args.workload == "proxy") {
+      // the anchor's 768-d observation is the sum of the state and goal vectors, and its SB3
+      // policy has one Discrete(7 x 20) head (--ppo action_head=factored for lithe's two heads)
+      set_default("observation", std::string("sum"));
+      set_default("action_head", std::string("joint"));
+    }
+  }
+  return lp;
+}
+
+// ppo's own timings (update metrics), when the learner reports them.
+void add_ppo_rates(nlohmann::json& j, const Record& rec, double steps, const LearnerBenchArgs& args,
+                   size_t encoder_dim) {
+  if (std::isnan(rec.get("time/update_seconds"))) return;
+  const auto widths = parse_net(args.net);
+  const int input = static_cast<int>(encoder_dim) * (args.workload == "proxy" ? 1 : 2);
+  j["net"] = args.net;
+  j["rollout_steps_per_s"] = steps / rec.get("time/rollout_seconds");
+  j["update_steps_per_s"] = steps / rec.get("time/update_seconds");
+  j["update_gflops"] = rec.get("time/update_gflop") / rec.get("time/update_seconds");
+  // per CPU second of the learner's thread: the fair rates on a shared machine
+  j["rollout_steps_per_cpu_s"] = steps / rec.get("time/rollout_cpu_seconds");
+  j["update_steps_per_cpu_s"] = steps / rec.get("time/update_cpu_seconds");
+  j["update_gflops_per_cpu_s"] = rec.get("time/update_gflop") / rec.get("time/update_cpu_seconds");
+  j["gemm_peak_gflops"] = gemm_peak_gflops(static_cast<int>(widths[0]), input);
+  j["final_ep_rew_mean"] = rec.get("rollout/ep_rew_mean");
+}
+
 int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
   const auto& reg = ctx.registry();
-  Params lp;
-  lp.set("net_arch", parse_net(args.net));
-  lp.set("seed", static_cast<int64_t>(args.seed));
   std::unique_ptr<Encoder> encoder;
   std::unique_ptr<ActivityData> activity;
   std::function<std::unique_ptr<Simulator>()> make;
   if (args.workload == "proxy") {
-    // the anchor's 768-d observation is the sum of the state and goal vectors, and its SB3
-    // policy has one Discrete(7 x 20) head (--ppo action_head=factored for lithe's two heads)
-    lp.set("observation", std::string("sum"));
-    lp.set("action_head", std::string("joint"));
+    if (!args.encoder.params.empty())
+      throw InvalidArgument("--encoder-param: the proxy workload has its own fixed encoder");
     encoder = std::make_unique<ProxyTableEncoder>(0);  // fixed tables, as the anchor's table_seed
     activity = std::make_unique<ActivityData>();
     make = [&reg, &activity] { return reg.make_simulator("proxy", {}, *activity); };
@@ -169,24 +216,7 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
   } else {
     throw std::runtime_error("--workload " + args.workload + ": expected proxy or activity");
   }
-  for (const auto& kv : args.learner_params) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw std::runtime_error("--ppo " + kv + ": expected NAME=VALUE");
-    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-    char* end = nullptr;
-    const double num = std::strtod(value.c_str(), &end);
-    if (end && *end == 0 && !value.empty()) {
-      if (value.find_first_of(".eE") == std::string::npos)
-        lp.set(key, static_cast<int64_t>(num));
-      else
-        lp.set(key, num);
-    } else if (value == "true" || value == "false") {
-      lp.set(key, value == "true");
-    } else {
-      lp.set(key, value);
-    }
-  }
-  auto learner = reg.make_learner("ppo", lp);
+  auto learner = reg.make_learner(args.learner, learner_params(ctx, args));
   BenchEnvs envs(make);
   Record rec;
   std::ofstream curve;
@@ -206,26 +236,19 @@ int bench_learner(Context& ctx, const LearnerBenchArgs& args) {
     curve.close();
     if (!curve) throw std::runtime_error("--curve " + args.curve + ": writing failed");
   }
-  const double steps = rec.get("time/total_timesteps");
-  const auto widths = parse_net(args.net);
-  const int input = static_cast<int>(encoder->dim()) * (args.workload == "proxy" ? 1 : 2);
+  // ppo reports the steps of whole rollouts; every learner those of its finished episodes
+  const double reported = rec.get("time/total_timesteps");
+  const double steps = std::isnan(reported) ? static_cast<double>(rec.steps) : reported;
   nlohmann::json j{{"workload", args.workload},
-                   {"net", args.net},
+                   {"learner", args.learner},
                    {"steps", steps},
+                   {"episodes", rec.episodes},
                    {"seconds", wall},
                    {"steps_per_s", steps / wall},
                    {"cpu_seconds", cpu},
                    {"steps_per_cpu_s", steps / cpu},
-                   {"rollout_steps_per_s", steps / rec.get("time/rollout_seconds")},
-                   {"update_steps_per_s", steps / rec.get("time/update_seconds")},
-                   {"update_gflops", rec.get("time/update_gflop") / rec.get("time/update_seconds")},
-                   // per CPU second of the learner's thread: the fair rates on a shared machine
-                   {"rollout_steps_per_cpu_s", steps / rec.get("time/rollout_cpu_seconds")},
-                   {"update_steps_per_cpu_s", steps / rec.get("time/update_cpu_seconds")},
-                   {"update_gflops_per_cpu_s",
-                    rec.get("time/update_gflop") / rec.get("time/update_cpu_seconds")},
-                   {"gemm_peak_gflops", gemm_peak_gflops(static_cast<int>(widths[0]), input)},
-                   {"final_ep_rew_mean", rec.get("rollout/ep_rew_mean")}};
+                   {"mean_episode_reward", rec.episodes ? rec.reward_sum / rec.episodes : 0.0}};
+  add_ppo_rates(j, rec, steps, args, encoder->dim());
   if (activity && args.workload == "activity") {
     j["activity"] = activity->name;
     j["simulator"] = args.simulator.name;
@@ -241,8 +264,8 @@ void add_learner_bench(CLI::App* bench_cmd, Context& ctx, Action& run) {
   auto args = std::make_shared<LearnerBenchArgs>();
   auto* cmd = bench_cmd->add_subcommand(
       "learner",
-      "train ppo with SB3's defaults on the proxy workload or an activity and print its speed "
-      "as one JSON object");
+      "train a learner (ppo with SB3's defaults unless --learner) on the proxy workload or an "
+      "activity and print its speed as one JSON object");
   cmd->add_option("--workload", args->workload, "proxy or activity")
       ->check(CLI::IsMember({"proxy", "activity"}))
       ->capture_default_str();
@@ -256,7 +279,13 @@ void add_learner_bench(CLI::App* bench_cmd, Context& ctx, Action& run) {
   args->source.add_to(cmd);
   cmd->add_option("--encoder", args->encoder.name, "encoder plugin (workload activity)")
       ->capture_default_str();
-  cmd->add_option("--ppo", args->learner_params, "a ppo parameter NAME=VALUE (repeatable)");
+  cmd->add_option("--learner", args->learner, "learner plugin")->capture_default_str();
+  cmd->add_option("--learner-param,--ppo", args->learner_params,
+                  "a learner parameter NAME=VALUE (repeatable; lithe plugins lists them)")
+      ->type_name("NAME=VALUE");
+  cmd->add_option("--encoder-param", args->encoder.params,
+                  "an encoder parameter NAME=VALUE (workload activity; repeatable)")
+      ->type_name("NAME=VALUE");
   cmd->add_option("--curve", args->curve,
                   "write every episode as CSV (r,l,steps) to this file, for learning curves");
   add_simulator_options(cmd, args->simulator, "simulator plugin (workload activity)");

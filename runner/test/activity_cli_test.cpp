@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "run_lithe.h"
@@ -157,4 +158,31 @@ TEST_CASE("global options come after the subcommand too, and lithe plugins shows
   CHECK(show.exit_code == 0);
   const auto message = run_lithe("solve storing_food --param bogus=1");
   CHECK_THAT(message.err, Catch::Contains("'symbolic'. Valid parameters:"));
+}
+
+TEST_CASE("lithe bench learner trains any learner, with the encoder's parameters", "[cli][bench]") {
+  const std::string activity =
+      "bench learner --workload activity --activity storing_food --simulator symbolic "
+      "--encoder hashing --steps 300";
+  const auto r = run_lithe(
+      activity + " --learner random --learner-param use_mask=true --encoder-param dim=16");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["learner"] == "random");
+  CHECK(j["episodes"].get<int>() > 0);
+  CHECK(j["steps"].get<double>() >= 300);  // random ends the episode it is in
+  CHECK(j["steps_per_cpu_s"].get<double>() > 0);
+  CHECK_FALSE(j.contains("update_gflops"));  // ppo's own timings only
+  // Parameters are read against the plugins' specifications.
+  const auto enc = run_lithe(activity + " --learner random --encoder-param dims=16");
+  CHECK(enc.exit_code == 2);
+  CHECK_THAT(enc.err, Catch::Contains("did you mean 'dim'?"));
+  const auto lrn = run_lithe(activity + " --learner random --learner-param use_masc=true");
+  CHECK(lrn.exit_code == 2);
+  CHECK_THAT(lrn.err, Catch::Contains("did you mean 'use_mask'?"));
+  const auto unknown = run_lithe(activity + " --learner qtable");
+  CHECK(unknown.exit_code == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("unknown learner 'qtable'") &&
+                              Catch::Contains("--plugin-path FOLDER"));
+  CHECK(run_lithe("bench learner --encoder-param dim=16 --steps 10").exit_code == 2);
 }
