@@ -24,6 +24,7 @@ struct Context {
   bool quiet = false;
   // The registry over the search path, built on first use.
   const host::Registry& registry();
+  bool has_registry() const { return registry_ != nullptr; }
   // Prints load problems of scanned plugins once, as warnings on stderr.
   void warn_problems();
 

@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "lithe/host/library.h"
+#include "lithe/study/spec.h"
 #include "version.h"
 
 namespace lithe::runner {
@@ -25,6 +26,8 @@ nlohmann::json plugin_json(const host::PluginLibrary& p) {
     if (!s.choices.empty()) j["choices"] = s.choices;
     if (s.min) j["min"] = *s.min;
     if (s.max) j["max"] = *s.max;
+    if (study::is_path_param(s))
+      j["path"] = true;  // a file or folder: relative to the spec's folder
     params.push_back(std::move(j));
   }
   return {{"kind", std::string(kind_name(p.kind()))},
@@ -55,6 +58,7 @@ void print_plugin(std::ostream& os, const host::PluginLibrary& p, bool with_path
       s.max ? os << *s.max : os << "inf";
       os << "]";
     }
+    if (study::is_path_param(s)) os << "  (path)";
     os << "\n        " << s.doc << "\n";
   }
 }

@@ -34,6 +34,13 @@ void add_spec_args(CLI::App* cmd, SpecArgs& a) {
 study::Spec read_spec(Context& ctx, const SpecArgs& a) {
   host::YamlDoc doc = host::load_yaml_file(a.file);
   study::apply_overrides(doc, a.sets);
+  // The spec's own plugin folders join the search path before the registry is first built.
+  for (const std::string& folder : study::spec_plugin_paths(doc)) {
+    if (ctx.has_registry())
+      throw host::SpecError({a.file, 0, 0}, "plugin_path",
+                            "read after the plugins were scanned; give it as --plugin-path");
+    ctx.plugin_paths.push_back(folder);
+  }
   return study::load_spec(doc, ctx.registry());
 }
 
@@ -58,6 +65,32 @@ bool check_activities(Context& ctx, const study::Spec& s) {
     }
   }
   return ok;
+}
+
+// Makes every plugin the spec names, with its parameters, so one that refuses them (a missing
+// checkpoint, a bad database) fails here, at its block's line, and not after the training.
+void check_plugins(Context& ctx, const study::Spec& s) {
+  const auto& reg = ctx.registry();
+  auto check = [](const study::PluginChoice& c, const std::string& key, const auto& make) {
+    try {
+      make();
+    } catch (const Error& e) {
+      throw host::SpecError(c.where, key, e.what());
+    }
+  };
+  if (!s.simulator.name.empty() && !s.activities.empty()) {
+    const ActivityData data = study::load_activity(reg, s.activities.front());
+    check(s.simulator, "simulator",
+          [&] { reg.make_simulator(s.simulator.name, s.simulator.params, data); });
+  }
+  if (!s.encoder.name.empty())
+    check(s.encoder, "encoder", [&] { reg.make_encoder(s.encoder.name, s.encoder.params); });
+  if (!s.learner.name.empty())
+    check(s.learner, "learner", [&] { reg.make_learner(s.learner.name, s.learner.params); });
+  for (size_t i = 0; i < s.encoders.size(); ++i) {
+    const auto& c = s.encoders[i].plugin;
+    check(c, "encoders[" + std::to_string(i) + "]", [&] { reg.make_encoder(c.name, c.params); });
+  }
 }
 
 // The results folder must be a folder or not exist yet: create_directories would otherwise
@@ -121,6 +154,7 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
     run = [&ctx, vargs] {
       study::Spec s = read_spec(ctx, *vargs);
       if (!check_activities(ctx, s)) return kExitUsage;
+      check_plugins(ctx, s);
       std::cout << vargs->file << ": OK\n" << describe(s, ctx.registry()) << "\n";
       return kExitOk;
     };
@@ -135,6 +169,7 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
     run = [&ctx, rargs] {
       study::Spec s = read_spec(ctx, *rargs);
       if (!check_activities(ctx, s)) return kExitUsage;
+      check_plugins(ctx, s);
       study::RunOptions opt;
       opt.out = rargs->out.empty() ? std::filesystem::path("results") / s.name
                                    : std::filesystem::path(rargs->out);

@@ -1,6 +1,8 @@
 // lithe encode and lithe similarity, run as a user runs them.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -48,4 +50,30 @@ TEST_CASE("lithe similarity gives a symmetric matrix with ones on the diagonal",
   CHECK(two.exit_code == 0);
   CHECK_THAT(two.out, Catch::Contains("[2] locking_every_window"));
   CHECK(run_lithe("similarity --activity no_such_activity").exit_code == 2);
+}
+
+TEST_CASE("lithe validate makes every encoder a spec names, with its parameters",
+          "[cli][encoder][validate]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "lithe_encoder_cli_validate";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "empty_dict");
+  const fs::path spec = dir / "spec.yaml";
+  auto write = [&](const std::string& database) {
+    std::ofstream(spec) << "lithe: 1\nname: sim\nstudy: similarity\n"
+                           "activities: [storing_food, locking_every_window]\n"
+                           "encoders: [{name: hashing}, {name: wordnet"
+                        << database << "}]\n";
+  };
+  write("");
+  const auto good = run_lithe("validate " + spec.string());
+  CHECK(good.exit_code == 0);
+  // A folder that exists but holds no database passes the spec's path check; only making the
+  // encoder finds out, and validate does.
+  write(", database: empty_dict");
+  const auto bad = run_lithe("validate " + spec.string());
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("spec.yaml:5:") && Catch::Contains("encoders[1]") &&
+                          Catch::Contains("no WordNet database"));
+  fs::remove_all(dir);
 }

@@ -34,6 +34,13 @@ TEST_CASE("lithe plugins --json parses and lists the reference plugins with para
   REQUIRE(random != nullptr);
   CHECK((*random)["version"] == "1.0.0");
   CHECK((*random)["parameters"].size() == 2);
+  // Parameters naming files or folders say so (they resolve against a spec's folder).
+  const auto* bddl = find_plugin(cat, "activity", "bddl");
+  REQUIRE(bddl != nullptr);
+  for (const auto& p : (*bddl)["parameters"]) {
+    INFO(p.dump());
+    CHECK(p.value("path", false) == (p["name"] == "folders" || p["name"] == "taxonomy"));
+  }
   CHECK(cat["problems"].empty());
 }
 

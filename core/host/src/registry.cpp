@@ -45,7 +45,12 @@ std::string unknown_message(Kind kind, const std::string& name,
   std::string msg = "unknown " + std::string(kind_name(kind)) + " '" + name + "'";
   if (!other.empty()) msg += " ('" + name + "' is the " + other + ", another kind)";
   msg += did_you_mean_clause(name, known);
-  msg += " Available " + std::string(kind_name(kind)) + "s: " + join(known);
+  msg += " Available " + std::string(kind_name(kind)) + "s: " + join(known) + ".";
+  // A plugin built out of tree is found only where it was built.
+  if (other.empty())
+    msg +=
+        " A plugin of your own: name its folder with --plugin-path FOLDER, plugin_path: in "
+        "the spec, or LITHE_PLUGIN_PATH.";
   return msg;
 }
 }  // namespace

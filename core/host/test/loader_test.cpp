@@ -142,6 +142,7 @@ TEST_CASE("an unknown name lists the available plugins with a did-you-mean", "[h
   } catch (const lithe::host::UnknownPlugin& e) {
     CHECK_THAT(std::string(e.what()), Catch::Contains("unknown encoder 'hashin'"));
     CHECK_THAT(std::string(e.what()), Catch::Contains("did you mean 'hashing'?"));
+    CHECK_THAT(std::string(e.what()), Catch::Contains("--plugin-path FOLDER, plugin_path: in"));
   }
   try {
     reg.make_learner("hashing", {});

@@ -507,23 +507,25 @@ nlohmann::json study_provenance(const Spec& spec, const host::Registry& reg,
   p["name"] = spec.name;
   p["study"] = spec.study;
   p["spec"] = resolved;
-  auto plugin = [&](Kind k, const std::string& name) {
-    return nlohmann::json{{"name", name}, {"version", reg.get(k, name).version()}};
+  auto plugin = [&](Kind k, const PluginChoice& c) {
+    nlohmann::json j{{"name", c.name}, {"version", reg.get(k, c.name).version()}};
+    for (const PathChecksum& f : path_checksums(c, k, reg))  // the files its parameters name
+      j["files"].push_back({{"param", f.param}, {"path", f.path}, {"checksum", f.checksum}});
+    return j;
   };
   nlohmann::json plugins;
-  if (!spec.simulator.name.empty())
-    plugins["simulator"] = plugin(Kind::Simulator, spec.simulator.name);
-  if (!spec.encoder.name.empty()) plugins["encoder"] = plugin(Kind::Encoder, spec.encoder.name);
-  if (!spec.learner.name.empty()) plugins["learner"] = plugin(Kind::Learner, spec.learner.name);
+  if (!spec.simulator.name.empty()) plugins["simulator"] = plugin(Kind::Simulator, spec.simulator);
+  if (!spec.encoder.name.empty()) plugins["encoder"] = plugin(Kind::Encoder, spec.encoder);
+  if (!spec.learner.name.empty()) plugins["learner"] = plugin(Kind::Learner, spec.learner);
   plugins["activities"] = nlohmann::json::array();
   for (const auto& a : spec.activities) {
-    nlohmann::json j = plugin(Kind::Activity, a.plugin.name);
+    nlohmann::json j = plugin(Kind::Activity, a.plugin);
     j["activity"] = a.label;
     plugins["activities"].push_back(j);
   }
   plugins["encoders"] = nlohmann::json::array();
   for (const auto& e : spec.encoders) {
-    nlohmann::json j = plugin(Kind::Encoder, e.plugin.name);
+    nlohmann::json j = plugin(Kind::Encoder, e.plugin);
     j["label"] = e.label;
     plugins["encoders"].push_back(j);
   }

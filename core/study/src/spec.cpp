@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/suggest.h"
 #include "lithe/study/analysis.h"
@@ -24,8 +25,9 @@ const std::vector<std::string>& study_kinds() {
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "lithe",   "name",  "seed",     "study",   "activity", "activities", "simulator", "encoder",
-    "learner", "train", "taxonomy", "threads", "max_runs", "encoders",   "transfer",  "analysis"};
+    "lithe",     "name",     "seed",     "study",    "activity",   "activities",
+    "simulator", "encoder",  "learner",  "train",    "taxonomy",   "threads",
+    "max_runs",  "encoders", "transfer", "analysis", "plugin_path"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
 const std::vector<std::string> kTransferKeys = {"sources", "targets", "episodes",
                                                 "windows", "seeds",   "variants"};
@@ -130,12 +132,6 @@ std::vector<std::string> read_labels(const host::YamlDoc& doc, const YAML::Node&
   return out;
 }
 
-// Parameters that name files or folders: a relative value is relative to the spec's folder.
-const std::vector<std::string>& path_params() {
-  static const std::vector<std::string> names{"categories", "folders", "taxonomy"};
-  return names;
-}
-
 // `path` against the spec's folder, and a SpecError at `n` when nothing is there.
 std::string resolved_path(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
                           const std::string& path) {
@@ -150,10 +146,28 @@ std::string resolved_path(const host::YamlDoc& doc, const YAML::Node& n, const s
   return p.string();
 }
 
+}  // namespace
+
+bool is_path_param(const ParamSpec& spec) {
+  if (spec.type != ParamType::String && spec.type != ParamType::StringList) return false;
+  static const std::vector<std::string> names{"categories", "folders", "taxonomy", "checkpoint",
+                                              "database"};
+  static const std::vector<std::string> suffixes{"_path", "_file", "_folder", "_dir"};
+  const std::string& n = spec.name;
+  return std::find(names.begin(), names.end(), n) != names.end() ||
+         std::any_of(suffixes.begin(), suffixes.end(), [&](const std::string& s) {
+           return n.size() > s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0;
+         });
+}
+
+namespace {
+
+// Parameters that name files or folders: a relative value is relative to the spec's folder.
 void resolve_path_params(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
-                         Params& params) {
-  for (const std::string& name : path_params()) {
-    if (!params.has(name) || !n[name]) continue;
+                         const std::vector<ParamSpec>& specs, Params& params) {
+  for (const ParamSpec& spec : specs) {
+    const std::string& name = spec.name;
+    if (!is_path_param(spec) || !params.has(name) || !n[name]) continue;
     const std::string where = key + "." + name;
     if (const auto* one = std::get_if<std::string>(&params.at(name))) {
       params.set(name, resolved_path(doc, n[name], where, *one));
@@ -187,7 +201,7 @@ PluginChoice read_plugin(const host::YamlDoc& doc, const YAML::Node& n, const st
   try {
     const auto& lib = reg.get(kind, c.name);
     c.params = host::params_from_yaml(doc, n, key, lib.params(), lib.label(), skip);
-    resolve_path_params(doc, n, key, c.params);
+    resolve_path_params(doc, n, key, lib.params(), c.params);
   } catch (const host::UnknownPlugin& e) {
     fail(doc, n["name"], key + ".name", e.what());
   }
@@ -530,12 +544,33 @@ void check_run_count(const host::YamlDoc& doc, const Spec& s) {
 
 }  // namespace
 
+std::vector<std::string> spec_plugin_paths(const host::YamlDoc& doc) {
+  std::vector<std::string> out;
+  const YAML::Node& root = doc.root;
+  if (!root.IsMap() || !root["plugin_path"]) return out;
+  const YAML::Node& n = root["plugin_path"];
+  const size_t count = n.IsSequence() ? n.size() : 1;
+  for (size_t i = 0; i < count; ++i) {
+    const YAML::Node& item = n.IsSequence() ? n[i] : n;
+    const std::string key =
+        n.IsSequence() ? "plugin_path[" + std::to_string(i) + "]" : "plugin_path";
+    if (!item.IsScalar())
+      fail(doc, item, key, "expected a folder of plugin libraries, or a list of them");
+    const std::string folder = resolved_path(doc, item, key, read_string(doc, item, key));
+    if (!std::filesystem::is_directory(folder))
+      fail(doc, item, key, "'" + folder + "' is not a folder (name the folder holding the .so)");
+    out.push_back(folder);
+  }
+  return out;
+}
+
 Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
   const YAML::Node& root = doc.root;
   if (!root.IsMap()) fail(doc, root, "", "a spec is a YAML mapping (see docs/specs.md)");
   check_keys(doc, root, "", kTopKeys);
   Spec s;
   s.file = doc.file;
+  s.plugin_paths = spec_plugin_paths(doc);
   if (!root["lithe"])
     fail(doc, root, "lithe", "missing the spec version: add 'lithe: 1' at the top");
   const int64_t version = read_int(doc, root["lithe"], "lithe", 1);
@@ -692,6 +727,32 @@ YAML::Node plugin_yaml(const PluginChoice& c, Kind kind, const host::Registry& r
   return n;
 }
 }  // namespace
+
+std::vector<PathChecksum> path_checksums(const PluginChoice& c, Kind kind,
+                                         const host::Registry& reg) {
+  const auto& specs = reg.get(kind, c.name).params();
+  const Params all = Params::with_defaults(specs, c.params);
+  // A file that cannot be read (a plugin's own default that is not there) is recorded as such:
+  // the provenance is written after the runs, and must not lose them.
+  auto sum = [](const std::string& path) {
+    try {
+      return host::checksum(path);
+    } catch (const std::exception& e) {
+      return "unreadable: " + std::string(e.what());
+    }
+  };
+  std::vector<PathChecksum> out;
+  for (const ParamSpec& spec : specs) {
+    if (!is_path_param(spec)) continue;
+    if (const auto* one = std::get_if<std::string>(&all.at(spec.name))) {
+      if (!one->empty()) out.push_back({spec.name, *one, sum(*one)});
+    } else if (const auto* many = std::get_if<std::vector<std::string>>(&all.at(spec.name))) {
+      for (size_t i = 0; i < many->size(); ++i)
+        out.push_back({spec.name + "[" + std::to_string(i) + "]", (*many)[i], sum((*many)[i])});
+    }
+  }
+  return out;
+}
 
 YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
   // `threads` is left out: it never changes a result, so a study resumes under any count.

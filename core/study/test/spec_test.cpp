@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/study/run.h"
 #include "lithe/study/spec.h"
@@ -311,4 +312,66 @@ TEST_CASE("spec: study-kind and transfer mistakes are found before anything runs
   CHECK(error_of(similarity).empty());
   CHECK_THAT(error_of(similarity + "learner: {name: random}\n"),
              Catch::Contains("learner: study similarity does not use 'learner'"));
+}
+
+TEST_CASE("spec: plugin_path names plugin folders relative to the spec's folder", "[study][spec]") {
+  const fs::path dir = fs::temp_directory_path() / "lithe_spec_test_plugin_path";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "specs");
+  fs::create_directories(dir / "my_plugins");
+  const std::string spec_file = (dir / "specs" / "spec.yaml").string();
+  auto paths_of = [&](const std::string& value) {
+    return study::spec_plugin_paths(host::load_yaml_string(kGood + value, spec_file));
+  };
+  CHECK(paths_of("").empty());
+  CHECK(paths_of("plugin_path: ../my_plugins\n") ==
+        std::vector<std::string>{(dir / "my_plugins").string()});
+  CHECK(paths_of("plugin_path: [../my_plugins, " + dir.string() + "]\n").size() == 2);
+  auto error = [&](const std::string& value) {
+    try {
+      paths_of(value);
+    } catch (const host::SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK_THAT(error("plugin_path: ../no_plugins\n"),
+             Catch::Contains("plugin_path: no such file or folder") &&
+                 Catch::Contains("relative to the spec's folder"));
+  CHECK_THAT(error("plugin_path: [../my_plugins, specs/spec.yaml]\n"),
+             Catch::Contains("plugin_path[1]"));
+  CHECK_THAT(error("plugin_path: {a: 1}\n"), Catch::Contains("expected a folder"));
+  // load_spec accepts the key (and records the folders) once the registry has them.
+  auto doc = host::load_yaml_string(kGood + "plugin_path: ../my_plugins\n", spec_file);
+  CHECK(study::load_spec(doc, registry()).plugin_paths.size() == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("spec: the files path parameters name get checksums for the provenance",
+          "[study][spec][provenance]") {
+  const fs::path dir = fs::temp_directory_path() / "lithe_spec_test_path_checksums";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path table = dir / "categories.yaml";
+  std::ofstream(table) << "categories: {}\n";
+  auto sums = [&] {
+    auto doc = host::load_yaml_string(
+        replace(kGood, "{name: symbolic}", "{name: symbolic, categories: categories.yaml}"),
+        (dir / "spec.yaml").string());
+    const study::Spec s = study::load_spec(doc, registry());
+    CHECK(s.simulator.params.get_string("categories") == table.string());  // the spec's folder
+    return study::path_checksums(s.simulator, Kind::Simulator, registry());
+  };
+  const auto first = sums();
+  REQUIRE(first.size() == 1);
+  CHECK(first[0].param == "categories");
+  CHECK(first[0].path == table.string());
+  CHECK(first[0].checksum == host::checksum(table));
+  std::ofstream(table) << "categories: {}\n# edited\n";
+  CHECK(sums()[0].checksum != first[0].checksum);
+  // Plugins whose path parameters name nothing record nothing.
+  auto doc = host::load_yaml_string(kGood, "spec.yaml");
+  CHECK(study::path_checksums(study::load_spec(doc, registry()).encoder, Kind::Encoder, registry())
+            .empty());
+  fs::remove_all(dir);
 }

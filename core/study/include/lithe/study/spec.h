@@ -16,6 +16,7 @@
 //   transfer: {sources: [...], targets: [...], episodes: 160, windows: [80, 160], seeds: 3,
 //              variants: {paper: {}, frozen: {freeze_trunk_updates: 4}}}
 //   analysis: {resamples: 10000, seed: 0, reward_floor: -64, head_episodes: 10}
+//   plugin_path: [../build]        # folders of plugins of one's own, searched after the built-in
 //
 // Every key is checked: unknown keys, plugin names and parameters are SpecErrors naming the
 // file, line, key path and the valid choices.
@@ -112,9 +113,11 @@ struct Spec {
   std::string taxonomy;  // "" = the shared hierarchy_owned.json
   int threads = 0;       // runs at once (per MPI rank); 0 = the cores. Left out of resolved_spec:
                          // any count resumes any other's folder
-  uint64_t max_runs = kDefaultMaxRuns;  // the plan's limit; also left out of resolved_spec
-  std::vector<EncoderChoice> encoders;  // similarity, paper (optional for transfer)
-  TransferSpec transfer;                // transfer, paper
+  uint64_t max_runs = kDefaultMaxRuns;    // the plan's limit; also left out of resolved_spec
+  std::vector<std::string> plugin_paths;  // plugin_path, resolved; left out of resolved_spec
+                                          // (the plugins' names and versions are in it)
+  std::vector<EncoderChoice> encoders;    // similarity, paper (optional for transfer)
+  TransferSpec transfer;                  // transfer, paper
   AnalysisSpec analysis;
 
   // What the study kind runs.
@@ -136,8 +139,33 @@ const std::vector<std::string>& study_kinds();
 // parsed as YAML. Unknown paths are created (and then checked like anything else).
 void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets);
 
+// The folders `plugin_path` names (a folder or a list), against the spec's folder, each an
+// existing folder: the registry a spec is read against must have scanned them, so the command
+// line reads them first (SpecError otherwise).
+std::vector<std::string> spec_plugin_paths(const host::YamlDoc& doc);
+
 // Reads and checks a spec: keys, types, plugins (by kind), parameters, activity names.
 Spec load_spec(const host::YamlDoc& doc, const host::Registry& registry);
+
+// Whether a plugin parameter names files or folders: a string (list) called categories, folders,
+// taxonomy, checkpoint or database, or ending in _path, _file, _folder or _dir (the convention
+// third-party plugins follow; docs/new_plugin.md). A spec's relative value is relative to the
+// spec's folder, and a study records a checksum of what it names.
+bool is_path_param(const ParamSpec& spec);
+
+// A file or folder a plugin's path parameter names, and its checksum
+// (host::checksum: sha256 of the file, or of a folder's sha256sum listing).
+struct PathChecksum {
+  std::string param;  // "checkpoint", or "folders[1]" for a list's item
+  std::string path;
+  std::string checksum;
+};
+// Every non-empty path parameter of `choice` (defaults filled in), in the plugin's order: what a
+// study's provenance records, so two results are comparable only when their models, vocabularies
+// and databases were the same bytes. A plugin's own fallback for "" (wordnet's Debian
+// database) is not named, so not recorded.
+std::vector<PathChecksum> path_checksums(const PluginChoice& choice, Kind kind,
+                                         const host::Registry& registry);
 
 // The spec with every parameter resolved (defaults filled in) and the versions of lithe and
 // each plugin: what a result folder records, and what resume compares.
