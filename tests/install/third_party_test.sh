@@ -107,14 +107,14 @@ transfer:
   seeds: 1
   variants: {whole: {}, half: {value_scale: 0.5}}
 YAML
-if (cd / && $lithe validate "$work/author/specs/qtable.yaml" --plugin-path "$work/char_trigram_encoder" \
-      2>"$work/qtable.err"); then
+if (cd / && $lithe validate "$work/author/specs/qtable.yaml" $plugins 2>"$work/qtable.err"); then
   echo "validate found the qtable learner without its folder"; exit 1
 fi
 grep -q "unknown learner 'qtable'" "$work/qtable.err"
 grep -q -- "--plugin-path FOLDER, plugin_path: in the spec" "$work/qtable.err"
 # Named in the spec, relative to the spec's folder, it is found from any working directory.
-sed -i "1a plugin_path: [../../qtable_learner, ../../char_trigram_encoder]" "$work/author/specs/qtable.yaml"
+sed -i "1a plugin_path: [../../qtable_learner, ../../char_trigram_encoder, ../../watering_plants_activity]" \
+  "$work/author/specs/qtable.yaml"
 (cd / && $lithe validate "$work/author/specs/qtable.yaml")
 # An init_from option qtable does not declare is refused (by name) before anything runs.
 if (cd / && $lithe run "$work/author/specs/qtable.yaml" --set transfer.variants.half.value_scal=0.5 \
