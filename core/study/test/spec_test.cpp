@@ -315,6 +315,49 @@ TEST_CASE("spec: study-kind and transfer mistakes are found before anything runs
              Catch::Contains("learner: study similarity does not use 'learner'"));
 }
 
+TEST_CASE("spec: the shipped configs are valid, and paper.yaml is the paper's design",
+          "[study][spec][configs]") {
+  const fs::path configs = fs::path(LITHE_SOURCE_DIR) / "configs";
+  size_t read = 0;
+  for (const auto& e : fs::directory_iterator(configs)) {
+    INFO(e.path().string());
+    CHECK_NOTHROW(study::load_spec(host::load_yaml_file(e.path().string()), registry()));
+    ++read;
+  }
+  CHECK(read >= 4);  // quickstart, paper, lithe, learning_gap
+  const study::Spec paper =
+      study::load_spec(host::load_yaml_file((configs / "paper.yaml").string()), registry());
+  const std::vector<std::string> hard = {
+      "storing_food", "cleaning_kitchen_cupboard", "putting_away_Halloween_decorations",
+      "collect_misplaced_items", "putting_dishes_away_after_cleaning"};
+  std::vector<std::string> seven = hard;
+  seven.insert(seven.end(), {"locking_every_window", "cleaning_microwave_oven"});
+  // Every activity a source, window and microwave "only used as source tasks": 7 x 5 - 5 pairs.
+  CHECK(paper.study == study::StudyKind::paper);
+  CHECK(paper.transfer.sources == seven);
+  CHECK(paper.transfer.targets == hard);
+  CHECK(paper.transfer.pairs().size() == 30);
+  CHECK(paper.train.episodes == 512);
+  CHECK(paper.train.runs == 3);
+  CHECK(paper.transfer.episodes == 160);
+  CHECK(paper.transfer.windows == std::vector<uint64_t>{80, 160});
+  CHECK(paper.transfer.seeds >= 3);
+  // The paper's learner: unmasked, factored heads, index-scored objects (ppo's defaults).
+  CHECK_FALSE(paper.learner.params.has("use_mask"));
+  CHECK_FALSE(paper.learner.params.has("object_head"));
+  CHECK_FALSE(paper.learner.params.has("action_head"));
+  // lithe.yaml: the same pairs and budgets, lithe's settings, remedies against the paper's rule.
+  const study::Spec lithe =
+      study::load_spec(host::load_yaml_file((configs / "lithe.yaml").string()), registry());
+  CHECK(lithe.transfer.pairs() == paper.transfer.pairs());
+  CHECK(lithe.train.episodes == paper.train.episodes);
+  CHECK(lithe.transfer.windows == paper.transfer.windows);
+  CHECK(lithe.learner.params.get_bool("use_mask"));
+  CHECK(lithe.learner.params.get_string("object_head") == "name");
+  REQUIRE(lithe.transfer.variants.size() >= 2);
+  CHECK(lithe.transfer.variants[0].name == "paper");
+}
+
 TEST_CASE("spec: plugin_path names plugin folders relative to the spec's folder", "[study][spec]") {
   const fs::path dir = fs::temp_directory_path() / "lithe_spec_test_plugin_path";
   fs::remove_all(dir);
@@ -375,47 +418,4 @@ TEST_CASE("spec: the files path parameters name get checksums for the provenance
   CHECK(study::path_checksums(study::load_spec(doc, registry()).encoder, Kind::Encoder, registry())
             .empty());
   fs::remove_all(dir);
-}
-
-TEST_CASE("spec: the shipped configs are valid, and paper.yaml is the paper's design",
-          "[study][spec][configs]") {
-  const fs::path configs = fs::path(LITHE_SOURCE_DIR) / "configs";
-  size_t read = 0;
-  for (const auto& e : fs::directory_iterator(configs)) {
-    INFO(e.path().string());
-    CHECK_NOTHROW(study::load_spec(host::load_yaml_file(e.path().string()), registry()));
-    ++read;
-  }
-  CHECK(read >= 4);  // quickstart, paper, lithe, learning_gap
-  const study::Spec paper =
-      study::load_spec(host::load_yaml_file((configs / "paper.yaml").string()), registry());
-  const std::vector<std::string> hard = {
-      "storing_food", "cleaning_kitchen_cupboard", "putting_away_Halloween_decorations",
-      "collect_misplaced_items", "putting_dishes_away_after_cleaning"};
-  std::vector<std::string> seven = hard;
-  seven.insert(seven.end(), {"locking_every_window", "cleaning_microwave_oven"});
-  // Every activity a source, window and microwave "only used as source tasks": 7 x 5 - 5 pairs.
-  CHECK(paper.study == "paper");
-  CHECK(paper.transfer.sources == seven);
-  CHECK(paper.transfer.targets == hard);
-  CHECK(paper.transfer.pairs().size() == 30);
-  CHECK(paper.train.episodes == 512);
-  CHECK(paper.train.runs == 3);
-  CHECK(paper.transfer.episodes == 160);
-  CHECK(paper.transfer.windows == std::vector<uint64_t>{80, 160});
-  CHECK(paper.transfer.seeds >= 3);
-  // The paper's learner: unmasked, factored heads, index-scored objects (ppo's defaults).
-  CHECK_FALSE(paper.learner.params.has("use_mask"));
-  CHECK_FALSE(paper.learner.params.has("object_head"));
-  CHECK_FALSE(paper.learner.params.has("action_head"));
-  // lithe.yaml: the same pairs and budgets, lithe's settings, remedies against the paper's rule.
-  const study::Spec lithe =
-      study::load_spec(host::load_yaml_file((configs / "lithe.yaml").string()), registry());
-  CHECK(lithe.transfer.pairs() == paper.transfer.pairs());
-  CHECK(lithe.train.episodes == paper.train.episodes);
-  CHECK(lithe.transfer.windows == paper.transfer.windows);
-  CHECK(lithe.learner.params.get_bool("use_mask"));
-  CHECK(lithe.learner.params.get_string("object_head") == "name");
-  REQUIRE(lithe.transfer.variants.size() >= 2);
-  CHECK(lithe.transfer.variants[0].name == "paper");
 }
