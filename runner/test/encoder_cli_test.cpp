@@ -1,6 +1,8 @@
 // lithe encode, lithe similarity and lithe bench encoder, run as a user runs them.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -70,4 +72,30 @@ TEST_CASE("lithe bench encoder runs no reference and fetches nothing unless aske
   const auto ort = run_lithe(bench + " --ort");
   CHECK(ort.exit_code != 0);
   CHECK_THAT(ort.err, Catch::Contains("/nonexistent/lithe_tools/bench_ort.sh"));
+}
+
+TEST_CASE("lithe validate makes every encoder a spec names, with its parameters",
+          "[cli][encoder][validate]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "lithe_encoder_cli_validate";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "empty_dict");
+  const fs::path spec = dir / "spec.yaml";
+  auto write = [&](const std::string& database) {
+    std::ofstream(spec) << "lithe: 1\nname: sim\nstudy: similarity\n"
+                           "activities: [storing_food, locking_every_window]\n"
+                           "encoders: [{name: hashing}, {name: wordnet"
+                        << database << "}]\n";
+  };
+  write("");
+  const auto good = run_lithe("validate " + spec.string());
+  CHECK(good.exit_code == 0);
+  // A folder that exists but holds no database passes the spec's path check; only making the
+  // encoder finds out, and validate does.
+  write(", database: empty_dict");
+  const auto bad = run_lithe("validate " + spec.string());
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("spec.yaml:5:") && Catch::Contains("encoders[1]") &&
+                          Catch::Contains("no WordNet database"));
+  fs::remove_all(dir);
 }

@@ -15,8 +15,8 @@
 #include "recorder.h"
 #include "run_files.h"
 #include "run_plan.h"
-#include "study_files.h"
 #include "step_trace.h"
+#include "study_files.h"
 
 namespace lithe::study {
 

@@ -159,7 +159,7 @@ StudyData read_scratch_runs(const fs::path& dir) {
       for (const auto& a : spec["activities"])
         if (a["activity"]) activities.push_back(a["activity"].as<std::string>());
     } catch (const std::exception&) {  // lithe::Error (limits) or YAML::Exception
-      activities.clear();  // the folders alone still say which runs exist
+      activities.clear();              // the folders alone still say which runs exist
     }
   }
   std::vector<std::string> found;
