@@ -260,7 +260,7 @@ struct SearchBudget {
 
 // "5s", "0.5s": seconds; "200000": states.
 std::string parse_budget(const std::string& text, SearchBudget& out) {
-  const std::string usage =
+  std::string usage =  // not const: returned by value, so moved
       "expected seconds (5s) or a number of states (200000), got '" + text.substr(0, 40) + "'";
   const bool secs = !text.empty() && text.back() == 's';
   const std::string number = secs ? text.substr(0, text.size() - 1) : text;

@@ -86,7 +86,7 @@ void print_plugin(std::ostream& os, const host::PluginLibrary& p, bool with_path
 }
 
 // Markdown: "|" and line breaks would end a table cell.
-std::string cell(std::string s) {
+std::string cell(const std::string& s) {
   std::string out;
   for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
   return out;

@@ -35,29 +35,34 @@ constexpr bool kIsStdVector = false;
 template <class T, class A>
 constexpr bool kIsStdVector<std::vector<T, A>> = true;
 
+// One alternative of a parameter's value as a member of type M. A function template of its own,
+// not the body of the generic lambda below: clang 14 instantiates discarded `if constexpr`
+// branches that depend on a generic lambda's parameter together with the enclosing template's.
+template <class M, class X>
+M convert_param(const X& x, const std::string& name) {
+  if constexpr (std::is_same_v<X, M>) {
+    return x;
+  } else if constexpr (std::is_arithmetic_v<X> && std::is_arithmetic_v<M>) {
+    return static_cast<M>(x);
+  } else if constexpr (kIsStdVector<X> && kIsStdVector<M>) {
+    if constexpr (std::is_arithmetic_v<typename X::value_type> &&
+                  std::is_arithmetic_v<typename M::value_type>) {
+      M out;
+      for (const auto& e : x) out.push_back(static_cast<typename M::value_type>(e));
+      return out;
+    } else {
+      throw Error("parameter '" + name + "': its type does not fit the config member");
+    }
+  } else {
+    throw Error("parameter '" + name + "': its type does not fit the config member");
+  }
+}
+
 // A parameter's value as a member of type M: the same type, a number type it converts to
 // (int -> int32_t or uint64_t, float -> float), or a list of such numbers.
 template <class M>
 M param_as(const ParamValue& value, const std::string& name) {
-  return std::visit(
-      [&](const auto& x) -> M {
-        using X = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<X, M>) {
-          return x;
-        } else if constexpr (std::is_arithmetic_v<X> && std::is_arithmetic_v<M>) {
-          return static_cast<M>(x);
-        } else if constexpr (kIsStdVector<X> && kIsStdVector<M>) {
-          using XV = typename X::value_type;
-          using MV = typename M::value_type;
-          if constexpr (std::is_arithmetic_v<XV> && std::is_arithmetic_v<MV>) {
-            M out;
-            for (const auto& e : x) out.push_back(static_cast<MV>(e));
-            return out;
-          }
-        }
-        throw Error("parameter '" + name + "': its type does not fit the config member");
-      },
-      value);
+  return std::visit([&](const auto& x) -> M { return convert_param<M>(x, name); }, value);
 }
 }  // namespace detail
 
