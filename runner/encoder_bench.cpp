@@ -128,8 +128,9 @@ nlohmann::json lithe_gemm_peak() {
   return nullptr;
 }
 
-// NOLINTNEXTLINE(readability-function-size): one measurement after another (lithe, ONNX Runtime,
+// Over the function-size limit: one measurement after another (lithe, ONNX Runtime,
 // PyTorch, the GEMM peak) in the order they are printed; to split (docs/development.md).
+// NOLINTNEXTLINE(readability-function-size)
 int bench_encoder(Context& ctx, EncoderBenchArgs a) {
   const bool bert = a.encoder.name == "bert";
   const fs::path work = fs::temp_directory_path() / "lithe_bench_encoder";

@@ -192,8 +192,9 @@ std::string study_name(const nlohmann::json& provenance) {
 
 // --- report ----------------------------------------------------------------------------------
 
-// NOLINTNEXTLINE(readability-function-size): the report's sections in reading order; issue 21's
+// Over the function-size limit: the report's sections in reading order; issue 21's
 // answer-first report rewrites it as one function per section (docs/development.md).
+// NOLINTNEXTLINE(readability-function-size)
 void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
                   const std::vector<Figure>& figures, const std::string& figures_note,
                   const nlohmann::json& provenance) {

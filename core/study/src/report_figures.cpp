@@ -168,6 +168,9 @@ bool gnuplot_available() {
   return std::system(("command -v " + shell_quote(program()) + " >/dev/null 2>&1").c_str()) == 0;
 }
 
+// Over the function-size limit: every figure of a study in the report's order
+// (121 lines); issue 21's report work is to give each figure its function (docs/development.md).
+// NOLINTNEXTLINE(readability-function-size)
 std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const StudyData& data) {
   if (!gnuplot_available())
     throw Error("gnuplot ('" + program() +

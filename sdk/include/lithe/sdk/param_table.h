@@ -48,6 +48,7 @@ M convert_param(const X& x, const std::string& name) {
     if constexpr (std::is_arithmetic_v<typename X::value_type> &&
                   std::is_arithmetic_v<typename M::value_type>) {
       M out;
+      out.reserve(x.size());
       for (const auto& e : x) out.push_back(static_cast<typename M::value_type>(e));
       return out;
     } else {
