@@ -1,8 +1,9 @@
 // lithe report DIR: redraws results.json, the matrices, the figures and the report of a study
 // folder from its inputs (curves.csv, similarity.csv, failures.csv) alone.
-#include <fstream>
+#include <charconv>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli.h"
 #include "lithe/sdk/error.h"
@@ -12,12 +13,37 @@ namespace lithe::runner {
 
 namespace {
 
+// Read as text: CLI11 would wrap -3 into an unsigned 18446744073709551613, and its range check
+// prints "Value 0 not in range 0.000000 to 1797693...".
 struct ReportArgs {
   std::string dir;
-  std::vector<uint64_t> windows;
-  uint64_t resamples = 0;
-  int64_t seed = -1;
+  std::vector<std::string> windows;
+  std::string resamples, seed;
 };
+
+// An integer of at least `min`, or InvalidArgument in the words of the spec's validation.
+uint64_t count_arg(const std::string& option, const std::string& text, int64_t min) {
+  int64_t v = 0;
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || p != text.data() + text.size())
+    throw InvalidArgument(option + ": expected an int, got '" + text + "'");
+  if (ec != std::errc() || v < min)
+    throw InvalidArgument(option + ": " + text + " is out of range [" + std::to_string(min) +
+                          ", inf]");
+  return static_cast<uint64_t>(v);
+}
+
+std::optional<std::vector<uint64_t>> windows_arg(const std::vector<std::string>& texts) {
+  if (texts.empty()) return std::nullopt;
+  std::vector<uint64_t> windows;
+  for (const auto& t : texts) {
+    const uint64_t w = count_arg("--windows", t, 1);
+    if (std::find(windows.begin(), windows.end(), w) != windows.end())
+      throw InvalidArgument("--windows: window " + std::to_string(w) + " is listed twice");
+    windows.push_back(w);
+  }
+  return windows;
+}
 
 }  // namespace
 
@@ -30,44 +56,41 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--windows", args->windows,
-                  "transfer windows in episodes (default: as recorded, else 80 160)")
+                  "transfer windows in episodes, each at most a transfer run's length "
+                  "(default: as recorded, else the spec's)")
       ->type_name("W...");
   cmd->add_option("--resamples", args->resamples,
-                  "bootstrap resamples (default: as recorded, else 10000)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "bootstrap seed (default: as recorded, else 0)")
-      ->check(CLI::NonNegativeNumber);
+                  "bootstrap resamples, at least 1 (default: as recorded, else the spec's)")
+      ->type_name("N");
+  cmd->add_option("--seed", args->seed, "bootstrap seed (default: as recorded, else the spec's)")
+      ->type_name("S");
   cmd->callback([&ctx, &run, args] {
     run = [&ctx, args] {
       namespace fs = std::filesystem;
       const fs::path dir = args->dir;
-      const study::StudyData data = study::read_study_folder(dir);
-      // What an earlier results.json recorded is kept: the provenance of the runs, their
-      // metrics, and the options, so a redraw computes the same numbers.
-      nlohmann::json provenance = study::folder_provenance(dir);
-      study::AnalysisOptions options;
-      nlohmann::json metrics;
-      const fs::path previous = dir / "results.json";
-      if (fs::exists(previous)) {
-        nlohmann::json j;
-        try {
-          j = nlohmann::json::parse(std::ifstream(previous));
-        } catch (const nlohmann::json::exception& e) {
-          throw InvalidArgument(previous.string() + ": not valid JSON (" + e.what() +
-                                "); delete it to redraw with default options");
-        }
-        if (j.contains("provenance")) provenance = j["provenance"];
-        if (j.contains("metrics")) metrics = j["metrics"];
-        if (j.contains("analysis_options"))
-          options = study::options_from_json(j["analysis_options"], previous.string());
-      }
-      if (!args->windows.empty()) options.windows = args->windows;
-      if (args->resamples) options.bootstrap.resamples = args->resamples;
-      if (args->seed >= 0) options.bootstrap.seed = static_cast<uint64_t>(args->seed);
-      auto out = study::write_outputs(dir, data, options, provenance,
-                                      ctx.quiet ? nullptr : &std::cerr, metrics);
+      // The command line first: a typing error costs no reading.
+      const auto windows = windows_arg(args->windows);
+      const auto resamples = args->resamples.empty()
+                                 ? std::nullopt
+                                 : std::optional(count_arg("--resamples", args->resamples, 1));
+      const auto seed =
+          args->seed.empty() ? std::nullopt : std::optional(count_arg("--seed", args->seed, 0));
+      // What an earlier results.json of this spec recorded is kept: the provenance of the
+      // runs, their metrics, and the options, so a redraw computes the same numbers.
+      study::FolderInputs in = study::read_report_folder(dir);
+      if (windows) in.options.windows = *windows;
+      if (resamples) in.options.bootstrap.resamples = *resamples;
+      if (seed) in.options.bootstrap.seed = *seed;
+      study::check_windows(in, in.options.windows,
+                           windows ? "--windows" : "the recorded analysis_options.windows");
+      auto out = study::write_outputs(dir, in.data, in.options, in.provenance,
+                                      ctx.quiet ? nullptr : &std::cerr, in.metrics);
       std::cout << "report: " << (dir / "report.html").string() << " (" << out.figures.size()
                 << " figures, " << out.analysis.missing.size() << " missing item(s))\n";
+      if (out.figures_failed) {
+        std::cerr << "failed: " << out.figures_note << "\n";
+        return kExitRunFailure;
+      }
       return kExitOk;
     };
   });

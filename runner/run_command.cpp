@@ -210,8 +210,14 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
                   << std::setprecision(0) << 100.0 * row.success_rate << "%\n";
       }
       std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, "
-                << o.failures.size() << " failed; results in " << opt.out.string() << "\n";
-      if (std::filesystem::exists(opt.out / "report.html"))
+                << o.failures.size() << " failed";
+      if (o.interrupted)
+        std::cout << ", " << o.runs_interrupted
+                  << " not finished (interrupted); partial results in " << opt.out.string()
+                  << ": summary.* only, no results.json or report until resumed\n";
+      else
+        std::cout << "; results in " << opt.out.string() << "\n";
+      if (!o.interrupted && std::filesystem::exists(opt.out / "report.html"))
         std::cout << "report: " << (opt.out / "report.html").string() << " (" << o.figures
                   << " figures, " << o.missing.size() << " missing item(s))\n";
       if (!o.figures_note.empty()) std::cerr << "warning: " << o.figures_note << "\n";

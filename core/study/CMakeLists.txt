@@ -8,6 +8,7 @@ add_library(lithe_study STATIC
   src/report.cpp
   src/report_document.cpp
   src/report_figures.cpp
+  src/report_folder.cpp
   src/report_util.cpp
   src/run.cpp
   src/run_files.cpp

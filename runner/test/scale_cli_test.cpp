@@ -141,6 +141,16 @@ TEST_CASE("killed or interrupted midway, the same command again gives the uninte
       CHECK_THAT(err, Catch::Contains("run the same command again with --out " + out.string() +
                                       " to resume"));
       CHECK(fs::exists(out / "summary.csv"));
+      // Only summary.*: results.json (its presence: the study is complete), the report and the
+      // analysis' inputs wait for the resume (issue 23).
+      for (const char* f : {"results.json", "report.md", "report.html", "curves.csv"}) {
+        INFO(f);
+        CHECK_FALSE(fs::exists(out / f));
+      }
+      CHECK_THAT(read_file(dir / "first.out"),
+                 Catch::Contains(std::to_string(6 - done_before) + " not finished (interrupted)") &&
+                     Catch::Contains("no results.json or report until resumed") &&
+                     !Catch::Contains("report: "));
       for (const auto& e : fs::recursive_directory_iterator(out / "runs"))
         CHECK(e.path().filename() != "error.txt");
     }

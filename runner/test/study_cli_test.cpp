@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "lithe/host/files.h"
 #include "run_lithe.h"
@@ -77,6 +78,27 @@ TEST_CASE("a failed write is a failed run, never '0 failed'", "[cli][study][disk
   const auto again = run_lithe(run_args(spec, out));
   CHECK(again.exit_code == 0);
   CHECK_THAT(again.out, Catch::Contains("0 runs done, 2 resumed, 0 failed"));
+}
+
+TEST_CASE("a failed run's folder holds nothing that looks like a result", "[cli][study][disk]") {
+  const fs::path dir = scratch("failed_folder");
+  const fs::path spec = write_spec(dir);
+  const fs::path out = dir / "out";
+  REQUIRE(run_lithe(run_args(spec, out)).exit_code == 0);
+  // An attempt that saved its policy but was killed before its result.json...
+  fs::remove(run_dir(out, 0) / "result.json");
+  std::ofstream(run_dir(out, 0) / "result.json.tmp.999999999") << "{";
+  REQUIRE(fs::exists(run_dir(out, 0) / "policy"));
+  // ...then an attempt that fails: only its error.txt is left.
+  const auto r = run_lithe(run_args(spec, out), "LITHE_TEST_FAIL_WRITES=episodes.csv");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Catch::Contains("0 runs done, 1 resumed, 1 failed"));
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(run_dir(out, 0)))
+    left.push_back(e.path().filename().string());
+  CHECK(left == std::vector<std::string>{"error.txt"});
+  CHECK(fs::exists(run_dir(out, 1) / "policy"));  // the complete run is untouched
+  CHECK(fs::exists(run_dir(out, 1) / "result.json"));
 }
 
 TEST_CASE("a study on a really full disk fails and loses nothing it reported",

@@ -1,6 +1,5 @@
 #include "lithe/study/report.h"
 
-#include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -12,7 +11,6 @@
 #include <sstream>
 
 #include "lithe/host/files.h"
-#include "lithe/host/yaml_params.h"
 #include "lithe/sdk/abi.h"
 #include "lithe/sdk/error.h"
 #include "lithe_git_revision.h"
@@ -122,20 +120,6 @@ nlohmann::json build_provenance() {
                            __VERSION__}};
 }
 
-nlohmann::json folder_provenance(const fs::path& dir) {
-  nlohmann::json p = build_provenance();
-  const fs::path spec = dir / "spec.yaml";
-  if (!fs::exists(spec)) return p;
-  p["spec"] = host::read_text(spec);
-  try {
-    const YAML::Node n = host::load_yaml_file(spec.string()).root;  // bounded, as every spec
-    if (n["name"]) p["name"] = n["name"].as<std::string>();
-  } catch (const std::exception&) {  // lithe::Error (limits) or YAML::Exception
-    // The text is kept as it is; only the title falls back to "study".
-  }
-  return p;
-}
-
 nlohmann::json options_json(const AnalysisOptions& o) {
   return {{"windows", o.windows},
           {"reward_floor", o.reward_floor},
@@ -164,17 +148,24 @@ AnalysisOptions options_from_json(const nlohmann::json& j, const std::string& fi
 
 // --- results.json and matrices ---------------------------------------------------------------
 
-void write_results(const fs::path& dir, const Analysis& a, const StudyData& data,
-                   const nlohmann::json& provenance, const nlohmann::json& metrics) {
-  // Matrices as CSV, one file per measure, variant, window and statistic.
+namespace {
+
+// Matrices as CSV, one file per measure, variant, window and statistic; returns their names.
+std::set<std::string> write_matrices(const fs::path& dir, const Analysis& a,
+                                     const StudyData& data) {
+  std::set<std::string> written;
+  auto write = [&](const std::string& stem, const std::string& text) {
+    const std::string name = file_stem(stem) + ".csv";
+    write_atomically(dir / "matrices" / name, text);
+    written.insert(name);
+  };
   auto write_matrix = [&](const std::string& stem, const EstimateMatrix& m) {
     const std::pair<const char*, double Estimate::*> parts[] = {
         {"", &Estimate::value}, {"_ci_low", &Estimate::low}, {"_ci_high", &Estimate::high}};
     for (const auto& part : parts) {
       const auto field = part.second;  // captured below: no structured binding (clang < 16)
-      write_atomically(
-          dir / "matrices" / (stem + part.first + ".csv"),
-          matrix_csv(a.sources, a.targets, [&](size_t r, size_t c) { return m[r][c].*field; }));
+      write(stem + part.first,
+            matrix_csv(a.sources, a.targets, [&](size_t r, size_t c) { return m[r][c].*field; }));
     }
   };
   for (const auto& m : a.transfer) {
@@ -187,10 +178,44 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
       write_matrix("forgetting_" + m.variant + "_W" + std::to_string(w), mat);
   }
   for (const auto& s : data.similarity)
-    write_atomically(
-        dir / "matrices" / ("similarity_" + s.encoder + ".csv"),
+    write(
+        "similarity_" + s.encoder,
         matrix_csv(s.activities, s.activities, [&](size_t r, size_t c) { return s.values[r][c]; }));
+  return written;
+}
 
+// Removes what an earlier write left in `folder` and this one did not produce (the matrices and
+// figures of other windows, variants or encoders): lithe's own files only, by their prefixes and
+// endings; anything else there stays.
+void remove_outdated(const fs::path& folder, const std::set<std::string>& kept,
+                     const std::vector<std::string>& prefixes,
+                     const std::vector<std::string>& endings) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return;
+  auto starts = [](const std::string& n, const std::string& p) { return n.rfind(p, 0) == 0; };
+  auto ends = [](const std::string& n, const std::string& e) {
+    return n.size() >= e.size() && n.compare(n.size() - e.size(), e.size(), e) == 0;
+  };
+  std::vector<fs::path> outdated;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string n = e.path().filename().string();
+    if (!e.is_regular_file() || kept.count(n)) continue;
+    if (std::any_of(prefixes.begin(), prefixes.end(), [&](auto& p) { return starts(n, p); }) &&
+        std::any_of(endings.begin(), endings.end(), [&](auto& x) { return ends(n, x); }))
+      outdated.push_back(e.path());
+  }
+  for (const auto& p : outdated) fs::remove(p);
+}
+
+const std::vector<std::string> kMatrixPrefixes = {"jump_start_", "ratio_", "final_gain_",
+                                                  "forgetting_", "similarity_"};
+const std::vector<std::string> kFigurePrefixes = {"scratch_curves", "similarity_", "ratio_",
+                                                  "curves_", "scatter_"};
+
+}  // namespace
+
+void write_results(const fs::path& dir, const Analysis& a, const StudyData& data,
+                   const nlohmann::json& provenance, const nlohmann::json& metrics) {
   ojson j;
   j["lithe_results"] = 1;
   j["provenance"] = provenance;
@@ -287,15 +312,26 @@ ReportOutcome write_outputs(const fs::path& dir, const StudyData& data,
                             const AnalysisOptions& options, const nlohmann::json& provenance,
                             std::ostream* log, const nlohmann::json& metrics) {
   ReportOutcome out;
+  // What a process killed while writing left behind (its own temporaries).
+  for (const fs::path& d : {dir, dir / "matrices", dir / "figures", dir / "figures" / "data"})
+    host::remove_stale_temporaries(d);
   out.analysis = analyze(data, options);
   if (log) *log << "analysis: " << out.analysis.missing.size() << " missing item(s)\n";
+  remove_outdated(dir / "matrices", write_matrices(dir, out.analysis, data), kMatrixPrefixes,
+                  {".csv"});
+  const bool can_draw = gnuplot_available();
   try {
+    if (can_draw) fs::remove_all(dir / "figures" / "data");  // the last drawing's script and data
     out.figures = draw_figures(dir, out.analysis, data);
+    std::set<std::string> drawn;
+    for (const auto& f : out.figures) drawn.insert({f.name + ".svg", f.name + ".png"});
+    if (can_draw) remove_outdated(dir / "figures", drawn, kFigurePrefixes, {".svg", ".png"});
     if (log)
       *log << "figures: " << out.figures.size() << " in " << (dir / "figures").string() << "\n";
   } catch (const Error& e) {
     out.figures_note = std::string("No figures: ") + e.what();
-    if (log) *log << "warning: " << out.figures_note << "\n";
+    out.figures_failed = can_draw;  // gnuplot is there and could not draw them
+    if (log) *log << (can_draw ? "error: " : "warning: ") << out.figures_note << "\n";
   }
   write_report(dir, out.analysis, data, out.figures, out.figures_note, provenance);
   // Last: its presence means every other file is complete.

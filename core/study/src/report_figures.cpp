@@ -49,16 +49,17 @@ class Script {
 
   // A data file for the figure being written; returns its quoted path for the script.
   std::string data(const std::string& name, const std::string& text) {
-    const fs::path p = data_ / name;
+    const fs::path p = data_ / file_stem(name);
     write_atomically(p, text);
     // Relative to the figures folder, where gnuplot runs: the script names no absolute path,
     // so a folder is the same wherever it was made (and moved).
-    return gq((data_.filename() / name).string());
+    return gq((data_.filename() / p.filename()).string());
   }
 
   // `body` draws the figure; it is run once per terminal.
-  void figure(const fs::path& /*dir: the figures folder, where gnuplot runs*/, const Figure& f,
+  void figure(const fs::path& /*dir: the figures folder, where gnuplot runs*/, const Figure& named,
               int width, int height, const std::string& body) {
+    const Figure f{file_stem(named.name), named.caption};
     for (const auto& [term, ext] :
          {std::pair{"svg dynamic", "svg"}, std::pair{"pngcairo", "png"}}) {
       text_ << "set terminal " << term << " size " << width << "," << height

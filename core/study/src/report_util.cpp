@@ -25,6 +25,13 @@ void write_atomically(const fs::path& path, const std::string& text) {
   host::write_file_atomic(path, text);
 }
 
+std::string file_stem(const std::string& stem) {
+  constexpr size_t kMax = 120, kDigits = 16;
+  if (stem.size() <= kMax) return stem;
+  const std::string sum = host::checksum_text(stem);  // "sha256:<hex>"
+  return stem.substr(0, kMax - kDigits - 1) + "~" + sum.substr(sum.size() - 64, kDigits);
+}
+
 std::string number(double v) {
   if (std::isnan(v)) return "";
   char buf[32];

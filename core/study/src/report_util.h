@@ -13,6 +13,12 @@ namespace lithe::study::detail {
 // absent, synced; a failure is a host::WriteError naming the file and the OS error.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
 
+// The stem of a file made of names (a figure, a matrix, a figure's data): at most 120
+// characters, so that every file lithe derives from names of up to 200 characters (two in a
+// figure's) stays well under the file system's 255. A longer stem keeps its first characters and
+// ends in "~" and 16 hex digits of the whole stem's SHA-256: still unique, the same every time.
+std::string file_stem(const std::string& stem);
+
 // A number for files: shortest round-trip-safe text ("" for NaN in CSV, "nan" in labels).
 std::string number(double v);
 // A number for people, with `digits` after the point; "–" for NaN.

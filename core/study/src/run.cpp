@@ -106,6 +106,13 @@ nlohmann::json cache_json(const CachedEncoder& cache) {
   return j;
 }
 
+// Removes everything in `dir` (not `dir` itself).
+void clear_folder(const fs::path& dir) {
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(dir)) entries.push_back(e.path());
+  for (const auto& e : entries) fs::remove_all(e);
+}
+
 // The job of a run: reuse a verified complete one, else train, and write result.json last.
 // Throws on failure, after recording why in error.txt.
 std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg,
@@ -122,11 +129,11 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
     }
     say(opt.warnings, "warning: " + v.redo_reason + "; run redone\n");
   }
+  // Redone from scratch: nothing of an earlier attempt stays (result.json first: not complete
+  // while it is redone; an old policy or episodes.csv would look like this attempt's).
   fs::create_directories(dir);
-  // Not complete while it is redone.
   fs::remove(dir / "result.json");
-  fs::remove(dir / "error.txt");
-  fs::remove(dir / "steps.csv");
+  clear_folder(dir);
   try {
     if (transfer && p.source_policy.empty()) throw Error(p.no_source);
     const ActivityData activity = load_activity(reg, *p.activity, taxonomy);
@@ -176,6 +183,10 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
   } catch (const std::exception& e) {
     if (stop_requested()) throw;  // interrupted, not failed: no error.txt
     std::string why = e.what();
+    // Nothing in a failed run's folder may look like a result.
+    std::error_code ignored;
+    fs::remove_all(dir / "policy", ignored);
+    fs::remove(dir / "episodes.csv", ignored);
     try {
       host::write_file_atomic(dir / "error.txt", why + "\n");
     } catch (const std::exception& also) {

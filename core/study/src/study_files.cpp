@@ -120,6 +120,14 @@ nlohmann::json count_json(const CacheCount& c) {
           {"hit_rate", h + m > 0 ? h / (h + m) : 0.0}};
 }
 
+// An interrupted study writes only summary.*: what an earlier attempt left of the analysis
+// (results.json first: its presence says all else is complete) would claim runs not done.
+void remove_study_claims(const fs::path& out) {
+  for (const char* f :
+       {"results.json", "report.html", "report.md", "curves.csv", "similarity.csv", "failures.csv"})
+    fs::remove(out / f);
+}
+
 }  // namespace
 
 void CacheTotals::add_run(const std::string& encoder, Phase phase, const nlohmann::json& counters) {
@@ -161,13 +169,20 @@ void write_study_files(const fs::path& out, const Spec& spec, const host::Regist
       }
       write_summary(out, outcome.summary);
     }
+    if (outcome.interrupted) {
+      remove_study_claims(out);
+      return;
+    }
     write_inputs(out, results.data);
     nlohmann::json metrics{{"encoder_cache", results.cache.json()}};
     ReportOutcome r = write_outputs(out, results.data, analysis_options(spec),
                                     study_provenance(spec, reg, resolved, plan), progress, metrics);
     outcome.missing = r.analysis.missing;
     outcome.figures = r.figures.size();
-    outcome.figures_note = r.figures_note;
+    if (r.figures_failed)
+      outcome.failures.push_back("figures: " + r.figures_note);
+    else
+      outcome.figures_note = r.figures_note;
   } catch (const std::exception& e) {
     outcome.failures.push_back(std::string("summary: ") + e.what());
   }

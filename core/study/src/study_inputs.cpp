@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "folder_spec.h"
 #include "lithe/host/files.h"
 #include "lithe/host/yaml_params.h"
 #include "lithe/sdk/error.h"
@@ -136,7 +137,10 @@ void write_inputs(const fs::path& dir, const StudyData& data) {
       for (size_t c = 0; c < m.activities.size(); ++c)
         sim += csv_name(m.encoder, "encoder") + "," + csv_name(m.activities[r], "activity") + "," +
                m.activities[c] + "," + number(m.values[r][c]) + "\n";
-  if (!data.similarity.empty()) write_atomically(dir / "similarity.csv", sim);
+  if (!data.similarity.empty())
+    write_atomically(dir / "similarity.csv", sim);
+  else
+    fs::remove(dir / "similarity.csv");  // an earlier attempt's
 
   std::string failures = "study,source,target,variant,run,reason\n";
   for (const auto& f : data.failures) {
@@ -146,7 +150,10 @@ void write_inputs(const fs::path& dir, const StudyData& data) {
     failures += name(f.study) + "," + f.source + "," + f.target + "," + f.variant + "," +
                 std::to_string(f.run) + "," + reason + "\n";
   }
-  if (!data.failures.empty()) write_atomically(dir / "failures.csv", failures);
+  if (!data.failures.empty())
+    write_atomically(dir / "failures.csv", failures);
+  else
+    fs::remove(dir / "failures.csv");  // an earlier attempt's: those runs are done now
 }
 
 StudyData read_scratch_runs(const fs::path& dir) {
@@ -217,6 +224,20 @@ StudyData read_study_folder(const fs::path& dir) {
   StudyData d;
   const fs::path curves_file = dir / "curves.csv";
   if (!fs::exists(curves_file)) {
+    // Only a scratch study's runs are read back here; a transfer study's (baseline/,
+    // transfer/) need the plan's source choices, which lithe run makes.
+    const detail::FolderSpec spec = detail::read_folder_spec(dir);
+    const bool scratch = spec.file.empty()
+                             ? !fs::exists(dir / "baseline") && !fs::exists(dir / "transfer")
+                             : spec.study == "scratch";
+    if (!scratch)
+      throw InvalidArgument(
+          dir.string() + ": no curves.csv, and this is a " +
+          (spec.study.empty() ? std::string("transfer") : spec.study) +
+          " study, whose runs only lithe run reads back: run the study's `lithe run SPEC --out " +
+          dir.string() +
+          "` again to write curves.csv and the analysis from them (finished runs "
+          "are reused)");
     if (fs::is_directory(dir / "runs")) return read_scratch_runs(dir);
     throw InvalidArgument(dir.string() +
                           ": no curves.csv and no runs/ here (is this a study's output folder?)");

@@ -31,6 +31,11 @@ class WriteError : public Error {
 // place, with every write checked.
 void write_file_atomic(const std::filesystem::path& path, std::string_view text);
 
+// Removes the temporaries write_file_atomic left in `dir` (not below it) when a process was
+// killed between writing and renaming (`NAME.tmp.PID`), of processes that no longer exist; a
+// living process's are its writes in progress and stay. Returns how many it removed.
+size_t remove_stale_temporaries(const std::filesystem::path& dir);
+
 // Makes a file or folder tree someone else wrote (a plugin's saved policy) durable: fsyncs every
 // file and then the folders. Throws WriteError when it is missing or cannot be synced.
 void sync_tree(const std::filesystem::path& path);

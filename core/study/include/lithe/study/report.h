@@ -14,7 +14,7 @@
 #define LITHE_STUDY_REPORT_H_
 
 #include <filesystem>
-#include <nlohmann/json_fwd.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -41,10 +41,8 @@ StudyData read_scratch_runs(const std::filesystem::path& dir);
 // Provenance every results.json carries besides what the caller adds (resolved spec, plugins):
 // lithe's version, the SDK ABI version, the git revision built from, the compiler.
 nlohmann::json build_provenance();
-// build_provenance() plus the folder's spec.yaml (as `spec`, its text) and the study's `name`.
-nlohmann::json folder_provenance(const std::filesystem::path& dir);
 
-// results.json and matrices/*.csv.
+// results.json (write_outputs writes the matrices/*.csv before it).
 // `metrics`: run-time figures the study records besides the analysis (the encoder caches'
 // hits and misses), written as results.json's `metrics` when not null.
 void write_results(const std::filesystem::path& dir, const Analysis& a, const StudyData& data,
@@ -67,15 +65,36 @@ void write_report(const std::filesystem::path& dir, const Analysis& a, const Stu
 
 // Everything after the runs: analysis, matrices, figures, report, and results.json last. `log` gets
 // one line per step (nullptr: silent). A missing gnuplot is reported in the report and the
-// log, not thrown: the numbers are still written.
+// log, not thrown: the numbers are still written; so is gnuplot failing, but that is marked
+// `figures_failed` for the caller to fail. Matrices and figures an earlier write left that this one
+// does not produce (other windows) are removed, and temporaries of killed processes.
 struct ReportOutcome {
   Analysis analysis;
   std::vector<Figure> figures;
-  std::string figures_note;  // why there are no figures, if there are none
+  std::string figures_note;     // why there are no figures, if there are none
+  bool figures_failed = false;  // gnuplot is installed and failed: the figures are a failure
 };
 ReportOutcome write_outputs(const std::filesystem::path& dir, const StudyData& data,
                             const AnalysisOptions& options, const nlohmann::json& provenance,
                             std::ostream* log, const nlohmann::json& metrics);
+
+// What `lithe report DIR` redraws a study folder with: its data (read_study_folder), the options
+// and provenance of its results.json when that was written for the folder's spec.yaml, else the
+// spec's own options (transfer.windows, the analysis block) and the spec as provenance. Throws
+// InvalidArgument for another study's results.json (the first line where the specs differ) and
+// what the bounded YAML reader throws for a spec.yaml it refuses.
+struct FolderInputs {
+  StudyData data;
+  AnalysisOptions options;
+  nlohmann::json provenance, metrics;
+  uint64_t transfer_episodes = 0;  // a transfer run's length (0: no transfer study)
+  std::string episodes_from;       // where that length comes from, for messages
+};
+FolderInputs read_report_folder(const std::filesystem::path& dir);
+// Refuses a window longer than the transfer runs, as the spec's validation does; `given_as`
+// names where the windows came from (--windows).
+void check_windows(const FolderInputs& in, const std::vector<uint64_t>& windows,
+                   const std::string& given_as);
 
 // Analysis options recorded in results.json, so a redraw computes the same numbers.
 nlohmann::json options_json(const AnalysisOptions& o);
