@@ -4,15 +4,16 @@
 #include <signal.h>
 #include <sys/mount.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
-#include <vector>
 
 #include "lithe/host/files.h"
 #include "run_lithe.h"
@@ -89,14 +90,20 @@ TEST_CASE("a failed run's folder holds nothing that looks like a result", "[cli]
   fs::remove(run_dir(out, 0) / "result.json");
   std::ofstream(run_dir(out, 0) / "result.json.tmp.999999999") << "{";
   REQUIRE(fs::exists(run_dir(out, 0) / "policy"));
-  // ...then an attempt that fails: only its error.txt is left.
+  // ...then an attempt that fails before its first episode: its error.txt, and an episodes.csv
+  // without episodes (not the earlier attempt's), are all that is left.
   const auto r = run_lithe(run_args(spec, out), "LITHE_TEST_FAIL_WRITES=episodes.csv");
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.out, Catch::Contains("0 runs done, 1 resumed, 1 failed"));
-  std::vector<std::string> left;
+  std::set<std::string> left;
   for (const auto& e : fs::directory_iterator(run_dir(out, 0)))
-    left.push_back(e.path().filename().string());
-  CHECK(left == std::vector<std::string>{"error.txt"});
+    left.insert(e.path().filename().string());
+  left.erase("episodes.csv");
+  CHECK(left == std::set<std::string>{"error.txt"});
+  if (fs::exists(run_dir(out, 0) / "episodes.csv")) {
+    const std::string episodes = read_file(run_dir(out, 0) / "episodes.csv");
+    CHECK(std::count(episodes.begin(), episodes.end(), '\n') <= 1);  // a header at most
+  }
   CHECK(fs::exists(run_dir(out, 1) / "policy"));  // the complete run is untouched
   CHECK(fs::exists(run_dir(out, 1) / "result.json"));
 }

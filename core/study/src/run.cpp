@@ -183,10 +183,10 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
   } catch (const std::exception& e) {
     if (stop_requested()) throw;  // interrupted, not failed: no error.txt
     std::string why = e.what();
-    // Nothing in a failed run's folder may look like a result.
+    // No policy in a failed run's folder (a save that failed midway); its episodes.csv holds
+    // only this attempt's episodes before the failure, beside error.txt.
     std::error_code ignored;
     fs::remove_all(dir / "policy", ignored);
-    fs::remove(dir / "episodes.csv", ignored);
     try {
       host::write_file_atomic(dir / "error.txt", why + "\n");
     } catch (const std::exception& also) {
