@@ -4,6 +4,9 @@
 #include <unicode/normalizer2.h>
 #include <unicode/uchar.h>
 #include <unicode/unistr.h>
+#include <unicode/utypes.h>
+
+#include <dlfcn.h>
 
 #include <array>
 #include <fstream>
@@ -34,7 +37,21 @@ std::string to_utf8(const std::u32string& s) {
   return out;
 }
 
+// ICU keeps its normaliser singletons until u_cleanup(), which is unsafe while anything else in
+// the process uses ICU. Unloading this plugin would unload ICU with them (a leak to LeakSanitizer
+// and to a long-lived host that reloads plugins): keep ICU loaded for the process's lifetime.
+void keep_icu_loaded() {
+  static const bool pinned = [] {
+    Dl_info where{};
+    if (dladdr(reinterpret_cast<void*>(&u_errorName), &where) == 0 || where.dli_fname == nullptr)
+      return false;
+    return dlopen(where.dli_fname, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE) != nullptr;
+  }();
+  (void)pinned;
+}
+
 std::u32string normalized(const std::u32string& s, bool decompose) {
+  keep_icu_loaded();
   UErrorCode err = U_ZERO_ERROR;
   const icu::Normalizer2* n =
       decompose ? icu::Normalizer2::getNFDInstance(err) : icu::Normalizer2::getNFCInstance(err);
