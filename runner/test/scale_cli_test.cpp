@@ -118,6 +118,11 @@ TEST_CASE("killed or interrupted midway, the same command again gives the uninte
   for (int sig : {SIGKILL, SIGINT}) {
     INFO("signal " << sig);
     const fs::path out = dir / ("out_" + std::to_string(sig));
+    // What a complete earlier attempt left (its runs since redone): an interrupted study must
+    // not leave it claiming completeness.
+    fs::create_directories(out);
+    for (const char* f : {"results.json", "report.md", "report.html", "curves.csv"})
+      fs::copy_file(whole / f, out / f);
     const pid_t pid = spawn_lithe({"run", spec.string(), "--out", out.string()}, dir / "first.out",
                                   dir / "first.err");
     REQUIRE(pid > 0);
