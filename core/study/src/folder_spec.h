@@ -24,6 +24,11 @@ struct FolderSpec {
   std::optional<double> reward_floor;
 };
 
+// Where two spec texts first differ, for messages: "line N: 'X' in <a_name>, 'Y' in <b_name>"
+// ("" when they are the same).
+std::string first_difference(const std::string& a, const std::string& b, const std::string& a_name,
+                             const std::string& b_name);
+
 // Throws what the bounded reader throws (a size or alias limit, a second document, malformed
 // YAML), naming the file and line, and InvalidArgument for a value of the wrong type.
 FolderSpec read_folder_spec(const std::filesystem::path& dir);

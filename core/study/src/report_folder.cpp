@@ -47,23 +47,23 @@ FolderSpec read_folder_spec(const fs::path& dir) {
   return s;
 }
 
-}  // namespace detail
-
-namespace {
-
-// The first line where two texts differ.
-std::string first_difference(const std::string& a, const std::string& b) {
+std::string first_difference(const std::string& a, const std::string& b, const std::string& a_name,
+                             const std::string& b_name) {
   std::istringstream sa(a), sb(b);
   std::string la, lb;
   for (int line = 1;; ++line) {
     const bool ga = static_cast<bool>(std::getline(sa, la));
     const bool gb = static_cast<bool>(std::getline(sb, lb));
-    if (!ga && !gb) return "the same text";
+    if (!ga && !gb) return "";
     if (!ga || !gb || la != lb)
-      return "line " + std::to_string(line) + ": '" + (gb ? lb : "") + "' in spec.yaml, '" +
-             (ga ? la : "") + "' in results.json";
+      return "line " + std::to_string(line) + ": '" + (ga ? la : "") + "' in " + a_name + ", '" +
+             (gb ? lb : "") + "' in " + b_name;
   }
 }
+
+}  // namespace detail
+
+namespace {
 
 // The analysis options a study's spec gives (study_files.cpp's analysis_options, from the
 // resolved spec's text).
@@ -115,7 +115,8 @@ FolderInputs read_report_folder(const fs::path& dir) {
     throw InvalidArgument(
         previous.string() + " was not written for " + spec.file.string() + " (" +
         (recorded && recorded->is_string()
-             ? first_difference(recorded->get<std::string>(), spec.text)
+             ? detail::first_difference(spec.text, recorded->get<std::string>(), "spec.yaml",
+                                        "results.json")
              : std::string("it records no spec")) +
         "): it is another study's; move it away to redraw with the spec's options");
   if (j.contains("provenance")) in.provenance = j["provenance"];

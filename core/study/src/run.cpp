@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
-#include <sstream>
 
+#include "folder_spec.h"
 #include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/encoder_cache.h"
@@ -59,21 +59,6 @@ std::string emit(const YAML::Node& n) {
   return std::string(e.c_str()) + "\n";
 }
 
-// The first line where two texts differ, for a readable "different spec" message.
-std::string first_difference(const std::string& a, const std::string& b) {
-  std::istringstream sa(a), sb(b);
-  std::string la, lb;
-  int line = 1;
-  while (true) {
-    bool ga = static_cast<bool>(std::getline(sa, la)), gb = static_cast<bool>(std::getline(sb, lb));
-    if (!ga && !gb) return "";
-    if (!ga || !gb || la != lb)
-      return "line " + std::to_string(line) + ": was '" + (ga ? la : "") + "', now '" +
-             (gb ? lb : "") + "'";
-    ++line;
-  }
-}
-
 // Throws SpecError when `spec_file` holds another resolved spec than `resolved`.
 void check_same_spec(const Spec& spec, const fs::path& out, const fs::path& spec_file,
                      const std::string& resolved) {
@@ -83,7 +68,8 @@ void check_same_spec(const Spec& spec, const fs::path& out, const fs::path& spec
     throw host::SpecError(
         host::SourceLocation{spec.file, 0, 0}, "",
         "the output folder " + out.string() + " holds results of a different spec (" +
-            first_difference(before, resolved) + "); choose another --out or delete the folder");
+            first_difference(before, resolved, "the folder's spec.yaml", "this spec") +
+            "); choose another --out or delete the folder");
 }
 
 // A run's cache counters (its own view: the same on any thread and rank count), and what the
