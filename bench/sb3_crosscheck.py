@@ -8,7 +8,13 @@ lithe's ppo sees by default); lithe's ppo with its defaults (SB3's) through `lit
 symbolic simulator, EPISODES episodes, seeds 0..SEEDS-1 each, in the same run.
 
     bench/sb3_crosscheck.py --out /tmp/xcheck [--episodes 512] [--seeds 5] [--activities A,B]
-    bench/sb3_crosscheck.py --out /tmp/xcheck --report   # the tables and the figure only
+        [--jobs 2] [--first cleaning_microwave_oven,locking_every_window]
+    bench/sb3_crosscheck.py --out /tmp/xcheck --report   # the tables and the figures only
+
+The runs go in --jobs processes at once: lithe's side as one `lithe run` on one thread, SB3's
+one process per run, in this order: every seed of the --first activities, then the others seed
+by seed (seed 0 of each, then seed 1...), so a run cut short by a deadline has the activities
+that matter most complete and a few seeds of every other.
 
 Each SB3 run writes <out>/sb3/<activity>/seed_<k>.csv (one line per episode: reward, length)
 when it finishes; a rerun skips the runs already there, and --report uses what is there, so a
@@ -81,18 +87,52 @@ def write_episodes(path, rows):
     os.replace(tmp, path)
 
 
-def lithe_runs(lithe_bin, activities, episodes, seeds, out):
+def lithe_command(lithe_bin, activities, episodes, seeds, out, trace):
+    """`lithe run` of lithe's side on one thread (resumes what a previous call finished)."""
     spec = os.path.join(out, "lithe_spec.yaml")
     with open(spec, "w") as f:
         f.write(f"lithe: 1\nname: sb3_crosscheck\nseed: 0\nstudy: scratch\n"
                 f"activities: [{', '.join(activities)}]\nsimulator: {{name: symbolic}}\n"
                 f"encoder: {{name: hashing}}\nlearner: {{name: ppo}}\n"
                 f"train: {{episodes: {episodes}, runs: {seeds}}}\n")
-    start = time.time()
-    subprocess.run([lithe_bin, "-q", "run", spec, "--out", os.path.join(out, "lithe")],
-                   check=True, stdout=subprocess.DEVNULL)
-    print(f"lithe ppo: {len(activities)} activities x {seeds} runs in {time.time() - start:.0f} s",
-          flush=True)
+    return [lithe_bin, "-q", "run", spec, "--out", os.path.join(out, "lithe"), "--set",
+            "threads=1"] + (["--trace"] if trace else [])
+
+
+def sb3_order(activities, seeds, first):
+    """(activity, seed) of SB3's runs: every seed of `first`, then the rest seed by seed."""
+    head = [(a, k) for a in activities if a in first for k in range(seeds)]
+    return head + [(a, k) for k in range(seeds) for a in activities if a not in first]
+
+
+def run_jobs(jobs, width):
+    """Runs the (name, command) jobs, `width` processes at once, in order; fails on the first
+    that fails (after the others running end), naming it."""
+    running, failed = [], []
+    for name, command in jobs:
+        while len(running) >= width:
+            running, failed = wait_one(running, failed)
+        if failed:
+            break
+        print(f"start {name}", flush=True)
+        running.append((name, time.time(), subprocess.Popen(command)))
+    while running:
+        running, failed = wait_one(running, failed)
+    if failed:
+        sys.exit(f"sb3_crosscheck: failed: {', '.join(failed)}")
+
+
+def wait_one(running, failed):
+    pid, status = os.wait()
+    for job in running:
+        name, start, proc = job
+        if proc.pid == pid:
+            proc.returncode = os.waitstatus_to_exitcode(status)
+            print(f"done {name} in {time.time() - start:.0f} s (exit {proc.returncode})",
+                  flush=True)
+            return [j for j in running if j is not job], failed + (
+                [name] if proc.returncode else [])
+    return running, failed
 
 
 def final(rewards):
@@ -131,52 +171,52 @@ def binned(rewards, width):
     return rewards[: n * width].reshape(n, width).mean(axis=1)
 
 
-def report(out, activities, seeds, episodes, width=32, partial=False):
+def report(out, activities, seeds, width=32, partial=False):
     lines = ["| activity | paper (Table 1) | episodes | SB3 PPO final (seeds: range) | lithe ppo "
              "final (seeds: range) |", "|---|---:|---:|---:|---:|"]
-    data = os.path.join(out, "curves.dat")
-    plotted = []
-    with open(data, "w") as f:
-        for activity in activities:
-            sides = curves(out, activity, seeds, partial)
-            cells = []
-            for side in ("sb3", "lithe"):
-                finals = [final(r) for r in sides[side]]
-                cells.append(f"{np.mean(finals):.1f} ({len(finals)}: {min(finals):.1f} to "
-                             f"{max(finals):.1f})" if finals else "not run")
-            n = min((len(r) for rs in sides.values() for r in rs), default=0)
-            lines.append(f"| {activity} | {PAPER_TABLE1[activity]} | {n} | {cells[0]} | "
-                         f"{cells[1]} |")
-            if not (sides["sb3"] and sides["lithe"]):
-                continue
-            f.write(f"# {activity}\n")
-            means = {s: np.mean([binned(r, width) for r in sides[s]], axis=0) for s in sides}
-            for i in range(min(len(means["sb3"]), len(means["lithe"]))):
-                f.write(f"{(i + 1) * width} {means['sb3'][i]:.3f} {means['lithe'][i]:.3f}\n")
-            f.write("\n\n")
-            plotted.append(activity)
+    for activity in activities:
+        sides = curves(out, activity, seeds, partial)
+        cells = []
+        for side in ("sb3", "lithe"):
+            finals = [final(r) for r in sides[side]]
+            cells.append(f"{np.mean(finals):.1f} ({len(finals)}: {min(finals):.1f} to "
+                         f"{max(finals):.1f})" if finals else "not run")
+        n = min((len(r) for rs in sides.values() for r in rs), default=0)
+        lines.append(f"| {activity} | {PAPER_TABLE1[activity]} | {n} | {cells[0]} | "
+                     f"{cells[1]} |")
+        if sides["sb3"] and sides["lithe"]:
+            plot(out, activity, sides, width)
     table = "\n".join(lines)
     with open(os.path.join(out, "table.md"), "w") as f:
         f.write(table + "\n")
     print(table)
-    if plotted:
-        plot(out, data, plotted, width)
 
 
-def plot(out, data, activities, width):
-    cols = min(4, len(activities))
-    rows = (len(activities) + cols - 1) // cols
-    script = [f"set terminal svg size {360 * cols},{280 * rows} font 'sans,11'",
-              f"set output '{os.path.join(out, 'curves.svg')}'",
-              f"set multiplot layout {rows},{cols}", "set key bottom right",
-              "set xlabel 'episode'", "set ylabel 'mean reward'"]
-    for i, a in enumerate(activities):
-        script += [f"set title '{a}' noenhanced",
-                   f"plot '{data}' index {i} using 1:2 with lines lw 2 title 'SB3 PPO', "
-                   f"'' index {i} using 1:3 with lines lw 2 title 'lithe ppo'"]
-    script.append("unset multiplot")
+def plot(out, activity, sides, width):
+    """<out>/curves_<activity>.svg: each side's mean over its seeds of width-episode bins, and
+    the band from the lowest to the highest seed's bin."""
+    data = os.path.join(out, f"curves_{activity}.dat")
+    bins = {s: np.array([binned(r, width) for r in rs]) for s, rs in sides.items()}
+    n = min(b.shape[1] for b in bins.values())
+    with open(data, "w") as f:
+        f.write("# episode, then mean min max of SB3's seeds, then of lithe's\n")
+        for i in range(n):
+            cols = [f"{v:.3f}" for s in ("sb3", "lithe")
+                    for v in (bins[s][:, i].mean(), bins[s][:, i].min(), bins[s][:, i].max())]
+            f.write(f"{(i + 1) * width} {' '.join(cols)}\n")
+    svg = os.path.join(out, f"curves_{activity}.svg")
+    label = {s: f"{name} ({len(sides[s])} seeds)" for s, name in (("sb3", "SB3 PPO"),
+                                                                  ("lithe", "lithe ppo"))}
+    script = ["set terminal svg size 560,360 font 'sans,11'", f"set output '{svg}'",
+              f"set title '{activity}: mean reward of {width}-episode bins' noenhanced",
+              "set key top left noenhanced", "set xlabel 'episode'", "set ylabel 'reward'",
+              "set style fill transparent solid 0.2 noborder",
+              f"plot '{data}' using 1:3:4 with filledcurves lc rgb '#1f77b4' notitle, "
+              f"'' using 1:6:7 with filledcurves lc rgb '#d62728' notitle, "
+              f"'' using 1:2 with lines lw 2 lc rgb '#1f77b4' title '{label['sb3']}', "
+              f"'' using 1:5 with lines lw 2 lc rgb '#d62728' title '{label['lithe']}'"]
     subprocess.run(["gnuplot"], input="\n".join(script), text=True, check=True)
-    print(f"figure: {os.path.join(out, 'curves.svg')} (means over seeds of {width}-episode bins)")
+    print(f"figure: {svg} (mean and seeds' range of {width}-episode bins)")
 
 
 def main():
@@ -185,11 +225,16 @@ def main():
     ap.add_argument("--episodes", type=int, default=512)
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--activities", default=",".join(PAPER))
+    ap.add_argument("--first", default="cleaning_microwave_oven,locking_every_window",
+                    help="activities whose SB3 seeds all run before the others'")
+    ap.add_argument("--jobs", type=int, default=1, help="processes at once")
     ap.add_argument("--lithe", default=os.path.join(os.path.dirname(__file__), "..", "build",
                                                     "release", "bin", "lithe"))
-    ap.add_argument("--report", action="store_true", help="only the tables and the figure")
+    ap.add_argument("--report", action="store_true", help="only the tables and the figures")
     ap.add_argument("--partial", action="store_true",
                     help="report: include SB3 runs still going, every run cut to the same length")
+    ap.add_argument("--trace", action="store_true",
+                    help="lithe's runs also write steps.csv (scripts/learning_gap.py reads them)")
     ap.add_argument("--sb3-only", action="store_true", help="skip lithe's runs")
     ap.add_argument("--lithe-only", action="store_true", help="skip SB3's runs")
     ap.add_argument("--one", help="internal: ACTIVITY,SEED,PATH: one SB3 run in this process")
@@ -201,17 +246,18 @@ def main():
     activities = a.activities.split(",")
     os.makedirs(a.out, exist_ok=True)
     if not a.report:
-        if not a.sb3_only:
-            lithe_runs(a.lithe, activities, a.episodes, a.seeds, a.out)
-        for activity in [] if a.lithe_only else activities:
+        jobs = [] if a.sb3_only else [("lithe ppo", lithe_command(
+            a.lithe, activities, a.episodes, a.seeds, a.out, a.trace))]
+        for activity, k in [] if a.lithe_only else sb3_order(activities, a.seeds,
+                                                             a.first.split(",")):
             os.makedirs(os.path.join(a.out, "sb3", activity), exist_ok=True)
-            for k in range(a.seeds):
-                path = os.path.join(a.out, "sb3", activity, f"seed_{k}.csv")
-                if not os.path.exists(path):  # each run in its own process: torch's state
-                    subprocess.run([sys.executable, __file__, "--out", a.out, "--episodes",
-                                    str(a.episodes), "--one", f"{activity},{k},{path}"],
-                                   check=True)
-    report(a.out, activities, a.seeds, a.episodes, partial=a.partial)
+            path = os.path.join(a.out, "sb3", activity, f"seed_{k}.csv")
+            if not os.path.exists(path):  # each run in its own process: torch's state
+                jobs.append((f"sb3 {activity} seed {k}", [
+                    sys.executable, __file__, "--out", a.out, "--episodes", str(a.episodes),
+                    "--one", f"{activity},{k},{path}"]))
+        run_jobs(jobs, a.jobs)
+    report(a.out, activities, a.seeds, partial=a.partial)
     with open(os.path.join(a.out, "settings.json"), "w") as f:
         json.dump(vars(a), f)
 
