@@ -141,12 +141,19 @@ def final(rewards):
     return float(np.mean(rewards[-k:]))
 
 
+def solved(lengths, max_steps=64):
+    """The fraction of the last 10% of episodes that ended before the step limit (the paper's
+    activities stop at max_steps 64 and terminate only when the goal holds)."""
+    k = max(1, len(lengths) // 10)
+    return float(np.mean(lengths[-k:] < max_steps))
+
+
 def read_rewards(path, column="reward"):
     with open(path) as f:
         return np.array([float(r[column]) for r in csv.DictReader(f)])
 
 
-def curves(out, activity, seeds, partial=False):
+def curves(out, activity, seeds, partial=False, column="reward"):
     """{side: [rewards of each seed's run]} for the runs that are there. With partial, SB3 runs
     still going count with the episodes they have, and every run of the activity (both sides)
     is cut to the fewest episodes any has, so the two sides are compared at the same budget."""
@@ -154,12 +161,12 @@ def curves(out, activity, seeds, partial=False):
     for k in range(seeds):
         p = os.path.join(out, "sb3", activity, f"seed_{k}.csv")
         if os.path.exists(p):
-            sides["sb3"].append(read_rewards(p))
+            sides["sb3"].append(read_rewards(p, column))
         elif partial and os.path.exists(p + ".partial"):
-            sides["sb3"].append(read_rewards(p + ".partial"))
+            sides["sb3"].append(read_rewards(p + ".partial", column))
         p = os.path.join(out, "lithe", "runs", activity, f"run_{k}", "episodes.csv")
         if os.path.exists(os.path.join(os.path.dirname(p), "result.json")):
-            sides["lithe"].append(read_rewards(p))
+            sides["lithe"].append(read_rewards(p, column))
     if partial and sides["sb3"]:
         n = min(len(r) for rs in sides.values() for r in rs)
         sides = {side: [r[:n] for r in rs] for side, rs in sides.items()}
@@ -173,17 +180,21 @@ def binned(rewards, width):
 
 def report(out, activities, seeds, width=32, partial=False):
     lines = ["| activity | paper (Table 1) | episodes | SB3 PPO final (seeds: range) | lithe ppo "
-             "final (seeds: range) |", "|---|---:|---:|---:|---:|"]
+             "final (seeds: range) | solved, last 10%: SB3 / lithe |",
+             "|---|---:|---:|---:|---:|---:|"]
     for activity in activities:
         sides = curves(out, activity, seeds, partial)
-        cells = []
+        lengths = curves(out, activity, seeds, partial, column="length")
+        cells, rates = [], []
         for side in ("sb3", "lithe"):
             finals = [final(r) for r in sides[side]]
             cells.append(f"{np.mean(finals):.1f} ({len(finals)}: {min(finals):.1f} to "
                          f"{max(finals):.1f})" if finals else "not run")
+            rates.append(f"{100 * np.mean([solved(n) for n in lengths[side]]):.0f}%"
+                         if lengths[side] else "-")
         n = min((len(r) for rs in sides.values() for r in rs), default=0)
         lines.append(f"| {activity} | {PAPER_TABLE1[activity]} | {n} | {cells[0]} | "
-                     f"{cells[1]} |")
+                     f"{cells[1]} | {rates[0]} / {rates[1]} |")
         if sides["sb3"] and sides["lithe"]:
             plot(out, activity, sides, width)
     table = "\n".join(lines)
