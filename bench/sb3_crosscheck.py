@@ -6,6 +6,9 @@ batch 64, 10 epochs, lr 3e-4), MultiDiscrete([7, objects]), no mask, the `hashin
 vectors of the state and goal texts concatenated (lithe.make(..., encoder="hashing"), what
 lithe's ppo sees by default); lithe's ppo with its defaults (SB3's) through `lithe run`. The
 symbolic simulator, EPISODES episodes, seeds 0..SEEDS-1 each, in the same run.
+--flat changes the action space on both sides to one categorical over the (primitive, object)
+pairs: SB3 on Discrete(7 * objects) (iGibson BehaviorMPEnv's), lithe's ppo with action_head:
+joint (docs/findings.md, "Against the action space and the mask").
 
     bench/sb3_crosscheck.py --out /tmp/xcheck [--episodes 512] [--seeds 5] [--activities A,B]
         [--jobs 2] [--first cleaning_microwave_oven,locking_every_window]
@@ -45,15 +48,17 @@ PAPER_TABLE1 = {"storing_food": -8.5, "cleaning_kitchen_cupboard": -34.5,
                 "cleaning_microwave_oven": 189.0}
 
 
-def sb3_run(activity, seed, episodes, path):
-    """One SB3 PPO run; writes its episodes to path (atomically, when done)."""
+def sb3_run(activity, seed, episodes, path, flat=False):
+    """One SB3 PPO run; writes its episodes to path (atomically, when done). flat: actions as
+    Discrete(7 * objects), BehaviorMPEnv's, instead of the paper's MultiDiscrete pair."""
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import BaseCallback
 
     import lithe
     torch.set_num_threads(1)
-    env = lithe.make(activity, simulator="symbolic", encoder="hashing", seed=seed)
+    env = lithe.make(activity, simulator="symbolic", encoder="hashing", seed=seed,
+                     action_format="flat" if flat else "multidiscrete")
     model = PPO("MlpPolicy", env, seed=seed, device="cpu")
     rows = []
 
@@ -87,13 +92,14 @@ def write_episodes(path, rows):
     os.replace(tmp, path)
 
 
-def lithe_command(lithe_bin, activities, episodes, seeds, out, trace):
+def lithe_command(lithe_bin, activities, episodes, seeds, out, trace, flat):
     """`lithe run` of lithe's side on one thread (resumes what a previous call finished)."""
     spec = os.path.join(out, "lithe_spec.yaml")
     with open(spec, "w") as f:
         f.write(f"lithe: 1\nname: sb3_crosscheck\nseed: 0\nstudy: scratch\n"
                 f"activities: [{', '.join(activities)}]\nsimulator: {{name: symbolic}}\n"
-                f"encoder: {{name: hashing}}\nlearner: {{name: ppo}}\n"
+                f"encoder: {{name: hashing}}\n"
+                f"learner: {{name: ppo{', action_head: joint' if flat else ''}}}\n"
                 f"train: {{episodes: {episodes}, runs: {seeds}}}\n")
     return [lithe_bin, "-q", "run", spec, "--out", os.path.join(out, "lithe"), "--set",
             "threads=1"] + (["--trace"] if trace else [])
@@ -246,19 +252,22 @@ def main():
                     help="report: include SB3 runs still going, every run cut to the same length")
     ap.add_argument("--trace", action="store_true",
                     help="lithe's runs also write steps.csv (scripts/learning_gap.py reads them)")
+    ap.add_argument("--flat", action="store_true",
+                    help="SB3 on Discrete(7 x objects), lithe's ppo with action_head: joint "
+                    "(one categorical over the pairs, BehaviorMPEnv's action space)")
     ap.add_argument("--sb3-only", action="store_true", help="skip lithe's runs")
     ap.add_argument("--lithe-only", action="store_true", help="skip SB3's runs")
     ap.add_argument("--one", help="internal: ACTIVITY,SEED,PATH: one SB3 run in this process")
     a = ap.parse_args()
     if a.one:
         activity, seed, path = a.one.split(",", 2)
-        sb3_run(activity, int(seed), a.episodes, path)
+        sb3_run(activity, int(seed), a.episodes, path, a.flat)
         return
     activities = a.activities.split(",")
     os.makedirs(a.out, exist_ok=True)
     if not a.report:
         jobs = [] if a.sb3_only else [("lithe ppo", lithe_command(
-            a.lithe, activities, a.episodes, a.seeds, a.out, a.trace))]
+            a.lithe, activities, a.episodes, a.seeds, a.out, a.trace, a.flat))]
         for activity, k in [] if a.lithe_only else sb3_order(activities, a.seeds,
                                                              a.first.split(",")):
             os.makedirs(os.path.join(a.out, "sb3", activity), exist_ok=True)
@@ -266,7 +275,7 @@ def main():
             if not os.path.exists(path):  # each run in its own process: torch's state
                 jobs.append((f"sb3 {activity} seed {k}", [
                     sys.executable, __file__, "--out", a.out, "--episodes", str(a.episodes),
-                    "--one", f"{activity},{k},{path}"]))
+                    "--one", f"{activity},{k},{path}"] + (["--flat"] if a.flat else [])))
         run_jobs(jobs, a.jobs)
     report(a.out, activities, a.seeds, partial=a.partial)
     with open(os.path.join(a.out, "settings.json"), "w") as f:
