@@ -184,7 +184,7 @@ def binned(rewards, width):
     return rewards[: n * width].reshape(n, width).mean(axis=1)
 
 
-def report(out, activities, seeds, width=32, partial=False):
+def report(out, activities, seeds, width=32, partial=False, flat=False):
     lines = ["| activity | paper (Table 1) | episodes | SB3 PPO final (seeds: range) | lithe ppo "
              "final (seeds: range) | solved, last 10%: SB3 / lithe |",
              "|---|---:|---:|---:|---:|---:|"]
@@ -202,16 +202,16 @@ def report(out, activities, seeds, width=32, partial=False):
         lines.append(f"| {activity} | {PAPER_TABLE1[activity]} | {n} | {cells[0]} | "
                      f"{cells[1]} | {rates[0]} / {rates[1]} |")
         if sides["sb3"] and sides["lithe"]:
-            plot(out, activity, sides, width)
+            plot(out, activity, sides, width, flat)
     table = "\n".join(lines)
     with open(os.path.join(out, "table.md"), "w") as f:
         f.write(table + "\n")
     print(table)
 
 
-def plot(out, activity, sides, width):
+def plot(out, activity, sides, width, flat=False):
     """<out>/curves_<activity>.svg: each side's mean over its seeds of width-episode bins, and
-    the band from the lowest to the highest seed's bin."""
+    the band from the lowest to the highest seed's bin (flat: the title says so)."""
     data = os.path.join(out, f"curves_{activity}.dat")
     bins = {s: np.array([binned(r, width) for r in rs]) for s, rs in sides.items()}
     n = min(b.shape[1] for b in bins.values())
@@ -225,7 +225,8 @@ def plot(out, activity, sides, width):
     label = {s: f"{name} ({len(sides[s])} seeds)" for s, name in (("sb3", "SB3 PPO"),
                                                                   ("lithe", "lithe ppo"))}
     script = ["set terminal svg size 560,360 font 'sans,11'", f"set output '{svg}'",
-              f"set title '{activity}: mean reward of {width}-episode bins' noenhanced",
+              f"set title '{activity}{' (one categorical over the pairs)' if flat else ''}: "
+              f"mean reward of {width}-episode bins' noenhanced",
               "set key top left noenhanced", "set xlabel 'episode'", "set ylabel 'reward'",
               "set style fill transparent solid 0.2 noborder",
               f"plot '{data}' using 1:3:4 with filledcurves lc rgb '#1f77b4' notitle, "
@@ -277,7 +278,7 @@ def main():
                     sys.executable, __file__, "--out", a.out, "--episodes", str(a.episodes),
                     "--one", f"{activity},{k},{path}"] + (["--flat"] if a.flat else [])))
         run_jobs(jobs, a.jobs)
-    report(a.out, activities, a.seeds, partial=a.partial)
+    report(a.out, activities, a.seeds, partial=a.partial, flat=a.flat)
     with open(os.path.join(a.out, "settings.json"), "w") as f:
         json.dump(vars(a), f)
 
