@@ -8,3 +8,11 @@ target_link_libraries(world_bench PRIVATE lithe_bench_loop lithe_world lithe_wor
                       lithe_study nlohmann_json::nlohmann_json)
 add_dependencies(world_bench lithe_simulator_symbolic lithe_activity_bddl)
 lithe_target_defaults(world_bench)
+
+# The cross-check script's bookkeeping (run order, job width, report), without SB3: seconds.
+if(LITHE_BUILD_TESTS AND LITHE_BUILD_PYTHON)
+  add_test(NAME bench:sb3_crosscheck
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_sb3_crosscheck.py)
+  set_tests_properties(bench:sb3_crosscheck PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
+                       TIMEOUT 60)
+endif()
