@@ -3,7 +3,7 @@
 
     scripts/learning_gap.py RESULTS_DIR [--activity NAME] [--block 64]
         [--watch '+soaked(rag_1)' ...] [--watch='-dusty(microwave_1)' ...]
-        [--try 'TOGGLE_ON sink_1' ...]
+        [--try 'TOGGLE_ON sink_1' ...] [--holding rag_1]
 
 (a pattern that starts with '-' is given with '=', or it reads as an option)
 
@@ -16,7 +16,9 @@ transfer runs. Per activity and block of episodes, over its runs together, it pr
 - each --watch fact change (fnmatch pattern over steps.csv's `changes`, e.g. '+soaked(*)'):
   the fraction of episodes in which it happened at least once;
 - each --try action ('PRIMITIVE object', fnmatch patterns): mean times it was chosen per
-  episode, and the fraction of those choices that were executable;
+  episode, and the fraction of those choices that were executable; with --holding OBJECT, also
+  the fraction of the executable ones made with OBJECT in the robot's hand (from the
+  in_hand_of_robot changes; the hand is taken to be empty when an episode starts);
 
 then, per run, the policy's entropy over its updates (progress.csv: -train/entropy_loss) with
 rollout/ep_rew_mean. Standard library only; prints Markdown tables.
@@ -47,19 +49,25 @@ def episodes_of(run):
                  int(r["subgoals_total"])) for r in csv.DictReader(f)]
 
 
-def steps_of(run, finished):
-    """Per episode of env 0 (the first `finished`): its steps as (action, executable, changes)."""
+def steps_of(run, finished, holding=None):
+    """Per episode of env 0 (the first `finished`): its steps as (action, executable, changes,
+    whether `holding` was in hand before the action)."""
     per = defaultdict(list)
+    gain, loss = f"+in_hand_of_robot({holding})", f"-in_hand_of_robot({holding})"
+    held = {}
     with open(run / "steps.csv", newline="") as f:
         for r in csv.DictReader(f):
             e = int(r["episode"])
             if r["env"] == "0" and e < finished:
+                changes = r["changes"].split(";") if r["changes"] else []
                 per[e].append((r["primitive"] + " " + r["object"], r["executable"] == "1",
-                               r["changes"].split(";") if r["changes"] else []))
+                               changes, held.get(e, False)))
+                if gain in changes or loss in changes:
+                    held[e] = gain in changes
     return [per[e] for e in range(finished)]
 
 
-def block_rows(per_run, block, watch, tries):
+def block_rows(per_run, block, watch, tries, holding=None):
     """One row per block of episodes, pooling that block of every run."""
     rows = []
     width = min(len(eps) for eps, _ in per_run)
@@ -72,12 +80,16 @@ def block_rows(per_run, block, watch, tries):
         row = [f"{start}-{end - 1}", " / ".join(map(str, counts)),
                f"{sum(e[1] for e in eps) / n:.1f}", f"{sum(e[2] for e in eps) / n:.2f}"]
         for w in watch:
-            hit = sum(1 for s in sts if any(fnmatch.fnmatchcase(c, w) for _, _, cs in s for c in cs))
+            hit = sum(1 for s in sts if any(fnmatch.fnmatchcase(c, w) for _, _, cs, _ in s
+                                            for c in cs))
             row.append(f"{hit / n:.2f}")
         for t in tries:
             chosen = [x for s in sts for x in s if fnmatch.fnmatchcase(x[0], t)]
             ok = sum(1 for x in chosen if x[1])
-            row.append(f"{len(chosen) / n:.2f} ({ok / len(chosen):.0%})" if chosen else "0")
+            cell = f"{len(chosen) / n:.2f} ({ok / len(chosen):.0%}" if chosen else "0"
+            if chosen and holding:
+                cell += f"; held {sum(1 for x in chosen if x[1] and x[3]) / max(ok, 1):.0%}"
+            row.append(cell + ")" if chosen else cell)
         rows.append(row)
     return rows
 
@@ -109,6 +121,7 @@ def main():
     ap.add_argument("--block", type=int, default=64)
     ap.add_argument("--watch", action="append", default=[])
     ap.add_argument("--try", dest="tries", action="append", default=[])
+    ap.add_argument("--holding", help="--try: the share of executable choices made holding this")
     ap.add_argument("--every", type=int, default=1, help="entropy: every k-th update")
     a = ap.parse_args()
     runs = traced_runs(a.results, a.activity)
@@ -125,11 +138,12 @@ def main():
             per_run = []
             for run in group_runs:
                 eps = episodes_of(run)
-                per_run.append((eps, steps_of(run, len(eps))))
+                per_run.append((eps, steps_of(run, len(eps), a.holding)))
             print(f"## {group} ({len(group_runs)} runs)\n")
             header = ["episodes", "subgoals 0 / 1 / ...", "invalid", "success"] + \
-                [f"`{w}`" for w in a.watch] + [f"`{t}` per ep. (executable)" for t in a.tries]
-            table(header, block_rows(per_run, a.block, a.watch, a.tries))
+                [f"`{w}`" for w in a.watch] + [f"`{t}` per ep. (executable{'; held' if a.holding else ''})"
+                                                for t in a.tries]
+            table(header, block_rows(per_run, a.block, a.watch, a.tries, a.holding))
             for run in group_runs:
                 if (run / "progress.csv").exists():
                     print(f"{run.relative_to(a.results)}: entropy over updates\n")
