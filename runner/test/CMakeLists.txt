@@ -50,3 +50,10 @@ endforeach()
 add_test(NAME docs:plugin_tables
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --lithe
                  $<TARGET_FILE:lithe>)
+
+# scripts/learning_gap.py on a trace the real binary writes (docs/findings.md): seconds.
+add_test(NAME scripts:learning_gap
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/test/test_learning_gap.py
+                 $<TARGET_FILE:lithe>)
+set_tests_properties(scripts:learning_gap PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
+                     TIMEOUT 60)
