@@ -198,8 +198,9 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
         throw;
       }
       if (!speaks) return study::stop_requested() ? kExitInterrupted : kExitOk;
-      // The summary table on stdout.
-      std::cout << std::left << std::setw(40) << "activity" << std::right << std::setw(6) << "runs"
+      // The summary table on stdout (a similarity study trains nothing: no table).
+      if (!o.summary.empty())
+        std::cout << std::left << std::setw(40) << "activity" << std::right << std::setw(6) << "runs"
                 << std::setw(14) << "mean reward" << std::setw(14) << "final reward"
                 << std::setw(10) << "success"
                 << "\n";

@@ -18,6 +18,8 @@ add_library(lithe_study STATIC
   src/step_trace.cpp
   src/study_files.cpp
   src/study_inputs.cpp
+  src/sweep.cpp
+  src/sweep_run.cpp
   src/transfer_measures.cpp)
 target_include_directories(lithe_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lithe_study PUBLIC lithe_host lithe_activity nlohmann_json::nlohmann_json)

@@ -192,6 +192,37 @@ std::string study_name(const nlohmann::json& provenance) {
 
 // --- report ----------------------------------------------------------------------------------
 
+namespace {
+
+// What the numbers below are: the confidence intervals and the transfer measures' settings,
+// only for the sections the study has (a similarity study has neither runs nor intervals).
+std::string method_note(const Analysis& a, const StudyData& data) {
+  const auto& o = a.options;
+  std::ostringstream os;
+  if (a.scratch.empty() && a.transfer.empty()) {
+    os << (data.similarity.empty() ? "No runs and no similarity in this folder."
+                                   : "Similarity only: the cosine similarity of the activities' "
+                                     "description texts under each encoder; no runs, so no "
+                                     "confidence intervals.");
+    return os.str();
+  }
+  os << "Confidence intervals: " << fixed(100 * o.bootstrap.confidence, 0)
+     << "% percentile bootstrap, " << o.bootstrap.resamples << " resamples (seed "
+     << o.bootstrap.seed << ")";
+  if (a.transfer.empty()) {
+    os << ", scratch runs resampled. ";
+  } else {
+    os << ", transfer and scratch seeds resampled independently per pair. "
+       << "Rewards shifted by the lowest possible episode reward " << number(o.reward_floor)
+       << " for the transfer ratio; jump-start and final-window gain over " << o.head_episodes
+       << " episodes. ";
+  }
+  os << "Formulas: docs/analysis.md.";
+  return os.str();
+}
+
+}  // namespace
+
 // Over the function-size limit: the report's sections in reading order; issue 21's
 // answer-first report rewrites it as one function per section (docs/development.md).
 // NOLINTNEXTLINE(readability-function-size)
@@ -206,14 +237,7 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
   };
   doc.push_back(heading(1, title));
   const auto& o = a.options;
-  std::ostringstream opts;
-  opts << "Confidence intervals: " << fixed(100 * o.bootstrap.confidence, 0)
-       << "% percentile bootstrap, " << o.bootstrap.resamples << " resamples (seed "
-       << o.bootstrap.seed << "), transfer and scratch seeds resampled independently per pair. "
-       << "Rewards shifted by the lowest possible episode reward " << number(o.reward_floor)
-       << " for the transfer ratio; jump-start and final-window gain over " << o.head_episodes
-       << " episodes. Formulas: docs/analysis.md.";
-  doc.push_back(paragraph(opts.str()));
+  doc.push_back(paragraph(method_note(a, data)));
 
   doc.push_back(heading(2, "Missing"));
   if (a.missing.empty())
@@ -222,9 +246,11 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
   else
     doc.push_back(bullets(a.missing));
 
-  doc.push_back(heading(2, "Scratch: final mean reward"));
+  // A similarity study has no scratch section: it never trains.
+  const bool similarity_only = a.scratch.empty() && a.transfer.empty() && !data.similarity.empty();
+  if (!similarity_only) doc.push_back(heading(2, "Scratch: final mean reward"));
   if (a.scratch.empty()) {
-    doc.push_back(paragraph("No scratch runs in this folder."));
+    if (!similarity_only) doc.push_back(paragraph("No scratch runs in this folder."));
   } else {
     Table t{{"activity", "runs", "chosen run", "final (chosen run)", "mean over runs [95% CI]",
              "paper Table 1"},

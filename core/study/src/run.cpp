@@ -15,6 +15,7 @@
 #include "recorder.h"
 #include "run_files.h"
 #include "run_plan.h"
+#include "run_studies.h"
 #include "step_trace.h"
 #include "study_files.h"
 
@@ -51,39 +52,6 @@ void say(std::ostream* os, const std::string& line) {
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
   *os << line << std::flush;
-}
-
-std::string emit(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << n;
-  return std::string(e.c_str()) + "\n";
-}
-
-// The first line where two texts differ, for a readable "different spec" message.
-std::string first_difference(const std::string& a, const std::string& b) {
-  std::istringstream sa(a), sb(b);
-  std::string la, lb;
-  int line = 1;
-  while (true) {
-    bool ga = static_cast<bool>(std::getline(sa, la)), gb = static_cast<bool>(std::getline(sb, lb));
-    if (!ga && !gb) return "";
-    if (!ga || !gb || la != lb)
-      return "line " + std::to_string(line) + ": was '" + (ga ? la : "") + "', now '" +
-             (gb ? lb : "") + "'";
-    ++line;
-  }
-}
-
-// Throws SpecError when `spec_file` holds another resolved spec than `resolved`.
-void check_same_spec(const Spec& spec, const fs::path& out, const fs::path& spec_file,
-                     const std::string& resolved) {
-  if (!fs::exists(spec_file)) return;
-  const std::string before = host::read_text(spec_file);
-  if (before != resolved)
-    throw host::SpecError(
-        host::SourceLocation{spec.file, 0, 0}, "",
-        "the output folder " + out.string() + " holds results of a different spec (" +
-            first_difference(before, resolved) + "); choose another --out or delete the folder");
 }
 
 // A run's cache counters (its own view: the same on any thread and rank count), and what the
@@ -186,64 +154,66 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
   }
 }
 
-// Runs `plans` as jobs and gathers what they produced: curves, statistics, cache counters,
-// failures and the counts in `outcome`.
+// Runs the plans of a phase of every study as one batch of jobs (one thread pool, the MPI
+// ranks) and gathers what they produced into each study: curves, statistics, cache counters,
+// failures and the counts of its outcome.
 class Collector {
  public:
-  Collector(const Spec& spec, const host::Registry& reg, const activity::Taxonomy* taxonomy,
-            const RunOptions& opt, StudyResults& results, StudyOutcome& outcome)
-      : spec_(spec),
-        reg_(reg),
-        taxonomy_(taxonomy),
-        opt_(opt),
-        results_(results),
-        outcome_(outcome) {}
+  Collector(const host::Registry& reg, const RunOptions& opt, std::string name)
+      : reg_(reg), opt_(opt), name_(std::move(name)) {}
 
-  std::vector<Curve> run(const std::vector<RunPlan>& plans, const std::string& phase) {
+  void run(const std::vector<StudyState*>& studies, Phase phase) {
     std::vector<Job> jobs;
-    for (const RunPlan& p : plans) {
-      const RunPlan* plan = &p;
-      jobs.push_back(
-          {p.id.job, [plan, this] { return do_run(*plan, spec_, reg_, taxonomy_, opt_); }});
-    }
+    std::vector<std::pair<StudyState*, const RunPlan*>> owners;
+    for (StudyState* st : studies)
+      for (const RunPlan& p : phase == Phase::scratch ? st->plan.scratch : st->plan.transfer) {
+        const RunPlan* plan = &p;
+        const Spec* spec = st->spec;
+        const activity::Taxonomy* taxonomy = st->taxonomy ? &*st->taxonomy : nullptr;
+        jobs.push_back({st->job_prefix + p.id.job, [plan, spec, taxonomy, this] {
+                          return do_run(*plan, *spec, reg_, taxonomy, opt_);
+                        }});
+        owners.emplace_back(st, plan);
+      }
+    if (jobs.empty()) return;
     ExecOptions eo;
-    eo.threads = spec_.threads;
-    eo.label = spec_.name + " (" + phase + ")";
+    eo.threads = studies.front()->spec->threads;
+    eo.label = name_ + " (" + name(phase) + ")";
     eo.progress = opt_.progress;
     const std::vector<JobOutcome> outs = execute_jobs(jobs, eo);
-    std::vector<Curve> curves;
-    for (size_t i = 0; i < plans.size(); ++i) collect(plans[i], outs.at(i), curves);
-    return curves;
+    for (size_t i = 0; i < owners.size(); ++i)
+      collect(*owners[i].first, *owners[i].second, outs.at(i),
+              phase == Phase::scratch ? owners[i].first->scratch_curves
+                                      : owners[i].first->transfer_curves);
   }
 
  private:
-  void collect(const RunPlan& p, const JobOutcome& o, std::vector<Curve>& curves) {
+  static void collect(StudyState& st, const RunPlan& p, const JobOutcome& o,
+                      std::vector<Curve>& curves) {
+    StudyOutcome& outcome = st.outcome;
     if (!o.ok && is_interrupted(o)) {
-      outcome_.interrupted = true;
-      ++outcome_.runs_interrupted;
+      outcome.interrupted = true;
+      ++outcome.runs_interrupted;
       return;
     }
     if (!o.ok) {
-      results_.data.failures.push_back({p.study, p.source, p.target, p.variant, p.index, o.error});
-      outcome_.failures.push_back(p.label + ": " + o.error);
+      st.results.data.failures.push_back({p.study, p.source, p.target, p.variant, p.index, o.error});
+      outcome.failures.push_back(st.job_prefix + p.label + ": " + o.error);
       return;
     }
     const auto j = nlohmann::json::parse(o.summary);
-    ++(j.value("reused", false) ? outcome_.runs_resumed : outcome_.runs_done);
+    ++(j.value("reused", false) ? outcome.runs_resumed : outcome.runs_done);
     // The table lithe run prints, from the job summaries rather than every episodes.csv again.
     if (p.study == Phase::scratch)
-      results_.scratch_stats[p.target].push_back(stats_from_json(j.at("stats")));
+      st.results.scratch_stats[p.target].push_back(stats_from_json(j.at("stats")));
     curves.push_back(
         read_curve(p.dir, Curve{p.study, p.source, p.target, p.variant, p.index, {}, {}}));
-    results_.cache.add_run(spec_.encoder.name, p.study, j.at("encoder_cache"));
+    st.results.cache.add_run(st.spec->encoder.name, p.study, j.at("encoder_cache"));
   }
 
-  const Spec& spec_;
   const host::Registry& reg_;
-  const activity::Taxonomy* taxonomy_;
   const RunOptions& opt_;
-  StudyResults& results_;
-  StudyOutcome& outcome_;
+  std::string name_;
 };
 
 // Similarity of the activities' descriptions, per encoder: cheap, computed here each time. An
@@ -274,50 +244,97 @@ void add_similarity(const Spec& spec, const host::Registry& reg, const activity:
 
 }  // namespace
 
-StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOptions& opt) {
-  StudyOutcome outcome;
+namespace detail {
+
+std::string resolved_spec_text(const Spec& spec, const host::Registry& reg) {
+  YAML::Emitter e;
+  e << resolved_spec(spec, reg);
+  return std::string(e.c_str()) + "\n";
+}
+
+namespace {
+
+// The first line where two texts differ, for a readable "different spec" message.
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::istringstream sa(a), sb(b);
+  std::string la, lb;
+  int line = 1;
+  while (true) {
+    bool ga = static_cast<bool>(std::getline(sa, la)), gb = static_cast<bool>(std::getline(sb, lb));
+    if (!ga && !gb) return "";
+    if (!ga || !gb || la != lb)
+      return "line " + std::to_string(line) + ": was '" + (ga ? la : "") + "', now '" +
+             (gb ? lb : "") + "'";
+    ++line;
+  }
+}
+
+}  // namespace
+
+void check_same_spec(const Spec& spec, const fs::path& out, const fs::path& spec_file,
+                     const std::string& resolved) {
+  if (!fs::exists(spec_file)) return;
+  const std::string before = host::read_text(spec_file);
+  if (before != resolved)
+    throw host::SpecError(
+        host::SourceLocation{spec.file, 0, 0}, "",
+        "the output folder " + out.string() + " holds results of a different spec (" +
+            first_difference(before, resolved) + "); choose another --out or delete the folder");
+}
+
+void prepare_study(StudyState& st, const host::Registry& reg, bool lock) {
+  const Spec& spec = *st.spec;
+  st.resolved = resolved_spec_text(spec, reg);
+  const fs::path spec_file = st.out / "spec.yaml";
   // With MPI every rank builds the same jobs; rank 0 alone locks, checks and writes the
   // study-level files, the others only run jobs into their run folders.
   const bool writer = writes_results();
-  const std::string resolved = emit(resolved_spec(spec, reg));
-  const fs::path spec_file = opt.out / "spec.yaml";
-  std::optional<host::FolderLock> lock;
   if (writer) {
-    fs::create_directories(opt.out);
+    fs::create_directories(st.out);
     // One process per results folder: two would compute the same runs into the same files.
-    lock.emplace(opt.out);
-    check_same_spec(spec, opt.out, spec_file, resolved);
+    if (lock) st.lock.emplace(st.out);
+    check_same_spec(spec, st.out, spec_file, st.resolved);
   }
-  StudyPlan plan = plan_study(spec, reg, opt.out, host::TextChecksum(resolved));
-  verify_earlier_runs(plan);
-  if (writer && !fs::exists(spec_file)) host::write_file_atomic(spec_file, resolved);
+  st.plan = plan_study(spec, reg, st.out, host::TextChecksum(st.resolved));
+  verify_earlier_runs(st.plan);
+  if (writer && !fs::exists(spec_file)) host::write_file_atomic(spec_file, st.resolved);
+  if (!spec.taxonomy.empty()) st.taxonomy = activity::Taxonomy::load(spec.taxonomy);
+  st.outcome.runs_total = st.plan.scratch.size() + st.plan.transfer.size();
+}
 
-  std::optional<activity::Taxonomy> taxonomy_store;
-  if (!spec.taxonomy.empty()) taxonomy_store = activity::Taxonomy::load(spec.taxonomy);
-  const activity::Taxonomy* taxonomy = taxonomy_store ? &*taxonomy_store : nullptr;
-  outcome.runs_total = plan.scratch.size() + plan.transfer.size();
+void run_studies(const std::vector<StudyState*>& studies, const host::Registry& reg,
+                 const RunOptions& opt, const std::string& name) {
+  Collector collector(reg, opt, name);
+  collector.run(studies, Phase::scratch);
+  for (StudyState* st : studies)
+    if (!st->plan.transfer.empty())
+      choose_source_policies(*st->spec, st->out, st->scratch_curves, st->plan.transfer);
+  collector.run(studies, Phase::transfer);
+}
 
-  StudyResults results;
-  Collector collector(spec, reg, taxonomy, opt, results, outcome);
-  std::vector<Curve> scratch_curves, transfer_curves;
-  if (!plan.scratch.empty()) scratch_curves = collector.run(plan.scratch, "scratch");
-  if (!plan.transfer.empty()) {
-    choose_source_policies(spec, opt.out, scratch_curves, plan.transfer);
-    transfer_curves = collector.run(plan.transfer, "transfer");
-  }
-  if (!writer) return outcome;
-
+void finish_study(StudyState& st, const host::Registry& reg, const RunOptions& opt) {
   // Baselines first (the plan's order), then the scratch study, then the transfer learners.
-  std::vector<Curve>& curves = results.data.curves;
-  for (auto& c : transfer_curves)
+  std::vector<Curve>& curves = st.results.data.curves;
+  for (auto& c : st.transfer_curves)
     if (c.source.empty()) curves.push_back(std::move(c));
-  for (auto& c : scratch_curves) curves.push_back(std::move(c));
-  for (auto& c : transfer_curves)
+  for (auto& c : st.scratch_curves) curves.push_back(std::move(c));
+  for (auto& c : st.transfer_curves)
     if (!c.source.empty()) curves.push_back(std::move(c));
+  add_similarity(*st.spec, reg, st.taxonomy ? &*st.taxonomy : nullptr, st.results, st.outcome);
+  write_study_files(st.out, *st.spec, reg, st.resolved, st.plan, st.results, opt.progress,
+                    st.outcome);
+}
 
-  add_similarity(spec, reg, taxonomy, results, outcome);
-  write_study_files(opt.out, spec, reg, resolved, plan, results, opt.progress, outcome);
-  return outcome;
+}  // namespace detail
+
+StudyOutcome run_study(const Spec& spec, const host::Registry& reg, const RunOptions& opt) {
+  StudyState st;
+  st.spec = &spec;
+  st.out = opt.out;
+  prepare_study(st, reg, true);
+  run_studies({&st}, reg, opt, spec.name);
+  if (writes_results()) finish_study(st, reg, opt);
+  return st.outcome;
 }
 
 }  // namespace lithe::study

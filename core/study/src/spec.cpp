@@ -29,7 +29,7 @@ namespace {
 const std::vector<std::string> kTopKeys = {
     "lithe",     "name",     "seed",     "study",    "activity",   "activities",
     "simulator", "encoder",  "learner",  "train",    "taxonomy",   "threads",
-    "max_runs",  "encoders", "transfer", "analysis", "plugin_path"};
+    "max_runs",  "encoders", "transfer", "analysis", "plugin_path", "sweep"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
 const std::vector<std::string> kTransferKeys = {"sources", "targets", "episodes",
                                                 "windows", "seeds",   "variants"};
@@ -265,6 +265,50 @@ bool is_key_name(const std::string& s) {
 }
 }  // namespace
 
+std::vector<std::string> split_key_path(const std::string& path,
+                                        const host::SourceLocation& where) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (start <= path.size()) {
+    size_t dot = path.find('.', start);
+    if (dot == std::string::npos) dot = path.size();
+    parts.push_back(path.substr(start, dot - start));
+    start = dot + 1;
+  }
+  for (const auto& p : parts) {
+    host::check_name_length(where, path, p);
+    if (!is_key_name(p)) throw SpecError(where, path, "'" + p + "' is not a key name");
+  }
+  return parts;
+}
+
+void set_spec_key(host::YamlDoc& doc, const std::vector<std::string>& parts,
+                  const YAML::Node& value, const std::string& argument, bool record_value) {
+  const host::SourceLocation where{argument, 0, 0};
+  std::string path = parts.front();
+  for (size_t i = 1; i < parts.size(); ++i) path += "." + parts[i];
+  if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
+  // Found by tests/fuzz/spec_reader_fuzz: yaml-cpp throws a bare BadSubscript otherwise.
+  if (!doc.root.IsMap())
+    fail(doc, doc.root, "",
+         "a spec is a YAML mapping (see docs/specs.md); " + argument + " cannot be applied to it");
+  // yaml-cpp nodes are handles: walk down, creating maps as needed, then assign.
+  std::vector<YAML::Node> chain{doc.root};
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = chain.back()[parts[i]];
+    if (!next.IsDefined() || next.IsNull()) {
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next = chain.back()[parts[i]];
+      host::record_override(doc, chain.back(), parts[i], next, argument);
+    }
+    if (!next.IsMap())
+      throw SpecError(where, path, "'" + parts[i] + "' is not a mapping in the spec");
+    chain.push_back(next);
+  }
+  chain.back()[parts.back()] = value;
+  if (record_value) host::record_override(doc, chain.back(), parts.back(), value, argument);
+}
+
 void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets) {
   for (const auto& set : sets) {
     const std::string argument = "--set " + (set.size() > 120 ? set.substr(0, 120) + "..." : set);
@@ -272,41 +316,9 @@ void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets) {
     const auto eq = set.find('=');
     if (eq == std::string::npos || eq == 0)
       throw SpecError(where, "", "expected KEY.PATH=VALUE, e.g. --set train.episodes=10");
-    const std::string path = set.substr(0, eq);
-    std::vector<std::string> parts;
-    size_t start = 0;
-    while (start <= path.size()) {
-      size_t dot = path.find('.', start);
-      if (dot == std::string::npos) dot = path.size();
-      parts.push_back(path.substr(start, dot - start));
-      start = dot + 1;
-    }
-    for (const auto& p : parts) {
-      host::check_name_length(where, path, p);
-      if (!is_key_name(p)) throw SpecError(where, path, "'" + p + "' is not a key name");
-    }
-    YAML::Node value = host::parse_override_value(set.substr(eq + 1), argument);
-    if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
-    // Found by tests/fuzz/spec_reader_fuzz: yaml-cpp throws a bare BadSubscript otherwise.
-    if (!doc.root.IsMap())
-      fail(
-          doc, doc.root, "",
-          "a spec is a YAML mapping (see docs/specs.md); " + argument + " cannot be applied to it");
-    // yaml-cpp nodes are handles: walk down, creating maps as needed, then assign.
-    std::vector<YAML::Node> chain{doc.root};
-    for (size_t i = 0; i + 1 < parts.size(); ++i) {
-      YAML::Node next = chain.back()[parts[i]];
-      if (!next.IsDefined() || next.IsNull()) {
-        chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
-        next = chain.back()[parts[i]];
-        host::record_override(doc, chain.back(), parts[i], next, argument);
-      }
-      if (!next.IsMap())
-        throw SpecError(where, path, "'" + parts[i] + "' is not a mapping in the spec");
-      chain.push_back(next);
-    }
-    chain.back()[parts.back()] = value;
-    host::record_override(doc, chain.back(), parts.back(), value, argument);
+    const std::vector<std::string> parts = split_key_path(set.substr(0, eq), where);
+    set_spec_key(doc, parts, host::parse_override_value(set.substr(eq + 1), argument), argument,
+                 true);
   }
 }
 
@@ -700,6 +712,10 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
   const YAML::Node& root = doc.root;
   if (!root.IsMap()) fail(doc, root, "", "a spec is a YAML mapping (see docs/specs.md)");
   check_keys(doc, root, "", kTopKeys);
+  if (root["sweep"])
+    fail(doc, root["sweep"], "sweep",
+         "a sweep spec is many studies: load it with load_sweep (lithe run and lithe validate "
+         "do)");
   Spec s;
   s.file = doc.file;
   s.plugin_paths = spec_plugin_paths(doc);

@@ -66,7 +66,10 @@ nlohmann::json study_provenance(const Spec& spec, const host::Registry& reg,
   p["study"] = name(spec.study);
   p["spec"] = resolved;
   auto plugin = [&](Kind k, const PluginChoice& c) {
-    nlohmann::json j{{"name", c.name}, {"version", reg.get(k, c.name).version()}};
+    const auto& lib = reg.get(k, c.name);
+    // The library's own bytes: a rebuild with other code under the same version differs here.
+    nlohmann::json j{
+        {"name", c.name}, {"version", lib.version()}, {"digest", host::checksum(lib.path())}};
     for (const PathChecksum& f : path_checksums(c, k, reg))  // the files its parameters name
       j["files"].push_back({{"param", f.param}, {"path", f.path}, {"checksum", f.checksum}});
     return j;

@@ -138,6 +138,15 @@ const std::vector<std::string>& study_kinds();
 // parsed as YAML. Unknown paths are created (and then checked like anything else).
 void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets);
 
+// A key path `a.b.c` as its parts, each a key name (SpecError at `where` otherwise).
+std::vector<std::string> split_key_path(const std::string& path,
+                                        const host::SourceLocation& where);
+// Puts `value` at the key path `parts` of the document, creating mappings on the way (recorded
+// as made by `argument`); `record_value`: the value's errors cite `argument` too (a --set),
+// else the value's own place in the file (a sweep's listed value).
+void set_spec_key(host::YamlDoc& doc, const std::vector<std::string>& parts,
+                  const YAML::Node& value, const std::string& argument, bool record_value);
+
 // The folders `plugin_path` names (a folder or a list), against the spec's folder, each an
 // existing folder: the registry a spec is read against must have scanned them, so the command
 // line reads them first (SpecError otherwise).
