@@ -21,6 +21,7 @@ add_executable(lithe
   main.cpp
   plugins_command.cpp
   report_command.cpp
+  rerun_command.cpp
   run_command.cpp
   scene_command.cpp
   simulator_choice.cpp

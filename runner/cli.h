@@ -18,6 +18,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitRunFailure = 1;     // the work itself failed (a plugin threw while running)
 constexpr int kExitUsage = 2;          // bad command line, spec, plugin name or parameter
 constexpr int kExitUndecided = 3;      // a bounded check ran out of budget without deciding
+constexpr int kExitDiffers = 4;        // lithe rerun: the rerun's numbers differ from the record
 constexpr int kExitInterrupted = 130;  // stopped by SIGINT/SIGTERM; rerunning resumes (128 + 2)
 
 struct Context {
@@ -71,6 +72,7 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run);
 void add_learner_bench(CLI::App* bench_cmd, Context& ctx, Action& run);
 void add_scene_commands(CLI::App& app, Context& ctx, Action& run);
 void add_report_command(CLI::App& app, Context& ctx, Action& run);
+void add_rerun_command(CLI::App& app, Context& ctx, Action& run);
 void add_encoder_commands(CLI::App& app, Context& ctx, Action& run);
 // lithe bench encoder, under the bench command.
 void add_encoder_bench(CLI::App* bench, Context& ctx, Action& run);

@@ -1,16 +1,21 @@
 // lithe validate SPEC and lithe run SPEC: experiment specs.
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "activity_source.h"
 #include "cli.h"
 #include "lithe/activity/catalog.h"
+#include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/study/executor.h"
 #include "lithe/study/run.h"
 #include "lithe/study/spec.h"
+#include "lithe/study/sweep.h"
+#include "run_spec.h"
 
 namespace lithe::runner {
 
@@ -32,17 +37,35 @@ void add_spec_args(CLI::App* cmd, SpecArgs& a) {
       ->type_name("KEY.PATH=VALUE");
 }
 
-study::Spec read_spec(Context& ctx, const SpecArgs& a) {
-  host::YamlDoc doc = host::load_yaml_file(a.file);
-  study::apply_overrides(doc, a.sets);
+}  // namespace
+
+LoadedSpec load_spec_doc(Context& ctx, const std::function<host::YamlDoc()>& fresh) {
+  host::YamlDoc doc = fresh();
   // The spec's own plugin folders join the search path before the registry is first built.
   for (const std::string& folder : study::spec_plugin_paths(doc)) {
     if (ctx.has_registry())
-      throw host::SpecError({a.file, 0, 0}, "plugin_path",
+      throw host::SpecError({doc.file, 0, 0}, "plugin_path",
                             "read after the plugins were scanned; give it as --plugin-path");
     ctx.plugin_paths.push_back(folder);
   }
-  return study::load_spec(doc, ctx.registry());
+  LoadedSpec loaded;
+  if (study::has_sweep(doc)) {
+    loaded.sweep = study::load_sweep(fresh, ctx.registry());
+    loaded.spec = loaded.sweep->settings.front().spec;
+  } else {
+    loaded.spec = study::load_spec(doc, ctx.registry());
+  }
+  return loaded;
+}
+
+namespace {
+
+LoadedSpec read_spec(Context& ctx, const SpecArgs& a) {
+  return load_spec_doc(ctx, [&a] {
+    host::YamlDoc doc = host::load_yaml_file(a.file);
+    study::apply_overrides(doc, a.sets);
+    return doc;
+  });
 }
 
 // Loading every activity checks that it can really be built, not just named; one the plugin
@@ -145,7 +168,109 @@ std::string describe(const study::Spec& s, const host::Registry& reg) {
   return os.str();
 }
 
+// A sweep: its settings and keys, then its first setting as any study.
+std::string describe(const LoadedSpec& l, const host::Registry& reg) {
+  if (!l.sweep) return describe(l.spec, reg);
+  const study::Sweep& sw = *l.sweep;
+  std::ostringstream os;
+  os << "sweep '" << sw.name << "': " << sw.settings.size() << " settings (" << sw.mode;
+  if (sw.mode == "random") os << ", " << sw.samples << " samples, seed " << sw.seed;
+  os << ") over";
+  for (const auto& k : sw.keys) os << " " << k;
+  os << "; runs: " << sw.run_count() << " in all (the limit max_runs is " << l.spec.max_runs
+     << ")\n  setting 0: " << describe(l.spec, reg);
+  return os.str();
+}
+
+// The summary table of a plain study; a sweep's best setting per activity (its results.json).
+void print_table(const study::StudyOutcome& o, const LoadedSpec& l,
+                 const std::filesystem::path& out) {
+  if (l.sweep) {
+    const std::filesystem::path file = out / "results.json";
+    if (!std::filesystem::exists(file)) return;
+    const auto r = nlohmann::json::parse(host::read_text(file));
+    std::cout << "best setting per activity (mean final reward over seeds [min, max]):\n";
+    for (const auto& b : r["best"]) {
+      std::string label = b["phase"].get<std::string>() + " " + b["activity"].get<std::string>();
+      if (!b["variant"].is_null()) label += " (" + b["variant"].get<std::string>() + ")";
+      std::string values;
+      for (const auto& [k, v] : b["values"].items()) values += " " + k + "=" + v.get<std::string>();
+      std::cout << "  " << std::left << std::setw(44) << label << std::right << std::fixed
+                << std::setprecision(1) << std::setw(8) << b["mean"].get<double>() << " ["
+                << b["min"].get<double>() << ", " << b["max"].get<double>() << "] "
+                << b["folder"].get<std::string>() << ":" << values << "\n";
+    }
+    return;
+  }
+  // A similarity study trains nothing: no table.
+  if (o.summary.empty()) return;
+  std::cout << std::left << std::setw(40) << "activity" << std::right << std::setw(6) << "runs"
+            << std::setw(14) << "mean reward" << std::setw(14) << "final reward" << std::setw(10)
+            << "success"
+            << "\n";
+  for (const auto& row : o.summary) {
+    std::cout << std::left << std::setw(40) << row.activity << std::right << std::setw(6)
+              << row.runs << std::fixed << std::setprecision(1) << std::setw(14)
+              << row.mean_reward << std::setw(14) << row.final_reward << std::setw(9)
+              << std::setprecision(0) << 100.0 * row.success_rate << "%\n";
+  }
+}
+
 }  // namespace
+
+bool check_spec(Context& ctx, const LoadedSpec& l) {
+  if (!l.sweep) {
+    if (!check_activities(ctx, l.spec)) return false;
+    check_plugins(ctx, l.spec);
+    return true;
+  }
+  for (const auto& setting : l.sweep->settings) {
+    if (!check_activities(ctx, setting.spec)) return false;
+    check_plugins(ctx, setting.spec);
+  }
+  return true;
+}
+
+int run_loaded(Context& ctx, const LoadedSpec& l, study::RunOptions opt) {
+  check_out_folder(opt.out);
+  // With MPI, rank 0 speaks for the study; the other ranks only run.
+  const bool speaks = study::writes_results();
+  opt.progress = ctx.quiet || !speaks ? nullptr : &std::cerr;
+  opt.warnings = speaks ? &std::cerr : nullptr;
+  if (!ctx.quiet && speaks)
+    std::cerr << describe(l, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
+  study::StudyOutcome o;
+  try {
+    o = l.sweep ? study::run_sweep(*l.sweep, ctx.registry(), opt)
+                : study::run_study(l.spec, ctx.registry(), opt);
+  } catch (const std::exception& e) {
+    // Rank 0 alone meets a locked or foreign folder; the other ranks would wait for work.
+    if (study::mpi_size() > 1) {
+      std::cerr << "error: " << e.what() << "\n";
+      study::abort_ranks(dynamic_cast<const host::SpecError*>(&e) ? kExitUsage : kExitRunFailure);
+    }
+    throw;
+  }
+  if (!speaks) return study::stop_requested() ? kExitInterrupted : kExitOk;
+  print_table(o, l, opt.out);
+  std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, "
+            << o.failures.size() << " failed; results in " << opt.out.string() << "\n";
+  const std::filesystem::path report = opt.out / (l.sweep ? "report.md" : "report.html");
+  if (std::filesystem::exists(report))
+    std::cout << "report: " << report.string() << " (" << o.figures << " figures, "
+              << o.missing.size() << " missing item(s))\n";
+  if (!o.figures_note.empty()) std::cerr << "warning: " << o.figures_note << "\n";
+  for (const auto& f : o.failures) std::cerr << "failed: " << f << "\n";
+  if (o.interrupted) {
+    std::cerr << "interrupted: " << o.runs_interrupted << " run"
+              << (o.runs_interrupted == 1 ? "" : "s")
+              << " not finished (the finished ones are stored); run the same command again "
+                 "with --out "
+              << opt.out.string() << " to resume\n";
+    return kExitInterrupted;
+  }
+  return o.failures.empty() ? kExitOk : kExitRunFailure;
+}
 
 void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
   auto vargs = std::make_shared<SpecArgs>();
@@ -153,10 +278,9 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
   add_spec_args(validate, *vargs);
   validate->callback([&ctx, &run, vargs] {
     run = [&ctx, vargs] {
-      study::Spec s = read_spec(ctx, *vargs);
-      if (!check_activities(ctx, s)) return kExitUsage;
-      check_plugins(ctx, s);
-      std::cout << vargs->file << ": OK\n" << describe(s, ctx.registry()) << "\n";
+      const LoadedSpec l = read_spec(ctx, *vargs);
+      if (!check_spec(ctx, l)) return kExitUsage;
+      std::cout << vargs->file << ": OK\n" << describe(l, ctx.registry()) << "\n";
       return kExitOk;
     };
   });
@@ -171,61 +295,14 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
                    "the facts it changed (docs/specs.md, \"Traces\")");
   runcmd->callback([&ctx, &run, rargs] {
     run = [&ctx, rargs] {
-      study::Spec s = read_spec(ctx, *rargs);
-      if (!check_activities(ctx, s)) return kExitUsage;
-      check_plugins(ctx, s);
+      const LoadedSpec l = read_spec(ctx, *rargs);
+      if (!check_spec(ctx, l)) return kExitUsage;
       study::RunOptions opt;
-      opt.out = rargs->out.empty() ? std::filesystem::path("results") / s.name
+      const std::string name = l.sweep ? l.sweep->name : l.spec.name;
+      opt.out = rargs->out.empty() ? std::filesystem::path("results") / name
                                    : std::filesystem::path(rargs->out);
-      check_out_folder(opt.out);
-      // With MPI, rank 0 speaks for the study; the other ranks only run.
-      const bool speaks = study::writes_results();
-      opt.progress = ctx.quiet || !speaks ? nullptr : &std::cerr;
-      opt.warnings = speaks ? &std::cerr : nullptr;
       opt.trace = rargs->trace;
-      if (!ctx.quiet && speaks)
-        std::cerr << describe(s, ctx.registry()) << "\n  output: " << opt.out.string() << "\n";
-      study::StudyOutcome o;
-      try {
-        o = study::run_study(s, ctx.registry(), opt);
-      } catch (const std::exception& e) {
-        // Rank 0 alone meets a locked or foreign folder; the other ranks would wait for work.
-        if (study::mpi_size() > 1) {
-          std::cerr << "error: " << e.what() << "\n";
-          study::abort_ranks(dynamic_cast<const host::SpecError*>(&e) ? kExitUsage
-                                                                      : kExitRunFailure);
-        }
-        throw;
-      }
-      if (!speaks) return study::stop_requested() ? kExitInterrupted : kExitOk;
-      // The summary table on stdout (a similarity study trains nothing: no table).
-      if (!o.summary.empty())
-        std::cout << std::left << std::setw(40) << "activity" << std::right << std::setw(6) << "runs"
-                << std::setw(14) << "mean reward" << std::setw(14) << "final reward"
-                << std::setw(10) << "success"
-                << "\n";
-      for (const auto& row : o.summary) {
-        std::cout << std::left << std::setw(40) << row.activity << std::right << std::setw(6)
-                  << row.runs << std::fixed << std::setprecision(1) << std::setw(14)
-                  << row.mean_reward << std::setw(14) << row.final_reward << std::setw(9)
-                  << std::setprecision(0) << 100.0 * row.success_rate << "%\n";
-      }
-      std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, "
-                << o.failures.size() << " failed; results in " << opt.out.string() << "\n";
-      if (std::filesystem::exists(opt.out / "report.html"))
-        std::cout << "report: " << (opt.out / "report.html").string() << " (" << o.figures
-                  << " figures, " << o.missing.size() << " missing item(s))\n";
-      if (!o.figures_note.empty()) std::cerr << "warning: " << o.figures_note << "\n";
-      for (const auto& f : o.failures) std::cerr << "failed: " << f << "\n";
-      if (o.interrupted) {
-        std::cerr << "interrupted: " << o.runs_interrupted << " run"
-                  << (o.runs_interrupted == 1 ? "" : "s")
-                  << " not finished (the finished ones are stored); run the same command again "
-                     "with --out "
-                  << opt.out.string() << " to resume\n";
-        return kExitInterrupted;
-      }
-      return o.failures.empty() ? kExitOk : kExitRunFailure;
+      return run_loaded(ctx, l, opt);
     };
   });
 }

@@ -43,8 +43,8 @@ std::string yaml_text(const YAML::Node& n) {
 struct KeyValues {
   std::string key;
   std::vector<std::string> parts;
-  YAML::Node list;         // a sequence of values, or undefined
-  YAML::Node range;        // {uniform: [lo, hi]} or {log_uniform: [lo, hi]}, or undefined
+  YAML::Node list;   // a sequence of values (else null)
+  YAML::Node range;  // {uniform: [lo, hi]} or {log_uniform: [lo, hi]} (else null)
   bool log = false;        // log_uniform
   bool integers = false;   // both bounds integers: draw an integer
   double low = 0, high = 0;
@@ -141,7 +141,7 @@ SweepBlock read_block(const host::YamlDoc& doc) {
   if (n["seed"]) b.seed = read_count(doc, n["seed"], "sweep.seed", 0);
   b.keys = read_keys(doc, n["keys"]);
   for (const auto& k : b.keys)
-    if (k.range && !random)
+    if (k.range.IsMap() && !random)
       fail(doc, k.range, "sweep.keys." + k.key,
            "a range is drawn from: it needs mode: random (a grid lists its values)");
   return b;
@@ -160,7 +160,7 @@ std::string number_text(double v, bool integer) {
 // A value drawn for `k`: one of its listed values, or a number in its range.
 std::string draw(const KeyValues& k, uint64_t& state) {
   const uint64_t r = splitmix64_next(state);
-  if (k.list) return yaml_text(k.list[static_cast<size_t>(r % k.list.size())]);
+  if (k.list.IsSequence()) return yaml_text(k.list[static_cast<size_t>(r % k.list.size())]);
   if (k.integers) {
     const auto span = static_cast<uint64_t>(k.high - k.low) + 1;
     return number_text(k.low + static_cast<double>(r % span), true);
@@ -218,7 +218,7 @@ uint64_t max_runs_of(const host::YamlDoc& doc) {
 YAML::Node listed_node(const YAML::Node& list, const std::string& text) {
   for (const auto& item : list)
     if (yaml_text(item) == text) return item;
-  return YAML::Node();
+  return list;  // not found (a value --set changed): the list's line
 }
 
 }  // namespace
@@ -260,8 +260,9 @@ Spec load_setting(const std::function<host::YamlDoc()>& fresh, const host::Regis
   std::vector<Placed> placed;
   for (size_t j = 0; j < values.size(); ++j) {
     const KeyValues& k = b.keys[j];
-    const YAML::Node listed = k.list ? listed_node(k.list, values[j].second) : YAML::Node();
-    const host::SourceLocation at = host::location(doc, listed.IsDefined() ? listed : k.range);
+    const YAML::Node at_node =
+        k.list.IsSequence() ? listed_node(k.list, values[j].second) : k.range;
+    const host::SourceLocation at = host::location(doc, at_node);
     // Errors at the value (or at a key it makes) cite this argument, then are put back at `at`.
     const std::string argument = at.str() + ": sweep.keys." + k.key + " = " + values[j].second;
     set_spec_key(doc, k.parts, host::parse_override_value(values[j].second, argument), argument,
@@ -304,7 +305,7 @@ Sweep load_sweep(const std::function<host::YamlDoc()>& fresh, const host::Regist
   if (b.mode == "random") {
     for (size_t j = 0; j < b.keys.size(); ++j) {
       std::vector<std::string> candidates;
-      if (b.keys[j].list) {
+      if (b.keys[j].list.IsSequence()) {
         for (const auto& item : b.keys[j].list) candidates.push_back(yaml_text(item));
       } else {
         candidates = {number_text(b.keys[j].low, b.keys[j].integers),
