@@ -1,6 +1,6 @@
 # The `lithe` command line, run as a user runs it (run_lithe.h starts the built binary).
 lithe_add_test(cli_test plugins_cli_test.cpp study_cli_test.cpp scale_cli_test.cpp input_cli_test.cpp
-               trace_cli_test.cpp
+               trace_cli_test.cpp sweep_cli_test.cpp
                LIBS lithe_study_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
                                            LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
