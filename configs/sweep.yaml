@@ -2,7 +2,7 @@
 # the learner's learning rate (its scratch runs, the sources') and the fine-tuning's learning
 # rate (the transfer variant's init_from option, docs/ppo.md). Each setting is a study of its
 # own in results/sweep/settings/setting_<k>/; results/sweep/report.md names the best setting per
-# activity with its spread over the seeds. About a minute in the symbolic simulator.
+# activity with its spread over the seeds. About 10 seconds in the symbolic simulator.
 lithe: 1
 name: sweep
 study: transfer

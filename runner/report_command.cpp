@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "lithe/sdk/error.h"
 #include "lithe/study/report.h"
+#include "lithe/study/sweep.h"
 
 namespace lithe::runner {
 
@@ -18,6 +19,25 @@ struct ReportArgs {
   uint64_t resamples = 0;
   int64_t seed = -1;
 };
+
+// A sweep's folder (its results.json names the settings): the best-setting tables from the
+// settings' curves; each setting is a study folder `lithe report` redraws on its own.
+bool report_sweep(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "results.json";
+  if (!std::filesystem::exists(file)) return false;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(std::ifstream(file));
+  } catch (const nlohmann::json::exception&) {
+    return false;  // the study's own reading says what is wrong with it
+  }
+  if (!j.contains("sweep") || !j.contains("provenance")) return false;
+  study::write_sweep_outputs(dir, j["sweep"], j["provenance"]);
+  std::cout << "report: " << (dir / "report.md").string() << " (a sweep of "
+            << j["sweep"]["settings"].size()
+            << " settings; lithe report DIR/settings/setting_K redraws one)\n";
+  return true;
+}
 
 }  // namespace
 
@@ -41,6 +61,7 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
     run = [&ctx, args] {
       namespace fs = std::filesystem;
       const fs::path dir = args->dir;
+      if (report_sweep(dir)) return kExitOk;
       const study::StudyData data = study::read_study_folder(dir);
       // What an earlier results.json recorded is kept: the provenance of the runs, their
       // metrics, and the options, so a redraw computes the same numbers.

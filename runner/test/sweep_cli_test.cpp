@@ -76,6 +76,12 @@ TEST_CASE("a sweep runs every setting as a study and names the best per activity
     CHECK(b["min"].get<double>() <= b["mean"].get<double>());
     CHECK(b["max"].get<double>() >= b["mean"].get<double>());
   }
+  // lithe report on the sweep's folder redraws its tables from the settings' curves alone.
+  const std::string results = read_file(out / "results.json");
+  fs::remove(out / "report.md");
+  CHECK(run_lithe("-q report " + out.string()).exit_code == 0);
+  CHECK(read_file(out / "results.json") == results);
+  CHECK_THAT(read_file(out / "report.md"), Catch::Contains("## Best setting per activity"));
   // A setting's runs are the runs of the plain spec with its values (the same run identity).
   const fs::path plain = dir / "plain.yaml", plain_out = dir / "plain_out";
   std::string text = read_file(spec);
