@@ -1,10 +1,10 @@
 // lithe rerun DIR: repeats a finished study (or sweep) from the provenance its results.json
 // recorded, into a new folder, and says whether every number came out the same.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
-#include <set>
-#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "cli.h"
@@ -130,7 +130,8 @@ bool check_plugins(const fs::path& dir, const nlohmann::json& results, const hos
   for (const auto& prov : provenances) {
     const nlohmann::json& plugins = prov.value("plugins", nlohmann::json::object());
     for (const auto& [key, kind] : {std::pair{"simulator", Kind::Simulator},
-                                    {"encoder", Kind::Encoder}, {"learner", Kind::Learner}})
+                                    {"encoder", Kind::Encoder},
+                                    {"learner", Kind::Learner}})
       if (plugins.contains(key)) check(kind, plugins[key]);
     for (const auto& a : plugins.value("activities", nlohmann::json::array()))
       check(Kind::Activity, a);
@@ -166,14 +167,14 @@ void compare_json(const nlohmann::json& a, const nlohmann::json& b, const std::s
     for (const auto& [k, v] : a.items()) {
       const std::string child = path.empty() ? k : path + "." + k;
       if (b.contains(k))
-        compare_json(v, b[k], file, child, in_provenance || (path.empty() && k == "provenance"),
-                     d);
+        compare_json(v, b[k], file, child, in_provenance || (path.empty() && k == "provenance"), d);
       else if (!in_provenance)
         d.lines.push_back(file + ": " + child + ": was there, now missing");
     }
     if (!in_provenance)
       for (const auto& [k, v] : b.items())
-        if (!a.contains(k)) d.lines.push_back(file + ": " + path + (path.empty() ? "" : ".") + k + ": new");
+        if (!a.contains(k))
+          d.lines.push_back(file + ": " + path + (path.empty() ? "" : ".") + k + ": new");
   } else if (a.is_array() && b.is_array()) {
     if (a.size() != b.size() && !in_provenance)
       d.lines.push_back(at + ": " + std::to_string(a.size()) + " items, now " +
@@ -194,8 +195,8 @@ void compare_lines(const fs::path& a, const fs::path& b, const std::string& rel,
     const bool gb = static_cast<bool>(std::getline(sb, lb));
     if (!ga && !gb) return;
     if (!ga || !gb || la != lb) {
-      d.lines.push_back(rel + " line " + std::to_string(line) + ": was '" + (ga ? la : "(end)") + "', now '" +
-            (gb ? lb : "(end)") + "'");
+      d.lines.push_back(rel + " line " + std::to_string(line) + ": was '" + (ga ? la : "(end)") +
+                        "', now '" + (gb ? lb : "(end)") + "'");
       return;
     }
   }
@@ -245,7 +246,8 @@ void add_rerun_command(CLI::App& app, Context& ctx, Action& run) {
       const nlohmann::json results = read_json(dir / "results.json");
       const std::string text = recorded_spec(dir, results);
       const std::string origin = (dir / "results.json").string() + " (provenance)";
-      const LoadedSpec loaded = load_spec_doc(ctx, [&] { return host::load_yaml_string(text, origin); });
+      const LoadedSpec loaded =
+          load_spec_doc(ctx, [&] { return host::load_yaml_string(text, origin); });
       if (!check_plugins(dir, results, ctx.registry(), args->allow_changed)) return kExitUsage;
       if (!check_spec(ctx, loaded)) return kExitUsage;
       study::RunOptions opt;

@@ -2,8 +2,8 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "activity_source.h"
@@ -210,9 +210,9 @@ void print_table(const study::StudyOutcome& o, const LoadedSpec& l,
             << "\n";
   for (const auto& row : o.summary) {
     std::cout << std::left << std::setw(40) << row.activity << std::right << std::setw(6)
-              << row.runs << std::fixed << std::setprecision(1) << std::setw(14)
-              << row.mean_reward << std::setw(14) << row.final_reward << std::setw(9)
-              << std::setprecision(0) << 100.0 * row.success_rate << "%\n";
+              << row.runs << std::fixed << std::setprecision(1) << std::setw(14) << row.mean_reward
+              << std::setw(14) << row.final_reward << std::setw(9) << std::setprecision(0)
+              << 100.0 * row.success_rate << "%\n";
   }
 }
 
@@ -253,8 +253,8 @@ int run_loaded(Context& ctx, const LoadedSpec& l, study::RunOptions opt) {
   }
   if (!speaks) return study::stop_requested() ? kExitInterrupted : kExitOk;
   print_table(o, l, opt.out);
-  std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, "
-            << o.failures.size() << " failed; results in " << opt.out.string() << "\n";
+  std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, " << o.failures.size()
+            << " failed; results in " << opt.out.string() << "\n";
   const std::filesystem::path report = opt.out / (l.sweep ? "report.md" : "report.html");
   if (std::filesystem::exists(report))
     std::cout << "report: " << report.string() << " (" << o.figures << " figures, "

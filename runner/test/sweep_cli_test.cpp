@@ -42,8 +42,7 @@ nlohmann::json json_of(const fs::path& file) { return nlohmann::json::parse(read
 
 }  // namespace
 
-TEST_CASE("a sweep runs every setting as a study and names the best per activity",
-          "[cli][sweep]") {
+TEST_CASE("a sweep runs every setting as a study and names the best per activity", "[cli][sweep]") {
   const fs::path dir = scratch("run");
   const fs::path spec = write_sweep(dir), out = dir / "out";
   const auto r = run_lithe("-q run " + spec.string() + " --out " + out.string());
@@ -104,8 +103,8 @@ TEST_CASE("a sweep runs every setting as a study and names the best per activity
     fs::remove(out / "settings/setting_1/runs/locking_every_window/run_0/result.json");
     fs::remove(out / "settings/setting_1/results.json");
     fs::remove(out / "results.json");
-    const auto again = run_lithe("-q run " + spec.string() + " --out " + out.string() +
-                                 " --set threads=1");
+    const auto again =
+        run_lithe("-q run " + spec.string() + " --out " + out.string() + " --set threads=1");
     INFO(again.err);
     REQUIRE(again.exit_code == 0);
     // The redone source run gives the same policy (same seed): its transfer runs stay valid.
@@ -128,8 +127,7 @@ TEST_CASE("a sweep runs every setting as a study and names the best per activity
     tampered["scratch"]["locking_every_window"]["final_mean_reward"] =
         tampered["scratch"]["locking_every_window"]["final_mean_reward"].get<double>() + 1;
     std::ofstream(out / "settings/setting_1/results.json") << tampered.dump(2);
-    const auto differs =
-        run_lithe("-q rerun " + out.string() + " --out " + (dir / "re2").string());
+    const auto differs = run_lithe("-q rerun " + out.string() + " --out " + (dir / "re2").string());
     CHECK(differs.exit_code == 4);
     CHECK_THAT(differs.out,
                Catch::Contains("rerun differs: 1 difference") &&
@@ -138,8 +136,7 @@ TEST_CASE("a sweep runs every setting as a study and names the best per activity
     // A recorded plugin version that is not the installed one refuses the rerun.
     tampered["provenance"]["plugins"]["learner"]["version"] = "0.0.1";
     std::ofstream(out / "settings/setting_1/results.json") << tampered.dump(2);
-    const auto refused =
-        run_lithe("-q rerun " + out.string() + " --out " + (dir / "re3").string());
+    const auto refused = run_lithe("-q rerun " + out.string() + " --out " + (dir / "re3").string());
     CHECK(refused.exit_code == 2);
     CHECK_THAT(refused.err, Catch::Contains("learner 'ppo': recorded version 0.0.1, installed"));
     CHECK_FALSE(fs::exists(dir / "re3" / "results.json"));
@@ -151,8 +148,7 @@ TEST_CASE("a sweep runs every setting as a study and names the best per activity
   }
 }
 
-TEST_CASE("lithe rerun of a plain study matches, and a tampered episode differs",
-          "[cli][rerun]") {
+TEST_CASE("lithe rerun of a plain study matches, and a tampered episode differs", "[cli][rerun]") {
   const fs::path dir = scratch("rerun_plain");
   const fs::path spec = dir / "s.yaml", out = dir / "out";
   std::ofstream(spec) << "lithe: 1\nname: plain\nactivities: [locking_every_window, "

@@ -197,7 +197,8 @@ class Collector {
       return;
     }
     if (!o.ok) {
-      st.results.data.failures.push_back({p.study, p.source, p.target, p.variant, p.index, o.error});
+      st.results.data.failures.push_back(
+          {p.study, p.source, p.target, p.variant, p.index, o.error});
       outcome.failures.push_back(st.job_prefix + p.label + ": " + o.error);
       return;
     }

@@ -27,8 +27,8 @@ const std::vector<std::string>& study_kinds() {
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "lithe",     "name",     "seed",     "study",    "activity",   "activities",
-    "simulator", "encoder",  "learner",  "train",    "taxonomy",   "threads",
+    "lithe",     "name",     "seed",     "study",    "activity",    "activities",
+    "simulator", "encoder",  "learner",  "train",    "taxonomy",    "threads",
     "max_runs",  "encoders", "transfer", "analysis", "plugin_path", "sweep"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
 const std::vector<std::string> kTransferKeys = {"sources", "targets", "episodes",

@@ -43,10 +43,10 @@ std::string yaml_text(const YAML::Node& n) {
 struct KeyValues {
   std::string key;
   std::vector<std::string> parts;
-  YAML::Node list;   // a sequence of values (else null)
-  YAML::Node range;  // {uniform: [lo, hi]} or {log_uniform: [lo, hi]} (else null)
-  bool log = false;        // log_uniform
-  bool integers = false;   // both bounds integers: draw an integer
+  YAML::Node list;        // a sequence of values (else null)
+  YAML::Node range;       // {uniform: [lo, hi]} or {log_uniform: [lo, hi]} (else null)
+  bool log = false;       // log_uniform
+  bool integers = false;  // both bounds integers: draw an integer
   double low = 0, high = 0;
 };
 
@@ -62,8 +62,7 @@ KeyValues read_range(const host::YamlDoc& doc, const YAML::Node& n, const std::s
          "expected a list of values, or a range {uniform: [LOW, HIGH]} or "
          "{log_uniform: [LOW, HIGH]}");
   const YAML::Node b = n[form];
-  if (!b.IsSequence() || b.size() != 2)
-    fail(doc, b, key + "." + form, "expected [LOW, HIGH]");
+  if (!b.IsSequence() || b.size() != 2) fail(doc, b, key + "." + form, "expected [LOW, HIGH]");
   kv.range = n;
   kv.log = form == "log_uniform";
   kv.low = range_bound(doc, b[0], key + "." + form + "[0]");
@@ -104,8 +103,9 @@ std::vector<KeyValues> read_keys(const host::YamlDoc& doc, const YAML::Node& key
     } else if (v.IsMap()) {
       kv = read_range(doc, v, key, kv);
     } else {
-      fail(doc, v, key, "expected a list of values, e.g. [0.0003, 0.001], or a range {uniform: "
-                        "[LOW, HIGH]}");
+      fail(doc, v, key,
+           "expected a list of values, e.g. [0.0003, 0.001], or a range {uniform: "
+           "[LOW, HIGH]}");
     }
     out.push_back(std::move(kv));
   }
@@ -224,9 +224,9 @@ YAML::Node listed_node(const YAML::Node& list, const std::string& text) {
 }  // namespace
 
 const std::vector<std::string>& unsweepable_keys() {
-  static const std::vector<std::string> keys = {
-      "lithe", "name",       "study",       "seed",    "threads", "max_runs",
-      "sweep", "activities", "activity",    "plugin_path"};
+  static const std::vector<std::string> keys = {"lithe",    "name",       "study", "seed",
+                                                "threads",  "max_runs",   "sweep", "activities",
+                                                "activity", "plugin_path"};
   return keys;
 }
 

@@ -203,13 +203,14 @@ void write_sweep_report(const fs::path& out, const nlohmann::json& r) {
   auto row = [&](const nlohmann::json& b, const std::string& setting, const std::string& values) {
     md << "| " << b["phase"].get<std::string>() << " | " << b["activity"].get<std::string>()
        << " | " << (b["variant"].is_null() ? "–" : b["variant"].get<std::string>()) << " | "
-       << setting << " | " << values << " | " << fixed(b["mean"], 2) << " | "
-       << fixed(b["sd"], 2) << " | " << fixed(b["min"], 2) << "–" << fixed(b["max"], 2) << " | "
+       << setting << " | " << values << " | " << fixed(b["mean"], 2) << " | " << fixed(b["sd"], 2)
+       << " | " << fixed(b["min"], 2) << "–" << fixed(b["max"], 2) << " | "
        << b["seeds"].get<size_t>() << " |\n";
   };
   for (const auto& b : r["best"])
-    row(b, "[" + b["folder"].get<std::string>() + "](" + b["folder"].get<std::string>() +
-               "/report.md)",
+    row(b,
+        "[" + b["folder"].get<std::string>() + "](" + b["folder"].get<std::string>() +
+            "/report.md)",
         values_text(b["values"]));
   md << "\n## Every setting\n\n"
      << "| phase | activity | variant | setting | values | mean | sd | min–max | seeds |\n"
@@ -228,8 +229,8 @@ void write_sweep_report(const fs::path& out, const nlohmann::json& r) {
 nlohmann::json write_sweep_outputs(const fs::path& out, const nlohmann::json& sweep,
                                    const nlohmann::json& provenance) {
   const double fraction = AnalysisOptions().final_fraction;
-  nlohmann::json r{{"lithe_results", 1}, {"provenance", provenance}, {"sweep", sweep},
-                   {"measure", kMeasure}};
+  nlohmann::json r{
+      {"lithe_results", 1}, {"provenance", provenance}, {"sweep", sweep}, {"measure", kMeasure}};
   r["settings"] = nlohmann::json::array();
   r["missing"] = nlohmann::json::array();
   std::map<RowKey, std::pair<size_t, Spread>> best;  // the best setting (index into settings)

@@ -122,8 +122,8 @@ TEST_CASE("sweep: a bad value or key is refused naming the sweep key and its lin
       "sweep:\n"
       "  keys:\n"
       "    encoder.dimm: [64]\n");
-  CHECK_THAT(bad_key, Catch::Contains("spec.yaml:10:") && Catch::Contains("sweep.keys.encoder.dimm") &&
-                          Catch::Contains("dim"));
+  CHECK_THAT(bad_key, Catch::Contains("spec.yaml:10:") &&
+                          Catch::Contains("sweep.keys.encoder.dimm") && Catch::Contains("dim"));
   CHECK_THAT(error_of("sweep:\n  keys:\n    seed: [1, 2]\n"),
              Catch::Contains("spec.yaml:10:5: sweep.keys.seed: 'seed' cannot be swept"));
   CHECK_THAT(error_of("sweep:\n  keys:\n    encoder.dim: {uniform: [8, 64]}\n"),

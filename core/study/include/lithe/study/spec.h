@@ -139,8 +139,7 @@ const std::vector<std::string>& study_kinds();
 void apply_overrides(host::YamlDoc& doc, const std::vector<std::string>& sets);
 
 // A key path `a.b.c` as its parts, each a key name (SpecError at `where` otherwise).
-std::vector<std::string> split_key_path(const std::string& path,
-                                        const host::SourceLocation& where);
+std::vector<std::string> split_key_path(const std::string& path, const host::SourceLocation& where);
 // Puts `value` at the key path `parts` of the document, creating mappings on the way (recorded
 // as made by `argument`); `record_value`: the value's errors cite `argument` too (a --set),
 // else the value's own place in the file (a sweep's listed value).

@@ -36,7 +36,7 @@ struct SweepSetting {
   size_t index = 0;
   std::string folder;                                       // "settings/setting_<k>"
   std::vector<std::pair<std::string, std::string>> values;  // (key, value), in key order
-  Spec spec;  // its name: "<name>.setting_<k>"
+  Spec spec;                                                // its name: "<name>.setting_<k>"
 };
 
 struct Sweep {
@@ -65,8 +65,8 @@ Sweep load_sweep(const std::function<host::YamlDoc()>& fresh, const host::Regist
 
 // The settings' values only (no spec loaded): the grid's product or the seeded draw, for tests
 // and `lithe validate`. Throws SpecError like load_sweep.
-std::vector<std::vector<std::pair<std::string, std::string>>> expand_sweep(
-    const host::YamlDoc& doc, uint64_t max_settings);
+std::vector<std::vector<std::pair<std::string, std::string>>> expand_sweep(const host::YamlDoc& doc,
+                                                                           uint64_t max_settings);
 
 // Runs every setting's study into out/<folder>, their runs on one thread pool (and the MPI
 // ranks), then writes out/spec.yaml (the sweep and each setting's spec digest, checked on
