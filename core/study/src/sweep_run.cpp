@@ -92,6 +92,7 @@ StudyOutcome run_sweep(const Sweep& sw, const host::Registry& reg, const RunOpti
   if (writer && !fs::exists(spec_file)) host::write_file_atomic(spec_file, text);
 
   std::vector<StudyState*> all;
+  all.reserve(states.size());
   for (StudyState& st : states) all.push_back(&st);
   run_studies(all, reg, opt, sw.name);
   StudyOutcome sum;
