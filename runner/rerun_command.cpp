@@ -82,6 +82,11 @@ std::string emit(const YAML::Node& n) {
 
 // The spec to run again: the study's, or a sweep's first setting with the sweep block.
 std::string recorded_spec(const fs::path& dir, const nlohmann::json& results) {
+  const nlohmann::json& p = results.value("provenance", nlohmann::json::object());
+  if (!p.contains("spec") || !p["spec"].is_string())
+    throw InvalidArgument((dir / "results.json").string() +
+                          ": no provenance.spec (the resolved spec) recorded, so there is no "
+                          "study to repeat; run its spec again with lithe run instead");
   if (!results.contains("sweep"))
     return emit(spec_from_resolved(results.at("provenance").at("spec").get<std::string>()));
   const nlohmann::json& sw = results["sweep"];

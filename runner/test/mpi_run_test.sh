@@ -5,6 +5,7 @@
 #   STUDY transfer: ppo, 2 activities each the other's source, 2 variants, 2 seeds: 4 scratch
 #   runs, then 4 baselines and 8 transfer runs from the sources both ranks chose alike (a large
 #   learning rate, so that a transfer run's episodes depend on its source policy).
+#   STUDY sweep: that kind of study swept over the fine-tuning's learning rate, 2 settings.
 set -euo pipefail
 build=$1 work=$2 mpirun=$3 study=${4:-scratch}
 lithe="$build/bin/lithe"
@@ -43,8 +44,29 @@ analysis: {resamples: 200, head_episodes: 2}
 threads: 1
 SPEC
     ;;
+  sweep)
+    # A grid of 2 settings of the fine-tuning's learning rate: their 2 x 5 runs in one pool.
+    runs=10
+    cat >"$work/spec.yaml" <<'SPEC'
+lithe: 1
+name: mpi_sweep
+study: transfer
+activities: [locking_every_window, cleaning_microwave_oven]
+simulator: {name: symbolic}
+encoder: {name: hashing, dim: 32}
+learner: {name: ppo, n_steps: 64, batch_size: 32, n_epochs: 2, net_arch_pi: [16], net_arch_vf: [16]}
+train: {episodes: 6, runs: 1}
+transfer: {sources: [locking_every_window], targets: [cleaning_microwave_oven], episodes: 6,
+           windows: [6], seeds: 2}
+analysis: {resamples: 200, head_episodes: 2}
+threads: 1
+sweep:
+  keys:
+    transfer.variants.paper.learning_rate: [0.0, 0.003]
+SPEC
+    ;;
   *)
-    echo "unknown study '$study' (scratch or transfer)" >&2
+    echo "unknown study '$study' (scratch, transfer or sweep)" >&2
     exit 2
     ;;
 esac
@@ -63,8 +85,10 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 "$lithe" -q report "$work/two" >/dev/null
 
 fail=0
-# The summary table once (rank 0), and the same as one process's.
-if [ "$(grep -c '^activity' "$work/two.out")" != 1 ]; then
+# The summary table once (rank 0), and the same as one process's (a sweep's: its best rows).
+table='^activity'
+[ "$study" = sweep ] && table='^best setting per activity'
+if [ "$(grep -c "$table" "$work/two.out")" != 1 ]; then
   echo "expected one summary table (rank 0's), got:" >&2
   cat "$work/two.out" >&2
   fail=1
@@ -76,7 +100,7 @@ grep -q "$runs runs done, 0 resumed, 0 failed" "$work/two.out" || {
 }
 grep -q "on 2 MPI ranks" "$work/two.err" || { echo "no MPI progress line" >&2; fail=1; }
 for rank in 0 1; do
-  grep -q ": [a-z]*/[a-z_/]*[0-9]* done in .* on rank $rank" "$work/two.err" || {
+  grep -q ": [a-z]*/[a-z_/0-9]* done in .* on rank $rank" "$work/two.err" || {
     echo "rank $rank ran no run (assignment is not dynamic?):" >&2
     cat "$work/two.err" >&2
     fail=1
@@ -125,7 +149,9 @@ if [ "$study" = transfer ]; then
     [ -s "$work/two/matrices/$m.csv" ] || { echo "missing matrices/$m.csv" >&2; fail=1; }
   done
 fi
-for f in results.json summary.csv summary.json curves.csv; do
+files="results.json summary.csv summary.json curves.csv"
+[ "$study" = sweep ] && files="results.json report.md settings/setting_1/results.json settings/setting_1/curves.csv"
+for f in $files; do
   [ -s "$work/two/$f" ] || { echo "missing $f" >&2; fail=1; }
 done
 [ "$fail" = 0 ] && echo "mpi: 2 ranks identical to 1 process ($study study, $runs runs)"
