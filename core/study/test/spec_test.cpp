@@ -8,6 +8,7 @@
 #include "lithe/host/yaml_params.h"
 #include "lithe/study/activities.h"
 #include "lithe/study/spec.h"
+#include "lithe/study/sweep.h"
 #include "lithe/study/test/study_registry.h"
 
 using namespace lithe;
@@ -321,10 +322,16 @@ TEST_CASE("spec: the shipped configs are valid, and paper.yaml is the paper's de
   size_t read = 0;
   for (const auto& e : fs::directory_iterator(configs)) {
     INFO(e.path().string());
-    CHECK_NOTHROW(study::load_spec(host::load_yaml_file(e.path().string()), registry()));
+    const std::string file = e.path().string();
+    if (study::has_sweep(host::load_yaml_file(file))) {
+      const auto sweep = study::load_sweep([&] { return host::load_yaml_file(file); }, registry());
+      CHECK(sweep.settings.size() > 1);
+    } else {
+      CHECK_NOTHROW(study::load_spec(host::load_yaml_file(file), registry()));
+    }
     ++read;
   }
-  CHECK(read >= 4);  // quickstart, paper, lithe, learning_gap
+  CHECK(read >= 5);  // quickstart, paper, lithe, learning_gap, sweep
   const study::Spec paper =
       study::load_spec(host::load_yaml_file((configs / "paper.yaml").string()), registry());
   const std::vector<std::string> hard = {
