@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "lithe/sdk/error.h"
 #include "lithe/study/report.h"
+#include "lithe/study/sweep.h"
 
 namespace lithe::runner {
 
@@ -45,6 +46,25 @@ std::optional<std::vector<uint64_t>> windows_arg(const std::vector<std::string>&
   return windows;
 }
 
+// A sweep's folder (its results.json names the settings): the best-setting tables from the
+// settings' curves; each setting is a study folder `lithe report` redraws on its own.
+bool report_sweep(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "results.json";
+  if (!std::filesystem::exists(file)) return false;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(std::ifstream(file));
+  } catch (const nlohmann::json::exception&) {
+    return false;  // the study's own reading says what is wrong with it
+  }
+  if (!j.contains("sweep") || !j.contains("provenance")) return false;
+  study::write_sweep_outputs(dir, j["sweep"], j["provenance"]);
+  std::cout << "report: " << (dir / "report.md").string() << " (a sweep of "
+            << j["sweep"]["settings"].size()
+            << " settings; lithe report DIR/settings/setting_K redraws one)\n";
+  return true;
+}
+
 }  // namespace
 
 void add_report_command(CLI::App& app, Context& ctx, Action& run) {
@@ -75,6 +95,7 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
                                  : std::optional(count_arg("--resamples", args->resamples, 1));
       const auto seed =
           args->seed.empty() ? std::nullopt : std::optional(count_arg("--seed", args->seed, 0));
+      if (report_sweep(dir)) return kExitOk;
       // What an earlier results.json of this spec recorded is kept: the provenance of the
       // runs, their metrics, and the options, so a redraw computes the same numbers.
       study::FolderInputs in = study::read_report_folder(dir);

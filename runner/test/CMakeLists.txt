@@ -1,6 +1,6 @@
 # The `lithe` command line, run as a user runs it (run_lithe.h starts the built binary).
 lithe_add_test(cli_test plugins_cli_test.cpp study_cli_test.cpp scale_cli_test.cpp input_cli_test.cpp
-               trace_cli_test.cpp
+               trace_cli_test.cpp sweep_cli_test.cpp
                LIBS lithe_study_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
                                            LITHE_PROJECT_VERSION="${PROJECT_VERSION}")
@@ -26,8 +26,9 @@ add_dependencies(report_cli_test lithe lithe_simulator_symbolic lithe_activity_b
                  lithe_learner_random)
 
 # lithe run over 2 MPI ranks gives one process's files (docs/cluster.md): a scratch study, and a
-# ppo transfer study (its second batch planned from the sources every rank chose).
-foreach(study scratch transfer)
+# ppo transfer study (its second batch planned from the sources every rank chose), and a sweep of
+# one (every setting's runs in one pool).
+foreach(study scratch transfer sweep)
   if(study STREQUAL "scratch")
     set(test cli:mpi_two_ranks)
   else()
