@@ -88,6 +88,7 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
     run = [&ctx, args] {
       namespace fs = std::filesystem;
       const fs::path dir = args->dir;
+      if (report_sweep(dir)) return kExitOk;
       // The command line first: a typing error costs no reading.
       const auto windows = windows_arg(args->windows);
       const auto resamples = args->resamples.empty()
@@ -95,7 +96,6 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
                                  : std::optional(count_arg("--resamples", args->resamples, 1));
       const auto seed =
           args->seed.empty() ? std::nullopt : std::optional(count_arg("--seed", args->seed, 0));
-      if (report_sweep(dir)) return kExitOk;
       // What an earlier results.json of this spec recorded is kept: the provenance of the
       // runs, their metrics, and the options, so a redraw computes the same numbers.
       study::FolderInputs in = study::read_report_folder(dir);
