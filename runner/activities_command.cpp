@@ -450,6 +450,60 @@ int validate_file(Context& ctx, CheckArgs args, const std::string& file) {
   return check(ctx, args);
 }
 
+// lithe activities: the table (or JSON lines, or the pairs semantics check) of the activities.
+int list_activities(Context& ctx, const Sources& src, const std::vector<std::string>& names,
+                    bool jsonl, bool semantics) {
+  int code = kExitOk;
+  // First: without its data lithe stops here with one error, before asking the plugins.
+  const auto taxonomy = taxonomy_of(src);
+  std::vector<Entry> entries = collect(ctx, src, code);
+  for (const auto& wanted : names) {
+    bool found = false;
+    for (const auto& e : entries) found = found || e.name == wanted;
+    if (!found) code = unknown_activity(wanted, entries);
+  }
+  std::vector<ActivityData> acts;
+  std::vector<std::string> origins;
+  for (const auto& e : entries) {
+    if (!names.empty() && std::find(names.begin(), names.end(), e.name) == names.end()) continue;
+    auto a = load(e, taxonomy ? &*taxonomy : nullptr, src, code);
+    if (!a) continue;
+    if (jsonl) {
+      std::cout << act::to_json_line(act::summarize(*a)) << "\n";
+    } else {
+      acts.push_back(std::move(*a));
+      origins.push_back(e.origin);
+    }
+  }
+  if (semantics) {
+    print_semantics(acts);
+  } else if (!jsonl) {
+    print_table(acts, origins);
+  }
+  return code;
+}
+
+// lithe activity show NAME.
+int show_activity(Context& ctx, const Sources& src, ActivitySource& from, const std::string& name,
+                  size_t max_options) {
+  int code = kExitOk;
+  const study::ActivityChoice choice = from.choose(ctx, name);
+  const auto& reg = ctx.registry();
+  const auto& lib = reg.get(Kind::Activity, choice.plugin.name);
+  const Entry e{
+      name, "plugin '" + choice.plugin.name + "'", [&] {
+        return reg.make_activity(choice.plugin.name, shared_params(lib, src, choice.plugin.params))
+            ->data();
+      }};
+  const auto taxonomy = taxonomy_of(src);
+  auto a = load(e, taxonomy ? &*taxonomy : nullptr, src, code);
+  if (!a) return code;
+  if (!print_diagnosis(diagnose(*a, "", taxonomy ? &*taxonomy : nullptr)))
+    code = std::max(code, kExitUsage);
+  show(*a, a->source.empty() ? e.origin : a->source, max_options);
+  return code;
+}
+
 }  // namespace
 
 void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
@@ -468,35 +522,7 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
                  "cover test and a matching read differently, with a state where they do");
   list->callback([&ctx, &run, src, names, jsonl, semantics] {
     run = [&ctx, src, names, jsonl, semantics] {
-      int code = kExitOk;
-      // First: without its data lithe stops here with one error, before asking the plugins.
-      const auto taxonomy = taxonomy_of(*src);
-      std::vector<Entry> entries = collect(ctx, *src, code);
-      for (const auto& wanted : *names) {
-        bool found = false;
-        for (const auto& e : entries) found = found || e.name == wanted;
-        if (!found) code = unknown_activity(wanted, entries);
-      }
-      std::vector<ActivityData> acts;
-      std::vector<std::string> origins;
-      for (const auto& e : entries) {
-        if (!names->empty() && std::find(names->begin(), names->end(), e.name) == names->end())
-          continue;
-        auto a = load(e, taxonomy ? &*taxonomy : nullptr, *src, code);
-        if (!a) continue;
-        if (*jsonl) {
-          std::cout << act::to_json_line(act::summarize(*a)) << "\n";
-        } else {
-          acts.push_back(std::move(*a));
-          origins.push_back(e.origin);
-        }
-      }
-      if (*semantics) {
-        print_semantics(acts);
-      } else if (!*jsonl) {
-        print_table(acts, origins);
-      }
-      return code;
+      return list_activities(ctx, *src, *names, *jsonl, *semantics);
     };
   });
 
@@ -516,23 +542,7 @@ void add_activities_commands(CLI::App& app, Context& ctx, Action& run) {
       ->check(whole_number());
   show_cmd->callback([&ctx, &run, show_src, show_from, name, max_options] {
     run = [&ctx, show_src, show_from, name, max_options] {
-      int code = kExitOk;
-      const study::ActivityChoice choice = show_from->choose(ctx, *name);
-      const auto& reg = ctx.registry();
-      const auto& lib = reg.get(Kind::Activity, choice.plugin.name);
-      const Entry e{*name, "plugin '" + choice.plugin.name + "'", [&] {
-                      return reg
-                          .make_activity(choice.plugin.name,
-                                         shared_params(lib, *show_src, choice.plugin.params))
-                          ->data();
-                    }};
-      const auto taxonomy = taxonomy_of(*show_src);
-      auto a = load(e, taxonomy ? &*taxonomy : nullptr, *show_src, code);
-      if (!a) return code;
-      if (!print_diagnosis(diagnose(*a, "", taxonomy ? &*taxonomy : nullptr)))
-        code = std::max(code, kExitUsage);
-      show(*a, a->source.empty() ? e.origin : a->source, *max_options);
-      return code;
+      return show_activity(ctx, *show_src, *show_from, *name, *max_options);
     };
   });
 

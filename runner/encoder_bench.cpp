@@ -128,13 +128,9 @@ nlohmann::json lithe_gemm_peak() {
   return nullptr;
 }
 
-// Over the function-size limit: one measurement after another (lithe, ONNX Runtime,
-// PyTorch, the GEMM peak) in the order they are printed; to split (docs/development.md).
-// NOLINTNEXTLINE(readability-function-size)
-int bench_encoder(Context& ctx, EncoderBenchArgs a) {
-  const bool bert = a.encoder.name == "bert";
-  const fs::path work = fs::temp_directory_path() / "lithe_bench_encoder";
-  fs::create_directories(work);
+// --model: a randomly initialised base-size checkpoint, made once in `work`; then the bench's
+// defaults: no host cache, bert's SimCSE pooling.
+void prepare_encoder(EncoderBenchArgs& a, const fs::path& work, bool bert) {
   if (!a.model.empty()) {
     if (!bert) throw InvalidArgument("--model is for --encoder bert");
     if (a.model != "bert-base" && a.model != "distilbert-base")
@@ -152,41 +148,41 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
   if (param(a.encoder, "cache_size").empty()) a.encoder.params.emplace_back("cache_size=0");
   if (bert && param(a.encoder, "pooling").empty())
     a.encoder.params.emplace_back("pooling=cls_before_pooler");
-  const size_t count = a.texts ? a.texts : bert ? 32 : 448;
-  const std::vector<std::string> texts = state_texts(ctx, count, a.seed);
-  std::vector<std::string_view> views(texts.begin(), texts.end());
-  auto enc = make_encoder(ctx, a.encoder);
-  if (enc->needs_fit()) enc->fit(views.data(), views.size());
-  std::vector<float> out(views.size() * enc->dim());
+}
 
-  nlohmann::json j{
-      {"encoder", a.encoder.name}, {"params", a.encoder.params}, {"texts", texts.size()}};
-  // The references, each on the same texts: {name, script}; their JSON has tokens, flops and
-  // seconds per batch size.
-  std::vector<std::pair<std::string, nlohmann::json>> refs;
-  if (bert && (a.torch || a.ort)) {
-    const fs::path file = work / "texts.txt";
-    {
-      std::ofstream f(file);
-      for (const auto& t : texts) f << t << "\n";
-    }
-    if (a.ort) refs.emplace_back("onnxruntime", reference_run(a, "bench_ort.sh", file, work));
-    if (a.torch) refs.emplace_back("torch", reference_run(a, "bench_torch.sh", file, work));
-    const nlohmann::json& first = refs.front().second;
-    size_t tokens = 0;
-    for (size_t t : first["tokens"].get<std::vector<size_t>>()) tokens += t;
-    j["tokens"] = tokens;
-    j["flops"] = first["flops"];
-    for (const auto& [name, r] : refs) {
-      if (r.contains("gemm_peak_gflops")) j["torch_gemm_peak_gflops"] = r["gemm_peak_gflops"];
-      if (r.contains("onnxruntime_version")) j["onnxruntime_version"] = r["onnxruntime_version"];
-    }
+// The references, each on the same texts: {name, its JSON}, which has tokens, flops and seconds
+// per batch size; the first one's tokens and flops, and the references' versions, go into `j`.
+using References = std::vector<std::pair<std::string, nlohmann::json>>;
+References run_references(const EncoderBenchArgs& a, const std::vector<std::string>& texts,
+                          const fs::path& work, nlohmann::json& j) {
+  References refs;
+  const fs::path file = work / "texts.txt";
+  {
+    std::ofstream f(file);
+    for (const auto& t : texts) f << t << "\n";
   }
-  if (!refs.empty()) j["gemm_peak"] = lithe_gemm_peak();  // beside the references' GFLOP/s
-  enc->encode(views.data(), std::min<size_t>(views.size(), 2), out.data());  // warm up
-  // Passes over the texts in batches of b; fast encoders repeat for a second at least.
-  double cpu_seconds = 0;  // of the last timed(): this thread's CPU time
-  auto timed = [&](Encoder& e, size_t b, size_t min_passes, size_t& passes) {
+  if (a.ort) refs.emplace_back("onnxruntime", reference_run(a, "bench_ort.sh", file, work));
+  if (a.torch) refs.emplace_back("torch", reference_run(a, "bench_torch.sh", file, work));
+  const nlohmann::json& first = refs.front().second;
+  size_t tokens = 0;
+  for (size_t t : first["tokens"].get<std::vector<size_t>>()) tokens += t;
+  j["tokens"] = tokens;
+  j["flops"] = first["flops"];
+  for (const auto& [name, r] : refs) {
+    if (r.contains("gemm_peak_gflops")) j["torch_gemm_peak_gflops"] = r["gemm_peak_gflops"];
+    if (r.contains("onnxruntime_version")) j["onnxruntime_version"] = r["onnxruntime_version"];
+  }
+  return refs;
+}
+
+// Passes over the texts in batches of b; fast encoders (not bert) repeat for a second at least.
+struct PassTimer {
+  const std::vector<std::string_view>& views;
+  std::vector<float>& out;
+  bool bert;
+  double cpu_seconds = 0;  // of the last call: this thread's CPU time
+
+  double operator()(Encoder& e, size_t b, size_t min_passes, size_t& passes) {
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = thread_cpu_seconds();
     double seconds = 0;
@@ -198,57 +194,88 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
     }
     cpu_seconds = thread_cpu_seconds() - cpu_start;
     return seconds;
-  };
+  }
+};
+
+// A batch row's tokens/s, GFLOP/s and each reference beside lithe (`j` has tokens and flops).
+void add_reference_columns(nlohmann::json& row, const nlohmann::json& j, const References& refs,
+                           size_t b, double seconds, double cpu, size_t n_texts) {
+  row["tokens_per_second"] = j["tokens"].get<double>() / seconds;
+  row["gflops"] = j["flops"].get<double>() / seconds / 1e9;
+  for (const auto& [name, r] : refs) {
+    const double ref_seconds = r["seconds"][std::to_string(b)];
+    row[name] = {{"seconds", ref_seconds},
+                 {"texts_per_second", double(n_texts) / ref_seconds},
+                 {"tokens_per_second", j["tokens"].get<double>() / ref_seconds},
+                 {"gflops", j["flops"].get<double>() / ref_seconds / 1e9}};
+    row["speed_vs_" + name + "_wall"] = ref_seconds / seconds;
+    // On a shared machine CPU time is the fair clock (both run one thread).
+    if (r.contains("cpu_seconds")) {
+      const double ref_cpu = r["cpu_seconds"][std::to_string(b)];
+      row[name]["cpu_seconds"] = ref_cpu;
+      row[name]["gflops_per_cpu_second"] = j["flops"].get<double>() / ref_cpu / 1e9;
+      row["speed_vs_" + name] = ref_cpu / cpu;
+    }
+  }
+  row["gflops_per_cpu_second"] = j["flops"].get<double>() / cpu / 1e9;
+}
+
+// The host's cache (docs/encoders.md) on the same texts: the first pass misses, the rest hit;
+// null when the encoder made is not a cached one.
+nlohmann::json cache_run(Context& ctx, const EncoderBenchArgs& a, PassTimer& timed) {
+  EncoderChoice cached = a.encoder;
+  std::erase(cached.params, std::string("cache_size=0"));
+  auto with_cache = make_encoder(ctx, cached);
+  if (with_cache->needs_fit()) with_cache->fit(timed.views.data(), timed.views.size());
+  auto* c = dynamic_cast<CachedEncoder*>(with_cache.get());
+  if (!c) return nullptr;
+  size_t passes = 0;
+  const double seconds = timed(*c, a.batches.back(), 2, passes);
+  const auto st = c->stats();
+  return {{"passes", passes},
+          {"texts_per_second", double(passes * timed.views.size()) / seconds},
+          {"hits", st.hits},
+          {"misses", st.misses},
+          {"hit_rate", st.hit_rate()},
+          {"size", st.size},
+          {"capacity", st.capacity}};
+}
+
+int bench_encoder(Context& ctx, EncoderBenchArgs a) {
+  const bool bert = a.encoder.name == "bert";
+  const fs::path work = fs::temp_directory_path() / "lithe_bench_encoder";
+  fs::create_directories(work);
+  prepare_encoder(a, work, bert);
+  const size_t count = a.texts ? a.texts : bert ? 32 : 448;
+  const std::vector<std::string> texts = state_texts(ctx, count, a.seed);
+  std::vector<std::string_view> views(texts.begin(), texts.end());
+  auto enc = make_encoder(ctx, a.encoder);
+  if (enc->needs_fit()) enc->fit(views.data(), views.size());
+  std::vector<float> out(views.size() * enc->dim());
+
+  nlohmann::json j{
+      {"encoder", a.encoder.name}, {"params", a.encoder.params}, {"texts", texts.size()}};
+  References refs;
+  if (bert && (a.torch || a.ort)) refs = run_references(a, texts, work, j);
+  if (!refs.empty()) j["gemm_peak"] = lithe_gemm_peak();  // beside the references' GFLOP/s
+  enc->encode(views.data(), std::min<size_t>(views.size(), 2), out.data());  // warm up
+  PassTimer timed{views, out, bert};
   for (size_t b : a.batches) {
     size_t passes = 0;
     const double total = timed(*enc, b, 1, passes);
     const double seconds = total / double(passes);  // one pass
-    const double cpu = cpu_seconds / double(passes);
+    const double cpu = timed.cpu_seconds / double(passes);
     nlohmann::json row{{"batch", b},
                        {"passes", passes},
                        {"seconds", seconds},
                        {"cpu_seconds", cpu},
                        {"texts_per_second", double(texts.size()) / seconds}};
-    if (j.contains("tokens")) {
-      row["tokens_per_second"] = j["tokens"].get<double>() / seconds;
-      row["gflops"] = j["flops"].get<double>() / seconds / 1e9;
-      for (const auto& [name, r] : refs) {
-        const double ref_seconds = r["seconds"][std::to_string(b)];
-        row[name] = {{"seconds", ref_seconds},
-                     {"texts_per_second", double(texts.size()) / ref_seconds},
-                     {"tokens_per_second", j["tokens"].get<double>() / ref_seconds},
-                     {"gflops", j["flops"].get<double>() / ref_seconds / 1e9}};
-        row["speed_vs_" + name + "_wall"] = ref_seconds / seconds;
-        // On a shared machine CPU time is the fair clock (both run one thread).
-        if (r.contains("cpu_seconds")) {
-          const double ref_cpu = r["cpu_seconds"][std::to_string(b)];
-          row[name]["cpu_seconds"] = ref_cpu;
-          row[name]["gflops_per_cpu_second"] = j["flops"].get<double>() / ref_cpu / 1e9;
-          row["speed_vs_" + name] = ref_cpu / cpu;
-        }
-      }
-      row["gflops_per_cpu_second"] = j["flops"].get<double>() / cpu / 1e9;
-    }
+    if (j.contains("tokens")) add_reference_columns(row, j, refs, b, seconds, cpu, texts.size());
     j["runs"].push_back(row);
   }
-  // The host's cache (docs/encoders.md) on the same texts: the first pass misses, the rest hit.
   if (a.cache_check) {
-    EncoderChoice cached = a.encoder;
-    std::erase(cached.params, std::string("cache_size=0"));
-    auto with_cache = make_encoder(ctx, cached);
-    if (with_cache->needs_fit()) with_cache->fit(views.data(), views.size());
-    if (auto* c = dynamic_cast<CachedEncoder*>(with_cache.get())) {
-      size_t passes = 0;
-      const double seconds = timed(*c, a.batches.back(), 2, passes);
-      const auto st = c->stats();
-      j["encoder_cache"] = {{"passes", passes},
-                            {"texts_per_second", double(passes * texts.size()) / seconds},
-                            {"hits", st.hits},
-                            {"misses", st.misses},
-                            {"hit_rate", st.hit_rate()},
-                            {"size", st.size},
-                            {"capacity", st.capacity}};
-    }
+    nlohmann::json cache = cache_run(ctx, a, timed);
+    if (!cache.is_null()) j["encoder_cache"] = std::move(cache);
   }
   if (const char* isa = std::getenv("LITHE_ISA")) j["LITHE_ISA"] = isa;
   std::cout << j.dump(2) << "\n";

@@ -147,6 +147,9 @@ std::string describe(const study::Spec& s, const host::Registry& reg) {
 
 }  // namespace
 
+// Over the cognitive-complexity limit: the run command's body is a lambda; to become a function
+// of its own as add_activities_commands' did (docs/development.md).
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
   auto vargs = std::make_shared<SpecArgs>();
   auto* validate = app.add_subcommand("validate", "check a spec without running it");

@@ -84,30 +84,38 @@ std::vector<std::array<double, 3>> outline(const Solid& s) {
   return world;
 }
 
+// One solid's field (type, p0.., h0.., r00..) from a scene/object/<i>/<solid>/<field> metric.
+void read_solid_field(Solid& d, const std::string& f, double value) {
+  if (f == "type") d.type = static_cast<int>(value);
+  if (f.size() == 2 && f[0] == 'p') d.p[f[1] - '0'] = value;
+  if (f.size() == 2 && f[0] == 'h') d.h[f[1] - '0'] = value;
+  if (f.size() == 3 && f[0] == 'r') d.r[f[1] - '0'][f[2] - '0'] = value;
+}
+
+// One scene/... metric (its key in parts) into the picture.
+void read_metric(Picture& pic, const std::vector<std::string>& k, double value) {
+  if (k[1] == "robot") {
+    (k[2] == "x" ? pic.robot.x : pic.robot.y) = value;
+  } else if (k[1] == "room" && k.size() == 5) {
+    Room& r = pic.rooms[std::stoi(k[2])];
+    r.name = k[3];
+    (k[4] == "x0" ? r.x0 : k[4] == "y0" ? r.y0 : k[4] == "x1" ? r.x1 : r.y1) = value;
+  } else if (k[1] == "object" && k.size() == 4 && k[3] == "fixed") {
+    pic.things[std::stoi(k[2])].fixed = value != 0;
+  } else if (k[1] == "object" && k.size() == 5) {
+    auto& solids = pic.things[std::stoi(k[2])].solids;
+    const size_t s = static_cast<size_t>(std::stoi(k[3]));
+    if (solids.size() <= s) solids.resize(s + 1);
+    read_solid_field(solids[s], k[4], value);
+  }
+}
+
 Picture read_metrics(const std::vector<Metric>& metrics) {
   Picture pic;
   for (const Metric& m : metrics) {
     const auto k = parts_of(m.key);
     if (k.size() < 3 || k[0] != "scene") continue;
-    if (k[1] == "robot") {
-      (k[2] == "x" ? pic.robot.x : pic.robot.y) = m.value;
-    } else if (k[1] == "room" && k.size() == 5) {
-      Room& r = pic.rooms[std::stoi(k[2])];
-      r.name = k[3];
-      (k[4] == "x0" ? r.x0 : k[4] == "y0" ? r.y0 : k[4] == "x1" ? r.x1 : r.y1) = m.value;
-    } else if (k[1] == "object" && k.size() == 4 && k[3] == "fixed") {
-      pic.things[std::stoi(k[2])].fixed = m.value != 0;
-    } else if (k[1] == "object" && k.size() == 5) {
-      auto& solids = pic.things[std::stoi(k[2])].solids;
-      const size_t s = static_cast<size_t>(std::stoi(k[3]));
-      if (solids.size() <= s) solids.resize(s + 1);
-      Solid& d = solids[s];
-      const std::string& f = k[4];
-      if (f == "type") d.type = static_cast<int>(m.value);
-      if (f.size() == 2 && f[0] == 'p') d.p[f[1] - '0'] = m.value;
-      if (f.size() == 2 && f[0] == 'h') d.h[f[1] - '0'] = m.value;
-      if (f.size() == 3 && f[0] == 'r') d.r[f[1] - '0'][f[2] - '0'] = m.value;
-    }
+    read_metric(pic, k, m.value);
   }
   for (auto& [i, t] : pic.things)
     for (const Solid& s : t.solids)
@@ -270,24 +278,20 @@ void draw_thing(Svg& svg, const Thing& t, int i, double fixed_opacity, Project&&
   }
 }
 
-std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
-                 const std::string& title) {
-  Svg svg;
+// The floor plan's extent and scale, and a point of it seen from above.
+struct PlanView {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const auto& [i, room] : pic.rooms) {
-    x0 = std::min(x0, room.x0), y0 = std::min(y0, room.y0);
-    x1 = std::max(x1, room.x1), y1 = std::max(y1, room.y1);
-  }
-  const double margin = 30, scale = std::min(90.0, 1200.0 / std::max(1.0, x1 - x0));
-  const double plan_h = (y1 - y0) * scale;
-  auto top = [&](double x, double y) {
+  double margin = 30, scale = 0;
+  P2 top(double x, double y) const {
     return P2{margin + (x - x0) * scale, margin + 20 + (y1 - y) * scale};
-  };
-  svg.text({margin, 22}, title, 15, "start", true);
-  const FactIndex rel(r.observation.facts);
+  }
+};
 
-  // Floor plan from above; the labels go on top once every shape is drawn.
-  const P2 plan_lo = top(x0, y1), plan_hi = top(x1, y0);
+// Floor plan from above; the labels go on top once every shape is drawn.
+void draw_plan(Svg& svg, const Picture& pic, const Spaces& spaces, const PlanView& v) {
+  const double margin = v.margin, scale = v.scale;
+  auto top = [&](double x, double y) { return v.top(x, y); };
+  const P2 plan_lo = top(v.x0, v.y1), plan_hi = top(v.x1, v.y0);
   LabelPlacer labels(
       {plan_lo.x - margin + 2, plan_lo.y - 4, plan_hi.x + margin - 2, plan_hi.y + margin - 2});
   for (const auto& [i, room] : pic.rooms) {
@@ -325,6 +329,77 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
     const P2 a = top(room.x0, room.y1);
     svg.text({a.x + 6, a.y + 14}, room.name, 12, "start", true);
   }
+}
+
+// Piece of furniture f and what is over its footprint or related to it (f first).
+std::vector<int> shown_with(int f, const Thing& furniture, const Picture& pic,
+                            const FactIndex& rel) {
+  std::vector<int> shown{f};
+  for (const auto& [i, t] : pic.things) {
+    if (t.fixed || t.solids.empty()) continue;
+    const double cx = 0.5 * (t.lo[0] + t.hi[0]), cy = 0.5 * (t.lo[1] + t.hi[1]);
+    bool related = false;
+    for (const auto& [p, b] : rel.of(i)) related |= b == f;
+    if (related || (cx > furniture.lo[0] && cx < furniture.hi[0] && cy > furniture.lo[1] &&
+                    cy < furniture.hi[1] && t.lo[2] < furniture.hi[2] + 0.6))
+      shown.push_back(i);
+  }
+  return shown;
+}
+
+// One front-view panel at (px, py) of size panel_w x panel_h, with a drawing drawing_h high.
+void draw_panel(Svg& svg, const Picture& pic, const Spaces& spaces, const FactIndex& rel, int f,
+                const std::vector<int>& shown, double px, double py, double panel_w, double panel_h,
+                double drawing_h) {
+  double lo_x = 1e300, hi_x = -1e300, hi_z = 0;
+  for (int i : shown) {
+    const Thing& t = pic.things.at(i);
+    lo_x = std::min(lo_x, t.lo[0]), hi_x = std::max(hi_x, t.hi[0]), hi_z = std::max(hi_z, t.hi[2]);
+  }
+  svg.rect(px, py, panel_w, panel_h, "#fcfcfc", "#aaa");
+  std::string heading = spaces.object_names[static_cast<size_t>(f)];
+  for (const auto& [p, b] : rel.of(f))
+    if (b < 0 && (p == Predicate::Open || p == Predicate::Dusty || p == Predicate::Stained ||
+                  p == Predicate::ToggledOn))
+      heading += std::string(", ") + std::string(predicate_name(p));
+  svg.text({px + 6, py + 15}, heading, 11, "start", true);
+  const double base = py + 25 + drawing_h;
+  const double s =
+      std::min((panel_w - 20) / std::max(0.1, hi_x - lo_x), (drawing_h - 10) / std::max(0.1, hi_z));
+  auto front = [&](double x, double z) { return P2{px + 10 + (x - lo_x) * s, base - z * s}; };
+  svg.rect(px + 4, base, panel_w - 8, 1, "#666", "#666");
+  int label = 0;
+  for (int i : shown) {
+    const Thing& t = pic.things.at(i);
+    draw_thing(svg, t, i, 0.5, [&](const std::array<double, 3>& w) { return front(w[0], w[2]); });
+    if (i == f) continue;
+    // Where it is relative to this piece, as the state says.
+    std::string where;
+    for (const auto& [p, b] : rel.of(i))
+      if (b == f) where += (where.empty() ? ": " : ", ") + std::string(predicate_name(p));
+    const P2 c = front(0.5 * (t.lo[0] + t.hi[0]), t.hi[2]);
+    svg.text({c.x, c.y - 3}, std::to_string(++label), 9);
+    svg.text({px + 8, base + 14 + (label - 1) * 11},
+             std::to_string(label) + " " + spaces.object_names[static_cast<size_t>(i)] + where, 9,
+             "start");
+  }
+}
+
+std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
+                 const std::string& title) {
+  Svg svg;
+  PlanView v;
+  for (const auto& [i, room] : pic.rooms) {
+    v.x0 = std::min(v.x0, room.x0), v.y0 = std::min(v.y0, room.y0);
+    v.x1 = std::max(v.x1, room.x1), v.y1 = std::max(v.y1, room.y1);
+  }
+  const double margin = v.margin, x0 = v.x0, y0 = v.y0, x1 = v.x1, y1 = v.y1;
+  const double scale = std::min(90.0, 1200.0 / std::max(1.0, x1 - x0));
+  v.scale = scale;
+  const double plan_h = (y1 - y0) * scale;
+  svg.text({margin, 22}, title, 15, "start", true);
+  const FactIndex rel(r.observation.facts);
+  draw_plan(svg, pic, spaces, v);
 
   // A front view of each piece of furniture with what is over its footprint or related to it.
   const double panel_w = 300;
@@ -334,22 +409,7 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
   int panel = 0;
   for (const auto& [f, furniture] : pic.things) {
     if (!furniture.fixed || furniture.hi[2] < 1e-3) continue;
-    std::vector<int> shown{f};
-    for (const auto& [i, t] : pic.things) {
-      if (t.fixed || t.solids.empty()) continue;
-      const double cx = 0.5 * (t.lo[0] + t.hi[0]), cy = 0.5 * (t.lo[1] + t.hi[1]);
-      bool related = false;
-      for (const auto& [p, b] : rel.of(i)) related |= b == f;
-      if (related || (cx > furniture.lo[0] && cx < furniture.hi[0] && cy > furniture.lo[1] &&
-                      cy < furniture.hi[1] && t.lo[2] < furniture.hi[2] + 0.6))
-        shown.push_back(i);
-    }
-    double lo_x = 1e300, hi_x = -1e300, hi_z = 0;
-    for (int i : shown) {
-      const Thing& t = pic.things.at(i);
-      lo_x = std::min(lo_x, t.lo[0]), hi_x = std::max(hi_x, t.hi[0]),
-      hi_z = std::max(hi_z, t.hi[2]);
-    }
+    const std::vector<int> shown = shown_with(f, furniture, pic, rel);
     const double drawing_h = 160,
                  panel_h = drawing_h + 40 + 11 * static_cast<double>(shown.size() - 1);
     if (panel % columns == 0 && panel > 0) row_y += row_h + 10, row_h = 0;
@@ -357,33 +417,7 @@ std::string draw(const Picture& pic, const Spaces& spaces, const StepResult& r,
     row_h = std::max(row_h, panel_h);
     bottom = std::max(bottom, py + panel_h);
     ++panel;
-    svg.rect(px, py, panel_w, panel_h, "#fcfcfc", "#aaa");
-    std::string heading = spaces.object_names[static_cast<size_t>(f)];
-    for (const auto& [p, b] : rel.of(f))
-      if (b < 0 && (p == Predicate::Open || p == Predicate::Dusty || p == Predicate::Stained ||
-                    p == Predicate::ToggledOn))
-        heading += std::string(", ") + std::string(predicate_name(p));
-    svg.text({px + 6, py + 15}, heading, 11, "start", true);
-    const double base = py + 25 + drawing_h;
-    const double s = std::min((panel_w - 20) / std::max(0.1, hi_x - lo_x),
-                              (drawing_h - 10) / std::max(0.1, hi_z));
-    auto front = [&](double x, double z) { return P2{px + 10 + (x - lo_x) * s, base - z * s}; };
-    svg.rect(px + 4, base, panel_w - 8, 1, "#666", "#666");
-    int label = 0;
-    for (int i : shown) {
-      const Thing& t = pic.things.at(i);
-      draw_thing(svg, t, i, 0.5, [&](const std::array<double, 3>& w) { return front(w[0], w[2]); });
-      if (i == f) continue;
-      // Where it is relative to this piece, as the state says.
-      std::string where;
-      for (const auto& [p, b] : rel.of(i))
-        if (b == f) where += (where.empty() ? ": " : ", ") + std::string(predicate_name(p));
-      const P2 c = front(0.5 * (t.lo[0] + t.hi[0]), t.hi[2]);
-      svg.text({c.x, c.y - 3}, std::to_string(++label), 9);
-      svg.text({px + 8, base + 14 + (label - 1) * 11},
-               std::to_string(label) + " " + spaces.object_names[static_cast<size_t>(i)] + where, 9,
-               "start");
-    }
+    draw_panel(svg, pic, spaces, rel, f, shown, px, py, panel_w, panel_h, drawing_h);
   }
   return svg.document(std::max(margin * 2 + (x1 - x0) * scale, columns * (panel_w + 10) + margin),
                       bottom + margin);

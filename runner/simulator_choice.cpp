@@ -30,9 +30,10 @@ world::Config world_config(Context& ctx, const SimulatorChoice& choice) {
   const auto& lib = ctx.registry().get(Kind::Simulator, choice.name);
   const Params full = Params::checked(lib.params(), checked_params(ctx, choice), lib.label());
   Params shared;
-  for (const auto& spec : world::Config::param_specs())
+  const auto& specs = world::Config::table().specs();
+  for (const auto& spec : specs)
     if (full.has(spec.name)) shared.set(spec.name, full.at(spec.name));
-  return world::Config::from_params(Params::with_defaults(world::Config::param_specs(), shared));
+  return world::Config::table().read(Params::with_defaults(specs, shared));
 }
 
 void check_categories(Context& ctx, const SimulatorChoice& choice, const ActivityData& activity) {

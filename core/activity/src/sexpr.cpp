@@ -27,6 +27,9 @@ std::string describe(const SExpr& e) {
   return "'(" + e.items[0].token + (e.items.size() > 1 ? " ...)'" : ")'");
 }
 
+// Over the cognitive-complexity limit: the reader is one pass over the bytes, a branch per kind
+// of byte sharing the line and column (docs/development.md).
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 SExpr read_sexpr(std::string_view text, const std::string& file, const ReadLimits& limits) {
   if (text.size() > limits.max_bytes) {
     throw BddlError(file, {1, 1},

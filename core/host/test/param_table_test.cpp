@@ -10,7 +10,13 @@ namespace {
 
 enum class Mode { Fast, Exact };
 
+struct Inner {
+  double accuracy = 0;
+  int tries = 0;
+};
+
 struct Settings {
+  Inner inner;  // filled through its members
   double rate = 0;
   int32_t width = 0;  // from an int parameter
   uint64_t seed = 0;  // from an int parameter
@@ -72,4 +78,23 @@ TEST_CASE("ParamTable: a spec bound to a member of another type is refused when 
   CHECK_THROWS_WITH(t.add(param_string("mode", "fast", "a mode", {"fast", "exact"}),
                           &Settings::mode, {Mode::Fast}),
                     Catch::Contains("one value per choice"));
+}
+
+TEST_CASE("ParamTable: a parameter fills a member of a member", "[params]") {
+  ParamTable<Settings> t;
+  t.add(param_float("accuracy", 0.01, "accuracy", 1e-6, 1), &Settings::inner, &Inner::accuracy);
+  t.add(param_int("tries", 20, "tries", 1), &Settings::inner, &Inner::tries);
+  t.add(param_float("rate", 0.5, "a rate", 0, 1), &Settings::rate);
+  const Settings d = t.read(Params::with_defaults(t.specs()));
+  CHECK(d.inner.accuracy == 0.01);
+  CHECK(d.inner.tries == 20);
+  CHECK(d.rate == 0.5);
+  Params given;
+  given.set("tries", int64_t{3});
+  given.set("accuracy", 0.5);
+  const Settings s = t.read(Params::checked(t.specs(), given, "test"));
+  CHECK(s.inner.tries == 3);
+  CHECK(s.inner.accuracy == 0.5);
+  CHECK_THROWS_WITH(t.add(param_string("bad", "x", "a string"), &Settings::inner, &Inner::tries),
+                    Catch::Contains("'bad'"));
 }

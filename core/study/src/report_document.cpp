@@ -192,19 +192,22 @@ std::string study_name(const nlohmann::json& provenance) {
 
 // --- report ----------------------------------------------------------------------------------
 
-// Over the function-size limit: the report's sections in reading order; issue 21's
-// answer-first report rewrites it as one function per section (docs/development.md).
-// NOLINTNEXTLINE(readability-function-size)
-void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
-                  const std::vector<Figure>& figures, const std::string& figures_note,
-                  const nlohmann::json& provenance) {
-  const std::string title = "lithe study report: " + study_name(provenance);
-  std::vector<Block> doc;
-  auto figure = [&](const std::string& prefix) {
+namespace {
+
+// The report's blocks as they are added, and the figures the sections place.
+struct ReportDoc {
+  std::vector<Block> blocks;
+  const std::vector<Figure>& figures;
+
+  void add(Block b) { blocks.push_back(std::move(b)); }
+  // Every figure whose name starts with `prefix`, in the order drawn.
+  void figure(const std::string& prefix) {
     for (const auto& f : figures)
-      if (f.name.rfind(prefix, 0) == 0) doc.push_back({Block::FigureBlock, "", {}, {}, f});
-  };
-  doc.push_back(heading(1, title));
+      if (f.name.rfind(prefix, 0) == 0) blocks.push_back({Block::FigureBlock, "", {}, {}, f});
+  }
+};
+
+void options_section(ReportDoc& doc, const Analysis& a) {
   const auto& o = a.options;
   std::ostringstream opts;
   opts << "Confidence intervals: " << fixed(100 * o.bootstrap.confidence, 0)
@@ -213,133 +216,161 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
        << "Rewards shifted by the lowest possible episode reward " << number(o.reward_floor)
        << " for the transfer ratio; jump-start and final-window gain over " << o.head_episodes
        << " episodes. Formulas: docs/analysis.md.";
-  doc.push_back(paragraph(opts.str()));
+  doc.add(paragraph(opts.str()));
+}
 
-  doc.push_back(heading(2, "Missing"));
+void missing_section(ReportDoc& doc, const Analysis& a) {
+  doc.add(heading(2, "Missing"));
   if (a.missing.empty())
-    doc.push_back(
+    doc.add(
         paragraph("Nothing: every run the data names finished and every measure was computed."));
   else
-    doc.push_back(bullets(a.missing));
+    doc.add(bullets(a.missing));
+}
 
-  doc.push_back(heading(2, "Scratch: final mean reward"));
+void scratch_section(ReportDoc& doc, const Analysis& a) {
+  doc.add(heading(2, "Scratch: final mean reward"));
   if (a.scratch.empty()) {
-    doc.push_back(paragraph("No scratch runs in this folder."));
-  } else {
-    Table t{{"activity", "runs", "chosen run", "final (chosen run)", "mean over runs [95% CI]",
-             "paper Table 1"},
-            {}};
-    for (const auto& s : a.scratch) {
-      std::string paper = "–";
-      for (const auto& p : paper_table1())
-        if (s.activity == p.activity) paper = fixed(p.final_reward, 1);
-      t.rows.push_back({s.activity, std::to_string(s.runs.size()),
-                        s.runs.empty() ? "–" : std::to_string(s.chosen_run),
-                        fixed(s.final_mean_reward, 1), with_interval(s.final_over_runs, 1), paper});
+    doc.add(paragraph("No scratch runs in this folder."));
+    return;
+  }
+  Table t{{"activity", "runs", "chosen run", "final (chosen run)", "mean over runs [95% CI]",
+           "paper Table 1"},
+          {}};
+  for (const auto& s : a.scratch) {
+    std::string paper = "–";
+    for (const auto& p : paper_table1())
+      if (s.activity == p.activity) paper = fixed(p.final_reward, 1);
+    t.rows.push_back({s.activity, std::to_string(s.runs.size()),
+                      s.runs.empty() ? "–" : std::to_string(s.chosen_run),
+                      fixed(s.final_mean_reward, 1), with_interval(s.final_over_runs, 1), paper});
+  }
+  doc.add(table(t));
+  doc.add(paragraph("Final = mean episode reward over a run's last " +
+                    fixed(100 * a.options.final_fraction, 0) +
+                    "% of episodes; the run with the highest final is the activity's "
+                    "source policy (the paper reports the top policy's)."));
+  doc.figure("scratch");
+}
+
+void similarity_section(ReportDoc& doc, const StudyData& data) {
+  if (data.similarity.empty()) return;
+  doc.add(heading(2, "Similarity"));
+  for (const auto& s : data.similarity) {
+    Table t;
+    t.header.emplace_back("");
+    for (const auto& n : s.activities) t.header.push_back(short_name(n));
+    for (size_t r = 0; r < s.activities.size(); ++r) {
+      std::vector<std::string> row{short_name(s.activities[r])};
+      for (double v : s.values[r]) row.push_back(fixed(v, 2));
+      t.rows.push_back(row);
     }
-    doc.push_back(table(t));
-    doc.push_back(paragraph("Final = mean episode reward over a run's last " +
-                            fixed(100 * o.final_fraction, 0) +
-                            "% of episodes; the run with the highest final is the activity's "
-                            "source policy (the paper reports the top policy's)."));
-    figure("scratch");
+    doc.add(heading(3, "Encoder " + s.encoder));
+    doc.add(table(t));
   }
+  doc.figure("similarity");
+}
 
-  if (!data.similarity.empty()) {
-    doc.push_back(heading(2, "Similarity"));
-    for (const auto& s : data.similarity) {
-      Table t;
-      t.header.emplace_back("");
-      for (const auto& n : s.activities) t.header.push_back(short_name(n));
-      for (size_t r = 0; r < s.activities.size(); ++r) {
-        std::vector<std::string> row{short_name(s.activities[r])};
-        for (double v : s.values[r]) row.push_back(fixed(v, 2));
-        t.rows.push_back(row);
-      }
-      doc.push_back(heading(3, "Encoder " + s.encoder));
-      doc.push_back(table(t));
-    }
-    figure("similarity");
+// One variant's transfer measures: ratio per window (with its figure), jump-start, final-window
+// gain and forgetting.
+void variant_measures(ReportDoc& doc, const Analysis& a, const VariantMeasures& m) {
+  const auto& o = a.options;
+  for (const auto& [w, mat] : m.ratio) {
+    doc.add(heading(
+        3, "Transfer ratio, variant " + m.variant + ", first " + std::to_string(w) + " episodes"));
+    doc.add(table(matrix_table(a, mat, 2)));
+    if (m.ratio_iqm.count(w))
+      doc.add(
+          paragraph("Interquartile mean over pairs: " + with_interval(m.ratio_iqm.at(w), 2) + "."));
+    doc.figure("ratio_" + m.variant + "_W" + std::to_string(w));
   }
-
-  if (!a.transfer.empty()) {
-    doc.push_back(heading(2, "Transfer"));
-    for (const auto& m : a.transfer) {
-      for (const auto& [w, mat] : m.ratio) {
-        doc.push_back(heading(3, "Transfer ratio, variant " + m.variant + ", first " +
-                                     std::to_string(w) + " episodes"));
-        doc.push_back(table(matrix_table(a, mat, 2)));
-        if (m.ratio_iqm.count(w))
-          doc.push_back(paragraph(
-              "Interquartile mean over pairs: " + with_interval(m.ratio_iqm.at(w), 2) + "."));
-        figure("ratio_" + m.variant + "_W" + std::to_string(w));
-      }
-      doc.push_back(heading(3, "Jump-start (mean reward of the first " +
-                                   std::to_string(o.head_episodes) +
-                                   " episodes, transfer minus scratch), variant " + m.variant));
-      doc.push_back(table(matrix_table(a, m.jump_start, 1)));
-      for (const auto& [w, mat] : m.final_gain) {
-        doc.push_back(heading(3, "Final-window gain (mean reward of episodes " +
-                                     std::to_string(w - std::min(w, o.head_episodes) + 1) + "-" +
-                                     std::to_string(w) + ", transfer minus scratch), variant " +
-                                     m.variant));
-        doc.push_back(table(matrix_table(a, mat, 1)));
-      }
-      for (const auto& [w, mat] : m.forgetting) {
-        doc.push_back(heading(3, "Forgetting by episode " + std::to_string(w) +
-                                     " (jump-start minus final-window gain), variant " +
-                                     m.variant));
-        doc.push_back(table(matrix_table(a, mat, 1)));
-      }
-    }
-    figure("curves_");
+  doc.add(heading(3, "Jump-start (mean reward of the first " + std::to_string(o.head_episodes) +
+                         " episodes, transfer minus scratch), variant " + m.variant));
+  doc.add(table(matrix_table(a, m.jump_start, 1)));
+  for (const auto& [w, mat] : m.final_gain) {
+    doc.add(heading(3, "Final-window gain (mean reward of episodes " +
+                           std::to_string(w - std::min(w, o.head_episodes) + 1) + "-" +
+                           std::to_string(w) + ", transfer minus scratch), variant " + m.variant));
+    doc.add(table(matrix_table(a, mat, 1)));
   }
-
-  if (!a.improvement.empty()) {
-    doc.push_back(heading(2, "Probability of improvement"));
-    Table t{{"better", "than", "window", "pairs", "P(better) [95% CI]"}, {}};
-    for (const auto& i : a.improvement)
-      t.rows.push_back({i.better, i.worse, std::to_string(i.window), std::to_string(i.pairs),
-                        with_interval(i.probability, 2)});
-    doc.push_back(table(t));
+  for (const auto& [w, mat] : m.forgetting) {
+    doc.add(heading(3, "Forgetting by episode " + std::to_string(w) +
+                           " (jump-start minus final-window gain), variant " + m.variant));
+    doc.add(table(matrix_table(a, mat, 1)));
   }
+}
 
-  if (!a.correlation.empty()) {
-    doc.push_back(heading(2, "Similarity against transfer ratio"));
-    Table t{{"encoder", "variant", "window", "target", "pairs", "Spearman [95% CI]",
-             "Pearson [95% CI]"},
-            {}};
-    for (const auto& c : a.correlation)
-      t.rows.push_back({c.encoder, c.variant, std::to_string(c.window),
-                        c.target.empty() ? "pooled" : short_name(c.target),
-                        std::to_string(c.points), with_interval(c.spearman, 2),
-                        with_interval(c.pearson, 2)});
-    doc.push_back(table(t));
-    figure("scatter_");
-  }
+void transfer_section(ReportDoc& doc, const Analysis& a) {
+  if (a.transfer.empty()) return;
+  doc.add(heading(2, "Transfer"));
+  for (const auto& m : a.transfer) variant_measures(doc, a, m);
+  doc.figure("curves_");
+}
 
-  if (!a.selection.empty()) {
-    doc.push_back(heading(2, "Source selection by similarity"));
-    Table t{{"encoder", "variant", "window", "targets", "top-1", "random top-1", "regret",
-             "random regret"},
-            {}};
-    for (const auto& s : a.selection)
-      t.rows.push_back({s.encoder, s.variant, std::to_string(s.window),
-                        std::to_string(s.rows.size()), fixed(s.top1, 2), fixed(s.random_top1, 2),
-                        fixed(s.regret, 3), fixed(s.random_regret, 3)});
-    doc.push_back(table(t));
-    doc.push_back(paragraph(
-        "top-1: how often the most similar measured source is a best measured source; regret: the "
-        "best ratio minus the chosen source's; random: the exact expectation for a source chosen "
-        "uniformly among the measured ones."));
-  }
+void improvement_section(ReportDoc& doc, const Analysis& a) {
+  if (a.improvement.empty()) return;
+  doc.add(heading(2, "Probability of improvement"));
+  Table t{{"better", "than", "window", "pairs", "P(better) [95% CI]"}, {}};
+  for (const auto& i : a.improvement)
+    t.rows.push_back({i.better, i.worse, std::to_string(i.window), std::to_string(i.pairs),
+                      with_interval(i.probability, 2)});
+  doc.add(table(t));
+}
 
+void correlation_section(ReportDoc& doc, const Analysis& a) {
+  if (a.correlation.empty()) return;
+  doc.add(heading(2, "Similarity against transfer ratio"));
+  Table t{
+      {"encoder", "variant", "window", "target", "pairs", "Spearman [95% CI]", "Pearson [95% CI]"},
+      {}};
+  for (const auto& c : a.correlation)
+    t.rows.push_back({c.encoder, c.variant, std::to_string(c.window),
+                      c.target.empty() ? "pooled" : short_name(c.target), std::to_string(c.points),
+                      with_interval(c.spearman, 2), with_interval(c.pearson, 2)});
+  doc.add(table(t));
+  doc.figure("scatter_");
+}
+
+void selection_section(ReportDoc& doc, const Analysis& a) {
+  if (a.selection.empty()) return;
+  doc.add(heading(2, "Source selection by similarity"));
+  Table t{{"encoder", "variant", "window", "targets", "top-1", "random top-1", "regret",
+           "random regret"},
+          {}};
+  for (const auto& s : a.selection)
+    t.rows.push_back({s.encoder, s.variant, std::to_string(s.window), std::to_string(s.rows.size()),
+                      fixed(s.top1, 2), fixed(s.random_top1, 2), fixed(s.regret, 3),
+                      fixed(s.random_regret, 3)});
+  doc.add(table(t));
+  doc.add(paragraph(
+      "top-1: how often the most similar measured source is a best measured source; regret: the "
+      "best ratio minus the chosen source's; random: the exact expectation for a source chosen "
+      "uniformly among the measured ones."));
+}
+
+}  // namespace
+
+// The report's sections in reading order.
+void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
+                  const std::vector<Figure>& figures, const std::string& figures_note,
+                  const nlohmann::json& provenance) {
+  const std::string title = "lithe study report: " + study_name(provenance);
+  ReportDoc doc{{}, figures};
+  doc.add(heading(1, title));
+  options_section(doc, a);
+  missing_section(doc, a);
+  scratch_section(doc, a);
+  similarity_section(doc, data);
+  transfer_section(doc, a);
+  improvement_section(doc, a);
+  correlation_section(doc, a);
+  selection_section(doc, a);
   if (figures.empty()) {
-    doc.push_back(heading(2, "Figures"));
-    doc.push_back(paragraph(figures_note.empty() ? "No figures." : figures_note));
+    doc.add(heading(2, "Figures"));
+    doc.add(paragraph(figures_note.empty() ? "No figures." : figures_note));
   }
-  write_atomically(dir / "report.md", render_markdown(doc));
-  write_atomically(dir / "report.html", render_html(doc, dir, title));
+  write_atomically(dir / "report.md", render_markdown(doc.blocks));
+  write_atomically(dir / "report.html", render_html(doc.blocks, dir, title));
 }
 
 }  // namespace lithe::study

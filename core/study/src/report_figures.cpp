@@ -162,35 +162,21 @@ void curves(Script& sc, const fs::path& dir, const Figure& f, const std::vector<
   sc.figure(dir, f, 1000, 520, b.str());
 }
 
-}  // namespace
-
-bool gnuplot_available() {
-  return std::system(("command -v " + shell_quote(program()) + " >/dev/null 2>&1").c_str()) == 0;
+// Scratch learning curves of every activity, one figure.
+void scratch_figure(Script& sc, const fs::path& figdir, const Analysis& a, const StudyData& data) {
+  std::vector<Series> s;
+  for (const auto& r : a.scratch)
+    s.push_back({short_name(r.activity),
+                 curve_band(data, Phase::scratch, "", r.activity, kScratchVariant, kSmoothing)});
+  curves(sc, figdir, {"scratch_curves", "Scratch learning curves (mean over runs, band: min..max)"},
+         s);
 }
 
-// Over the function-size limit: every figure of a study in the report's order
-// (121 lines); issue 21's report work is to give each figure its function (docs/development.md).
-// NOLINTNEXTLINE(readability-function-size)
-std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const StudyData& data) {
-  if (!gnuplot_available())
-    throw Error("gnuplot ('" + program() +
-                "') is not installed: install Debian's gnuplot-nox (scripts/setup.sh does) and run "
-                "`lithe report " +
-                dir.string() + "` to draw the figures");
-  const fs::path figdir = dir / "figures";
-  Script sc(figdir / "data");
-
-  if (!a.scratch.empty()) {
-    std::vector<Series> s;
-    for (const auto& r : a.scratch)
-      s.push_back({short_name(r.activity),
-                   curve_band(data, Phase::scratch, "", r.activity, kScratchVariant, kSmoothing)});
-    curves(sc, figdir,
-           {"scratch_curves", "Scratch learning curves (mean over runs, band: min..max)"}, s);
-  }
-
+// One heatmap per encoder: rows sources, columns targets as in the paper; the whole matrix
+// without a transfer study.
+void similarity_figures(Script& sc, const fs::path& figdir, const Analysis& a,
+                        const StudyData& data) {
   for (const auto& sim : data.similarity) {
-    // Rows sources, columns targets as in the paper; the whole matrix without a transfer study.
     const auto& rows = a.sources.empty() ? sim.activities : a.sources;
     const auto& cols = a.targets.empty() ? sim.activities : a.targets;
     EstimateMatrix m(rows.size(), std::vector<stats::Estimate>(cols.size()));
@@ -200,7 +186,10 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
             {"similarity_" + sim.encoder, "Similarity of the descriptions (" + sim.encoder + ")"},
             rows, cols, m, false, stats::kNaN);
   }
+}
 
+// One heatmap per variant and window.
+void ratio_figures(Script& sc, const fs::path& figdir, const Analysis& a) {
   for (const auto& m : a.transfer)
     for (const auto& [w, mat] : m.ratio)
       heatmap(
@@ -208,7 +197,11 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
           {"ratio_" + m.variant + "_W" + std::to_string(w),
            "Transfer ratio, first " + std::to_string(w) + " episodes (" + m.variant + ", 95% CI)"},
           a.sources, a.targets, mat, true, 1.0);
+}
 
+// One figure per variant and target: scratch against each source.
+void transfer_curve_figures(Script& sc, const fs::path& figdir, const Analysis& a,
+                            const StudyData& data) {
   for (const auto& v : a.variants)
     for (const auto& t : a.targets) {
       std::vector<Series> s{{"scratch",
@@ -224,9 +217,56 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
                                            ", mean over seeds, band: min..max)"},
              s);
     }
+}
 
+// Similarity against transfer ratio for one pooled correlation (encoder, variant, window), one
+// point series per target; nothing when it has no points.
+void scatter_figure(Script& sc, const fs::path& figdir, const Analysis& a, const Correlation& c,
+                    const VariantMeasures& m, const SimilarityMatrix& sim) {
+  const std::string name =
+      "scatter_" + c.encoder + "_" + c.variant + "_W" + std::to_string(c.window);
+  std::ostringstream b;
+  b << "set title "
+    << gq("Similarity (" + c.encoder + ") against transfer ratio, first " +
+          std::to_string(c.window) + " episodes: Spearman " + fixed(c.spearman.value, 2) +
+          ", Pearson " + fixed(c.pearson.value, 2))
+    << "\nset key outside right top\nset grid\nset xlabel 'similarity'\n"
+    << "set ylabel 'transfer ratio (95% CI)'\nset offsets graph 0.05, graph 0.05, graph 0.1, "
+       "graph 0.1\nplot ";
+  double xmin = INFINITY, xmax = -INFINITY;
+  size_t k = 0;
+  for (size_t t = 0; t < a.targets.size(); ++t) {
+    std::string text;
+    for (size_t s = 0; s < a.sources.size(); ++s) {
+      const auto& e = m.ratio.at(c.window)[s][t];
+      const double x = sim.at(a.sources[s], a.targets[t]);
+      if (std::isnan(e.value) || std::isnan(x)) continue;
+      xmin = std::min(xmin, x);
+      xmax = std::max(xmax, x);
+      text += cell(x) + " " + cell(e.value) + " " + cell(std::isnan(e.low) ? e.value : e.low) +
+              " " + cell(std::isnan(e.high) ? e.value : e.high) + "\n";
+    }
+    if (text.empty()) continue;
+    const std::string file = sc.data(name + "." + std::to_string(t), text);
+    b << (k ? ", " : "") << file << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lc rgb '"
+      << kColors[k % std::size(kColors)] << "' title " << gq("to " + short_name(a.targets[t]));
+    ++k;
+  }
+  if (k == 0) return;
+  if (!std::isnan(c.slope))
+    b << ", [" << number(xmin) << ":" << number(xmax) << "] " << number(c.slope) << "*x+"
+      << number(c.intercept) << " with lines lw 2 dt 2 lc rgb '#333333' title 'least squares'";
+  b << ", 1 with lines lc rgb '#999999' notitle\n";
+  sc.figure(figdir,
+            {name, "Similarity (" + c.encoder + ") against transfer ratio, first " +
+                       std::to_string(c.window) + " episodes (" + c.variant + ")"},
+            1000, 560, b.str());
+}
+
+// One scatter per encoder, variant and window: the pooled correlations (no target).
+void scatter_figures(Script& sc, const fs::path& figdir, const Analysis& a, const StudyData& data) {
   for (const auto& c : a.correlation) {
-    if (!c.target.empty()) continue;  // one scatter per encoder, variant and window: pooled
+    if (!c.target.empty()) continue;
     const VariantMeasures* m = nullptr;
     for (const auto& x : a.transfer)
       if (x.variant == c.variant) m = &x;
@@ -234,47 +274,12 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
     for (const auto& x : data.similarity)
       if (x.encoder == c.encoder) sim = &x;
     if (!m || !sim) continue;
-    const std::string name =
-        "scatter_" + c.encoder + "_" + c.variant + "_W" + std::to_string(c.window);
-    std::ostringstream b;
-    b << "set title "
-      << gq("Similarity (" + c.encoder + ") against transfer ratio, first " +
-            std::to_string(c.window) + " episodes: Spearman " + fixed(c.spearman.value, 2) +
-            ", Pearson " + fixed(c.pearson.value, 2))
-      << "\nset key outside right top\nset grid\nset xlabel 'similarity'\n"
-      << "set ylabel 'transfer ratio (95% CI)'\nset offsets graph 0.05, graph 0.05, graph 0.1, "
-         "graph 0.1\nplot ";
-    double xmin = INFINITY, xmax = -INFINITY;
-    size_t k = 0;
-    for (size_t t = 0; t < a.targets.size(); ++t) {
-      std::string text;
-      for (size_t s = 0; s < a.sources.size(); ++s) {
-        const auto& e = m->ratio.at(c.window)[s][t];
-        const double x = sim->at(a.sources[s], a.targets[t]);
-        if (std::isnan(e.value) || std::isnan(x)) continue;
-        xmin = std::min(xmin, x);
-        xmax = std::max(xmax, x);
-        text += cell(x) + " " + cell(e.value) + " " + cell(std::isnan(e.low) ? e.value : e.low) +
-                " " + cell(std::isnan(e.high) ? e.value : e.high) + "\n";
-      }
-      if (text.empty()) continue;
-      const std::string file = sc.data(name + "." + std::to_string(t), text);
-      b << (k ? ", " : "") << file << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lc rgb '"
-        << kColors[k % std::size(kColors)] << "' title " << gq("to " + short_name(a.targets[t]));
-      ++k;
-    }
-    if (k == 0) continue;
-    if (!std::isnan(c.slope))
-      b << ", [" << number(xmin) << ":" << number(xmax) << "] " << number(c.slope) << "*x+"
-        << number(c.intercept) << " with lines lw 2 dt 2 lc rgb '#333333' title 'least squares'";
-    b << ", 1 with lines lc rgb '#999999' notitle\n";
-    sc.figure(figdir,
-              {name, "Similarity (" + c.encoder + ") against transfer ratio, first " +
-                         std::to_string(c.window) + " episodes (" + c.variant + ")"},
-              1000, 560, b.str());
+    scatter_figure(sc, figdir, a, c, *m, *sim);
   }
+}
 
-  if (sc.figures().empty()) return {};
+// Runs gnuplot on the script in the figures folder and checks that every figure was written.
+void run_gnuplot(const fs::path& figdir, const Script& sc) {
   const fs::path script = figdir / "data" / "figures.gp";
   const fs::path log = figdir / "data" / "gnuplot.log";
   write_atomically(script, sc.text());
@@ -291,6 +296,30 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
       if (!fs::exists(figdir / (f.name + ext)) || fs::file_size(figdir / (f.name + ext)) == 0)
         throw Error("gnuplot wrote no " + (figdir / (f.name + ext)).string() +
                     " (log: " + log.string() + ")");
+}
+
+}  // namespace
+
+bool gnuplot_available() {
+  return std::system(("command -v " + shell_quote(program()) + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// Every figure of a study in the report's order.
+std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const StudyData& data) {
+  if (!gnuplot_available())
+    throw Error("gnuplot ('" + program() +
+                "') is not installed: install Debian's gnuplot-nox (scripts/setup.sh does) and run "
+                "`lithe report " +
+                dir.string() + "` to draw the figures");
+  const fs::path figdir = dir / "figures";
+  Script sc(figdir / "data");
+  if (!a.scratch.empty()) scratch_figure(sc, figdir, a, data);
+  similarity_figures(sc, figdir, a, data);
+  ratio_figures(sc, figdir, a);
+  transfer_curve_figures(sc, figdir, a, data);
+  scatter_figures(sc, figdir, a, data);
+  if (sc.figures().empty()) return {};
+  run_gnuplot(figdir, sc);
   return sc.figures();
 }
 

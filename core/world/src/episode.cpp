@@ -139,6 +139,9 @@ ActionSets Episode::executable() const {
   return s;
 }
 
+// Over the cognitive-complexity limit: one guard clause per failure reason, in the order they
+// are checked (the first that fails is the one reported; docs/development.md).
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 Failure Episode::why_not(Primitive p, int o, std::string& out) const {
   const ObjectModel& m = world_.object(o);
   const Category& c = *m.category;

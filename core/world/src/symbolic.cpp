@@ -7,24 +7,22 @@
 
 namespace lithe::world {
 
-std::vector<ParamSpec> SymbolicConfig::param_specs() {
-  const SymbolicConfig d;
-  return {
-      param_float("grasp_success", d.grasp_success,
-                  "probability that an executable GRASP ends with the object in the hand", 0.0,
-                  1.0),
-      param_float("place_success", d.place_success,
-                  "probability that an executable placement lands where aimed; otherwise the "
-                  "object falls to the floor beside the robot",
-                  0.0, 1.0),
-  };
-}
-
-SymbolicConfig SymbolicConfig::from_params(const Params& p) {
-  SymbolicConfig c;
-  c.grasp_success = p.get_float("grasp_success");
-  c.place_success = p.get_float("place_success");
-  return c;
+const ParamTable<SymbolicConfig>& SymbolicConfig::table() {
+  static const ParamTable<SymbolicConfig> declared = [] {
+    const SymbolicConfig d;
+    ParamTable<SymbolicConfig> t;
+    t.add(param_float("grasp_success", d.grasp_success,
+                      "probability that an executable GRASP ends with the object in the hand", 0.0,
+                      1.0),
+          &SymbolicConfig::grasp_success);
+    t.add(param_float("place_success", d.place_success,
+                      "probability that an executable placement lands where aimed; otherwise "
+                      "the object falls to the floor beside the robot",
+                      0.0, 1.0),
+          &SymbolicConfig::place_success);
+    return t;
+  }();
+  return declared;
 }
 
 namespace {
@@ -123,10 +121,6 @@ void SymbolicKinematics::reset(Rng& rng) {
   std::vector<size_t> order(act.init.size());
   std::iota(order.begin(), order.end(), size_t{0});
   std::shuffle(order.begin(), order.end(), rng);
-  auto fail = [&](const Literal& l, const std::string& why) {
-    return Error("activity '" + act.name + "': cannot realise initial literal " +
-                 world_.literal_text(l) + ": " + why);
-  };
   int agent_floor = -1;
   std::vector<bool> anchored(static_cast<size_t>(n), false);
   for (size_t k : order) {
@@ -136,62 +130,76 @@ void SymbolicKinematics::reset(Rng& rng) {
       if (l.predicate == Predicate::OnFloor) agent_floor = l.b;
       continue;
     }
-    if (world_.object(l.a).fixed) throw fail(l, "fixed furniture does not move");
-    Resting& r = s_.rest[static_cast<size_t>(l.a)];
-    const Resting before = r;
-    switch (l.predicate) {
-      case Predicate::OnTop:
-      case Predicate::Inside:
-        // An onfloor literal realised first is implied by resting on a thin thing on the floor
-        // (checked with every other literal after reset).
-        if (r.rel == Rest::OnFloor && !anchored[static_cast<size_t>(l.a)] &&
-            l.predicate == Predicate::OnTop && test(world_.thin, l.b)) {
-          r.rel = Rest::None;
-        }
-        if (r.rel != Rest::None) throw fail(l, "the object already rests elsewhere");
-        put(l.a, Resting{l.predicate == Predicate::OnTop ? Rest::OnTop : Rest::Inside,
-                         static_cast<int8_t>(l.b), -1, -1, 0});
-        break;
-      case Predicate::OnFloor:
-        if (r.rel == Rest::Beneath) {
-          // Which floor it lies on is the onfloor literal's to say (BEHAVIOR has shoes under a
-          // living-room table on the dining-room floor).
-          r.parent = static_cast<int8_t>(l.b);
-          r.room = static_cast<int8_t>(world_.object(l.b).room);
-        } else if (r.rel == Rest::OnTop && test(world_.thin, r.parent)) {
-          break;  // implied by the thin support, if that lies on this floor
-        } else if (r.rel != Rest::None) {
-          throw fail(l, "the object already rests elsewhere");
-        } else {
-          put(l.a, Resting{Rest::OnFloor, static_cast<int8_t>(l.b), -1,
-                           static_cast<int8_t>(world_.object(l.b).room), 0});
-        }
-        break;
-      case Predicate::Under:
-      case Predicate::NextTo: {
-        const bool beneath = l.predicate == Predicate::Under;
-        int room = room_of(l.b) >= 0 ? room_of(l.b) : 0;
-        int floor = world_.floor_of(room);
-        if (before.rel == Rest::OnFloor && before.anchor < 0) {
-          floor = before.parent;
-          room = before.room;
-        } else if (before.rel != Rest::None) {
-          throw fail(l, "the object already rests elsewhere");
-        }
-        put(l.a, Resting{beneath ? Rest::Beneath : Rest::OnFloor, static_cast<int8_t>(floor),
-                         static_cast<int8_t>(l.b), static_cast<int8_t>(room), 0});
-        anchored[static_cast<size_t>(l.a)] = true;
-        break;
-      }
-      case Predicate::Touching:
-        throw fail(l, "an initial touching literal has no place in the household world");
-      default:
-        break;
-    }
+    realise(l, anchored);
   }
+  place_the_rest(rng, anchored);
+  place_robot(rng, agent_floor);
+}
 
-  // What the definition leaves open: objects lying on a floor lie beside a random piece of
-  // furniture of their room half of the time; unplaced objects lie on a random floor.
+Error SymbolicKinematics::unrealisable(const Literal& l, const std::string& why) const {
+  return Error("activity '" + world_.activity().name + "': cannot realise initial literal " +
+               world_.literal_text(l) + ": " + why);
+}
+
+void SymbolicKinematics::realise(const Literal& l, std::vector<bool>& anchored) {
+  if (world_.object(l.a).fixed) throw unrealisable(l, "fixed furniture does not move");
+  Resting& r = s_.rest[static_cast<size_t>(l.a)];
+  const Resting before = r;
+  switch (l.predicate) {
+    case Predicate::OnTop:
+    case Predicate::Inside:
+      // An onfloor literal realised first is implied by resting on a thin thing on the floor
+      // (checked with every other literal after reset).
+      if (r.rel == Rest::OnFloor && !anchored[static_cast<size_t>(l.a)] &&
+          l.predicate == Predicate::OnTop && test(world_.thin, l.b)) {
+        r.rel = Rest::None;
+      }
+      if (r.rel != Rest::None) throw unrealisable(l, "the object already rests elsewhere");
+      put(l.a, Resting{l.predicate == Predicate::OnTop ? Rest::OnTop : Rest::Inside,
+                       static_cast<int8_t>(l.b), -1, -1, 0});
+      break;
+    case Predicate::OnFloor:
+      if (r.rel == Rest::Beneath) {
+        // Which floor it lies on is the onfloor literal's to say (BEHAVIOR has shoes under a
+        // living-room table on the dining-room floor).
+        r.parent = static_cast<int8_t>(l.b);
+        r.room = static_cast<int8_t>(world_.object(l.b).room);
+      } else if (r.rel == Rest::OnTop && test(world_.thin, r.parent)) {
+        break;  // implied by the thin support, if that lies on this floor
+      } else if (r.rel != Rest::None) {
+        throw unrealisable(l, "the object already rests elsewhere");
+      } else {
+        put(l.a, Resting{Rest::OnFloor, static_cast<int8_t>(l.b), -1,
+                         static_cast<int8_t>(world_.object(l.b).room), 0});
+      }
+      break;
+    case Predicate::Under:
+    case Predicate::NextTo: {
+      const bool beneath = l.predicate == Predicate::Under;
+      int room = room_of(l.b) >= 0 ? room_of(l.b) : 0;
+      int floor = world_.floor_of(room);
+      if (before.rel == Rest::OnFloor && before.anchor < 0) {
+        floor = before.parent;
+        room = before.room;
+      } else if (before.rel != Rest::None) {
+        throw unrealisable(l, "the object already rests elsewhere");
+      }
+      put(l.a, Resting{beneath ? Rest::Beneath : Rest::OnFloor, static_cast<int8_t>(floor),
+                       static_cast<int8_t>(l.b), static_cast<int8_t>(room), 0});
+      anchored[static_cast<size_t>(l.a)] = true;
+      break;
+    }
+    case Predicate::Touching:
+      throw unrealisable(l, "an initial touching literal has no place in the household world");
+    default:
+      break;
+  }
+}
+
+// What the definition leaves open: objects lying on a floor lie beside a random piece of
+// furniture of their room half of the time; unplaced objects lie on a random floor.
+void SymbolicKinematics::place_the_rest(Rng& rng, const std::vector<bool>& anchored) {
+  const int n = world_.n();
   std::vector<int> furniture;
   for (int o = 0; o < n; ++o) {
     if (o == world_.agent()) continue;
@@ -213,13 +221,15 @@ void SymbolicKinematics::reset(Rng& rng) {
       }
     }
   }
+}
 
-  // The robot starts in the room of its floor, at a random piece of furniture or mid-room.
+// The robot starts in the room of its floor, at a random piece of furniture or mid-room.
+void SymbolicKinematics::place_robot(Rng& rng, int agent_floor) {
+  const int n = world_.n();
   s_.robot_room = static_cast<int8_t>(agent_floor >= 0 && world_.object(agent_floor).room >= 0
                                           ? world_.object(agent_floor).room
                                           : 0);
-  furniture.clear();
-  furniture.push_back(-1);
+  std::vector<int> furniture{-1};
   for (int f = 0; f < n; ++f)
     if (world_.object(f).fixed && !test(world_.floors, f) && world_.object(f).room == s_.robot_room)
       furniture.push_back(f);

@@ -8,45 +8,45 @@
 
 namespace lithe::world {
 
-std::vector<ParamSpec> Config::param_specs() {
-  const Config d;
-  return {
-      param_float("reward_scale", d.reward_scale,
-                  "the paper's c: reward for satisfying every subgoal", 0.0),
-      param_int("max_steps", d.max_steps, "steps after which an episode is truncated", 1),
-      param_string("reward_option", "first",
-                   "grounded subgoals the reward counts: upstream's option 0 (first) or the "
-                   "option with most satisfied literals (best)",
-                   {"first", "best"}),
-      param_float("grasp_max_mass", d.grasp_max_mass, "heaviest graspable object, kg", 0.0),
-      param_float("grasp_max_size", d.grasp_max_size, "longest side of a graspable object, m", 0.0),
-      param_string("categories", "",
-                   "category table (YAML, as share/lithe/categories.yaml) whose entries are "
-                   "added over the built-in table (and the activity's own categories over "
-                   "both); empty = none"),
-      param_bool("feedback_in_state", d.feedback_in_state,
-                 "append why the last action failed to the state text (\"The last action "
-                 "failed: cannot open cabinet_1: it is already open.\"); off in the paper"),
-      param_string("goal_semantics", "upstream",
-                   "how forpairs / fornpairs decide success: upstream bddl's row/column cover "
-                   "(upstream) or a one-to-one pairing (matching), which agrees with the "
-                   "reward's ground options (docs/bddl.md)",
-                   {"upstream", "matching"}),
-  };
-}
-
-Config Config::from_params(const Params& p) {
-  Config c;
-  c.reward_scale = p.get_float("reward_scale");
-  c.max_steps = static_cast<int>(p.get_int("max_steps"));
-  c.reward_option =
-      p.get_string("reward_option") == "best" ? RewardOption::Best : RewardOption::First;
-  c.grasp_max_mass = p.get_float("grasp_max_mass");
-  c.grasp_max_size = p.get_float("grasp_max_size");
-  c.categories = p.get_string("categories");
-  c.feedback_in_state = p.get_bool("feedback_in_state");
-  c.pairs = activity::pairs_semantics_from_name(p.get_string("goal_semantics"));
-  return c;
+const ParamTable<Config>& Config::table() {
+  static const ParamTable<Config> declared = [] {
+    const Config d;
+    ParamTable<Config> t;
+    t.add(param_float("reward_scale", d.reward_scale,
+                      "the paper's c: reward for satisfying every subgoal", 0.0),
+          &Config::reward_scale);
+    t.add(param_int("max_steps", d.max_steps, "steps after which an episode is truncated", 1),
+          &Config::max_steps);
+    t.add(param_string("reward_option", "first",
+                       "grounded subgoals the reward counts: upstream's option 0 (first) or the "
+                       "option with most satisfied literals (best)",
+                       {"first", "best"}),
+          &Config::reward_option, {RewardOption::First, RewardOption::Best});
+    t.add(param_float("grasp_max_mass", d.grasp_max_mass, "heaviest graspable object, kg", 0.0),
+          &Config::grasp_max_mass);
+    t.add(param_float("grasp_max_size", d.grasp_max_size, "longest side of a graspable object, m",
+                      0.0),
+          &Config::grasp_max_size);
+    t.add(param_string("categories", "",
+                       "category table (YAML, as share/lithe/categories.yaml) whose entries are "
+                       "added over the built-in table (and the activity's own categories over "
+                       "both); empty = none"),
+          &Config::categories);
+    t.add(param_bool("feedback_in_state", d.feedback_in_state,
+                     "append why the last action failed to the state text (\"The last action "
+                     "failed: cannot open cabinet_1: it is already open.\"); off in the paper"),
+          &Config::feedback_in_state);
+    t.add(param_string("goal_semantics", "upstream",
+                       "how forpairs / fornpairs decide success: upstream bddl's row/column cover "
+                       "(upstream) or a one-to-one pairing (matching), which agrees with the "
+                       "reward's ground options (docs/bddl.md)",
+                       {"upstream", "matching"}),
+          [](Config& c, const ParamValue& v) {
+            c.pairs = activity::pairs_semantics_from_name(std::get<std::string>(v));
+          });
+    return t;
+  }();
+  return declared;
 }
 
 namespace {
@@ -87,6 +87,59 @@ std::string support_problem(const ActivityData& activity, const CategoryTable& c
   return why.empty() ? "" : kUnsolvable + why;
 }
 
+namespace {
+
+// Object i (not the agent) into the object sets its category and abilities put it in.
+void add_to_sets(World& w, int i) {
+  const ObjectModel& m = w.object(i);
+  const Category& c = *m.category;
+  const Abilities a = m.abilities;
+  const Bits b = bit(i);
+  (m.fixed ? w.fixed : w.movable) |= b;
+  if (m.graspable) w.graspable |= b;
+  if (c.floor) w.floors |= b;
+  if (c.surface) w.surfaces |= b;
+  if (c.container) w.containers |= b;
+  if (c.under_space && !c.container) w.under_spaces |= b;
+  if (!m.fixed && c.size[2] <= World::kThinHeight) w.thin |= b;
+  if (has_ability(a, LITHE_ABILITY_OPENABLE)) w.openable |= b;
+  if (has_ability(a, LITHE_ABILITY_TOGGLEABLE)) w.toggleable |= b;
+  if (has_ability(a, LITHE_ABILITY_HEAT_SOURCE)) w.heat_sources |= b;
+  if (has_ability(a, LITHE_ABILITY_COLD_SOURCE)) w.cold_sources |= b;
+  if (has_ability(a, LITHE_ABILITY_WATER_SOURCE)) w.water_sources |= b;
+  if (has_ability(a, LITHE_ABILITY_CLEANING_TOOL)) w.cleaning_tools |= b;
+  if (has_ability(a, LITHE_ABILITY_SOAKABLE)) w.soakable |= b;
+  if (has_ability(a, LITHE_ABILITY_SLICER)) w.slicers |= b;
+  if (has_ability(a, LITHE_ABILITY_SLICEABLE)) w.sliceable |= b;
+  if (has_ability(a, LITHE_ABILITY_COOKABLE)) w.cookable |= b;
+  if (has_ability(a, LITHE_ABILITY_FREEZABLE)) w.freezable |= b;
+  if (has_ability(a, LITHE_ABILITY_DUSTYABLE)) w.dustyable |= b;
+  if (has_ability(a, LITHE_ABILITY_STAINABLE)) w.stainable |= b;
+  // A source without a zone in the table acts on what is inside it if it has a cavity.
+  if (c.source == SourceZone::Inside || (c.source == SourceZone::None && c.container))
+    w.source_inside |= b;
+}
+
+// The placement targets of graspable object h (once every object is in its sets).
+void add_targets(World& w, int h) {
+  const Category& held = *w.object(h).category;
+  Bits tools_act_on = 0;
+  if (test(w.cleaning_tools, h)) tools_act_on |= w.dustyable | w.stainable;
+  if (test(w.slicers, h)) tools_act_on |= w.sliceable;
+  w.on_top_targets[static_cast<size_t>(h)] =
+      (w.surfaces | w.floors | tools_act_on) & w.all & ~bit(h);
+  for (int t = 0; t < w.n(); ++t) {
+    if (t == h || !test(w.all, t)) continue;
+    const Category& target = *w.object(t).category;
+    if (test(w.containers, t) && fits_into(held, target))
+      w.fits_inside[static_cast<size_t>(h)] |= bit(t);
+    if (test(w.under_spaces, t) && fits_beneath(held, target))
+      w.fits_under[static_cast<size_t>(h)] |= bit(t);
+  }
+}
+
+}  // namespace
+
 World::World(const ActivityData& activity, const CategoryTable& categories, const Config& config)
     : activity_(activity), config_(config) {
   const int n = static_cast<int>(activity.objects.size());
@@ -123,53 +176,10 @@ World::World(const ActivityData& activity, const CategoryTable& categories, cons
     objects_.push_back(std::move(m));
   }
 
-  for (int i = 0; i < n; ++i) {
-    const ObjectModel& m = objects_[static_cast<size_t>(i)];
-    if (i == agent_) continue;
-    const Category& c = *m.category;
-    const Abilities a = m.abilities;
-    const Bits b = bit(i);
-    (m.fixed ? fixed : movable) |= b;
-    if (m.graspable) graspable |= b;
-    if (c.floor) floors |= b;
-    if (c.surface) surfaces |= b;
-    if (c.container) containers |= b;
-    if (c.under_space && !c.container) under_spaces |= b;
-    if (!m.fixed && c.size[2] <= kThinHeight) thin |= b;
-    if (has_ability(a, LITHE_ABILITY_OPENABLE)) openable |= b;
-    if (has_ability(a, LITHE_ABILITY_TOGGLEABLE)) toggleable |= b;
-    if (has_ability(a, LITHE_ABILITY_HEAT_SOURCE)) heat_sources |= b;
-    if (has_ability(a, LITHE_ABILITY_COLD_SOURCE)) cold_sources |= b;
-    if (has_ability(a, LITHE_ABILITY_WATER_SOURCE)) water_sources |= b;
-    if (has_ability(a, LITHE_ABILITY_CLEANING_TOOL)) cleaning_tools |= b;
-    if (has_ability(a, LITHE_ABILITY_SOAKABLE)) soakable |= b;
-    if (has_ability(a, LITHE_ABILITY_SLICER)) slicers |= b;
-    if (has_ability(a, LITHE_ABILITY_SLICEABLE)) sliceable |= b;
-    if (has_ability(a, LITHE_ABILITY_COOKABLE)) cookable |= b;
-    if (has_ability(a, LITHE_ABILITY_FREEZABLE)) freezable |= b;
-    if (has_ability(a, LITHE_ABILITY_DUSTYABLE)) dustyable |= b;
-    if (has_ability(a, LITHE_ABILITY_STAINABLE)) stainable |= b;
-    // A source without a zone in the table acts on what is inside it if it has a cavity.
-    if (c.source == SourceZone::Inside || (c.source == SourceZone::None && c.container))
-      source_inside |= b;
-  }
-
-  for (int h = 0; h < n; ++h) {
-    if (!test(graspable, h)) continue;
-    const Category& held = *objects_[static_cast<size_t>(h)].category;
-    Bits tools_act_on = 0;
-    if (test(cleaning_tools, h)) tools_act_on |= dustyable | stainable;
-    if (test(slicers, h)) tools_act_on |= sliceable;
-    on_top_targets[static_cast<size_t>(h)] = (surfaces | floors | tools_act_on) & all & ~bit(h);
-    for (int t = 0; t < n; ++t) {
-      if (t == h || !test(all, t)) continue;
-      const Category& target = *objects_[static_cast<size_t>(t)].category;
-      if (test(containers, t) && fits_into(held, target))
-        fits_inside[static_cast<size_t>(h)] |= bit(t);
-      if (test(under_spaces, t) && fits_beneath(held, target))
-        fits_under[static_cast<size_t>(h)] |= bit(t);
-    }
-  }
+  for (int i = 0; i < n; ++i)
+    if (i != agent_) add_to_sets(*this, i);
+  for (int h = 0; h < n; ++h)
+    if (test(graspable, h)) add_targets(*this, h);
 }
 
 std::string World::literal_text(const Literal& l) const {
@@ -182,89 +192,123 @@ std::string World::literal_text(const Literal& l) const {
   return s;
 }
 
+namespace {
+
+// What the activity offers for the cleaning processes, the same for every literal.
+struct CleaningMeans {
+  bool any_water = false;
+  bool soaked_tool_possible = false;  // a graspable soakable cleaning tool and running water
+  bool soaked_tool_at_init = false;
+};
+
+bool is_placement(Predicate p) {
+  return p == Predicate::OnTop || p == Predicate::Inside || p == Predicate::OnFloor ||
+         p == Predicate::Under || p == Predicate::NextTo || p == Predicate::Touching;
+}
+
+// Why no placement reaches a kinematic literal; "" when one can.
+std::string placement_reason(const World& w, const Literal& l) {
+  const bool positive = (l.negations & 1) == 0;
+  const int x = l.a, y = l.b;
+  const bool gx = test(w.graspable, x), gy = y >= 0 && test(w.graspable, y);
+  std::string why;
+  switch (l.predicate) {
+    case Predicate::OnTop:
+    case Predicate::Inside: {
+      const bool on = l.predicate == Predicate::OnTop;
+      const Bits targets = (on ? w.on_top_targets : w.fits_inside)[static_cast<size_t>(x)];
+      if (!gx) {
+        why = "the object cannot be grasped";
+      } else if (positive && !test(targets, y)) {
+        why = on ? "nothing can be put on top of it" : "it does not fit inside";
+      }
+      break;
+    }
+    case Predicate::OnFloor:
+      if (!gx) why = "the object cannot be grasped";
+      if (positive && !test(w.floors, y)) why = "the second object is not a floor";
+      break;
+    case Predicate::Under:
+      if (positive && !((gx && test(w.fits_under[static_cast<size_t>(x)], y)) ||
+                        (gy && test(w.on_top_targets[static_cast<size_t>(y)], x))))
+        why = "nothing puts one beneath the other";
+      if (!positive && !gx && !gy) why = "neither object can be grasped";
+      break;
+    default:  // NextTo, Touching
+      if (!gx && !gy) why = "neither object can be grasped";
+      if (positive && w.floors == 0 && l.predicate == Predicate::NextTo)
+        why = "there is no floor to put things down beside others";
+      break;
+  }
+  return why;
+}
+
+// Why no primitive or process reaches a unary literal; "" when one can.
+std::string state_reason(const World& w, const Literal& l, bool true_at_init,
+                         const CleaningMeans& means) {
+  const bool positive = (l.negations & 1) == 0;
+  const int x = l.a;
+  const bool gx = test(w.graspable, x);
+  std::string why;
+  switch (l.predicate) {
+    case Predicate::Open:
+      if (!test(w.openable, x)) why = "it is not openable";
+      break;
+    case Predicate::ToggledOn:
+      if (!test(w.toggleable, x)) why = "it has no switch";
+      break;
+    case Predicate::Dusty:
+      if (positive) why = "nothing makes objects dusty";
+      if (!positive && (w.cleaning_tools & w.graspable) == 0) why = "no graspable cleaning tool";
+      break;
+    case Predicate::Stained:
+      if (positive) why = "nothing stains objects";
+      if (!positive && !means.soaked_tool_at_init && !means.soaked_tool_possible)
+        why = "no cleaning tool that can be soaked under running water";
+      break;
+    case Predicate::Soaked:
+      if (positive && !(test(w.soakable, x) && means.any_water && gx))
+        why = "it cannot be brought under running water";
+      if (!positive && true_at_init) why = "nothing dries";
+      break;
+    case Predicate::Cooked:
+      if (positive && !(test(w.cookable, x) && w.heat_sources != 0 && gx))
+        why = "no heat source can cook it";
+      if (!positive && true_at_init) why = "cooking cannot be undone";
+      break;
+    case Predicate::Frozen:
+      if (positive && !(test(w.freezable, x) && w.cold_sources != 0 && gx))
+        why = "no cold source can freeze it";
+      if (!positive && true_at_init && !(w.heat_sources != 0 && gx))
+        why = "no heat source can thaw it";
+      break;
+    case Predicate::Sliced:
+      if (positive && !(test(w.sliceable, x) && (w.slicers & w.graspable) != 0))
+        why = "no slicer to cut it";
+      if (!positive && true_at_init) why = "slicing cannot be undone";
+      break;
+    default:
+      if (positive != true_at_init) why = "the world model has no process for it";
+      break;
+  }
+  return why;
+}
+
+}  // namespace
+
 std::vector<std::string> World::unreachable_literals(const std::vector<Literal>& option) const {
   std::vector<std::string> out;
   std::set<Literal> init(activity_.init.begin(), activity_.init.end());
-  const bool any_water = water_sources != 0;
-  const bool soaked_tool_possible = any_water && (cleaning_tools & graspable & soakable) != 0;
-  bool soaked_tool_at_init = false;
+  CleaningMeans means;
+  means.any_water = water_sources != 0;
+  means.soaked_tool_possible = means.any_water && (cleaning_tools & graspable & soakable) != 0;
   for (const auto& l : activity_.init)
     if (l.predicate == Predicate::Soaked && l.negations == 0 && test(cleaning_tools, l.a))
-      soaked_tool_at_init = true;
+      means.soaked_tool_at_init = true;
   for (const Literal& l : option) {
-    const bool positive = (l.negations & 1) == 0;
-    const int x = l.a, y = l.b;
-    const bool gx = test(graspable, x), gy = y >= 0 && test(graspable, y);
     const bool true_at_init = init.count(l.atom()) > 0;
-    std::string why;
-    switch (l.predicate) {
-      case Predicate::OnTop:
-      case Predicate::Inside: {
-        const bool on = l.predicate == Predicate::OnTop;
-        const Bits targets = (on ? on_top_targets : fits_inside)[static_cast<size_t>(x)];
-        if (!gx) {
-          why = "the object cannot be grasped";
-        } else if (positive && !test(targets, y)) {
-          why = on ? "nothing can be put on top of it" : "it does not fit inside";
-        }
-        break;
-      }
-      case Predicate::OnFloor:
-        if (!gx) why = "the object cannot be grasped";
-        if (positive && !test(floors, y)) why = "the second object is not a floor";
-        break;
-      case Predicate::Under:
-        if (positive && !((gx && test(fits_under[static_cast<size_t>(x)], y)) ||
-                          (gy && test(on_top_targets[static_cast<size_t>(y)], x))))
-          why = "nothing puts one beneath the other";
-        if (!positive && !gx && !gy) why = "neither object can be grasped";
-        break;
-      case Predicate::NextTo:
-      case Predicate::Touching:
-        if (!gx && !gy) why = "neither object can be grasped";
-        if (positive && floors == 0 && l.predicate == Predicate::NextTo)
-          why = "there is no floor to put things down beside others";
-        break;
-      case Predicate::Open:
-        if (!test(openable, x)) why = "it is not openable";
-        break;
-      case Predicate::ToggledOn:
-        if (!test(toggleable, x)) why = "it has no switch";
-        break;
-      case Predicate::Dusty:
-        if (positive) why = "nothing makes objects dusty";
-        if (!positive && (cleaning_tools & graspable) == 0) why = "no graspable cleaning tool";
-        break;
-      case Predicate::Stained:
-        if (positive) why = "nothing stains objects";
-        if (!positive && !soaked_tool_at_init && !soaked_tool_possible)
-          why = "no cleaning tool that can be soaked under running water";
-        break;
-      case Predicate::Soaked:
-        if (positive && !(test(soakable, x) && any_water && gx))
-          why = "it cannot be brought under running water";
-        if (!positive && true_at_init) why = "nothing dries";
-        break;
-      case Predicate::Cooked:
-        if (positive && !(test(cookable, x) && heat_sources != 0 && gx))
-          why = "no heat source can cook it";
-        if (!positive && true_at_init) why = "cooking cannot be undone";
-        break;
-      case Predicate::Frozen:
-        if (positive && !(test(freezable, x) && cold_sources != 0 && gx))
-          why = "no cold source can freeze it";
-        if (!positive && true_at_init && !(heat_sources != 0 && gx))
-          why = "no heat source can thaw it";
-        break;
-      case Predicate::Sliced:
-        if (positive && !(test(sliceable, x) && (slicers & graspable) != 0))
-          why = "no slicer to cut it";
-        if (!positive && true_at_init) why = "slicing cannot be undone";
-        break;
-      default:
-        if (positive != true_at_init) why = "the world model has no process for it";
-        break;
-    }
+    const std::string why = is_placement(l.predicate) ? placement_reason(*this, l)
+                                                      : state_reason(*this, l, true_at_init, means);
     if (!why.empty()) out.push_back(literal_text(l) + ": " + why);
   }
   for (auto& line : crowded_rows(option)) out.push_back(std::move(line));

@@ -7,13 +7,8 @@
 // A `categories.yaml` beside a problem0.bddl (the category table's format, docs/world.md) lists
 // the categories that activity introduces.
 //
-// Parameters:
-//   activity    string       the activity (folder name, capitals kept); default storing_food
-//   folders     string list  folders searched in order; the first holding the activity wins;
-//                            default none: the shipped BEHAVIOR-100 activities
-//   taxonomy    string       hierarchy JSON for abilities; default "": the shipped
-//                            hierarchy_owned.json; "none": abilities left empty
-//   option_cap  int          most ground goal options any part of a goal may have
+// Parameters: declared once in the .cpp (`lithe plugins`, docs/plugins.md's table); of the
+// folders, the first holding the activity wins.
 //
 // Version history: 1.0.0 first version; 1.1.0 a categories.yaml beside the problem brings the
 // activity's categories, the default folder and taxonomy are the data shipped with lithe, found
@@ -25,6 +20,7 @@
 #include <vector>
 
 #include "lithe/sdk/activity.h"
+#include "lithe/sdk/param_table.h"
 #include "lithe/sdk/plugin.h"
 
 namespace lithe::plugins {
@@ -38,6 +34,14 @@ class BddlActivity : public Activity {
   const ActivityData& data() const override { return data_; }
 
  private:
+  struct Config {
+    std::string activity;
+    std::vector<std::string> folders;  // none: the shipped BEHAVIOR-100 activities
+    std::string taxonomy;
+    size_t option_cap = 0;
+  };
+  static const ParamTable<Config>& table();
+
   ActivityData data_;
 };
 

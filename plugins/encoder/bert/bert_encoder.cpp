@@ -17,18 +17,30 @@ PluginInfo BertEncoder::info() {
           /*description=*/
           "BERT, SimCSE and DistilBERT checkpoints (config.json, vocab.txt, "
           "model.safetensors) with BertTokenizer's tokenisation, run in float32.",
-          /*params=*/
-          {param_string("checkpoint", "",
-                        "checkpoint folder (config.json, vocab.txt, "
-                        "model.safetensors)"),
-           param_string("pooling", "cls_before_pooler",
-                        "cls = pooler output, cls_before_pooler = last [CLS] vector, mean = mean "
-                        "over the text's tokens",
-                        {"cls", "cls_before_pooler", "mean"}),
-           param_int("max_length", 0, "tokens per text with [CLS] and [SEP]; 0 = the model's", 0,
-                     1 << 20),
-           param_bool("normalize", false, "scale every vector to unit L2 norm"),
-           param_int("batch_size", 32, "texts per forward pass", 1, 4096)}};
+          /*params=*/table().specs()};
+}
+
+const ParamTable<BertEncoder::Config>& BertEncoder::table() {
+  static const ParamTable<Config> declared = [] {
+    ParamTable<Config> t;
+    t.add(param_string("checkpoint", "",
+                       "checkpoint folder (config.json, vocab.txt, "
+                       "model.safetensors)"),
+          &Config::checkpoint);
+    t.add(param_string("pooling", "cls_before_pooler",
+                       "cls = pooler output, cls_before_pooler = last [CLS] vector, mean = mean "
+                       "over the text's tokens",
+                       {"cls", "cls_before_pooler", "mean"}),
+          &Config::pooling,
+          {bert::Pooling::Cls, bert::Pooling::ClsBeforePooler, bert::Pooling::Mean});
+    t.add(param_int("max_length", 0, "tokens per text with [CLS] and [SEP]; 0 = the model's", 0,
+                    1 << 20),
+          &Config::max_length);
+    t.add(param_bool("normalize", false, "scale every vector to unit L2 norm"), &Config::normalize);
+    t.add(param_int("batch_size", 32, "texts per forward pass", 1, 4096), &Config::batch_size);
+    return t;
+  }();
+  return declared;
 }
 
 namespace {
@@ -78,10 +90,8 @@ void refuse_pickle_only(const fs::path& folder) {
 
 }  // namespace
 
-BertEncoder::BertEncoder(const Params& p)
-    : normalize_(p.get_bool("normalize")),
-      batch_size_(static_cast<size_t>(p.get_int("batch_size"))) {
-  const std::string& folder_name = p.get_string("checkpoint");
+BertEncoder::BertEncoder(const Params& p) : cfg_(table().read(p)) {
+  const std::string& folder_name = cfg_.checkpoint;
   if (folder_name.empty())
     throw InvalidArgument(
         "bert: parameter 'checkpoint' is required: a folder with config.json, "
@@ -98,15 +108,11 @@ BertEncoder::BertEncoder(const Params& p)
   } catch (const std::runtime_error& e) {
     throw InvalidArgument(std::string("bert: ") + e.what());
   }
-  const std::string& pooling = p.get_string("pooling");
-  pooling_ = pooling == "cls"    ? bert::Pooling::Cls
-             : pooling == "mean" ? bert::Pooling::Mean
-                                 : bert::Pooling::ClsBeforePooler;
-  if (pooling_ == bert::Pooling::Cls && !model_->has_pooler())
+  if (cfg_.pooling == bert::Pooling::Cls && !model_->has_pooler())
     throw InvalidArgument("bert: pooling 'cls' needs a pooler, and " + folder_name +
                           " has none (DistilBERT never has one): use cls_before_pooler or mean");
   const auto limit = static_cast<size_t>(model_->config().max_positions);
-  const auto asked = static_cast<size_t>(p.get_int("max_length"));
+  const size_t asked = cfg_.max_length;
   if (asked == 1 || asked > limit)
     throw InvalidArgument("bert: max_length " + std::to_string(asked) + " outside 2.." +
                           std::to_string(limit) + " (the model's max_position_embeddings)");
@@ -116,14 +122,14 @@ BertEncoder::BertEncoder(const Params& p)
 void BertEncoder::encode(const std::string_view* texts, size_t n, float* out) {
   const size_t d = dim();
   std::vector<std::vector<int32_t>> ids;
-  for (size_t first = 0; first < n; first += batch_size_) {
-    const size_t count = std::min(batch_size_, n - first);
+  for (size_t first = 0; first < n; first += cfg_.batch_size) {
+    const size_t count = std::min(cfg_.batch_size, n - first);
     ids.clear();
     for (size_t i = 0; i < count; ++i)
       ids.push_back(tokenizer_->encode(texts[first + i], max_length_));
-    model_->embed(ids, pooling_, out + first * d);
+    model_->embed(ids, cfg_.pooling, out + first * d);
   }
-  if (!normalize_) return;
+  if (!cfg_.normalize) return;
   for (size_t i = 0; i < n; ++i) {
     float* row = out + i * d;
     double norm = 0;

@@ -8,22 +8,20 @@
 //   cls_before_pooler  the last layer's [CLS] vector (SimCSE's evaluation default)
 //   mean               the mean of the last layer over the text's tokens
 //
-// Parameters:
-//   checkpoint  string  the checkpoint folder (required)
-//   pooling     string  cls | cls_before_pooler | mean (default cls_before_pooler)
-//   max_length  int     tokens per text with [CLS] and [SEP]; 0 = the model's limit (default 0)
-//   normalize   bool    scale each vector to unit L2 norm (default false)
-//   batch_size  int     texts per forward pass (default 32)
+// Parameters: declared once in the .cpp (`lithe plugins`, docs/encoders.md's table); checkpoint
+// is required.
 //
 // Version history: 1.0.0 first version.
 #ifndef LITHE_PLUGINS_ENCODER_BERT_BERT_ENCODER_H_
 #define LITHE_PLUGINS_ENCODER_BERT_BERT_ENCODER_H_
 
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "bert_model.h"
 #include "lithe/sdk/encoder.h"
+#include "lithe/sdk/param_table.h"
 #include "lithe/sdk/plugin.h"
 #include "wordpiece.h"
 
@@ -41,12 +39,19 @@ class BertEncoder : public Encoder {
   size_t max_length() const { return max_length_; }
 
  private:
+  struct Config {
+    std::string checkpoint;
+    bert::Pooling pooling = bert::Pooling::ClsBeforePooler;
+    size_t max_length = 0;  // 0 = the model's max_position_embeddings
+    bool normalize = false;
+    size_t batch_size = 0;
+  };
+  static const ParamTable<Config>& table();
+
+  const Config cfg_;
   std::unique_ptr<bert::BertModel> model_;
   std::unique_ptr<bert::WordPieceTokenizer> tokenizer_;
-  bert::Pooling pooling_;
   size_t max_length_;
-  bool normalize_;
-  size_t batch_size_;
 };
 
 }  // namespace lithe::plugins

@@ -168,19 +168,26 @@ PluginInfo WordNetEncoder::info() {
           /*description=*/
           "Words and object names to WordNet 3.0 synsets and their hypernym "
           "ancestors, TF-IDF weighted, hashed; needs Debian's wordnet-base.",
-          /*params=*/
-          {param_string("database", "",
-                        "WordNet dict folder; empty = $LITHE_WORDNET_DIR, else /usr/share/wordnet"),
-           param_int("dim", 16384, "number of hash buckets (vector dimension)", 1, 1 << 24),
-           param_float("decay", 0.5, "weight factor per hypernym step", 0, 1),
-           param_int("max_depth", 20, "hypernym steps followed", 0, 100)}};
+          /*params=*/table().specs()};
 }
 
-WordNetEncoder::WordNetEncoder(const Params& p)
-    : dim_(static_cast<size_t>(p.get_int("dim"))),
-      decay_(p.get_float("decay")),
-      max_depth_(static_cast<int>(p.get_int("max_depth"))) {
-  std::string folder = p.get_string("database");
+const ParamTable<WordNetEncoder::Config>& WordNetEncoder::table() {
+  static const ParamTable<Config> declared = [] {
+    ParamTable<Config> t;
+    t.add(param_string("database", "",
+                       "WordNet dict folder; empty = $LITHE_WORDNET_DIR, else /usr/share/wordnet"),
+          &Config::database);
+    t.add(param_int("dim", 16384, "number of hash buckets (vector dimension)", 1, 1 << 24),
+          &Config::dim);
+    t.add(param_float("decay", 0.5, "weight factor per hypernym step", 0, 1), &Config::decay);
+    t.add(param_int("max_depth", 20, "hypernym steps followed", 0, 100), &Config::max_depth);
+    return t;
+  }();
+  return declared;
+}
+
+WordNetEncoder::WordNetEncoder(const Params& p) : cfg_(table().read(p)) {
+  std::string folder = cfg_.database;
   if (folder.empty()) {
     const char* env = std::getenv("LITHE_WORDNET_DIR");
     folder = env && *env ? env : kDefaultFolder;
@@ -194,7 +201,7 @@ void WordNetEncoder::add_synset(const WordNet::Synset& s, double weight,
   std::set<WordNet::Synset> seen{s};
   std::vector<WordNet::Synset> level{s};
   double w = weight;
-  for (int depth = 0; !level.empty() && depth <= max_depth_; ++depth, w *= decay_) {
+  for (int depth = 0; !level.empty() && depth <= cfg_.max_depth; ++depth, w *= cfg_.decay) {
     std::vector<WordNet::Synset> next;
     for (const auto& x : level) {
       char key[16];
@@ -286,7 +293,7 @@ SparseVector WordNetEncoder::vectorize(std::string_view text) {
       auto it = idf_.find(id);
       idf = it == idf_.end() ? unseen_idf_ : it->second;
     }
-    buckets[static_cast<uint32_t>(fnv1a(id) % dim_)] += tf * idf;
+    buckets[static_cast<uint32_t>(fnv1a(id) % cfg_.dim)] += tf * idf;
   }
   double norm = 0;
   for (const auto& b : buckets) norm += b.second * b.second;
@@ -299,10 +306,10 @@ SparseVector WordNetEncoder::vectorize(std::string_view text) {
 }
 
 void WordNetEncoder::encode(const std::string_view* texts, size_t n, float* out) {
-  std::fill(out, out + n * dim_, 0.0f);
+  std::fill(out, out + n * cfg_.dim, 0.0f);
   for (size_t i = 0; i < n; ++i) {
     const SparseVector v = vectorize(texts[i]);
-    for (size_t k = 0; k < v.indices.size(); ++k) out[i * dim_ + v.indices[k]] = v.values[k];
+    for (size_t k = 0; k < v.indices.size(); ++k) out[i * cfg_.dim + v.indices[k]] = v.values[k];
   }
 }
 

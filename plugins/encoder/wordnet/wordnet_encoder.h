@@ -11,12 +11,7 @@
 // crockery, tableware and artifact, where word overlap gives nothing. Words WordNet lacks are
 // kept as words of their own, so that such texts still differ.
 //
-// Parameters:
-//   database  string  folder of the WordNet dict files; "" = $LITHE_WORDNET_DIR, else
-//                     /usr/share/wordnet (default "")
-//   dim       int     hash buckets (default 16384)
-//   decay     float   weight factor per hypernym step (default 0.5)
-//   max_depth int     hypernym steps followed (default 20)
+// Parameters: declared once in the .cpp (`lithe plugins`, docs/encoders.md's table).
 //
 // Version history: 1.0.0 first version.
 #ifndef LITHE_PLUGINS_ENCODER_WORDNET_WORDNET_ENCODER_H_
@@ -31,6 +26,7 @@
 #include <vector>
 
 #include "lithe/sdk/encoder.h"
+#include "lithe/sdk/param_table.h"
 #include "lithe/sdk/plugin.h"
 
 namespace lithe::plugins {
@@ -67,7 +63,7 @@ class WordNetEncoder : public Encoder {
   static PluginInfo info();
   explicit WordNetEncoder(const Params& params);
 
-  size_t dim() const override { return dim_; }
+  size_t dim() const override { return cfg_.dim; }
   void encode(const std::string_view* texts, size_t n, float* out) override;
   bool has_sparse() const override { return true; }
   SparseVector encode_sparse(std::string_view text) override;
@@ -78,13 +74,19 @@ class WordNetEncoder : public Encoder {
   std::map<std::string, double> concepts(std::string_view text);
 
  private:
+  struct Config {
+    std::string database;  // "" = $LITHE_WORDNET_DIR, else /usr/share/wordnet
+    size_t dim = 0;
+    double decay = 0;
+    int max_depth = 0;
+  };
+  static const ParamTable<Config>& table();
+
   const std::map<std::string, double>& word_concepts(std::string token);
   void add_synset(const WordNet::Synset& s, double weight, std::map<std::string, double>& out);
   SparseVector vectorize(std::string_view text);
+  const Config cfg_;
   std::shared_ptr<WordNet> wordnet_;
-  size_t dim_;
-  double decay_;
-  int max_depth_;
   std::unordered_map<std::string, double> idf_;  // empty before fit
   double unseen_idf_ = 1.0;
   std::unordered_map<std::string, std::map<std::string, double>> word_memo_;

@@ -42,32 +42,18 @@ Aabb area(double x0, double y0, double x1, double y1) {
   return a;
 }
 
-}  // namespace
+using Reach = IndexedVector<BodyIndex, int>;  // +1 / -1: a bridging piece reaches right / left
 
-RoomIndex Layout::room_at(V3 p) const {
-  for (RoomIndex r : indices<RoomIndex>(rooms))
-    if (rooms[r].contains(p.x, p.y)) return r;
-  return RoomIndex{};
-}
-
-// Over the size limit, not split yet (issue 24 left the simbody plugin alone; docs/development.md).
-// NOLINTNEXTLINE(readability-function-size)
-Layout lay_out(Bodies& bodies, const std::vector<Piece>& pieces,
-               const IndexedVector<RoomIndex, BodyIndex>& floors, BodyIndex ground,
-               const IndexedVector<RoomIndex, std::string>& room_names,
-               const std::vector<Bridge>& bridges, Rng& rng) {
-  Layout out;
-  out.spot.assign(bodies.size(), V3{});
-  out.room_of_body.assign(bodies.size(), RoomIndex{});
-  out.rooms.resize(room_names.size());
-  for (const Piece& p : pieces) out.room_of_body[p.body] = p.room;
-  // Rooms go left to right in activity order, except that a bridged room follows the room
-  // of the piece that reaches into it.
+// Rooms go left to right in activity order, except that a bridged room follows the room of the
+// piece that reaches into it.
+std::vector<RoomIndex> room_order(const IndexedVector<RoomIndex, std::string>& room_names,
+                                  const std::vector<Bridge>& bridges,
+                                  const IndexedVector<BodyIndex, RoomIndex>& room_of_body,
+                                  Reach& reach) {
   std::vector<RoomIndex> order;
   for (RoomIndex r : indices<RoomIndex>(room_names)) order.push_back(r);
-  IndexedVector<BodyIndex, int> reach(bodies.size(), 0);  // +1 / -1: reaches right / left
   for (const Bridge& b : bridges) {
-    const RoomIndex from = out.room_of_body[b.body];
+    const RoomIndex from = room_of_body[b.body];
     auto pos = [&](RoomIndex room) {
       return std::find(order.begin(), order.end(), room) - order.begin();
     };
@@ -77,62 +63,90 @@ Layout lay_out(Bodies& bodies, const std::vector<Piece>& pieces,
     }
     reach[b.body] = pos(b.room) > pos(from) ? 1 : -1;
   }
-  double x0 = 0;
-  for (RoomIndex r : order) {
-    std::vector<BodyIndex> wall, center, in_wall, on_counter;
-    for (const Piece& p : pieces) {
-      if (p.room != r) continue;
-      switch (placing_of(bodies[p.body].shape)) {
-        case Placing::Center:
-          center.push_back(p.body);
-          break;
-        case Placing::InWall:
-          in_wall.push_back(p.body);
-          break;
-        case Placing::OnCounter:
-          on_counter.push_back(p.body);
-          break;
-        default:
-          wall.push_back(p.body);
-          break;
-      }
-    }
-    // A microwave needs a countertop of its room; without one it stands by the wall.
-    std::vector<BodyIndex> counters;
-    for (BodyIndex id : wall)
-      if (bodies[id].shape == "counter") counters.push_back(id);
-    if (counters.empty()) wall.insert(wall.end(), on_counter.begin(), on_counter.end());
-    shuffle(wall, rng);
-    shuffle(center, rng);
-    shuffle(in_wall, rng);
-    // Bridging pieces go to the end of their row on the side of the room they reach into.
-    for (std::vector<BodyIndex>* row : {&wall, &center}) {
-      std::stable_partition(row->begin(), row->end(), [&](BodyIndex id) { return reach[id] >= 0; });
-      std::stable_partition(row->begin(), row->end(), [&](BodyIndex id) { return reach[id] <= 0; });
-    }
+  return order;
+}
 
-    const double back_len = row_length(wall, bodies, kGap);
-    const double center_len = row_length(center, bodies, 0.6);
-    const double wall_len = row_length(in_wall, bodies, 0.5);
-    const double width = std::max(
+// A room's pieces by where they stand.
+struct Rows {
+  std::vector<BodyIndex> wall, center, in_wall, on_counter;
+  std::vector<BodyIndex> counters;  // of the wall row
+};
+
+// Each row shuffled, bridging pieces at the end of their row on the side of the room they reach
+// into; a microwave without a countertop in its room stands by the wall.
+Rows rows_of(RoomIndex r, const std::vector<Piece>& pieces, const Bodies& bodies,
+             const Reach& reach, Rng& rng) {
+  Rows rows;
+  for (const Piece& p : pieces) {
+    if (p.room != r) continue;
+    switch (placing_of(bodies[p.body].shape)) {
+      case Placing::Center:
+        rows.center.push_back(p.body);
+        break;
+      case Placing::InWall:
+        rows.in_wall.push_back(p.body);
+        break;
+      case Placing::OnCounter:
+        rows.on_counter.push_back(p.body);
+        break;
+      default:
+        rows.wall.push_back(p.body);
+        break;
+    }
+  }
+  for (BodyIndex id : rows.wall)
+    if (bodies[id].shape == "counter") rows.counters.push_back(id);
+  if (rows.counters.empty())
+    rows.wall.insert(rows.wall.end(), rows.on_counter.begin(), rows.on_counter.end());
+  shuffle(rows.wall, rng);
+  shuffle(rows.center, rng);
+  shuffle(rows.in_wall, rng);
+  for (std::vector<BodyIndex>* row : {&rows.wall, &rows.center}) {
+    std::stable_partition(row->begin(), row->end(), [&](BodyIndex id) { return reach[id] >= 0; });
+    std::stable_partition(row->begin(), row->end(), [&](BodyIndex id) { return reach[id] <= 0; });
+  }
+  return rows;
+}
+
+// One room being laid out from x0: its size from its rows, and the placing of each row.
+struct RoomPlan {
+  Bodies& bodies;
+  Layout& out;
+  const Reach& reach;
+  double x0 = 0;
+  double back_len = 0, center_len = 0, wall_len = 0;  // the rows' lengths
+  double center_d = 0;                                // the middle row's depth
+  double width = 0, depth = 0;
+  Room room;
+
+  // As wide as its longest row needs, as deep as its rows and aisles; a piece reaching in from
+  // the next room needs the middle row's depth here too.
+  void size(RoomIndex r, const std::string& name, const Rows& rows,
+            const std::vector<Bridge>& bridges) {
+    back_len = row_length(rows.wall, bodies, kGap);
+    center_len = row_length(rows.center, bodies, 0.6);
+    wall_len = row_length(rows.in_wall, bodies, 0.5);
+    width = std::max(
         {3.0, back_len + 2 * kMargin, center_len + 2 * kCenterAisle, wall_len + 2 * kMargin});
-    double center_d = max_depth(center, bodies);
-    const double back_d = max_depth(wall, bodies);
-    // A piece reaching in from the next room needs the middle row's depth here too.
+    center_d = max_depth(rows.center, bodies);
+    const double back_d = max_depth(rows.wall, bodies);
     for (const Bridge& b : bridges)
       if (b.room == r) center_d = std::max(center_d, bodies[b.body].size.y);
-    const double depth = std::max(3.0, kFrontZone + (center_d > 0 ? center_d + kCenterAisle : 0.8) +
-                                           (back_d > 0 ? back_d + kClearance : 0));
-    Room room{room_names[r], x0, 0, x0 + width, depth};
-    // The centre x of a piece, moved across the shared wall if it bridges.
-    auto across = [&](BodyIndex id, double cx) {
-      const double w = bodies[id].size.x;
-      if (reach[id] > 0) return room.x1 - (0.5 - kReachOver) * w;
-      if (reach[id] < 0) return room.x0 + (0.5 - kReachOver) * w;
-      return cx;
-    };
+    depth = std::max(3.0, kFrontZone + (center_d > 0 ? center_d + kCenterAisle : 0.8) +
+                              (back_d > 0 ? back_d + kClearance : 0));
+    room = Room{name, x0, 0, x0 + width, depth};
+  }
 
-    // Back wall, facing -y (the body's own front).
+  // The centre x of a piece, moved across the shared wall if it bridges.
+  double across(BodyIndex id, double cx) const {
+    const double w = bodies[id].size.x;
+    if (reach[id] > 0) return room.x1 - (0.5 - kReachOver) * w;
+    if (reach[id] < 0) return room.x0 + (0.5 - kReachOver) * w;
+    return cx;
+  }
+
+  // Back wall, facing -y (the body's own front).
+  void back_wall(const std::vector<BodyIndex>& wall) {
     double x = x0 + (width - back_len) / 2;
     for (BodyIndex id : wall) {
       Body& b = bodies[id];
@@ -146,21 +160,25 @@ Layout lay_out(Bodies& bodies, const std::vector<Piece>& pieces,
           area(left - 0.05, depth - b.size.y - swing, left + b.size.x, depth - b.size.y));
       x += b.size.x + kGap;
     }
-    // Microwaves on the first countertop, left to right from its left end.
-    if (!counters.empty()) {
-      const Body& c = bodies[counters.front()];
-      double mx = c.pose.p.x - c.size.x / 2 + 0.05;
-      for (BodyIndex id : on_counter) {
-        Body& b = bodies[id];
-        const double cx = mx + b.size.x / 2;
-        b.pose = Frame::at({cx, c.pose.p.y + (c.size.y - b.size.y) / 2, c.size.z});
-        out.spot[id] = {cx, c.pose.p.y - c.size.y / 2 - kStand, 0};
-        mx += b.size.x + 0.05;
-      }
+  }
+
+  // Microwaves on the first countertop, left to right from its left end.
+  void on_counter(const Rows& rows) {
+    if (rows.counters.empty()) return;
+    const Body& c = bodies[rows.counters.front()];
+    double mx = c.pose.p.x - c.size.x / 2 + 0.05;
+    for (BodyIndex id : rows.on_counter) {
+      Body& b = bodies[id];
+      const double cx = mx + b.size.x / 2;
+      b.pose = Frame::at({cx, c.pose.p.y + (c.size.y - b.size.y) / 2, c.size.z});
+      out.spot[id] = {cx, c.pose.p.y - c.size.y / 2 - kStand, 0};
+      mx += b.size.x + 0.05;
     }
-    // The middle row.
+  }
+
+  void middle_row(const std::vector<BodyIndex>& center) {
     const double row_y = kFrontZone + kCenterAisle / 2 + center_d / 2;
-    x = x0 + (width - center_len) / 2;
+    double x = x0 + (width - center_len) / 2;
     for (BodyIndex id : center) {
       Body& b = bodies[id];
       const double cx = across(id, x + b.size.x / 2), half = b.size.x / 2;
@@ -170,8 +188,11 @@ Layout lay_out(Bodies& bodies, const std::vector<Piece>& pieces,
                                     row_y + b.size.y / 2 + 0.05));
       x += b.size.x + 0.6;
     }
-    // The front wall, turned to face +y into the room.
-    x = x0 + (width - wall_len) / 2;
+  }
+
+  // The front wall, turned to face +y into the room.
+  void front_wall(const std::vector<BodyIndex>& in_wall) {
+    double x = x0 + (width - wall_len) / 2;
     for (BodyIndex id : in_wall) {
       Body& b = bodies[id];
       const double cx = x + b.size.x / 2;
@@ -182,16 +203,51 @@ Layout lay_out(Bodies& bodies, const std::vector<Piece>& pieces,
           area(x - 0.05, 0, x + b.size.x + 0.05, b.size.y + std::max(b.size.x, 0.8)));
       x += b.size.x + 0.5;
     }
-    if (floors.contains(r)) {
-      const BodyIndex f = floors[r];
-      Body floor = build_floor(bodies[f].name, width, depth);
-      floor.pose = Frame::at({x0, 0, 0});
-      bodies[f] = floor;
-      out.room_of_body[f] = r;
-      out.spot[f] = {x0 + width / 2, kFrontZone + kCenterAisle / 2, 0};
-    }
-    out.rooms[r] = room;
-    x0 += width;
+  }
+
+  // The room's floor body, when it has one.
+  void floor(RoomIndex r, const IndexedVector<RoomIndex, BodyIndex>& floors) {
+    if (!floors.contains(r)) return;
+    const BodyIndex f = floors[r];
+    Body body = build_floor(bodies[f].name, width, depth);
+    body.pose = Frame::at({x0, 0, 0});
+    bodies[f] = body;
+    out.room_of_body[f] = r;
+    out.spot[f] = {x0 + width / 2, kFrontZone + kCenterAisle / 2, 0};
+  }
+};
+
+}  // namespace
+
+RoomIndex Layout::room_at(V3 p) const {
+  for (RoomIndex r : indices<RoomIndex>(rooms))
+    if (rooms[r].contains(p.x, p.y)) return r;
+  return RoomIndex{};
+}
+
+Layout lay_out(Bodies& bodies, const std::vector<Piece>& pieces,
+               const IndexedVector<RoomIndex, BodyIndex>& floors, BodyIndex ground,
+               const IndexedVector<RoomIndex, std::string>& room_names,
+               const std::vector<Bridge>& bridges, Rng& rng) {
+  Layout out;
+  out.spot.assign(bodies.size(), V3{});
+  out.room_of_body.assign(bodies.size(), RoomIndex{});
+  out.rooms.resize(room_names.size());
+  for (const Piece& p : pieces) out.room_of_body[p.body] = p.room;
+  Reach reach(bodies.size(), 0);
+  const std::vector<RoomIndex> order = room_order(room_names, bridges, out.room_of_body, reach);
+  double x0 = 0;
+  for (RoomIndex r : order) {
+    const Rows rows = rows_of(r, pieces, bodies, reach, rng);
+    RoomPlan plan{bodies, out, reach, x0};
+    plan.size(r, room_names[r], rows, bridges);
+    plan.back_wall(rows.wall);
+    plan.on_counter(rows);
+    plan.middle_row(rows.center);
+    plan.front_wall(rows.in_wall);
+    plan.floor(r, floors);
+    out.rooms[r] = plan.room;
+    x0 += plan.width;
   }
   double depth = 0;
   for (const Room& r : out.rooms) depth = std::max(depth, r.y1);

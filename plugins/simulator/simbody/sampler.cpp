@@ -36,7 +36,68 @@ int init_priority(Predicate p) {
   }
 }
 
+// Bounding box of the group in a frame turned by `turn`, relative to the held body.
+Aabb group_box(const Bodies& bodies, const Group& g, const M3& turn) {
+  Aabb box;
+  for (size_t k = 0; k < g.bodies.size(); ++k) {
+    const Body& b = bodies[g.bodies[k]];
+    const Frame f = Frame{turn, {}} * g.offsets[k];
+    for (const Part& part : b.parts)
+      for (const Solid& s : part.solids) box.add(solid_aabb(s, f));
+  }
+  return box;
+}
+
+Aabb footprint(const Bodies& bodies, const Group& g) {
+  Aabb foot;
+  for (BodyIndex b : g.bodies) foot.add(bodies[b].world_aabb());
+  return foot;
+}
+
+// Into a cavity every other try goes square to its walls, so long things fit.
+// The two draws of a square yaw in a stated order: as operands of one `+` their order
+// would be the compiler's choice, and two compilers could sample different poses.
+double sample_yaw(bool square, Rng& rng) {
+  if (square) {
+    const double quarter = static_cast<double>(rng() % 4);
+    return M_PI / 2 * quarter + 0.05 * (2 * uniform(rng) - 1);
+  }
+  return 2 * M_PI * uniform(rng);
+}
+
 }  // namespace
+
+// One group's sampling: where it may go (a region with the orientation that fits there,
+// weighted by the region's area) and what it must not hit.
+struct PoseSampler::Sampling {
+  struct Option {
+    size_t region;
+    size_t orientation;
+    double weight;
+  };
+  const Group& g;
+  const std::vector<Region>& regions;
+  BodyIndex owner;
+  SampleRules rules;
+  Frame base;  // the owner's pose
+  std::vector<M3> orientations;
+  std::vector<Option> options;
+  double total = 0;  // of the options' weights
+  std::vector<Collider> others;
+
+  const Option& pick(Rng& rng) const {
+    double pick = uniform(rng) * total;
+    const Option* opt = &options.back();
+    for (const Option& o : options) {
+      if (pick < o.weight) {
+        opt = &o;
+        break;
+      }
+      pick -= o.weight;
+    }
+    return *opt;
+  }
+};
 
 void pose_group(Bodies& bodies, const Group& g, const Frame& held_pose) {
   for (size_t k = 0; k < g.bodies.size(); ++k) bodies[g.bodies[k]].pose = held_pose * g.offsets[k];
@@ -62,130 +123,93 @@ bool PoseSampler::collides(const Group& g, const std::vector<Collider>& others) 
   return false;
 }
 
-// Over the size limit, not split yet (issue 24 left the simbody plugin alone; docs/development.md).
-// NOLINTNEXTLINE(readability-function-size)
 bool PoseSampler::sample_in(const Group& g, const std::vector<Region>& regions, BodyIndex owner,
                             SampleRules rules, Rng& rng, int tries) {
-  const bool cavity = rules.cavity;
   if (regions.empty()) return false;
-  const Frame base = owner.valid() ? bodies_[owner].pose : Frame{};
-  if (base.R.r[2].z < kUpright) return false;  // a toppled support holds nothing
+  Sampling sm{g, regions, owner, rules, owner.valid() ? bodies_[owner].pose : Frame{}};
+  if (sm.base.R.r[2].z < kUpright) return false;  // a toppled support holds nothing
   const Body& held = bodies_[g.bodies.front()];
   // Orientations to try: upright, then on either side (a stack travels upright only).
-  std::vector<M3> orientations{M3{}};
+  sm.orientations.push_back(M3{});
   if (held.sphere_radius == 0 && g.bodies.size() == 1) {
-    orientations.push_back(M3::rot_y(M_PI / 2));
-    orientations.push_back(M3::rot_x(M_PI / 2));
+    sm.orientations.push_back(M3::rot_y(M_PI / 2));
+    sm.orientations.push_back(M3::rot_x(M_PI / 2));
   }
-  // Bounding box of the group in a frame turned by `turn`, relative to the held body.
-  auto group_box = [&](const M3& turn) {
-    Aabb box;
-    for (size_t k = 0; k < g.bodies.size(); ++k) {
-      const Body& b = bodies_[g.bodies[k]];
-      const Frame f = Frame{turn, {}} * g.offsets[k];
-      for (const Part& part : b.parts)
-        for (const Solid& s : part.solids) box.add(solid_aabb(s, f));
-    }
-    return box;
-  };
-  auto footprint = [&] {
-    Aabb foot;
-    for (BodyIndex b : g.bodies) foot.add(bodies_[b].world_aabb());
-    return foot;
-  };
   // (region, orientation) pairs where the group fits in height.
-  struct Option {
-    size_t region;
-    size_t orientation;
-    double weight;
-  };
-  std::vector<Option> options;
-  double total = 0;
   for (size_t r = 0; r < regions.size(); ++r) {
-    for (size_t k = 0; k < orientations.size(); ++k) {
-      const double height = group_box(orientations[k]).size().z;
-      if (cavity && height + drop_ + clearance_ > regions[r].height) continue;
+    for (size_t k = 0; k < sm.orientations.size(); ++k) {
+      const double height = group_box(bodies_, g, sm.orientations[k]).size().z;
+      if (rules.cavity && height + drop_ + clearance_ > regions[r].height) continue;
       const double w = regions[r].hx * regions[r].hy;
-      options.push_back({r, k, w});
-      total += w;
+      sm.options.push_back({r, k, w});
+      sm.total += w;
       break;  // the first orientation that fits is the one used there
     }
   }
-  if (options.empty() || total <= 0) return false;
-  const std::vector<Collider> others = colliders_around(g);
-
-  // One sampled pose; `stack` lets it rest on movable things already there.
-  auto attempt = [&](int t, bool stack) {
-    double pick = uniform(rng) * total;
-    const Option* opt = &options.back();
-    for (const Option& o : options) {
-      if (pick < o.weight) {
-        opt = &o;
-        break;
-      }
-      pick -= o.weight;
-    }
-    const Region& reg = regions[opt->region];
-    // Into a cavity every other try goes square to its walls, so long things fit.
-    // The two draws of a square yaw in a stated order: as operands of one `+` their order
-    // would be the compiler's choice, and two compilers could sample different poses.
-    double yaw = 0;
-    if (cavity && t % 2 == 1) {
-      const double quarter = static_cast<double>(rng() % 4);
-      yaw = M_PI / 2 * quarter + 0.05 * (2 * uniform(rng) - 1);
-    } else {
-      yaw = 2 * M_PI * uniform(rng);
-    }
-    const M3 turn = M3::rot_z(yaw) * orientations[opt->orientation];
-    const Aabb box = group_box(turn);
-    const V3 c = box.center(), e = 0.5 * box.size();
-    // Footprints larger than the region stay centred on it (their centre of mass over it).
-    const double rx = std::max(0.0, reg.hx - e.x - kRegionMargin);
-    const double ry = std::max(0.0, reg.hy - e.y - kRegionMargin);
-    const double dx = (2 * uniform(rng) - 1) * rx, dy = (2 * uniform(rng) - 1) * ry;
-    const V3 local{reg.center.x + dx - c.x, reg.center.y + dy - c.y,
-                   reg.center.z - box.lo.z + drop_};
-    const Frame pose = base * Frame{turn, local};
-    pose_group(bodies_, g, pose);
-    if (rules.keep_clear) {
-      const Aabb foot = footprint();
-      for (const Aabb& k : layout_.keep_clear)
-        if (foot.lo.x < k.hi.x && k.lo.x < foot.hi.x && foot.lo.y < k.hi.y && k.lo.y < foot.hi.y)
-          return false;
-    }
-    if (!stack) return !collides(g, others);
-    // Rest it on the movable things already there (iGibson finds the support by casting rays
-    // down from above), below the cavity's ceiling.
-    const Aabb foot = footprint();
-    const double floor_z = base.apply(reg.center).z;
-    double support = -1e300;
-    for (BodyIndex o : indices<BodyIndex>(bodies_)) {
-      if (!bodies_[o].movable || ignored_[o] || o == owner || in_group(g, o)) continue;
-      const Aabb ob = bodies_[o].world_aabb();
-      if (ob.lo.x < foot.hi.x && foot.lo.x < ob.hi.x && ob.lo.y < foot.hi.y &&
-          foot.lo.y < ob.hi.y && ob.hi.z > foot.lo.z && ob.lo.z > floor_z - 0.01)
-        support = std::max(support, ob.hi.z);
-    }
-    if (support < -1e299) return false;
-    const double lift = support + drop_ - foot.lo.z;
-    if (cavity && foot.hi.z + lift > floor_z + reg.height - clearance_) return false;
-    pose_group(bodies_, g, Frame::at({0, 0, lift}) * pose);
-    return !collides(g, others);
-  };
-  // Checked clear at the drop height, it is let go just above its support: a shorter fall
-  // settles sooner.
-  auto lower = [&] {
-    const Frame down = Frame::at({0, 0, -(drop_ - kReleaseGap)});
-    pose_group(bodies_, g, down * bodies_[g.bodies.front()].pose);
-    return true;
-  };
+  if (sm.options.empty() || sm.total <= 0) return false;
+  sm.others = colliders_around(g);
   // Free spots first; only then on top of what is already there.
   for (int t = 0; t < tries; ++t)
-    if (attempt(t, false)) return lower();
+    if (attempt(sm, t, false, rng)) return lower(g);
   if (!rules.stack) return false;
   for (int t = 0; t < tries; ++t)
-    if (attempt(t, true)) return lower();
+    if (attempt(sm, t, true, rng)) return lower(g);
   return false;
+}
+
+// One sampled pose; `stack` lets it rest on movable things already there.
+bool PoseSampler::attempt(const Sampling& sm, int t, bool stack, Rng& rng) {
+  const Group& g = sm.g;
+  const Sampling::Option& opt = sm.pick(rng);
+  const Region& reg = sm.regions[opt.region];
+  const double yaw = sample_yaw(sm.rules.cavity && t % 2 == 1, rng);
+  const M3 turn = M3::rot_z(yaw) * sm.orientations[opt.orientation];
+  const Aabb box = group_box(bodies_, g, turn);
+  const V3 c = box.center(), e = 0.5 * box.size();
+  // Footprints larger than the region stay centred on it (their centre of mass over it).
+  const double rx = std::max(0.0, reg.hx - e.x - kRegionMargin);
+  const double ry = std::max(0.0, reg.hy - e.y - kRegionMargin);
+  const double dx = (2 * uniform(rng) - 1) * rx, dy = (2 * uniform(rng) - 1) * ry;
+  const V3 local{reg.center.x + dx - c.x, reg.center.y + dy - c.y, reg.center.z - box.lo.z + drop_};
+  const Frame pose = sm.base * Frame{turn, local};
+  pose_group(bodies_, g, pose);
+  if (sm.rules.keep_clear) {
+    const Aabb foot = footprint(bodies_, g);
+    for (const Aabb& k : layout_.keep_clear)
+      if (foot.lo.x < k.hi.x && k.lo.x < foot.hi.x && foot.lo.y < k.hi.y && k.lo.y < foot.hi.y)
+        return false;
+  }
+  if (!stack) return !collides(g, sm.others);
+  return rest_on_movables(sm, reg, pose);
+}
+
+// Rests the group posed at `pose` on the movable things already there (iGibson finds the
+// support by casting rays down from above), below the cavity's ceiling.
+bool PoseSampler::rest_on_movables(const Sampling& sm, const Region& reg, const Frame& pose) {
+  const Group& g = sm.g;
+  const Aabb foot = footprint(bodies_, g);
+  const double floor_z = sm.base.apply(reg.center).z;
+  double support = -1e300;
+  for (BodyIndex o : indices<BodyIndex>(bodies_)) {
+    if (!bodies_[o].movable || ignored_[o] || o == sm.owner || in_group(g, o)) continue;
+    const Aabb ob = bodies_[o].world_aabb();
+    if (ob.lo.x < foot.hi.x && foot.lo.x < ob.hi.x && ob.lo.y < foot.hi.y && foot.lo.y < ob.hi.y &&
+        ob.hi.z > foot.lo.z && ob.lo.z > floor_z - 0.01)
+      support = std::max(support, ob.hi.z);
+  }
+  if (support < -1e299) return false;
+  const double lift = support + drop_ - foot.lo.z;
+  if (sm.rules.cavity && foot.hi.z + lift > floor_z + reg.height - clearance_) return false;
+  pose_group(bodies_, g, Frame::at({0, 0, lift}) * pose);
+  return !collides(g, sm.others);
+}
+
+// Checked clear at the drop height, the group is let go just above its support: a shorter fall
+// settles sooner.
+bool PoseSampler::lower(const Group& g) {
+  const Frame down = Frame::at({0, 0, -(drop_ - kReleaseGap)});
+  pose_group(bodies_, g, down * bodies_[g.bodies.front()].pose);
+  return true;
 }
 
 Region PoseSampler::front_strip(BodyIndex furniture, const Group& g, const Body& floor) const {

@@ -47,6 +47,10 @@ class PoseSampler {
   Region front_strip(BodyIndex furniture, const Group& g, const Body& floor) const;
 
  private:
+  struct Sampling;  // one group's options and colliders (sampler.cpp)
+  bool attempt(const Sampling& sm, int t, bool stack, Rng& rng);
+  bool rest_on_movables(const Sampling& sm, const Region& reg, const Frame& pose);
+  bool lower(const Group& g);
   // Colliders of everything the group could hit, and whether it hits any at its pose.
   std::vector<Collider> colliders_around(const Group& g) const;
   bool collides(const Group& g, const std::vector<Collider>& others) const;

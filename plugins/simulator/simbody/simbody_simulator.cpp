@@ -1,6 +1,7 @@
 #include "simbody_simulator.h"
 
 #include "lithe/sdk/error.h"
+#include "lithe/sdk/param_table.h"
 #include "physics.h"
 #include "shapes.h"
 
@@ -8,15 +9,34 @@ namespace lithe::plugins {
 
 namespace {
 
-simbody::SceneConfig scene_config(const Params& p) {
-  simbody::SceneConfig c;
-  c.grasp_success = p.get_float("grasp_success");
-  c.place_tries = static_cast<int>(p.get_int("place_tries"));
-  c.reset_tries = static_cast<int>(p.get_int("reset_tries"));
-  c.physics.accuracy = p.get_float("accuracy");
-  c.physics.max_step = p.get_float("max_step");
-  c.physics.max_time = p.get_float("max_settle_time");
-  return c;
+using simbody::PhysicsConfig;
+using simbody::SceneConfig;
+
+// The simbody plugin's own parameters, declared once; its defaults are SceneConfig's.
+const ParamTable<SceneConfig>& scene_table() {
+  static const ParamTable<SceneConfig> declared = [] {
+    const SceneConfig d;
+    ParamTable<SceneConfig> t;
+    t.add(param_float("grasp_success", d.grasp_success,
+                      "probability that an unblocked GRASP holds the object", 0.0, 1.0),
+          &SceneConfig::grasp_success);
+    t.add(param_int("place_tries", d.place_tries,
+                    "poses sampled per placement before it is given up", 1, 1000),
+          &SceneConfig::place_tries);
+    t.add(param_int("reset_tries", d.reset_tries,
+                    "scene samples before the initial state is declared unrealisable", 1, 1000),
+          &SceneConfig::reset_tries);
+    t.add(param_float("accuracy", d.physics.accuracy,
+                      "integrator accuracy (Simbody SemiExplicitEuler2)", 1e-6, 1.0),
+          &SceneConfig::physics, &PhysicsConfig::accuracy);
+    t.add(param_float("max_step", d.physics.max_step, "largest integrator step, s", 1e-5, 0.01),
+          &SceneConfig::physics, &PhysicsConfig::max_step);
+    t.add(param_float("max_settle_time", d.physics.max_time,
+                      "simulated seconds a settle may take at most", 0.01, 60.0),
+          &SceneConfig::physics, &PhysicsConfig::max_time);
+    return t;
+  }();
+  return declared;
 }
 
 // Bodies from the category table: its shape, size and mass.
@@ -65,21 +85,8 @@ void SimbodyKinematics::reset(world::Rng& rng) {
 }
 
 PluginInfo SimbodySimulator::info() {
-  std::vector<ParamSpec> params = world::Config::param_specs();
-  const simbody::SceneConfig d;
-  params.push_back(param_float("grasp_success", d.grasp_success,
-                               "probability that an unblocked GRASP holds the object", 0.0, 1.0));
-  params.push_back(param_int("place_tries", d.place_tries,
-                             "poses sampled per placement before it is given up", 1, 1000));
-  params.push_back(param_int("reset_tries", d.reset_tries,
-                             "scene samples before the initial state is declared unrealisable", 1,
-                             1000));
-  params.push_back(param_float("accuracy", d.physics.accuracy,
-                               "integrator accuracy (Simbody SemiExplicitEuler2)", 1e-6, 1.0));
-  params.push_back(
-      param_float("max_step", d.physics.max_step, "largest integrator step, s", 1e-5, 0.01));
-  params.push_back(param_float("max_settle_time", d.physics.max_time,
-                               "simulated seconds a settle may take at most", 0.01, 60.0));
+  std::vector<ParamSpec> params = world::Config::table().specs();
+  for (const auto& s : scene_table().specs()) params.push_back(s);
   return {"simbody", "Physical household world (Simbody)", "1.2.0",
           "BEHAVIOR activities in physical scenes: bodies settled by Simbody, predicates "
           "measured on the geometry, the seven primitives acting physically",
@@ -87,8 +94,8 @@ PluginInfo SimbodySimulator::info() {
 }
 
 SimbodySimulator::SimbodySimulator(const ActivityData& activity, const Params& params)
-    : HouseholdSimulator(activity, world::Config::from_params(params),
-                         [cfg = scene_config(params)](
+    : HouseholdSimulator(activity, world::Config::table().read(params),
+                         [cfg = scene_table().read(params)](
                              const world::World& w) -> std::unique_ptr<world::Kinematics> {
                            return std::make_unique<SimbodyKinematics>(w, cfg);
                          }) {}

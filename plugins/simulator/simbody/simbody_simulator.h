@@ -5,14 +5,9 @@
 // geometry after BEHAVIOR's definitions, and primitives that act physically (a placed object
 // can slide off, topple, or end next to its target).
 //
-// Parameters: those of every household simulator (reward_scale, max_steps, reward_option,
-// grasp_max_mass, grasp_max_size, categories; see the symbolic plugin), and
-//   grasp_success    float  probability that an unblocked GRASP holds the object (0.85)
-//   place_tries      int    poses sampled per placement before it is given up (20)
-//   reset_tries      int    scene samples before the initial state is declared unrealisable (20)
-//   accuracy         float  integrator accuracy (SemiExplicitEuler2) (0.01)
-//   max_step         float  largest integrator step, s (0.005)
-//   max_settle_time  float  simulated seconds a settle may take at most (1.0)
+// Parameters: those of every household simulator (world::Config::table()) and the scene's
+// own (grasp_success, tries, integrator), each declared once in the .cpp (`lithe plugins`,
+// docs/plugins.md's table).
 //
 // Reset options:
 //   geometry  bool  add the scene's geometry to every step's metrics (scene/...), for

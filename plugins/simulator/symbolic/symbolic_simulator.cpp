@@ -5,8 +5,8 @@
 namespace lithe::plugins {
 
 PluginInfo SymbolicSimulator::info() {
-  std::vector<ParamSpec> params = world::Config::param_specs();
-  for (auto& s : world::SymbolicConfig::param_specs()) params.push_back(std::move(s));
+  std::vector<ParamSpec> params = world::Config::table().specs();
+  for (const auto& s : world::SymbolicConfig::table().specs()) params.push_back(s);
   return {"symbolic", "Symbolic household world", "1.2.0",
           "BEHAVIOR activities over logical predicates: seven primitives, text state, the "
           "paper's reward; millions of steps per second",
@@ -14,8 +14,8 @@ PluginInfo SymbolicSimulator::info() {
 }
 
 SymbolicSimulator::SymbolicSimulator(const ActivityData& activity, const Params& params)
-    : HouseholdSimulator(activity, world::Config::from_params(params),
-                         world::symbolic_kinematics(world::SymbolicConfig::from_params(params))) {}
+    : HouseholdSimulator(activity, world::Config::table().read(params),
+                         world::symbolic_kinematics(world::SymbolicConfig::table().read(params))) {}
 
 }  // namespace lithe::plugins
 

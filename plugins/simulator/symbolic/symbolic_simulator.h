@@ -2,17 +2,9 @@
 // the symbolic backend: kinematic relations from logical rules, stochastic primitive outcomes.
 // Millions of steps per second without text; the reference the physics backend agrees with.
 //
-// Parameters:
-//   reward_scale    float   the paper's c: reward for satisfying every subgoal (default 200)
-//   max_steps       int     steps after which an episode is truncated (default 64)
-//   reward_option   string  subgoals the reward counts: first (upstream option 0) or best
-//                           (the option with the largest satisfied fraction) (default first)
-//   grasp_max_mass  float   heaviest graspable object in kg (default 10)
-//   grasp_max_size  float   longest side of a graspable object in m (default 2)
-//   categories      string  category table YAML added over the built-in one (default "": none)
-//   grasp_success   float   probability that an executable GRASP holds the object (0.85)
-//   place_success   float   probability that an executable placement lands; otherwise the
-//                           object falls to the floor beside the robot (0.95)
+// Parameters: those of every household simulator (world::Config::table(), core/world) and
+// the symbolic outcomes' (grasp_success, place_success: world::SymbolicConfig::table()), each
+// declared once (`lithe plugins`, docs/plugins.md's table).
 //
 // Reset options: none. Observation parts are honoured: without kObsText no text is rendered,
 // without kObsFacts no facts are copied, without kObsMask no mask is computed.

@@ -81,22 +81,7 @@ void check_result(Report& r, const Spaces& s, const StepResult& res, uint32_t pa
       where + ": subgoals_satisfied outside [0, subgoals_total]");
 }
 
-}  // namespace
-
-// Over the size limit: a checklist of the simulator contract read top to bottom, one short check
-// after another (docs/development.md).
-// NOLINTNEXTLINE(readability-function-size)
-Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
-                       const SimulatorCheck& opt) {
-  Report r("simulator");
-  std::unique_ptr<Simulator> sim;
-  try {
-    sim = make();
-  } catch (const std::exception& e) {
-    r.fail(std::string("could not create: ") + e.what());
-    return r;
-  }
-  const Spaces s = sim->spaces();
+void check_spaces(Report& r, const Spaces& s) {
   r.expect(s.n_primitives > 0, "no primitives");
   r.expect(s.n_objects > 0, "no action objects");
   r.expect(s.primitive_names.size() == static_cast<size_t>(s.n_primitives),
@@ -110,92 +95,92 @@ Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
   r.expect(std::set<std::string>(s.object_names.begin(), s.object_names.end()).size() ==
                s.object_names.size(),
            "object names are not unique");
-  if (!r.ok()) return r;
+}
 
-  r.expect(throws<StateError>([&] {
-             sim->step(Action{0, 0});
-           }),
-           "step before reset must throw StateError");
+// Half the time an executable action (by the mask), otherwise anything.
+Action random_action(const Spaces& s, const StepResult& res, std::mt19937_64& rng) {
+  std::vector<int32_t> executable;
+  for (int32_t i = 0; i < s.n_actions(); ++i)
+    if (res.info.action_mask[static_cast<size_t>(i)]) executable.push_back(i);
+  if (!executable.empty() && (rng() & 1u)) return s.unflat(executable[rng() % executable.size()]);
+  return s.unflat(static_cast<int32_t>(rng() % static_cast<uint64_t>(s.n_actions())));
+}
 
-  std::mt19937_64 rng(opt.seed);
-  std::vector<std::vector<Action>> played;
-  std::vector<std::vector<StepResult>> seen;
-  for (int ep = 0; ep < opt.episodes; ++ep) {
-    const uint64_t seed = opt.seed + static_cast<uint64_t>(ep);
-    std::vector<Action> actions;
-    std::vector<StepResult> results;
-    StepResult res = sim->reset(seed, {}, kObsAll);
-    std::string where = "episode " + std::to_string(ep) + " reset";
-    check_result(r, s, res, kObsAll, opt.expect_text, where);
-    r.expect(!res.terminated && !res.truncated, where + ": reset returned a finished episode");
-    r.expect(res.info.episode_step == 0, where + ": episode_step is not 0");
-    results.push_back(res);
-    for (int t = 0; t < s.max_episode_steps + 1; ++t) {
-      // Half the time pick among executable actions, otherwise anything.
-      Action a;
-      std::vector<int32_t> executable;
-      for (int32_t i = 0; i < s.n_actions(); ++i)
-        if (res.info.action_mask[static_cast<size_t>(i)]) executable.push_back(i);
-      if (!executable.empty() && (rng() & 1u)) {
-        a = s.unflat(executable[rng() % executable.size()]);
-      } else {
-        a = s.unflat(static_cast<int32_t>(rng() % static_cast<uint64_t>(s.n_actions())));
-      }
-      const bool masked_ok = res.info.action_mask[static_cast<size_t>(s.flat(a))] != 0;
-      const auto facts_before = res.observation.facts;
-      where =
-          "episode " + std::to_string(ep) + " step " + std::to_string(t) + " " + action_str(s, a);
-      res = sim->step(a, kObsAll);
-      actions.push_back(a);
-      results.push_back(res);
-      check_result(r, s, res, kObsAll, opt.expect_text, where);
-      r.expect(res.info.action_executable == masked_ok,
-               where + ": mask said " + (masked_ok ? "executable" : "not executable") +
-                   " but the step said otherwise");
-      if (!res.info.action_executable) {
-        r.expect(res.observation.facts == facts_before,
-                 where + ": a non-executable action changed the state");
-        r.expect(res.reward <= 0.0, where + ": a non-executable action was rewarded");
-      }
-      r.expect(res.info.episode_step == t + 1, where + ": episode_step did not advance by one");
-      r.expect(!(res.terminated && !res.info.success), where + ": terminated without success");
-      if (res.terminated || res.truncated) break;
-      if (!r.expect(t + 1 < s.max_episode_steps, where + ": not truncated at max_episode_steps"))
-        break;
-    }
-    if (res.terminated || res.truncated) {
-      r.expect(throws<StateError>([&] { sim->step(actions.back()); }),
-               "episode " + std::to_string(ep) + ": step after the end must throw StateError");
-    }
-    played.push_back(std::move(actions));
-    seen.push_back(std::move(results));
+// The contract of one step taken from `before`.
+void check_step(Report& r, const Spaces& s, const SimulatorCheck& opt, const StepResult& before,
+                Action a, const StepResult& res, int t, const std::string& where) {
+  const bool masked_ok = before.info.action_mask[static_cast<size_t>(s.flat(a))] != 0;
+  check_result(r, s, res, kObsAll, opt.expect_text, where);
+  r.expect(res.info.action_executable == masked_ok,
+           where + ": mask said " + (masked_ok ? "executable" : "not executable") +
+               " but the step said otherwise");
+  if (!res.info.action_executable) {
+    r.expect(res.observation.facts == before.observation.facts,
+             where + ": a non-executable action changed the state");
+    r.expect(res.reward <= 0.0, where + ": a non-executable action was rewarded");
   }
+  r.expect(res.info.episode_step == t + 1, where + ": episode_step did not advance by one");
+  r.expect(!(res.terminated && !res.info.success), where + ": terminated without success");
+}
 
-  // Bad actions.
-  sim->reset(opt.seed, {}, kObsAll);
+// One episode of random play, checked at every step; its actions and results (reset first).
+void play_episode(Report& r, Simulator& sim, const Spaces& s, const SimulatorCheck& opt, int ep,
+                  std::mt19937_64& rng, std::vector<Action>& actions,
+                  std::vector<StepResult>& results) {
+  const uint64_t seed = opt.seed + static_cast<uint64_t>(ep);
+  StepResult res = sim.reset(seed, {}, kObsAll);
+  std::string where = "episode " + std::to_string(ep) + " reset";
+  check_result(r, s, res, kObsAll, opt.expect_text, where);
+  r.expect(!res.terminated && !res.truncated, where + ": reset returned a finished episode");
+  r.expect(res.info.episode_step == 0, where + ": episode_step is not 0");
+  results.push_back(res);
+  for (int t = 0; t < s.max_episode_steps + 1; ++t) {
+    const Action a = random_action(s, res, rng);
+    where = "episode " + std::to_string(ep) + " step " + std::to_string(t) + " " + action_str(s, a);
+    StepResult next = sim.step(a, kObsAll);
+    actions.push_back(a);
+    results.push_back(next);
+    check_step(r, s, opt, res, a, next, t, where);
+    res = std::move(next);
+    if (res.terminated || res.truncated) break;
+    if (!r.expect(t + 1 < s.max_episode_steps, where + ": not truncated at max_episode_steps"))
+      break;
+  }
+  if (res.terminated || res.truncated) {
+    r.expect(throws<StateError>([&] { sim.step(actions.back()); }),
+             "episode " + std::to_string(ep) + ": step after the end must throw StateError");
+  }
+}
+
+void check_bad_actions(Report& r, Simulator& sim, const Spaces& s, const SimulatorCheck& opt) {
+  sim.reset(opt.seed, {}, kObsAll);
   r.expect(throws<InvalidArgument>([&] {
-             sim->step(Action{s.n_primitives, 0});
+             sim.step(Action{s.n_primitives, 0});
            }),
            "a primitive outside the space must throw InvalidArgument");
   r.expect(throws<InvalidArgument>([&] {
-             sim->step(Action{0, s.n_objects});
+             sim.step(Action{0, s.n_objects});
            }),
            "an object outside the space must throw InvalidArgument");
   r.expect(throws<InvalidArgument>([&] {
-             sim->step(Action{-1, 0});
+             sim.step(Action{-1, 0});
            }),
            "a negative primitive must throw InvalidArgument");
+}
 
-  // Observation parts: facts alone equal the facts of a full request.
-  {
-    StepResult full = sim->reset(opt.seed, {}, kObsAll);
-    StepResult facts = sim->reset(opt.seed, {}, kObsFacts);
-    r.expect(facts.observation.facts == full.observation.facts,
-             "facts differ between a full and a facts-only reset");
-    r.expect(facts.observation.state_text.empty(), "facts-only reset rendered text");
-  }
+// Observation parts: facts alone equal the facts of a full request.
+void check_parts(Report& r, Simulator& sim, const SimulatorCheck& opt) {
+  StepResult full = sim.reset(opt.seed, {}, kObsAll);
+  StepResult facts = sim.reset(opt.seed, {}, kObsFacts);
+  r.expect(facts.observation.facts == full.observation.facts,
+           "facts differ between a full and a facts-only reset");
+  r.expect(facts.observation.state_text.empty(), "facts-only reset rendered text");
+}
 
-  // Determinism on a fresh instance, and reset reproducing the same episode.
+// Determinism on a fresh instance, and reset reproducing the same episode.
+void check_replay(Report& r, const std::function<std::unique_ptr<Simulator>()>& make,
+                  const SimulatorCheck& opt, const std::vector<std::vector<Action>>& played,
+                  const std::vector<std::vector<StepResult>>& seen) {
   try {
     auto again = make();
     for (size_t ep = 0; ep < played.size(); ++ep) {
@@ -211,14 +196,49 @@ Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
   } catch (const std::exception& e) {
     r.fail(std::string("replay failed: ") + e.what());
   }
+}
 
-  if (opt.expect_seed_variation && seen.size() >= 2) {
-    bool varied = false;
-    for (size_t ep = 1; ep < seen.size(); ++ep)
-      varied = varied || seen[ep][0].observation.facts != seen[0][0].observation.facts ||
-               seen[ep][0].observation.state_text != seen[0][0].observation.state_text;
-    r.expect(varied, "different seeds all gave the same first state");
+void check_seed_variation(Report& r, const std::vector<std::vector<StepResult>>& seen) {
+  if (seen.size() < 2) return;
+  bool varied = false;
+  for (size_t ep = 1; ep < seen.size(); ++ep)
+    varied = varied || seen[ep][0].observation.facts != seen[0][0].observation.facts ||
+             seen[ep][0].observation.state_text != seen[0][0].observation.state_text;
+  r.expect(varied, "different seeds all gave the same first state");
+}
+
+}  // namespace
+
+// The simulator contract, one check after another.
+Report check_simulator(const std::function<std::unique_ptr<Simulator>()>& make,
+                       const SimulatorCheck& opt) {
+  Report r("simulator");
+  std::unique_ptr<Simulator> sim;
+  try {
+    sim = make();
+  } catch (const std::exception& e) {
+    r.fail(std::string("could not create: ") + e.what());
+    return r;
   }
+  const Spaces s = sim->spaces();
+  check_spaces(r, s);
+  if (!r.ok()) return r;
+
+  r.expect(throws<StateError>([&] {
+             sim->step(Action{0, 0});
+           }),
+           "step before reset must throw StateError");
+
+  std::mt19937_64 rng(opt.seed);
+  std::vector<std::vector<Action>> played(static_cast<size_t>(std::max(opt.episodes, 0)));
+  std::vector<std::vector<StepResult>> seen(played.size());
+  for (int ep = 0; ep < opt.episodes; ++ep)
+    play_episode(r, *sim, s, opt, ep, rng, played[static_cast<size_t>(ep)],
+                 seen[static_cast<size_t>(ep)]);
+  check_bad_actions(r, *sim, s, opt);
+  check_parts(r, *sim, opt);
+  check_replay(r, make, opt, played, seen);
+  if (opt.expect_seed_variation) check_seed_variation(r, seen);
   return r;
 }
 

@@ -81,6 +81,15 @@ class ParamTable {
       c.*member = detail::param_as<M>(v, name);
     });
   }
+  // A parameter read into a member of a member (config.physics.accuracy).
+  template <class S, class M>
+  void add(ParamSpec spec, S Config::*outer, M S::*inner) {
+    const std::string name = spec.name;
+    (void)detail::param_as<M>(spec.default_value, name);
+    add(std::move(spec), [outer, inner, name](Config& c, const ParamValue& v) {
+      (c.*outer).*inner = detail::param_as<M>(v, name);
+    });
+  }
   // A string parameter read into an enum: values[i] for spec.choices[i].
   template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
   void add(ParamSpec spec, E Config::*member, std::vector<E> values) {

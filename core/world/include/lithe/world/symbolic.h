@@ -27,8 +27,8 @@ struct SymbolicConfig {
   double grasp_success = 0.85;  // probability that an executable GRASP holds the object
   double place_success = 0.95;  // probability that a placement lands; else it falls to the floor
 
-  static std::vector<ParamSpec> param_specs();
-  static SymbolicConfig from_params(const Params& params);
+  // The symbolic simulator's own parameters, declared once (as Config::table()).
+  static const ParamTable<SymbolicConfig>& table();
 };
 
 enum class Rest : int8_t { None, Fixed, Held, OnTop, Inside, OnFloor, Beneath };
@@ -75,6 +75,12 @@ class SymbolicKinematics final : public Kinematics {
   bool in_reach(int o) const;
   int16_t next_slot(Rest rel, int parent, int anchor) const;
   void put(int o, Resting r);
+  // reset's steps: one initial literal realised (anchored: lies beside what a literal names),
+  // the open choices for what no literal places, and the robot's start.
+  void realise(const Literal& l, std::vector<bool>& anchored);
+  void place_the_rest(Rng& rng, const std::vector<bool>& anchored);
+  void place_robot(Rng& rng, int agent_floor);
+  Error unrealisable(const Literal& l, const std::string& why) const;
   const World& world_;
   SymbolicConfig config_;
   SymbolicState s_;

@@ -16,6 +16,7 @@
 #include "lithe/activity/goal.h"
 #include "lithe/sdk/activity.h"
 #include "lithe/sdk/error.h"
+#include "lithe/sdk/param_table.h"
 #include "lithe/sdk/params.h"
 #include "lithe/world/categories.h"
 
@@ -42,9 +43,9 @@ struct Config {
   // How forpairs / fornpairs are read for success (upstream's cover test: the paper's).
   activity::PairsSemantics pairs = activity::PairsSemantics::Cover;
 
-  // The shared parameters as plugin parameter specs, and back.
-  static std::vector<ParamSpec> param_specs();
-  static Config from_params(const Params& params);
+  // The parameters every household simulator shares, declared once: table().specs() in a
+  // simulator's info(), table().read(params) its config.
+  static const ParamTable<Config>& table();
 };
 
 struct ObjectModel {
