@@ -220,28 +220,29 @@ StudyData read_scratch_runs(const fs::path& dir) {
   return d;
 }
 
-StudyData read_study_folder(const fs::path& dir) {
-  StudyData d;
-  const fs::path curves_file = dir / "curves.csv";
-  if (!fs::exists(curves_file)) {
-    // Only a scratch study's runs are read back here; a transfer study's (baseline/,
-    // transfer/) need the plan's source choices, which lithe run makes.
-    const detail::FolderSpec spec = detail::read_folder_spec(dir);
-    const bool scratch = spec.file.empty()
-                             ? !fs::exists(dir / "baseline") && !fs::exists(dir / "transfer")
-                             : spec.study == "scratch";
-    if (!scratch)
-      throw InvalidArgument(
-          dir.string() + ": no curves.csv, and this is a " +
-          (spec.study.empty() ? std::string("transfer") : spec.study) +
-          " study, whose runs only lithe run reads back: run the study's `lithe run SPEC --out " +
-          dir.string() +
-          "` again to write curves.csv and the analysis from them (finished runs "
-          "are reused)");
-    if (fs::is_directory(dir / "runs")) return read_scratch_runs(dir);
-    throw InvalidArgument(dir.string() +
-                          ": no curves.csv and no runs/ here (is this a study's output folder?)");
-  }
+namespace {
+
+// A folder without curves.csv: a scratch study's runs are read back; a transfer study's
+// (baseline/, transfer/) need the plan's source choices, which lithe run makes.
+StudyData read_folder_without_curves(const fs::path& dir) {
+  const detail::FolderSpec spec = detail::read_folder_spec(dir);
+  const bool scratch = spec.file.empty()
+                           ? !fs::exists(dir / "baseline") && !fs::exists(dir / "transfer")
+                           : spec.study == "scratch";
+  if (!scratch)
+    throw InvalidArgument(
+        dir.string() + ": no curves.csv, and this is a " +
+        (spec.study.empty() ? std::string("transfer") : spec.study) +
+        " study, whose runs only lithe run reads back: run the study's `lithe run SPEC --out " +
+        dir.string() +
+        "` again to write curves.csv and the analysis from them (finished runs "
+        "are reused)");
+  if (fs::is_directory(dir / "runs")) return read_scratch_runs(dir);
+  throw InvalidArgument(dir.string() +
+                        ": no curves.csv and no runs/ here (is this a study's output folder?)");
+}
+
+void read_curves(const fs::path& curves_file, StudyData& d) {
   const CsvReader cr = CsvReader::read(curves_file, kCurvesHeader);
   std::map<std::tuple<std::string, std::string, std::string, std::string, uint64_t>, size_t> at;
   for (size_t i = 0; i < cr.rows.size(); ++i) {
@@ -265,51 +266,62 @@ StudyData read_study_folder(const fs::path& dir) {
     c.reward.push_back(cr.real(i, 6));
     c.steps.push_back(f[7].empty() ? 0 : cr.integer(i, 7));
   }
+}
 
-  const fs::path sim_file = dir / "similarity.csv";
-  if (fs::exists(sim_file)) {
-    const CsvReader sr = CsvReader::read(sim_file, kSimilarityHeader);
-    std::map<std::string, std::map<std::pair<std::string, std::string>, double>> cells;
-    for (size_t i = 0; i < sr.rows.size(); ++i) {
-      const auto& f = sr.rows[i];
-      auto it = std::find_if(d.similarity.begin(), d.similarity.end(),
-                             [&](const SimilarityMatrix& m) { return m.encoder == f[0]; });
-      if (it == d.similarity.end()) it = d.similarity.insert(it, SimilarityMatrix{f[0], {}, {}});
-      if (std::find(it->activities.begin(), it->activities.end(), f[1]) == it->activities.end())
-        it->activities.push_back(f[1]);
-      cells[f[0]][{f[1], f[2]}] = sr.real(i, 3);
-    }
-    for (auto& m : d.similarity) {
-      const auto& c = cells[m.encoder];
-      m.values.assign(m.activities.size(), std::vector<double>(m.activities.size()));
-      for (size_t r = 0; r < m.activities.size(); ++r)
-        for (size_t k = 0; k < m.activities.size(); ++k) {
-          auto it = c.find({m.activities[r], m.activities[k]});
-          if (it == c.end())
-            throw InvalidArgument(sim_file.string() + ": encoder " + m.encoder +
-                                  " has no value for " + m.activities[r] + " / " + m.activities[k] +
-                                  " (each encoder needs the full square matrix)");
-          m.values[r][k] = it->second;
-        }
-      if (c.size() != m.activities.size() * m.activities.size())
-        throw InvalidArgument(
-            sim_file.string() + ": encoder " + m.encoder +
-            " names a target that is not also a source (the matrix must be square)");
-    }
+void read_similarity(const fs::path& sim_file, StudyData& d) {
+  if (!fs::exists(sim_file)) return;
+  const CsvReader sr = CsvReader::read(sim_file, kSimilarityHeader);
+  std::map<std::string, std::map<std::pair<std::string, std::string>, double>> cells;
+  for (size_t i = 0; i < sr.rows.size(); ++i) {
+    const auto& f = sr.rows[i];
+    auto it = std::find_if(d.similarity.begin(), d.similarity.end(),
+                           [&](const SimilarityMatrix& m) { return m.encoder == f[0]; });
+    if (it == d.similarity.end()) it = d.similarity.insert(it, SimilarityMatrix{f[0], {}, {}});
+    if (std::find(it->activities.begin(), it->activities.end(), f[1]) == it->activities.end())
+      it->activities.push_back(f[1]);
+    cells[f[0]][{f[1], f[2]}] = sr.real(i, 3);
   }
+  for (auto& m : d.similarity) {
+    const auto& c = cells[m.encoder];
+    m.values.assign(m.activities.size(), std::vector<double>(m.activities.size()));
+    for (size_t r = 0; r < m.activities.size(); ++r)
+      for (size_t k = 0; k < m.activities.size(); ++k) {
+        auto it = c.find({m.activities[r], m.activities[k]});
+        if (it == c.end())
+          throw InvalidArgument(sim_file.string() + ": encoder " + m.encoder +
+                                " has no value for " + m.activities[r] + " / " + m.activities[k] +
+                                " (each encoder needs the full square matrix)");
+        m.values[r][k] = it->second;
+      }
+    if (c.size() != m.activities.size() * m.activities.size())
+      throw InvalidArgument(
+          sim_file.string() + ": encoder " + m.encoder +
+          " names a target that is not also a source (the matrix must be square)");
+  }
+}
 
-  const fs::path fail_file = dir / "failures.csv";
-  if (fs::exists(fail_file)) {
-    const CsvReader fr = CsvReader::read(fail_file, kFailuresHeader, true);
-    for (size_t i = 0; i < fr.rows.size(); ++i) {
-      const auto& f = fr.rows[i];
-      const std::optional<Phase> study = phase(f[0]);
-      if (!study)
-        throw InvalidArgument(fr.where(i, 0) + ": failure of unknown study '" + f[0] +
-                              "' (valid: scratch, transfer, similarity)");
-      d.failures.push_back({*study, f[1], f[2], f[3], fr.integer(i, 4), f[5]});
-    }
+void read_failures(const fs::path& fail_file, StudyData& d) {
+  if (!fs::exists(fail_file)) return;
+  const CsvReader fr = CsvReader::read(fail_file, kFailuresHeader, true);
+  for (size_t i = 0; i < fr.rows.size(); ++i) {
+    const auto& f = fr.rows[i];
+    const std::optional<Phase> study = phase(f[0]);
+    if (!study)
+      throw InvalidArgument(fr.where(i, 0) + ": failure of unknown study '" + f[0] +
+                            "' (valid: scratch, transfer, similarity)");
+    d.failures.push_back({*study, f[1], f[2], f[3], fr.integer(i, 4), f[5]});
   }
+}
+
+}  // namespace
+
+StudyData read_study_folder(const fs::path& dir) {
+  const fs::path curves_file = dir / "curves.csv";
+  if (!fs::exists(curves_file)) return read_folder_without_curves(dir);
+  StudyData d;
+  read_curves(curves_file, d);
+  read_similarity(dir / "similarity.csv", d);
+  read_failures(dir / "failures.csv", d);
   return d;
 }
 
