@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <map>
+#include <mutex>
 #include <tuple>
 #include <utility>
 
@@ -58,6 +61,21 @@ void write_summary(const fs::path& out, const std::vector<ActivitySummary>& rows
   host::write_file_atomic(out / "summary.json", json.dump(2) + "\n");
 }
 
+// A plugin library's digest, computed once per process for a library file that has not changed
+// (same size and time): every study of a sweep and every activity of one plugin name it, and a
+// sanitizer build's libraries are tens of megabytes.
+std::string library_digest(const std::filesystem::path& file) {
+  static std::mutex mutex;
+  static std::map<std::tuple<std::string, uintmax_t, std::filesystem::file_time_type>, std::string>
+      known;
+  const auto key = std::make_tuple(file.string(), std::filesystem::file_size(file),
+                                   std::filesystem::last_write_time(file));
+  const std::lock_guard<std::mutex> hold(mutex);
+  auto it = known.find(key);
+  if (it == known.end()) it = known.emplace(key, host::checksum(file)).first;
+  return it->second;
+}
+
 // What every results.json records about where its numbers came from.
 nlohmann::json study_provenance(const Spec& spec, const host::Registry& reg,
                                 const std::string& resolved, const StudyPlan& plan) {
@@ -69,7 +87,7 @@ nlohmann::json study_provenance(const Spec& spec, const host::Registry& reg,
     const auto& lib = reg.get(k, c.name);
     // The library's own bytes: a rebuild with other code under the same version differs here.
     nlohmann::json j{
-        {"name", c.name}, {"version", lib.version()}, {"digest", host::checksum(lib.path())}};
+        {"name", c.name}, {"version", lib.version()}, {"digest", library_digest(lib.path())}};
     for (const PathChecksum& f : path_checksums(c, k, reg))  // the files its parameters name
       j["files"].push_back({{"param", f.param}, {"path", f.path}, {"checksum", f.checksum}});
     return j;
