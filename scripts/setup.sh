@@ -22,7 +22,7 @@ PACKAGES=(
   gnuplot-nox                                # study figures (heatmaps, curves, scatter) as SVG and PNG
   libopenmpi-dev openmpi-bin                 # studies over MPI ranks (mpirun; docs/cluster.md)
   python3-dev pybind11-dev python3-numpy     # the Python package (python/, docs/python.md)
-  # The Python tests: Stable-Baselines3's PPO (its sources come from ../shared/reference/src)
+  # The Python tests: Stable-Baselines3's PPO (its sources from LITHE_PYTHON_REFERENCE, when named)
   # on Debian's torch, and SB3's runtime dependencies.
   python3-torch python3-cloudpickle python3-pandas python3-matplotlib python3-typing-extensions
   python3-pil                                # Env.render("rgb_array"): the scene PNG decoded

@@ -1,16 +1,19 @@
 # The Python package's tests, run by Debian's python3 against the module of this build. Tests
 # that need Gymnasium 0.29.1 or Stable-Baselines3 2.4.1 take their sources from
-# LITHE_PYTHON_REFERENCE (CI: ../shared/reference/src beside the clone) and are skipped (exit
-# 77) with a message naming the folder when it is absent.
-set(LITHE_PYTHON_REFERENCE "${PROJECT_SOURCE_DIR}/../shared/reference/src" CACHE PATH
-    "Gymnasium 0.29.1 and Stable-Baselines3 2.4.1 sources for the Python tests")
+# LITHE_PYTHON_REFERENCE, a folder named when configuring (-D) or in the environment of ctest;
+# without it they are skipped (exit 77) with a message saying so. Nothing outside the source tree
+# is assumed.
+set(LITHE_PYTHON_REFERENCE "" CACHE PATH
+    "Gymnasium 0.29.1 and Stable-Baselines3 2.4.1 sources for the Python tests (optional)")
 set(python_test_env
     "PYTHONPATH=${lithe_BINARY_DIR}/${LITHE_PYTHON_SUBDIR}"
-    "LITHE_REFERENCE_SRC=${LITHE_PYTHON_REFERENCE}"
     "LITHE_BIN=$<TARGET_FILE:lithe>"
     "PYTHONDONTWRITEBYTECODE=1"
     "OMP_NUM_THREADS=1"
     "TMPDIR=${lithe_BINARY_DIR}/test-tmp")
+if(LITHE_PYTHON_REFERENCE)
+  list(APPEND python_test_env "LITHE_REFERENCE_SRC=${LITHE_PYTHON_REFERENCE}")
+endif()
 file(MAKE_DIRECTORY "${lithe_BINARY_DIR}/test-tmp")
 # name, test file, timeout (seconds)
 set(python_tests

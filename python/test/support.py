@@ -12,7 +12,8 @@ PAPER_ACTIVITIES = ("storing_food", "cleaning_kitchen_cupboard",
                     "putting_dishes_away_after_cleaning", "locking_every_window",
                     "cleaning_microwave_oven")
 SIMULATORS = ("symbolic", "simbody")
-REFERENCE = os.environ.get("LITHE_REFERENCE_SRC", "")
+# Configured (-DLITHE_PYTHON_REFERENCE=DIR) or from the environment ctest runs in.
+REFERENCE = os.environ.get("LITHE_REFERENCE_SRC") or os.environ.get("LITHE_PYTHON_REFERENCE", "")
 LITHE_BIN = os.environ.get("LITHE_BIN", "lithe")
 
 
@@ -30,8 +31,9 @@ def main(needs_reference=False):
     are absent."""
     if needs_reference and not use_reference():
         print(f"skipped: the Gymnasium 0.29.1 and Stable-Baselines3 2.4.1 sources are not in "
-              f"'{REFERENCE}' (the folder ../shared/reference/src beside the source tree; "
-              f"configure with -DLITHE_PYTHON_REFERENCE=DIR)")
+              f"'{REFERENCE}': name a folder holding gymnasium/ and stable_baselines3/ in "
+              f"LITHE_PYTHON_REFERENCE (environment, or configure with "
+              f"-DLITHE_PYTHON_REFERENCE=DIR)")
         sys.exit(77)
     unittest.main(verbosity=2)
 
