@@ -13,10 +13,11 @@ namespace fs = std::filesystem;
 PluginInfo BertEncoder::info() {
   return {/*short_name=*/"bert",
           /*long_name=*/"BERT-family transformer (Hugging Face checkpoint)",
-          /*version=*/"1.0.0",
+          /*version=*/"1.1.0",
           /*description=*/
           "BERT, SimCSE and DistilBERT checkpoints (config.json, vocab.txt, "
-          "model.safetensors) with BertTokenizer's tokenisation, run in float32.",
+          "model.safetensors) with BertTokenizer's tokenisation, run in float32 (or int8 linear "
+          "layers: precision).",
           /*params=*/table().specs()};
 }
 
@@ -38,6 +39,11 @@ const ParamTable<BertEncoder::Config>& BertEncoder::table() {
           &Config::max_length);
     t.add(param_bool("normalize", false, "scale every vector to unit L2 norm"), &Config::normalize);
     t.add(param_int("batch_size", 32, "texts per forward pass", 1, 4096), &Config::batch_size);
+    t.add(param_string("precision", "fp32",
+                       "fp32, or int8: the blocks' linear layers with int8 weights (per output "
+                       "channel) and activations (per token), int32 sums",
+                       {"fp32", "int8"}),
+          &Config::precision, {bert::Precision::Fp32, bert::Precision::Int8});
     return t;
   }();
   return declared;
@@ -104,7 +110,8 @@ BertEncoder::BertEncoder(const Params& p) : cfg_(table().read(p)) {
     const bert::BertConfig config = bert::read_config((folder / "config.json").string());
     tokenizer_ = std::make_unique<bert::WordPieceTokenizer>((folder / "vocab.txt").string(),
                                                             tokenizer_options(folder));
-    model_ = std::make_unique<bert::BertModel>((folder / "model.safetensors").string(), config);
+    model_ = std::make_unique<bert::BertModel>((folder / "model.safetensors").string(), config,
+                                               cfg_.precision);
   } catch (const std::runtime_error& e) {
     throw InvalidArgument(std::string("bert: ") + e.what());
   }

@@ -11,7 +11,7 @@
 // Parameters: declared once in the .cpp (`lithe plugins`, docs/encoders.md's table); checkpoint
 // is required.
 //
-// Version history: 1.0.0 first version.
+// Version history: 1.0.0 first version; 1.1.0 `precision` (int8 linear layers).
 #ifndef LITHE_PLUGINS_ENCODER_BERT_BERT_ENCODER_H_
 #define LITHE_PLUGINS_ENCODER_BERT_BERT_ENCODER_H_
 
@@ -45,6 +45,7 @@ class BertEncoder : public Encoder {
     size_t max_length = 0;  // 0 = the model's max_position_embeddings
     bool normalize = false;
     size_t batch_size = 0;
+    bert::Precision precision = bert::Precision::Fp32;
   };
   static const ParamTable<Config>& table();
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "lithe/host/test/plugin_under_test.h"
@@ -352,4 +353,117 @@ TEST_CASE("bert encoder: the host shares a cache per checkpoint content, not per
   weights.write(dir / "model.safetensors");
   CHECK(store_of() != first);
   fs::remove_all(dir);
+}
+
+namespace {
+
+// The fixtures' texts through both precisions: the largest difference of an element and the
+// smallest cosine between a text's two vectors.
+struct Gap {
+  double max_abs = 0, min_cosine = 1;
+};
+
+Gap precision_gap(const fs::path& model, const std::string& pooling) {
+  const nlohmann::json ref = read_json(kFixtures / "reference.json");
+  const auto texts = ref["texts"].get<std::vector<std::string>>();
+  const std::vector<std::string_view> views(texts.begin(), texts.end());
+  std::vector<std::vector<float>> out;
+  size_t dim = 0;
+  for (const char* precision : {"fp32", "int8"}) {
+    Params p = params(model, pooling, ref["max_length"].get<int64_t>());
+    p.set("precision", std::string(precision));
+    BertEncoder enc(p);
+    dim = enc.dim();
+    out.emplace_back(views.size() * dim);
+    enc.encode(views.data(), views.size(), out.back().data());
+  }
+  Gap gap;
+  for (size_t t = 0; t < views.size(); ++t) {
+    double dot = 0, a2 = 0, b2 = 0;
+    for (size_t k = 0; k < dim; ++k) {
+      const double a = out[0][t * dim + k], b = out[1][t * dim + k];
+      gap.max_abs = std::max(gap.max_abs, std::fabs(a - b));
+      dot += a * b, a2 += a * a, b2 += b * b;
+    }
+    gap.min_cosine = std::min(gap.min_cosine, dot / std::sqrt(a2 * b2));
+  }
+  return gap;
+}
+
+}  // namespace
+
+TEST_CASE("bert encoder: precision int8 stays close to fp32 on the fixtures", "[encoder][bert]") {
+  for (const auto& [model, pooling] : std::vector<std::pair<std::string, std::string>>{
+           {"tiny_bert", "cls"},
+           {"tiny_bert", "mean"},
+           {"tiny_distilbert", "cls_before_pooler"},
+           {"tiny_distilbert", "mean"}}) {
+    const Gap gap = precision_gap(kFixtures / model, pooling);
+    INFO(model << " " << pooling << ": max abs " << gap.max_abs << ", min cosine "
+               << gap.min_cosine);
+    std::cout << model << " " << pooling << ": max abs " << gap.max_abs << ", min cosine "
+               << gap.min_cosine << "\n";
+    CHECK(gap.max_abs > 0);  // int8 really runs
+    CHECK(gap.max_abs < 0.05);
+    CHECK(gap.min_cosine > 0.999);
+  }
+}
+
+TEST_CASE("bert encoder: int8 batches give exactly the single-call rows", "[encoder][bert]") {
+  Params p = params(kFixtures / "tiny_bert", "mean");
+  p.set("batch_size", int64_t{2});
+  p.set("precision", std::string("int8"));
+  BertEncoder enc(p);
+  std::vector<std::string_view> texts = {"cup", "bowl_1 is inside cabinet_2 . ", "a a a a a",
+                                         "the cup is on top of the sink"};
+  std::vector<float> batch(texts.size() * enc.dim());
+  enc.encode(texts.data(), texts.size(), batch.data());
+  for (size_t i = 0; i < texts.size(); ++i) {
+    const auto one = enc.encode_one(texts[i]);
+    REQUIRE(std::equal(one.begin(), one.end(), batch.begin() + long(i * enc.dim())));
+  }
+}
+
+TEST_CASE("bert encoder: an unknown precision is refused naming the valid ones",
+          "[encoder][bert]") {
+  using Catch::Matchers::Contains;
+  Params given;  // as a spec gives it: the host checks it against the declared choices
+  given.set("checkpoint", (kFixtures / "tiny_bert").string());
+  given.set("precision", std::string("int4"));
+  std::string error = "no error";
+  try {
+    lithe::host::test::plugin_under_test().make_encoder("bert", given);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  REQUIRE_THAT(error, Contains("precision") && Contains("int4") && Contains("fp32") &&
+                          Contains("int8"));
+}
+
+TEST_CASE("bert encoder: two precisions never share cached vectors", "[encoder][bert][cache]") {
+  const auto plugin = lithe::host::test::plugin_under_test();
+  const fs::path folder = fs::temp_directory_path() / "lithe_bert_test_precision_cache";
+  fs::remove_all(folder);
+  auto cached = [&](const std::string& precision, bool in_folder) {
+    Params p = params(kFixtures / "tiny_distilbert", "mean");
+    p.set("precision", precision);
+    if (in_folder) p.set(lithe::kEncoderCacheFolderParam, folder.string());
+    auto enc = plugin.make_encoder("bert", p);
+    auto* c = dynamic_cast<lithe::CachedEncoder*>(enc.get());
+    REQUIRE(c != nullptr);
+    const std::vector<float> v = c->encode_one("the cup is inside the cabinet");
+    return std::make_pair(c->store(), v);
+  };
+  for (bool in_folder : {false, true}) {
+    INFO("cache folder " << in_folder);
+    const auto [fp32, v32] = cached("fp32", in_folder);
+    const auto [int8, v8] = cached("int8", in_folder);
+    CHECK(fp32 != int8);
+    CHECK(v32 != v8);  // each encoded its own vector
+    CHECK(int8->stats().misses == 1);
+    CHECK(cached("int8", in_folder).second == v8);
+  }
+  // One folder of vectors per configuration in the cache folder.
+  CHECK(std::distance(fs::directory_iterator(folder), fs::directory_iterator()) == 2);
+  fs::remove_all(folder);
 }

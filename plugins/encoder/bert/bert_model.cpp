@@ -88,6 +88,10 @@ BertModel::Linear stacked(std::vector<BertModel::Linear> parts) {
 }
 
 void linear(const Matrix& x, const BertModel::Linear& l, Matrix& y) {
+  if (l.int8) {
+    l.int8->apply(x, y);
+    return;
+  }
   y.noalias() = x * l.w.transpose();
   y.rowwise() += l.b;
 }
@@ -184,6 +188,11 @@ void softmax_rows(Matrix& s, float scale) {
   }
 }
 
+void quantize(BertModel::Linear& l) {
+  l.int8 = std::make_shared<const int8::QuantizedLinear>(l.w, l.b);
+  l.w = Matrix();  // the fp32 weights are not used again
+}
+
 }  // namespace
 
 BertConfig read_config(const std::string& path) {
@@ -234,7 +243,8 @@ BertConfig read_config(const std::string& path) {
   return c;
 }
 
-BertModel::BertModel(const std::string& safetensors_path, const BertConfig& config)
+BertModel::BertModel(const std::string& safetensors_path, const BertConfig& config,
+                     Precision precision)
     : config_(config) {
   SafetensorsFile file(safetensors_path);
   const bool is_bert = config.layout == BertConfig::Layout::Bert;
@@ -268,6 +278,8 @@ BertModel::BertModel(const std::string& safetensors_path, const BertConfig& conf
     b.up = t.linear(p + n[6], inter, h);
     b.down = t.linear(p + n[7], h, inter);
     b.output_norm = t.norm(p + n[8], h);
+    if (precision == Precision::Int8)
+      for (Linear* l : {&b.qkv, &b.out, &b.up, &b.down}) quantize(*l);
     blocks_.push_back(std::move(b));
   }
   if (is_bert && t.has("pooler.dense.weight")) pooler_ = t.linear("pooler.dense", h, h);

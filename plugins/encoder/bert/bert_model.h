@@ -14,8 +14,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "int8_linear.h"
 
 namespace lithe::plugins::bert {
 
@@ -30,12 +33,16 @@ struct BertConfig {
 BertConfig read_config(const std::string& path);
 
 enum class Pooling { Cls, ClsBeforePooler, Mean };
+// Int8: the blocks' linear layers (query/key/value, attention output, feed-forward in and out)
+// in int8 (int8_linear.h); embeddings, LayerNorm, attention scores, softmax and the pooler in fp32.
+enum class Precision { Fp32, Int8 };
 
 class BertModel {
  public:
   // Loads model.safetensors against the config (names with or without the "bert." /
   // "distilbert." prefix, LayerNorm as weight/bias or gamma/beta; unused heads ignored).
-  BertModel(const std::string& safetensors_path, const BertConfig& config);
+  BertModel(const std::string& safetensors_path, const BertConfig& config,
+            Precision precision = Precision::Fp32);
 
   const BertConfig& config() const { return config_; }
   bool has_pooler() const { return pooler_.w.size() > 0; }
@@ -45,8 +52,9 @@ class BertModel {
   using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   using Vector = Eigen::VectorXf;
   struct Linear {
-    Matrix w;  // [out, in], as torch stores it
+    Matrix w;  // [out, in], as torch stores it (empty once quantized)
     Eigen::RowVectorXf b;
+    std::shared_ptr<const int8::QuantizedLinear> int8;  // set: the layer runs in int8
   };
   struct Norm {
     Vector gamma, beta;

@@ -1,0 +1,68 @@
+// bert's `precision: int8`: linear layers with int8 weights and activations and exact int32 sums.
+//
+// Weights are quantized once (symmetric, one scale per output channel: max |w| / 127) and packed;
+// activations are quantized per row (per token, max |x| / 127) before each product; the int32
+// sums are dequantized with both scales and the bias added in float. A row's result depends on
+// that row alone, so batches give the vectors single calls give.
+//
+// Two kernels compute the same integer sums: a portable one, and AVX-512 VNNI (`vpdpbusd`, u8 x
+// s8 in groups of 4: activations are shifted by 128 to unsigned and the shift taken back with
+// 128 x each output's weight sum, which is exact). The x86-64-v4 variant uses VNNI when the CPU
+// has it (x86-64-v4 does not imply it); the other variants use the portable kernel.
+#ifndef LITHE_PLUGINS_ENCODER_BERT_INT8_LINEAR_H_
+#define LITHE_PLUGINS_ENCODER_BERT_INT8_LINEAR_H_
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace lithe::plugins::bert::int8 {
+
+enum class Kernel { Portable, Vnni };
+
+// Whether this CPU runs the VNNI kernel (AVX-512 F, BW and VNNI).
+bool cpu_has_vnni();
+// VNNI in the x86-64-v4 variant on a CPU that has it, else portable.
+Kernel default_kernel();
+
+// s8 weights [out, in] in the kernels' layout: panels of 64 outputs, in groups of 4 inputs (one
+// 32-bit lane each), outputs and inputs padded with zeros.
+class PackedWeights {
+ public:
+  static constexpr int64_t kPanel = 64, kGroup = 4;
+  PackedWeights(const int8_t* w, int64_t out, int64_t in);  // w row-major
+  int64_t out() const { return out_; }
+  int64_t in() const { return in_; }
+  int64_t in_padded() const { return groups_ * kGroup; }
+  int64_t out_padded() const { return panels_ * kPanel; }
+  int64_t groups() const { return groups_; }
+  const int8_t* panel(int64_t p) const { return data_.data() + p * groups_ * kPanel * kGroup; }
+  const int32_t* sums() const { return sums_.data(); }  // per output: sum over its weights
+
+ private:
+  int64_t out_, in_, groups_, panels_;
+  std::vector<int8_t> data_;
+  std::vector<int32_t> sums_;
+};
+
+// acc[r * out_padded + o] = sum over k of x[r * in_padded + k] * w[o, k], for r < rows and every
+// padded output (x: s8 rows of in_padded, the padding zero). Exact in int32 for in < 2^16.
+void multiply(const int8_t* x, int64_t rows, const PackedWeights& w, int32_t* acc,
+              Kernel kernel = default_kernel());
+
+// A float linear layer y = x w^T + b computed in int8 as the file comment says.
+class QuantizedLinear {
+ public:
+  using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  QuantizedLinear(const Matrix& w, const Eigen::RowVectorXf& b);
+  void apply(const Matrix& x, Matrix& y) const;  // y is resized to [x.rows(), out]
+
+ private:
+  std::vector<float> scale_;  // per output (before w_: its initialiser fills it)
+  PackedWeights w_;
+  Eigen::RowVectorXf b_;
+};
+
+}  // namespace lithe::plugins::bert::int8
+
+#endif  // LITHE_PLUGINS_ENCODER_BERT_INT8_LINEAR_H_
