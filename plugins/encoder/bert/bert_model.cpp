@@ -87,9 +87,10 @@ BertModel::Linear stacked(std::vector<BertModel::Linear> parts) {
   return s;
 }
 
-void linear(const Matrix& x, const BertModel::Linear& l, Matrix& y) {
+void linear(const Matrix& x, const BertModel::Linear& l, Matrix& y,
+            int8::QuantizedLinear::Scratch& scratch) {
   if (l.int8) {
-    l.int8->apply(x, y);
+    l.int8->apply(x, y, scratch);
     return;
   }
   y.noalias() = x * l.w.transpose();
@@ -316,9 +317,10 @@ void BertModel::embed(const std::vector<std::vector<int32_t>>& texts, Pooling po
   layer_norm(x, embedding_norm_, config_.layer_norm_eps);
   Matrix qkv(rows, 3 * h), ctx = Matrix::Zero(rows, h), y(rows, h), up(rows, config_.intermediate);
   Matrix q, k, v, s, c;
+  int8::QuantizedLinear::Scratch scratch;
   const float scale = 1.0f / std::sqrt(static_cast<float>(dh));
   for (const Block& b : blocks_) {
-    linear(x, b.qkv, qkv);
+    linear(x, b.qkv, qkv, scratch);
     for (size_t t = 0; t < texts.size(); ++t) {
       const auto len = static_cast<Eigen::Index>(texts[t].size());
       for (Eigen::Index head = 0; head < heads; ++head) {
@@ -332,13 +334,13 @@ void BertModel::embed(const std::vector<std::vector<int32_t>>& texts, Pooling po
         ctx.block(start[t], head * dh, len, dh) = c;
       }
     }
-    linear(ctx, b.out, y);
+    linear(ctx, b.out, y, scratch);
     y += x;
     layer_norm(y, b.attention_norm, config_.layer_norm_eps);
     x.swap(y);
-    linear(x, b.up, up);
+    linear(x, b.up, up, scratch);
     gelu(up);
-    linear(up, b.down, y);
+    linear(up, b.down, y, scratch);
     y += x;
     layer_norm(y, b.output_norm, config_.layer_norm_eps);
     x.swap(y);

@@ -40,62 +40,83 @@ void multiply_portable(const int8_t* x, int64_t rows, const PackedWeights& w, in
 }
 
 #ifdef LITHE_BERT_HAS_VNNI_KERNEL
-// R rows of u8 activations (x + 128) by one panel of 64 outputs: R x 4 accumulators, each group
-// of 4 inputs one broadcast per row and 4 weight loads per panel.
-template <int R>
-LITHE_BERT_VNNI_TARGET void vnni_tile(const uint8_t* xu, int64_t stride, const int8_t* panel,
+constexpr int64_t kTileRows = 6;  // 24 accumulators, 4 weights and a broadcast: 29 zmm registers
+
+// One row's 64 sums, as 4 registers of 16 (named, so that the compiler keeps them in registers).
+struct RowSums {
+  __m512i a, b, c, d;
+};
+
+// acc += u8 u x s8 w in groups of 4. As inline assembly: GCC 12 moves and spills the accumulators
+// of _mm512_dpbusd_epi32 on every step (half the speed).
+LITHE_BERT_VNNI_TARGET inline __m512i dpbusd(__m512i acc, __m512i u, __m512i w) {
+  asm("vpdpbusd %2, %1, %0" : "+v"(acc) : "v"(u), "v"(w));
+  return acc;
+}
+
+LITHE_BERT_VNNI_TARGET inline void add_group(RowSums& s, const int8_t* x, __m512i sign,
+                                             __m512i w0, __m512i w1, __m512i w2, __m512i w3) {
+  int32_t four = 0;
+  std::memcpy(&four, x, sizeof four);
+  // vpdpbusd multiplies unsigned by signed bytes: x + 128 is x with its sign bit flipped.
+  const __m512i u = _mm512_xor_si512(_mm512_set1_epi32(four), sign);
+  s.a = dpbusd(s.a, u, w0);
+  s.b = dpbusd(s.b, u, w1);
+  s.c = dpbusd(s.c, u, w2);
+  s.d = dpbusd(s.d, u, w3);
+}
+
+LITHE_BERT_VNNI_TARGET inline void store_row(const RowSums& s, const int32_t* shift, int32_t* acc) {
+  _mm512_storeu_si512(acc, _mm512_sub_epi32(s.a, _mm512_loadu_si512(shift)));
+  _mm512_storeu_si512(acc + 16, _mm512_sub_epi32(s.b, _mm512_loadu_si512(shift + 16)));
+  _mm512_storeu_si512(acc + 32, _mm512_sub_epi32(s.c, _mm512_loadu_si512(shift + 32)));
+  _mm512_storeu_si512(acc + 48, _mm512_sub_epi32(s.d, _mm512_loadu_si512(shift + 48)));
+}
+
+// 6 rows of x by one panel of 64 outputs; the shift by 128 taken back with w's shifts.
+LITHE_BERT_VNNI_TARGET void vnni_tile(const int8_t* x, int64_t stride, const int8_t* panel,
                                       int64_t groups, const int32_t* shift, int32_t* acc,
                                       int64_t acc_stride) {
-  __m512i sum[R][4];
-  for (int r = 0; r < R; ++r)
-    for (int b = 0; b < 4; ++b) sum[r][b] = _mm512_setzero_si512();
+  const __m512i sign = _mm512_set1_epi32(static_cast<int32_t>(0x80808080u));
+  const __m512i zero = _mm512_setzero_si512();
+  RowSums s0{zero, zero, zero, zero}, s1 = s0, s2 = s0, s3 = s0, s4 = s0, s5 = s0;
   for (int64_t g = 0; g < groups; ++g) {
     const int8_t* wg = panel + g * kPanelBytes;
     const __m512i w0 = _mm512_loadu_si512(wg), w1 = _mm512_loadu_si512(wg + 64);
     const __m512i w2 = _mm512_loadu_si512(wg + 128), w3 = _mm512_loadu_si512(wg + 192);
-    for (int r = 0; r < R; ++r) {
-      int32_t four = 0;
-      std::memcpy(&four, xu + r * stride + g * kGroup, sizeof four);
-      const __m512i xb = _mm512_set1_epi32(four);
-      sum[r][0] = _mm512_dpbusd_epi32(sum[r][0], xb, w0);
-      sum[r][1] = _mm512_dpbusd_epi32(sum[r][1], xb, w1);
-      sum[r][2] = _mm512_dpbusd_epi32(sum[r][2], xb, w2);
-      sum[r][3] = _mm512_dpbusd_epi32(sum[r][3], xb, w3);
-    }
+    const int8_t* xg = x + g * kGroup;
+    add_group(s0, xg, sign, w0, w1, w2, w3);
+    add_group(s1, xg + stride, sign, w0, w1, w2, w3);
+    add_group(s2, xg + 2 * stride, sign, w0, w1, w2, w3);
+    add_group(s3, xg + 3 * stride, sign, w0, w1, w2, w3);
+    add_group(s4, xg + 4 * stride, sign, w0, w1, w2, w3);
+    add_group(s5, xg + 5 * stride, sign, w0, w1, w2, w3);
   }
-  for (int b = 0; b < 4; ++b) {
-    const __m512i s = _mm512_loadu_si512(shift + b * 16);
-    for (int r = 0; r < R; ++r)
-      _mm512_storeu_si512(acc + r * acc_stride + b * 16, _mm512_sub_epi32(sum[r][b], s));
-  }
+  store_row(s0, shift, acc);
+  store_row(s1, shift, acc + acc_stride);
+  store_row(s2, shift, acc + 2 * acc_stride);
+  store_row(s3, shift, acc + 3 * acc_stride);
+  store_row(s4, shift, acc + 4 * acc_stride);
+  store_row(s5, shift, acc + 5 * acc_stride);
 }
 
+// Row tiles of 6; the last rows through a zero-padded copy of 6 rows.
 LITHE_BERT_VNNI_TARGET void multiply_vnni(const int8_t* x, int64_t rows, const PackedWeights& w,
                                           int32_t* acc) {
-  constexpr int kRows = 6;  // 24 accumulators, 4 weights and a broadcast of 32 zmm registers
   const int64_t groups = w.groups(), stride = w.in_padded(), out = w.out_padded();
-  // Shifted to unsigned once: x + 128 is x with its sign bit flipped.
-  std::vector<uint8_t> xu(static_cast<size_t>(rows * stride));
-  for (size_t i = 0; i < xu.size(); ++i) xu[i] = static_cast<uint8_t>(x[i]) ^ 0x80u;
-  std::vector<int32_t> shift(static_cast<size_t>(out));  // 128 x sum of w: what the shift adds
-  for (int64_t o = 0; o < out; ++o) shift[static_cast<size_t>(o)] = 128 * w.sums()[o];
+  const int64_t whole = rows / kTileRows * kTileRows, rest = rows - whole;
+  std::vector<int8_t> tail_x(static_cast<size_t>(kTileRows * stride), 0);
+  std::vector<int32_t> tail_acc(static_cast<size_t>(kTileRows * kPanel));
+  std::copy(x + whole * stride, x + rows * stride, tail_x.begin());
   for (int64_t p = 0; p * kPanel < out; ++p) {
     const int8_t* panel = w.panel(p);
-    const int32_t* s = shift.data() + p * kPanel;
-    int64_t r = 0;
-    for (; r + kRows <= rows; r += kRows)
-      vnni_tile<kRows>(xu.data() + r * stride, stride, panel, groups, s, acc + r * out + p * kPanel,
-                       out);
-    int32_t* at = acc + r * out + p * kPanel;
-    const uint8_t* xr = xu.data() + r * stride;
-    switch (rows - r) {
-      case 5: vnni_tile<5>(xr, stride, panel, groups, s, at, out); break;
-      case 4: vnni_tile<4>(xr, stride, panel, groups, s, at, out); break;
-      case 3: vnni_tile<3>(xr, stride, panel, groups, s, at, out); break;
-      case 2: vnni_tile<2>(xr, stride, panel, groups, s, at, out); break;
-      case 1: vnni_tile<1>(xr, stride, panel, groups, s, at, out); break;
-      default: break;
-    }
+    const int32_t* s = w.shifts() + p * kPanel;
+    for (int64_t r = 0; r < whole; r += kTileRows)
+      vnni_tile(x + r * stride, stride, panel, groups, s, acc + r * out + p * kPanel, out);
+    if (rest == 0) continue;
+    vnni_tile(tail_x.data(), stride, panel, groups, s, tail_acc.data(), kPanel);
+    for (int64_t r = 0; r < rest; ++r)
+      std::copy_n(tail_acc.data() + r * kPanel, kPanel, acc + (whole + r) * out + p * kPanel);
   }
 }
 #endif
@@ -127,14 +148,14 @@ PackedWeights::PackedWeights(const int8_t* w, int64_t out, int64_t in)
       groups_((in + kGroup - 1) / kGroup),
       panels_((out + kPanel - 1) / kPanel),
       data_(static_cast<size_t>(panels_ * groups_ * kPanelBytes), 0),
-      sums_(static_cast<size_t>(panels_ * kPanel), 0) {
+      shifts_(static_cast<size_t>(panels_ * kPanel), 0) {
   if (in >= (int64_t{1} << 16)) throw std::invalid_argument("int8: 2^16 inputs or more");
   for (int64_t o = 0; o < out; ++o)
     for (int64_t k = 0; k < in; ++k) {
       const int8_t v = w[o * in + k];
       const int64_t p = o / kPanel, j = o % kPanel, g = k / kGroup;
       data_[static_cast<size_t>(((p * groups_ + g) * kPanel + j) * kGroup + k % kGroup)] = v;
-      sums_[static_cast<size_t>(o)] += v;
+      shifts_[static_cast<size_t>(o)] += 128 * v;
     }
 }
 
@@ -180,19 +201,22 @@ PackedWeights quantized_weights(const QuantizedLinear::Matrix& w, std::vector<fl
 QuantizedLinear::QuantizedLinear(const Matrix& w, const Eigen::RowVectorXf& b)
     : w_(quantized_weights(w, scale_)), b_(b) {}  // NOLINT: scale_ is constructed before w_
 
-void QuantizedLinear::apply(const Matrix& x, Matrix& y) const {
+void QuantizedLinear::apply(const Matrix& x, Matrix& y, Scratch& scratch) const {
   if (x.cols() != w_.in()) throw std::logic_error("int8: input width differs from the weights'");
-  const Eigen::Index rows = x.rows(), out = w_.out(), stride = w_.in_padded();
-  std::vector<int8_t> q(static_cast<size_t>(rows * stride), 0);
-  std::vector<float> row_scale(static_cast<size_t>(rows));
-  for (Eigen::Index r = 0; r < rows; ++r)
-    row_scale[static_cast<size_t>(r)] = quantize(x.row(r).data(), x.cols(), q.data() + r * stride);
-  std::vector<int32_t> acc(static_cast<size_t>(rows * w_.out_padded()));
-  multiply(q.data(), rows, w_, acc.data());
+  const Eigen::Index rows = x.rows(), in = w_.in(), out = w_.out(), stride = w_.in_padded();
+  scratch.x.resize(static_cast<size_t>(rows * stride));
+  scratch.row_scale.resize(static_cast<size_t>(rows));
+  scratch.acc.resize(static_cast<size_t>(rows * w_.out_padded()));
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    int8_t* q = scratch.x.data() + r * stride;
+    scratch.row_scale[static_cast<size_t>(r)] = quantize(x.row(r).data(), in, q);
+    std::fill(q + in, q + stride, int8_t{0});
+  }
+  multiply(scratch.x.data(), rows, w_, scratch.acc.data());
   y.resize(rows, out);
   for (Eigen::Index r = 0; r < rows; ++r) {
-    const int32_t* a = acc.data() + r * w_.out_padded();
-    const float sr = row_scale[static_cast<size_t>(r)];
+    const int32_t* a = scratch.acc.data() + r * w_.out_padded();
+    const float sr = scratch.row_scale[static_cast<size_t>(r)];
     float* yr = y.row(r).data();
     for (Eigen::Index o = 0; o < out; ++o)
       yr[o] = static_cast<float>(a[o]) * (sr * scale_[static_cast<size_t>(o)]) + b_[o];

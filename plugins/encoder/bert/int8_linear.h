@@ -37,12 +37,13 @@ class PackedWeights {
   int64_t out_padded() const { return panels_ * kPanel; }
   int64_t groups() const { return groups_; }
   const int8_t* panel(int64_t p) const { return data_.data() + p * groups_ * kPanel * kGroup; }
-  const int32_t* sums() const { return sums_.data(); }  // per output: sum over its weights
+  // Per output: 128 x the sum of its weights, what shifting the activations by 128 adds.
+  const int32_t* shifts() const { return shifts_.data(); }
 
  private:
   int64_t out_, in_, groups_, panels_;
   std::vector<int8_t> data_;
-  std::vector<int32_t> sums_;
+  std::vector<int32_t> shifts_;
 };
 
 // acc[r * out_padded + o] = sum over k of x[r * in_padded + k] * w[o, k], for r < rows and every
@@ -54,8 +55,14 @@ void multiply(const int8_t* x, int64_t rows, const PackedWeights& w, int32_t* ac
 class QuantizedLinear {
  public:
   using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // Buffers apply() reuses from call to call (one per thread at a time).
+  struct Scratch {
+    std::vector<int8_t> x;
+    std::vector<float> row_scale;
+    std::vector<int32_t> acc;
+  };
   QuantizedLinear(const Matrix& w, const Eigen::RowVectorXf& b);
-  void apply(const Matrix& x, Matrix& y) const;  // y is resized to [x.rows(), out]
+  void apply(const Matrix& x, Matrix& y, Scratch& scratch) const;  // y resized to [rows, out]
 
  private:
   std::vector<float> scale_;  // per output (before w_: its initialiser fills it)

@@ -107,13 +107,14 @@ TEST_CASE("int8 linear: close to the float product, and a row never depends on t
   Eigen::RowVectorXf b = Eigen::RowVectorXf::LinSpaced(96, -1.0f, 1.0f);
   const QuantizedLinear q(w, b);
   QuantizedLinear::Matrix y, one;
-  q.apply(x, y);
+  QuantizedLinear::Scratch scratch;
+  q.apply(x, y, scratch);
   const QuantizedLinear::Matrix exact = (x * w.transpose()).rowwise() + b;
   // Two 8-bit roundings of unit normals over 200 inputs: about 0.1 of a typical |y| of 14.
   CHECK((y - exact).cwiseAbs().maxCoeff() < 0.5f);
   CHECK(y.row(4) == b);
   for (Eigen::Index r = 0; r < x.rows(); ++r) {
-    q.apply(x.row(r), one);
+    q.apply(x.row(r), one, scratch);
     REQUIRE(one == y.row(r));
   }
 }
