@@ -3,7 +3,7 @@
 find_package(ICU REQUIRED COMPONENTS uc)
 set(bert_sources bert_encoder.cpp bert_model.cpp int8_linear.cpp safetensors.cpp wordpiece.cpp)
 # GCC 12 warns falsely inside its own AVX-512 intrinsics as Eigen uses them (-march=x86-64-v4).
-set_source_files_properties(bert_model.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(bert_model.cpp int8_linear.cpp PROPERTIES COMPILE_OPTIONS
                             $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 set(bert_libs Eigen3::Eigen ICU::uc nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # The forward pass is matrix products: build it per x86-64 level (Eigen picks SIMD at compile time).

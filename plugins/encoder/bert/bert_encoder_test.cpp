@@ -401,8 +401,6 @@ TEST_CASE("bert encoder: precision int8 stays close to fp32 on the fixtures", "[
     const Gap gap = precision_gap(kFixtures / model, pooling);
     INFO(model << " " << pooling << ": max abs " << gap.max_abs << ", min cosine "
                << gap.min_cosine);
-    std::cout << model << " " << pooling << ": max abs " << gap.max_abs << ", min cosine "
-               << gap.min_cosine << "\n";
     CHECK(gap.max_abs > 0);  // int8 really runs
     CHECK(gap.max_abs < 0.05);
     CHECK(gap.min_cosine > 0.999);

@@ -174,17 +174,21 @@ void multiply(const int8_t* x, int64_t rows, const PackedWeights& w, int32_t* ac
 
 namespace {
 
-// Symmetric quantization of n floats with the scale max |v| / 127 (0 for a row of zeros).
+// Symmetric quantization of n floats with the scale max |v| / 127 (0 for a row of zeros),
+// rounding half away from zero; vectorised (Eigen's max, a truncating conversion).
 float quantize(const float* v, int64_t n, int8_t* q) {
-  float top = 0;
-  for (int64_t i = 0; i < n; ++i) top = std::max(top, std::fabs(v[i]));
+  const Eigen::Map<const Eigen::ArrayXf> a(v, n);
+  const float top = a.abs().maxCoeff();
   if (top == 0) {
     std::fill(q, q + n, int8_t{0});
     return 0;
   }
   const float inv = 127.0f / top;
-  for (int64_t i = 0; i < n; ++i)
-    q[i] = static_cast<int8_t>(std::clamp(std::nearbyint(v[i] * inv), -127.0f, 127.0f));
+  for (int64_t i = 0; i < n; ++i) {
+    const float t = v[i] * inv;
+    const auto r = static_cast<int32_t>(t + (t < 0 ? -0.5f : 0.5f));
+    q[i] = static_cast<int8_t>(std::clamp(r, -127, 127));
+  }
   return top / 127.0f;
 }
 
@@ -201,25 +205,30 @@ PackedWeights quantized_weights(const QuantizedLinear::Matrix& w, std::vector<fl
 QuantizedLinear::QuantizedLinear(const Matrix& w, const Eigen::RowVectorXf& b)
     : w_(quantized_weights(w, scale_)), b_(b) {}  // NOLINT: scale_ is constructed before w_
 
+// In chunks of rows, so that the int8 rows and the sums stay in cache between the steps.
 void QuantizedLinear::apply(const Matrix& x, Matrix& y, Scratch& scratch) const {
   if (x.cols() != w_.in()) throw std::logic_error("int8: input width differs from the weights'");
+  constexpr Eigen::Index kChunk = 96;
   const Eigen::Index rows = x.rows(), in = w_.in(), out = w_.out(), stride = w_.in_padded();
-  scratch.x.resize(static_cast<size_t>(rows * stride));
-  scratch.row_scale.resize(static_cast<size_t>(rows));
-  scratch.acc.resize(static_cast<size_t>(rows * w_.out_padded()));
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    int8_t* q = scratch.x.data() + r * stride;
-    scratch.row_scale[static_cast<size_t>(r)] = quantize(x.row(r).data(), in, q);
-    std::fill(q + in, q + stride, int8_t{0});
-  }
-  multiply(scratch.x.data(), rows, w_, scratch.acc.data());
+  scratch.x.resize(static_cast<size_t>(kChunk * stride));
+  scratch.row_scale.resize(static_cast<size_t>(kChunk));
+  scratch.acc.resize(static_cast<size_t>(kChunk * w_.out_padded()));
   y.resize(rows, out);
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    const int32_t* a = scratch.acc.data() + r * w_.out_padded();
-    const float sr = scratch.row_scale[static_cast<size_t>(r)];
-    float* yr = y.row(r).data();
-    for (Eigen::Index o = 0; o < out; ++o)
-      yr[o] = static_cast<float>(a[o]) * (sr * scale_[static_cast<size_t>(o)]) + b_[o];
+  for (Eigen::Index first = 0; first < rows; first += kChunk) {
+    const Eigen::Index n = std::min(kChunk, rows - first);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      int8_t* q = scratch.x.data() + r * stride;
+      scratch.row_scale[static_cast<size_t>(r)] = quantize(x.row(first + r).data(), in, q);
+      std::fill(q + in, q + stride, int8_t{0});
+    }
+    multiply(scratch.x.data(), n, w_, scratch.acc.data());
+    const Eigen::Map<const Eigen::ArrayXf> scale(scale_.data(), out);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const Eigen::Map<const Eigen::ArrayXi> a(scratch.acc.data() + r * w_.out_padded(), out);
+      Eigen::Map<Eigen::ArrayXf>(y.row(first + r).data(), out) =
+          a.cast<float>() * (scale * scratch.row_scale[static_cast<size_t>(r)]) +
+          b_.transpose().array();
+    }
   }
 }
 
