@@ -36,6 +36,7 @@ struct EncoderBenchArgs {
   bool torch = false, ort = false;
   uint64_t seed = 0;
   bool cache_check = true;
+  std::string against;  // NAME=VALUE: also time the encoder with this parameter instead
 };
 
 // The bert tools' folder: --tools, else share/lithe/tools/bert relative to this program (the
@@ -241,6 +242,18 @@ nlohmann::json cache_run(Context& ctx, const EncoderBenchArgs& a, PassTimer& tim
           {"capacity", st.capacity}};
 }
 
+// --against NAME=VALUE: the bench's encoder with that one parameter changed (replaced or added).
+std::unique_ptr<Encoder> against_encoder(Context& ctx, const EncoderBenchArgs& a) {
+  const size_t eq = a.against.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InvalidArgument("--against " + a.against + ": expected NAME=VALUE");
+  EncoderChoice other = a.encoder;
+  const std::string prefix = a.against.substr(0, eq + 1);
+  std::erase_if(other.params, [&](const std::string& p) { return p.starts_with(prefix); });
+  other.params.push_back(a.against);
+  return make_encoder(ctx, other);
+}
+
 int bench_encoder(Context& ctx, EncoderBenchArgs a) {
   const bool bert = a.encoder.name == "bert";
   const fs::path work = fs::temp_directory_path() / "lithe_bench_encoder";
@@ -259,6 +272,8 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
   if (bert && (a.torch || a.ort)) refs = run_references(a, texts, work, j);
   if (!refs.empty()) j["gemm_peak"] = lithe_gemm_peak();  // beside the references' GFLOP/s
   enc->encode(views.data(), std::min<size_t>(views.size(), 2), out.data());  // warm up
+  std::unique_ptr<Encoder> other = a.against.empty() ? nullptr : against_encoder(ctx, a);
+  if (other) other->encode(views.data(), std::min<size_t>(views.size(), 2), out.data());
   PassTimer timed{views, out, bert};
   for (size_t b : a.batches) {
     size_t passes = 0;
@@ -271,6 +286,15 @@ int bench_encoder(Context& ctx, EncoderBenchArgs a) {
                        {"cpu_seconds", cpu},
                        {"texts_per_second", double(texts.size()) / seconds}};
     if (j.contains("tokens")) add_reference_columns(row, j, refs, b, seconds, cpu, texts.size());
+    if (other) {  // right after, on the same texts: the ratio is on CPU seconds
+      const double other_seconds = timed(*other, b, 1, passes) / double(passes);
+      const double other_cpu = timed.cpu_seconds / double(passes);
+      row["against"] = {{"param", a.against},
+                        {"seconds", other_seconds},
+                        {"cpu_seconds", other_cpu},
+                        {"texts_per_second", double(texts.size()) / other_seconds}};
+      row["speed_vs_against"] = other_cpu / cpu;
+    }
     j["runs"].push_back(row);
   }
   if (a.cache_check) {
@@ -307,6 +331,9 @@ void add_encoder_bench(CLI::App* bench, Context& ctx, Action& run) {
                 "bert: time PyTorch beside lithe (Debian's python3-torch with OpenBLAS)");
   cmd->add_flag("--cache,!--no-cache", args->cache_check,
                 "also time the host's cache on the same texts (default) or not");
+  cmd->add_option("--against", args->against,
+                  "NAME=VALUE: also time the encoder with this parameter instead (e.g. "
+                  "precision=fp32), right after each batch size; speed_vs_against on CPU seconds");
   add_seed_option(cmd, args->seed, "seed of the episodes the texts come from");
   cmd->callback([&ctx, &run, args] { run = [&ctx, args] { return bench_encoder(ctx, *args); }; });
 }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "lithe/host/test/plugin_under_test.h"
@@ -147,13 +146,16 @@ TEST_CASE("bert encoder: agrees with the PyTorch reference on both layouts and a
 
 TEST_CASE("bert encoder passes the encoder conformance suite", "[encoder][bert]") {
   const auto plugin = lithe::host::test::plugin_under_test();
-  for (const char* model : {"tiny_bert", "tiny_distilbert"}) {
-    INFO(model);
-    auto enc = plugin.make_encoder("bert", params(kFixtures / model, "mean"));
-    auto report = lithe::testing::check_encoder(*enc);
-    INFO(report.text());
-    REQUIRE(report.ok());
-  }
+  for (const char* model : {"tiny_bert", "tiny_distilbert"})
+    for (const char* precision : {"fp32", "int8"}) {
+      INFO(model << " " << precision);
+      Params p = params(kFixtures / model, "mean");
+      p.set("precision", std::string(precision));
+      auto enc = plugin.make_encoder("bert", p);
+      auto report = lithe::testing::check_encoder(*enc);
+      INFO(report.text());
+      REQUIRE(report.ok());
+    }
 }
 
 TEST_CASE("bert encoder: a batch of mixed lengths gives exactly the single-call rows",
