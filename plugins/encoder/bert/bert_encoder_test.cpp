@@ -45,7 +45,7 @@ using Ids = std::vector<int32_t>;
 // A scratch copy of a fixture checkpoint, to break one thing in it; `tag` keeps the copies of
 // tests that CTest runs at once apart.
 fs::path scratch_copy(const std::string& model, const std::string& tag = "errors") {
-  const fs::path dir = fs::temp_directory_path() / ("lithe_bert_test_" + model + "_" + tag);
+  fs::path dir = fs::temp_directory_path() / ("lithe_bert_test_" + model + "_" + tag);
   fs::remove_all(dir);
   fs::copy(kFixtures / model, dir);
   return dir;
@@ -395,11 +395,11 @@ Gap precision_gap(const fs::path& model, const std::string& pooling) {
 }  // namespace
 
 TEST_CASE("bert encoder: precision int8 stays close to fp32 on the fixtures", "[encoder][bert]") {
-  for (const auto& [model, pooling] : std::vector<std::pair<std::string, std::string>>{
-           {"tiny_bert", "cls"},
-           {"tiny_bert", "mean"},
-           {"tiny_distilbert", "cls_before_pooler"},
-           {"tiny_distilbert", "mean"}}) {
+  for (const auto& [model, pooling] :
+       std::vector<std::pair<std::string, std::string>>{{"tiny_bert", "cls"},
+                                                        {"tiny_bert", "mean"},
+                                                        {"tiny_distilbert", "cls_before_pooler"},
+                                                        {"tiny_distilbert", "mean"}}) {
     const Gap gap = precision_gap(kFixtures / model, pooling);
     INFO(model << " " << pooling << ": max abs " << gap.max_abs << ", min cosine "
                << gap.min_cosine);
@@ -436,8 +436,8 @@ TEST_CASE("bert encoder: an unknown precision is refused naming the valid ones",
   } catch (const std::exception& e) {
     error = e.what();
   }
-  REQUIRE_THAT(error, Contains("precision") && Contains("int4") && Contains("fp32") &&
-                          Contains("int8"));
+  REQUIRE_THAT(error,
+               Contains("precision") && Contains("int4") && Contains("fp32") && Contains("int8"));
 }
 
 TEST_CASE("bert encoder: two precisions never share cached vectors", "[encoder][bert][cache]") {

@@ -54,8 +54,8 @@ LITHE_BERT_VNNI_TARGET inline __m512i dpbusd(__m512i acc, __m512i u, __m512i w) 
   return acc;
 }
 
-LITHE_BERT_VNNI_TARGET inline void add_group(RowSums& s, const int8_t* x, __m512i sign,
-                                             __m512i w0, __m512i w1, __m512i w2, __m512i w3) {
+LITHE_BERT_VNNI_TARGET inline void add_group(RowSums& s, const int8_t* x, __m512i sign, __m512i w0,
+                                             __m512i w1, __m512i w2, __m512i w3) {
   int32_t four = 0;
   std::memcpy(&four, x, sizeof four);
   // vpdpbusd multiplies unsigned by signed bytes: x + 128 is x with its sign bit flipped.
@@ -125,8 +125,7 @@ LITHE_BERT_VNNI_TARGET void multiply_vnni(const int8_t* x, int64_t rows, const P
 
 bool cpu_has_vnni() {
 #ifdef LITHE_BERT_HAS_VNNI_KERNEL
-  static const bool has = __builtin_cpu_supports("avx512f") &&
-                          __builtin_cpu_supports("avx512bw") &&
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
                           __builtin_cpu_supports("avx512vnni");
   return has;
 #else

@@ -39,7 +39,8 @@ std::vector<int32_t> product(const std::vector<int8_t>& x, const PackedWeights& 
   multiply(xp.data(), c.rows, w, acc.data(), kernel);
   std::vector<int32_t> y;
   for (int64_t r = 0; r < c.rows; ++r)
-    for (int64_t o = 0; o < c.out; ++o) y.push_back(acc[static_cast<size_t>(r * w.out_padded() + o)]);
+    for (int64_t o = 0; o < c.out; ++o)
+      y.push_back(acc[static_cast<size_t>(r * w.out_padded() + o)]);
   return y;
 }
 
@@ -57,7 +58,7 @@ std::vector<int32_t> naive(const std::vector<int8_t>& x, const std::vector<int8_
 
 // Shapes around the kernels' blocks (64 outputs, 4 inputs, 6 rows) and bert's own, and the
 // extremes: every product -128 x -128 at the widest input the sums are exact for.
-const std::vector<Case> kCases = {{1, 1, 1},   {3, 17, 5},    {6, 64, 4},    {7, 65, 31},
+const std::vector<Case> kCases = {{1, 1, 1},     {3, 17, 5},     {6, 64, 4},   {7, 65, 31},
                                   {13, 130, 77}, {12, 192, 768}, {5, 70, 3072}};
 
 }  // namespace
