@@ -74,6 +74,29 @@ TEST_CASE("lithe bench encoder runs no reference and fetches nothing unless aske
   CHECK_THAT(ort.err, Catch::Contains("/nonexistent/lithe_tools/bench_ort.sh"));
 }
 
+TEST_CASE("lithe bench encoder --against times the encoder with one parameter changed",
+          "[cli][encoder][bench]") {
+  const std::string bench = std::string("bench encoder --encoder bert --param checkpoint=") +
+                            BERT_FIXTURES + "/tiny_bert --param precision=int8 --texts 3 " +
+                            "--batch 1 --batch 3 --no-cache";
+  const auto r = run_lithe(bench + " --against precision=fp32");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["runs"].size() == 2);
+  for (const auto& row : j["runs"]) {
+    CHECK(row["against"]["param"] == "precision=fp32");
+    CHECK(row["against"]["cpu_seconds"].get<double>() > 0);
+    CHECK(row["speed_vs_against"].get<double>() > 0);
+  }
+  const auto bad = run_lithe(bench + " --against precision");
+  CHECK(bad.exit_code != 0);
+  CHECK_THAT(bad.err, Catch::Contains("expected NAME=VALUE"));
+  const auto unknown = run_lithe(bench + " --against precision=int4");
+  CHECK(unknown.exit_code != 0);
+  CHECK_THAT(unknown.err, Catch::Contains("fp32, int8"));
+}
+
 TEST_CASE("lithe validate makes every encoder a spec names, with its parameters",
           "[cli][encoder][validate]") {
   namespace fs = std::filesystem;
