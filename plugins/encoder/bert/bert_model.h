@@ -1,7 +1,7 @@
 // A BERT-family transformer encoder (BERT and DistilBERT layouts of Hugging Face checkpoints)
-// evaluated in float32 with Eigen: embeddings (word + position, + token type 0 for BERT) with
-// LayerNorm, blocks of multi-head self-attention and a GELU (erf) feed-forward, each with a
-// residual and post-LayerNorm, and BERT's tanh pooler.
+// evaluated in float32 with Eigen (or the blocks' linear layers in int8: Precision): embeddings
+// (word + position, + token type 0 for BERT) with LayerNorm, blocks of multi-head self-attention
+// and a GELU (erf) feed-forward, each with a residual and post-LayerNorm, and BERT's tanh pooler.
 //
 // A batch is run as one matrix of all its texts' tokens, one after another (no padding), so the
 // big products (QKV, output, feed-forward) see every token at once; attention runs per text on
