@@ -27,5 +27,5 @@ install(DIRECTORY configs DESTINATION ${LITHE_DATA_SUBDIR} COMPONENT runtime)
 install(PROGRAMS plugins/encoder/bert/make_fixtures.py plugins/encoder/bert/bench_torch.sh
                  plugins/encoder/bert/convert_pytorch_bin.py plugins/encoder/bert/bench_ort.sh
                  plugins/encoder/bert/bench_ort.py plugins/encoder/bert/bench_ort.js
-                 plugins/encoder/bert/bench_torch.py
+                 plugins/encoder/bert/bench_torch.py plugins/encoder/bert/precision_gap.py
         DESTINATION ${LITHE_DATA_SUBDIR}/tools/bert COMPONENT runtime)
