@@ -162,9 +162,15 @@ std::string describe(const study::Spec& s, const host::Registry& reg) {
     os << "\n  simulator " << v(Kind::Simulator, s.simulator.name) << ", encoder "
        << v(Kind::Encoder, s.encoder.name) << ", learner " << v(Kind::Learner, s.learner.name);
   const study::RunCount runs = s.run_count();
-  os << "\n  runs: " << runs.total() << " in all (the limit max_runs is " << s.max_runs << ")";
+  os << "\n  runs: " << (runs.at_most ? "up to " : "") << runs.total() << " in all";
+  if (runs.at_most)
+    os << " (the targets are those whose scratch final reward is below "
+       << *s.transfer.learned_below << ", decided after the scratch runs)";
+  os << " (the limit max_runs is " << s.max_runs << ")";
   os << "\n  activities:";
   for (const auto& a : s.activities) os << " " << a.label;
+  if (!s.left_out.empty()) os << "\n  left out by the spec's rules: " << s.left_out.size();
+  for (const auto& l : s.left_out) os << "\n    " << l.activity << " (" << l.rule << "): " << l.reason;
   return os.str();
 }
 

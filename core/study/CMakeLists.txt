@@ -1,6 +1,7 @@
 # Experiment specs, the study runner and its analysis and report.
 add_library(lithe_study STATIC
   src/activities.cpp
+  src/activity_rules.cpp
   src/analysis.cpp
   src/executor.cpp
   src/kinds.cpp
@@ -24,6 +25,8 @@ add_library(lithe_study STATIC
   src/transfer_measures.cpp)
 target_include_directories(lithe_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lithe_study PUBLIC lithe_host lithe_activity nlohmann_json::nlohmann_json)
+# The `activities: all` rule judges activities by the household world model (activity_rules.cpp).
+target_link_libraries(lithe_study PRIVATE lithe_world)
 target_compile_definitions(lithe_study PRIVATE LITHE_VERSION="${PROJECT_VERSION}")
 lithe_target_defaults(lithe_study)
 

@@ -23,6 +23,13 @@ std::vector<std::string> ActivityCatalog::serving(const std::string& name) const
   return out;
 }
 
+std::vector<std::string> ActivityCatalog::names() const {
+  std::vector<std::string> out;
+  for (const auto& served : served_)
+    if (std::find(out.begin(), out.end(), served.first) == out.end()) out.push_back(served.first);
+  return out;
+}
+
 ActivityChoice ActivityCatalog::find(const std::string& name) const {
   const std::vector<std::string> plugins = serving(name);
   if (plugins.empty()) {

@@ -290,19 +290,40 @@ void prepare_study(StudyState& st, const host::Registry& reg, bool lock) {
     check_same_spec(spec, st.out, spec_file, st.resolved);
   }
   st.plan = plan_study(spec, reg, st.out, host::TextChecksum(st.resolved));
-  verify_earlier_runs(st.plan);
+  verify_earlier_runs(st.plan.scratch);
+  verify_earlier_runs(st.plan.transfer);
+  st.results.left_out = spec.left_out;
   if (writer && !fs::exists(spec_file)) host::write_file_atomic(spec_file, st.resolved);
   if (!spec.taxonomy.empty()) st.taxonomy = activity::Taxonomy::load(spec.taxonomy);
   st.outcome.runs_total = st.plan.scratch.size() + st.plan.transfer.size();
 }
 
+namespace {
+
+// Targets by learned_below: the transfer runs planned from the finished scratch phase (every
+// rank has its curves), the same plan on every rank and every resume. An interrupted scratch
+// phase plans none: targets are never chosen on part of the screening.
+void plan_screened_transfer(StudyState& st, const host::Registry& reg) {
+  if (!st.spec->transfer.learned_below || st.outcome.interrupted) return;
+  const std::vector<std::string> targets =
+      select_targets(*st.spec, st.scratch_curves, st.results.left_out);
+  st.plan.transfer =
+      plan_transfer(*st.spec, targets, reg, st.out, host::TextChecksum(st.resolved));
+  verify_earlier_runs(st.plan.transfer);
+  st.outcome.runs_total += st.plan.transfer.size();
+}
+
+}  // namespace
+
 void run_studies(const std::vector<StudyState*>& studies, const host::Registry& reg,
                  const RunOptions& opt, const std::string& name) {
   Collector collector(reg, opt, name);
   collector.run(studies, Phase::scratch);
-  for (StudyState* st : studies)
+  for (StudyState* st : studies) {
+    plan_screened_transfer(*st, reg);
     if (!st->plan.transfer.empty())
       choose_source_policies(*st->spec, st->out, st->scratch_curves, st->plan.transfer);
+  }
   collector.run(studies, Phase::transfer);
 }
 

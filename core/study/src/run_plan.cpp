@@ -1,6 +1,8 @@
 #include "run_plan.h"
 
+#include <algorithm>
 #include <map>
+#include <sstream>
 #include <utility>
 
 #include "lithe/host/files.h"
@@ -69,14 +71,19 @@ RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const host::TextC
   return p;
 }
 
-std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, const fs::path& out,
+}  // namespace
+
+std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::string>& targets,
+                                   const host::Registry& reg, const fs::path& out,
                                    const host::TextChecksum& digest) {
   std::vector<RunPlan> transfer;
-  const TransferSpec& t = spec.transfer;
+  TransferSpec t = spec.transfer;
+  t.targets = targets;
+  const auto pairs = t.pairs();
   // Baselines first, targets in spec order: the analysis orders activities by first sight.
   for (const auto& target : t.targets) {
-    bool has_pair = false;
-    for (const auto& pr : t.pairs()) has_pair = has_pair || pr.second == target;
+    const bool has_pair =
+        std::any_of(pairs.begin(), pairs.end(), [&](const auto& pr) { return pr.second == target; });
     if (!has_pair) continue;
     for (uint64_t k = 0; k < t.seeds; ++k) {
       RunPlan p = seed_plan(spec, reg, digest, target, k);
@@ -87,8 +94,8 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
       transfer.push_back(std::move(p));
     }
   }
-  for (const auto& v : t.variants)
-    for (const auto& pr : t.pairs())
+  for (const auto& v : spec.transfer.variants)
+    for (const auto& pr : pairs)
       for (uint64_t k = 0; k < t.seeds; ++k) {
         RunPlan p = seed_plan(spec, reg, digest, pr.second, k);
         p.source = pr.first;
@@ -104,20 +111,47 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
   return transfer;
 }
 
-}  // namespace
-
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path& out,
                      const host::TextChecksum& digest) {
   StudyPlan plan;
   if (spec.runs_scratch()) plan.scratch = plan_scratch(spec, reg, out, digest);
-  if (spec.runs_transfer()) plan.transfer = plan_transfer(spec, reg, out, digest);
+  if (spec.runs_transfer() && !spec.transfer.learned_below)
+    plan.transfer = plan_transfer(spec, spec.transfer.targets, reg, out, digest);
   return plan;
 }
 
-void verify_earlier_runs(const StudyPlan& plan) {
-  for (const auto* plans : {&plan.scratch, &plan.transfer})
-    for (const RunPlan& p : *plans)
-      if (fs::exists(p.dir / "result.json")) verify_run(p.dir, p.id, false);
+std::vector<std::string> select_targets(const Spec& spec, const std::vector<Curve>& scratch_curves,
+                                        std::vector<LeftOut>& left_out) {
+  const double fraction = AnalysisOptions().final_fraction;
+  const double below = spec.transfer.learned_below.value_or(0);
+  std::vector<std::string> kept;
+  for (const auto& target : spec.transfer.targets) {
+    double sum = 0;
+    size_t runs = 0;
+    for (const Curve& c : scratch_curves)
+      if (c.target == target && !c.reward.empty()) {
+        sum += final_reward(c.reward, fraction);
+        ++runs;
+      }
+    const double mean = runs ? sum / static_cast<double>(runs) : 0;
+    if (runs && mean < below) {
+      kept.push_back(target);
+      continue;
+    }
+    std::ostringstream why;
+    why << "transfer.targets.learned_below " << below << ": ";
+    if (runs)
+      why << "scratch already learns it (final reward " << mean << ", mean of " << runs << " runs)";
+    else
+      why << "no scratch run of it finished";
+    left_out.push_back({target, "transfer.targets", why.str()});
+  }
+  return kept;
+}
+
+void verify_earlier_runs(const std::vector<RunPlan>& runs) {
+  for (const RunPlan& p : runs)
+    if (fs::exists(p.dir / "result.json")) verify_run(p.dir, p.id, false);
 }
 
 void choose_source_policies(const Spec& spec, const fs::path& out,

@@ -39,13 +39,27 @@ struct StudyPlan {
 };
 
 // Every run of `spec` into the folder `out`, its seeds from (spec seed, run index) alone;
-// `digest` is the resolved spec's checksum each result.json records.
+// `digest` is the resolved spec's checksum each result.json records. With targets by
+// learned_below the transfer runs are planned after the scratch phase (plan_transfer).
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const std::filesystem::path& out,
                      const host::TextChecksum& digest);
 
+// The baselines and transfer runs of `spec` with these targets (spec.transfer.targets, or the
+// ones select_targets kept).
+std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::string>& targets,
+                                   const host::Registry& reg, const std::filesystem::path& out,
+                                   const host::TextChecksum& digest);
+
+// The targets of `transfer.targets: {learned_below: R}`: each candidate whose final reward
+// (mean over the last 10% of a run's episodes, as for the source policy) averaged over its
+// finished scratch runs is below R, in spec order; the others go to `left_out` with that mean
+// (a candidate without a finished scratch run too: nothing says scratch fails on it).
+std::vector<std::string> select_targets(const Spec& spec, const std::vector<Curve>& scratch_curves,
+                                        std::vector<LeftOut>& left_out);
+
 // Verifies every complete run found (throws SpecError on one that is not this study's), before
 // anything is written, so a refused folder is left as it was.
-void verify_earlier_runs(const StudyPlan& plan);
+void verify_earlier_runs(const std::vector<RunPlan>& runs);
 
 // The source policy of each source activity: its scratch run with the highest final reward (mean
 // over the last 10% of its episodes; the lowest run index on ties). Sets each transfer run's

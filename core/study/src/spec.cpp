@@ -12,10 +12,12 @@
 #include "lithe/sdk/suggest.h"
 #include "lithe/study/activities.h"
 #include "lithe/study/analysis.h"
+#include "activity_rules.h"
 
 namespace lithe::study {
 
 using host::SpecError;
+using detail::read_activity_set;
 
 const std::vector<std::string>& study_kinds() {
   static const std::vector<std::string> kinds = {name(StudyKind::scratch),
@@ -112,27 +114,6 @@ ParamValue untyped_value(const host::YamlDoc& doc, const YAML::Node& n, const st
        {param_bool(key, false, ""), param_int(key, 0, ""), param_float(key, 0, "")})
     if (auto v = attempt(spec)) return *v;
   return read_string(doc, n, key);
-}
-
-// A list of activity labels, each one of `valid`; `what` names them in errors.
-std::vector<std::string> read_labels(const host::YamlDoc& doc, const YAML::Node& n,
-                                     const std::string& key,
-                                     const std::vector<std::string>& valid) {
-  if (!n.IsSequence() || n.size() == 0)
-    fail(doc, n, key, "expected a non-empty list of activities, e.g. [" + valid.front() + "]");
-  std::vector<std::string> out;
-  for (size_t i = 0; i < n.size(); ++i) {
-    const std::string k = key + "[" + std::to_string(i) + "]";
-    const std::string name = read_string(doc, n[i], k);
-    if (std::find(valid.begin(), valid.end(), name) == valid.end())
-      fail(doc, n[i], k,
-           "'" + name + "' is not one of the study's activities" +
-               did_you_mean_clause(name, valid) + " Valid: " + join(valid));
-    if (std::find(out.begin(), out.end(), name) != out.end())
-      fail(doc, n[i], k, "'" + name + "' is listed twice");
-    out.push_back(name);
-  }
-  return out;
 }
 
 // `path` against the spec's folder, and a SpecError at `n` when nothing is there.
@@ -367,8 +348,12 @@ void read_transfer(const host::YamlDoc& doc, const YAML::Node& t, Spec& s) {
   std::vector<std::string> labels;
   for (const auto& a : s.activities) labels.push_back(a.label);
   TransferSpec& x = s.transfer;
-  x.sources = t["sources"] ? read_labels(doc, t["sources"], "transfer.sources", labels) : labels;
-  x.targets = t["targets"] ? read_labels(doc, t["targets"], "transfer.targets", labels) : labels;
+  x.sources = t["sources"]
+                  ? read_activity_set(doc, t["sources"], "transfer.sources", labels, nullptr, s)
+                  : labels;
+  x.targets = t["targets"] ? read_activity_set(doc, t["targets"], "transfer.targets", labels,
+                                               &x.learned_below, s)
+                           : labels;
   if (x.pairs().empty())
     fail(doc, t, "transfer",
          "no (source, target) pair with source != target: give more sources or targets");
@@ -480,9 +465,14 @@ std::vector<std::pair<std::string, std::string>> TransferSpec::pairs() const {
 
 std::vector<const ActivityChoice*> Spec::scratch_activities() const {
   std::vector<const ActivityChoice*> out;
+  auto listed = [](const std::vector<std::string>& v, const std::string& x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  // A transfer study trains its sources, and with learned_below its candidate targets too: the
+  // scratch phase screens them.
   for (const auto& a : activities)
-    if (study != StudyKind::transfer || std::find(transfer.sources.begin(), transfer.sources.end(),
-                                                  a.label) != transfer.sources.end())
+    if (study != StudyKind::transfer || listed(transfer.sources, a.label) ||
+        (transfer.learned_below && listed(transfer.targets, a.label)))
       out.push_back(&a);
   return out;
 }
@@ -510,6 +500,7 @@ RunCount Spec::run_count() const {
     for (const auto& pr : pairs) targets.insert(pr.second);
     c.baselines = saturating_product({targets.size(), transfer.seeds});
     c.transfers = saturating_product({transfer.variants.size(), pairs.size(), transfer.seeds});
+    c.at_most = transfer.learned_below.has_value();
   }
   return c;
 }
@@ -551,7 +542,8 @@ void check_run_count(const host::YamlDoc& doc, const Spec& s) {
              std::to_string(s.transfer.pairs().size()) + " pairs x transfer.seeds " +
              std::to_string(s.transfer.seeds) + ")";
   fail(doc, at, key,
-       "the study plans " + n(c.total()) + " runs: " + parts + ", more than max_runs (" +
+       "the study plans " + std::string(c.at_most ? "up to " : "") + n(c.total()) +
+           " runs: " + parts + ", more than max_runs (" +
            std::to_string(s.max_runs) +
            "); lower the counts, or raise the limit with max_runs: N " +
            "(or --set max_runs=N) if the machine can hold the plan");
@@ -657,11 +649,14 @@ void read_activities(const host::YamlDoc& doc, const YAML::Node& root, const hos
   std::optional<ActivityCatalog> catalog;
   if (root["activity"]) {
     s.activities.push_back(read_activity(doc, root["activity"], "activity", reg, catalog));
+  } else if (root["activities"] && detail::is_activity_rule(root["activities"])) {
+    return;  // read_activity_rule, once the simulator and taxonomy are read
   } else if (root["activities"]) {
     const YAML::Node& list = root["activities"];
     if (!list.IsSequence() || list.size() == 0)
       fail(doc, list, "activities",
-           "expected a non-empty list, e.g. [storing_food, locking_every_window]");
+           "expected a non-empty list, e.g. [storing_food, locking_every_window], or all, or "
+           "{select: all, exclude: [NAME, ...]}");
     std::set<std::string> seen;
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string key = "activities[" + std::to_string(i) + "]";
@@ -742,6 +737,8 @@ Spec load_spec(const host::YamlDoc& doc, const host::Registry& reg) {
       fail(doc, root["taxonomy"], "taxonomy",
            "no such file '" + s.taxonomy + "' (a bddl hierarchy JSON such as hierarchy_all.json)");
   }
+  if (root["activities"] && detail::is_activity_rule(root["activities"]))
+    detail::read_activity_rule(doc, root["activities"], reg, s);
   if (root["train"]) read_train(doc, root["train"], s);
   if (root["transfer"]) read_transfer(doc, root["transfer"], s);
   if (root["analysis"]) read_analysis(doc, root["analysis"], s);
@@ -826,7 +823,10 @@ YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
   if (s.runs_transfer()) {
     YAML::Node t;
     for (const auto& x : s.transfer.sources) t["sources"].push_back(x);
-    for (const auto& x : s.transfer.targets) t["targets"].push_back(x);
+    // learned_below: the candidates and the rule (the targets kept follow from the scratch runs).
+    YAML::Node targets = s.transfer.learned_below ? t["targets"]["select"] : t["targets"];
+    for (const auto& x : s.transfer.targets) targets.push_back(x);
+    if (s.transfer.learned_below) t["targets"]["learned_below"] = *s.transfer.learned_below;
     t["episodes"] = s.transfer.episodes;
     for (uint64_t w : s.transfer.windows) t["windows"].push_back(w);
     t["seeds"] = s.transfer.seeds;

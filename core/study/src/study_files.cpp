@@ -145,8 +145,24 @@ nlohmann::json count_json(const CacheCount& c) {
 // (results.json first: its presence says all else is complete) would claim runs not done.
 void remove_study_claims(const fs::path& out) {
   for (const char* f :
-       {"results.json", "report.html", "report.md", "curves.csv", "similarity.csv", "failures.csv"})
+       {"results.json", "report.html", "report.md", "curves.csv", "similarity.csv", "failures.csv",
+        "excluded.csv"})
     fs::remove(out / f);
+}
+
+// excluded.csv: each activity a rule of the spec left out (activity, rule, reason: the last
+// column, commas and all, as in failures.csv), and the same list for the provenance.
+nlohmann::json write_left_out(const fs::path& out, const std::vector<LeftOut>& left_out) {
+  std::string csv = "activity,rule,reason\n";
+  nlohmann::json j = nlohmann::json::array();
+  for (const LeftOut& l : left_out) {
+    std::string reason = l.reason;
+    std::replace(reason.begin(), reason.end(), '\n', ' ');
+    csv += l.activity + "," + l.rule + "," + reason + "\n";
+    j.push_back({{"activity", l.activity}, {"rule", l.rule}, {"reason", l.reason}});
+  }
+  host::write_file_atomic(out / "excluded.csv", csv);
+  return j;
 }
 
 }  // namespace
@@ -196,8 +212,10 @@ void write_study_files(const fs::path& out, const Spec& spec, const host::Regist
     }
     write_inputs(out, results.data);
     nlohmann::json metrics{{"encoder_cache", results.cache.json()}};
-    ReportOutcome r = write_outputs(out, results.data, analysis_options(spec),
-                                    study_provenance(spec, reg, resolved, plan), progress, metrics);
+    nlohmann::json provenance = study_provenance(spec, reg, resolved, plan);
+    if (!results.left_out.empty()) provenance["excluded"] = write_left_out(out, results.left_out);
+    ReportOutcome r = write_outputs(out, results.data, analysis_options(spec), provenance,
+                                    progress, metrics);
     outcome.missing = r.analysis.missing;
     outcome.figures = r.figures.size();
     if (r.figures_failed)

@@ -42,6 +42,7 @@ struct StudyResults {
   std::map<std::string, std::vector<RunStats>> scratch_stats;  // per activity, finished runs
   StudyData data;
   CacheTotals cache;
+  std::vector<LeftOut> left_out;  // by the spec's rules, then the screening: excluded.csv
 };
 
 // Writes summary.csv/json (scratch studies), the inputs and the outputs (report.h) into `out`;

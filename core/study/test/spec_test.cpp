@@ -426,3 +426,97 @@ TEST_CASE("spec: the files path parameters name get checksums for the provenance
             .empty());
   fs::remove_all(dir);
 }
+
+namespace {
+const std::string kRuleStudy =
+    "lithe: 1\n"
+    "name: rules\n"
+    "study: transfer\n"
+    "simulator: {name: symbolic}\n"
+    "encoder: {name: hashing, dim: 64}\n"
+    "learner: {name: ppo}\n"
+    "train: {episodes: 3}\n";
+
+const study::LeftOut* left_out(const study::Spec& s, const std::string& activity) {
+  for (const auto& l : s.left_out)
+    if (l.activity == activity) return &l;
+  return nullptr;
+}
+}  // namespace
+
+TEST_CASE("spec: activities: all is every activity the world can run, the rest listed with why",
+          "[study][spec][rules]") {
+  const study::Spec s =
+      test::spec_from_yaml(kRuleStudy + "activities: all\n", "spec.yaml", registry());
+  const std::vector<std::string> catalog = study::ActivityCatalog(registry()).names();
+  CHECK(s.activities.size() + s.left_out.size() == catalog.size());
+  // docs/world.md's table: these are proven unsolvable in the world model, before any search.
+  for (const char* name : {"cleaning_up_after_a_meal", "making_tea", "preserving_food",
+                           "cleaning_bedroom", "packing_car_for_trip", "serving_a_meal",
+                           "storing_the_groceries"}) {
+    INFO(name);
+    const study::LeftOut* l = left_out(s, name);
+    REQUIRE(l != nullptr);
+    CHECK(l->rule == "activities");
+    CHECK_THAT(l->reason, Catch::StartsWith("unsolvable in the world model: "));
+  }
+  CHECK(s.left_out.size() == 7);
+  CHECK(s.activity("storing_food").plugin.name == "bddl");
+  // sources and targets default to every activity of the rule: all ordered pairs.
+  CHECK(s.transfer.pairs().size() == s.activities.size() * (s.activities.size() - 1));
+  CHECK_FALSE(s.run_count().at_most);
+}
+
+TEST_CASE("spec: exclude, select and learned_below shape the sets, the transfer planned later",
+          "[study][spec][rules]") {
+  const study::Spec s = test::spec_from_yaml(
+      kRuleStudy +
+          "activities: {select: [storing_food, locking_every_window, cleaning_microwave_oven,\n"
+          "                      making_tea], exclude: [making_tea]}\n"
+          "transfer:\n"
+          "  sources: {exclude: [cleaning_microwave_oven]}\n"
+          "  targets: {select: all, learned_below: 150}\n",
+      "spec.yaml", registry());
+  REQUIRE(s.activities.size() == 3);  // making_tea excluded (named in select: not judged)
+  REQUIRE(s.left_out.size() == 2);
+  CHECK(s.left_out[0].activity == "making_tea");
+  CHECK(s.left_out[0].reason == "excluded by activities.exclude");
+  CHECK(s.left_out[1].activity == "cleaning_microwave_oven");
+  CHECK(s.left_out[1].rule == "transfer.sources");
+  CHECK(s.transfer.sources == std::vector<std::string>{"storing_food", "locking_every_window"});
+  REQUIRE(s.transfer.learned_below);
+  CHECK(*s.transfer.learned_below == 150);
+  // The candidate targets are screened by scratch: all three train from scratch.
+  CHECK(s.scratch_activities().size() == 3);
+  const study::RunCount c = s.run_count();
+  CHECK(c.at_most);
+  CHECK(c.transfers == 4 * 3);  // 2 sources x 2 targets each x 3 seeds, at most
+  // Recorded as the rule, so a folder resumes only under the same threshold.
+  const std::string resolved = emit(study::resolved_spec(s, registry()));
+  CHECK_THAT(resolved, Catch::Contains("learned_below: 150"));
+  CHECK_THAT(resolved, Catch::Contains("select:"));
+}
+
+TEST_CASE("spec: rule mistakes name the line, key and valid choices", "[study][spec][rules]") {
+  CHECK_THAT(error_of(kRuleStudy + "activities: {select: all, exclud: [storing_food]}\n"),
+             Catch::Contains("spec.yaml:8:27: activities.exclud: unknown key (did you mean "
+                             "'exclude'?) Valid keys: select, exclude"));
+  CHECK_THAT(error_of(kRuleStudy + "activities: {exclude: [storng_food]}\n"),
+             Catch::Contains("spec.yaml:8:24: activities.exclude[0]: 'storng_food' is not one of "
+                             "the study's activities (did you mean 'storing_food'?)"));
+  CHECK_THAT(error_of(kRuleStudy + "activities: {select: every}\n"),
+             Catch::Contains("spec.yaml:8:22: activities.select: expected all or a list"));
+  CHECK_THAT(error_of(kRuleStudy + "activities: alll\n"),
+             Catch::Contains("spec.yaml:8:13: activities: expected a non-empty list"));
+  const std::string two = kRuleStudy + "activities: [storing_food, locking_every_window]\n";
+  CHECK_THAT(error_of(two + "transfer: {sources: {learned_below: 10}}\n"),
+             Catch::Contains("spec.yaml:9:22: transfer.sources.learned_below: unknown key"));
+  CHECK_THAT(error_of(two + "transfer: {targets: {learned_below: high}}\n"),
+             Catch::Contains("spec.yaml:9:37: transfer.targets.learned_below:"));
+  CHECK_THAT(error_of(two + "transfer: {targets: al}\n"),
+             Catch::Contains("spec.yaml:9:21: transfer.targets: expected a list of activities, "
+                             "all, or {select: all, exclude: [NAME, ...]} (or {learned_below: R}), "
+                             "got 'al' (did you mean 'all'?)"));
+  CHECK_THAT(error_of(two + "transfer: {targets: {exclude: [storing_food, locking_every_window]}}\n"),
+             Catch::Contains("transfer.targets: the rule selects no activity"));
+}

@@ -27,6 +27,8 @@ class ActivityCatalog {
   std::vector<std::string> serving(const std::string& name) const;
   // `name` as `plugin` serves it (InvalidArgument if it does not).
   ActivityChoice find(const std::string& name, const std::string& plugin) const;
+  // Every name served, once, in registry then plugin order (the `activities: all` rule's).
+  std::vector<std::string> names() const;
 
  private:
   const host::Registry& registry_;

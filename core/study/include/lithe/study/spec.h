@@ -24,6 +24,7 @@
 #define LITHE_STUDY_SPEC_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,10 @@ constexpr const char* kDefaultVariant = "paper";
 struct TransferSpec {
   std::vector<std::string> sources;  // activity labels; default: every activity
   std::vector<std::string> targets;  // default: every activity; pairs have source != target
+  // `targets: {learned_below: R}`: `targets` are the candidates, and a study keeps those whose
+  // scratch runs' final reward, averaged over the runs, is below R; decided once the scratch
+  // phase is done (select_targets, run_plan.h), so the transfer plan is fixed after it.
+  std::optional<double> learned_below;
   uint64_t episodes = 160;           // per transfer (and baseline) run
   std::vector<uint64_t> windows{80, 160};
   uint64_t seeds = 3;  // seed index k: the learner's seed + k (as scratch run k)
@@ -100,7 +105,16 @@ struct RunCount {
   uint64_t scratch = 0;    // scratch activities x train.runs
   uint64_t baselines = 0;  // transfer targets (of some pair) x transfer.seeds
   uint64_t transfers = 0;  // variants x (source, target) pairs x transfer.seeds
+  bool at_most = false;    // targets by learned_below: the transfer counts are upper bounds
   uint64_t total() const;
+};
+
+// An activity a rule of the spec left out (`activities: all`, `exclude`, `learned_below`), and
+// why: the study lists them (excluded.csv), none is dropped silently.
+struct LeftOut {
+  std::string activity;
+  std::string rule;  // "activities", "exclude", "learned_below"
+  std::string reason;
 };
 
 struct Spec {
@@ -120,6 +134,7 @@ struct Spec {
   std::vector<EncoderChoice> encoders;    // similarity, paper (optional for transfer)
   TransferSpec transfer;                  // transfer, paper
   AnalysisSpec analysis;
+  std::vector<LeftOut> left_out;  // by the activity rules (activity_rules.h), in catalog order
 
   // What the study kind runs.
   bool runs_scratch() const { return lithe::study::runs_scratch(study); }
