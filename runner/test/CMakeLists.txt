@@ -28,7 +28,7 @@ add_dependencies(report_cli_test lithe lithe_simulator_symbolic lithe_activity_b
 # lithe run over 2 MPI ranks gives one process's files (docs/cluster.md): a scratch study, and a
 # ppo transfer study (its second batch planned from the sources every rank chose), and a sweep of
 # one (every setting's runs in one pool).
-foreach(study scratch transfer sweep)
+foreach(study scratch transfer sweep allpairs)
   if(study STREQUAL "scratch")
     set(test cli:mpi_two_ranks)
   else()

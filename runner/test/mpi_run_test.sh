@@ -6,6 +6,10 @@
 #   runs, then 4 baselines and 8 transfer runs from the sources both ranks chose alike (a large
 #   learning rate, so that a transfer run's episodes depend on its source policy).
 #   STUDY sweep: that kind of study swept over the fine-tuning's learning rate, 2 settings.
+#   STUDY allpairs: configs/behavior100.yaml's machinery small (issue 26): 8 activities by rule,
+#   every one a source, the targets screened by learned_below after the scratch phase, all their
+#   pairs, 2 seeds; besides the 2 ranks, a third copy is killed (SIGKILL) midway through its
+#   transfer runs and resumed on 2 ranks, and must give the same files too.
 set -euo pipefail
 build=$1 work=$2 mpirun=$3 study=${4:-scratch}
 lithe="$build/bin/lithe"
@@ -65,8 +69,29 @@ sweep:
     transfer.variants.paper.learning_rate: [0.0, 0.003]
 SPEC
     ;;
+  allpairs)
+    runs=  # 16 scratch + 16 per kept target: known once excluded.csv says which were kept
+    cat >"$work/spec.yaml" <<'SPEC'
+lithe: 1
+name: mpi_allpairs
+study: paper
+activities:
+  select: [locking_every_window, cleaning_microwave_oven, storing_food, sorting_mail,
+           cleaning_shoes, installing_a_printer, locking_every_door, opening_packages,
+           making_tea]
+  exclude: [making_tea]
+simulator: {name: symbolic}
+encoder: {name: hashing, dim: 32}
+learner: {name: ppo, n_steps: 64, batch_size: 32, n_epochs: 2, net_arch_pi: [16], net_arch_vf: [16]}
+train: {episodes: 6, runs: 2}
+transfer: {sources: all, targets: {learned_below: 0}, episodes: 3, windows: [3], seeds: 2}
+encoders: [{name: hashing, dim: 32}]
+analysis: {resamples: 200, head_episodes: 2}
+threads: 1
+SPEC
+    ;;
   *)
-    echo "unknown study '$study' (scratch, transfer or sweep)" >&2
+    echo "unknown study '$study' (scratch, transfer, sweep or allpairs)" >&2
     exit 2
     ;;
 esac
@@ -76,6 +101,60 @@ esac
 
 # CI runs as root; two ranks on a machine that may have fewer free cores.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+if [ "$study" = allpairs ]; then
+  # The screening: a target is kept exactly when its scratch final reward (summary.csv, the mean
+  # over its runs) is below the threshold; the others are in excluded.csv with that reason.
+  kept=$(awk -F, 'NR > 1 && $5 < 0' "$work/one/summary.csv" | wc -l)
+  dropped=$(grep -c ',transfer.targets,transfer.targets.learned_below 0: scratch already' \
+    "$work/one/excluded.csv" || true)
+  grep -q '^making_tea,activities,excluded by activities.exclude$' "$work/one/excluded.csv" || {
+    echo "excluded.csv does not list making_tea:" >&2
+    cat "$work/one/excluded.csv" >&2
+    exit 1
+  }
+  if [ "$kept" -lt 2 ] || [ $((kept + dropped)) != 8 ]; then
+    echo "screening: $kept targets kept (want at least 2), $dropped dropped, of 8" >&2
+    exit 1
+  fi
+  runs=$((16 + 16 * kept))
+  grep -q "$runs runs done, 0 resumed, 0 failed" "$work/one.out" || {
+    echo "expected $runs runs for $kept targets:" >&2
+    cat "$work/one.out" >&2
+    exit 1
+  }
+  # Killed (SIGKILL, no clean stop) once some transfer runs are complete, resumed on 2 ranks.
+  setsid "$lithe" -q run "$work/spec.yaml" --out "$work/killed" >/dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 600); do
+    [ "$(find "$work/killed/transfer" -name result.json 2>/dev/null | wc -l)" -ge 10 ] && break
+    sleep 0.1
+  done
+  kill -KILL "$pid"
+  wait "$pid" 2>/dev/null || true
+  done_before=$(find "$work/killed" -name result.json | wc -l)
+  if [ "$done_before" -lt 26 ] || [ "$done_before" -ge "$runs" ]; then
+    echo "the kill came at $done_before of $runs runs: not midway through the transfer runs" >&2
+    exit 1
+  fi
+  "$mpirun" --oversubscribe -np 2 "$lithe" run "$work/spec.yaml" --out "$work/killed" \
+    >"$work/killed.out" 2>"$work/killed.err" || {
+    echo "the resume on 2 ranks failed:" >&2
+    cat "$work/killed.err" >&2
+    exit 1
+  }
+  "$lithe" -q report "$work/killed" >/dev/null
+  grep -q "$((runs - done_before)) runs done, $done_before resumed, 0 failed" "$work/killed.out" || {
+    echo "the resume did not redo exactly the $((runs - done_before)) unfinished runs:" >&2
+    cat "$work/killed.out" >&2
+    exit 1
+  }
+  diff -r -x .lock -x result.json -x figures -x progress.csv "$work/one" "$work/killed" \
+    >"$work/diff" || {
+    echo "killed and resumed on 2 ranks differs from 1 process:" >&2
+    head -40 "$work/diff" >&2
+    exit 1
+  }
+fi
 "$mpirun" --oversubscribe -np 2 "$lithe" run "$work/spec.yaml" --out "$work/two" \
   >"$work/two.out" 2>"$work/two.err" || {
   echo "mpirun failed:" >&2

@@ -447,7 +447,8 @@ const study::LeftOut* left_out(const study::Spec& s, const std::string& activity
 TEST_CASE("spec: activities: all is every activity the world can run, the rest listed with why",
           "[study][spec][rules]") {
   const study::Spec s =
-      test::spec_from_yaml(kRuleStudy + "activities: all\n", "spec.yaml", registry());
+      test::spec_from_yaml(kRuleStudy + "activities: all\ntransfer: {}\n", "spec.yaml",
+                           registry());
   const std::vector<std::string> catalog = study::ActivityCatalog(registry()).names();
   CHECK(s.activities.size() + s.left_out.size() == catalog.size());
   // docs/world.md's table: these are proven unsolvable in the world model, before any search.
@@ -498,15 +499,15 @@ TEST_CASE("spec: exclude, select and learned_below shape the sets, the transfer 
 }
 
 TEST_CASE("spec: rule mistakes name the line, key and valid choices", "[study][spec][rules]") {
-  CHECK_THAT(error_of(kRuleStudy + "activities: {select: all, exclud: [storing_food]}\n"),
-             Catch::Contains("spec.yaml:8:27: activities.exclud: unknown key (did you mean "
-                             "'exclude'?) Valid keys: select, exclude"));
-  CHECK_THAT(error_of(kRuleStudy + "activities: {exclude: [storng_food]}\n"),
+  CHECK_THAT(error_of(kRuleStudy + "activities: {select: all, exclud: [storing_food]}\ntransfer: {}\n"),
+             Catch::Contains("spec.yaml:8:27: activities.exclud: unknown key; did you mean "
+                             "'exclude'? Valid keys: select, exclude"));
+  CHECK_THAT(error_of(kRuleStudy + "activities: {exclude: [storng_food]}\ntransfer: {}\n"),
              Catch::Contains("spec.yaml:8:24: activities.exclude[0]: 'storng_food' is not one of "
-                             "the study's activities (did you mean 'storing_food'?)"));
-  CHECK_THAT(error_of(kRuleStudy + "activities: {select: every}\n"),
+                             "the study's activities; did you mean 'storing_food'?"));
+  CHECK_THAT(error_of(kRuleStudy + "activities: {select: every}\ntransfer: {}\n"),
              Catch::Contains("spec.yaml:8:22: activities.select: expected all or a list"));
-  CHECK_THAT(error_of(kRuleStudy + "activities: alll\n"),
+  CHECK_THAT(error_of(kRuleStudy + "activities: alll\ntransfer: {}\n"),
              Catch::Contains("spec.yaml:8:13: activities: expected a non-empty list"));
   const std::string two = kRuleStudy + "activities: [storing_food, locking_every_window]\n";
   CHECK_THAT(error_of(two + "transfer: {sources: {learned_below: 10}}\n"),
@@ -516,7 +517,32 @@ TEST_CASE("spec: rule mistakes name the line, key and valid choices", "[study][s
   CHECK_THAT(error_of(two + "transfer: {targets: al}\n"),
              Catch::Contains("spec.yaml:9:21: transfer.targets: expected a list of activities, "
                              "all, or {select: all, exclude: [NAME, ...]} (or {learned_below: R}), "
-                             "got 'al' (did you mean 'all'?)"));
+                             "got 'al'; did you mean 'all'?"));
   CHECK_THAT(error_of(two + "transfer: {targets: {exclude: [storing_food, locking_every_window]}}\n"),
              Catch::Contains("transfer.targets: the rule selects no activity"));
+}
+
+TEST_CASE("spec: behavior100.yaml is every runnable activity, all pairs, screened targets",
+          "[study][spec][configs][rules]") {
+  const study::Spec s = study::load_spec(
+      host::load_yaml_file((fs::path(LITHE_SOURCE_DIR) / "configs" / "behavior100.yaml").string()),
+      registry());
+  CHECK(s.study == study::StudyKind::paper);
+  CHECK(s.simulator.name == "symbolic");
+  // The 100 less the 7 proven unsolvable, and the breakfast plugin's activity excluded.
+  CHECK(s.activities.size() == 93);
+  CHECK(s.left_out.size() == 8);
+  CHECK(s.transfer.sources.size() == 93);
+  CHECK(s.transfer.targets.size() == 93);
+  REQUIRE(s.transfer.learned_below);
+  CHECK(*s.transfer.learned_below == 150);
+  CHECK(s.transfer.pairs().size() == 93 * 92);
+  CHECK(s.transfer.seeds >= 3);
+  CHECK(s.transfer.episodes == 160);
+  CHECK(s.transfer.windows == std::vector<uint64_t>{80, 160});
+  CHECK(s.train.episodes == 512);
+  REQUIRE(s.encoders.size() == 2);  // every shipped encoder that needs no checkpoint
+  CHECK(s.encoders[0].label == "wordnet");
+  CHECK(s.encoders[1].label == "hashing");
+  CHECK(s.run_count().total() <= s.max_runs);
 }
