@@ -170,7 +170,8 @@ std::string describe(const study::Spec& s, const host::Registry& reg) {
   os << "\n  activities:";
   for (const auto& a : s.activities) os << " " << a.label;
   if (!s.left_out.empty()) os << "\n  left out by the spec's rules: " << s.left_out.size();
-  for (const auto& l : s.left_out) os << "\n    " << l.activity << " (" << l.rule << "): " << l.reason;
+  for (const auto& l : s.left_out)
+    os << "\n    " << l.activity << " (" << l.rule << "): " << l.reason;
   return os.str();
 }
 

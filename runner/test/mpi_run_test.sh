@@ -101,6 +101,16 @@ esac
 
 # CI runs as root; two ranks on a machine that may have fewer free cores.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# The study on 2 ranks into $work/$1 ($1.out, $1.err beside it), and its report redrawn.
+on_two_ranks() {
+  "$mpirun" --oversubscribe -np 2 "$lithe" run "$work/spec.yaml" --out "$work/$1" \
+    >"$work/$1.out" 2>"$work/$1.err" || {
+    echo "mpirun into $1 failed:" >&2
+    cat "$work/$1.err" >&2
+    exit 1
+  }
+  "$lithe" -q report "$work/$1" >/dev/null
+}
 if [ "$study" = allpairs ]; then
   # The screening: a target is kept exactly when its scratch final reward (summary.csv, the mean
   # over its runs) is below the threshold; the others are in excluded.csv with that reason.
@@ -136,13 +146,7 @@ if [ "$study" = allpairs ]; then
     echo "the kill came at $done_before of $runs runs: not midway through the transfer runs" >&2
     exit 1
   fi
-  "$mpirun" --oversubscribe -np 2 "$lithe" run "$work/spec.yaml" --out "$work/killed" \
-    >"$work/killed.out" 2>"$work/killed.err" || {
-    echo "the resume on 2 ranks failed:" >&2
-    cat "$work/killed.err" >&2
-    exit 1
-  }
-  "$lithe" -q report "$work/killed" >/dev/null
+  on_two_ranks killed
   grep -q "$((runs - done_before)) runs done, $done_before resumed, 0 failed" "$work/killed.out" || {
     echo "the resume did not redo exactly the $((runs - done_before)) unfinished runs:" >&2
     cat "$work/killed.out" >&2
@@ -155,13 +159,7 @@ if [ "$study" = allpairs ]; then
     exit 1
   }
 fi
-"$mpirun" --oversubscribe -np 2 "$lithe" run "$work/spec.yaml" --out "$work/two" \
-  >"$work/two.out" 2>"$work/two.err" || {
-  echo "mpirun failed:" >&2
-  cat "$work/two.err" >&2
-  exit 1
-}
-"$lithe" -q report "$work/two" >/dev/null
+on_two_ranks two
 
 fail=0
 # The summary table once (rank 0), and the same as one process's (a sweep's: its best rows).

@@ -32,8 +32,7 @@ void read_activity_rule(const host::YamlDoc& doc, const YAML::Node& n, const hos
 
 // A list of activity labels, each one of `valid`, none twice.
 std::vector<std::string> read_labels(const host::YamlDoc& doc, const YAML::Node& n,
-                                     const std::string& key,
-                                     const std::vector<std::string>& valid);
+                                     const std::string& key, const std::vector<std::string>& valid);
 
 // transfer.sources / transfer.targets (`key`): a list, `all`, or `{select: all | [names],
 // exclude: [names]}`, among `labels`; `learned_below` (targets only, else nullptr) receives

@@ -307,8 +307,7 @@ void plan_screened_transfer(StudyState& st, const host::Registry& reg) {
   if (!st.spec->transfer.learned_below || st.outcome.interrupted) return;
   const std::vector<std::string> targets =
       select_targets(*st.spec, st.scratch_curves, st.results.left_out);
-  st.plan.transfer =
-      plan_transfer(*st.spec, targets, reg, st.out, host::TextChecksum(st.resolved));
+  st.plan.transfer = plan_transfer(*st.spec, targets, reg, st.out, host::TextChecksum(st.resolved));
   verify_earlier_runs(st.plan.transfer);
   st.outcome.runs_total += st.plan.transfer.size();
 }

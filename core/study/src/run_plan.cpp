@@ -82,8 +82,8 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::stri
   const auto pairs = t.pairs();
   // Baselines first, targets in spec order: the analysis orders activities by first sight.
   for (const auto& target : t.targets) {
-    const bool has_pair =
-        std::any_of(pairs.begin(), pairs.end(), [&](const auto& pr) { return pr.second == target; });
+    const bool has_pair = std::any_of(pairs.begin(), pairs.end(),
+                                      [&](const auto& pr) { return pr.second == target; });
     if (!has_pair) continue;
     for (uint64_t k = 0; k < t.seeds; ++k) {
       RunPlan p = seed_plan(spec, reg, digest, target, k);

@@ -7,17 +7,17 @@
 #include <optional>
 #include <set>
 
+#include "activity_rules.h"
 #include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/suggest.h"
 #include "lithe/study/activities.h"
 #include "lithe/study/analysis.h"
-#include "activity_rules.h"
 
 namespace lithe::study {
 
-using host::SpecError;
 using detail::read_activity_set;
+using host::SpecError;
 
 const std::vector<std::string>& study_kinds() {
   static const std::vector<std::string> kinds = {name(StudyKind::scratch),
@@ -543,8 +543,7 @@ void check_run_count(const host::YamlDoc& doc, const Spec& s) {
              std::to_string(s.transfer.seeds) + ")";
   fail(doc, at, key,
        "the study plans " + std::string(c.at_most ? "up to " : "") + n(c.total()) +
-           " runs: " + parts + ", more than max_runs (" +
-           std::to_string(s.max_runs) +
+           " runs: " + parts + ", more than max_runs (" + std::to_string(s.max_runs) +
            "); lower the counts, or raise the limit with max_runs: N " +
            "(or --set max_runs=N) if the machine can hold the plan");
 }

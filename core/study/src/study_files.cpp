@@ -144,9 +144,8 @@ nlohmann::json count_json(const CacheCount& c) {
 // An interrupted study writes only summary.*: what an earlier attempt left of the analysis
 // (results.json first: its presence says all else is complete) would claim runs not done.
 void remove_study_claims(const fs::path& out) {
-  for (const char* f :
-       {"results.json", "report.html", "report.md", "curves.csv", "similarity.csv", "failures.csv",
-        "excluded.csv"})
+  for (const char* f : {"results.json", "report.html", "report.md", "curves.csv", "similarity.csv",
+                        "failures.csv", "excluded.csv"})
     fs::remove(out / f);
 }
 
@@ -214,8 +213,8 @@ void write_study_files(const fs::path& out, const Spec& spec, const host::Regist
     nlohmann::json metrics{{"encoder_cache", results.cache.json()}};
     nlohmann::json provenance = study_provenance(spec, reg, resolved, plan);
     if (!results.left_out.empty()) provenance["excluded"] = write_left_out(out, results.left_out);
-    ReportOutcome r = write_outputs(out, results.data, analysis_options(spec), provenance,
-                                    progress, metrics);
+    ReportOutcome r =
+        write_outputs(out, results.data, analysis_options(spec), provenance, progress, metrics);
     outcome.missing = r.analysis.missing;
     outcome.figures = r.figures.size();
     if (r.figures_failed)

@@ -447,14 +447,13 @@ const study::LeftOut* left_out(const study::Spec& s, const std::string& activity
 TEST_CASE("spec: activities: all is every activity the world can run, the rest listed with why",
           "[study][spec][rules]") {
   const study::Spec s =
-      test::spec_from_yaml(kRuleStudy + "activities: all\ntransfer: {}\n", "spec.yaml",
-                           registry());
+      test::spec_from_yaml(kRuleStudy + "activities: all\ntransfer: {}\n", "spec.yaml", registry());
   const std::vector<std::string> catalog = study::ActivityCatalog(registry()).names();
   CHECK(s.activities.size() + s.left_out.size() == catalog.size());
   // docs/world.md's table: these are proven unsolvable in the world model, before any search.
-  for (const char* name : {"cleaning_up_after_a_meal", "making_tea", "preserving_food",
-                           "cleaning_bedroom", "packing_car_for_trip", "serving_a_meal",
-                           "storing_the_groceries"}) {
+  for (const char* name :
+       {"cleaning_up_after_a_meal", "making_tea", "preserving_food", "cleaning_bedroom",
+        "packing_car_for_trip", "serving_a_meal", "storing_the_groceries"}) {
     INFO(name);
     const study::LeftOut* l = left_out(s, name);
     REQUIRE(l != nullptr);
@@ -499,9 +498,10 @@ TEST_CASE("spec: exclude, select and learned_below shape the sets, the transfer 
 }
 
 TEST_CASE("spec: rule mistakes name the line, key and valid choices", "[study][spec][rules]") {
-  CHECK_THAT(error_of(kRuleStudy + "activities: {select: all, exclud: [storing_food]}\ntransfer: {}\n"),
-             Catch::Contains("spec.yaml:8:27: activities.exclud: unknown key; did you mean "
-                             "'exclude'? Valid keys: select, exclude"));
+  CHECK_THAT(
+      error_of(kRuleStudy + "activities: {select: all, exclud: [storing_food]}\ntransfer: {}\n"),
+      Catch::Contains("spec.yaml:8:27: activities.exclud: unknown key; did you mean "
+                      "'exclude'? Valid keys: select, exclude"));
   CHECK_THAT(error_of(kRuleStudy + "activities: {exclude: [storng_food]}\ntransfer: {}\n"),
              Catch::Contains("spec.yaml:8:24: activities.exclude[0]: 'storng_food' is not one of "
                              "the study's activities; did you mean 'storing_food'?"));
@@ -518,8 +518,9 @@ TEST_CASE("spec: rule mistakes name the line, key and valid choices", "[study][s
              Catch::Contains("spec.yaml:9:21: transfer.targets: expected a list of activities, "
                              "all, or {select: all, exclude: [NAME, ...]} (or {learned_below: R}), "
                              "got 'al'; did you mean 'all'?"));
-  CHECK_THAT(error_of(two + "transfer: {targets: {exclude: [storing_food, locking_every_window]}}\n"),
-             Catch::Contains("transfer.targets: the rule selects no activity"));
+  CHECK_THAT(
+      error_of(two + "transfer: {targets: {exclude: [storing_food, locking_every_window]}}\n"),
+      Catch::Contains("transfer.targets: the rule selects no activity"));
 }
 
 TEST_CASE("spec: behavior100.yaml is every runnable activity, all pairs, screened targets",

@@ -84,7 +84,7 @@ struct TransferSpec {
   // scratch runs' final reward, averaged over the runs, is below R; decided once the scratch
   // phase is done (select_targets, run_plan.h), so the transfer plan is fixed after it.
   std::optional<double> learned_below;
-  uint64_t episodes = 160;           // per transfer (and baseline) run
+  uint64_t episodes = 160;  // per transfer (and baseline) run
   std::vector<uint64_t> windows{80, 160};
   uint64_t seeds = 3;  // seed index k: the learner's seed + k (as scratch run k)
   std::vector<TransferVariant> variants;
