@@ -122,6 +122,10 @@ if [ "$study" = allpairs ]; then
     cat "$work/one/excluded.csv" >&2
     exit 1
   }
+  grep -q '^- making_tea (activities): excluded by activities.exclude$' "$work/one/report.md" || {
+    echo "report.md does not list what the rules left out" >&2
+    exit 1
+  }
   if [ "$kept" -lt 2 ] || [ $((kept + dropped)) != 8 ]; then
     echo "screening: $kept targets kept (want at least 2), $dropped dropped, of 8" >&2
     exit 1

@@ -244,6 +244,19 @@ void missing_section(ReportDoc& doc, const Analysis& a) {
     doc.add(bullets(a.missing));
 }
 
+// What the spec's activity rules left out (provenance.excluded, docs/specs.md "Activity sets by
+// rule"): listed, never dropped silently.
+void left_out_section(ReportDoc& doc, const nlohmann::json& provenance) {
+  if (!provenance.contains("excluded") || !provenance["excluded"].is_array()) return;
+  std::vector<std::string> rows;
+  for (const auto& e : provenance["excluded"])
+    rows.push_back(e.value("activity", "") + " (" + e.value("rule", "") +
+                   "): " + e.value("reason", ""));
+  if (rows.empty()) return;
+  doc.add(heading(2, "Left out by the spec's rules"));
+  doc.add(bullets(rows));
+}
+
 void scratch_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
   // A similarity study has no scratch section: it never trains.
   if (a.scratch.empty() && a.transfer.empty() && !data.similarity.empty()) return;
@@ -377,6 +390,7 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
   doc.add(heading(1, title));
   options_section(doc, a, data);
   missing_section(doc, a);
+  left_out_section(doc, provenance);
   scratch_section(doc, a, data);
   similarity_section(doc, data);
   transfer_section(doc, a);
