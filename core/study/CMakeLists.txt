@@ -7,6 +7,7 @@ add_library(lithe_study STATIC
   src/metrics_csv.cpp
   src/report.cpp
   src/report_document.cpp
+  src/figure_layout.cpp
   src/report_figures.cpp
   src/report_folder.cpp
   src/report_util.cpp

@@ -10,6 +10,7 @@
 
 #include "lithe/host/files.h"
 #include "lithe/sdk/error.h"
+#include "lithe/study/figure_layout.h"
 #include "lithe/study/report.h"
 #include "report_util.h"
 
@@ -121,7 +122,7 @@ std::string render_html(const std::vector<Block>& doc, const fs::path& dir,
       "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 "
       "1em;color:#222}table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid "
       "#bbb;padding:.25em .6em;text-align:right}th{background:#eee}td:first-child{text-align:"
-      "left}figure{margin:1.5em 0}img{max-width:100%}figcaption{font-style:italic}</style>"
+      "left}figure{margin:1.5em 0;overflow-x:auto}figcaption{font-style:italic}</style>"
       "</head><body>\n";
   for (const auto& b : doc) {
     switch (b.kind) {
@@ -271,6 +272,21 @@ void scratch_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
   doc.figure("scratch");
 }
 
+// The figures' short labels and the activities they stand for, in the matrices' order.
+void labels_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
+  const FigureLayout l = figure_layout(a, data);
+  if (l.order.empty() || doc.figures.empty()) return;
+  doc.add(heading(2, "Activity labels in the figures"));
+  Table t{{"label", "activity"}, {}};
+  for (const auto& n : l.order) t.rows.push_back({l.label.at(n), n});
+  doc.add(table(t));
+  doc.add(paragraph(
+      l.clustered ? "Matrices list the activities in this order: the leaf order of an "
+                    "average-linkage clustering of the " +
+                        data.similarity[0].encoder + " similarity (docs/analysis.md, Figures)."
+                  : "Matrices list the activities in the spec's order."));
+}
+
 void similarity_section(ReportDoc& doc, const StudyData& data) {
   if (data.similarity.empty()) return;
   doc.add(heading(2, "Similarity"));
@@ -280,7 +296,7 @@ void similarity_section(ReportDoc& doc, const StudyData& data) {
     for (const auto& n : s.activities) t.header.push_back(short_name(n));
     for (size_t r = 0; r < s.activities.size(); ++r) {
       std::vector<std::string> row{short_name(s.activities[r])};
-      for (double v : s.values[r]) row.push_back(fixed(v, 2));
+      for (double v : s.values[r]) row.push_back(fixed(v, similarity_digits(s)));
       t.rows.push_back(row);
     }
     doc.add(heading(3, "Encoder " + s.encoder));
@@ -377,6 +393,7 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
   doc.add(heading(1, title));
   options_section(doc, a, data);
   missing_section(doc, a);
+  labels_section(doc, a, data);
   scratch_section(doc, a, data);
   similarity_section(doc, data);
   transfer_section(doc, a);

@@ -2,13 +2,16 @@
 // a subprocess; its data files and the script stay in figures/data so a figure can be restyled.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <sstream>
 
 #include "lithe/host/files.h"
 #include "lithe/sdk/error.h"
+#include "lithe/study/figure_layout.h"
 #include "lithe/study/report.h"
 #include "report_util.h"
 
@@ -19,8 +22,6 @@ using namespace detail;
 
 namespace {
 
-const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
-                               "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 constexpr size_t kSmoothing = 10;  // episodes of the curves' trailing moving average
 
 std::string program() {
@@ -80,72 +81,165 @@ class Script {
   std::vector<Figure> figures_;
 };
 
-std::string tics(const char* axis, const std::vector<std::string>& names) {
+// Matrices with more rows or columns than this are drawn without numbers in the cells, with
+// small labels; smaller ones print each cell's value (and interval).
+constexpr size_t kAnnotateUpTo = 12;
+// Sources drawn in a target's learning-curve figure; beyond it, those with the highest ratio.
+constexpr size_t kCurveSources = 8;
+// Point shapes that tell a scatter's targets apart (filled, then open).
+const int kTargetShapes[] = {7, 5, 9, 11, 13, 15, 6, 4, 8, 10, 12, 14};
+const char* const kMuted = "#e4e4e4";  // a cell whose interval includes the centre
+
+std::string label_of(const FigureLayout& l, const std::string& name) {
+  const auto it = l.label.find(name);
+  return it == l.label.end() ? abbreviate(name) : it->second;
+}
+std::string color_of(const FigureLayout& l, const std::string& name) {
+  const auto it = l.color.find(name);
+  return it == l.color.end() ? "#555555" : it->second;
+}
+
+size_t index_of(const std::vector<std::string>& names, const std::string& n) {
+  return static_cast<size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+}
+
+std::string tics(const char* axis, const std::vector<std::string>& names, const FigureLayout& l) {
   std::string s = std::string("set ") + axis + "tics (";
   for (size_t i = 0; i < names.size(); ++i)
-    s += (i ? ", " : "") + gq(short_name(names[i])) + " " + std::to_string(i);
+    s += (i ? ", " : "") + gq(label_of(l, names[i])) + " " + std::to_string(i);
   return s + ")\n";
 }
 
-// A heatmap annotated with its values (and intervals when given), rows from the top.
-void heatmap(Script& sc, const fs::path& dir, const Figure& f, const std::vector<std::string>& rows,
-             const std::vector<std::string>& cols, const EstimateMatrix& m, bool intervals,
-             double center) {
-  std::string matrix, labels;
+// The tics of a matrix: long labels turned so they cannot overlap.
+std::string matrix_tics(const std::vector<std::string>& rows, const std::vector<std::string>& cols,
+                        const FigureLayout& l, bool large) {
+  size_t longest = 0;
+  for (const auto& c : cols) longest = std::max(longest, label_of(l, c).size());
+  std::string s = tics("x", cols, l) + tics("y", rows, l) + "set tics nomirror scale 0\n";
+  if (large) return s + "set xtics rotate by 90 right font ',8'\nset ytics font ',8'\n";
+  return s + (longest > 10 ? "set xtics rotate by 30 right\n" : "");
+}
+
+struct HeatmapStyle {
+  double center = stats::kNaN;  // a diverging scale around it (1 for a ratio); NaN: sequential
+  bool mute = false;            // cells whose interval includes `center` drawn grey
+  bool intervals = false;       // print each cell's interval beside its value
+  int digits = 2;
+};
+
+// One heatmap's commands and size, so it can stand alone or beside another.
+struct Panel {
+  std::string body;
+  int width = 0, height = 0;
+};
+
+// The cells as gnuplot's data: the coloured matrix (NaN where muted or not measured), the muted
+// cells, the value labels; and the colour scale's range.
+struct HeatmapData {
+  std::string matrix, muted, labels;
   double lo = INFINITY, hi = -INFINITY;
+};
+HeatmapData heatmap_data(const std::vector<std::string>& rows, const std::vector<std::string>& cols,
+                         const std::function<stats::Estimate(size_t, size_t)>& at,
+                         const HeatmapStyle& st) {
+  HeatmapData d;
   for (size_t r = 0; r < rows.size(); ++r) {
     for (size_t c = 0; c < cols.size(); ++c) {
-      const auto& e = m[r][c];
-      matrix += (c ? " " : "") + cell(e.value);
+      const stats::Estimate e = at(r, c);
+      const bool muted = st.mute && !std::isnan(e.value) && !interval_excludes(e, st.center);
+      d.matrix += (c ? " " : "") + (muted ? std::string("NaN") : cell(e.value));
       if (std::isnan(e.value)) continue;
+      const std::string xy = std::to_string(c) + " " + std::to_string(r);
+      if (muted) d.muted += xy + "\n";
       if (rows[r] != cols[c]) {  // an activity's similarity to itself would flatten the scale
-        lo = std::min(lo, e.value);
-        hi = std::max(hi, e.value);
+        d.lo = std::min(d.lo, e.value);
+        d.hi = std::max(d.hi, e.value);
       }
-      labels += std::to_string(c) + " " + std::to_string(r) + " " + cell(e.value) + " " +
-                cell(e.low) + " " + cell(e.high) + "\n";
+      d.labels += xy + " " + cell(e.value) + " " + cell(e.low) + " " + cell(e.high) + "\n";
     }
-    matrix += "\n";
+    d.matrix += "\n";
   }
-  if (!(lo <= hi)) lo = hi = 0;
-  if (!std::isnan(center)) {  // diverging around `center`, e.g. 1 for a ratio
-    const double d = std::max({std::abs(hi - center), std::abs(center - lo), 1e-6});
-    lo = center - d;
-    hi = center + d;
-  } else if (hi - lo < 1e-9) {
-    lo -= 0.5;
-    hi += 0.5;
+  if (!(d.lo <= d.hi)) d.lo = d.hi = 0;
+  if (!std::isnan(st.center)) {
+    const double w = std::max({std::abs(d.hi - st.center), std::abs(st.center - d.lo), 1e-6});
+    d.lo = st.center - w;
+    d.hi = st.center + w;
+  } else if (d.hi - d.lo < 1e-9) {
+    d.lo -= 0.5;
+    d.hi += 0.5;
   }
-  const std::string mfile = sc.data(f.name + ".matrix", matrix);
-  const std::string lfile =
-      sc.data(f.name + ".labels", labels.empty() ? "0 0 NaN NaN NaN\n" : labels);
-  const bool show_ci = intervals && labels.find("NaN") == std::string::npos;
+  return d;
+}
+
+// A heatmap, rows from the top; small ones annotated with their values (and intervals).
+Panel heatmap_panel(Script& sc, const std::string& name, const std::string& title,
+                    const std::vector<std::string>& rows, const std::vector<std::string>& cols,
+                    const std::function<stats::Estimate(size_t, size_t)>& at,
+                    const HeatmapStyle& st, const FigureLayout& l) {
+  const bool large = rows.size() > kAnnotateUpTo || cols.size() > kAnnotateUpTo;
+  const HeatmapData d = heatmap_data(rows, cols, at, st);
+  const std::string mfile = sc.data(name + ".matrix", d.matrix);
   std::ostringstream b;
-  b << "set title " << gq(f.caption) << "\nunset key\n"
-    << tics("x", cols) << tics("y", rows) << "set tics nomirror scale 0\n"
-    << "set xrange [-0.5:" << cols.size() - 0.5 << "]\nset yrange [" << rows.size() - 0.5
-    << ":-0.5]\n"
+  b << (st.mute ? "set key below\n" : "unset key\n") << "set title " << gq(title) << "\n"
+    << matrix_tics(rows, cols, l, large) << "set xrange [-0.5:" << cols.size() - 0.5
+    << "]\nset yrange [" << rows.size() - 0.5 << ":-0.5]\n"
     << "set xlabel 'target'\nset ylabel 'source'\n"
-    << "set cbrange [" << number(lo) << ":" << number(hi) << "]\n"
-    << "set palette defined (0 '#3b4cc0', 0.5 '#f4f4f4', 1 '#b40426')\n"
-    << "plot " << mfile << " matrix with image, " << lfile << " using 1:2:"
-    << (show_ci ? "(sprintf(\"%.2f\\n[%.2f, %.2f]\", $3, $4, $5))" : "(sprintf(\"%.2f\", $3))")
-    << " with labels font ',11'\n";
-  const int width = 260 + 130 * static_cast<int>(cols.size());
-  const int height = 200 + (show_ci ? 80 : 60) * static_cast<int>(rows.size());
-  sc.figure(dir, f, std::max(width, 560), std::max(height, 420), b.str());
+    << "set cbrange [" << number(d.lo) << ":" << number(d.hi) << "]\n"
+    << (std::isnan(st.center) ? "set palette defined (0 '#f7fbff', 1 '#3f88c5')\n"
+                              : "set palette defined (0 '#3b4cc0', 0.5 '#f4f4f4', 1 '#b40426')\n")
+    << "plot " << mfile << " matrix with image pixels notitle";  // pixels: a browser blurs images
+  if (st.mute) {
+    const std::string fill = large ? "fs solid 1 noborder" : "fs pattern 4 border lc rgb '#b0b0b0'";
+    b << ", keyentry with boxes " << fill << " fc rgb '" << kMuted
+      << "' title 'grey: the 95% interval includes " << number(st.center) << "'";
+    if (!d.muted.empty())
+      b << ", " << sc.data(name + ".muted", d.muted)
+        << " using 1:2:(0.5):(0.5) with boxxyerror fs solid 1 noborder lc rgb '" << kMuted
+        << "' notitle";
+    if (!d.muted.empty() && !large)
+      b << ", " << sc.data(name + ".muted", d.muted)
+        << " using 1:2:(0.5):(0.5) with boxxyerror fs transparent pattern 4 noborder lc rgb "
+           "'#b0b0b0' notitle";
+  }
+  const bool show_ci = st.intervals && !large && d.labels.find("nan") == std::string::npos;
+  if (!large && !d.labels.empty()) {
+    const std::string p = "%." + std::to_string(st.digits) + "f";
+    b << ", " << sc.data(name + ".labels", d.labels) << " using 1:2:"
+      << (show_ci ? "(sprintf(\"" + p + "\\n[%.2f, %.2f]\", $3, $4, $5))"
+                  : "(sprintf(\"" + p + "\", $3))")
+      << " with labels font ',11' notitle";
+  }
+  b << "\n";
+  const int cw = large ? 13 : 130, ch = large ? 13 : (show_ci ? 80 : 60);
+  const int extra_w = large ? 330 : 260, extra_h = large ? 330 : 240;
+  return {b.str(), std::max(extra_w + cw * static_cast<int>(cols.size()), 560),
+          std::max(extra_h + ch * static_cast<int>(rows.size()), 420)};
+}
+
+void draw(Script& sc, const fs::path& dir, const Figure& f, const Panel& p) {
+  sc.figure(dir, f, p.width, p.height, p.body);
+}
+
+// Two panels side by side, the same order on their axes.
+void draw_beside(Script& sc, const fs::path& dir, const Figure& f, const Panel& left,
+                 const Panel& right) {
+  sc.figure(dir, f, left.width + right.width, std::max(left.height, right.height),
+            "set multiplot layout 1,2\n" + left.body + right.body + "unset multiplot\n");
 }
 
 // Mean lines with min..max bands, one per series.
 struct Series {
   std::string title;
   Band band;
-  const char* color = nullptr;  // nullptr: the next of kColors
+  std::string color;
 };
-void curves(Script& sc, const fs::path& dir, const Figure& f, const std::vector<Series>& series) {
+void curves(Script& sc, const fs::path& dir, const Figure& f, const std::string& title,
+            const std::vector<Series>& series) {
+  const bool many = series.size() > kAnnotateUpTo;  // the key below, in columns
   std::ostringstream b;
-  b << "set title " << gq(f.caption) << "\nset key outside right top\nset grid\n"
-    << "set xlabel 'episode'\nset ylabel 'episode reward (" << kSmoothing
+  b << "set title " << gq(title) << "\n"
+    << (many ? "set key below maxcols 6 font ',8'\n" : "set key outside right top\n")
+    << "set grid\nset xlabel 'episode'\nset ylabel 'episode reward (" << kSmoothing
     << "-episode moving average)'\nset style fill transparent solid 0.18 noborder\nplot ";
   for (size_t i = 0; i < series.size(); ++i) {
     std::string text;
@@ -154,118 +248,248 @@ void curves(Script& sc, const fs::path& dir, const Figure& f, const std::vector<
       text += std::to_string(e + 1) + " " + cell(band.mean[e]) + " " + cell(band.low[e]) + " " +
               cell(band.high[e]) + "\n";
     const std::string file = sc.data(f.name + "." + std::to_string(i), text);
-    const char* color = series[i].color ? series[i].color : kColors[i % std::size(kColors)];
+    const std::string& color = series[i].color;
     b << (i ? ", " : "") << file << " using 1:3:4 with filledcurves lc rgb '" << color
       << "' notitle, " << file << " using 1:2 with lines lw 2 lc rgb '" << color << "' title "
       << gq(series[i].title);
   }
   b << "\n";
-  sc.figure(dir, f, 1000, 520, b.str());
+  const int key_rows = many ? static_cast<int>((series.size() + 5) / 6) : 0;
+  sc.figure(dir, f, 1000, 520 + 16 * key_rows, b.str());
 }
 
 // Scratch learning curves of every activity, one figure.
-void scratch_figure(Script& sc, const fs::path& figdir, const Analysis& a, const StudyData& data) {
+void scratch_figure(Script& sc, const fs::path& figdir, const Analysis& a, const StudyData& data,
+                    const FigureLayout& l) {
   std::vector<Series> s;
   for (const auto& r : a.scratch)
-    s.push_back({short_name(r.activity),
-                 curve_band(data, Phase::scratch, "", r.activity, kScratchVariant, kSmoothing)});
+    s.push_back({label_of(l, r.activity),
+                 curve_band(data, Phase::scratch, "", r.activity, kScratchVariant, kSmoothing),
+                 color_of(l, r.activity)});
   curves(sc, figdir, {"scratch_curves", "Scratch learning curves (mean over runs, band: min..max)"},
-         s);
+         "Scratch learning curves", s);
 }
 
 // One heatmap per encoder: rows sources, columns targets as in the paper; the whole matrix
 // without a transfer study.
 void similarity_figures(Script& sc, const fs::path& figdir, const Analysis& a,
-                        const StudyData& data) {
+                        const StudyData& data, const FigureLayout& l) {
   for (const auto& sim : data.similarity) {
-    const auto& rows = a.sources.empty() ? sim.activities : a.sources;
-    const auto& cols = a.targets.empty() ? sim.activities : a.targets;
-    EstimateMatrix m(rows.size(), std::vector<stats::Estimate>(cols.size()));
-    for (size_t r = 0; r < rows.size(); ++r)
-      for (size_t c = 0; c < cols.size(); ++c) m[r][c].value = sim.at(rows[r], cols[c]);
-    heatmap(sc, figdir,
-            {"similarity_" + sim.encoder, "Similarity of the descriptions (" + sim.encoder + ")"},
-            rows, cols, m, false, stats::kNaN);
+    const auto rows = l.ordered(a.sources.empty() ? sim.activities : a.sources);
+    const auto cols = l.ordered(a.targets.empty() ? sim.activities : a.targets);
+    const std::string name = "similarity_" + sim.encoder;
+    const Panel p = heatmap_panel(
+        sc, name, "Similarity (" + sim.encoder + ")", rows, cols,
+        [&](size_t r, size_t c) { return stats::Estimate{sim.at(rows[r], cols[c])}; },
+        {stats::kNaN, false, false, similarity_digits(sim)}, l);
+    draw(sc, figdir,
+         {name, "Similarity of the descriptions (" + sim.encoder + ")" +
+                    (l.clustered ? ", activities ordered by clustering" : "")},
+         p);
   }
 }
 
-// One heatmap per variant and window.
-void ratio_figures(Script& sc, const fs::path& figdir, const Analysis& a) {
+// A bar per activity, sorted, from 1 to its mean ratio; `means` by activity.
+Panel bars_panel(Script& sc, const std::string& name, const std::string& title,
+                 std::vector<std::pair<std::string, double>> means, const FigureLayout& l) {
+  std::stable_sort(means.begin(), means.end(),
+                   [](const auto& x, const auto& y) { return x.second > y.second; });
+  std::string text, labels;
+  for (size_t i = 0; i < means.size(); ++i) {
+    text += std::to_string(i) + " " + cell(means[i].second) + " 0x" +
+            color_of(l, means[i].first).substr(1) + "\n";
+    labels += (i ? ", " : "") + gq(label_of(l, means[i].first)) + " " + std::to_string(i);
+  }
+  const std::string file = sc.data(name, text);
+  const bool large = means.size() > kAnnotateUpTo;
+  std::ostringstream b;
+  b << "unset key\nset title " << gq(title) << "\nset ytics (" << labels << ")"
+    << (large ? " font ',8'" : "") << "\nset yrange [" << means.size() - 0.5
+    << ":-0.5]\nset xlabel 'mean transfer ratio'\nset grid x\n"
+    << "set arrow 1 from first 1, graph 0 to first 1, graph 1 nohead lc rgb '#555555'\n"
+    << "plot " << file
+    << " using 2:1:(1):2:($1-0.38):($1+0.38):3 with boxxyerror fs solid 0.8 lc rgb variable, "
+    << file << " using 2:1:(sprintf('%.2f', $2)) with labels left offset 0.5,0 font ',8'\n";
+  return {b.str(), 560, 160 + (large ? 13 : 30) * static_cast<int>(means.size())};
+}
+
+// Per source the mean ratio over its targets (good sources), per target over its sources
+// (targets that transfer helps).
+void marginal_figure(Script& sc, const fs::path& figdir, const Figure& f, const Analysis& a,
+                     const EstimateMatrix& m, const FigureLayout& l) {
+  std::vector<std::pair<std::string, double>> by_source, by_target;
+  std::vector<double> tsum(a.targets.size(), 0), tn(a.targets.size(), 0);
+  for (size_t s = 0; s < a.sources.size(); ++s) {
+    double sum = 0, n = 0;
+    for (size_t t = 0; t < a.targets.size(); ++t)
+      if (!std::isnan(m[s][t].value)) {
+        sum += m[s][t].value;
+        ++n;
+        tsum[t] += m[s][t].value;
+        ++tn[t];
+      }
+    if (n > 0) by_source.emplace_back(a.sources[s], sum / n);
+  }
+  for (size_t t = 0; t < a.targets.size(); ++t)
+    if (tn[t] > 0) by_target.emplace_back(a.targets[t], tsum[t] / tn[t]);
+  if (by_source.size() < 2 || by_target.size() < 2) return;
+  draw_beside(sc, figdir, f,
+              bars_panel(sc, f.name + ".sources", "per source, over its targets", by_source, l),
+              bars_panel(sc, f.name + ".targets", "per target, over its sources", by_target, l));
+}
+
+// One heatmap per variant and window (beside the headline similarity when clustered), and the
+// per-source and per-target means.
+void ratio_figures(Script& sc, const fs::path& figdir, const Analysis& a, const StudyData& data,
+                   const FigureLayout& l) {
+  const auto rows = l.ordered(a.sources), cols = l.ordered(a.targets);
   for (const auto& m : a.transfer)
-    for (const auto& [w, mat] : m.ratio)
-      heatmap(
-          sc, figdir,
-          {"ratio_" + m.variant + "_W" + std::to_string(w),
-           "Transfer ratio, first " + std::to_string(w) + " episodes (" + m.variant + ", 95% CI)"},
-          a.sources, a.targets, mat, true, 1.0);
+    for (const auto& [w, mat] : m.ratio) {
+      const std::string name = "ratio_" + m.variant + "_W" + std::to_string(w);
+      const EstimateMatrix& ratio = mat;  // captured below: no structured binding (clang < 16)
+      const Panel p = heatmap_panel(
+          sc, name, "Transfer ratio, first " + std::to_string(w) + " episodes (" + m.variant + ")",
+          rows, cols,
+          [&](size_t r, size_t c) {
+            return ratio[index_of(a.sources, rows[r])][index_of(a.targets, cols[c])];
+          },
+          {1.0, true, true, 2}, l);
+      const std::string caption = "Transfer ratio, first " + std::to_string(w) + " episodes (" +
+                                  m.variant +
+                                  "); coloured where the 95% interval excludes 1, grey where it "
+                                  "includes 1, blank: not measured";
+      if (l.clustered && !data.similarity.empty()) {
+        const SimilarityMatrix& sim = data.similarity[0];
+        const Panel s = heatmap_panel(
+            sc, name + ".similarity", "Similarity (" + sim.encoder + ")", rows, cols,
+            [&](size_t r, size_t c) { return stats::Estimate{sim.at(rows[r], cols[c])}; },
+            {stats::kNaN, false, false, similarity_digits(sim)}, l);
+        draw_beside(sc, figdir,
+                    {name, caption + "; beside the similarity (" + sim.encoder +
+                               "), both ordered by clustering"},
+                    s, p);
+      } else {
+        draw(sc, figdir, {name, caption}, p);
+      }
+      marginal_figure(sc, figdir,
+                      {name + "_means", "Mean transfer ratio per source and per target, first " +
+                                            std::to_string(w) + " episodes (" + m.variant + ")"},
+                      a, ratio, l);
+    }
+}
+
+// The sources a target's curve figure draws: all, or the kCurveSources with the highest ratio at
+// the largest window.
+std::vector<std::string> curve_sources(const Analysis& a, const VariantMeasures* m, size_t t) {
+  if (a.sources.size() <= kCurveSources || !m || m->ratio.empty()) return a.sources;
+  const EstimateMatrix& r = m->ratio.rbegin()->second;
+  std::vector<size_t> idx;
+  for (size_t s = 0; s < a.sources.size(); ++s)
+    if (!std::isnan(r[s][t].value)) idx.push_back(s);
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](size_t x, size_t y) { return r[x][t].value > r[y][t].value; });
+  idx.resize(std::min(idx.size(), kCurveSources));
+  std::vector<std::string> out;
+  for (size_t s : idx) out.push_back(a.sources[s]);
+  return out;
 }
 
 // One figure per variant and target: scratch against each source.
 void transfer_curve_figures(Script& sc, const fs::path& figdir, const Analysis& a,
-                            const StudyData& data) {
-  for (const auto& v : a.variants)
-    for (const auto& t : a.targets) {
-      std::vector<Series> s{{"scratch",
-                             curve_band(data, Phase::transfer, "", t, kScratchVariant, kSmoothing),
-                             "#000000"}};
-      for (const auto& src : a.sources) {
-        Band b = curve_band(data, Phase::transfer, src, t, v, kSmoothing);
-        if (!b.mean.empty()) s.push_back({"from " + short_name(src), std::move(b)});
+                            const StudyData& data, const FigureLayout& l) {
+  for (const auto& v : a.variants) {
+    const VariantMeasures* m = nullptr;
+    for (const auto& x : a.transfer)
+      if (x.variant == v) m = &x;
+    for (size_t t = 0; t < a.targets.size(); ++t) {
+      const std::string& target = a.targets[t];
+      std::vector<Series> s{
+          {"scratch", curve_band(data, Phase::transfer, "", target, kScratchVariant, kSmoothing),
+           "#000000"}};
+      const auto sources = curve_sources(a, m, t);
+      for (const auto& src : sources) {
+        Band b = curve_band(data, Phase::transfer, src, target, v, kSmoothing);
+        if (!b.mean.empty())
+          s.push_back({"from " + label_of(l, src), std::move(b), color_of(l, src)});
       }
+      const std::string which =
+          sources.size() < a.sources.size()
+              ? "the " + std::to_string(sources.size()) + " sources with the highest ratio"
+              : "each source";
       curves(sc, figdir,
-             {"curves_" + t + "_" + v, "Learning " + short_name(t) +
-                                           ": scratch against each source (" + v +
-                                           ", mean over seeds, band: min..max)"},
-             s);
+             {"curves_" + target + "_" + v, "Learning " + target + ": scratch against " + which +
+                                                " (" + v + ", mean over seeds, band: min..max)"},
+             label_of(l, target) + ": scratch and " + which + " (" + v + ")", s);
     }
+  }
 }
 
-// Similarity against transfer ratio for one pooled correlation (encoder, variant, window), one
-// point series per target; nothing when it has no points.
+// Similarity against transfer ratio for one pooled correlation: coloured by source (as in every
+// figure), shaped by target; a large study's pairs as plain points. Nothing without points.
 void scatter_figure(Script& sc, const fs::path& figdir, const Analysis& a, const Correlation& c,
-                    const VariantMeasures& m, const SimilarityMatrix& sim) {
-  const std::string name =
-      "scatter_" + c.encoder + "_" + c.variant + "_W" + std::to_string(c.window);
-  std::ostringstream b;
-  b << "set title "
-    << gq("Similarity (" + c.encoder + ") against transfer ratio, first " +
-          std::to_string(c.window) + " episodes: Spearman " + fixed(c.spearman.value, 2) +
-          ", Pearson " + fixed(c.pearson.value, 2))
-    << "\nset key outside right top\nset grid\nset xlabel 'similarity'\n"
-    << "set ylabel 'transfer ratio (95% CI)'\nset offsets graph 0.05, graph 0.05, graph 0.1, "
-       "graph 0.1\nplot ";
+                    const VariantMeasures& m, const SimilarityMatrix& sim, const FigureLayout& l) {
+  const std::string w = std::to_string(c.window);
+  const std::string name = "scatter_" + c.encoder + "_" + c.variant + "_W" + w;
+  const bool large = a.sources.size() > kAnnotateUpTo || a.targets.size() > kAnnotateUpTo;
+  std::string plots, keys;
+  std::vector<bool> target_seen(a.targets.size(), false);
   double xmin = INFINITY, xmax = -INFINITY;
-  size_t k = 0;
-  for (size_t t = 0; t < a.targets.size(); ++t) {
+  for (size_t s = 0; s < a.sources.size(); ++s) {
     std::string text;
-    for (size_t s = 0; s < a.sources.size(); ++s) {
+    for (size_t t = 0; t < a.targets.size(); ++t) {
       const auto& e = m.ratio.at(c.window)[s][t];
       const double x = sim.at(a.sources[s], a.targets[t]);
       if (std::isnan(e.value) || std::isnan(x)) continue;
       xmin = std::min(xmin, x);
       xmax = std::max(xmax, x);
+      target_seen[t] = true;
       text += cell(x) + " " + cell(e.value) + " " + cell(std::isnan(e.low) ? e.value : e.low) +
-              " " + cell(std::isnan(e.high) ? e.value : e.high) + "\n";
+              " " + cell(std::isnan(e.high) ? e.value : e.high) + " " +
+              std::to_string(kTargetShapes[t % std::size(kTargetShapes)]) + "\n";
     }
     if (text.empty()) continue;
-    const std::string file = sc.data(name + "." + std::to_string(t), text);
-    b << (k ? ", " : "") << file << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lc rgb '"
-      << kColors[k % std::size(kColors)] << "' title " << gq("to " + short_name(a.targets[t]));
-    ++k;
+    const std::string file = sc.data(name + "." + std::to_string(s), text);
+    const std::string color = "lc rgb '" + color_of(l, a.sources[s]) + "'";
+    if (large) {
+      plots += ", " + file + " using 1:2 with points pt 7 ps 0.5 " + color + " notitle";
+      continue;
+    }
+    plots += ", " + file + " using 1:2:3:4 with yerrorbars pt -1 " + color + " notitle, " + file +
+             " using 1:2:5 with points pt variable ps 1.4 " + color + " notitle";
+    keys +=
+        ", keyentry with lines lw 4 " + color + " title " + gq("from " + label_of(l, a.sources[s]));
   }
-  if (k == 0) return;
+  if (plots.empty()) return;
+  for (size_t t = 0; t < a.targets.size() && !large; ++t)
+    if (target_seen[t])
+      keys += ", keyentry with points pt " +
+              std::to_string(kTargetShapes[t % std::size(kTargetShapes)]) +
+              " ps 1.4 lc rgb '#333333' title " + gq("to " + label_of(l, a.targets[t]));
+  std::ostringstream b;
+  b << "set title "
+    << gq("Similarity (" + c.encoder + ") and transfer ratio, first " + w + " episodes: Spearman " +
+          fixed(c.spearman.value, 2) + ", Pearson " + fixed(c.pearson.value, 2))
+    << "\n"
+    << (large ? "set key below\n" : "set key outside right top\n")
+    << "set grid\nset xlabel 'similarity'\nset format x '%." << similarity_digits(sim) << "f'\n"
+    << "set ylabel 'transfer ratio" << (large ? "" : " (95% CI)")
+    << "'\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n"
+    << "set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead lc rgb '#999999'\n"
+    << "plot " << plots.substr(2);
   if (!std::isnan(c.slope))
     b << ", [" << number(xmin) << ":" << number(xmax) << "] " << number(c.slope) << "*x+"
       << number(c.intercept) << " with lines lw 2 dt 2 lc rgb '#333333' title 'least squares'";
-  b << ", 1 with lines lc rgb '#999999' notitle\n";
-  sc.figure(figdir,
-            {name, "Similarity (" + c.encoder + ") against transfer ratio, first " +
-                       std::to_string(c.window) + " episodes (" + c.variant + ")"},
-            1000, 560, b.str());
+  b << keys << "\n";
+  sc.figure(
+      figdir,
+      {name, "Similarity (" + c.encoder + ") against transfer ratio, first " + w + " episodes (" +
+                 c.variant + ")" + (large ? "" : "; colour: source, shape: target")},
+      1000, 560, b.str());
 }
 
 // One scatter per encoder, variant and window: the pooled correlations (no target).
-void scatter_figures(Script& sc, const fs::path& figdir, const Analysis& a, const StudyData& data) {
+void scatter_figures(Script& sc, const fs::path& figdir, const Analysis& a, const StudyData& data,
+                     const FigureLayout& l) {
   for (const auto& c : a.correlation) {
     if (!c.target.empty()) continue;
     const VariantMeasures* m = nullptr;
@@ -275,7 +499,7 @@ void scatter_figures(Script& sc, const fs::path& figdir, const Analysis& a, cons
     for (const auto& x : data.similarity)
       if (x.encoder == c.encoder) sim = &x;
     if (!m || !sim) continue;
-    scatter_figure(sc, figdir, a, c, *m, *sim);
+    scatter_figure(sc, figdir, a, c, *m, *sim, l);
   }
 }
 
@@ -314,11 +538,12 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
                 dir.string() + "` to draw the figures");
   const fs::path figdir = dir / "figures";
   Script sc(figdir / "data");
-  if (!a.scratch.empty()) scratch_figure(sc, figdir, a, data);
-  similarity_figures(sc, figdir, a, data);
-  ratio_figures(sc, figdir, a);
-  transfer_curve_figures(sc, figdir, a, data);
-  scatter_figures(sc, figdir, a, data);
+  const FigureLayout l = figure_layout(a, data);
+  if (!a.scratch.empty()) scratch_figure(sc, figdir, a, data, l);
+  similarity_figures(sc, figdir, a, data, l);
+  ratio_figures(sc, figdir, a, data, l);
+  transfer_curve_figures(sc, figdir, a, data, l);
+  scatter_figures(sc, figdir, a, data, l);
   if (sc.figures().empty()) return {};
   run_gnuplot(figdir, sc);
   return sc.figures();
