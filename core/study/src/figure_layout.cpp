@@ -51,8 +51,8 @@ namespace {
 
 bool filler(const std::string& w) {
   static const std::set<std::string> words{
-      "a",    "an",  "the", "of",   "in",   "on",  "at",    "to",   "for",   "from", "and",
-      "into", "off", "out", "with", "away", "up",  "after", "your", "every", "all",  "some"};
+      "a",    "an",  "the", "of",   "in",   "on", "at",    "to",   "for",   "from", "and",
+      "into", "off", "out", "with", "away", "up", "after", "your", "every", "all",  "some"};
   return words.count(w) > 0;
 }
 
@@ -69,19 +69,20 @@ std::vector<std::string> words_of(const std::string& name) {
   return w;
 }
 
-// Level 0: the paper's name or three content words of four letters; 1: every content word;
-// 2: every word; 3: the name itself.
+// Level 0: the paper's name or three content words of four letters; 1: every content word of
+// four letters; 2: of eight; 3: every word of eight; 4: the name itself.
 std::string label_at(const std::string& name, int level) {
   if (level == 0)
     for (const auto& p : paper_table1())
       if (name == p.activity) return p.short_name;
-  if (level >= 3) return name;
+  if (level >= 4) return name;
+  const size_t letters = level < 2 ? 4 : 8;
   std::string s;
   size_t used = 0;
   for (const auto& w : words_of(name)) {
-    if (level < 2 && filler(w)) continue;
+    if (level < 3 && filler(w)) continue;
     if (level == 0 && used == 3) break;
-    s += (used++ ? " " : "") + w.substr(0, 4);
+    s += (used++ ? " " : "") + w.substr(0, letters);
   }
   return s.empty() ? name : s;
 }
@@ -94,18 +95,18 @@ std::map<std::string, std::string> unique_labels(const std::vector<std::string>&
   std::map<std::string, int> level;
   std::map<std::string, std::string> label;
   for (const auto& a : activities) label[a] = label_at(a, level[a] = 0);
-  // Names sharing a label take the next level; names are unique, so level 3 always separates.
+  // Names sharing a label take the next level; names are unique, so level 4 always separates.
   for (bool changed = true; changed;) {
     changed = false;
     std::map<std::string, int> uses;
     for (const auto& [a, l] : label) ++uses[l];
     for (auto& [a, l] : label)
-      if (uses[l] > 1 && level[a] < 3) {
+      if (uses[l] > 1 && level[a] < 4) {
         l = label_at(a, ++level[a]);
         changed = true;
       }
   }
-  // A label that is another activity's full name (possible only at level 3): number it.
+  // A label that is another activity's full name (possible only at level 4): number it.
   std::map<std::string, int> seen;
   for (const auto& a : activities) {
     const int k = ++seen[label[a]];

@@ -180,7 +180,8 @@ Panel heatmap_panel(Script& sc, const std::string& name, const std::string& titl
   const HeatmapData d = heatmap_data(rows, cols, at, st);
   const std::string mfile = sc.data(name + ".matrix", d.matrix);
   std::ostringstream b;
-  b << (st.mute ? "set key below\n" : "unset key\n") << "set title " << gq(title) << "\n"
+  b << (st.mute ? "set key above\n" : "unset key\n") << "set title " << gq(title) << "\n"
+    << "set tmargin 5\n"  // the same in every heatmap: panels side by side align
     << matrix_tics(rows, cols, l, large) << "set xrange [-0.5:" << cols.size() - 0.5
     << "]\nset yrange [" << rows.size() - 0.5 << ":-0.5]\n"
     << "set xlabel 'target'\nset ylabel 'source'\n"
@@ -227,6 +228,51 @@ void draw_beside(Script& sc, const fs::path& dir, const Figure& f, const Panel& 
             "set multiplot layout 1,2\n" + left.body + right.body + "unset multiplot\n");
 }
 
+// A tic step that puts at most about six tics over `span`: 1, 2 or 5 times a power of ten.
+double tic_step(double span) {
+  const double raw = std::max(span, 1e-9) / 6;
+  const double p = std::pow(10, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+// A bar per activity, sorted, from `from` (1 for a ratio) to its value.
+struct Bars {
+  std::string title, xlabel;
+  double from = 1;
+  std::vector<std::pair<std::string, double>> values;  // by activity
+};
+Panel bars_panel(Script& sc, const std::string& name, Bars bars, const FigureLayout& l) {
+  auto& v = bars.values;
+  std::stable_sort(v.begin(), v.end(),
+                   [](const auto& x, const auto& y) { return x.second > y.second; });
+  std::string text, labels;
+  double lo = bars.from, hi = bars.from;
+  for (size_t i = 0; i < v.size(); ++i) {
+    text += std::to_string(i) + " " + cell(v[i].second) + " 0x" +
+            color_of(l, v[i].first).substr(1) + "\n";
+    labels += (i ? ", " : "") + gq(label_of(l, v[i].first)) + " " + std::to_string(i);
+    lo = std::min(lo, v[i].second);
+    hi = std::max(hi, v[i].second);
+  }
+  const std::string file = sc.data(name, text), from = number(bars.from);
+  const bool large = v.size() > kAnnotateUpTo;
+  std::ostringstream b;
+  b << "unset key\nset title " << gq(bars.title) << "\nset ytics (" << labels << ")"
+    << (large ? " font ',8'" : "") << "\nset yrange [" << v.size() - 0.5 << ":-0.5]\nset xlabel "
+    << gq(bars.xlabel) << "\nset grid x\nset xtics " << number(tic_step(hi - lo)) << "\n"
+    << "set offsets graph 0.12, graph 0.12, 0, 0\n"  // room for the values at the bars' ends
+    << "set arrow 1 from first " << from << ", graph 0 to first " << from
+    << ", graph 1 nohead lc rgb '#555555'\n"
+    << "plot " << file << " using 2:1:(" << from
+    << "):2:($1-0.38):($1+0.38):3 with boxxyerror fs solid 0.8 lc rgb variable, " << file
+    << " using ($2 >= " << from << " ? $2 : NaN):1:(sprintf('%.2f', $2)) with labels left offset "
+    << "0.5,0 font ',8', " << file << " using ($2 < " << from
+    << " ? $2 : NaN):1:(sprintf('%.2f', $2)) with labels right offset -0.5,0 font ',8'\n";
+  return {b.str(), 560, 160 + (large ? 13 : 30) * static_cast<int>(v.size())};
+}
+
 // Mean lines with min..max bands, one per series.
 struct Series {
   std::string title;
@@ -258,9 +304,20 @@ void curves(Script& sc, const fs::path& dir, const Figure& f, const std::string&
   sc.figure(dir, f, 1000, 520 + 16 * key_rows, b.str());
 }
 
-// Scratch learning curves of every activity, one figure.
+// Scratch learning curves of every activity, one figure; beyond kAnnotateUpTo activities (too
+// many curves to tell apart) their final rewards as sorted bars instead.
 void scratch_figure(Script& sc, const fs::path& figdir, const Analysis& a, const StudyData& data,
                     const FigureLayout& l) {
+  if (a.scratch.size() > kAnnotateUpTo) {
+    Bars bars{"Scratch: final mean reward, mean over runs", "final mean reward", 0, {}};
+    for (const auto& r : a.scratch)
+      if (!std::isnan(r.final_over_runs.value))
+        bars.values.emplace_back(r.activity, r.final_over_runs.value);
+    draw(sc, figdir,
+         {"scratch_finals", "Scratch: final mean reward of each activity (mean over runs), sorted"},
+         bars_panel(sc, "scratch_finals", bars, l));
+    return;
+  }
   std::vector<Series> s;
   for (const auto& r : a.scratch)
     s.push_back({label_of(l, r.activity),
@@ -289,30 +346,6 @@ void similarity_figures(Script& sc, const fs::path& figdir, const Analysis& a,
   }
 }
 
-// A bar per activity, sorted, from 1 to its mean ratio; `means` by activity.
-Panel bars_panel(Script& sc, const std::string& name, const std::string& title,
-                 std::vector<std::pair<std::string, double>> means, const FigureLayout& l) {
-  std::stable_sort(means.begin(), means.end(),
-                   [](const auto& x, const auto& y) { return x.second > y.second; });
-  std::string text, labels;
-  for (size_t i = 0; i < means.size(); ++i) {
-    text += std::to_string(i) + " " + cell(means[i].second) + " 0x" +
-            color_of(l, means[i].first).substr(1) + "\n";
-    labels += (i ? ", " : "") + gq(label_of(l, means[i].first)) + " " + std::to_string(i);
-  }
-  const std::string file = sc.data(name, text);
-  const bool large = means.size() > kAnnotateUpTo;
-  std::ostringstream b;
-  b << "unset key\nset title " << gq(title) << "\nset ytics (" << labels << ")"
-    << (large ? " font ',8'" : "") << "\nset yrange [" << means.size() - 0.5
-    << ":-0.5]\nset xlabel 'mean transfer ratio'\nset grid x\n"
-    << "set arrow 1 from first 1, graph 0 to first 1, graph 1 nohead lc rgb '#555555'\n"
-    << "plot " << file
-    << " using 2:1:(1):2:($1-0.38):($1+0.38):3 with boxxyerror fs solid 0.8 lc rgb variable, "
-    << file << " using 2:1:(sprintf('%.2f', $2)) with labels left offset 0.5,0 font ',8'\n";
-  return {b.str(), 560, 160 + (large ? 13 : 30) * static_cast<int>(means.size())};
-}
-
 // Per source the mean ratio over its targets (good sources), per target over its sources
 // (targets that transfer helps).
 void marginal_figure(Script& sc, const fs::path& figdir, const Figure& f, const Analysis& a,
@@ -333,9 +366,12 @@ void marginal_figure(Script& sc, const fs::path& figdir, const Figure& f, const 
   for (size_t t = 0; t < a.targets.size(); ++t)
     if (tn[t] > 0) by_target.emplace_back(a.targets[t], tsum[t] / tn[t]);
   if (by_source.size() < 2 || by_target.size() < 2) return;
-  draw_beside(sc, figdir, f,
-              bars_panel(sc, f.name + ".sources", "per source, over its targets", by_source, l),
-              bars_panel(sc, f.name + ".targets", "per target, over its sources", by_target, l));
+  draw_beside(
+      sc, figdir, f,
+      bars_panel(sc, f.name + ".sources",
+                 {"Sources: mean over their targets", "mean transfer ratio", 1, by_source}, l),
+      bars_panel(sc, f.name + ".targets",
+                 {"Targets: mean over their sources", "mean transfer ratio", 1, by_target}, l));
 }
 
 // One heatmap per variant and window (beside the headline similarity when clustered), and the
@@ -470,7 +506,7 @@ void scatter_figure(Script& sc, const fs::path& figdir, const Analysis& a, const
     << gq("Similarity (" + c.encoder + ") and transfer ratio, first " + w + " episodes: Spearman " +
           fixed(c.spearman.value, 2) + ", Pearson " + fixed(c.pearson.value, 2))
     << "\n"
-    << (large ? "set key below\n" : "set key outside right top\n")
+    << (large ? "set key top left\n" : "set key outside right top\n")
     << "set grid\nset xlabel 'similarity'\nset format x '%." << similarity_digits(sim) << "f'\n"
     << "set ylabel 'transfer ratio" << (large ? "" : " (95% CI)")
     << "'\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n"

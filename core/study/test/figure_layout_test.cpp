@@ -95,8 +95,8 @@ TEST_CASE("labels are short, unique and deterministic over BEHAVIOR-100", "[repo
   CHECK(labels.at("storing_food") == "food");  // the paper's own
   CHECK(labels.at("assembling_gift_baskets") == "asse gift bask");
   // Colliding abbreviations take more of their words; the rest keep theirs.
-  const auto close = unique_labels({"packing_lunches_for_kids", "packing_lunches_for_kids_today",
-                                    "bottling_fruit"});
+  const auto close = unique_labels(
+      {"packing_lunches_for_kids", "packing_lunches_for_kids_today", "bottling_fruit"});
   CHECK(close.at("packing_lunches_for_kids") == "pack lunc kids");
   CHECK(close.at("packing_lunches_for_kids_today") == "pack lunc kids toda");
   CHECK(close.at("bottling_fruit") == "bott frui");
@@ -143,7 +143,7 @@ TEST_CASE("a source has one colour in every plot of a study", "[report][figures]
     CHECK(plots[source] >= 4);  // curve figures of both variants and the scatters
     all.insert(*c.begin());
   }
-  CHECK(all.size() == 3);  // and sources differ from each other
+  CHECK(all.size() == 3);                               // and sources differ from each other
   CHECK(*colors["food"].begin() == activity_color(0));  // the spec's first activity
 }
 
@@ -171,8 +171,8 @@ TEST_CASE("ratio cells whose interval includes 1 are drawn muted, the others col
   REQUIRE(expected_matrix.find('x') != std::string::npos);
   const fs::path data = dir / "figures" / "data";
   CHECK(slurp(data / "ratio_default_W20.muted") == expected_muted);
-  std::string matrix = std::regex_replace(slurp(data / "ratio_default_W20.matrix"),
-                                          std::regex("[-0-9.e]+"), "x");
+  std::string matrix =
+      std::regex_replace(slurp(data / "ratio_default_W20.matrix"), std::regex("[-0-9.e]+"), "x");
   CHECK(matrix == expected_matrix);
   CHECK_THAT(gp, Catch::Contains("title 'grey: the 95% interval includes 1'"));
 }

@@ -32,9 +32,9 @@ std::string abbreviate(const std::string& activity);
 
 // The layout of one study's figures.
 struct FigureLayout {
-  std::vector<std::string> activities;  // the spec's order: every activity the study names
-  std::vector<std::string> order;       // the matrices' order (the spec's, or clustered)
-  bool clustered = false;               // `order` is the clustering's
+  std::vector<std::string> activities;       // the spec's order: every activity the study names
+  std::vector<std::string> order;            // the matrices' order (the spec's, or clustered)
+  bool clustered = false;                    // `order` is the clustering's
   std::map<std::string, std::string> label;  // activity -> short label, unique in the study
   std::map<std::string, std::string> color;  // activity -> "#rrggbb", by its spec position
 
@@ -48,7 +48,7 @@ struct FigureLayout {
 FigureLayout figure_layout(const Analysis& a, const StudyData& data);
 
 // Labels for `activities`, unique: abbreviate(), and where two collide, more of each name's
-// words, then a number.
+// words, then longer prefixes (eight letters), then the whole name, then a number.
 std::map<std::string, std::string> unique_labels(const std::vector<std::string>& activities);
 
 // The colour of the activity at `index` of the spec's order: a ten-colour qualitative palette,
