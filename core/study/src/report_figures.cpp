@@ -426,6 +426,7 @@ std::vector<std::string> curve_sources(const Analysis& a, const VariantMeasures*
                    [&](size_t x, size_t y) { return r[x][t].value > r[y][t].value; });
   idx.resize(std::min(idx.size(), kCurveSources));
   std::vector<std::string> out;
+  out.reserve(idx.size());
   for (size_t s : idx) out.push_back(a.sources[s]);
   return out;
 }
