@@ -16,3 +16,9 @@ if(LITHE_BUILD_TESTS AND LITHE_BUILD_PYTHON)
   set_tests_properties(bench:sb3_crosscheck PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
                        TIMEOUT 60)
 endif()
+
+# The analysis at the all-pairs study's size (docs/benchmarks.md, "Analysis").
+add_executable(analysis_bench analysis_bench.cpp)
+target_link_libraries(analysis_bench PRIVATE lithe_study lithe_study_test_support
+                      nlohmann_json::nlohmann_json)
+lithe_target_defaults(analysis_bench)

@@ -4,7 +4,9 @@ add_library(lithe_study STATIC
   src/analysis.cpp
   src/executor.cpp
   src/kinds.cpp
+  src/mantel.cpp
   src/metrics_csv.cpp
+  src/parallel.cpp
   src/report.cpp
   src/report_document.cpp
   src/report_figures.cpp
@@ -13,6 +15,7 @@ add_library(lithe_study STATIC
   src/run.cpp
   src/run_files.cpp
   src/run_plan.cpp
+  src/selection.cpp
   src/similarity.cpp
   src/spec.cpp
   src/stats.cpp

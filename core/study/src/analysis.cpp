@@ -3,17 +3,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <set>
 #include <tuple>
 
 #include "lithe/sdk/error.h"
+#include "mantel.h"
+#include "parallel.h"
+#include "selection.h"
 #include "transfer_measures.h"
 
 namespace lithe::study {
 
+using detail::mean_estimate;
 using detail::mean_ratio;
 using detail::PairRuns;
 using detail::RunFigures;
+using detail::stream;
 using stats::Estimate;
 using stats::Groups;
 using stats::kNaN;
@@ -46,16 +52,6 @@ double final_reward(const std::vector<double>& reward, double fraction) {
 }
 
 namespace {
-
-// Each statistic gets its own bootstrap stream, so its interval does not depend on which other
-// statistics were computed before it.
-stats::BootstrapOptions stream(const stats::BootstrapOptions& base, const std::string& label) {
-  uint64_t h = 1469598103934665603ULL;  // FNV-1a
-  for (unsigned char c : label) h = (h ^ c) * 1099511628211ULL;
-  stats::BootstrapOptions o = base;
-  o.seed = stats::Rng(base.seed ^ h).next();
-  return o;
-}
 
 std::string pair_label(const std::string& s, const std::string& t) { return s + " -> " + t; }
 
@@ -167,32 +163,99 @@ void read_design(const StudyData& data, Analysis& a) {
                           std::to_string(f.run) + " failed: " + f.reason);
 }
 
-// Every transfer measure (transfer_measures()) of one pair, at every window it reaches.
-void measure_pair(const std::vector<const Curve*>& tr, const std::vector<const Curve*>& sc,
-                  size_t s, size_t t, const std::string& label, const AnalysisOptions& opt,
-                  VariantMeasures& m, std::map<uint64_t, std::vector<PairData>>& measured,
-                  std::vector<std::string>& missing) {
+// Every transfer measure (transfer_measures()) of one pair, at every window it reaches: computed
+// on its own (a worker thread), merged into the matrices in pair order.
+struct PairOutcome {
+  struct Value {
+    const detail::TransferMeasure* measure;
+    uint64_t window;
+    Estimate estimate;
+  };
+  std::vector<Value> values;
+  std::map<uint64_t, PairData> measured;
+  std::vector<std::string> missing;
+};
+
+PairOutcome measure_pair(const std::vector<const Curve*>& tr, const std::vector<const Curve*>& sc,
+                         size_t s, size_t t, const std::string& label, const AnalysisOptions& opt,
+                         double threshold) {
+  PairOutcome out;
   bool once_done = false;
   for (uint64_t w : opt.windows) {
-    PairRuns p{detail::figures_of(tr, w, opt), detail::figures_of(sc, w, opt), w, &opt};
+    PairRuns p{detail::figures_of(tr, w, opt, threshold), detail::figures_of(sc, w, opt, threshold),
+               w, &opt};
     if (p.transfer.too_short || p.scratch.too_short)
-      missing.push_back(label + " W" + std::to_string(w) + ": " +
-                        std::to_string(p.transfer.too_short) + " transfer and " +
-                        std::to_string(p.scratch.too_short) +
-                        " scratch runs shorter than the window, left out");
+      out.missing.push_back(label + " W" + std::to_string(w) + ": " +
+                            std::to_string(p.transfer.too_short) + " transfer and " +
+                            std::to_string(p.scratch.too_short) +
+                            " scratch runs shorter than the window, left out");
     if (p.transfer.area.empty() || p.scratch.area.empty()) continue;
     const std::string tag = label + " W" + std::to_string(w);
     for (const detail::TransferMeasure& measure : detail::transfer_measures()) {
       if (measure.by_window)
-        (m.*measure.by_window)[w][s][t] =
-            measure.measure(p, stream(opt.bootstrap, std::string(measure.tag) + " " + tag));
+        out.values.push_back(
+            {&measure, w,
+             measure.measure(p, stream(opt.bootstrap, std::string(measure.tag) + " " + tag))});
       else if (!once_done)
-        (m.*measure.once)[s][t] =
-            measure.measure(p, stream(opt.bootstrap, std::string(measure.tag) + " " + label));
+        out.values.push_back(
+            {&measure, w,
+             measure.measure(p, stream(opt.bootstrap, std::string(measure.tag) + " " + label))});
     }
     once_done = true;
-    measured[w].push_back(PairData{s, t, std::move(p.transfer), std::move(p.scratch)});
+    out.measured[w] = PairData{s, t, std::move(p.transfer), std::move(p.scratch)};
   }
+  return out;
+}
+
+// Per target, the reward its threshold measures use: threshold_fraction of the way from the
+// reward floor to its best scratch final (the scratch study's source run; without a scratch
+// study, the best final of its baseline runs). NaN when that best is not above the floor.
+std::vector<double> thresholds_of(const Indexed& ix, const AnalysisOptions& opt,
+                                  const Analysis& a) {
+  std::vector<double> out;
+  for (const auto& t : a.targets) {
+    double best = kNaN;
+    for (const auto& s : a.scratch)
+      if (s.activity == t) best = s.final_mean_reward;
+    if (std::isnan(best))
+      for (const Curve* c : ix.get({Phase::transfer, "", t, kScratchVariant}))
+        if (!c->reward.empty())
+          best = std::isnan(best) ? final_reward(c->reward, opt.final_fraction)
+                                  : std::max(best, final_reward(c->reward, opt.final_fraction));
+    out.push_back(best > opt.reward_floor
+                      ? opt.reward_floor + opt.threshold_fraction * (best - opt.reward_floor)
+                      : kNaN);
+  }
+  return out;
+}
+
+// The saturation measures of each target's scratch baseline, beside which the transfer
+// learners' are read.
+std::vector<BaselineMeasures> baseline_measures(const Indexed& ix, const AnalysisOptions& opt,
+                                                const std::vector<double>& thresholds,
+                                                const Analysis& a) {
+  std::vector<BaselineMeasures> out;
+  for (size_t t = 0; t < a.targets.size(); ++t) {
+    BaselineMeasures b;
+    b.target = a.targets[t];
+    b.threshold = thresholds[t];
+    const auto& sc = ix.get({Phase::transfer, "", b.target, kScratchVariant});
+    for (uint64_t w : opt.windows) {
+      const RunFigures f = detail::figures_of(sc, w, opt, b.threshold);
+      if (f.area.empty()) continue;
+      const std::string tag = " baseline " + b.target + " W" + std::to_string(w);
+      b.threshold_episodes[w] =
+          mean_estimate(f.threshold_episodes, stream(opt.bootstrap, "threshold_episodes" + tag));
+      b.threshold_steps[w] =
+          mean_estimate(f.threshold_steps, stream(opt.bootstrap, "threshold_steps" + tag));
+      b.success_area[w] =
+          mean_estimate(f.success_rate, stream(opt.bootstrap, "success_area" + tag));
+      b.length_area[w] = mean_estimate(f.length_area, stream(opt.bootstrap, "length_area" + tag));
+      b.censored[w] = stats::mean(f.censored);
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
 }
 
 // The interquartile mean of the ratio over the measured pairs, with its interval over seeds.
@@ -212,7 +275,8 @@ Estimate ratio_iqm(const std::vector<PairData>& ps, const stats::BootstrapOption
 
 // One variant's measures over every (source, target) pair it was run on.
 VariantMeasures measure_variant(const std::string& v, const Indexed& ix, const AnalysisOptions& opt,
-                                Analysis& a, std::map<uint64_t, std::vector<PairData>>& measured) {
+                                const std::vector<double>& thresholds, Analysis& a,
+                                std::map<uint64_t, std::vector<PairData>>& measured) {
   const size_t ns = a.sources.size(), nt = a.targets.size();
   VariantMeasures m;
   m.variant = v;
@@ -222,6 +286,12 @@ VariantMeasures measure_variant(const std::string& v, const Indexed& ix, const A
     if (measure.by_window)
       for (uint64_t w : opt.windows) (m.*measure.by_window)[w] = empty;
   }
+  struct Job {
+    size_t s, t;
+    const std::vector<const Curve*>*tr, *sc;
+    std::string label;
+  };
+  std::vector<Job> jobs;
   for (size_t s = 0; s < ns; ++s)
     for (size_t t = 0; t < nt; ++t) {
       const auto& src = a.sources[s];
@@ -235,8 +305,22 @@ VariantMeasures measure_variant(const std::string& v, const Indexed& ix, const A
                    "transfer " + tgt + ": no scratch baseline runs, so no measure of " + label);
         continue;
       }
-      measure_pair(tr, sc, s, t, label, opt, m, measured, a.missing);
+      jobs.push_back({s, t, &tr, &sc, label});
     }
+  std::vector<PairOutcome> outcomes(jobs.size());
+  detail::parallel_for(jobs.size(), opt.threads, [&](size_t i) {
+    const Job& j = jobs[i];
+    outcomes[i] = measure_pair(*j.tr, *j.sc, j.s, j.t, j.label, opt, thresholds[j.t]);
+  });
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    for (const auto& [measure, w, e] : outcomes[i].values)
+      if (measure->by_window)
+        (m.*measure->by_window)[w][jobs[i].s][jobs[i].t] = e;
+      else
+        (m.*measure->once)[jobs[i].s][jobs[i].t] = e;
+    for (auto& [w, pd] : outcomes[i].measured) measured[w].push_back(std::move(pd));
+    a.missing.insert(a.missing.end(), outcomes[i].missing.begin(), outcomes[i].missing.end());
+  }
   for (uint64_t w : opt.windows) {
     const auto& ps = measured[w];
     if (!ps.empty())
@@ -247,20 +331,30 @@ VariantMeasures measure_variant(const std::string& v, const Indexed& ix, const A
 
 // Probability of improvement, on the area under the curve over the window (the scratch
 // baseline of a target is the ratio's common denominator, so comparing areas compares ratios).
-void add_improvement(const std::string& better, const std::string& worse, uint64_t w,
-                     MeasuredPairs& pairs, const AnalysisOptions& opt, Analysis& a) {
+std::optional<Improvement> improvement_of(const std::string& better, const std::string& worse,
+                                          uint64_t w, const MeasuredPairs& pairs,
+                                          const AnalysisOptions& opt) {
+  static const std::vector<PairData> none;
+  auto measured = [&](const std::string& v) -> const std::vector<PairData>& {
+    const auto by_variant = pairs.find(v);
+    if (by_variant == pairs.end()) return none;
+    const auto it = by_variant->second.find(w);
+    return it == by_variant->second.end() ? none : it->second;
+  };
+  std::map<std::pair<size_t, size_t>, const std::vector<double>*> other_areas;
+  for (const auto& q : measured(worse)) other_areas[{q.source, q.target}] = &q.transfer.area;
   Tasks tasks;
-  for (const auto& p : pairs[better][w]) {
+  for (const auto& p : measured(better)) {
     const std::vector<double>* other = nullptr;
     if (worse == kScratchVariant) {
       other = &p.scratch.area;
     } else {
-      for (const auto& q : pairs[worse][w])
-        if (q.source == p.source && q.target == p.target) other = &q.transfer.area;
+      const auto it = other_areas.find({p.source, p.target});
+      if (it != other_areas.end()) other = it->second;
     }
     if (other) tasks.push_back({p.transfer.area, *other});
   }
-  if (tasks.empty()) return;
+  if (tasks.empty()) return std::nullopt;
   Improvement imp{better, worse, w, tasks.size(), {}};
   imp.probability = stats::bootstrap_tasks(
       tasks,
@@ -270,7 +364,29 @@ void add_improvement(const std::string& better, const std::string& worse, uint64
         return sum / static_cast<double>(ts.size());
       },
       stream(opt.bootstrap, "poi " + better + " > " + worse + " W" + std::to_string(w)), false);
-  a.improvement.push_back(imp);
+  return imp;
+}
+
+// Every probability of improvement: per window, each variant over scratch and over each other
+// variant, computed in parallel and kept in that order.
+void add_improvements(const MeasuredPairs& pairs, const AnalysisOptions& opt, Analysis& a) {
+  struct Job {
+    std::string better, worse;
+    uint64_t window;
+  };
+  std::vector<Job> jobs;
+  for (uint64_t w : opt.windows)
+    for (const auto& v : a.variants) {
+      jobs.push_back({v, kScratchVariant, w});
+      for (const auto& u : a.variants)
+        if (u != v) jobs.push_back({v, u, w});
+    }
+  std::vector<std::optional<Improvement>> out(jobs.size());
+  detail::parallel_for(jobs.size(), opt.threads, [&](size_t i) {
+    out[i] = improvement_of(jobs[i].better, jobs[i].worse, jobs[i].window, pairs, opt);
+  });
+  for (auto& imp : out)
+    if (imp) a.improvement.push_back(std::move(*imp));
 }
 
 // (similarity, ratio) over pairs: groups {similarity}, transfer areas, scratch areas.
@@ -278,15 +394,39 @@ std::pair<std::vector<double>, std::vector<double>> similarity_and_ratio(const T
   std::vector<double> x, y;
   for (const auto& g : ts) {
     x.push_back(g[0][0]);
-    y.push_back(mean_ratio({g[1], g[2]}));
+    y.push_back(detail::ratio_of_means(g[1], g[2]));
   }
   return {x, y};
 }
 
-// The correlation of similarity with the ratio over the measured pairs of `target` ("": all).
-void add_correlation(const SimilarityMatrix& sim, const std::string& v, uint64_t w,
-                     const std::string& target, const std::vector<PairData>& ps,
-                     const VariantMeasures& m, const AnalysisOptions& opt, Analysis& a) {
+// The Mantel test of the pooled correlation: the similarity matrix over every activity that is a
+// source or a target of a measured pair, and the measured cells' ratios.
+MantelTest mantel_of(const SimilarityMatrix& sim, const std::vector<PairData>& ps,
+                     const EstimateMatrix& ratio, const std::string& tag,
+                     const AnalysisOptions& opt, const Analysis& a) {
+  std::vector<std::string> labels;
+  std::vector<detail::MatrixCell> cells;
+  for (const auto& p : ps) {
+    const std::string &src = a.sources[p.source], &tgt = a.targets[p.target];
+    const double r = ratio[p.source][p.target].value;
+    if (std::isnan(sim.at(src, tgt)) || std::isnan(r)) continue;
+    add_unique(labels, src);
+    add_unique(labels, tgt);
+    cells.push_back({index_of(labels, src), index_of(labels, tgt), r});
+  }
+  std::vector<std::vector<double>> x(labels.size(), std::vector<double>(labels.size()));
+  for (size_t i = 0; i < labels.size(); ++i)
+    for (size_t j = 0; j < labels.size(); ++j) x[i][j] = sim.at(labels[i], labels[j]);
+  const uint64_t seed = stream(opt.bootstrap, "mantel " + tag).seed;
+  return detail::mantel_spearman(x, cells, opt.permutations, seed, 1).test;
+}
+
+// The correlation of similarity with the ratio over the measured pairs of `target` ("": all,
+// with its Mantel test); nothing below three pairs.
+std::optional<Correlation> correlation_of(const SimilarityMatrix& sim, const std::string& v,
+                                          uint64_t w, const std::string& target,
+                                          const std::vector<PairData>& ps, const VariantMeasures& m,
+                                          const AnalysisOptions& opt, const Analysis& a) {
   Tasks tasks;
   for (const auto& p : ps) {
     if (!target.empty() && a.targets[p.target] != target) continue;
@@ -295,7 +435,7 @@ void add_correlation(const SimilarityMatrix& sim, const std::string& v, uint64_t
     tasks.push_back({{x}, p.transfer.area, p.scratch.area});
   }
   Correlation c{sim.encoder, v, w, target, tasks.size(), {}, {}};
-  if (tasks.size() < 3) return;
+  if (tasks.size() < 3) return std::nullopt;
   const std::string tag = sim.encoder + " " + v + " W" + std::to_string(w) + " " + target;
   c.spearman = stats::bootstrap_tasks(
       tasks,
@@ -322,74 +462,61 @@ void add_correlation(const SimilarityMatrix& sim, const std::string& v, uint64_t
     c.slope = sxy / sxx;
     c.intercept = my - c.slope * mx;
   }
-  a.correlation.push_back(c);
+  if (target.empty()) c.mantel = mantel_of(sim, ps, m.ratio.at(w), tag, opt, a);
+  return c;
 }
 
-// Source selection for target t: the most similar measured source against the best one.
-// Returns false when fewer than two sources were measured.
-bool select_source(const SimilarityMatrix& sim, const EstimateMatrix& ratios, size_t t,
-                   const Analysis& a, SelectionRow& row) {
-  std::vector<size_t> measured;
-  for (size_t s = 0; s < a.sources.size(); ++s)
-    if (!std::isnan(ratios[s][t].value) && !std::isnan(sim.at(a.sources[s], a.targets[t])))
-      measured.push_back(s);
-  if (measured.size() < 2) return false;
-  auto ratio = [&](size_t s) { return ratios[s][t].value; };
-  auto similarity = [&](size_t s) { return sim.at(a.sources[s], a.targets[t]); };
-  double best_ratio = -INFINITY, best_sim = -INFINITY, ratio_sum = 0;
-  for (size_t s : measured) {
-    best_ratio = std::max(best_ratio, ratio(s));
-    best_sim = std::max(best_sim, similarity(s));
-    ratio_sum += ratio(s);
-  }
-  row.target = a.targets[t];
-  size_t n_best = 0;
-  double chosen_hits = 0, chosen_ratio = 0;
-  for (size_t s : measured) {
-    const bool is_best = ratio(s) == best_ratio;
-    if (is_best) {
-      row.best.push_back(a.sources[s]);
-      ++n_best;
-    }
-    if (similarity(s) == best_sim) {
-      row.most_similar.push_back(a.sources[s]);
-      chosen_hits += is_best ? 1 : 0;
-      chosen_ratio += ratio(s);
-    }
-  }
-  const double k = static_cast<double>(row.most_similar.size());
-  const double n = static_cast<double>(measured.size());
-  row.hit = chosen_hits / k;
-  row.regret = best_ratio - chosen_ratio / k;
-  row.random_hit = static_cast<double>(n_best) / n;
-  row.random_regret = best_ratio - ratio_sum / n;
-  return true;
-}
-
-Selection selection_of(const SimilarityMatrix& sim, const std::string& v, uint64_t w,
-                       const VariantMeasures& m, const Analysis& a) {
-  Selection sel{sim.encoder, v, w, {}, kNaN, kNaN, kNaN, kNaN};
-  for (size_t t = 0; t < a.targets.size(); ++t) {
-    SelectionRow row;
-    if (select_source(sim, m.ratio.at(w), t, a, row)) sel.rows.push_back(row);
-  }
-  if (sel.rows.empty()) return sel;
-  double h = 0, r = 0, rh = 0, rr = 0;
-  for (const auto& row : sel.rows) {
-    h += row.hit;
-    r += row.regret;
-    rh += row.random_hit;
-    rr += row.random_regret;
-  }
-  const double n = static_cast<double>(sel.rows.size());
-  sel.top1 = h / n;
-  sel.regret = r / n;
-  sel.random_top1 = rh / n;
-  sel.random_regret = rr / n;
-  return sel;
+// Every correlation, per encoder, variant, window and target (pooled first), computed in
+// parallel and kept in that order.
+void add_correlations(const StudyData& data, MeasuredPairs& pairs, const AnalysisOptions& opt,
+                      Analysis& a) {
+  struct Job {
+    const SimilarityMatrix* sim;
+    size_t variant;
+    uint64_t window;
+    std::string target;
+  };
+  std::vector<Job> jobs;
+  for (const SimilarityMatrix& sim : data.similarity)
+    for (size_t v = 0; v < a.variants.size(); ++v)
+      for (uint64_t w : opt.windows) {
+        jobs.push_back({&sim, v, w, ""});
+        for (const auto& t : a.targets) jobs.push_back({&sim, v, w, t});
+      }
+  for (const auto& v : a.variants) (void)pairs[v];  // no insertion below, while threads read
+  std::vector<std::optional<Correlation>> out(jobs.size());
+  detail::parallel_for(jobs.size(), opt.threads, [&](size_t i) {
+    const Job& j = jobs[i];
+    const std::string& v = a.variants[j.variant];
+    const auto& by_window = pairs.at(v);
+    static const std::vector<PairData> none;
+    const auto it = by_window.find(j.window);
+    out[i] =
+        correlation_of(*j.sim, v, j.window, j.target, it == by_window.end() ? none : it->second,
+                       a.transfer[j.variant], opt, a);
+  });
+  for (auto& c : out)
+    if (c) a.correlation.push_back(std::move(*c));
 }
 
 }  // namespace
+
+std::vector<PairEstimate> ratios_excluding_one(const Analysis& a, const EstimateMatrix& ratio) {
+  std::vector<PairEstimate> above, below;
+  for (size_t s = 0; s < ratio.size() && s < a.sources.size(); ++s)
+    for (size_t t = 0; t < ratio[s].size() && t < a.targets.size(); ++t) {
+      const Estimate& e = ratio[s][t];
+      if (e.low > 1) above.push_back({a.sources[s], a.targets[t], e});
+      if (e.high < 1) below.push_back({a.sources[s], a.targets[t], e});
+    }
+  auto by_value = [](const PairEstimate& x, const PairEstimate& y) {
+    return x.estimate.value > y.estimate.value;
+  };
+  std::stable_sort(above.begin(), above.end(), by_value);
+  std::stable_sort(below.begin(), below.end(), by_value);
+  above.insert(above.end(), below.begin(), below.end());
+  return above;
+}
 
 Analysis analyze(const StudyData& data, const AnalysisOptions& opt) {
   for (uint64_t w : opt.windows)
@@ -402,22 +529,18 @@ Analysis analyze(const StudyData& data, const AnalysisOptions& opt) {
   read_design(data, a);
 
   MeasuredPairs pairs;
-  for (const auto& v : a.variants) a.transfer.push_back(measure_variant(v, ix, opt, a, pairs[v]));
-  for (uint64_t w : opt.windows)
-    for (const auto& v : a.variants) {
-      add_improvement(v, kScratchVariant, w, pairs, opt, a);
-      for (const auto& u : a.variants)
-        if (u != v) add_improvement(v, u, w, pairs, opt, a);
-    }
-  // Correlation and selection, per encoder, variant and window.
+  const std::vector<double> thresholds = thresholds_of(ix, opt, a);
+  for (const auto& v : a.variants)
+    a.transfer.push_back(measure_variant(v, ix, opt, thresholds, a, pairs[v]));
+  if (!a.variants.empty()) a.baseline = baseline_measures(ix, opt, thresholds, a);
+  add_improvements(pairs, opt, a);
+  add_correlations(data, pairs, opt, a);
+  // Source selection, per encoder, variant and window.
   for (const SimilarityMatrix& sim : data.similarity)
     for (const auto& v : a.variants)
-      for (uint64_t w : opt.windows) {
-        const VariantMeasures& m = a.transfer[index_of(a.variants, v)];
-        add_correlation(sim, v, w, "", pairs[v][w], m, opt, a);
-        for (const auto& t : a.targets) add_correlation(sim, v, w, t, pairs[v][w], m, opt, a);
-        a.selection.push_back(selection_of(sim, v, w, m, a));
-      }
+      for (uint64_t w : opt.windows)
+        a.selection.push_back(
+            detail::selection_of(sim, v, w, a.transfer[index_of(a.variants, v)], a, opt.bootstrap));
   return a;
 }
 

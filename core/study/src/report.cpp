@@ -89,7 +89,51 @@ ojson variant_json(const VariantMeasures& m) {
           {"ratio_iqm", iqm},
           {"jump_start", matrix_json(m.jump_start)},
           {"final_gain", by_window(m.final_gain)},
-          {"forgetting", by_window(m.forgetting)}};
+          {"forgetting", by_window(m.forgetting)},
+          {"threshold_episodes", by_window(m.threshold_episodes)},
+          {"threshold_steps", by_window(m.threshold_steps)},
+          {"threshold_gain", by_window(m.threshold_gain)},
+          {"censored", by_window(m.censored)},
+          {"success_area", by_window(m.success_area)},
+          {"length_ratio", by_window(m.length_ratio)}};
+}
+
+// The pairs whose ratio interval excludes 1, per window: [{source, target, mean, ci_low,
+// ci_high}], the ones above 1 first.
+ojson decisive_json(const Analysis& a, const VariantMeasures& m) {
+  ojson j = ojson::object();
+  for (const auto& [w, mat] : m.ratio) {
+    ojson list = ojson::array();
+    for (const auto& p : ratios_excluding_one(a, mat))
+      list.push_back({{"source", p.source},
+                      {"target", p.target},
+                      {"mean", num(p.estimate.value)},
+                      {"ci_low", num(p.estimate.low)},
+                      {"ci_high", num(p.estimate.high)}});
+    j[std::to_string(w)] = list;
+  }
+  return j;
+}
+
+ojson by_window(const std::map<uint64_t, Estimate>& m) {
+  ojson j = ojson::object();
+  for (const auto& [w, e] : m) j[std::to_string(w)] = estimate_json(e);
+  return j;
+}
+
+ojson baseline_json(const std::vector<BaselineMeasures>& bs) {
+  ojson j = ojson::object();
+  for (const auto& b : bs) {
+    ojson censored = ojson::object();
+    for (const auto& [w, c] : b.censored) censored[std::to_string(w)] = num(c);
+    j[b.target] = {{"threshold", num(b.threshold)},
+                   {"threshold_episodes", by_window(b.threshold_episodes)},
+                   {"threshold_steps", by_window(b.threshold_steps)},
+                   {"censored", censored},
+                   {"success_area", by_window(b.success_area)},
+                   {"length_area", by_window(b.length_area)}};
+  }
+  return j;
 }
 
 ojson similarity_json(const SimilarityMatrix& s) {
@@ -127,7 +171,9 @@ nlohmann::json options_json(const AnalysisOptions& o) {
           {"final_fraction", o.final_fraction},
           {"bootstrap_resamples", o.bootstrap.resamples},
           {"bootstrap_seed", o.bootstrap.seed},
-          {"confidence", o.bootstrap.confidence}};
+          {"confidence", o.bootstrap.confidence},
+          {"permutations", o.permutations},
+          {"threshold_fraction", o.threshold_fraction}};
 }
 
 AnalysisOptions options_from_json(const nlohmann::json& j, const std::string& file) {
@@ -140,6 +186,9 @@ AnalysisOptions options_from_json(const nlohmann::json& j, const std::string& fi
     o.bootstrap.resamples = j.at("bootstrap_resamples").get<uint64_t>();
     o.bootstrap.seed = j.at("bootstrap_seed").get<uint64_t>();
     o.bootstrap.confidence = j.at("confidence").get<double>();
+    // Absent from a results.json an older lithe wrote: the defaults it did not know.
+    o.permutations = j.value("permutations", o.permutations);
+    o.threshold_fraction = j.value("threshold_fraction", o.threshold_fraction);
   } catch (const nlohmann::json::exception& e) {
     throw InvalidArgument(file + ": analysis_options: " + e.what());
   }
@@ -251,11 +300,17 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
               {"variants", a.variants},
               {"reward_floor", a.options.reward_floor}};
   if (!a.transfer.empty()) {
-    const ojson first = variant_json(a.transfer[0]);
+    auto with_decisive = [&](const VariantMeasures& m) {
+      ojson v = variant_json(m);
+      v["ratio_excludes_1"] = decisive_json(a, m);
+      return v;
+    };
+    const ojson first = with_decisive(a.transfer[0]);
     for (const auto& [k, v] : first.items()) tr[k] = v;
     ojson per = ojson::object();
-    for (const auto& m : a.transfer) per[m.variant] = variant_json(m);
+    for (const auto& m : a.transfer) per[m.variant] = with_decisive(m);
     tr["by_variant"] = per;
+    tr["baseline"] = baseline_json(a.baseline);
   }
   j["transfer"] = tr;
 
@@ -279,6 +334,15 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
                     {"pearson", estimate_json(c.pearson)},
                     {"slope", num(c.slope)},
                     {"intercept", num(c.intercept)}});
+  for (size_t i = 0; i < a.correlation.size(); ++i) {
+    const MantelTest& t = a.correlation[i].mantel;
+    if (t.permutations == 0) continue;
+    corr[i]["mantel"] = {{"permutations", t.permutations},
+                         {"seed", t.seed},
+                         {"labels", t.labels},
+                         {"p_greater", num(t.p_greater)},
+                         {"p_two_sided", num(t.p_two_sided)}};
+  }
   j["correlation"] = corr;
 
   ojson sel = ojson::array();
@@ -289,9 +353,15 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
                       {"most_similar", r.most_similar},
                       {"best", r.best},
                       {"hit", r.hit},
+                      {"top5", r.top5},
                       {"regret", r.regret},
                       {"random_hit", r.random_hit},
-                      {"random_regret", r.random_regret}});
+                      {"random_top5", r.random_top5},
+                      {"random_regret", r.random_regret},
+                      {"best_ratio", estimate_json(r.best_ratio)},
+                      {"most_similar_ratio", estimate_json(r.chosen_ratio)},
+                      {"random_ratio", num(r.random_ratio)},
+                      {"most_similar_overlaps_best", r.chosen_overlaps_best}});
     sel.push_back({{"encoder", s.encoder},
                    {"variant", s.variant},
                    {"window", s.window},
@@ -300,6 +370,10 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
                    {"regret", num(s.regret)},
                    {"random_top1", num(s.random_top1)},
                    {"random_regret", num(s.random_regret)},
+                   {"top1_ci", estimate_json(s.top1_ci)},
+                   {"top5", estimate_json(s.top5_ci)},
+                   {"random_top5", num(s.random_top5)},
+                   {"regret_ci", estimate_json(s.regret_ci)},
                    {"rows", rows}});
   }
   j["selection"] = sel;

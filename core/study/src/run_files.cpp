@@ -159,6 +159,7 @@ Curve read_curve(const fs::path& dir, Curve c) {
     const EpisodeRow r = parse_row(csv, line, n);
     c.reward.push_back(r.reward);
     c.steps.push_back(r.total_steps);
+    c.success.push_back(r.success ? 1 : 0);
   }
   return c;
 }

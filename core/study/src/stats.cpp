@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numeric>
+#include <utility>
 
 #include "lithe/sdk/random.h"
 
@@ -42,24 +43,41 @@ double interquartile_mean(std::vector<double> x) {
 }
 
 double quantile(std::vector<double> x, double q) {
-  if (x.empty()) return kNaN;
   std::sort(x.begin(), x.end());
+  return quantile_of_sorted(x, q);
+}
+
+double quantile_of_sorted(const std::vector<double>& x, double q) {
+  if (x.empty()) return kNaN;
   const double pos = q * static_cast<double>(x.size() - 1);
   const size_t lo = static_cast<size_t>(std::floor(pos));
   const size_t hi = std::min(lo + 1, x.size() - 1);
   return x[lo] + (pos - static_cast<double>(lo)) * (x[hi] - x[lo]);
 }
 
+double quantile_by_selection(std::vector<double>& x, double q) {
+  if (x.empty()) return kNaN;
+  const double pos = q * static_cast<double>(x.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos));
+  const auto at = x.begin() + static_cast<std::ptrdiff_t>(lo);
+  std::nth_element(x.begin(), at, x.end());
+  const double low = *at;
+  // The next order statistic is the smallest of what nth_element put after position lo.
+  const double high = lo + 1 < x.size() ? *std::min_element(at + 1, x.end()) : low;
+  return low + (pos - static_cast<double>(lo)) * (high - low);
+}
+
 std::vector<double> average_ranks(const std::vector<double>& x) {
-  std::vector<size_t> order(x.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return x[a] < x[b]; });
+  // Sorted by value (the order among equal values does not change their shared rank).
+  std::vector<std::pair<double, size_t>> order(x.size());
+  for (size_t i = 0; i < x.size(); ++i) order[i] = {x[i], i};
+  std::sort(order.begin(), order.end());
   std::vector<double> rank(x.size());
   for (size_t i = 0; i < order.size();) {
     size_t j = i;
-    while (j + 1 < order.size() && x[order[j + 1]] == x[order[i]]) ++j;
+    while (j + 1 < order.size() && order[j + 1].first == order[i].first) ++j;
     const double r = (static_cast<double>(i + j) / 2.0) + 1.0;  // mean of ranks i+1 .. j+1
-    for (size_t k = i; k <= j; ++k) rank[order[k]] = r;
+    for (size_t k = i; k <= j; ++k) rank[order[k].second] = r;
     i = j + 1;
   }
   return rank;
@@ -120,8 +138,8 @@ Estimate bootstrap_tasks(const Tasks& tasks, const TaskStatistic& statistic,
   }
   if (replicates.size() * 2 < opt.resamples) return e;
   const double tail = (1.0 - opt.confidence) / 2.0;
-  e.low = quantile(replicates, tail);
-  e.high = quantile(replicates, 1.0 - tail);
+  e.low = quantile_by_selection(replicates, tail);
+  e.high = quantile_by_selection(replicates, 1.0 - tail);
   return e;
 }
 

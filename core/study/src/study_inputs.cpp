@@ -108,8 +108,8 @@ struct CsvReader {
   }
 };
 
-const std::vector<std::string> kCurvesHeader{"study", "source",  "target", "variant",
-                                             "run",   "episode", "reward", "steps"};
+const std::vector<std::string> kCurvesHeader{"study",   "source", "target", "variant", "run",
+                                             "episode", "reward", "steps",  "success"};
 const std::vector<std::string> kSimilarityHeader{"encoder", "source", "target", "similarity"};
 const std::vector<std::string> kFailuresHeader{"study",   "source", "target",
                                                "variant", "run",    "reason"};
@@ -119,7 +119,7 @@ const std::vector<std::string> kFailuresHeader{"study",   "source", "target",
 // --- inputs ----------------------------------------------------------------------------------
 
 void write_inputs(const fs::path& dir, const StudyData& data) {
-  std::string curves = "study,source,target,variant,run,episode,reward,steps\n";
+  std::string curves = "study,source,target,variant,run,episode,reward,steps,success\n";
   for (const Curve& c : data.curves) {
     const std::string prefix = csv_name(name(c.study), "study") + "," +
                                csv_name(c.source, "source") + "," + csv_name(c.target, "target") +
@@ -127,7 +127,8 @@ void write_inputs(const fs::path& dir, const StudyData& data) {
                                ",";
     for (size_t e = 0; e < c.reward.size(); ++e)
       curves += prefix + std::to_string(e + 1) + "," + number(c.reward[e]) + "," +
-                (e < c.steps.size() ? std::to_string(c.steps[e]) : "") + "\n";
+                (e < c.steps.size() ? std::to_string(c.steps[e]) : "") + "," +
+                (e < c.success.size() ? std::to_string(c.success[e]) : "") + "\n";
   }
   write_atomically(dir / "curves.csv", curves);
 
@@ -208,11 +209,13 @@ StudyData read_scratch_runs(const fs::path& dir) {
           throw InvalidArgument((run / "episodes.csv").string() + ":1: no column '" + name + "'");
         return static_cast<size_t>(it - er.header.begin());
       };
-      const size_t reward = column("reward"), steps = column("total_steps");
+      const size_t reward = column("reward"), steps = column("total_steps"),
+                   success = column("success");
       Curve c{Phase::scratch, "", a, kScratchVariant, k, {}, {}};
       for (size_t i = 0; i < er.rows.size(); ++i) {
         c.reward.push_back(er.real(i, reward));
         c.steps.push_back(er.integer(i, steps));
+        c.success.push_back(er.integer(i, success) != 0 ? 1 : 0);
       }
       d.curves.push_back(std::move(c));
     }
@@ -243,7 +246,16 @@ StudyData read_folder_without_curves(const fs::path& dir) {
 }
 
 void read_curves(const fs::path& curves_file, StudyData& d) {
-  const CsvReader cr = CsvReader::read(curves_file, kCurvesHeader);
+  // Without the success column: a curves.csv an older lithe wrote (no success measures).
+  const CsvReader cr = CsvReader::read(curves_file, {});
+  const std::vector<std::string> older(kCurvesHeader.begin(), kCurvesHeader.end() - 1);
+  if (cr.header != kCurvesHeader && cr.header != older) {
+    std::string want;
+    for (const auto& h : kCurvesHeader) want += (want.empty() ? "" : ",") + h;
+    throw InvalidArgument(curves_file.string() + ":1: expected the header '" + want +
+                          "' (or without success)");
+  }
+  const bool has_success = cr.header == kCurvesHeader;
   std::map<std::tuple<std::string, std::string, std::string, std::string, uint64_t>, size_t> at;
   for (size_t i = 0; i < cr.rows.size(); ++i) {
     const auto& f = cr.rows[i];
@@ -265,6 +277,7 @@ void read_curves(const fs::path& curves_file, StudyData& d) {
                             std::to_string(episode));
     c.reward.push_back(cr.real(i, 6));
     c.steps.push_back(f[7].empty() ? 0 : cr.integer(i, 7));
+    if (has_success && !f[8].empty()) c.success.push_back(cr.integer(i, 8) != 0 ? 1 : 0);
   }
 }
 

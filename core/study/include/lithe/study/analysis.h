@@ -24,7 +24,8 @@ struct Curve {
   std::string variant;  // transfer: the variant's name; kScratchVariant for scratch learners
   uint64_t run = 0;     // run (scratch study) or seed index (transfer study)
   std::vector<double> reward;
-  std::vector<uint64_t> steps;  // cumulative environment steps at the end of each episode
+  std::vector<uint64_t> steps;   // cumulative environment steps at the end of each episode
+  std::vector<uint8_t> success;  // 1 where the episode reached the goal (empty: not recorded)
 };
 
 constexpr const char* kScratchVariant = "scratch";
@@ -58,6 +59,11 @@ struct AnalysisOptions {
   uint64_t head_episodes = 10;             // jump-start and final-window length
   double final_fraction = 0.1;             // scratch: "final" = the last 10% of episodes
   stats::BootstrapOptions bootstrap;
+  uint64_t permutations = 9999;     // Mantel test of similarity against the ratio matrix
+  double threshold_fraction = 0.9;  // episodes to threshold: this fraction of the way from the
+                                    // reward floor to the target's best scratch final
+  int threads = 0;  // worker threads for the per-pair work (0: default_threads()); any count
+                    // gives the same numbers
 };
 
 // Scratch study, per activity.
@@ -77,7 +83,25 @@ struct VariantMeasures {
   std::string variant;
   EstimateMatrix jump_start;                                         // independent of the window
   std::map<uint64_t, EstimateMatrix> ratio, final_gain, forgetting;  // by window
+  // Measures that survive saturation (docs/analysis.md): the transfer learner's episodes and
+  // environment steps to the target's threshold (censored runs count as W + 1 episodes and
+  // their window's steps), the same minus the scratch baseline's, the area under the success
+  // rate (successes in the window), and the transfer ratio of the episode-length area (< 1:
+  // shorter episodes, i.e. faster solutions).
+  std::map<uint64_t, EstimateMatrix> threshold_episodes, threshold_steps, threshold_gain;
+  std::map<uint64_t, EstimateMatrix> success_area, length_ratio;
+  std::map<uint64_t, EstimateMatrix> censored;    // fraction of transfer runs that never reach it
   std::map<uint64_t, stats::Estimate> ratio_iqm;  // IQM of the ratio over measured pairs
+};
+
+// The scratch baseline of a target in the transfer study, at one window: what the saturation
+// measures compare against.
+struct BaselineMeasures {
+  std::string target;
+  double threshold = stats::kNaN;  // the reward the threshold measures use
+  std::map<uint64_t, stats::Estimate> threshold_episodes, threshold_steps, success_area,
+      length_area;
+  std::map<uint64_t, double> censored;  // fraction of baseline runs that never reach it
 };
 
 // P(a run of `better` beats a run of `worse` on a pair), averaged over pairs, at a window.
@@ -88,6 +112,18 @@ struct Improvement {
   stats::Estimate probability;
 };
 
+// A Mantel-style permutation test of Spearman's rho between similarity and the ratio matrix:
+// the activity labels of the similarity matrix are permuted (rows and columns jointly, over
+// every activity that is a source or a target), so pairs sharing a source or a target stay
+// dependent as in the data.
+struct MantelTest {
+  uint64_t permutations = 0;
+  uint64_t seed = 0;                 // the test's own stream
+  size_t labels = 0;                 // activities permuted
+  double p_greater = stats::kNaN;    // P(rho_perm >= rho) with the +1 correction
+  double p_two_sided = stats::kNaN;  // P(|rho_perm| >= |rho|)
+};
+
 struct Correlation {
   std::string encoder, variant;
   uint64_t window = 0;
@@ -95,6 +131,7 @@ struct Correlation {
   size_t points = 0;
   stats::Estimate spearman, pearson;
   double slope = stats::kNaN, intercept = stats::kNaN;  // least squares ratio = a * sim + b
+  MantelTest mantel;                                    // pooled correlations only
 };
 
 struct SelectionRow {
@@ -102,9 +139,15 @@ struct SelectionRow {
   std::vector<std::string> most_similar;  // ties share the choice
   std::vector<std::string> best;          // highest measured ratio (ties)
   double hit = 0;                         // probability that the similarity choice is a best source
+  double top5 = 0;                        // probability that it is among the five highest ratios
   double regret = 0;      // best ratio minus the expected ratio of the similarity choice
   double random_hit = 0;  // the same for a uniformly random source (exact expectations)
+  double random_top5 = 0;
   double random_regret = 0;
+  stats::Estimate best_ratio;         // the best source's (the first of `best`) ratio
+  stats::Estimate chosen_ratio;       // the most similar source's (the first of `most_similar`)
+  double random_ratio = 0;            // the mean ratio over the measured sources
+  bool chosen_overlaps_best = false;  // its interval overlaps the best's: one of the best
 };
 
 struct Selection {
@@ -113,6 +156,9 @@ struct Selection {
   std::vector<SelectionRow> rows;                   // targets with at least two measured sources
   double top1 = stats::kNaN, regret = stats::kNaN;  // means over rows
   double random_top1 = stats::kNaN, random_regret = stats::kNaN;
+  // The means over rows with a bootstrap interval over targets.
+  stats::Estimate top1_ci, top5_ci, regret_ci;
+  double random_top5 = stats::kNaN;
 };
 
 struct Analysis {
@@ -120,6 +166,7 @@ struct Analysis {
   std::vector<ScratchResult> scratch;
   std::vector<std::string> sources, targets, variants;  // transfer design, first-seen order
   std::vector<VariantMeasures> transfer;                // one per variant
+  std::vector<BaselineMeasures> baseline;               // one per target
   std::vector<Improvement> improvement;
   std::vector<Correlation> correlation;
   std::vector<Selection> selection;
@@ -130,6 +177,14 @@ struct Analysis {
 size_t best_run(const std::vector<double>& finals);
 // Mean reward over the last `fraction` of the episodes (at least one).
 double final_reward(const std::vector<double>& reward, double fraction);
+
+// The measured pairs of a matrix whose interval excludes 1 (both ends above, or both below),
+// those above 1 first, each group by descending point estimate.
+struct PairEstimate {
+  std::string source, target;
+  stats::Estimate estimate;
+};
+std::vector<PairEstimate> ratios_excluding_one(const Analysis& a, const EstimateMatrix& ratio);
 
 // Throws InvalidArgument on inconsistent input (duplicate curves, a window of 0, ...).
 Analysis analyze(const StudyData& data, const AnalysisOptions& options);

@@ -48,6 +48,10 @@ double interquartile_mean(std::vector<double> x);
 // The q-quantile (0 <= q <= 1) with linear interpolation between order statistics (numpy's
 // default); NaN for an empty sample.
 double quantile(std::vector<double> x, double q);
+// The same of a sample already sorted ascending; and by selection in linear time (the same
+// value; reorders x).
+double quantile_of_sorted(const std::vector<double>& x, double q);
+double quantile_by_selection(std::vector<double>& x, double q);
 // Ranks 1..n, ties sharing the average of the ranks they span.
 std::vector<double> average_ranks(const std::vector<double>& x);
 // NaN when either variable is constant or there are fewer than two points.
