@@ -29,13 +29,20 @@ int run(int argc, char** argv) {
   std::string out;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
-    if (key == "--activities") shape.activities = std::stoul(value);
-    else if (key == "--seeds") shape.seeds = std::stoull(value);
-    else if (key == "--episodes") shape.episodes = std::stoul(value);
-    else if (key == "--resamples") opt.bootstrap.resamples = std::stoull(value);
-    else if (key == "--permutations") opt.permutations = std::stoull(value);
-    else if (key == "--threads") opt.threads = std::stoi(value);
-    else if (key == "--out") out = value;
+    if (key == "--activities")
+      shape.activities = std::stoul(value);
+    else if (key == "--seeds")
+      shape.seeds = std::stoull(value);
+    else if (key == "--episodes")
+      shape.episodes = std::stoul(value);
+    else if (key == "--resamples")
+      opt.bootstrap.resamples = std::stoull(value);
+    else if (key == "--permutations")
+      opt.permutations = std::stoull(value);
+    else if (key == "--threads")
+      opt.threads = std::stoi(value);
+    else if (key == "--out")
+      out = value;
     else {
       std::cerr << "analysis_bench: unknown option " << key
                 << " (valid: --activities --seeds --episodes --resamples --permutations "
@@ -47,16 +54,17 @@ int run(int argc, char** argv) {
   auto t0 = std::chrono::steady_clock::now();
   const study::Analysis a = study::analyze(data, opt);
   const double analyze_s = seconds_since(t0);
-  nlohmann::json j{{"activities", shape.activities},
-                   {"pairs", shape.activities * (shape.activities - 1)},
-                   {"seeds", shape.seeds},
-                   {"episodes", shape.episodes},
-                   {"resamples", opt.bootstrap.resamples},
-                   {"permutations", opt.permutations},
-                   {"threads", opt.threads},
-                   {"analyze_seconds", analyze_s},
-                   {"pooled_spearman", a.correlation.empty() ? 0.0 : a.correlation[0].spearman.value},
-                   {"mantel_p", a.correlation.empty() ? 0.0 : a.correlation[0].mantel.p_greater}};
+  nlohmann::json j{
+      {"activities", shape.activities},
+      {"pairs", shape.activities * (shape.activities - 1)},
+      {"seeds", shape.seeds},
+      {"episodes", shape.episodes},
+      {"resamples", opt.bootstrap.resamples},
+      {"permutations", opt.permutations},
+      {"threads", opt.threads},
+      {"analyze_seconds", analyze_s},
+      {"pooled_spearman", a.correlation.empty() ? 0.0 : a.correlation[0].spearman.value},
+      {"mantel_p", a.correlation.empty() ? 0.0 : a.correlation[0].mantel.p_greater}};
   if (!out.empty()) {
     study::write_inputs(out, data);
     t0 = std::chrono::steady_clock::now();

@@ -20,6 +20,7 @@ add_executable(lithe
   learner_bench.cpp
   main.cpp
   plugins_command.cpp
+  findings_command.cpp
   report_command.cpp
   rerun_command.cpp
   run_command.cpp

@@ -72,6 +72,7 @@ void add_bench_commands(CLI::App& app, Context& ctx, Action& run);
 void add_learner_bench(CLI::App* bench_cmd, Context& ctx, Action& run);
 void add_scene_commands(CLI::App& app, Context& ctx, Action& run);
 void add_report_command(CLI::App& app, Context& ctx, Action& run);
+void add_findings_command(CLI::App& app, Context& ctx, Action& run);
 void add_rerun_command(CLI::App& app, Context& ctx, Action& run);
 void add_encoder_commands(CLI::App& app, Context& ctx, Action& run);
 // lithe bench encoder, under the bench command.

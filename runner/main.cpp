@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   add_bench_commands(app, ctx, run);
   add_scene_commands(app, ctx, run);
   add_report_command(app, ctx, run);
+  add_findings_command(app, ctx, run);
   add_rerun_command(app, ctx, run);
   add_encoder_commands(app, ctx, run);
 

@@ -3,6 +3,7 @@ add_library(lithe_study STATIC
   src/activities.cpp
   src/analysis.cpp
   src/executor.cpp
+  src/findings.cpp
   src/kinds.cpp
   src/mantel.cpp
   src/metrics_csv.cpp
@@ -21,6 +22,7 @@ add_library(lithe_study STATIC
   src/stats.cpp
   src/step_trace.cpp
   src/study_files.cpp
+  src/summary.cpp
   src/study_inputs.cpp
   src/sweep.cpp
   src/sweep_run.cpp

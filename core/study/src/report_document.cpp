@@ -12,6 +12,7 @@
 #include "lithe/sdk/error.h"
 #include "lithe/study/report.h"
 #include "report_util.h"
+#include "summary.h"
 
 namespace lithe::study {
 
@@ -235,6 +236,30 @@ void options_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
   doc.add(paragraph(os.str()));
 }
 
+// The answer first: per target the best source and the similarity pick, the ratios whose
+// interval excludes 1, whether similarity predicted transfer (summary.cpp).
+void summary_section(ReportDoc& doc, const Analysis& a) {
+  const Summary s = summarize(a);
+  if (s.targets.empty()) return;
+  doc.add(heading(2, "Summary"));
+  doc.add(paragraph(s.scope));
+  doc.add(table(Table{s.header, s.targets}));
+  std::string decisive = "Ratios whose interval excludes 1: ";
+  if (s.excluding_one.empty()) decisive += "none (every interval includes 1).";
+  doc.add(paragraph(decisive));
+  if (!s.excluding_one.empty()) {
+    std::vector<std::string> items = s.excluding_one;
+    if (s.excluding_more)
+      items.push_back("and " + std::to_string(s.excluding_more) +
+                      " more (results.json, transfer.ratio_excludes_1)");
+    doc.add(bullets(items));
+  }
+  doc.add(
+      paragraph("Did similarity predict transfer? (predicted: one-sided Mantel p < 0.05 and "
+                "the Spearman interval above 0; no evidence: neither)"));
+  doc.add(bullets(s.encoders));
+}
+
 void missing_section(ReportDoc& doc, const Analysis& a) {
   doc.add(heading(2, "Missing"));
   if (a.missing.empty())
@@ -271,22 +296,87 @@ void scratch_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
   doc.figure("scratch");
 }
 
+// Digits enough for the off-diagonal similarities to differ: two more than the spread's first
+// significant digit (at least 2, at most 6).
+int similarity_digits(const SimilarityMatrix& s) {
+  double low = INFINITY, high = -INFINITY;
+  for (size_t r = 0; r < s.values.size(); ++r)
+    for (size_t c = 0; c < s.values[r].size(); ++c)
+      if (r != c && !std::isnan(s.values[r][c])) {
+        low = std::min(low, s.values[r][c]);
+        high = std::max(high, s.values[r][c]);
+      }
+  if (!(high > low)) return 2;
+  return std::clamp(static_cast<int>(std::ceil(-std::log10(high - low))) + 2, 2, 6);
+}
+
 void similarity_section(ReportDoc& doc, const StudyData& data) {
   if (data.similarity.empty()) return;
   doc.add(heading(2, "Similarity"));
   for (const auto& s : data.similarity) {
+    const int digits = similarity_digits(s);
     Table t;
     t.header.emplace_back("");
     for (const auto& n : s.activities) t.header.push_back(short_name(n));
     for (size_t r = 0; r < s.activities.size(); ++r) {
       std::vector<std::string> row{short_name(s.activities[r])};
-      for (double v : s.values[r]) row.push_back(fixed(v, 2));
+      for (double v : s.values[r]) row.push_back(fixed(v, digits));
       t.rows.push_back(row);
     }
     doc.add(heading(3, "Encoder " + s.encoder));
     doc.add(table(t));
   }
   doc.figure("similarity");
+}
+
+// The measures that survive saturation, per window: episodes to the threshold saved against
+// scratch, the transfer learner's episodes and steps to it, its success rate and the ratio of
+// episode-length areas.
+void saturation_measures(ReportDoc& doc, const Analysis& a, const VariantMeasures& m) {
+  const std::string of = ", variant " + m.variant + ", first ";
+  for (const auto& [w, mat] : m.threshold_gain) {
+    const std::string win = std::to_string(w);
+    doc.add(heading(3,
+                    "Episodes to the threshold saved (scratch minus transfer; a run that never "
+                    "reaches it counts " +
+                        std::to_string(w + 1) + ")" + of + win + " episodes"));
+    doc.add(table(matrix_table(a, mat, 1)));
+    doc.add(heading(3, "Episodes to the threshold, transfer learner" + of + win + " episodes"));
+    doc.add(table(matrix_table(a, m.threshold_episodes.at(w), 1)));
+    doc.add(heading(
+        3, "Environment steps to the threshold, transfer learner" + of + win + " episodes"));
+    doc.add(table(matrix_table(a, m.threshold_steps.at(w), 0)));
+    doc.add(heading(3, "Success rate over the window, transfer learner" + of + win + " episodes"));
+    doc.add(table(matrix_table(a, m.success_area.at(w), 2)));
+    doc.add(heading(3, "Episode-length ratio (transfer / scratch steps; < 1: shorter episodes)" +
+                           of + win + " episodes"));
+    doc.add(table(matrix_table(a, m.length_ratio.at(w), 2)));
+  }
+}
+
+// The targets' scratch baselines beside which the saturation measures read.
+void baseline_section(ReportDoc& doc, const Analysis& a) {
+  if (a.baseline.empty()) return;
+  doc.add(heading(3, "Scratch baselines: threshold and saturation measures"));
+  Table t{{"target", "threshold", "window", "episodes to it", "never reached", "steps to it",
+           "success rate", "steps in window"},
+          {}};
+  for (const auto& b : a.baseline)
+    for (const auto& [w, e] : b.threshold_episodes)
+      t.rows.push_back(
+          {short_name(b.target), fixed(b.threshold, 1), std::to_string(w), with_interval(e, 1),
+           fixed(b.censored.at(w), 2), with_interval(b.threshold_steps.at(w), 0),
+           with_interval(b.success_area.at(w), 2), with_interval(b.length_area.at(w), 0)});
+  doc.add(table(t));
+  doc.add(paragraph(
+      "Threshold: " + fixed(100 * a.options.threshold_fraction, 0) +
+      "% of the way from the reward floor to the target's best scratch final (its source run in "
+      "the scratch study; without one, its best baseline run), reached when the trailing mean of "
+      "up to " +
+      std::to_string(a.options.head_episodes) +
+      " episode rewards is at or above it. A run that never reaches it within the window is "
+      "censored: it counts the window plus one episode and the window's steps (a lower bound), "
+      "and the fraction of such runs is shown."));
 }
 
 // One variant's transfer measures: ratio per window (with its figure), jump-start, final-window
@@ -316,12 +406,14 @@ void variant_measures(ReportDoc& doc, const Analysis& a, const VariantMeasures& 
                            " (jump-start minus final-window gain), variant " + m.variant));
     doc.add(table(matrix_table(a, mat, 1)));
   }
+  saturation_measures(doc, a, m);
 }
 
 void transfer_section(ReportDoc& doc, const Analysis& a) {
   if (a.transfer.empty()) return;
   doc.add(heading(2, "Transfer"));
   for (const auto& m : a.transfer) variant_measures(doc, a, m);
+  baseline_section(doc, a);
   doc.figure("curves_");
 }
 
@@ -338,32 +430,43 @@ void improvement_section(ReportDoc& doc, const Analysis& a) {
 void correlation_section(ReportDoc& doc, const Analysis& a) {
   if (a.correlation.empty()) return;
   doc.add(heading(2, "Similarity against transfer ratio"));
-  Table t{
-      {"encoder", "variant", "window", "target", "pairs", "Spearman [95% CI]", "Pearson [95% CI]"},
-      {}};
-  for (const auto& c : a.correlation)
+  Table t{{"encoder", "variant", "window", "target", "pairs", "Spearman [95% CI]",
+           "Pearson [95% CI]", "Mantel p (one-sided)"},
+          {}};
+  uint64_t permutations = 0;
+  for (const auto& c : a.correlation) {
+    permutations = std::max(permutations, c.mantel.permutations);
     t.rows.push_back({c.encoder, c.variant, std::to_string(c.window),
                       c.target.empty() ? "pooled" : short_name(c.target), std::to_string(c.points),
-                      with_interval(c.spearman, 2), with_interval(c.pearson, 2)});
+                      with_interval(c.spearman, 2), with_interval(c.pearson, 2),
+                      c.target.empty() ? fixed(c.mantel.p_greater, 4) : ""});
+  }
   doc.add(table(t));
+  doc.add(paragraph("Mantel p: the share of " + std::to_string(permutations) +
+                    " relabellings of the similarity matrix's activities (rows and columns "
+                    "together) whose Spearman rho is at least the observed, with the +1 "
+                    "correction; pairs sharing a source or a target stay dependent as in the "
+                    "data. Per-target rows: over that target's sources."));
   doc.figure("scatter_");
 }
 
 void selection_section(ReportDoc& doc, const Analysis& a) {
   if (a.selection.empty()) return;
   doc.add(heading(2, "Source selection by similarity"));
-  Table t{{"encoder", "variant", "window", "targets", "top-1", "random top-1", "regret",
-           "random regret"},
+  Table t{{"encoder", "variant", "window", "targets", "top-1 [95% CI]", "random top-1",
+           "top-5 [95% CI]", "random top-5", "regret [95% CI]", "random regret"},
           {}};
   for (const auto& s : a.selection)
     t.rows.push_back({s.encoder, s.variant, std::to_string(s.window), std::to_string(s.rows.size()),
-                      fixed(s.top1, 2), fixed(s.random_top1, 2), fixed(s.regret, 3),
-                      fixed(s.random_regret, 3)});
+                      with_interval(s.top1_ci, 2), fixed(s.random_top1, 2),
+                      with_interval(s.top5_ci, 2), fixed(s.random_top5, 2),
+                      with_interval(s.regret_ci, 3), fixed(s.random_regret, 3)});
   doc.add(table(t));
   doc.add(paragraph(
-      "top-1: how often the most similar measured source is a best measured source; regret: the "
-      "best ratio minus the chosen source's; random: the exact expectation for a source chosen "
-      "uniformly among the measured ones."));
+      "top-1: how often the most similar measured source is a best measured source (top-5: "
+      "among the five highest ratios); regret: the best ratio minus the chosen source's; random: "
+      "the exact expectation for a source chosen uniformly among the measured ones. Intervals: "
+      "bootstrap over targets."));
 }
 
 }  // namespace
@@ -375,6 +478,7 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
   const std::string title = "lithe study report: " + study_name(provenance);
   ReportDoc doc{{}, figures};
   doc.add(heading(1, title));
+  summary_section(doc, a);
   options_section(doc, a, data);
   missing_section(doc, a);
   scratch_section(doc, a, data);

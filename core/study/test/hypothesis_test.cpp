@@ -29,7 +29,8 @@ std::vector<std::vector<double>> random_similarity(size_t n, uint64_t seed) {
   stats::Rng rng(seed);
   std::vector<std::vector<double>> s(n, std::vector<double>(n, 1.0));
   for (size_t r = 0; r < n; ++r)
-    for (size_t c = r + 1; c < n; ++c) s[r][c] = s[c][r] = static_cast<double>(rng.below(10000)) / 1e4;
+    for (size_t c = r + 1; c < n; ++c)
+      s[r][c] = s[c][r] = static_cast<double>(rng.below(10000)) / 1e4;
   return s;
 }
 
@@ -173,8 +174,8 @@ TEST_CASE("source selection: best, most similar and random sources' ratios, top-
   const Selection& s = a.selection[0];
   REQUIRE(s.rows.size() == 7);
   for (const SelectionRow& r : s.rows) {
-    const size_t t = static_cast<size_t>(
-        std::find(a.targets.begin(), a.targets.end(), r.target) - a.targets.begin());
+    const size_t t = static_cast<size_t>(std::find(a.targets.begin(), a.targets.end(), r.target) -
+                                         a.targets.begin());
     double best = -1e300, sum = 0;
     size_t n = 0;
     for (size_t src = 0; src < a.sources.size(); ++src) {

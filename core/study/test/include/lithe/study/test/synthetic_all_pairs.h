@@ -15,8 +15,8 @@ namespace lithe::test {
 struct AllPairsShape {
   size_t activities = 8;
   uint64_t seeds = 3;
-  size_t episodes = 160;   // transfer and baseline runs
-  double coupling = 40;    // reward boost per unit of similarity
+  size_t episodes = 160;  // transfer and baseline runs
+  double coupling = 40;   // reward boost per unit of similarity
   uint64_t seed = 1;
 };
 
@@ -54,10 +54,10 @@ inline study::StudyData synthetic_all_pairs(const AllPairsShape& shape) {
   };
   for (size_t t = 0; t < shape.activities; ++t)
     for (uint64_t k = 0; k < shape.seeds; ++k) {
-      d.curves.push_back(make(study::Phase::scratch, "", acts[t], study::kScratchVariant, k,
-                              shape.episodes, 0));
-      d.curves.push_back(make(study::Phase::transfer, "", acts[t], study::kScratchVariant, k,
-                              shape.episodes, 0));
+      d.curves.push_back(
+          make(study::Phase::scratch, "", acts[t], study::kScratchVariant, k, shape.episodes, 0));
+      d.curves.push_back(
+          make(study::Phase::transfer, "", acts[t], study::kScratchVariant, k, shape.episodes, 0));
       for (size_t s = 0; s < shape.activities; ++s)
         if (s != t)
           d.curves.push_back(make(study::Phase::transfer, acts[s], acts[t], "default", k,

@@ -1,0 +1,253 @@
+#include "lithe/study/findings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "lithe/sdk/error.h"
+#include "lithe/study/report.h"
+#include "report_util.h"
+
+namespace lithe::study {
+
+using detail::fixed;
+using detail::short_name;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kFood = "storing_food";
+constexpr const char* kCupboard = "cleaning_kitchen_cupboard";
+constexpr const char* kHalloween = "putting_away_Halloween_decorations";
+constexpr const char* kMisplaced = "collect_misplaced_items";
+constexpr const char* kDishes = "putting_dishes_away_after_cleaning";
+constexpr const char* kWindow = "locking_every_window";
+constexpr const char* kMicrowave = "cleaning_microwave_oven";
+constexpr double kTable1Tolerance = 26.4;  // 10% of the reward range, floor -64 to 200
+
+double value(const json& v) { return v.is_number() ? v.get<double>() : NAN; }
+
+std::string interval(double mean, double low, double high, int digits) {
+  if (std::isnan(mean)) return "–";
+  std::string s = fixed(mean, digits);
+  if (!std::isnan(low)) s += " [" + fixed(low, digits) + ", " + fixed(high, digits) + "]";
+  return s;
+}
+
+std::string interval(const json& e, int digits) {
+  return interval(value(e["mean"]), value(e["ci_low"]), value(e["ci_high"]), digits);
+}
+
+// The transfer ratio matrices of the first variant, read by name.
+struct Ratios {
+  std::vector<std::string> sources, targets;
+  json by_window;  // window -> {mean, ci_low, ci_high}
+  uint64_t longest = 0;
+
+  bool has(const std::string& s, const std::string& t) const {
+    return std::count(sources.begin(), sources.end(), s) &&
+           std::count(targets.begin(), targets.end(), t);
+  }
+  json cell(const std::string& s, const std::string& t, uint64_t w) const {
+    const size_t r = static_cast<size_t>(std::find(sources.begin(), sources.end(), s) -
+                                         sources.begin());
+    const size_t c = static_cast<size_t>(std::find(targets.begin(), targets.end(), t) -
+                                         targets.begin());
+    const json& m = by_window.at(std::to_string(w));
+    return {{"mean", m["mean"][r][c]}, {"ci_low", m["ci_low"][r][c]}, {"ci_high", m["ci_high"][r][c]}};
+  }
+};
+
+Ratios ratios_of(const json& results) {
+  Ratios r;
+  const json& t = results.value("transfer", json::object());
+  if (!t.contains("ratio")) return r;
+  r.sources = t.value("sources", std::vector<std::string>{});
+  r.targets = t.value("targets", std::vector<std::string>{});
+  r.by_window = t["ratio"];
+  for (const auto& [w, m] : r.by_window.items()) r.longest = std::max<uint64_t>(r.longest, std::stoull(w));
+  return r;
+}
+
+struct Row {
+  std::string claim, measured, verdict;
+};
+
+std::string ratio_verdict(const json& e) {
+  if (value(e["ci_low"]) > 1) return "reproduced (interval above 1)";
+  if (value(e["ci_high"]) < 1) return "not reproduced (interval below 1)";
+  return std::isnan(value(e["mean"])) ? "not measured" : "not reproduced (interval includes 1)";
+}
+
+void table1_rows(const json& results, std::vector<Row>& rows) {
+  const json& scratch = results.value("scratch", json::object());
+  for (const auto& p : paper_table1()) {
+    Row r{std::string("Table 1: ") + p.short_name + " scratch final reward " + fixed(p.final_reward, 1), "",
+          "not in this study"};
+    if (scratch.contains(p.activity)) {
+      const json& s = scratch[p.activity];
+      const double chosen = value(s["final_mean_reward"]);
+      r.measured = "top run " + fixed(chosen, 1) + "; mean over runs " +
+                   interval(s["final_over_runs"], 1);
+      r.verdict = std::abs(chosen - p.final_reward) <= kTable1Tolerance ? "reproduced"
+                                                                        : "not reproduced";
+    }
+    rows.push_back(r);
+  }
+}
+
+void helps_rows(const Ratios& ratios, std::vector<Row>& rows) {
+  for (const char* s : {kWindow, kMicrowave})
+    for (const char* t : {kFood, kHalloween}) {
+      Row r{short_name(s) + " -> " + short_name(t) + " transfers positively (ratio > 1)", "",
+            "not in this study"};
+      if (ratios.has(s, t)) {
+        const json e = ratios.cell(s, t, ratios.longest);
+        r.measured = "ratio W" + std::to_string(ratios.longest) + " " + interval(e, 2);
+        r.verdict = ratio_verdict(e);
+      }
+      rows.push_back(r);
+    }
+}
+
+void cupboard_dishes_rows(const json& results, const Ratios& ratios, std::vector<Row>& rows) {
+  Row sim{"cupboard <-> dishes similarity 0.43 (SimCSE)", "", ""};
+  const json& encoders = results.value("similarity", json::object()).value("encoders", json::object());
+  for (const auto& [name, m] : encoders.items()) {
+    const auto acts = m.value("activities", std::vector<std::string>{});
+    const auto i = std::find(acts.begin(), acts.end(), kCupboard) - acts.begin();
+    const auto j = std::find(acts.begin(), acts.end(), kDishes) - acts.begin();
+    if (i < static_cast<long>(acts.size()) && j < static_cast<long>(acts.size()))
+      sim.measured += (sim.measured.empty() ? "" : "; ") + name + " " +
+                      fixed(value(m["matrix"][i][j]), 3);
+  }
+  const bool simcse = encoders.contains("simcse");
+  sim.verdict = sim.measured.empty() ? "not in this study"
+                                     : "not testable without the checkpoints (SimCSE)";
+  if (simcse && !sim.measured.empty()) {
+    const auto acts = encoders["simcse"].value("activities", std::vector<std::string>{});
+    const auto i = std::find(acts.begin(), acts.end(), kCupboard) - acts.begin();
+    const auto j = std::find(acts.begin(), acts.end(), kDishes) - acts.begin();
+    sim.verdict = std::abs(value(encoders["simcse"]["matrix"][i][j]) - 0.43) <= 0.005
+                      ? "reproduced"
+                      : "not reproduced";
+  }
+  rows.push_back(sim);
+  for (const auto& [s, t] : {std::pair{kCupboard, kDishes}, std::pair{kDishes, kCupboard}}) {
+    Row r{short_name(s) + " -> " + short_name(t) + " transfers positively (mutual)", "",
+          "not in this study"};
+    if (ratios.has(s, t)) {
+      const json e = ratios.cell(s, t, ratios.longest);
+      r.measured = "ratio W" + std::to_string(ratios.longest) + " " + interval(e, 2);
+      r.verdict = ratio_verdict(e);
+    }
+    rows.push_back(r);
+  }
+  Row only{"dishes is the only source transferring positively to cupboard", "", "not in this study"};
+  if (ratios.has(kDishes, kCupboard)) {
+    std::vector<std::string> above;
+    for (const auto& s : ratios.sources)
+      if (s != kCupboard && value(ratios.cell(s, kCupboard, ratios.longest)["ci_low"]) > 1)
+        above.push_back(short_name(s));
+    std::string list;
+    for (const auto& n : above) list += (list.empty() ? "" : ", ") + n;
+    only.measured = "sources with ratio interval above 1: " + (list.empty() ? "none" : list);
+    only.verdict = above == std::vector<std::string>{short_name(kDishes)} ? "reproduced"
+                                                                          : "not reproduced";
+  }
+  rows.push_back(only);
+}
+
+// The mean ratio over a target's measured sources at window w.
+double column_mean(const Ratios& ratios, const std::string& t, uint64_t w) {
+  double sum = 0;
+  size_t n = 0;
+  for (const auto& s : ratios.sources) {
+    const double v = value(ratios.cell(s, t, w)["mean"]);
+    if (!std::isnan(v)) {
+      sum += v;
+      ++n;
+    }
+  }
+  return n ? sum / static_cast<double>(n) : NAN;
+}
+
+void misplaced_row(const Ratios& ratios, std::vector<Row>& rows) {
+  Row r{"misplaced gets the worst ratios (as a target)", "", "not in this study"};
+  if (std::count(ratios.targets.begin(), ratios.targets.end(), kMisplaced) && ratios.targets.size() > 1) {
+    std::string worst;
+    double low = INFINITY;
+    for (const auto& t : ratios.targets) {
+      const double m = column_mean(ratios, t, ratios.longest);
+      r.measured += (r.measured.empty() ? "mean ratio over sources, W" + std::to_string(ratios.longest) + ": " : ", ") +
+                    short_name(t) + " " + fixed(m, 2);
+      if (m < low) {
+        low = m;
+        worst = t;
+      }
+    }
+    r.verdict = worst == kMisplaced ? "reproduced" : "not reproduced (lowest: " + short_name(worst) + ")";
+  }
+  rows.push_back(r);
+}
+
+void falling_row(const json& results, std::vector<Row>& rows) {
+  Row r{"ratios fall from 80 to 160 episodes", "", "not in this study"};
+  const json& iqm = results.value("transfer", json::object()).value("ratio_iqm", json::object());
+  if (iqm.contains("80") && iqm.contains("160")) {
+    r.measured = "IQM over pairs W80 " + interval(iqm["80"], 3) + ", W160 " + interval(iqm["160"], 3);
+    const bool lower = value(iqm["160"]["mean"]) < value(iqm["80"]["mean"]);
+    const bool apart = value(iqm["160"]["ci_high"]) < value(iqm["80"]["ci_low"]);
+    r.verdict = lower && apart ? "reproduced" : lower ? "not reproduced (lower, intervals overlap)" : "not reproduced";
+  }
+  rows.push_back(r);
+}
+
+}  // namespace
+
+std::string findings_markdown(const json& results, const std::string& source) {
+  if (!results.is_object() || !results.contains("lithe_results"))
+    throw InvalidArgument(source + ": not a study's results.json (no lithe_results)");
+  const Ratios ratios = ratios_of(results);
+  std::vector<Row> rows;
+  table1_rows(results, rows);
+  helps_rows(ratios, rows);
+  cupboard_dishes_rows(results, ratios, rows);
+  misplaced_row(ratios, rows);
+  falling_row(results, rows);
+  std::ostringstream md;
+  const json& prov = results.value("provenance", json::object());
+  md << "Generated by `lithe findings " << source << "` from its results.json (lithe "
+     << prov.value("lithe_version", "?") << ", revision " << prov.value("git_revision", "?")
+     << "); transfer claims read the first variant at the longest window, 95% intervals over "
+        "seeds.\n\n";
+  md << "Verdict rules: a Table 1 figure is reproduced when lithe's top run is within "
+     << fixed(kTable1Tolerance, 1)
+     << " (10% of the reward range, -64 to 200) of the paper's; a claimed positive transfer when "
+        "its ratio's interval lies above 1; the similarity 0.43 needs SimCSE (within 0.005); "
+        "\"misplaced worst\" when its mean ratio over sources is the lowest of the targets; "
+        "\"ratios fall\" when the interquartile mean at 160 episodes is below that at 80 with "
+        "disjoint intervals. A claim whose activities the study lacks is \"not in this "
+        "study\".\n\n";
+  md << "| paper's claim | lithe's measurement | verdict |\n| --- | --- | --- |\n";
+  for (const auto& r : rows)
+    md << "| " << r.claim << " | " << (r.measured.empty() ? "–" : r.measured) << " | "
+       << r.verdict << " |\n";
+  return md.str();
+}
+
+std::string replace_findings(const std::string& document, const std::string& section) {
+  const size_t begin = document.find(kFindingsBegin);
+  const size_t end = document.find(kFindingsEnd);
+  const std::string block = std::string(kFindingsBegin) + "\n" + section + kFindingsEnd;
+  if (begin == std::string::npos && end == std::string::npos)
+    return document + (document.empty() || document.back() == '\n' ? "" : "\n") + "\n" + block +
+           "\n";
+  if (begin == std::string::npos || end == std::string::npos || end < begin)
+    throw InvalidArgument(std::string("the findings markers must both be there, begin before end (") +
+                          kFindingsBegin + " ... " + kFindingsEnd + ")");
+  return document.substr(0, begin) + block + document.substr(end + std::string(kFindingsEnd).size());
+}
+
+}  // namespace lithe::study
