@@ -50,12 +50,13 @@ struct Ratios {
            std::count(targets.begin(), targets.end(), t);
   }
   json cell(const std::string& s, const std::string& t, uint64_t w) const {
-    const size_t r = static_cast<size_t>(std::find(sources.begin(), sources.end(), s) -
-                                         sources.begin());
-    const size_t c = static_cast<size_t>(std::find(targets.begin(), targets.end(), t) -
-                                         targets.begin());
+    const size_t r =
+        static_cast<size_t>(std::find(sources.begin(), sources.end(), s) - sources.begin());
+    const size_t c =
+        static_cast<size_t>(std::find(targets.begin(), targets.end(), t) - targets.begin());
     const json& m = by_window.at(std::to_string(w));
-    return {{"mean", m["mean"][r][c]}, {"ci_low", m["ci_low"][r][c]}, {"ci_high", m["ci_high"][r][c]}};
+    return {
+        {"mean", m["mean"][r][c]}, {"ci_low", m["ci_low"][r][c]}, {"ci_high", m["ci_high"][r][c]}};
   }
 };
 
@@ -66,7 +67,8 @@ Ratios ratios_of(const json& results) {
   r.sources = t.value("sources", std::vector<std::string>{});
   r.targets = t.value("targets", std::vector<std::string>{});
   r.by_window = t["ratio"];
-  for (const auto& [w, m] : r.by_window.items()) r.longest = std::max<uint64_t>(r.longest, std::stoull(w));
+  for (const auto& [w, m] : r.by_window.items())
+    r.longest = std::max<uint64_t>(r.longest, std::stoull(w));
   return r;
 }
 
@@ -83,15 +85,16 @@ std::string ratio_verdict(const json& e) {
 void table1_rows(const json& results, std::vector<Row>& rows) {
   const json& scratch = results.value("scratch", json::object());
   for (const auto& p : paper_table1()) {
-    Row r{std::string("Table 1: ") + p.short_name + " scratch final reward " + fixed(p.final_reward, 1), "",
-          "not in this study"};
+    Row r{std::string("Table 1: ") + p.short_name + " scratch final reward " +
+              fixed(p.final_reward, 1),
+          "", "not in this study"};
     if (scratch.contains(p.activity)) {
       const json& s = scratch[p.activity];
       const double chosen = value(s["final_mean_reward"]);
-      r.measured = "top run " + fixed(chosen, 1) + "; mean over runs " +
-                   interval(s["final_over_runs"], 1);
-      r.verdict = std::abs(chosen - p.final_reward) <= kTable1Tolerance ? "reproduced"
-                                                                        : "not reproduced";
+      r.measured =
+          "top run " + fixed(chosen, 1) + "; mean over runs " + interval(s["final_over_runs"], 1);
+      r.verdict =
+          std::abs(chosen - p.final_reward) <= kTable1Tolerance ? "reproduced" : "not reproduced";
     }
     rows.push_back(r);
   }
@@ -113,18 +116,19 @@ void helps_rows(const Ratios& ratios, std::vector<Row>& rows) {
 
 void cupboard_dishes_rows(const json& results, const Ratios& ratios, std::vector<Row>& rows) {
   Row sim{"cupboard <-> dishes similarity 0.43 (SimCSE)", "", ""};
-  const json& encoders = results.value("similarity", json::object()).value("encoders", json::object());
+  const json& encoders =
+      results.value("similarity", json::object()).value("encoders", json::object());
   for (const auto& [name, m] : encoders.items()) {
     const auto acts = m.value("activities", std::vector<std::string>{});
     const auto i = std::find(acts.begin(), acts.end(), kCupboard) - acts.begin();
     const auto j = std::find(acts.begin(), acts.end(), kDishes) - acts.begin();
     if (i < static_cast<long>(acts.size()) && j < static_cast<long>(acts.size()))
-      sim.measured += (sim.measured.empty() ? "" : "; ") + name + " " +
-                      fixed(value(m["matrix"][i][j]), 3);
+      sim.measured +=
+          (sim.measured.empty() ? "" : "; ") + name + " " + fixed(value(m["matrix"][i][j]), 3);
   }
   const bool simcse = encoders.contains("simcse");
-  sim.verdict = sim.measured.empty() ? "not in this study"
-                                     : "not testable without the checkpoints (SimCSE)";
+  sim.verdict =
+      sim.measured.empty() ? "not in this study" : "not testable without the checkpoints (SimCSE)";
   if (simcse && !sim.measured.empty()) {
     const auto acts = encoders["simcse"].value("activities", std::vector<std::string>{});
     const auto i = std::find(acts.begin(), acts.end(), kCupboard) - acts.begin();
@@ -144,7 +148,8 @@ void cupboard_dishes_rows(const json& results, const Ratios& ratios, std::vector
     }
     rows.push_back(r);
   }
-  Row only{"dishes is the only source transferring positively to cupboard", "", "not in this study"};
+  Row only{"dishes is the only source transferring positively to cupboard", "",
+           "not in this study"};
   if (ratios.has(kDishes, kCupboard)) {
     std::vector<std::string> above;
     for (const auto& s : ratios.sources)
@@ -153,8 +158,8 @@ void cupboard_dishes_rows(const json& results, const Ratios& ratios, std::vector
     std::string list;
     for (const auto& n : above) list += (list.empty() ? "" : ", ") + n;
     only.measured = "sources with ratio interval above 1: " + (list.empty() ? "none" : list);
-    only.verdict = above == std::vector<std::string>{short_name(kDishes)} ? "reproduced"
-                                                                          : "not reproduced";
+    only.verdict =
+        above == std::vector<std::string>{short_name(kDishes)} ? "reproduced" : "not reproduced";
   }
   rows.push_back(only);
 }
@@ -175,19 +180,23 @@ double column_mean(const Ratios& ratios, const std::string& t, uint64_t w) {
 
 void misplaced_row(const Ratios& ratios, std::vector<Row>& rows) {
   Row r{"misplaced gets the worst ratios (as a target)", "", "not in this study"};
-  if (std::count(ratios.targets.begin(), ratios.targets.end(), kMisplaced) && ratios.targets.size() > 1) {
+  if (std::count(ratios.targets.begin(), ratios.targets.end(), kMisplaced) &&
+      ratios.targets.size() > 1) {
     std::string worst;
     double low = INFINITY;
     for (const auto& t : ratios.targets) {
       const double m = column_mean(ratios, t, ratios.longest);
-      r.measured += (r.measured.empty() ? "mean ratio over sources, W" + std::to_string(ratios.longest) + ": " : ", ") +
-                    short_name(t) + " " + fixed(m, 2);
+      r.measured +=
+          (r.measured.empty() ? "mean ratio over sources, W" + std::to_string(ratios.longest) + ": "
+                              : ", ") +
+          short_name(t) + " " + fixed(m, 2);
       if (m < low) {
         low = m;
         worst = t;
       }
     }
-    r.verdict = worst == kMisplaced ? "reproduced" : "not reproduced (lowest: " + short_name(worst) + ")";
+    r.verdict =
+        worst == kMisplaced ? "reproduced" : "not reproduced (lowest: " + short_name(worst) + ")";
   }
   rows.push_back(r);
 }
@@ -196,10 +205,13 @@ void falling_row(const json& results, std::vector<Row>& rows) {
   Row r{"ratios fall from 80 to 160 episodes", "", "not in this study"};
   const json& iqm = results.value("transfer", json::object()).value("ratio_iqm", json::object());
   if (iqm.contains("80") && iqm.contains("160")) {
-    r.measured = "IQM over pairs W80 " + interval(iqm["80"], 3) + ", W160 " + interval(iqm["160"], 3);
+    r.measured =
+        "IQM over pairs W80 " + interval(iqm["80"], 3) + ", W160 " + interval(iqm["160"], 3);
     const bool lower = value(iqm["160"]["mean"]) < value(iqm["80"]["mean"]);
     const bool apart = value(iqm["160"]["ci_high"]) < value(iqm["80"]["ci_low"]);
-    r.verdict = lower && apart ? "reproduced" : lower ? "not reproduced (lower, intervals overlap)" : "not reproduced";
+    r.verdict = lower && apart ? "reproduced"
+                : lower        ? "not reproduced (lower, intervals overlap)"
+                               : "not reproduced";
   }
   rows.push_back(r);
 }
@@ -232,8 +244,8 @@ std::string findings_markdown(const json& results, const std::string& source) {
         "study\".\n\n";
   md << "| paper's claim | lithe's measurement | verdict |\n| --- | --- | --- |\n";
   for (const auto& r : rows)
-    md << "| " << r.claim << " | " << (r.measured.empty() ? "–" : r.measured) << " | "
-       << r.verdict << " |\n";
+    md << "| " << r.claim << " | " << (r.measured.empty() ? "–" : r.measured) << " | " << r.verdict
+       << " |\n";
   return md.str();
 }
 
@@ -245,9 +257,11 @@ std::string replace_findings(const std::string& document, const std::string& sec
     return document + (document.empty() || document.back() == '\n' ? "" : "\n") + "\n" + block +
            "\n";
   if (begin == std::string::npos || end == std::string::npos || end < begin)
-    throw InvalidArgument(std::string("the findings markers must both be there, begin before end (") +
-                          kFindingsBegin + " ... " + kFindingsEnd + ")");
-  return document.substr(0, begin) + block + document.substr(end + std::string(kFindingsEnd).size());
+    throw InvalidArgument(
+        std::string("the findings markers must both be there, begin before end (") +
+        kFindingsBegin + " ... " + kFindingsEnd + ")");
+  return document.substr(0, begin) + block +
+         document.substr(end + std::string(kFindingsEnd).size());
 }
 
 }  // namespace lithe::study

@@ -25,8 +25,8 @@ class RankCorrelator {
     std::iota(order_.begin(), order_.end(), 0);
     std::stable_sort(order_.begin(), order_.end(),
                      [&](size_t a, size_t b) { return values_[a] < values_[b]; });
-    std::vector<double> y;
-    for (const auto& c : cells) y.push_back(c.value);
+    std::vector<double> y(cells.size());
+    for (size_t i = 0; i < cells.size(); ++i) y[i] = cells[i].value;
     centred_ = stats::average_ranks(y);
     const double mean = (static_cast<double>(cells.size()) + 1) / 2;
     for (double& r : centred_) {

@@ -78,8 +78,8 @@ bool select_source(const SimilarityMatrix& sim, const EstimateMatrix& ratios, si
 // The mean of a per-target figure with its bootstrap interval over targets.
 Estimate over_targets(const std::vector<SelectionRow>& rows, double SelectionRow::*field,
                       const stats::BootstrapOptions& stream) {
-  std::vector<double> v;
-  for (const auto& r : rows) v.push_back(r.*field);
+  std::vector<double> v(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) v[i] = rows[i].*field;
   return mean_estimate(v, stream);
 }
 

@@ -19,8 +19,8 @@ const Selection* selection_for(const Analysis& a, const std::string& encoder,
   return nullptr;
 }
 
-const Correlation* pooled(const Analysis& a, const std::string& encoder,
-                          const std::string& variant, uint64_t w) {
+const Correlation* pooled(const Analysis& a, const std::string& encoder, const std::string& variant,
+                          uint64_t w) {
   for (const auto& c : a.correlation)
     if (c.encoder == encoder && c.variant == variant && c.window == w && c.target.empty())
       return &c;
@@ -75,8 +75,8 @@ std::string encoder_sentence(const Analysis& a, const std::string& e, const std:
   os << (verdict == "predicted"     ? "similarity predicted transfer"
          : verdict == "no evidence" ? "no evidence that similarity predicted transfer"
                                     : "weak evidence that similarity predicted transfer")
-     << ": Spearman rho = " << with_interval(c->spearman, 2) << " over " << c->points
-     << " pairs, " << p_text(c->mantel.p_greater, c->mantel.permutations);
+     << ": Spearman rho = " << with_interval(c->spearman, 2) << " over " << c->points << " pairs, "
+     << p_text(c->mantel.p_greater, c->mantel.permutations);
   if (s && !s->rows.empty()) {
     const double hits = s->top1 * static_cast<double>(s->rows.size());
     os << "; the most similar source was the best for "

@@ -18,8 +18,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // The synthetic study (food, cupboard, window; targets food and cupboard) analysed and written.
-fs::path small_study() {
-  const fs::path dir = lithe::test::fresh_dir("findings_test");
+// `name`: each test case its own folder (ctest runs them at once).
+fs::path small_study(const std::string& name) {
+  const fs::path dir = lithe::test::fresh_dir("findings_test_" + name);
   AnalysisOptions o;
   o.windows = {20, 40};
   o.bootstrap.resamples = 200;
@@ -38,7 +39,7 @@ std::string row(const std::string& md, const std::string& claim) {
 }  // namespace
 
 TEST_CASE("findings: every claim of the paper, measured or 'not in this study'", "[findings]") {
-  const fs::path dir = small_study();
+  const fs::path dir = small_study("claims");
   const auto results = nlohmann::json::parse(lithe::host::read_text(dir / "results.json"));
   const std::string md = findings_markdown(results, "small");
   CHECK_THAT(md, Catch::Contains("Verdict rules:"));
@@ -65,17 +66,16 @@ TEST_CASE("findings: the section replaces the text between its markers", "[findi
   const std::string doc = std::string("# Findings\n\nintro\n\n") + kFindingsBegin + "\nold\n" +
                           kFindingsEnd + "\n\nafter\n";
   const std::string out = replace_findings(doc, "new\n");
-  CHECK(out == std::string("# Findings\n\nintro\n\n") + kFindingsBegin + "\nnew\n" +
-                   kFindingsEnd + "\n\nafter\n");
+  CHECK(out == std::string("# Findings\n\nintro\n\n") + kFindingsBegin + "\nnew\n" + kFindingsEnd +
+                   "\n\nafter\n");
   CHECK(replace_findings(out, "new\n") == out);  // regenerating changes nothing
   const std::string appended = replace_findings("# F\n", "x\n");
   CHECK(appended == std::string("# F\n\n") + kFindingsBegin + "\nx\n" + kFindingsEnd + "\n");
   CHECK_THROWS_AS(replace_findings(std::string("a ") + kFindingsEnd, "x"), lithe::InvalidArgument);
 }
 
-TEST_CASE("report: the summary comes first and answers per target and per encoder",
-          "[findings]") {
-  const fs::path dir = small_study();
+TEST_CASE("report: the summary comes first and answers per target and per encoder", "[findings]") {
+  const fs::path dir = small_study("summary");
   const std::string md = lithe::host::read_text(dir / "report.md");
   const size_t summary = md.find("## Summary");
   REQUIRE(summary != std::string::npos);
