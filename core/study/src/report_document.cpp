@@ -244,8 +244,11 @@ void summary_section(ReportDoc& doc, const Analysis& a) {
   doc.add(heading(2, "Summary"));
   doc.add(paragraph(s.scope));
   doc.add(table(Table{s.header, s.targets}));
-  std::string decisive = "Ratios whose interval excludes 1: ";
-  if (s.excluding_one.empty()) decisive += "none (every interval includes 1).";
+  const size_t decisive_count = s.excluding_one.size() + s.excluding_more;
+  std::string decisive =
+      "Ratios whose interval excludes 1: " + std::to_string(decisive_count) + " of " +
+      std::to_string(s.measured) + " measured pairs" +
+      (decisive_count ? ", those above 1 first:" : " (every interval includes 1).");
   doc.add(paragraph(decisive));
   if (!s.excluding_one.empty()) {
     std::vector<std::string> items = s.excluding_one;

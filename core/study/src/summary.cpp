@@ -124,6 +124,8 @@ Summary summarize(const Analysis& a) {
     }
     out.targets.push_back(row);
   }
+  for (const auto& row : m.ratio.at(w))
+    for (const auto& e : row) out.measured += std::isnan(e.value) ? 0 : 1;
   for (const auto& p : ratios_excluding_one(a, m.ratio.at(w))) {
     if (out.excluding_one.size() == kListed) {
       ++out.excluding_more;

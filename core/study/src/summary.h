@@ -18,6 +18,7 @@ struct Summary {
   std::vector<std::vector<std::string>> targets;  // one row per target
   std::vector<std::string> excluding_one;         // "food <- window 1.31 [1.05, 1.60]"
   size_t excluding_more = 0;                      // left out of the list above
+  size_t measured = 0;                            // pairs with a ratio at that window
   std::vector<std::string> encoders;              // one sentence each
 };
 
