@@ -87,7 +87,12 @@ BertModel::Linear stacked(std::vector<BertModel::Linear> parts) {
   return s;
 }
 
-void linear(const Matrix& x, const BertModel::Linear& l, Matrix& y) {
+void linear(const Matrix& x, const BertModel::Linear& l, Matrix& y,
+            int8::QuantizedLinear::Scratch& scratch) {
+  if (l.int8) {
+    l.int8->apply(x, y, scratch);
+    return;
+  }
   y.noalias() = x * l.w.transpose();
   y.rowwise() += l.b;
 }
@@ -184,6 +189,11 @@ void softmax_rows(Matrix& s, float scale) {
   }
 }
 
+void quantize(BertModel::Linear& l) {
+  l.int8 = std::make_shared<const int8::QuantizedLinear>(l.w, l.b);
+  l.w = Matrix();  // the fp32 weights are not used again
+}
+
 }  // namespace
 
 BertConfig read_config(const std::string& path) {
@@ -234,7 +244,8 @@ BertConfig read_config(const std::string& path) {
   return c;
 }
 
-BertModel::BertModel(const std::string& safetensors_path, const BertConfig& config)
+BertModel::BertModel(const std::string& safetensors_path, const BertConfig& config,
+                     Precision precision)
     : config_(config) {
   SafetensorsFile file(safetensors_path);
   const bool is_bert = config.layout == BertConfig::Layout::Bert;
@@ -268,6 +279,8 @@ BertModel::BertModel(const std::string& safetensors_path, const BertConfig& conf
     b.up = t.linear(p + n[6], inter, h);
     b.down = t.linear(p + n[7], h, inter);
     b.output_norm = t.norm(p + n[8], h);
+    if (precision == Precision::Int8)
+      for (Linear* l : {&b.qkv, &b.out, &b.up, &b.down}) quantize(*l);
     blocks_.push_back(std::move(b));
   }
   if (is_bert && t.has("pooler.dense.weight")) pooler_ = t.linear("pooler.dense", h, h);
@@ -304,9 +317,10 @@ void BertModel::embed(const std::vector<std::vector<int32_t>>& texts, Pooling po
   layer_norm(x, embedding_norm_, config_.layer_norm_eps);
   Matrix qkv(rows, 3 * h), ctx = Matrix::Zero(rows, h), y(rows, h), up(rows, config_.intermediate);
   Matrix q, k, v, s, c;
+  int8::QuantizedLinear::Scratch scratch;
   const float scale = 1.0f / std::sqrt(static_cast<float>(dh));
   for (const Block& b : blocks_) {
-    linear(x, b.qkv, qkv);
+    linear(x, b.qkv, qkv, scratch);
     for (size_t t = 0; t < texts.size(); ++t) {
       const auto len = static_cast<Eigen::Index>(texts[t].size());
       for (Eigen::Index head = 0; head < heads; ++head) {
@@ -320,13 +334,13 @@ void BertModel::embed(const std::vector<std::vector<int32_t>>& texts, Pooling po
         ctx.block(start[t], head * dh, len, dh) = c;
       }
     }
-    linear(ctx, b.out, y);
+    linear(ctx, b.out, y, scratch);
     y += x;
     layer_norm(y, b.attention_norm, config_.layer_norm_eps);
     x.swap(y);
-    linear(x, b.up, up);
+    linear(x, b.up, up, scratch);
     gelu(up);
-    linear(up, b.down, y);
+    linear(up, b.down, y, scratch);
     y += x;
     layer_norm(y, b.output_norm, config_.layer_norm_eps);
     x.swap(y);
