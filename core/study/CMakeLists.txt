@@ -4,8 +4,11 @@ add_library(lithe_study STATIC
   src/activity_rules.cpp
   src/analysis.cpp
   src/executor.cpp
+  src/findings.cpp
   src/kinds.cpp
+  src/mantel.cpp
   src/metrics_csv.cpp
+  src/parallel.cpp
   src/report.cpp
   src/report_document.cpp
   src/figure_layout.cpp
@@ -15,11 +18,13 @@ add_library(lithe_study STATIC
   src/run.cpp
   src/run_files.cpp
   src/run_plan.cpp
+  src/selection.cpp
   src/similarity.cpp
   src/spec.cpp
   src/stats.cpp
   src/step_trace.cpp
   src/study_files.cpp
+  src/summary.cpp
   src/study_inputs.cpp
   src/sweep.cpp
   src/sweep_run.cpp
