@@ -16,3 +16,12 @@ if(LITHE_BUILD_TESTS AND LITHE_BUILD_PYTHON)
   set_tests_properties(bench:sb3_crosscheck PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
                        TIMEOUT 60)
 endif()
+
+# Resuming a finished study as its run count grows (planning, verifying, reading back): it
+# fabricates the runs' folders, so it needs the study runner's own headers.
+add_executable(resume_bench resume_bench.cpp)
+target_link_libraries(resume_bench PRIVATE lithe_study nlohmann_json::nlohmann_json)
+target_include_directories(resume_bench PRIVATE ${PROJECT_SOURCE_DIR}/core/study/src)
+add_dependencies(resume_bench lithe_simulator_symbolic lithe_activity_bddl lithe_encoder_hashing
+                 lithe_learner_ppo)
+lithe_target_defaults(resume_bench)

@@ -67,7 +67,7 @@ YAML::Node spec_from_resolved(const std::string& text) {
     b["label"] = e["label"];
     n["encoders"].push_back(b);
   }
-  for (const char* key : {"transfer", "analysis", "taxonomy"})
+  for (const char* key : {"transfer", "analysis", "taxonomy", "keep_policies"})
     if (r[key]) n[key] = r[key];
   // It ran once: its plan fits whatever limit it was given (not part of the results).
   n["max_runs"] = INT64_MAX;
@@ -122,7 +122,7 @@ bool check_plugins(const fs::path& dir, const nlohmann::json& results, const hos
       refuse = true;
     } else if (!p.contains("digest")) {
       problem = "no library digest recorded (an older lithe): the same version is all it can check";
-    } else if (host::checksum(lib->path()) != p["digest"].get<std::string>()) {
+    } else if (lib->digest() != p["digest"].get<std::string>()) {
       problem = "the installed library " + lib->path().string() +
                 " is not the recorded one (another build of version " + lib->version() +
                 "): numbers may differ";

@@ -24,7 +24,7 @@ namespace {
 struct SpecArgs {
   std::string file;
   std::vector<std::string> sets;
-  std::string out;
+  std::string out;     // run: the results folder; validate: the one to forecast
   bool trace = false;  // run only
 };
 
@@ -216,6 +216,38 @@ void print_table(const study::StudyOutcome& o, const LoadedSpec& l,
   }
 }
 
+// validate --out: what lithe run would reuse, redo and run new in the folder, per phase and
+// group (the first groups of each phase; a study of thousands of runs has hundreds).
+void print_forecast(const study::Forecast& f, const std::filesystem::path& out) {
+  constexpr size_t kShown = 12;
+  std::cout << "in " << out.string() << ", lithe run would:\n";
+  for (const study::Phase phase : {study::Phase::scratch, study::Phase::transfer}) {
+    study::RunGroup total{phase, "all"};
+    std::vector<const study::RunGroup*> groups;
+    for (const auto& g : f.groups)
+      if (g.phase == phase) {
+        total.reused += g.reused;
+        total.redone += g.redone;
+        total.fresh += g.fresh;
+        total.pending += g.pending;
+        groups.push_back(&g);
+      }
+    if (groups.empty()) continue;
+    auto line = [](const study::RunGroup& g) {
+      std::ostringstream os;
+      os << g.reused << " reused, " << g.redone << " redone, " << g.fresh << " new";
+      if (g.pending > 0) os << ", " << g.pending << " reused unless their source policy changes";
+      return os.str();
+    };
+    std::cout << "  " << study::name(phase) << ": " << line(total) << "\n";
+    for (size_t i = 0; i < groups.size() && i < kShown; ++i)
+      std::cout << "    " << std::left << std::setw(40) << groups[i]->group << std::right << " "
+                << line(*groups[i]) << "\n";
+    if (groups.size() > kShown) std::cout << "    ... and " << groups.size() - kShown << " more\n";
+  }
+  for (const auto& why : f.redo_reasons) std::cout << "  redone: " << why << "\n";
+}
+
 }  // namespace
 
 bool check_spec(Context& ctx, const LoadedSpec& l) {
@@ -255,6 +287,9 @@ int run_loaded(Context& ctx, const LoadedSpec& l, study::RunOptions opt) {
   print_table(o, l, opt.out);
   std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, " << o.failures.size()
             << " failed";
+  if (o.runs_redone > 0)
+    std::cout << " (" << o.runs_redone << " of the runs done redone: their inputs changed or "
+              << "their files did not verify)";
   if (o.interrupted)
     std::cout << ", " << o.runs_interrupted << " not finished (interrupted); partial results in "
               << opt.out.string() << ": summary.* only, no results.json or report until resumed\n";
@@ -284,11 +319,23 @@ void add_run_commands(CLI::App& app, Context& ctx, Action& run) {
   auto vargs = std::make_shared<SpecArgs>();
   auto* validate = app.add_subcommand("validate", "check a spec without running it");
   add_spec_args(validate, *vargs);
+  validate
+      ->add_option("--out", vargs->out,
+                   "also say what lithe run would reuse, redo and run new in this results folder "
+                   "(nothing is written)")
+      ->type_name("DIR");
   validate->callback([&ctx, &run, vargs] {
     run = [&ctx, vargs] {
       const LoadedSpec l = read_spec(ctx, *vargs);
       if (!check_spec(ctx, l)) return kExitUsage;
       std::cout << vargs->file << ": OK\n" << describe(l, ctx.registry()) << "\n";
+      if (vargs->out.empty()) return kExitOk;
+      if (l.sweep)
+        throw host::SpecError({vargs->file, 0, 0}, "sweep",
+                              "--out forecasts plain studies only: a sweep's folder resumes "
+                              "under the same sweep, and its runs are reused as they are");
+      check_out_folder(vargs->out);
+      print_forecast(study::forecast_study(l.spec, ctx.registry(), vargs->out), vargs->out);
       return kExitOk;
     };
   });

@@ -3,6 +3,7 @@ add_library(lithe_study STATIC
   src/activities.cpp
   src/analysis.cpp
   src/executor.cpp
+  src/forecast.cpp
   src/kinds.cpp
   src/metrics_csv.cpp
   src/report.cpp
@@ -12,6 +13,7 @@ add_library(lithe_study STATIC
   src/report_util.cpp
   src/run.cpp
   src/run_files.cpp
+  src/run_inputs.cpp
   src/run_plan.cpp
   src/similarity.cpp
   src/spec.cpp

@@ -186,12 +186,43 @@ TEST_CASE("resume verifies what it finds", "[cli][study][resume]") {
   REQUIRE(run_lithe(run_args(spec, out)).exit_code == 0);
   const std::string summary = read_file(out / "summary.csv");
 
-  SECTION("a deleted spec.yaml does not let other settings through") {
+  SECTION("a deleted spec.yaml does not let other settings reuse the runs") {
     fs::remove(out / "spec.yaml");
+    // Each run's result.json says what it was made from: the new budget redoes both.
     const auto r = run_lithe(run_args(spec, out, "--set train.episodes=4"));
-    CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Catch::Contains("result.json") && Catch::Contains("different spec"));
-    CHECK_FALSE(fs::exists(out / "spec.yaml"));  // no false claim written
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("2 runs done, 0 resumed, 0 failed (2 of the runs done redone"));
+    CHECK_THAT(read_file(out / "spec.yaml"), Catch::Contains("episodes: 4"));
+    const std::string episodes = read_file(run_dir(out, 0) / "episodes.csv");
+    CHECK(std::count(episodes.begin(), episodes.end(), '\n') == 5);  // header + 4 episodes
+  }
+  SECTION("validate --out says beforehand what would be reused, redone and run new") {
+    const std::string spec_yaml = read_file(out / "spec.yaml");
+    auto validate = [&](const std::string& set) {
+      return run_lithe("validate " + spec.string() + " --out " + out.string() + " " + set);
+    };
+    const auto grown = validate("--set train.runs=3");
+    INFO(grown.err);
+    CHECK(grown.exit_code == 0);
+    CHECK_THAT(grown.out, Catch::Contains("scratch: 2 reused, 0 redone, 1 new") &&
+                              Catch::Contains("locking_every_window"));
+    const auto changed = validate("--set train.episodes=4");
+    CHECK(changed.exit_code == 0);
+    CHECK_THAT(changed.out, Catch::Contains("scratch: 0 reused, 2 redone, 0 new") &&
+                                Catch::Contains("budget.episodes: 3, now 4"));
+    // Nothing was written: the same command runs, and resumes both runs.
+    CHECK(read_file(out / "spec.yaml") == spec_yaml);
+    CHECK(!fs::exists(out / "runs/locking_every_window/run_2"));
+    const auto r = run_lithe(run_args(spec, out));
+    CHECK_THAT(r.out, Catch::Contains("0 runs done, 2 resumed, 0 failed"));
+    // A folder of another study is refused, naming both.
+    const fs::path other = dir / "other_name.yaml";
+    std::ofstream(other) << "lithe: 1\nname: another\nactivities: [locking_every_window]\n"
+                            "simulator: {name: symbolic}\nencoder: {name: hashing, dim: 32}\n"
+                            "learner: {name: random}\ntrain: {episodes: 3, runs: 2}\n";
+    const auto foreign = run_lithe("validate " + other.string() + " --out " + out.string());
+    CHECK(foreign.exit_code == 2);
+    CHECK_THAT(foreign.err, Catch::Contains("holds results of study 'cli_study', not 'another'"));
   }
   SECTION("a result.json from another activity's run is refused") {
     const fs::path other = dir / "other";
@@ -231,7 +262,11 @@ TEST_CASE("resume verifies what it finds", "[cli][study][resume]") {
     CHECK(j["run"] == 1);
     CHECK(j["seed"] == 1);
     // SHA-256, named: a standard tool recomputes a file's (docs/specs.md).
-    CHECK(j["spec_digest"] == lithe::host::checksum(out / "spec.yaml"));
+    CHECK(j["inputs_digest"] == lithe::host::checksum_text(j["inputs"].dump()));
+    CHECK(j["inputs"]["learner"]["params"]["seed"] == 1);
+    CHECK(j["inputs"]["budget"]["episodes"].is_number());
+    CHECK(j["inputs"]["activity"]["activity"] == "locking_every_window");
+    CHECK_FALSE(j["inputs"].contains("analysis"));  // the analysis is no run's input
     CHECK(j["episodes_checksum"] ==
           lithe::host::checksum_text(read_file(run_dir(out, 1) / "episodes.csv")));
     CHECK_THAT(j["policy_checksum"].get<std::string>(), Catch::Matches("sha256:[0-9a-f]{64}"));
@@ -242,6 +277,9 @@ TEST_CASE("resume verifies what it finds", "[cli][study][resume]") {
     for (int k = 0; k < 2; ++k) {
       const fs::path run = run_dir(out, k);
       auto j = nlohmann::json::parse(read_file(run / "result.json"));
+      // Before run inputs, the whole resolved spec's digest said what a run was made from.
+      j.erase("inputs");
+      j.erase("inputs_digest");
       j["spec_digest"] = lithe::host::checksum(out / "spec.yaml", legacy);
       j["episodes_checksum"] = lithe::host::checksum(run / "episodes.csv", legacy);
       j["policy_checksum"] = lithe::host::checksum(run / "policy", legacy);

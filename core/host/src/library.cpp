@@ -6,6 +6,7 @@
 #include <set>
 #include <string_view>
 
+#include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/detail/c_views.h"
 #include "lithe/sdk/encoder_cache.h"
@@ -20,6 +21,11 @@ PluginLibrary::~PluginLibrary() = default;
 
 std::string PluginLibrary::label() const {
   return std::string(kind_name(kind_)) + " '" + short_name_ + "'";
+}
+
+const std::string& PluginLibrary::digest() const {
+  std::call_once(digest_once_, [this] { digest_ = checksum(path_); });
+  return digest_;
 }
 
 namespace {

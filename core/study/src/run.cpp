@@ -87,15 +87,18 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                    const activity::Taxonomy* taxonomy, const RunOptions& opt) {
   const fs::path& dir = p.dir;
   const bool transfer = p.init_options != nullptr;
+  bool redone = false;
   if (fs::exists(dir / "result.json")) {
-    Verified v = verify_run(dir, p.id, transfer);
+    Verified v = verify_run(dir, p.id, transfer, [&p] { return inputs_of(p); });
     if (v.stats) {
       return nlohmann::json{{"reused", true},
                             {"stats", v.result.at("stats")},
                             {"encoder_cache", v.result.value("encoder_cache", nlohmann::json())}}
           .dump();
     }
-    say(opt.warnings, "warning: " + v.redo_reason + "; run redone\n");
+    redone = true;
+    // A changed input is what growing a study means; a damaged file is worth a warning.
+    if (!v.inputs_changed) say(opt.warnings, "warning: " + v.redo_reason + "; run redone\n");
   }
   // Redone from scratch: nothing of an earlier attempt stays (result.json first: not complete
   // while it is redone; an old policy or episodes.csv would look like this attempt's).
@@ -125,9 +128,14 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                   std::to_string(recorder.episodes()) + " episodes");
     learner->save((dir / "policy").string());
     host::sync_tree(dir / "policy");
+    const std::string policy_checksum = host::checksum(dir / "policy");
+    // keep_policies: the policy's checksum stays in result.json, its bytes go (before
+    // result.json: a run is complete only in its final form).
+    if (!p.keep_policy) fs::remove_all(dir / "policy");
     recorder.print(true);
     RunStats st = stats_of(dir / "episodes.csv");
-    nlohmann::json result{{"spec_digest", p.id.spec_digest.str()},
+    nlohmann::json result{{"inputs_digest", p.id.inputs_digest},
+                          {"inputs", inputs_of(p)},
                           {"job", p.id.job},
                           {"study", name(p.study)},
                           {"source", p.source},
@@ -138,15 +146,18 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                           {"run", p.index},
                           {"seed", p.id.seed},
                           {"episodes_checksum", host::checksum(dir / "episodes.csv")},
-                          {"policy_checksum", host::checksum(dir / "policy")},
+                          {"policy_checksum", policy_checksum},
+                          {"policy_kept", p.keep_policy},
                           {"stats", stats_json(st)},
                           {"encoder_cache", cache ? cache_json(*cache) : nlohmann::json()},
                           {"episode_metrics", recorder.metric_sums()},
                           {"wall_seconds", seconds}};
     if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
     host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
-    return nlohmann::json{
-        {"reused", false}, {"stats", result["stats"]}, {"encoder_cache", result["encoder_cache"]}}
+    return nlohmann::json{{"reused", false},
+                          {"redone", redone},
+                          {"stats", result["stats"]},
+                          {"encoder_cache", result["encoder_cache"]}}
         .dump();
   } catch (const std::exception& e) {
     if (stop_requested()) throw;  // interrupted, not failed: no error.txt
@@ -215,6 +226,7 @@ class Collector {
     }
     const auto j = nlohmann::json::parse(o.summary);
     ++(j.value("reused", false) ? outcome.runs_resumed : outcome.runs_done);
+    if (j.value("redone", false)) ++outcome.runs_redone;
     // The table lithe run prints, from the job summaries rather than every episodes.csv again.
     if (p.study == Phase::scratch)
       st.results.scratch_stats[p.target].push_back(stats_from_json(j.at("stats")));
@@ -276,6 +288,22 @@ void check_same_spec(const Spec& spec, const fs::path& out, const fs::path& spec
             "); choose another --out or delete the folder");
 }
 
+// A study grows in its folder under any spec of its name (its runs say what they were made
+// from); a folder of another study is refused before any of its runs is touched.
+void check_same_study(const Spec& spec, const fs::path& out, const fs::path& spec_file) {
+  if (!fs::exists(spec_file)) return;
+  const FolderSpec before = read_folder_spec(out);
+  if (before.root["sweep"])
+    throw host::SpecError(host::SourceLocation{spec.file, 0, 0}, "",
+                          "the output folder " + out.string() + " holds the results of a sweep '" +
+                              before.name + "'; choose another --out or delete the folder");
+  if (before.name != spec.name)
+    throw host::SpecError(host::SourceLocation{spec.file, 0, 0}, "name",
+                          "the output folder " + out.string() + " holds results of study '" +
+                              before.name + "', not '" + spec.name +
+                              "'; choose another --out or delete the folder");
+}
+
 void prepare_study(StudyState& st, const host::Registry& reg, bool lock) {
   const Spec& spec = *st.spec;
   st.resolved = resolved_spec_text(spec, reg);
@@ -287,11 +315,16 @@ void prepare_study(StudyState& st, const host::Registry& reg, bool lock) {
     fs::create_directories(st.out);
     // One process per results folder: two would compute the same runs into the same files.
     if (lock) st.lock.emplace(st.out);
-    check_same_spec(spec, st.out, spec_file, st.resolved);
+    check_same_study(spec, st.out, spec_file);
   }
-  st.plan = plan_study(spec, reg, st.out, host::TextChecksum(st.resolved));
-  verify_earlier_runs(st.plan);
-  if (writer && !fs::exists(spec_file)) host::write_file_atomic(spec_file, st.resolved);
+  st.plan = plan_study(spec, reg, st.out, st.resolved);
+  check_earlier_runs(st.plan, false);
+  // A grown spec: the study-level files of the old one go before its spec.yaml is replaced, so
+  // a results.json never sits beside another spec than its own.
+  if (writer && (!fs::exists(spec_file) || host::read_text(spec_file) != st.resolved)) {
+    remove_study_claims(st.out);
+    host::write_file_atomic(spec_file, st.resolved);
+  }
   if (!spec.taxonomy.empty()) st.taxonomy = activity::Taxonomy::load(spec.taxonomy);
   st.outcome.runs_total = st.plan.scratch.size() + st.plan.transfer.size();
 }

@@ -8,6 +8,7 @@
 
 #include "lithe/host/files.h"
 #include "lithe/host/spec_error.h"
+#include "run_inputs.h"
 
 namespace lithe::study::detail {
 
@@ -92,60 +93,89 @@ RunStats stats_from_json(const nlohmann::json& j) {
   return s;
 }
 
-// `check_source`: also require the source policy recorded to be want.source_checksum (known
-// only once the scratch runs are done); a different one means the run is redone.
-Verified verify_run(const fs::path& dir, const RunIdentity& want, bool check_source) {
-  const fs::path file = dir / "result.json";
-  auto refuse = [&](const std::string& why) -> Verified {
-    throw host::SpecError(host::SourceLocation{file.string(), 0, 0}, "",
-                          why + "; delete the run folder " + dir.string() +
-                              " to redo the run, or choose another --out");
-  };
+namespace {
+
+[[noreturn]] void refuse(const fs::path& dir, const std::string& why) {
+  throw host::SpecError(host::SourceLocation{(dir / "result.json").string(), 0, 0}, "",
+                        why + "; delete the run folder " + dir.string() +
+                            " to redo the run, or choose another --out");
+}
+
+// Why the recorded inputs are not `want`'s ("" when they are): a newer result.json records its
+// inputs' digest, an older one the whole resolved spec's.
+std::string inputs_differ(const fs::path& dir, const nlohmann::json& j, const RunIdentity& want,
+                          const std::function<nlohmann::json()>& inputs) {
+  if (j.contains("inputs_digest")) {
+    if (j.at("inputs_digest") == want.inputs_digest) return "";
+    const std::string d = first_input_difference(j.value("inputs", nlohmann::json()), inputs());
+    return "its inputs changed (" + (d.empty() ? std::string("digest") : d) + ")";
+  }
+  if (!j.contains("spec_digest"))
+    refuse(dir, "records no inputs (written by an older lithe?), so it cannot be verified");
+  if (want.spec_digest && want.spec_digest->matches(j.at("spec_digest").get<std::string>()))
+    return "";
+  return "made by an older lithe under another spec (digest " +
+         j.at("spec_digest").get<std::string>() + "), which records no inputs to compare";
+}
+
+// The checksums result.json records of the run's files; a missing or changed one: redo.
+std::string files_differ(const fs::path& dir, const nlohmann::json& j) {
+  for (const auto& [name, key] :
+       {std::pair<std::string, std::string>{"episodes.csv", "episodes_checksum"},
+        {"policy", "policy_checksum"}}) {
+    if (name == "policy" && !j.value("policy_kept", true)) continue;  // keep_policies
+    const fs::path f = dir / name;
+    if (!fs::exists(f)) return f.string() + " is missing";
+    const std::string sum = host::checksum(f, j.at(key).get<std::string>());
+    if (sum != j.at(key))
+      return f.string() + " does not match the checksum its result.json records (" + sum +
+             ", recorded " + j.at(key).get<std::string>() + "): truncated or replaced";
+  }
+  return "";
+}
+
+}  // namespace
+
+Verified check_identity(const fs::path& dir, const RunIdentity& want,
+                        const std::function<nlohmann::json()>& inputs) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(host::read_text(file));
+    j = nlohmann::json::parse(host::read_text(dir / "result.json"));
   } catch (const nlohmann::json::exception& e) {
-    return refuse(std::string("not valid JSON (") + e.what() + ")");
+    refuse(dir, std::string("not valid JSON (") + e.what() + ")");
   }
   try {
-    if (!j.contains("spec_digest"))
-      return refuse(
-          "records no spec digest (written by an older lithe?), so it cannot be verified");
     if (j.at("activity") != want.activity)
-      return refuse("belongs to activity '" + j.at("activity").get<std::string>() + "', not '" +
-                    want.activity + "'");
+      refuse(dir, "belongs to activity '" + j.at("activity").get<std::string>() + "', not '" +
+                      want.activity + "'");
     if (j.at("job") != want.job)
-      return refuse("belongs to run '" + j.at("job").get<std::string>() + "', not '" + want.job +
-                    "'");
-    if (j.at("run") != want.run || j.at("seed") != want.seed)
-      return refuse("belongs to run " + j.at("run").dump() + " with seed " + j.at("seed").dump() +
-                    ", not run " + std::to_string(want.run) + " with seed " +
-                    std::to_string(want.seed));
-    if (!want.spec_digest.matches(j.at("spec_digest").get<std::string>()))
-      return refuse("made with a different spec (digest " + j.at("spec_digest").get<std::string>() +
-                    ", this spec " + want.spec_digest.str() + ")");
-    for (const auto& [name, key] :
-         {std::pair<std::string, std::string>{"episodes.csv", "episodes_checksum"},
-          {"policy", "policy_checksum"}}) {
-      const fs::path f = dir / name;
-      if (!fs::exists(f)) return Verified{std::nullopt, {}, f.string() + " is missing"};
-      const std::string sum = host::checksum(f, j.at(key).get<std::string>());
-      if (sum != j.at(key))
-        return Verified{std::nullopt,
-                        {},
-                        f.string() + " does not match the checksum its result.json records (" +
-                            sum + ", recorded " + j.at(key).get<std::string>() +
-                            "): truncated or replaced"};
-    }
-    if (check_source && j.value("source_policy_checksum", "") != want.source_checksum)
-      return Verified{std::nullopt,
-                      {},
-                      file.string() + " was trained from another source policy (" +
-                          j.value("source_policy_checksum", "none") + ", now " +
-                          want.source_checksum + ")"};
-    return Verified{stats_from_json(j.at("stats")), j, ""};
+      refuse(dir, "belongs to run '" + j.at("job").get<std::string>() + "', not '" + want.job + "'");
+    if (j.at("run") != want.run)
+      refuse(dir, "belongs to run " + j.at("run").dump() + ", not run " + std::to_string(want.run));
+    const std::string why = inputs_differ(dir, j, want, inputs);
+    if (!why.empty()) return Verified{std::nullopt, {}, why, true};
+    return Verified{std::nullopt, std::move(j), "", false};
   } catch (const nlohmann::json::exception& e) {
-    return refuse(std::string("lacks a field or has a wrong type (") + e.what() + ")");
+    refuse(dir, std::string("lacks a field or has a wrong type (") + e.what() + ")");
+  }
+}
+
+Verified verify_run(const fs::path& dir, const RunIdentity& want, bool check_source,
+                    const std::function<nlohmann::json()>& inputs) {
+  Verified v = check_identity(dir, want, inputs);
+  if (!v.redo_reason.empty()) return v;
+  const nlohmann::json& j = v.result;
+  try {
+    v.redo_reason = files_differ(dir, j);
+    if (v.redo_reason.empty() && check_source &&
+        j.value("source_policy_checksum", "") != want.source_checksum)
+      v.redo_reason = (dir / "result.json").string() + " was trained from another source policy (" +
+                      j.value("source_policy_checksum", "none") + ", now " + want.source_checksum +
+                      ")";
+    if (v.redo_reason.empty()) v.stats = stats_from_json(j.at("stats"));
+    return v;
+  } catch (const nlohmann::json::exception& e) {
+    refuse(dir, std::string("lacks a field or has a wrong type (") + e.what() + ")");
   }
 }
 

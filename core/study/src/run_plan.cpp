@@ -29,8 +29,17 @@ int64_t run_seed(const Spec& spec, const Params& learner, uint64_t run) {
                              : static_cast<int64_t>(spec.seed) + static_cast<int64_t>(run);
 }
 
+// The run's identity, from its own inputs (the source policy is checked once it is chosen).
+RunIdentity identity(const RunPlan& p, const std::shared_ptr<const host::TextChecksum>& digest,
+                     std::string job, const std::string& activity, uint64_t k, int64_t seed) {
+  RunIdentity id{inputs_digest(inputs_of(p)), digest, std::move(job), activity, k, seed, ""};
+  return id;
+}
+
+using SpecDigest = std::shared_ptr<const host::TextChecksum>;
+
 std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, const fs::path& out,
-                                  const host::TextChecksum& digest) {
+                                  const InputBlocks& blocks, const SpecDigest& digest) {
   std::vector<RunPlan> scratch;
   for (const ActivityChoice* choice : spec.scratch_activities())
     for (uint64_t k = 0; k < spec.train.runs; ++k) {
@@ -42,13 +51,10 @@ std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, c
       p.dir = out / "runs" / choice->label / ("run_" + std::to_string(k));
       p.activity = choice;
       p.learner = learner_params(spec, reg, k);
-      p.id = RunIdentity{digest,
-                         "scratch/" + choice->label + "/run_" + std::to_string(k),
-                         choice->label,
-                         k,
-                         run_seed(spec, p.learner, k),
-                         ""};
       p.budget = Budget{spec.train.steps, spec.train.episodes};
+      p.blocks = &blocks;
+      p.id = identity(p, digest, "scratch/" + choice->label + "/run_" + std::to_string(k),
+                      choice->label, k, run_seed(spec, p.learner, k));
       p.label = "scratch " + choice->label + " run " + std::to_string(k);
       scratch.push_back(std::move(p));
     }
@@ -56,7 +62,7 @@ std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, c
 }
 
 // A transfer study's run on `target` with seed index k, before its kind is set.
-RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const host::TextChecksum& digest,
+RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const InputBlocks& blocks,
                   const std::string& target, uint64_t k) {
   RunPlan p;
   p.study = Phase::transfer;
@@ -65,12 +71,16 @@ RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const host::TextC
   p.activity = &spec.activity(target);
   p.learner = learner_params(spec, reg, k);
   p.budget = Budget{0, spec.transfer.episodes};
-  p.id = RunIdentity{digest, "", target, k, run_seed(spec, p.learner, k), ""};
+  p.keep_policy = spec.keep_policies == KeepPolicies::all;  // only scratch runs are sources
+  p.blocks = &blocks;
+  p.id.activity = target;
+  p.id.run = k;
+  p.id.seed = run_seed(spec, p.learner, k);
   return p;
 }
 
 std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, const fs::path& out,
-                                   const host::TextChecksum& digest) {
+                                   const InputBlocks& blocks, const SpecDigest& digest) {
   std::vector<RunPlan> transfer;
   const TransferSpec& t = spec.transfer;
   // Baselines first, targets in spec order: the analysis orders activities by first sight.
@@ -79,10 +89,11 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
     for (const auto& pr : t.pairs()) has_pair = has_pair || pr.second == target;
     if (!has_pair) continue;
     for (uint64_t k = 0; k < t.seeds; ++k) {
-      RunPlan p = seed_plan(spec, reg, digest, target, k);
+      RunPlan p = seed_plan(spec, reg, blocks, target, k);
       p.variant = kScratchVariant;
       p.dir = out / "baseline" / target / ("seed_" + std::to_string(k));
-      p.id.job = "baseline/" + target + "/seed_" + std::to_string(k);
+      p.id = identity(p, digest, "baseline/" + target + "/seed_" + std::to_string(k), target, k,
+                      p.id.seed);
       p.label = "baseline " + target + " seed " + std::to_string(k);
       transfer.push_back(std::move(p));
     }
@@ -90,13 +101,15 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
   for (const auto& v : t.variants)
     for (const auto& pr : t.pairs())
       for (uint64_t k = 0; k < t.seeds; ++k) {
-        RunPlan p = seed_plan(spec, reg, digest, pr.second, k);
+        RunPlan p = seed_plan(spec, reg, blocks, pr.second, k);
         p.source = pr.first;
         p.variant = v.name;
         p.init_options = &v.options;
         p.dir = out / "transfer" / v.name / pr.first / pr.second / ("seed_" + std::to_string(k));
-        p.id.job =
-            "transfer/" + v.name + "/" + pr.first + "/" + pr.second + "/seed_" + std::to_string(k);
+        p.id = identity(
+            p, digest,
+            "transfer/" + v.name + "/" + pr.first + "/" + pr.second + "/seed_" + std::to_string(k),
+            pr.second, k, p.id.seed);
         p.label = "transfer " + pr.first + " -> " + pr.second + " (" + v.name + ") seed " +
                   std::to_string(k);
         transfer.push_back(std::move(p));
@@ -106,18 +119,41 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
 
 }  // namespace
 
+nlohmann::json inputs_of(const RunPlan& p) {
+  return run_inputs(*p.blocks, RunInputsOf{p.activity->label, p.learner, p.id.seed,
+                                           p.budget.max_episodes, p.budget.max_steps,
+                                           p.init_options});
+}
+
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path& out,
-                     const host::TextChecksum& digest) {
+                     const std::string& resolved) {
   StudyPlan plan;
-  if (spec.runs_scratch()) plan.scratch = plan_scratch(spec, reg, out, digest);
-  if (spec.runs_transfer()) plan.transfer = plan_transfer(spec, reg, out, digest);
+  plan.blocks = std::make_shared<const InputBlocks>(input_blocks(spec, reg));
+  const auto digest = std::make_shared<const host::TextChecksum>(resolved);
+  if (spec.runs_scratch()) plan.scratch = plan_scratch(spec, reg, out, *plan.blocks, digest);
+  if (spec.runs_transfer()) plan.transfer = plan_transfer(spec, reg, out, *plan.blocks, digest);
   return plan;
 }
 
-void verify_earlier_runs(const StudyPlan& plan) {
+EarlierRuns check_earlier_runs(const StudyPlan& plan, bool verify_files) {
+  EarlierRuns found;
   for (const auto* plans : {&plan.scratch, &plan.transfer})
-    for (const RunPlan& p : *plans)
-      if (fs::exists(p.dir / "result.json")) verify_run(p.dir, p.id, false);
+    for (const RunPlan& p : *plans) {
+      if (!fs::exists(p.dir / "result.json")) {
+        found.fresh.push_back(&p);
+        continue;
+      }
+      const auto inputs = [&p] { return inputs_of(p); };
+      const Verified v = verify_files ? verify_run(p.dir, p.id, false, inputs)
+                                      : check_identity(p.dir, p.id, inputs);
+      if (v.redo_reason.empty()) {
+        found.reused.push_back(&p);
+      } else {
+        found.redone.push_back(&p);
+        found.redo_reasons.push_back(v.redo_reason);
+      }
+    }
+  return found;
 }
 
 void choose_source_policies(const Spec& spec, const fs::path& out,

@@ -12,6 +12,7 @@
 #include "lithe/study/analysis.h"
 #include "lithe/study/spec.h"
 #include "run_files.h"
+#include "run_inputs.h"
 
 namespace lithe::study::detail {
 
@@ -31,21 +32,36 @@ struct RunPlan {
   std::string source_policy;             // transfer: the source policy's file
   std::string no_source;                 // transfer: why there is no source policy
   std::string label;                     // for progress lines
+  bool keep_policy = true;               // keep_policies (docs/specs.md)
+  const InputBlocks* blocks = nullptr;   // the study's (StudyPlan::blocks)
 };
+
+// The run's inputs (run_inputs.h), as its result.json records them.
+nlohmann::json inputs_of(const RunPlan& p);
 
 struct StudyPlan {
   std::vector<RunPlan> scratch;   // the scratch study's runs, activity by activity
   std::vector<RunPlan> transfer;  // the baselines first (targets in spec order), then transfer
+  std::shared_ptr<const InputBlocks> blocks;
 };
 
-// Every run of `spec` into the folder `out`, its seeds from (spec seed, run index) alone;
-// `digest` is the resolved spec's checksum each result.json records.
+// Every run of `spec` into the folder `out`, its seeds from (spec seed, run index) alone, its
+// identity from its own inputs; `resolved` is the resolved spec's text (what result.json files
+// of older lithe versions recorded the digest of).
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const std::filesystem::path& out,
-                     const host::TextChecksum& digest);
+                     const std::string& resolved);
 
-// Verifies every complete run found (throws SpecError on one that is not this study's), before
-// anything is written, so a refused folder is left as it was.
-void verify_earlier_runs(const StudyPlan& plan);
+// What an earlier invocation left of the plan's runs: reused, redone, new (run.h, Forecast).
+struct EarlierRuns {
+  std::vector<const RunPlan*> reused, redone, fresh;
+  std::vector<std::string> redo_reasons;  // one per redone run
+};
+
+// Checks that every complete run found is this study's (throws SpecError on one that is not),
+// before anything is written, so a refused folder is left as it was; reads result.json files
+// only. `verify_files`: also the checksums of the files (validate --out's forecast; lithe run
+// checks them in each run's job, on the thread pool).
+EarlierRuns check_earlier_runs(const StudyPlan& plan, bool verify_files);
 
 // The source policy of each source activity: its scratch run with the highest final reward (mean
 // over the last 10% of its episodes; the lowest run index on ties). Sets each transfer run's

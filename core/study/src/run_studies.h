@@ -38,8 +38,14 @@ std::string resolved_spec_text(const Spec& spec, const host::Registry& reg);
 void check_same_spec(const Spec& spec, const std::filesystem::path& out,
                      const std::filesystem::path& spec_file, const std::string& resolved);
 
-// Resolves, (locks when `lock`,) checks that `out` holds this spec's results or none, plans,
-// verifies the runs found, writes spec.yaml (rank 0 alone checks and writes, with MPI).
+// Throws SpecError when `spec_file` is of another study (another name): a study grows in its
+// folder under any spec of its name, its runs saying what they were made from.
+void check_same_study(const Spec& spec, const std::filesystem::path& out,
+                      const std::filesystem::path& spec_file);
+
+// Resolves, (locks when `lock`,) checks that `out` holds this study's results or none, plans,
+// checks that the runs found are this study's, writes spec.yaml when it is new or grew, removing
+// the old spec's analysis first (rank 0 alone checks and writes, with MPI).
 void prepare_study(StudyState& study, const host::Registry& reg, bool lock);
 // The scratch runs of every study as one batch, the source policies, the transfer runs as one
 // batch; `name` labels the progress lines.

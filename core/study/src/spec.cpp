@@ -29,7 +29,8 @@ namespace {
 const std::vector<std::string> kTopKeys = {
     "lithe",     "name",     "seed",     "study",    "activity",    "activities",
     "simulator", "encoder",  "learner",  "train",    "taxonomy",    "threads",
-    "max_runs",  "encoders", "transfer", "analysis", "plugin_path", "sweep"};
+    "max_runs",  "encoders", "transfer", "analysis", "plugin_path", "sweep",
+    "keep_policies"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
 const std::vector<std::string> kTransferKeys = {"sources", "targets", "episodes",
                                                 "windows", "seeds",   "variants"};
@@ -611,6 +612,11 @@ void read_header(const host::YamlDoc& doc, const YAML::Node& root, Spec& s) {
   }
   if (root["max_runs"])
     s.max_runs = static_cast<uint64_t>(read_int(doc, root["max_runs"], "max_runs", 1));
+  if (root["keep_policies"])
+    s.keep_policies = read_string(doc, root["keep_policies"], "keep_policies", {"sources", "all"}) ==
+                              "all"
+                          ? KeepPolicies::all
+                          : KeepPolicies::sources;
 }
 
 // Each kind reads its own blocks: one it would ignore is an error, not a silent no-op.
@@ -842,6 +848,8 @@ YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
   n["analysis"]["reward_floor"] = s.analysis.reward_floor;
   n["analysis"]["head_episodes"] = s.analysis.head_episodes;
   if (!s.taxonomy.empty()) n["taxonomy"] = s.taxonomy;
+  if (s.runs_transfer())
+    n["keep_policies"] = s.keep_policies == KeepPolicies::all ? "all" : "sources";
   return n;
 }
 

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <mutex>
 #include <tuple>
 #include <utility>
 
 #include "csv_number.h"
 #include "lithe/host/files.h"
 #include "lithe/study/report.h"
+#include "run_inputs.h"
 
 namespace lithe::study::detail {
 
@@ -61,21 +61,6 @@ void write_summary(const fs::path& out, const std::vector<ActivitySummary>& rows
   host::write_file_atomic(out / "summary.json", json.dump(2) + "\n");
 }
 
-// A plugin library's digest, computed once per process for a library file that has not changed
-// (same size and time): every study of a sweep and every activity of one plugin name it, and a
-// sanitizer build's libraries are tens of megabytes.
-std::string library_digest(const std::filesystem::path& file) {
-  static std::mutex mutex;
-  static std::map<std::tuple<std::string, uintmax_t, std::filesystem::file_time_type>, std::string>
-      known;
-  const auto key = std::make_tuple(file.string(), std::filesystem::file_size(file),
-                                   std::filesystem::last_write_time(file));
-  const std::lock_guard<std::mutex> hold(mutex);
-  auto it = known.find(key);
-  if (it == known.end()) it = known.emplace(key, host::checksum(file)).first;
-  return it->second;
-}
-
 // What every results.json records about where its numbers came from.
 nlohmann::json study_provenance(const Spec& spec, const host::Registry& reg,
                                 const std::string& resolved, const StudyPlan& plan) {
@@ -83,15 +68,7 @@ nlohmann::json study_provenance(const Spec& spec, const host::Registry& reg,
   p["name"] = spec.name;
   p["study"] = name(spec.study);
   p["spec"] = resolved;
-  auto plugin = [&](Kind k, const PluginChoice& c) {
-    const auto& lib = reg.get(k, c.name);
-    // The library's own bytes: a rebuild with other code under the same version differs here.
-    nlohmann::json j{
-        {"name", c.name}, {"version", lib.version()}, {"digest", library_digest(lib.path())}};
-    for (const PathChecksum& f : path_checksums(c, k, reg))  // the files its parameters name
-      j["files"].push_back({{"param", f.param}, {"path", f.path}, {"checksum", f.checksum}});
-    return j;
-  };
+  auto plugin = [&](Kind k, const PluginChoice& c) { return plugin_identity(k, c, reg); };
   nlohmann::json plugins;
   if (!spec.simulator.name.empty()) plugins["simulator"] = plugin(Kind::Simulator, spec.simulator);
   if (!spec.encoder.name.empty()) plugins["encoder"] = plugin(Kind::Encoder, spec.encoder);
@@ -141,6 +118,8 @@ nlohmann::json count_json(const CacheCount& c) {
           {"hit_rate", h + m > 0 ? h / (h + m) : 0.0}};
 }
 
+}  // namespace
+
 // An interrupted study writes only summary.*: what an earlier attempt left of the analysis
 // (results.json first: its presence says all else is complete) would claim runs not done.
 void remove_study_claims(const fs::path& out) {
@@ -148,8 +127,6 @@ void remove_study_claims(const fs::path& out) {
        {"results.json", "report.html", "report.md", "curves.csv", "similarity.csv", "failures.csv"})
     fs::remove(out / f);
 }
-
-}  // namespace
 
 void CacheTotals::add_run(const std::string& encoder, Phase phase, const nlohmann::json& counters) {
   if (!counters.is_object()) return;

@@ -52,6 +52,10 @@ void write_study_files(const std::filesystem::path& out, const Spec& spec,
                        const StudyPlan& plan, const StudyResults& results, std::ostream* progress,
                        StudyOutcome& outcome);
 
+// Removes what claims the study's runs are analysed (results.json, report, curves.csv, ...):
+// an interrupted study, or a spec that grew, must not leave an analysis of other runs.
+void remove_study_claims(const std::filesystem::path& out);
+
 }  // namespace lithe::study::detail
 
 #endif  // LITHE_STUDY_SRC_STUDY_FILES_H_

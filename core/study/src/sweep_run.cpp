@@ -61,6 +61,7 @@ void add_outcome(StudyOutcome& sum, const StudyOutcome& o) {
   sum.runs_total += o.runs_total;
   sum.runs_done += o.runs_done;
   sum.runs_resumed += o.runs_resumed;
+  sum.runs_redone += o.runs_redone;
   sum.failures.insert(sum.failures.end(), o.failures.begin(), o.failures.end());
   sum.missing.insert(sum.missing.end(), o.missing.begin(), o.missing.end());
   sum.figures += o.figures;

@@ -76,11 +76,17 @@ TEST_CASE("a study writes its results, resumes, and reproduces", "[study][run]")
   CHECK(resumed.runs_done == 1);
   CHECK(slurp(out / "summary.csv") == slurp(again / "summary.csv"));
 
-  // Another spec into the same folder is refused, saying what differs.
+  // Another learner setting redoes every run (each run's inputs changed), and writes what a
+  // fresh folder would.
   auto other = spec("{name: random, use_mask: true}");
-  CHECK_THROWS_WITH(
-      study::run_study(other, registry(), opt),
-      Catch::Contains("holds results of a different spec") && Catch::Contains("use_mask"));
+  auto changed = study::run_study(other, registry(), opt);
+  CHECK(changed.runs_redone == 4);
+  CHECK(changed.runs_resumed == 0);
+  opt.out = again;
+  fs::remove_all(again);
+  study::run_study(other, registry(), opt);
+  CHECK(slurp(out / "summary.csv") == slurp(again / "summary.csv"));
+  CHECK(slurp(out / "spec.yaml") == slurp(again / "spec.yaml"));
   fs::remove_all(out);
   fs::remove_all(again);
 }

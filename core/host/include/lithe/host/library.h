@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,10 @@ class PluginLibrary {
   const std::vector<ParamSpec>& init_from_options() const { return init_from_options_; }
   // "simulator 'symbolic'"
   std::string label() const;
+  // The checksum of the library file's bytes (host::checksum), read once on first use (thread
+  // safe): every run's inputs and every study's provenance name it, and a sanitizer build's
+  // libraries are tens of megabytes. A rebuild under the same version differs here.
+  const std::string& digest() const;
 
   // The kind's api table, e.g. api<lithe_simulator_api>().
   template <class Api>
@@ -58,6 +63,8 @@ class PluginLibrary {
   std::string short_name_, long_name_, version_, description_;
   std::vector<ParamSpec> params_, init_from_options_;
   const void* api_ = nullptr;
+  mutable std::once_flag digest_once_;
+  mutable std::string digest_;
 };
 
 }  // namespace lithe::host

@@ -6,14 +6,17 @@
 // (report.h), results.json last. Runs are jobs (executor.h). Results go to an output folder,
 // written as they are produced, so a killed study loses at most the runs in progress and a
 // rerun with the same spec resumes where it stopped (docs/specs.md, "What a results folder
-// guarantees": the lock, what counts as complete, what resume verifies).
+// guarantees": the lock, what counts as complete, what resume verifies). A run is identified by
+// its own inputs, so a grown spec reuses every run whose inputs did not change (docs/specs.md,
+// "Growing a study").
 //
 // <out>/.lock                              flock(2) of the process running the study (its pid)
 // <out>/spec.yaml                          the resolved spec (all parameters, versions)
 // <out>/runs/<activity>/run_<k>/episodes.csv   one line per finished episode, written through
-// <out>/runs/<activity>/run_<k>/policy         the learner's saved policy
+// <out>/runs/<activity>/run_<k>/policy         the learner's saved policy (keep_policies)
 // <out>/runs/<activity>/run_<k>/result.json    written last, atomically: the run is complete;
-//                                              spec digest, activity, run, seed, checksums
+//                                              its inputs and their digest, job, activity,
+//                                              run, seed, checksums
 // <out>/runs/<activity>/run_<k>/error.txt      why a run failed (the study goes on)
 // <out>/baseline/<target>/seed_<k>/...        a transfer target's scratch baseline (same files)
 // <out>/transfer/<variant>/<source>/<target>/seed_<k>/...   a transfer run (same files; its
@@ -58,6 +61,7 @@ struct StudyOutcome {
   size_t runs_total = 0;
   size_t runs_done = 0;               // run now
   size_t runs_resumed = 0;            // complete from an earlier invocation, skipped
+  size_t runs_redone = 0;  // of runs_done: found complete, but with other inputs or damaged files
   std::vector<std::string> failures;  // "<run>: <error>", "summary: <error>"
   std::vector<std::string> missing;   // what the analysis could not compute, and why
   size_t figures = 0;                 // figures drawn
@@ -67,11 +71,30 @@ struct StudyOutcome {
 };
 
 // Runs `spec`, its runs on `spec.threads` threads (and over MPI ranks, executor.h). Throws
-// SpecError when `out` holds results of a different spec, or a result.json that is not JSON or not
-// this run's; lithe::Error when another process holds the folder; host::WriteError when the spec
+// SpecError when `out` holds results of another study (another name, a sweep), or a result.json
+// that is not JSON or not this run's (another job, activity or run index); lithe::Error when another process holds the folder; host::WriteError when the spec
 // cannot be written. A run whose files cannot be written is a failed run, and a summary that cannot
 // be written a failure too (both in `failures`).
 StudyOutcome run_study(const Spec& spec, const host::Registry& registry, const RunOptions& options);
+
+// What run_study would do with a folder (lithe validate --out, docs/specs.md "Growing a
+// study"), per phase and group of runs (scratch: activity; transfer: a target's baselines, or
+// a variant's runs on a target): how many runs it would reuse, redo (their inputs changed or
+// their files did not verify), run new, and, for transfer runs that verify, how many wait on a
+// source whose scratch runs are not all reused (reused if the source policy chosen comes out
+// the same). Reads, never writes. Throws what run_study throws for a foreign folder.
+struct RunGroup {
+  Phase phase = Phase::scratch;
+  std::string group;  // "storing_food", "baseline storing_food", "paper -> storing_food"
+  size_t reused = 0, redone = 0, fresh = 0, pending = 0;
+};
+struct Forecast {
+  std::vector<RunGroup> groups;
+  std::vector<std::string> redo_reasons;  // why runs are redone, the first few
+  size_t redone_total = 0;
+};
+Forecast forecast_study(const Spec& spec, const host::Registry& registry,
+                        const std::filesystem::path& out);
 
 }  // namespace lithe::study
 

@@ -17,6 +17,7 @@
 //              variants: {paper: {}, frozen: {freeze_trunk_updates: 4}}}
 //   analysis: {resamples: 10000, seed: 0, reward_floor: -64, head_episodes: 10}
 //   plugin_path: [../build]        # folders of plugins of one's own, searched after the built-in
+//   keep_policies: sources         # or all: which runs keep their policy file (sources: scratch)
 //
 // Every key is checked: unknown keys, plugin names and parameters are SpecErrors naming the
 // file, line, key path and the valid choices.
@@ -103,6 +104,10 @@ struct RunCount {
   uint64_t total() const;
 };
 
+// Which runs keep their policy file: `sources` the scratch runs (transfer starts from them), `all`
+// every run; a run that drops it keeps its episodes, metrics and the policy's checksum.
+enum class KeepPolicies { sources, all };
+
 struct Spec {
   std::string file;
   std::string name;
@@ -120,6 +125,7 @@ struct Spec {
   std::vector<EncoderChoice> encoders;    // similarity, paper (optional for transfer)
   TransferSpec transfer;                  // transfer, paper
   AnalysisSpec analysis;
+  KeepPolicies keep_policies = KeepPolicies::sources;
 
   // What the study kind runs.
   bool runs_scratch() const { return lithe::study::runs_scratch(study); }
