@@ -18,6 +18,7 @@
 #include "lithe/activity/catalog.h"
 #include "lithe/host/files.h"
 #include "lithe/host/yaml_params.h"
+#include "lithe/sdk/cpu_clock.h"
 #include "run_files.h"
 #include "run_plan.h"
 #include "run_studies.h"
@@ -44,8 +45,9 @@ std::string spec_yaml(size_t activities, int seeds, int threads) {
          "learner: {name: ppo, n_steps: 64, batch_size: 32, net_arch_pi: [16], net_arch_vf: [16]}\n"
          "train: {episodes: 8, runs: 2}\n"
          "transfer: {episodes: 8, windows: [4, 8], seeds: " +
-         std::to_string(seeds) + "}\nanalysis: {resamples: 100, head_episodes: 2}\nthreads: " +
-         std::to_string(threads) + "\nmax_runs: 10000000\n";
+         std::to_string(seeds) +
+         "}\nanalysis: {resamples: 100, head_episodes: 2}\nthreads: " + std::to_string(threads) +
+         "\nmax_runs: 10000000\n";
 }
 
 // What a finished run leaves: 8 episodes, a policy for a scratch run, result.json last.
@@ -56,18 +58,19 @@ void fabricate(const study::detail::RunPlan& p, const std::string& policy_sum) {
     csv += std::to_string(e) + "," + std::to_string(64 * (e + 1)) + "," +
            std::to_string(-10 + e + static_cast<int>(p.index % 3)) + ",64,0,1,3,1,4\n";
   std::ofstream(p.dir / "episodes.csv") << csv;
-  const bool keep = p.study == Phase::scratch;
+  const bool keep = p.study == study::Phase::scratch;
   if (keep) std::ofstream(p.dir / "policy") << "fabricated policy\n";
-  nlohmann::json r{{"inputs_digest", p.id.inputs_digest},
-                   {"job", p.id.job},
-                   {"activity", p.id.activity},
-                   {"run", p.index},
-                   {"seed", p.id.seed},
-                   {"episodes_checksum", host::checksum_text(csv)},
-                   {"policy_checksum", policy_sum},
-                   {"policy_kept", keep},
-                   {"stats", study::detail::stats_json(study::detail::stats_of(p.dir / "episodes.csv"))},
-                   {"encoder_cache", nullptr}};
+  nlohmann::json r{
+      {"inputs_digest", p.id.inputs_digest},
+      {"job", p.id.job},
+      {"activity", p.id.activity},
+      {"run", p.index},
+      {"seed", p.id.seed},
+      {"episodes_checksum", host::checksum_text(csv)},
+      {"policy_checksum", policy_sum},
+      {"policy_kept", keep},
+      {"stats", study::detail::stats_json(study::detail::stats_of(p.dir / "episodes.csv"))},
+      {"encoder_cache", nullptr}};
   if (!p.source.empty()) r["source_policy_checksum"] = policy_sum;
   std::ofstream(p.dir / "result.json") << r.dump(2) << "\n";
 }
@@ -88,12 +91,18 @@ Args parse(int argc, char** argv) {
       if (i + 1 >= argc) throw std::runtime_error(s + " needs a value");
       return std::string(argv[++i]);
     };
-    if (s == "--activities") a.activities = std::stoul(next());
-    else if (s == "--seeds") a.seeds.push_back(std::stoi(next()));
-    else if (s == "--threads") a.threads = std::stoi(next());
-    else if (s == "--no-report") a.report = false;
-    else if (s == "--keep") a.keep = next();
-    else throw std::runtime_error("unknown argument " + s);
+    if (s == "--activities")
+      a.activities = std::stoul(next());
+    else if (s == "--seeds")
+      a.seeds.push_back(std::stoi(next()));
+    else if (s == "--threads")
+      a.threads = std::stoi(next());
+    else if (s == "--no-report")
+      a.report = false;
+    else if (s == "--keep")
+      a.keep = next();
+    else
+      throw std::runtime_error("unknown argument " + s);
   }
   if (a.seeds.empty()) a.seeds = {1, 3, 9};
   return a;
@@ -102,44 +111,63 @@ Args parse(int argc, char** argv) {
 void bench(const host::Registry& reg, const Args& a, int seeds) {
   const study::Spec spec = study::load_spec(
       host::load_yaml_string(spec_yaml(a.activities, seeds, a.threads), "resume_bench.yaml"), reg);
-  const fs::path out = a.keep.empty() ? fs::temp_directory_path() / "lithe_resume_bench"
-                                      : fs::path(a.keep);
+  const fs::path out =
+      a.keep.empty() ? fs::temp_directory_path() / "lithe_resume_bench" : fs::path(a.keep);
   fs::remove_all(out);
   fs::create_directories(out);
   study::detail::StudyState st;
   st.spec = &spec;
   st.out = out;
-  auto t = std::chrono::steady_clock::now();
+  // Wall and process CPU seconds of each phase (the machine is shared: CPU says what it cost).
+  struct Timer {
+    std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+    double cpu = process_cpu_seconds();
+    std::string since() const {
+      char b[64];
+      std::snprintf(b, sizeof b, "%.2f s (CPU %.2f s)", seconds_since(wall),
+                    process_cpu_seconds() - cpu);
+      return b;
+    }
+  };
+  Timer t;
   const std::string resolved = study::detail::resolved_spec_text(spec, reg);
   const study::detail::StudyPlan plan = study::detail::plan_study(spec, reg, out, resolved);
-  const double plan_s = seconds_since(t);
+  const std::string plan_s = t.since();
   const std::string policy_sum = host::checksum_text("fabricated policy\n");
   for (const auto* runs : {&plan.scratch, &plan.transfer})
     for (const auto& p : *runs) fabricate(p, policy_sum);
   host::write_file_atomic(out / "spec.yaml", resolved);
   const size_t n = plan.scratch.size() + plan.transfer.size();
 
-  t = std::chrono::steady_clock::now();
+  // The floor: reading each run's result.json and episodes.csv once, nothing else.
+  t = Timer();
+  size_t bytes = 0;
+  for (const auto* runs : {&plan.scratch, &plan.transfer})
+    for (const auto& p : *runs)
+      bytes += host::read_text(p.dir / "result.json").size() +
+               host::read_text(p.dir / "episodes.csv").size();
+  const std::string floor_s = t.since();
+
+  t = Timer();
   study::detail::prepare_study(st, reg, true);  // resolve, plan, identity of every result.json
-  const double prepare_s = seconds_since(t);
-  t = std::chrono::steady_clock::now();
+  const std::string prepare_s = t.since();
+  t = Timer();
   study::RunOptions opt;
   opt.out = out;
   study::detail::run_studies({&st}, reg, opt, spec.name);  // verify checksums, read curves
-  const double jobs_s = seconds_since(t);
-  double finish_s = 0;
+  const std::string jobs_s = t.since();
+  std::string finish_s = "skipped";
   if (a.report) {
-    t = std::chrono::steady_clock::now();
+    t = Timer();
     study::detail::finish_study(st, reg, opt);
-    finish_s = seconds_since(t);
+    finish_s = t.since();
   }
-  const auto per_k = [&](double s) { return 1000.0 * s / static_cast<double>(n); };
   std::printf(
-      "%zu runs (%zu activities, %d seeds): plan %.2f s, prepare (plan + identity) %.2f s, "
-      "jobs (verify + curves) %.2f s, study files %.2f s; per 1000 runs: prepare %.3f s, jobs "
-      "%.3f s, study files %.3f s; resumed %zu, done %zu\n",
-      n, a.activities, seeds, plan_s, prepare_s, jobs_s, finish_s, per_k(prepare_s),
-      per_k(jobs_s), per_k(finish_s), st.outcome.runs_resumed, st.outcome.runs_done);
+      "%zu runs (%zu activities, %d seeds): plan %s; floor (read every result.json and "
+      "episodes.csv once, %zu bytes) %s; prepare (plan + identity check) %s; jobs (verify "
+      "checksums + read curves) %s; study files (analysis, report) %s; resumed %zu, done %zu\n",
+      n, a.activities, seeds, plan_s.c_str(), bytes, floor_s.c_str(), prepare_s.c_str(),
+      jobs_s.c_str(), finish_s.c_str(), st.outcome.runs_resumed, st.outcome.runs_done);
   std::fflush(stdout);
   if (a.keep.empty()) fs::remove_all(out);
 }

@@ -191,7 +191,8 @@ TEST_CASE("resume verifies what it finds", "[cli][study][resume]") {
     // Each run's result.json says what it was made from: the new budget redoes both.
     const auto r = run_lithe(run_args(spec, out, "--set train.episodes=4"));
     CHECK(r.exit_code == 0);
-    CHECK_THAT(r.out, Catch::Contains("2 runs done, 0 resumed, 0 failed (2 of the runs done redone"));
+    CHECK_THAT(r.out,
+               Catch::Contains("2 runs done, 0 resumed, 0 failed (2 of the runs done redone"));
     CHECK_THAT(read_file(out / "spec.yaml"), Catch::Contains("episodes: 4"));
     const std::string episodes = read_file(run_dir(out, 0) / "episodes.csv");
     CHECK(std::count(episodes.begin(), episodes.end(), '\n') == 5);  // header + 4 episodes

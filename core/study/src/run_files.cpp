@@ -149,7 +149,8 @@ Verified check_identity(const fs::path& dir, const RunIdentity& want,
       refuse(dir, "belongs to activity '" + j.at("activity").get<std::string>() + "', not '" +
                       want.activity + "'");
     if (j.at("job") != want.job)
-      refuse(dir, "belongs to run '" + j.at("job").get<std::string>() + "', not '" + want.job + "'");
+      refuse(dir,
+             "belongs to run '" + j.at("job").get<std::string>() + "', not '" + want.job + "'");
     if (j.at("run") != want.run)
       refuse(dir, "belongs to run " + j.at("run").dump() + ", not run " + std::to_string(want.run));
     const std::string why = inputs_differ(dir, j, want, inputs);

@@ -1,6 +1,7 @@
 #include "run_plan.h"
 
 #include <map>
+#include <set>
 #include <utility>
 
 #include "lithe/host/files.h"
@@ -30,10 +31,10 @@ int64_t run_seed(const Spec& spec, const Params& learner, uint64_t run) {
 }
 
 // The run's identity, from its own inputs (the source policy is checked once it is chosen).
-RunIdentity identity(const RunPlan& p, const std::shared_ptr<const host::TextChecksum>& digest,
-                     std::string job, const std::string& activity, uint64_t k, int64_t seed) {
-  RunIdentity id{inputs_digest(inputs_of(p)), digest, std::move(job), activity, k, seed, ""};
-  return id;
+void set_identity(RunPlan& p, const std::shared_ptr<const host::TextChecksum>& digest,
+                  std::string job, const std::string& activity, uint64_t k, int64_t seed) {
+  p.id = RunIdentity{"", digest, std::move(job), activity, k, seed, ""};
+  p.id.inputs_digest = inputs_digest(inputs_of(p));  // the seed among them
 }
 
 using SpecDigest = std::shared_ptr<const host::TextChecksum>;
@@ -53,8 +54,8 @@ std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, c
       p.learner = learner_params(spec, reg, k);
       p.budget = Budget{spec.train.steps, spec.train.episodes};
       p.blocks = &blocks;
-      p.id = identity(p, digest, "scratch/" + choice->label + "/run_" + std::to_string(k),
-                      choice->label, k, run_seed(spec, p.learner, k));
+      set_identity(p, digest, "scratch/" + choice->label + "/run_" + std::to_string(k),
+                   choice->label, k, run_seed(spec, p.learner, k));
       p.label = "scratch " + choice->label + " run " + std::to_string(k);
       scratch.push_back(std::move(p));
     }
@@ -83,30 +84,31 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
                                    const InputBlocks& blocks, const SpecDigest& digest) {
   std::vector<RunPlan> transfer;
   const TransferSpec& t = spec.transfer;
+  const auto pairs = t.pairs();
+  std::set<std::string> paired;  // the targets of some pair
+  for (const auto& pr : pairs) paired.insert(pr.second);
   // Baselines first, targets in spec order: the analysis orders activities by first sight.
   for (const auto& target : t.targets) {
-    bool has_pair = false;
-    for (const auto& pr : t.pairs()) has_pair = has_pair || pr.second == target;
-    if (!has_pair) continue;
+    if (!paired.count(target)) continue;
     for (uint64_t k = 0; k < t.seeds; ++k) {
       RunPlan p = seed_plan(spec, reg, blocks, target, k);
       p.variant = kScratchVariant;
       p.dir = out / "baseline" / target / ("seed_" + std::to_string(k));
-      p.id = identity(p, digest, "baseline/" + target + "/seed_" + std::to_string(k), target, k,
-                      p.id.seed);
+      set_identity(p, digest, "baseline/" + target + "/seed_" + std::to_string(k), target, k,
+                   p.id.seed);
       p.label = "baseline " + target + " seed " + std::to_string(k);
       transfer.push_back(std::move(p));
     }
   }
   for (const auto& v : t.variants)
-    for (const auto& pr : t.pairs())
+    for (const auto& pr : pairs)
       for (uint64_t k = 0; k < t.seeds; ++k) {
         RunPlan p = seed_plan(spec, reg, blocks, pr.second, k);
         p.source = pr.first;
         p.variant = v.name;
         p.init_options = &v.options;
         p.dir = out / "transfer" / v.name / pr.first / pr.second / ("seed_" + std::to_string(k));
-        p.id = identity(
+        set_identity(
             p, digest,
             "transfer/" + v.name + "/" + pr.first + "/" + pr.second + "/seed_" + std::to_string(k),
             pr.second, k, p.id.seed);
@@ -120,9 +122,9 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
 }  // namespace
 
 nlohmann::json inputs_of(const RunPlan& p) {
-  return run_inputs(*p.blocks, RunInputsOf{p.activity->label, p.learner, p.id.seed,
-                                           p.budget.max_episodes, p.budget.max_steps,
-                                           p.init_options});
+  return run_inputs(*p.blocks,
+                    RunInputsOf{p.activity->label, p.learner, p.id.seed, p.budget.max_episodes,
+                                p.budget.max_steps, p.init_options});
 }
 
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path& out,

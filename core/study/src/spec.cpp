@@ -27,10 +27,9 @@ const std::vector<std::string>& study_kinds() {
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "lithe",     "name",     "seed",     "study",    "activity",    "activities",
-    "simulator", "encoder",  "learner",  "train",    "taxonomy",    "threads",
-    "max_runs",  "encoders", "transfer", "analysis", "plugin_path", "sweep",
-    "keep_policies"};
+    "lithe",    "name",     "seed",        "study",    "activity",     "activities", "simulator",
+    "encoder",  "learner",  "train",       "taxonomy", "threads",      "max_runs",   "encoders",
+    "transfer", "analysis", "plugin_path", "sweep",    "keep_policies"};
 const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
 const std::vector<std::string> kTransferKeys = {"sources", "targets", "episodes",
                                                 "windows", "seeds",   "variants"};
@@ -613,10 +612,10 @@ void read_header(const host::YamlDoc& doc, const YAML::Node& root, Spec& s) {
   if (root["max_runs"])
     s.max_runs = static_cast<uint64_t>(read_int(doc, root["max_runs"], "max_runs", 1));
   if (root["keep_policies"])
-    s.keep_policies = read_string(doc, root["keep_policies"], "keep_policies", {"sources", "all"}) ==
-                              "all"
-                          ? KeepPolicies::all
-                          : KeepPolicies::sources;
+    s.keep_policies =
+        read_string(doc, root["keep_policies"], "keep_policies", {"sources", "all"}) == "all"
+            ? KeepPolicies::all
+            : KeepPolicies::sources;
 }
 
 // Each kind reads its own blocks: one it would ignore is an error, not a silent no-op.

@@ -55,8 +55,7 @@ study::StudyOutcome run(const Shape& s, const fs::path& out) {
 }
 
 // Every run's result.json (its text and modification time), by folder.
-std::map<std::string, std::pair<std::string, fs::file_time_type>> run_results(
-    const fs::path& out) {
+std::map<std::string, std::pair<std::string, fs::file_time_type>> run_results(const fs::path& out) {
   std::map<std::string, std::pair<std::string, fs::file_time_type>> found;
   for (const auto& e : fs::recursive_directory_iterator(out))
     if (e.path().filename() == "result.json" && e.path().parent_path() != out)
@@ -209,7 +208,8 @@ TEST_CASE("keep_policies: sources drops the transfer phase's policies, resume ke
   REQUIRE(run(Shape{}, out).failures.empty());
   const fs::path scratch_run = out / "runs/locking_every_window/run_0";
   const fs::path baseline = out / "baseline/locking_every_window/seed_0";
-  const fs::path transfer = out / "transfer/paper/cleaning_microwave_oven/locking_every_window/seed_1";
+  const fs::path transfer =
+      out / "transfer/paper/cleaning_microwave_oven/locking_every_window/seed_1";
   CHECK(fs::exists(scratch_run / "policy"));  // a source's: transfer starts from it
   for (const fs::path& dir : {baseline, transfer}) {
     INFO(dir);

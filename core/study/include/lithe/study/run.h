@@ -59,9 +59,9 @@ struct ActivitySummary {
 struct StudyOutcome {
   std::vector<ActivitySummary> summary;  // one per activity, spec order
   size_t runs_total = 0;
-  size_t runs_done = 0;               // run now
-  size_t runs_resumed = 0;            // complete from an earlier invocation, skipped
-  size_t runs_redone = 0;  // of runs_done: found complete, but with other inputs or damaged files
+  size_t runs_done = 0;     // run now
+  size_t runs_resumed = 0;  // complete from an earlier invocation, skipped
+  size_t runs_redone = 0;   // of runs_done: found complete, but with other inputs or damaged files
   std::vector<std::string> failures;  // "<run>: <error>", "summary: <error>"
   std::vector<std::string> missing;   // what the analysis could not compute, and why
   size_t figures = 0;                 // figures drawn
@@ -72,9 +72,10 @@ struct StudyOutcome {
 
 // Runs `spec`, its runs on `spec.threads` threads (and over MPI ranks, executor.h). Throws
 // SpecError when `out` holds results of another study (another name, a sweep), or a result.json
-// that is not JSON or not this run's (another job, activity or run index); lithe::Error when another process holds the folder; host::WriteError when the spec
-// cannot be written. A run whose files cannot be written is a failed run, and a summary that cannot
-// be written a failure too (both in `failures`).
+// that is not JSON or not this run's (another job, activity or run index); lithe::Error when
+// another process holds the folder; host::WriteError when the spec cannot be written. A run whose
+// files cannot be written is a failed run, and a summary that cannot be written a failure too (both
+// in `failures`).
 StudyOutcome run_study(const Spec& spec, const host::Registry& registry, const RunOptions& options);
 
 // What run_study would do with a folder (lithe validate --out, docs/specs.md "Growing a
