@@ -11,7 +11,8 @@ namespace {
 
 nlohmann::json params_json(const Params& p) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [k, v] : p.values()) std::visit([&](const auto& x) { j[k] = x; }, v);
+  for (const auto& kv : p.values())
+    std::visit([&j, &key = kv.first](const auto& x) { j[key] = x; }, kv.second);
   return j;
 }
 
