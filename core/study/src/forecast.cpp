@@ -52,15 +52,27 @@ std::set<std::string> settled_sources(const StudyPlan& plan, const EarlierRuns& 
 Forecast forecast_study(const Spec& spec, const host::Registry& reg, const fs::path& out) {
   check_same_study(spec, out, out / "spec.yaml");
   StudyPlan plan = plan_study(spec, reg, out, resolved_spec_text(spec, reg));
-  const EarlierRuns found = check_earlier_runs(plan, true);
+  EarlierRuns found = check_earlier_runs(plan, true);
   Forecast f;
-  for (size_t i = 0; i < found.redo_reasons.size() && i < 3; ++i)
-    f.redo_reasons.push_back(found.redone[i]->label + ": " + found.redo_reasons[i]);
   // The source policies a resume would choose, from the scratch runs that stay.
   std::vector<Curve> curves;
   for (const RunPlan* p : found.reused)
     if (p->study == Phase::scratch)
       curves.push_back(read_curve(p->dir, Curve{p->study, "", p->target, p->variant, p->index}));
+  // Targets by learned_below: known now only if the whole screening is reused.
+  if (spec.runs_transfer() && spec.transfer.learned_below) {
+    if (found.redone.empty() && found.fresh.empty()) {
+      std::vector<LeftOut> left_out;
+      plan.transfer = plan_transfer(spec, select_targets(spec, curves, left_out), reg, out, plan);
+      check_earlier_runs(plan.transfer, true, found);
+    } else {
+      f.note =
+          "the transfer runs are planned after the scratch screening (learned_below), which "
+          "has runs to do";
+    }
+  }
+  for (size_t i = 0; i < found.redo_reasons.size() && i < 3; ++i)
+    f.redo_reasons.push_back(found.redone[i]->label + ": " + found.redo_reasons[i]);
   choose_source_policies(spec, out, curves, plan.transfer);
   const std::set<std::string> settled = settled_sources(plan, found);
 

@@ -1,7 +1,9 @@
 #include "run_plan.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "lithe/host/files.h"
@@ -80,10 +82,16 @@ RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const InputBlocks
   return p;
 }
 
-std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, const fs::path& out,
-                                   const InputBlocks& blocks, const SpecDigest& digest) {
+}  // namespace
+
+std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::string>& targets,
+                                   const host::Registry& reg, const fs::path& out,
+                                   const StudyPlan& plan) {
   std::vector<RunPlan> transfer;
-  const TransferSpec& t = spec.transfer;
+  const InputBlocks& blocks = *plan.blocks;
+  const SpecDigest& digest = plan.spec_digest;
+  TransferSpec t = spec.transfer;
+  t.targets = targets;
   const auto pairs = t.pairs();
   std::set<std::string> paired;  // the targets of some pair
   for (const auto& pr : pairs) paired.insert(pr.second);
@@ -100,7 +108,7 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
       transfer.push_back(std::move(p));
     }
   }
-  for (const auto& v : t.variants)
+  for (const auto& v : spec.transfer.variants)
     for (const auto& pr : pairs)
       for (uint64_t k = 0; k < t.seeds; ++k) {
         RunPlan p = seed_plan(spec, reg, blocks, pr.second, k);
@@ -119,8 +127,6 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const host::Registry& reg, 
   return transfer;
 }
 
-}  // namespace
-
 nlohmann::json inputs_of(const RunPlan& p) {
   return run_inputs(*p.blocks,
                     RunInputsOf{p.activity->label, p.learner, p.id.seed, p.budget.max_episodes,
@@ -131,30 +137,66 @@ StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path
                      const std::string& resolved) {
   StudyPlan plan;
   plan.blocks = std::make_shared<const InputBlocks>(input_blocks(spec, reg));
-  const auto digest = std::make_shared<const host::TextChecksum>(resolved);
-  if (spec.runs_scratch()) plan.scratch = plan_scratch(spec, reg, out, *plan.blocks, digest);
-  if (spec.runs_transfer()) plan.transfer = plan_transfer(spec, reg, out, *plan.blocks, digest);
+  plan.spec_digest = std::make_shared<const host::TextChecksum>(resolved);
+  if (spec.runs_scratch())
+    plan.scratch = plan_scratch(spec, reg, out, *plan.blocks, plan.spec_digest);
+  // With targets by learned_below the transfer runs are planned after the scratch phase.
+  if (spec.runs_transfer() && !spec.transfer.learned_below)
+    plan.transfer = plan_transfer(spec, spec.transfer.targets, reg, out, plan);
   return plan;
+}
+
+std::vector<std::string> select_targets(const Spec& spec, const std::vector<Curve>& scratch_curves,
+                                        std::vector<LeftOut>& left_out) {
+  const double fraction = AnalysisOptions().final_fraction;
+  const double below = spec.transfer.learned_below.value_or(0);
+  std::vector<std::string> kept;
+  for (const auto& target : spec.transfer.targets) {
+    double sum = 0;
+    size_t runs = 0;
+    for (const Curve& c : scratch_curves)
+      if (c.target == target && !c.reward.empty()) {
+        sum += final_reward(c.reward, fraction);
+        ++runs;
+      }
+    const double mean = runs ? sum / static_cast<double>(runs) : 0;
+    if (runs && mean < below) {
+      kept.push_back(target);
+      continue;
+    }
+    std::ostringstream why;
+    why << "transfer.targets.learned_below " << below << ": ";
+    if (runs)
+      why << "scratch already learns it (final reward " << mean << ", mean of " << runs << " runs)";
+    else
+      why << "no scratch run of it finished";
+    left_out.push_back({target, "transfer.targets", why.str()});
+  }
+  return kept;
+}
+
+void check_earlier_runs(const std::vector<RunPlan>& runs, bool verify_files, EarlierRuns& found) {
+  for (const RunPlan& p : runs) {
+    if (!fs::exists(p.dir / "result.json")) {
+      found.fresh.push_back(&p);
+      continue;
+    }
+    const auto inputs = [&p] { return inputs_of(p); };
+    const Verified v =
+        verify_files ? verify_run(p.dir, p.id, false, inputs) : check_identity(p.dir, p.id, inputs);
+    if (v.redo_reason.empty()) {
+      found.reused.push_back(&p);
+    } else {
+      found.redone.push_back(&p);
+      found.redo_reasons.push_back(v.redo_reason);
+    }
+  }
 }
 
 EarlierRuns check_earlier_runs(const StudyPlan& plan, bool verify_files) {
   EarlierRuns found;
-  for (const auto* plans : {&plan.scratch, &plan.transfer})
-    for (const RunPlan& p : *plans) {
-      if (!fs::exists(p.dir / "result.json")) {
-        found.fresh.push_back(&p);
-        continue;
-      }
-      const auto inputs = [&p] { return inputs_of(p); };
-      const Verified v = verify_files ? verify_run(p.dir, p.id, false, inputs)
-                                      : check_identity(p.dir, p.id, inputs);
-      if (v.redo_reason.empty()) {
-        found.reused.push_back(&p);
-      } else {
-        found.redone.push_back(&p);
-        found.redo_reasons.push_back(v.redo_reason);
-      }
-    }
+  check_earlier_runs(plan.scratch, verify_files, found);
+  check_earlier_runs(plan.transfer, verify_files, found);
   return found;
 }
 

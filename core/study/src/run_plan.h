@@ -43,13 +43,28 @@ struct StudyPlan {
   std::vector<RunPlan> scratch;   // the scratch study's runs, activity by activity
   std::vector<RunPlan> transfer;  // the baselines first (targets in spec order), then transfer
   std::shared_ptr<const InputBlocks> blocks;
+  std::shared_ptr<const host::TextChecksum> spec_digest;  // of the resolved spec (older folders)
 };
 
 // Every run of `spec` into the folder `out`, its seeds from (spec seed, run index) alone, its
 // identity from its own inputs; `resolved` is the resolved spec's text (what result.json files
-// of older lithe versions recorded the digest of).
+// of older lithe versions recorded the digest of). With targets by learned_below the transfer
+// runs are planned after the scratch phase (plan_transfer).
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const std::filesystem::path& out,
                      const std::string& resolved);
+
+// The baselines and transfer runs of `spec` with these targets (spec.transfer.targets, or the
+// ones select_targets kept), identified with `plan`'s blocks of inputs.
+std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::string>& targets,
+                                   const host::Registry& reg, const std::filesystem::path& out,
+                                   const StudyPlan& plan);
+
+// The targets of `transfer.targets: {learned_below: R}`: each candidate whose final reward
+// (mean over the last 10% of a run's episodes, as for the source policy) averaged over its
+// finished scratch runs is below R, in spec order; the others go to `left_out` with that mean
+// (a candidate without a finished scratch run too: nothing says scratch fails on it).
+std::vector<std::string> select_targets(const Spec& spec, const std::vector<Curve>& scratch_curves,
+                                        std::vector<LeftOut>& left_out);
 
 // What an earlier invocation left of the plan's runs: reused, redone, new (run.h, Forecast).
 struct EarlierRuns {
@@ -60,7 +75,8 @@ struct EarlierRuns {
 // Checks that every complete run found is this study's (throws SpecError on one that is not),
 // before anything is written, so a refused folder is left as it was; reads result.json files
 // only. `verify_files`: also the checksums of the files (validate --out's forecast; lithe run
-// checks them in each run's job, on the thread pool).
+// checks them in each run's job, on the thread pool). Adds to `found`.
+void check_earlier_runs(const std::vector<RunPlan>& runs, bool verify_files, EarlierRuns& found);
 EarlierRuns check_earlier_runs(const StudyPlan& plan, bool verify_files);
 
 // The source policy of each source activity: its scratch run with the highest final reward (mean
