@@ -22,3 +22,12 @@ add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE lithe_study lithe_study_test_support
                       nlohmann_json::nlohmann_json)
 lithe_target_defaults(analysis_bench)
+
+# Resuming a finished study as its run count grows (planning, verifying, reading back): it
+# fabricates the runs' folders, so it needs the study runner's own headers.
+add_executable(resume_bench resume_bench.cpp)
+target_link_libraries(resume_bench PRIVATE lithe_study nlohmann_json::nlohmann_json)
+target_include_directories(resume_bench PRIVATE ${PROJECT_SOURCE_DIR}/core/study/src)
+add_dependencies(resume_bench lithe_simulator_symbolic lithe_activity_bddl lithe_encoder_hashing
+                 lithe_learner_ppo)
+lithe_target_defaults(resume_bench)

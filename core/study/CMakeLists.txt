@@ -5,6 +5,7 @@ add_library(lithe_study STATIC
   src/analysis.cpp
   src/executor.cpp
   src/findings.cpp
+  src/forecast.cpp
   src/kinds.cpp
   src/mantel.cpp
   src/metrics_csv.cpp
@@ -17,6 +18,7 @@ add_library(lithe_study STATIC
   src/report_util.cpp
   src/run.cpp
   src/run_files.cpp
+  src/run_inputs.cpp
   src/run_plan.cpp
   src/selection.cpp
   src/similarity.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -31,8 +32,17 @@ int64_t run_seed(const Spec& spec, const Params& learner, uint64_t run) {
                              : static_cast<int64_t>(spec.seed) + static_cast<int64_t>(run);
 }
 
+// The run's identity, from its own inputs (the source policy is checked once it is chosen).
+void set_identity(RunPlan& p, const std::shared_ptr<const host::TextChecksum>& digest,
+                  std::string job, const std::string& activity, uint64_t k, int64_t seed) {
+  p.id = RunIdentity{"", digest, std::move(job), activity, k, seed, ""};
+  p.id.inputs_digest = inputs_digest(inputs_of(p));  // the seed among them
+}
+
+using SpecDigest = std::shared_ptr<const host::TextChecksum>;
+
 std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, const fs::path& out,
-                                  const host::TextChecksum& digest) {
+                                  const InputBlocks& blocks, const SpecDigest& digest) {
   std::vector<RunPlan> scratch;
   for (const ActivityChoice* choice : spec.scratch_activities())
     for (uint64_t k = 0; k < spec.train.runs; ++k) {
@@ -44,13 +54,10 @@ std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, c
       p.dir = out / "runs" / choice->label / ("run_" + std::to_string(k));
       p.activity = choice;
       p.learner = learner_params(spec, reg, k);
-      p.id = RunIdentity{digest,
-                         "scratch/" + choice->label + "/run_" + std::to_string(k),
-                         choice->label,
-                         k,
-                         run_seed(spec, p.learner, k),
-                         ""};
       p.budget = Budget{spec.train.steps, spec.train.episodes};
+      p.blocks = &blocks;
+      set_identity(p, digest, "scratch/" + choice->label + "/run_" + std::to_string(k),
+                   choice->label, k, run_seed(spec, p.learner, k));
       p.label = "scratch " + choice->label + " run " + std::to_string(k);
       scratch.push_back(std::move(p));
     }
@@ -58,7 +65,7 @@ std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, c
 }
 
 // A transfer study's run on `target` with seed index k, before its kind is set.
-RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const host::TextChecksum& digest,
+RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const InputBlocks& blocks,
                   const std::string& target, uint64_t k) {
   RunPlan p;
   p.study = Phase::transfer;
@@ -67,7 +74,11 @@ RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const host::TextC
   p.activity = &spec.activity(target);
   p.learner = learner_params(spec, reg, k);
   p.budget = Budget{0, spec.transfer.episodes};
-  p.id = RunIdentity{digest, "", target, k, run_seed(spec, p.learner, k), ""};
+  p.keep_policy = spec.keep_policies == KeepPolicies::all;  // only scratch runs are sources
+  p.blocks = &blocks;
+  p.id.activity = target;
+  p.id.run = k;
+  p.id.seed = run_seed(spec, p.learner, k);
   return p;
 }
 
@@ -75,21 +86,24 @@ RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const host::TextC
 
 std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::string>& targets,
                                    const host::Registry& reg, const fs::path& out,
-                                   const host::TextChecksum& digest) {
+                                   const StudyPlan& plan) {
   std::vector<RunPlan> transfer;
+  const InputBlocks& blocks = *plan.blocks;
+  const SpecDigest& digest = plan.spec_digest;
   TransferSpec t = spec.transfer;
   t.targets = targets;
   const auto pairs = t.pairs();
+  std::set<std::string> paired;  // the targets of some pair
+  for (const auto& pr : pairs) paired.insert(pr.second);
   // Baselines first, targets in spec order: the analysis orders activities by first sight.
   for (const auto& target : t.targets) {
-    const bool has_pair = std::any_of(pairs.begin(), pairs.end(),
-                                      [&](const auto& pr) { return pr.second == target; });
-    if (!has_pair) continue;
+    if (!paired.count(target)) continue;
     for (uint64_t k = 0; k < t.seeds; ++k) {
-      RunPlan p = seed_plan(spec, reg, digest, target, k);
+      RunPlan p = seed_plan(spec, reg, blocks, target, k);
       p.variant = kScratchVariant;
       p.dir = out / "baseline" / target / ("seed_" + std::to_string(k));
-      p.id.job = "baseline/" + target + "/seed_" + std::to_string(k);
+      set_identity(p, digest, "baseline/" + target + "/seed_" + std::to_string(k), target, k,
+                   p.id.seed);
       p.label = "baseline " + target + " seed " + std::to_string(k);
       transfer.push_back(std::move(p));
     }
@@ -97,13 +111,15 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::stri
   for (const auto& v : spec.transfer.variants)
     for (const auto& pr : pairs)
       for (uint64_t k = 0; k < t.seeds; ++k) {
-        RunPlan p = seed_plan(spec, reg, digest, pr.second, k);
+        RunPlan p = seed_plan(spec, reg, blocks, pr.second, k);
         p.source = pr.first;
         p.variant = v.name;
         p.init_options = &v.options;
         p.dir = out / "transfer" / v.name / pr.first / pr.second / ("seed_" + std::to_string(k));
-        p.id.job =
-            "transfer/" + v.name + "/" + pr.first + "/" + pr.second + "/seed_" + std::to_string(k);
+        set_identity(
+            p, digest,
+            "transfer/" + v.name + "/" + pr.first + "/" + pr.second + "/seed_" + std::to_string(k),
+            pr.second, k, p.id.seed);
         p.label = "transfer " + pr.first + " -> " + pr.second + " (" + v.name + ") seed " +
                   std::to_string(k);
         transfer.push_back(std::move(p));
@@ -111,12 +127,22 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::stri
   return transfer;
 }
 
+nlohmann::json inputs_of(const RunPlan& p) {
+  return run_inputs(*p.blocks,
+                    RunInputsOf{p.activity->label, p.learner, p.id.seed, p.budget.max_episodes,
+                                p.budget.max_steps, p.init_options});
+}
+
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path& out,
-                     const host::TextChecksum& digest) {
+                     const std::string& resolved) {
   StudyPlan plan;
-  if (spec.runs_scratch()) plan.scratch = plan_scratch(spec, reg, out, digest);
+  plan.blocks = std::make_shared<const InputBlocks>(input_blocks(spec, reg));
+  plan.spec_digest = std::make_shared<const host::TextChecksum>(resolved);
+  if (spec.runs_scratch())
+    plan.scratch = plan_scratch(spec, reg, out, *plan.blocks, plan.spec_digest);
+  // With targets by learned_below the transfer runs are planned after the scratch phase.
   if (spec.runs_transfer() && !spec.transfer.learned_below)
-    plan.transfer = plan_transfer(spec, spec.transfer.targets, reg, out, digest);
+    plan.transfer = plan_transfer(spec, spec.transfer.targets, reg, out, plan);
   return plan;
 }
 
@@ -149,9 +175,29 @@ std::vector<std::string> select_targets(const Spec& spec, const std::vector<Curv
   return kept;
 }
 
-void verify_earlier_runs(const std::vector<RunPlan>& runs) {
-  for (const RunPlan& p : runs)
-    if (fs::exists(p.dir / "result.json")) verify_run(p.dir, p.id, false);
+void check_earlier_runs(const std::vector<RunPlan>& runs, bool verify_files, EarlierRuns& found) {
+  for (const RunPlan& p : runs) {
+    if (!fs::exists(p.dir / "result.json")) {
+      found.fresh.push_back(&p);
+      continue;
+    }
+    const auto inputs = [&p] { return inputs_of(p); };
+    const Verified v =
+        verify_files ? verify_run(p.dir, p.id, false, inputs) : check_identity(p.dir, p.id, inputs);
+    if (v.redo_reason.empty()) {
+      found.reused.push_back(&p);
+    } else {
+      found.redone.push_back(&p);
+      found.redo_reasons.push_back(v.redo_reason);
+    }
+  }
+}
+
+EarlierRuns check_earlier_runs(const StudyPlan& plan, bool verify_files) {
+  EarlierRuns found;
+  check_earlier_runs(plan.scratch, verify_files, found);
+  check_earlier_runs(plan.transfer, verify_files, found);
+  return found;
 }
 
 void choose_source_policies(const Spec& spec, const fs::path& out,
