@@ -466,6 +466,7 @@ void correlation_section(ReportDoc& doc, const Analysis& a) {
                     "correction; pairs sharing a source or a target stay dependent as in the "
                     "data. Per-target rows: over that target's sources."));
   doc.figure("scatter_");
+  doc.figure("correlations_");
 }
 
 void selection_section(ReportDoc& doc, const Analysis& a) {

@@ -540,6 +540,51 @@ void scatter_figures(Script& sc, const fs::path& figdir, const Analysis& a, cons
   }
 }
 
+// Targets below this have too few per-target correlations for a histogram to say anything.
+constexpr size_t kHistogramTargets = 8;
+
+// Per encoder, variant and window: how the per-target rank correlations (each over that
+// target's sources) spread, in bins of 0.1 on [-1, 1], with the pooled rho marked; a study's
+// answer rests on whether most targets agree, not only on the pooled figure.
+void correlation_histograms(Script& sc, const fs::path& figdir, const Analysis& a) {
+  constexpr int kBins = 20;
+  for (const auto& pooled : a.correlation) {
+    if (!pooled.target.empty()) continue;
+    std::vector<int> count(kBins, 0);
+    size_t n = 0;
+    for (const auto& c : a.correlation) {
+      if (c.target.empty() || c.encoder != pooled.encoder || c.variant != pooled.variant ||
+          c.window != pooled.window || std::isnan(c.spearman.value))
+        continue;
+      ++count[std::clamp(static_cast<int>(std::floor((c.spearman.value + 1) * kBins / 2)), 0,
+                         kBins - 1)];
+      ++n;
+    }
+    if (n < kHistogramTargets) continue;
+    std::string text;
+    for (int b = 0; b < kBins; ++b)
+      text += number(-1 + (b + 0.5) * 2.0 / kBins) + " " + std::to_string(count[b]) + "\n";
+    const std::string w = std::to_string(pooled.window);
+    const std::string name = "correlations_" + pooled.encoder + "_" + pooled.variant + "_W" + w;
+    const std::string file = sc.data(name, text);
+    std::ostringstream b;
+    b << "unset key\nset title " << gq("Per-target Spearman rho, " + pooled.encoder + ", W" + w)
+      << "\nset xrange [-1:1]\nset xlabel "
+      << gq("Spearman rho of similarity and ratio over a target's sources")
+      << "\nset ylabel 'targets'\nset grid y\nset style fill solid 0.7\n";
+    if (!std::isnan(pooled.spearman.value))
+      b << "set arrow 1 from first " << number(pooled.spearman.value) << ", graph 0 to first "
+        << number(pooled.spearman.value) << ", graph 1 nohead front lw 2 lc rgb '#c0392b'\n";
+    b << "plot " << file << " using 1:2:(" << number(2.0 / kBins * 0.9)
+      << ") with boxes lc rgb '#4c72b0'\n";
+    sc.figure(figdir,
+              {name, "The " + std::to_string(n) + " targets' rank correlations (" +
+                         pooled.encoder + ", variant " + pooled.variant + ", first " + w +
+                         " episodes); the red line is the pooled rho over all pairs."},
+              760, 420, b.str());
+  }
+}
+
 // Runs gnuplot on the script in the figures folder and checks that every figure was written.
 void run_gnuplot(const fs::path& figdir, const Script& sc) {
   const fs::path script = figdir / "data" / "figures.gp";
@@ -581,6 +626,7 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
   ratio_figures(sc, figdir, a, data, l);
   transfer_curve_figures(sc, figdir, a, data, l);
   scatter_figures(sc, figdir, a, data, l);
+  correlation_histograms(sc, figdir, a);
   if (sc.figures().empty()) return {};
   run_gnuplot(figdir, sc);
   return sc.figures();

@@ -176,3 +176,59 @@ TEST_CASE("ratio cells whose interval includes 1 are drawn muted, the others col
   CHECK(matrix == expected_matrix);
   CHECK_THAT(gp, Catch::Contains("title 'grey: the 95% interval includes 1'"));
 }
+
+TEST_CASE("a study of many targets draws the per-target correlations' histogram",
+          "[report][figures]") {
+  // Nine activities, every ordered pair, 2 seeds; a pair's head start grows with its
+  // similarity, so most targets' rank correlations are positive.
+  std::vector<std::string> acts;
+  for (int i = 0; i < 9; ++i) acts.push_back("activity_" + std::to_string(i));
+  std::vector<double> x;
+  for (int i = 0; i < 9; ++i) x.push_back(i);
+  StudyData d;
+  d.similarity = {{"hashing", acts, line_similarity(x)}};
+  lithe::study::stats::Rng rng(3);
+  auto curve = [&](const std::string& src, const std::string& tgt, const std::string& variant,
+                   uint64_t run, double boost) {
+    Curve c{Phase::transfer, src, tgt, variant, run, {}, {}, {}};
+    for (size_t e = 0; e < 40; ++e) {
+      c.reward.push_back(-40.0 + 0.3 * static_cast<double>(e) + boost +
+                         static_cast<double>(rng.below(100)) / 100.0);
+      c.steps.push_back(30 * (e + 1));
+    }
+    return c;
+  };
+  for (size_t t = 0; t < acts.size(); ++t)
+    for (uint64_t k = 0; k < 2; ++k) {
+      d.curves.push_back(curve("", acts[t], kScratchVariant, k, 0));
+      for (size_t s = 0; s < acts.size(); ++s)
+        if (s != t)
+          d.curves.push_back(curve(acts[s], acts[t], "default", k, 20 * d.similarity[0].values[s][t]));
+    }
+  const fs::path dir = lithe::test::fresh_dir("layout_histogram");
+  write_inputs(dir, d);
+  AnalysisOptions o = quick();
+  o.bootstrap.resamples = 100;
+  const ReportOutcome out = write_outputs(dir, d, o, build_provenance(), nullptr, {});
+  size_t per_target = 0;
+  for (const auto& c : out.analysis.correlation)
+    if (!c.target.empty() && c.encoder == "hashing" && c.window == 40 &&
+        !std::isnan(c.spearman.value))
+      ++per_target;
+  REQUIRE(per_target == acts.size());
+  if (!gnuplot_available()) {
+    WARN("gnuplot not installed: figures not checked");
+    return;
+  }
+  CHECK(fs::exists(dir / "figures" / "correlations_hashing_default_W40.svg"));
+  // The bins hold every target once.
+  std::istringstream bins(slurp(dir / "figures" / "data" / "correlations_hashing_default_W40"));
+  double centre = 0;
+  int count = 0, total = 0;
+  while (bins >> centre >> count) total += count;
+  CHECK(total == static_cast<int>(acts.size()));
+  CHECK(slurp(dir / "report.md").find("correlations_hashing_default_W40") != std::string::npos);
+  // The three-activity study has too few targets for one.
+  CHECK(drawn_script(lithe::test::fresh_dir("layout_no_histogram")).find("correlations_") ==
+        std::string::npos);
+}
