@@ -258,8 +258,8 @@ void remove_outdated(const fs::path& folder, const std::set<std::string>& kept,
 
 const std::vector<std::string> kMatrixPrefixes = {"jump_start_", "ratio_", "final_gain_",
                                                   "forgetting_", "similarity_"};
-const std::vector<std::string> kFigurePrefixes = {"scratch_", "similarity_", "ratio_", "curves_",
-                                                  "scatter_", "correlations_"};
+const std::vector<std::string> kFigurePrefixes = {"scratch_", "similarity_", "ratio_",
+                                                  "curves_",  "scatter_",    "correlations_"};
 
 }  // namespace
 

@@ -578,8 +578,8 @@ void correlation_histograms(Script& sc, const fs::path& figdir, const Analysis& 
     b << "plot " << file << " using 1:2:(" << number(2.0 / kBins * 0.9)
       << ") with boxes lc rgb '#4c72b0'\n";
     sc.figure(figdir,
-              {name, "The " + std::to_string(n) + " targets' rank correlations (" +
-                         pooled.encoder + ", variant " + pooled.variant + ", first " + w +
+              {name, "The " + std::to_string(n) + " targets' rank correlations (" + pooled.encoder +
+                         ", variant " + pooled.variant + ", first " + w +
                          " episodes); the red line is the pooled rho over all pairs."},
               760, 420, b.str());
   }

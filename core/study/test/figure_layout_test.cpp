@@ -203,7 +203,8 @@ TEST_CASE("a study of many targets draws the per-target correlations' histogram"
       d.curves.push_back(curve("", acts[t], kScratchVariant, k, 0));
       for (size_t s = 0; s < acts.size(); ++s)
         if (s != t)
-          d.curves.push_back(curve(acts[s], acts[t], "default", k, 20 * d.similarity[0].values[s][t]));
+          d.curves.push_back(
+              curve(acts[s], acts[t], "default", k, 20 * d.similarity[0].values[s][t]));
     }
   const fs::path dir = lithe::test::fresh_dir("layout_histogram");
   write_inputs(dir, d);
