@@ -100,54 +100,50 @@ void table1_rows(const json& results, std::vector<Row>& rows) {
   }
 }
 
+// A claimed positive transfer s -> t: its ratio at the longest window and the verdict.
+Row transfer_row(const std::string& claim, const char* s, const char* t, const Ratios& ratios) {
+  Row r{short_name(s) + " -> " + short_name(t) + " " + claim, "", "not in this study"};
+  if (ratios.has(s, t)) {
+    const json e = ratios.cell(s, t, ratios.longest);
+    r.measured = "ratio W" + std::to_string(ratios.longest) + " " + interval(e, 2);
+    r.verdict = ratio_verdict(e);
+  }
+  return r;
+}
+
 void helps_rows(const Ratios& ratios, std::vector<Row>& rows) {
   for (const char* s : {kWindow, kMicrowave})
-    for (const char* t : {kFood, kHalloween}) {
-      Row r{short_name(s) + " -> " + short_name(t) + " transfers positively (ratio > 1)", "",
-            "not in this study"};
-      if (ratios.has(s, t)) {
-        const json e = ratios.cell(s, t, ratios.longest);
-        r.measured = "ratio W" + std::to_string(ratios.longest) + " " + interval(e, 2);
-        r.verdict = ratio_verdict(e);
-      }
-      rows.push_back(r);
-    }
+    for (const char* t : {kFood, kHalloween})
+      rows.push_back(transfer_row("transfers positively (ratio > 1)", s, t, ratios));
+}
+
+// An encoder's cupboard-dishes similarity, or NaN when it lacks either activity.
+double cupboard_dishes_similarity(const json& m) {
+  const auto acts = m.value("activities", std::vector<std::string>{});
+  const auto i = std::find(acts.begin(), acts.end(), kCupboard) - acts.begin();
+  const auto j = std::find(acts.begin(), acts.end(), kDishes) - acts.begin();
+  const auto n = static_cast<long>(acts.size());
+  return i < n && j < n ? value(m["matrix"][i][j]) : stats::kNaN;
 }
 
 void cupboard_dishes_rows(const json& results, const Ratios& ratios, std::vector<Row>& rows) {
   Row sim{"cupboard <-> dishes similarity 0.43 (SimCSE)", "", ""};
   const json& encoders =
       results.value("similarity", json::object()).value("encoders", json::object());
+  double simcse = stats::kNaN;
   for (const auto& [name, m] : encoders.items()) {
-    const auto acts = m.value("activities", std::vector<std::string>{});
-    const auto i = std::find(acts.begin(), acts.end(), kCupboard) - acts.begin();
-    const auto j = std::find(acts.begin(), acts.end(), kDishes) - acts.begin();
-    if (i < static_cast<long>(acts.size()) && j < static_cast<long>(acts.size()))
-      sim.measured +=
-          (sim.measured.empty() ? "" : "; ") + name + " " + fixed(value(m["matrix"][i][j]), 3);
+    const double v = cupboard_dishes_similarity(m);
+    if (std::isnan(v)) continue;
+    sim.measured += (sim.measured.empty() ? "" : "; ") + name + " " + fixed(v, 3);
+    if (name == "simcse") simcse = v;
   }
-  const bool simcse = encoders.contains("simcse");
   sim.verdict =
       sim.measured.empty() ? "not in this study" : "not testable without the checkpoints (SimCSE)";
-  if (simcse && !sim.measured.empty()) {
-    const auto acts = encoders["simcse"].value("activities", std::vector<std::string>{});
-    const auto i = std::find(acts.begin(), acts.end(), kCupboard) - acts.begin();
-    const auto j = std::find(acts.begin(), acts.end(), kDishes) - acts.begin();
-    sim.verdict = std::abs(value(encoders["simcse"]["matrix"][i][j]) - 0.43) <= 0.005
-                      ? "reproduced"
-                      : "not reproduced";
-  }
+  if (!std::isnan(simcse))
+    sim.verdict = std::abs(simcse - 0.43) <= 0.005 ? "reproduced" : "not reproduced";
   rows.push_back(sim);
-  for (const auto& [s, t] : {std::pair{kCupboard, kDishes}, std::pair{kDishes, kCupboard}}) {
-    Row r{short_name(s) + " -> " + short_name(t) + " transfers positively (mutual)", "",
-          "not in this study"};
-    if (ratios.has(s, t)) {
-      const json e = ratios.cell(s, t, ratios.longest);
-      r.measured = "ratio W" + std::to_string(ratios.longest) + " " + interval(e, 2);
-      r.verdict = ratio_verdict(e);
-    }
-    rows.push_back(r);
-  }
+  for (const auto& [s, t] : {std::pair{kCupboard, kDishes}, std::pair{kDishes, kCupboard}})
+    rows.push_back(transfer_row("transfers positively (mutual)", s, t, ratios));
   Row only{"dishes is the only source transferring positively to cupboard", "",
            "not in this study"};
   if (ratios.has(kDishes, kCupboard)) {
