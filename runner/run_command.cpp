@@ -229,16 +229,10 @@ void print_forecast(const study::Forecast& f, const std::filesystem::path& out) 
   constexpr size_t kShown = 12;
   std::cout << "in " << out.string() << ", lithe run would:\n";
   for (const study::Phase phase : {study::Phase::scratch, study::Phase::transfer}) {
-    study::RunGroup total{phase, "all"};
+    const study::RunGroup total = f.total(phase);
     std::vector<const study::RunGroup*> groups;
     for (const auto& g : f.groups)
-      if (g.phase == phase) {
-        total.reused += g.reused;
-        total.redone += g.redone;
-        total.fresh += g.fresh;
-        total.pending += g.pending;
-        groups.push_back(&g);
-      }
+      if (g.phase == phase) groups.push_back(&g);
     if (groups.empty()) continue;
     auto line = [](const study::RunGroup& g) {
       std::ostringstream os;

@@ -102,4 +102,16 @@ Forecast forecast_study(const Spec& spec, const host::Registry& reg, const fs::p
   return f;
 }
 
+RunGroup Forecast::total(Phase phase) const {
+  RunGroup t{phase, "all"};
+  for (const auto& g : groups)
+    if (g.phase == phase) {
+      t.reused += g.reused;
+      t.redone += g.redone;
+      t.fresh += g.fresh;
+      t.pending += g.pending;
+    }
+  return t;
+}
+
 }  // namespace lithe::study

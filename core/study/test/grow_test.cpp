@@ -75,21 +75,6 @@ void check_same_files(const fs::path& got, const fs::path& want) {
   }
 }
 
-struct Counts {
-  size_t reused = 0, redone = 0, fresh = 0, pending = 0;
-};
-Counts totals(const study::Forecast& f, study::Phase phase) {
-  Counts c;
-  for (const auto& g : f.groups)
-    if (g.phase == phase) {
-      c.reused += g.reused;
-      c.redone += g.redone;
-      c.fresh += g.fresh;
-      c.pending += g.pending;
-    }
-  return c;
-}
-
 }  // namespace
 
 TEST_CASE("a finished study grown by a seed and a variant runs only the new runs",
@@ -104,8 +89,8 @@ TEST_CASE("a finished study grown by a seed and a variant runs only the new runs
 
   // The forecast, before: nothing redone, the new seed's and variant's runs new.
   const study::Forecast f = study::forecast_study(grow_spec(kGrown), registry(), out);
-  const Counts scratch = totals(f, study::Phase::scratch);
-  const Counts transfer = totals(f, study::Phase::transfer);
+  const study::RunGroup scratch = f.total(study::Phase::scratch);
+  const study::RunGroup transfer = f.total(study::Phase::transfer);
   CHECK(scratch.reused == 4);
   CHECK(scratch.fresh + scratch.redone + scratch.pending == 0);
   CHECK(transfer.reused == 8);
@@ -151,8 +136,8 @@ TEST_CASE("a changed run input redoes the runs it feeds, and the forecast says w
   // Scratch runs redone; the baselines reused (their budget is transfer.episodes); the transfer
   // runs wait on their sources' new policies.
   const study::Forecast f = study::forecast_study(grow_spec(longer), registry(), out);
-  const Counts scratch = totals(f, study::Phase::scratch);
-  const Counts transfer = totals(f, study::Phase::transfer);
+  const study::RunGroup scratch = f.total(study::Phase::scratch);
+  const study::RunGroup transfer = f.total(study::Phase::transfer);
   CHECK(scratch.redone == 4);
   CHECK(scratch.reused == 0);
   CHECK(transfer.reused == 4);
@@ -173,8 +158,8 @@ TEST_CASE("a changed run input redoes the runs it feeds, and the forecast says w
   longer.windows = "[2, 4, 6]";
   longer.analysis = "{resamples: 50, head_episodes: 3, seed: 7}";
   const study::Forecast again = study::forecast_study(grow_spec(longer), registry(), out);
-  CHECK(totals(again, study::Phase::scratch).reused == 4);
-  CHECK(totals(again, study::Phase::transfer).reused == 8);
+  CHECK(again.total(study::Phase::scratch).reused == 4);
+  CHECK(again.total(study::Phase::transfer).reused == 8);
   fs::remove_all(out);
   fs::remove_all(whole);
 }

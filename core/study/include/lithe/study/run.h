@@ -94,6 +94,7 @@ struct Forecast {
   std::vector<std::string> redo_reasons;  // why runs are redone, the first few
   size_t redone_total = 0;
   std::string note;  // what cannot be told yet (transfer runs planned after the screening)
+  RunGroup total(Phase phase) const;  // the sums over the phase's groups, as group "all"
 };
 Forecast forecast_study(const Spec& spec, const host::Registry& registry,
                         const std::filesystem::path& out);
