@@ -11,8 +11,8 @@
 # CHECKPOINT defaults to a random DistilBERT-sized one made in $WORK (make_fixtures.py --base
 # --layout distilbert, Debian's python3-torch); EPISODES (default 64) per scratch run, half per
 # transfer run. LITHE (default build/release/bin/lithe), WORK (default /tmp/lithe_bert_policy),
-# THREADS (default 2), CONFIGS (default "false true": the cache_shared values to run; the
-# comparison of the two folders needs both).
+# THREADS (default 2), PRECISION (default fp32: bert's `precision`), CONFIGS (default
+# "false true": the cache_shared values to run; the comparison of the two folders needs both).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
@@ -26,6 +26,7 @@ if [ ! -f "$CKPT/model.safetensors" ]; then
   /usr/bin/python3 "$ROOT/plugins/encoder/bert/make_fixtures.py" --base --layout distilbert "$CKPT"
 fi
 CONFIGS=${CONFIGS:-false true}
+export PRECISION=${PRECISION:-fp32}
 for shared in $CONFIGS; do
   out="$WORK/out_shared_$shared"
   rm -rf "$out"
@@ -36,7 +37,7 @@ seed: 0
 study: transfer
 activities: [locking_every_window, cleaning_microwave_oven]
 simulator: {name: symbolic}
-encoder: {name: bert, checkpoint: $CKPT, cache_shared: $shared}
+encoder: {name: bert, checkpoint: $CKPT, cache_shared: $shared, precision: $PRECISION}
 learner: {name: ppo}
 train: {episodes: $EPISODES, runs: 2}
 transfer: {sources: [locking_every_window], episodes: $((EPISODES / 2)), windows: [$((EPISODES / 4)), $((EPISODES / 2))], seeds: 1}
@@ -56,7 +57,7 @@ for f in sorted(glob.glob(os.path.join(out, "**", "result.json"), recursive=True
                  "steps": r["stats"].get("total_steps"), "misses": c.get("misses"),
                  "hit_rate": round(c.get("hit_rate", 0), 3), "shared": c.get("shared")})
 metrics = json.load(open(os.path.join(out, "results.json")))["metrics"]["encoder_cache"]["policy"]
-print(json.dumps({"cache_shared": shared == "true", "wall_seconds": round(end - start, 1),
+print(json.dumps({"cache_shared": shared == "true", "precision": os.environ.get("PRECISION", "fp32"), "wall_seconds": round(end - start, 1),
                   "runs": runs, "results_json": metrics}))
 PY
 done
