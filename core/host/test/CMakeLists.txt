@@ -11,7 +11,7 @@ target_compile_definitions(host_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_
 target_include_directories(host_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
 add_dependencies(host_test lithe_fixture_plugins lithe_encoder_hashing lithe_learner_random)
 if(LITHE_ISA_LEVELS)
-  lithe_add_test(isa_variants_test isa_variants_test.cpp LIBS lithe_host)
+  lithe_add_test(isa_variants_test isa_variants_test.cpp LIBS lithe_host lithe_host_test_support)
   target_compile_definitions(isa_variants_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}")
   add_dependencies(isa_variants_test lithe_fixture_plugins)
 endif()

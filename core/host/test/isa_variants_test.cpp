@@ -8,9 +8,11 @@
 
 #include "lithe/host/library.h"
 #include "lithe/host/registry.h"
+#include "lithe/host/test/isa_levels.h"
 
 namespace fs = std::filesystem;
 using lithe::host::PluginLibrary;
+using lithe::host::test::runnable_isa_levels;
 
 namespace {
 
@@ -28,19 +30,6 @@ std::string loaded_variant(const char* isa) {
   return description;
 }
 
-// Which levels this CPU runs, asked independently of the trampoline's own feature lists.
-std::vector<std::string> runnable_levels() {
-  __builtin_cpu_init();
-  std::vector<std::string> levels = {"x86-64"};
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-    levels.push_back("x86-64-v3");
-  if (levels.size() == 2 && __builtin_cpu_supports("avx512f") &&
-      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
-      __builtin_cpu_supports("avx512dq"))
-    levels.push_back("x86-64-v4");
-  return levels;
-}
-
 std::string expected(const std::string& level) {
   if (level == "x86-64") return "x86-64 avx2=0 avx512f=0";
   if (level == "x86-64-v3") return "x86-64-v3 avx2=1 avx512f=0";
@@ -51,18 +40,18 @@ std::string expected(const std::string& level) {
 
 TEST_CASE("ISA variants: the best level the CPU runs is loaded by default", "[host][isa]") {
   REQUIRE(fs::exists(kProbe));
-  CHECK(loaded_variant(nullptr) == expected(runnable_levels().back()));
+  CHECK(loaded_variant(nullptr) == expected(runnable_isa_levels().back()));
 }
 
 TEST_CASE("ISA variants: LITHE_ISA pins each level the CPU runs", "[host][isa]") {
-  for (const std::string& level : runnable_levels()) {
+  for (const std::string& level : runnable_isa_levels()) {
     INFO(level);
     CHECK(loaded_variant(level.c_str()) == expected(level));
   }
 }
 
 TEST_CASE("ISA variants: an unknown LITHE_ISA falls back to the best level", "[host][isa]") {
-  CHECK(loaded_variant("pentium4") == expected(runnable_levels().back()));
+  CHECK(loaded_variant("pentium4") == expected(runnable_isa_levels().back()));
 }
 
 TEST_CASE("ISA variants: the chosen variant's code runs behind the trampoline", "[host][isa]") {
@@ -72,5 +61,5 @@ TEST_CASE("ISA variants: the chosen variant's code runs behind the trampoline", 
   std::vector<float> v = encoder->encode_one("four");
   REQUIRE(v.size() == 2);
   CHECK(v[0] == 4.0f);
-  CHECK(v[1] == static_cast<float>(runnable_levels().size() - 1));
+  CHECK(v[1] == static_cast<float>(runnable_isa_levels().size() - 1));
 }

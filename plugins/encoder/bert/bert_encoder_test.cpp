@@ -2,10 +2,12 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "lithe/host/test/isa_levels.h"
 #include "lithe/host/test/plugin_under_test.h"
 #include "lithe/sdk/encoder_cache.h"
 #include "lithe/testing/conformance.h"
@@ -58,6 +60,19 @@ std::string load_error(const fs::path& checkpoint, const std::string& pooling = 
     return e.what();
   }
   return "no error";
+}
+
+// The largest difference of an element of out (a vector of dim floats per text) from the
+// reference's rows.
+double worst_gap(const std::vector<float>& out, const nlohmann::json& rows, size_t dim) {
+  double worst = 0;
+  for (size_t t = 0; t < rows.size(); ++t) {
+    const auto want = rows[t].get<std::vector<float>>();
+    REQUIRE(want.size() == dim);
+    for (size_t k = 0; k < dim; ++k)
+      worst = std::max(worst, std::fabs(double(out[t * dim + k]) - want[k]));
+  }
+  return worst;
 }
 
 }  // namespace
@@ -130,17 +145,42 @@ TEST_CASE("bert encoder: agrees with the PyTorch reference on both layouts and a
       std::vector<std::string_view> views(texts.begin(), texts.end());
       std::vector<float> out(views.size() * enc.dim());
       enc.encode(views.data(), views.size(), out.data());
-      double worst = 0;
       for (size_t t = 0; t < texts.size(); ++t) {
         INFO("text " << t);
         REQUIRE(enc.tokenizer().encode(texts[t], enc.max_length()) == entry["ids"][t].get<Ids>());
-        const auto want = rows[t].get<std::vector<float>>();
-        REQUIRE(want.size() == enc.dim());
-        for (size_t k = 0; k < want.size(); ++k)
-          worst = std::max(worst, std::fabs(double(out[t * enc.dim() + k]) - want[k]));
       }
-      CHECK(worst < 1e-4);
+      CHECK(worst_gap(out, rows, enc.dim()) < 1e-4);
     }
+  }
+}
+
+// Every ISA variant of the plugin this CPU runs (LITHE_ISA pins it; x86-64-v4 runs bert's own
+// fp32 kernel, fp32_linear.h, the others Eigen's), without a cache: the fixtures against the
+// PyTorch reference, and a batch of them against single calls.
+TEST_CASE("bert encoder: every ISA variant agrees with the reference, batches with single calls",
+          "[encoder][bert][isa]") {
+  const nlohmann::json ref = read_json(kFixtures / "reference.json");
+  const auto texts = ref["texts"].get<std::vector<std::string>>();
+  const std::vector<std::string_view> views(texts.begin(), texts.end());
+  for (const std::string& level : lithe::host::test::runnable_isa_levels()) {
+    setenv("LITHE_ISA", level.c_str(), 1);
+    const auto plugin = lithe::host::test::plugin_under_test();
+    unsetenv("LITHE_ISA");
+    for (const auto& [model, entry] : ref["models"].items())
+      for (const auto& [pooling, rows] : entry["embeddings"].items()) {
+        INFO(level << " " << model << " pooling " << pooling);
+        Params p = params(kFixtures / model, pooling, ref["max_length"].get<int64_t>());
+        p.set("cache_size", int64_t{0});
+        auto enc = plugin.make_encoder("bert", p);
+        const size_t dim = enc->dim();
+        std::vector<float> out(views.size() * dim);
+        enc->encode(views.data(), views.size(), out.data());
+        CHECK(worst_gap(out, rows, dim) < 1e-4);
+        for (size_t t = 0; t < texts.size(); ++t) {
+          const auto one = enc->encode_one(texts[t]);
+          REQUIRE(std::equal(one.begin(), one.end(), out.begin() + long(t * dim)));
+        }
+      }
   }
 }
 

@@ -93,6 +93,10 @@ void linear(const Matrix& x, const BertModel::Linear& l, Matrix& y,
     l.int8->apply(x, y, scratch);
     return;
   }
+  if (l.fp32) {
+    l.fp32->apply(x, y);
+    return;
+  }
   y.noalias() = x * l.w.transpose();
   y.rowwise() += l.b;
 }
@@ -189,9 +193,54 @@ void softmax_rows(Matrix& s, float scale) {
   }
 }
 
-void quantize(BertModel::Linear& l) {
-  l.int8 = std::make_shared<const int8::QuantizedLinear>(l.w, l.b);
-  l.w = Matrix();  // the fp32 weights are not used again
+// Buffers attention() reuses from text to text.
+struct Attention {
+  Matrix q, k, v, s, c;
+};
+
+// One text's self-attention (its rows [start, start + len) of qkv: queries, keys and values side
+// by side), head by head into ctx's rows; softmax(q k^T / sqrt(d)) v. On fp32_linear.h's kernel
+// where it runs (keys and values packed per head, no copies), else Eigen's products on copies
+// (so that a text's products see the same memory layout in any batch).
+void attention(const Matrix& qkv, Eigen::Index start, Eigen::Index len, Eigen::Index heads,
+               Matrix& ctx, Attention& a) {
+  const Eigen::Index h = ctx.cols(), dh = h / heads, stride = qkv.cols();
+  const float scale = 1.0f / std::sqrt(static_cast<float>(dh));
+  const bool packed = fp32::default_kernel() == fp32::Kernel::Avx512;
+  a.s.resize(len, len);
+  for (Eigen::Index head = 0; head < heads; ++head) {
+    const float* q = qkv.row(start).data() + head * dh;
+    if (packed) {
+      fp32::multiply(q, stride, len, fp32::Weights(q + h, len, dh, stride), nullptr, a.s.data(),
+                     len);
+    } else {
+      a.q = qkv.block(start, head * dh, len, dh);
+      a.k = qkv.block(start, h + head * dh, len, dh);
+      a.s.noalias() = a.q * a.k.transpose();
+    }
+    softmax_rows(a.s, scale);
+    float* c = ctx.row(start).data() + head * dh;
+    if (packed) {
+      fp32::multiply(a.s.data(), len, len, fp32::Weights::transposed(q + 2 * h, dh, len, stride),
+                     nullptr, c, h);
+    } else {
+      a.v = qkv.block(start, 2 * h + head * dh, len, dh);
+      a.c.noalias() = a.s * a.v;
+      Eigen::Map<Matrix, 0, Eigen::OuterStride<>>(c, len, dh, Eigen::OuterStride<>(h)) = a.c;
+    }
+  }
+}
+
+// The blocks' linear layers in the layout of the kernel they run on (the weights as loaded are
+// not used again), or as they are for Eigen.
+void prepare(BertModel::Linear& l, Precision precision) {
+  if (precision == Precision::Int8)
+    l.int8 = std::make_shared<const int8::QuantizedLinear>(l.w, l.b);
+  else if (fp32::default_kernel() == fp32::Kernel::Avx512)
+    l.fp32 = std::make_shared<const fp32::PackedLinear>(l.w, l.b);
+  else
+    return;
+  l.w = Matrix();
 }
 
 }  // namespace
@@ -279,8 +328,7 @@ BertModel::BertModel(const std::string& safetensors_path, const BertConfig& conf
     b.up = t.linear(p + n[6], inter, h);
     b.down = t.linear(p + n[7], h, inter);
     b.output_norm = t.norm(p + n[8], h);
-    if (precision == Precision::Int8)
-      for (Linear* l : {&b.qkv, &b.out, &b.up, &b.down}) quantize(*l);
+    for (Linear* l : {&b.qkv, &b.out, &b.up, &b.down}) prepare(*l, precision);
     blocks_.push_back(std::move(b));
   }
   if (is_bert && t.has("pooler.dense.weight")) pooler_ = t.linear("pooler.dense", h, h);
@@ -288,7 +336,7 @@ BertModel::BertModel(const std::string& safetensors_path, const BertConfig& conf
 
 void BertModel::embed(const std::vector<std::vector<int32_t>>& texts, Pooling pooling,
                       float* out) const {
-  const Eigen::Index h = config_.hidden, heads = config_.heads, dh = h / heads;
+  const Eigen::Index h = config_.hidden, heads = config_.heads;
   std::vector<Eigen::Index> start;
   Eigen::Index total = 0;
   for (const auto& ids : texts) {
@@ -316,24 +364,12 @@ void BertModel::embed(const std::vector<std::vector<int32_t>>& texts, Pooling po
   }
   layer_norm(x, embedding_norm_, config_.layer_norm_eps);
   Matrix qkv(rows, 3 * h), ctx = Matrix::Zero(rows, h), y(rows, h), up(rows, config_.intermediate);
-  Matrix q, k, v, s, c;
   int8::QuantizedLinear::Scratch scratch;
-  const float scale = 1.0f / std::sqrt(static_cast<float>(dh));
+  Attention attend;
   for (const Block& b : blocks_) {
     linear(x, b.qkv, qkv, scratch);
-    for (size_t t = 0; t < texts.size(); ++t) {
-      const auto len = static_cast<Eigen::Index>(texts[t].size());
-      for (Eigen::Index head = 0; head < heads; ++head) {
-        // Copies, so that a text's products see the same memory layout in any batch.
-        q = qkv.block(start[t], head * dh, len, dh);
-        k = qkv.block(start[t], h + head * dh, len, dh);
-        v = qkv.block(start[t], 2 * h + head * dh, len, dh);
-        s.noalias() = q * k.transpose();
-        softmax_rows(s, scale);
-        c.noalias() = s * v;
-        ctx.block(start[t], head * dh, len, dh) = c;
-      }
-    }
+    for (size_t t = 0; t < texts.size(); ++t)
+      attention(qkv, start[t], static_cast<Eigen::Index>(texts[t].size()), heads, ctx, attend);
     linear(ctx, b.out, y, scratch);
     y += x;
     layer_norm(y, b.attention_norm, config_.layer_norm_eps);

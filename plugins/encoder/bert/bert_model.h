@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "fp32_linear.h"
 #include "int8_linear.h"
 
 namespace lithe::plugins::bert {
@@ -52,8 +53,9 @@ class BertModel {
   using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   using Vector = Eigen::VectorXf;
   struct Linear {
-    Matrix w;  // [out, in], as torch stores it (empty once quantized)
+    Matrix w;  // [out, in], as torch stores it (empty once packed or quantized)
     Eigen::RowVectorXf b;
+    std::shared_ptr<const fp32::PackedLinear> fp32;     // set: the layer runs on fp32_linear.h
     std::shared_ptr<const int8::QuantizedLinear> int8;  // set: the layer runs in int8
   };
   struct Norm {

@@ -18,7 +18,7 @@ namespace lithe::plugins::bert::int8 {
 namespace {
 
 constexpr int64_t kPanel = PackedWeights::kPanel, kGroup = PackedWeights::kGroup;
-constexpr int64_t kPanelBytes = kPanel * kGroup;  // one group of a panel: 4 zmm registers
+constexpr int64_t kPanelBytes = PackedWeights::kGroupSize;  // one group of a panel: 4 zmm
 
 // The portable kernel on the packed layout: per row and panel, 64 int32 sums.
 void multiply_portable(const int8_t* x, int64_t rows, const PackedWeights& w, int32_t* acc) {
@@ -142,20 +142,10 @@ Kernel default_kernel() {
 }
 
 PackedWeights::PackedWeights(const int8_t* w, int64_t out, int64_t in)
-    : out_(out),
-      in_(in),
-      groups_((in + kGroup - 1) / kGroup),
-      panels_((out + kPanel - 1) / kPanel),
-      data_(static_cast<size_t>(panels_ * groups_ * kPanelBytes), 0),
-      shifts_(static_cast<size_t>(panels_ * kPanel), 0) {
+    : Panels(w, out, in), shifts_(static_cast<size_t>(out_padded()), 0) {
   if (in >= (int64_t{1} << 16)) throw std::invalid_argument("int8: 2^16 inputs or more");
   for (int64_t o = 0; o < out; ++o)
-    for (int64_t k = 0; k < in; ++k) {
-      const int8_t v = w[o * in + k];
-      const int64_t p = o / kPanel, j = o % kPanel, g = k / kGroup;
-      data_[static_cast<size_t>(((p * groups_ + g) * kPanel + j) * kGroup + k % kGroup)] = v;
-      shifts_[static_cast<size_t>(o)] += 128 * v;
-    }
+    for (int64_t k = 0; k < in; ++k) shifts_[static_cast<size_t>(o)] += 128 * w[o * in + k];
 }
 
 void multiply(const int8_t* x, int64_t rows, const PackedWeights& w, int32_t* acc, Kernel kernel) {

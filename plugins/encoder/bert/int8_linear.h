@@ -16,6 +16,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "panels.h"
+
 namespace lithe::plugins::bert::int8 {
 
 enum class Kernel { Portable, Vnni };
@@ -25,24 +27,15 @@ bool cpu_has_vnni();
 // VNNI in the x86-64-v4 variant on a CPU that has it, else portable.
 Kernel default_kernel();
 
-// s8 weights [out, in] in the kernels' layout: panels of 64 outputs, in groups of 4 inputs (one
-// 32-bit lane each), outputs and inputs padded with zeros.
-class PackedWeights {
+// s8 weights [out, in] in the kernels' layout (panels.h, groups of 4 inputs: one 32-bit lane
+// each), with each output's shift.
+class PackedWeights : public Panels<int8_t, 4> {
  public:
-  static constexpr int64_t kPanel = 64, kGroup = 4;
   PackedWeights(const int8_t* w, int64_t out, int64_t in);  // w row-major
-  int64_t out() const { return out_; }
-  int64_t in() const { return in_; }
-  int64_t in_padded() const { return groups_ * kGroup; }
-  int64_t out_padded() const { return panels_ * kPanel; }
-  int64_t groups() const { return groups_; }
-  const int8_t* panel(int64_t p) const { return data_.data() + p * groups_ * kPanel * kGroup; }
   // Per output: 128 x the sum of its weights, what shifting the activations by 128 adds.
   const int32_t* shifts() const { return shifts_.data(); }
 
  private:
-  int64_t out_, in_, groups_, panels_;
-  std::vector<int8_t> data_;
   std::vector<int32_t> shifts_;
 };
 
