@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 PluginInfo BertEncoder::info() {
   return {/*short_name=*/"bert",
           /*long_name=*/"BERT-family transformer (Hugging Face checkpoint)",
-          /*version=*/"1.1.0",
+          /*version=*/"1.2.0",
           /*description=*/
           "BERT, SimCSE and DistilBERT checkpoints (config.json, vocab.txt, "
           "model.safetensors) with BertTokenizer's tokenisation, run in float32 (or int8 linear "

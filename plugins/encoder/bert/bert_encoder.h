@@ -11,7 +11,8 @@
 // Parameters: declared once in the .cpp (`lithe plugins`, docs/encoders.md's table); checkpoint
 // is required.
 //
-// Version history: 1.0.0 first version; 1.1.0 `precision` (int8 linear layers).
+// Version history: 1.0.0 first version; 1.1.0 `precision` (int8 linear layers); 1.2.0 its own
+// fp32 kernel in the x86-64-v4 variant (vectors differ from 1.1.0 there in the last bits).
 #ifndef LITHE_PLUGINS_ENCODER_BERT_BERT_ENCODER_H_
 #define LITHE_PLUGINS_ENCODER_BERT_BERT_ENCODER_H_
 

@@ -17,8 +17,8 @@ namespace {
 
 #ifdef LITHE_BERT_HAS_AVX512_KERNEL
 constexpr int64_t kPanel = Weights::kPanel;
-constexpr int64_t kTileRows = 6;    // 24 accumulators, 4 weights and a broadcast: 29 registers
-constexpr int64_t kDepth = 128;     // inputs per block: 128 x 64 floats of a panel, 32 KB
+constexpr int64_t kTileRows = 6;     // 24 accumulators, 4 weights and a broadcast: 29 registers
+constexpr int64_t kDepth = 128;      // inputs per block: 128 x 64 floats of a panel, 32 KB
 constexpr int64_t kChunkRows = 288;  // rows a pass over the weights serves (a text, mostly)
 
 // Which of a panel's 64 outputs exist, per register of 16.
@@ -38,9 +38,9 @@ Lanes lanes(int64_t valid) {
 // R rows (R <= 6) by one panel over `depth` inputs: the sums start from init (row r at
 // init + r * init_stride: the bias with stride 0, or y's partial sums) and go to y.
 template <int R>
-LITHE_BERT_AVX512_TARGET void tile(const float* x, int64_t x_stride, const float* w,
-                                   int64_t depth, const float* init, int64_t init_stride,
-                                   float* y, int64_t y_stride, const Lanes& l) {
+LITHE_BERT_AVX512_TARGET void tile(const float* x, int64_t x_stride, const float* w, int64_t depth,
+                                   const float* init, int64_t init_stride, float* y,
+                                   int64_t y_stride, const Lanes& l) {
   __m512 acc[R][4];
   for (int r = 0; r < R; ++r)
     for (int j = 0; j < 4; ++j)

@@ -38,8 +38,8 @@ std::vector<float> plain(const std::vector<float>& x, int64_t x_stride, const st
 }
 
 // Around the kernel's blocks (6 rows, 64 outputs, 128 inputs, 96 rows a chunk) and bert's shapes.
-const std::vector<Case> kCases = {{1, 1, 1},       {5, 17, 3},     {6, 64, 128},  {7, 65, 129},
-                                  {13, 130, 257},  {97, 63, 100},  {11, 192, 768}, {4, 70, 3072},
+const std::vector<Case> kCases = {{1, 1, 1},       {5, 17, 3},    {6, 64, 128},   {7, 65, 129},
+                                  {13, 130, 257},  {97, 63, 100}, {11, 192, 768}, {4, 70, 3072},
                                   {200, 129, 255}, {2, 2304, 768}};
 
 }  // namespace

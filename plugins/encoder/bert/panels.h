@@ -47,7 +47,8 @@ class Panels {
         in_(in),
         groups_((in + kGroup - 1) / kGroup),
         panels_((out + kPanel - 1) / kPanel),
-        data_(new (std::align_val_t{64}) T[static_cast<size_t>(panels_ * groups_ * kGroupSize)]()) {}
+        data_(new (std::align_val_t{64}) T[static_cast<size_t>(panels_ * groups_ * kGroupSize)]()) {
+  }
   T& at(int64_t o, int64_t k) {
     const int64_t p = o / kPanel, j = o % kPanel, g = k / kGroup;
     return data_[static_cast<size_t>(((p * groups_ + g) * kPanel + j) * kGroup + k % kGroup)];
