@@ -43,7 +43,8 @@ std::string spec_yaml(size_t activities, int seeds, int threads) {
   return "lithe: 1\nname: resume_bench\nstudy: transfer\nactivities: [" + list +
          "]\nsimulator: {name: symbolic}\nencoder: {name: hashing, dim: 32}\n"
          "learner: {name: ppo, n_steps: 64, batch_size: 32, net_arch_pi: [16], net_arch_vf: [16]}\n"
-         "train: {episodes: 8, runs: 2}\n"
+         // No references: the benchmark resumes fabricated learner runs only.
+         "train: {episodes: 8, runs: 2, references: false}\n"
          "transfer: {episodes: 8, windows: [4, 8], seeds: " +
          std::to_string(seeds) +
          "}\nanalysis: {resamples: 100, head_episodes: 2}\nthreads: " + std::to_string(threads) +

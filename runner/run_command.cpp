@@ -144,6 +144,9 @@ std::string describe(const study::Spec& s, const host::Registry& reg) {
     if (s.train.episodes) os << ", " << s.train.episodes << " episodes";
     if (s.train.steps) os << ", " << s.train.steps << " steps";
     os << " each";
+    if (s.train.references)
+      os << "; and per activity a random policy over that budget and the planner (references "
+            "beside Table 1, train.references)";
   }
   if (s.runs_transfer()) {
     const auto& t = s.transfer;
@@ -228,7 +231,8 @@ void print_table(const study::StudyOutcome& o, const LoadedSpec& l,
 void print_forecast(const study::Forecast& f, const std::filesystem::path& out) {
   constexpr size_t kShown = 12;
   std::cout << "in " << out.string() << ", lithe run would:\n";
-  for (const study::Phase phase : {study::Phase::scratch, study::Phase::transfer}) {
+  for (const study::Phase phase :
+       {study::Phase::scratch, study::Phase::reference, study::Phase::transfer}) {
     const study::RunGroup total = f.total(phase);
     std::vector<const study::RunGroup*> groups;
     for (const auto& g : f.groups)
@@ -287,6 +291,9 @@ int run_loaded(Context& ctx, const LoadedSpec& l, study::RunOptions opt) {
   }
   if (!speaks) return study::stop_requested() ? kExitInterrupted : kExitOk;
   print_table(o, l, opt.out);
+  if (o.references_total > 0)
+    std::cout << "references beside Table 1 (random policy, planner): " << o.references_done
+              << " done, " << o.references_resumed << " resumed\n";
   std::cout << o.runs_done << " runs done, " << o.runs_resumed << " resumed, " << o.failures.size()
             << " failed";
   if (o.runs_redone > 0)

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "lithe/host/yaml_params.h"
+#include "lithe/world/solve.h"
 
 namespace lithe::runner {
 
@@ -28,27 +29,16 @@ std::unique_ptr<Simulator> make_simulator(Context& ctx, const SimulatorChoice& c
 
 world::Config world_config(Context& ctx, const SimulatorChoice& choice) {
   const auto& lib = ctx.registry().get(Kind::Simulator, choice.name);
-  const Params full = Params::checked(lib.params(), checked_params(ctx, choice), lib.label());
-  Params shared;
-  const auto& specs = world::Config::table().specs();
-  for (const auto& spec : specs)
-    if (full.has(spec.name)) shared.set(spec.name, full.at(spec.name));
-  return world::Config::table().read(Params::with_defaults(specs, shared));
+  return world::household_config(
+      Params::checked(lib.params(), checked_params(ctx, choice), lib.label()));
 }
 
 void check_categories(Context& ctx, const SimulatorChoice& choice, const ActivityData& activity) {
-  const std::string file = world_config(ctx, choice).categories;
-  const world::CategoryTable table = [&] {
-    try {
-      return world::CategoryTable::for_activity(activity, file);
-    } catch (const Error& e) {  // a bad categories file: the activity cannot run either
-      throw world::Unhostable(activity.name, e.what());
-    }
-  }();
-  for (const auto& n : table.overrides()) std::cerr << "note: " << n << "\n";
+  std::vector<std::string> notes;
+  const std::string why = world::hosting_problem(activity, world_config(ctx, choice), &notes);
+  for (const auto& n : notes) std::cerr << "note: " << n << "\n";
   // The world's own reason, as the simulator would refuse the activity.
-  if (const std::string why = world::unhostable_reason(activity, table); !why.empty())
-    throw world::Unhostable(activity.name, why);
+  if (!why.empty()) throw world::Unhostable(activity.name, why);
 }
 
 PlanningWorld::PlanningWorld(Context& ctx, const SimulatorChoice& choice,

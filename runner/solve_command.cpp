@@ -6,7 +6,7 @@
 #include "activity_source.h"
 #include "cli.h"
 #include "lithe/study/activities.h"
-#include "lithe/world/planner.h"
+#include "lithe/world/solve.h"
 #include "simulator_choice.h"
 
 namespace lithe::runner {
@@ -22,117 +22,71 @@ struct SolveArgs {
   bool json = false;
 };
 
-std::string action_text(const Spaces& s, lithe::Action a) {
-  return s.primitive_names[static_cast<size_t>(a.primitive)] + "(" +
-         s.object_names[static_cast<size_t>(a.object)] + ")";
+// The JSON of a solution with what was solved: activity, simulator, seed.
+nlohmann::json solve_json(const SolveArgs& args, const ActivityData& activity,
+                          const world::Solution& s) {
+  nlohmann::json j = world::solution_json(s);
+  j.update({{"activity", activity.name}, {"simulator", args.simulator.name}, {"seed", args.seed}});
+  return j;
 }
 
 // An activity the world cannot host: reported like a result, not a crash.
-int unsupported(const SolveArgs& args, const ActivityData& activity, const std::string& why) {
-  if (args.json) {
-    std::cout << nlohmann::json{{"activity", activity.name}, {"simulator", args.simulator.name},
-                                {"seed", args.seed},         {"result", "unsupported"},
-                                {"plan_found", false},       {"reason", "unsupported: " + why},
-                                {"goal_reached", false}}
-                     .dump(2)
-              << "\n";
-  } else {
+int unsupported(const SolveArgs& args, const ActivityData& activity, const world::Solution& s) {
+  if (args.json)
+    std::cout << solve_json(args, activity, s).dump(2) << "\n";
+  else
     std::cout << "activity: " << activity.name << "  simulator: " << args.simulator.name
-              << "  seed: " << args.seed << "\nunsupported: " << why << "\nresult: unsupported\n";
-  }
+              << "  seed: " << args.seed << "\nunsupported: " << s.unsupported
+              << "\nresult: unsupported\n";
   // An activity the world cannot host is an input problem (docs/cli.md), as for other commands.
-  std::cerr << "error: activity '" << activity.name << "' is unsupported: " << why << "\n";
+  std::cerr << "error: activity '" << activity.name << "' is unsupported: " << s.unsupported
+            << "\n";
   return kExitUsage;
 }
 
-// solved; unsolvable (a structural reason: no primitive sequence reaches the goal); unsolved
-// (the search gave up, or the plan failed in the simulator).
-std::string result_of(const world::PlanResult& plan, const world::Execution& run) {
-  if (plan.found) return run.success ? "solved" : "unsolved";
-  return plan.reason.rfind(world::kUnsolvable, 0) == 0 ? "unsolvable" : "unsolved";
+void print_text(const SolveArgs& args, const ActivityData& activity, const world::Solution& s) {
+  const world::PlanResult& plan = s.plan;
+  const world::Execution& run = s.run;
+  std::cout << "activity: " << activity.name << "  simulator: " << args.simulator.name
+            << "  seed: " << args.seed << "\n";
+  if (!plan.found) {
+    std::cout << "no plan: " << plan.reason << " (" << plan.expanded << " states)\n"
+              << "result: " << s.result() << "\n";
+    return;
+  }
+  std::cout << "plan: " << plan.actions.size() << " actions ("
+            << (plan.optimal ? "shortest" : "weighted search, not proven shortest") << ", "
+            << plan.expanded << " states expanded)\n";
+  for (size_t i = 0; i < plan.actions.size(); ++i)
+    std::cout << "  " << (i + 1) << ". " << s.action_text(plan.actions[i]) << "\n";
+  std::cout << "executed: " << run.actions.size() << " steps, " << run.failures
+            << " failed and repaired" << (run.diverged ? ", diverged from the plan" : "")
+            << (run.truncated ? ", truncated" : "") << "\n";
+  for (const world::FailedStep& f : run.failed)
+    std::cout << "  step " << f.step << ". " << s.action_text(f.action) << " failed (" << f.code
+              << "): " << f.feedback << "\n";
+  std::cout << "goal reached: " << (run.success ? "yes" : "no") << "\n";
+  std::cout << "episode reward: " << run.reward;
+  if (!plan.full_reward) std::cout << " (not the full reward: " << plan.reward_reason << ")";
+  std::cout << "\nresult: " << s.result() << "\n";
 }
 
 int solve(Context& ctx, const SolveArgs& args) {
   const ActivityData activity = args.source.load(ctx, args.activity);
-  std::unique_ptr<PlanningWorld> planning;
-  try {
-    check_categories(ctx, args.simulator, activity);
-    planning = std::make_unique<PlanningWorld>(ctx, args.simulator, activity);
-  } catch (const world::Unhostable& e) {
-    return unsupported(args, activity, e.reason);
-  }
-  const world::World& model = planning->world();
   world::PlanOptions options;
   options.max_expansions = args.max_expansions;
   options.full_reward = true;  // solve reports the episode reward: plan for all of it
-  const world::PlanResult plan = world::plan(model, args.seed, options);
-  auto sim = make_simulator(ctx, args.simulator, activity);
-  const Spaces& s = sim->spaces();
-  world::Execution run;
-  if (plan.found) run = world::execute(*sim, args.seed, plan.actions);
-
+  const world::Solution s = world::solve(
+      activity, world_config(ctx, args.simulator),
+      [&] { return make_simulator(ctx, args.simulator, activity); }, args.seed, options);
+  for (const auto& n : s.notes) std::cerr << "note: " << n << "\n";
+  if (!s.unsupported.empty()) return unsupported(args, activity, s);
   if (args.json) {
-    nlohmann::json j{{"activity", activity.name},
-                     {"simulator", args.simulator.name},
-                     {"seed", args.seed},
-                     {"result", result_of(plan, run)},
-                     {"plan_found", plan.found},
-                     {"plan_optimal", plan.optimal},
-                     {"expanded", plan.expanded},
-                     {"plan", nlohmann::json::array()},
-                     {"plan_length", plan.actions.size()}};
-    for (const lithe::Action& a : plan.actions) j["plan"].push_back(action_text(s, a));
-    if (plan.found) {
-      j["executed"] = nlohmann::json::array();
-      for (const lithe::Action& a : run.actions) j["executed"].push_back(action_text(s, a));
-      j["steps"] = run.actions.size();
-      j["failures"] = run.failures;
-      j["diverged"] = run.diverged;
-      j["truncated"] = run.truncated;
-      j["goal_reached"] = run.success;
-      j["reward"] = run.reward;
-      j["full_reward"] = plan.full_reward;
-      if (!plan.full_reward) j["reward_reason"] = plan.reward_reason;
-      j["failed_steps"] = nlohmann::json::array();
-      nlohmann::json counts = nlohmann::json::object();
-      for (const world::FailedStep& f : run.failed) {
-        j["failed_steps"].push_back({{"step", f.step},
-                                     {"action", action_text(s, f.action)},
-                                     {"reason", f.code},
-                                     {"feedback", f.feedback}});
-        counts[f.code] = counts.value(f.code, 0) + 1;
-      }
-      j["failure_counts"] = counts;
-    } else {
-      j["reason"] = plan.reason;
-      j["goal_reached"] = false;
-    }
-    std::cout << j.dump(2) << "\n";
+    std::cout << solve_json(args, activity, s).dump(2) << "\n";
   } else {
-    std::cout << "activity: " << activity.name << "  simulator: " << args.simulator.name
-              << "  seed: " << args.seed << "\n";
-    if (!plan.found) {
-      std::cout << "no plan: " << plan.reason << " (" << plan.expanded << " states)\n"
-                << "result: " << result_of(plan, run) << "\n";
-      return kExitRunFailure;
-    }
-    std::cout << "plan: " << plan.actions.size() << " actions ("
-              << (plan.optimal ? "shortest" : "weighted search, not proven shortest") << ", "
-              << plan.expanded << " states expanded)\n";
-    for (size_t i = 0; i < plan.actions.size(); ++i)
-      std::cout << "  " << (i + 1) << ". " << action_text(s, plan.actions[i]) << "\n";
-    std::cout << "executed: " << run.actions.size() << " steps, " << run.failures
-              << " failed and repaired" << (run.diverged ? ", diverged from the plan" : "")
-              << (run.truncated ? ", truncated" : "") << "\n";
-    for (const world::FailedStep& f : run.failed)
-      std::cout << "  step " << f.step << ". " << action_text(s, f.action) << " failed (" << f.code
-                << "): " << f.feedback << "\n";
-    std::cout << "goal reached: " << (run.success ? "yes" : "no") << "\n";
-    std::cout << "episode reward: " << run.reward;
-    if (!plan.full_reward) std::cout << " (not the full reward: " << plan.reward_reason << ")";
-    std::cout << "\nresult: " << result_of(plan, run) << "\n";
+    print_text(args, activity, s);
   }
-  return plan.found && run.success ? kExitOk : kExitRunFailure;
+  return s.plan.found && s.run.success ? kExitOk : kExitRunFailure;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ add_library(lithe_study STATIC
   src/mantel.cpp
   src/metrics_csv.cpp
   src/parallel.cpp
+  src/references.cpp
   src/report.cpp
   src/report_document.cpp
   src/figure_layout.cpp

@@ -16,12 +16,15 @@ add_library(lithe_world STATIC
   src/goal.cpp
   src/planner.cpp
   src/simulator.cpp
+  src/solve.cpp
   src/symbolic.cpp
   src/world.cpp
   ${LITHE_CATEGORIES_CPP})
 add_library(lithe::world ALIAS lithe_world)
 target_include_directories(lithe_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(lithe_world PUBLIC lithe_sdk lithe_activity PRIVATE lithe_host yaml-cpp)
+# solve.h gives the planner's solution as JSON (lithe solve --json, a study's references).
+target_link_libraries(lithe_world PUBLIC lithe_sdk lithe_activity nlohmann_json::nlohmann_json
+                      PRIVATE lithe_host yaml-cpp)
 lithe_target_defaults(lithe_world)
 
 # The world tests' support library is also the benchmarks' (bench/world_bench.cpp), so the

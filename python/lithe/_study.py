@@ -27,7 +27,9 @@ def run(spec, out=None, *, set=None, plugin_path=None, quiet=True, **overrides):
     Returns:
         a dict: out, summary (one dict per activity: runs, mean_reward, final_reward,
         success_rate, ...), runs_total, runs_done, runs_resumed, runs_redone (of runs_done: found
-        complete with other inputs, or damaged), failures, missing, figures.
+        complete with other inputs, or damaged), references_total, references_done,
+        references_resumed (the random policy and planner per scratch activity, counted apart),
+        failures, missing, figures.
 
     Raises:
         lithe.SpecError for a bad spec (file:line:col: key: message), KeyboardInterrupt on

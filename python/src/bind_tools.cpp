@@ -102,6 +102,8 @@ py::dict outcome_to_python(const study::StudyOutcome& o, const std::string& out)
   d["out"] = out, d["summary"] = summary, d["runs_total"] = o.runs_total;
   d["runs_done"] = o.runs_done, d["runs_resumed"] = o.runs_resumed,
   d["runs_redone"] = o.runs_redone, d["failures"] = o.failures;
+  d["references_total"] = o.references_total, d["references_done"] = o.references_done;
+  d["references_resumed"] = o.references_resumed;
   d["missing"] = o.missing, d["figures"] = o.figures, d["figures_note"] = o.figures_note;
   return d;
 }

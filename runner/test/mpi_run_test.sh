@@ -145,7 +145,8 @@ if [ "$study" = allpairs ]; then
   done
   kill -KILL "$pid"
   wait "$pid" 2>/dev/null || true
-  done_before=$(find "$work/killed" -name result.json | wc -l)
+  # The learner's runs (the references, reference/<activity>/, are counted apart).
+  done_before=$(find "$work/killed" -name result.json -not -path '*/reference/*' | wc -l)
   if [ "$done_before" -lt 26 ] || [ "$done_before" -ge "$runs" ]; then
     echo "the kill came at $done_before of $runs runs: not midway through the transfer runs" >&2
     exit 1

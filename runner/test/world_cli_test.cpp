@@ -270,3 +270,45 @@ TEST_CASE("lithe scene render places the floor plan's labels so that none overla
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("a study's planner column is lithe solve's, and the report and findings show it",
+          "[cli][solve][references]") {
+  const fs::path dir = fs::temp_directory_path() / "lithe_world_cli_references";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path spec = dir / "spec.yaml", out = dir / "out";
+  std::ofstream(spec) << "lithe: 1\nname: references\nseed: 2\n"
+                         "activities: [locking_every_window, cleaning_microwave_oven]\n"
+                         "simulator: {name: symbolic, max_steps: 40}\n"
+                         "encoder: {name: hashing, dim: 32}\nlearner: {name: random}\n"
+                         "train: {episodes: 4, runs: 1}\nanalysis: {resamples: 50}\n";
+  const auto r = run_lithe("-q run " + spec.string() + " --out " + out.string());
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("references beside Table 1 (random policy, planner): 2 done"));
+  const auto results = nlohmann::json::parse(lithe::test::read_file(out / "results.json"));
+  for (const char* name : {"locking_every_window", "cleaning_microwave_oven"}) {
+    INFO(name);
+    const auto solve = run_lithe(std::string("solve ") + name +
+                                 " --simulator symbolic --param max_steps=40 --seed 2 --json");
+    REQUIRE(solve.exit_code == 0);
+    const auto want = nlohmann::json::parse(solve.out);
+    const auto& got = results["references"][name]["planner"];
+    CHECK(got["result"] == want["result"]);
+    CHECK(got["steps"] == want["steps"]);
+    CHECK(got["plan_length"] == want["plan_length"]);
+    CHECK(got["reward"] == want["reward"]);
+    CHECK(got["plan_optimal"] == want["plan_optimal"]);
+    CHECK(results["references"][name]["random_policy"]["episodes"] == 4);
+  }
+  const std::string steps =
+      std::to_string(results["references"]["locking_every_window"]["planner"]["steps"].get<int>());
+  const std::string report = lithe::test::read_file(out / "report.md");
+  CHECK_THAT(report, Catch::Contains("random policy [95% CI]") && Catch::Contains("| planner |") &&
+                         Catch::Contains(steps + " steps (return 200.0)"));
+  const auto findings = run_lithe("findings " + out.string());
+  REQUIRE(findings.exit_code == 0);
+  CHECK_THAT(findings.out, Catch::Contains("random policy ") &&
+                               Catch::Contains("planner " + steps + " steps (return 200.0)"));
+  fs::remove_all(dir);
+}

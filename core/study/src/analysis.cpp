@@ -78,8 +78,9 @@ Indexed index_curves(const StudyData& data) {
   Indexed ix;
   std::set<std::tuple<Phase, std::string, std::string, std::string, uint64_t>> seen;
   for (const Curve& c : data.curves) {
-    if (c.study == Phase::similarity)
-      throw InvalidArgument("curve of unknown study 'similarity' (valid: scratch, transfer)");
+    if (c.study == Phase::similarity || c.study == Phase::reference)
+      throw InvalidArgument("curve of unknown study '" + name(c.study) +
+                            "' (valid: scratch, transfer)");
     const bool baseline = c.source.empty();
     if ((c.variant == kScratchVariant) != baseline || (c.study == Phase::scratch && !baseline))
       throw InvalidArgument("curve " + name(c.study) + " '" + c.source + "' -> '" + c.target +
@@ -120,6 +121,26 @@ std::vector<ScratchResult> analyze_scratch(const StudyData& data, const Indexed&
       r.final_over_runs = stats::bootstrap(
           {r.finals}, [](const Groups& g) { return stats::mean(g[0]); },
           stream(opt.bootstrap, "scratch " + a));
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+// The random policy's mean episode reward, with its interval over episodes, beside the planner.
+std::vector<ReferenceResult> analyze_references(const StudyData& data, const AnalysisOptions& opt) {
+  std::vector<ReferenceResult> out;
+  for (const Reference& ref : data.references) {
+    ReferenceResult r{ref.activity, ref.seed,    ref.random_reward.size(),
+                      {},           stats::kNaN, ref.planner};
+    if (!ref.random_reward.empty()) {
+      r.random_reward = stats::bootstrap(
+          {ref.random_reward}, [](const Groups& g) { return stats::mean(g[0]); },
+          stream(opt.bootstrap, "random policy " + ref.activity));
+      double successes = 0;
+      for (uint8_t s : ref.random_success) successes += s;
+      if (!ref.random_success.empty())
+        r.random_success = successes / static_cast<double>(ref.random_success.size());
     }
     out.push_back(r);
   }
@@ -526,6 +547,7 @@ Analysis analyze(const StudyData& data, const AnalysisOptions& opt) {
   a.options = opt;
   const Indexed ix = index_curves(data);
   a.scratch = analyze_scratch(data, ix, opt);
+  a.references = analyze_references(data, opt);
   read_design(data, a);
 
   MeasuredPairs pairs;

@@ -7,6 +7,7 @@
 
 #include "lithe/sdk/error.h"
 #include "lithe/study/report.h"
+#include "references.h"
 #include "report_util.h"
 
 namespace lithe::study {
@@ -82,6 +83,15 @@ std::string ratio_verdict(const json& e) {
   return std::isnan(value(e["mean"])) ? "not measured" : "not reproduced (interval includes 1)";
 }
 
+// How far the learned reward is from a random policy and from the planner's return.
+std::string references_text(const json& results, const std::string& activity) {
+  const json& refs = results.value("references", json::object());
+  if (!refs.contains(activity)) return "";
+  const ReferenceResult r = detail::reference_from_json(activity, refs[activity]);
+  return "; random policy " + detail::random_policy_text(r) + "; planner " +
+         detail::planner_text(r.planner);
+}
+
 void table1_rows(const json& results, std::vector<Row>& rows) {
   const json& scratch = results.value("scratch", json::object());
   for (const auto& p : paper_table1()) {
@@ -91,8 +101,8 @@ void table1_rows(const json& results, std::vector<Row>& rows) {
     if (scratch.contains(p.activity)) {
       const json& s = scratch[p.activity];
       const double chosen = value(s["final_mean_reward"]);
-      r.measured =
-          "top run " + fixed(chosen, 1) + "; mean over runs " + interval(s["final_over_runs"], 1);
+      r.measured = "top run " + fixed(chosen, 1) + "; mean over runs " +
+                   interval(s["final_over_runs"], 1) + references_text(results, p.activity);
       r.verdict =
           std::abs(chosen - p.final_reward) <= kTable1Tolerance ? "reproduced" : "not reproduced";
     }

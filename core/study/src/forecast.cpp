@@ -15,6 +15,7 @@ namespace {
 
 std::string group_of(const RunPlan& p) {
   if (p.study == Phase::scratch) return p.target;
+  if (p.study == Phase::reference) return "reference " + p.target;
   if (p.source.empty()) return "baseline " + p.target;
   return p.variant + " -> " + p.target;
 }
@@ -79,7 +80,7 @@ Forecast forecast_study(const Spec& spec, const host::Registry& reg, const fs::p
   Groups groups;
   std::set<const RunPlan*> reused(found.reused.begin(), found.reused.end());
   std::set<const RunPlan*> redone(found.redone.begin(), found.redone.end());
-  for (const auto* runs : {&plan.scratch, &plan.transfer})
+  for (const auto* runs : {&plan.scratch, &plan.references, &plan.transfer})
     for (const RunPlan& p : *runs) {
       RunGroup& g = groups.of(p);
       if (redone.count(&p)) {

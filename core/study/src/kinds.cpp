@@ -12,9 +12,10 @@ const std::array<std::pair<StudyKind, std::string>, 4> kKinds{
      {StudyKind::similarity, "similarity"},
      {StudyKind::transfer, "transfer"},
      {StudyKind::paper, "paper"}}};
-const std::array<std::pair<Phase, std::string>, 3> kPhases{{{Phase::scratch, "scratch"},
+const std::array<std::pair<Phase, std::string>, 4> kPhases{{{Phase::scratch, "scratch"},
                                                             {Phase::transfer, "transfer"},
-                                                            {Phase::similarity, "similarity"}}};
+                                                            {Phase::similarity, "similarity"},
+                                                            {Phase::reference, "reference"}}};
 
 template <typename E, size_t N>
 const std::string& name_in(const std::array<std::pair<E, std::string>, N>& table, E e) {

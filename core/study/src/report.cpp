@@ -14,6 +14,7 @@
 #include "lithe/sdk/abi.h"
 #include "lithe/sdk/error.h"
 #include "lithe_git_revision.h"
+#include "references.h"
 #include "report_util.h"
 
 namespace lithe::study {
@@ -281,6 +282,9 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
                            {"final_over_runs", estimate_json(s.final_over_runs)}};
   }
   j["scratch"] = scratch;
+  ojson references = ojson::object();
+  for (const auto& r : a.references) references[r.activity] = reference_json(r);
+  j["references"] = references;
 
   ojson sim = ojson::object();
   if (!data.similarity.empty()) {

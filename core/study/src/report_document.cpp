@@ -12,6 +12,7 @@
 #include "lithe/sdk/error.h"
 #include "lithe/study/figure_layout.h"
 #include "lithe/study/report.h"
+#include "references.h"
 #include "report_util.h"
 #include "summary.h"
 
@@ -286,6 +287,19 @@ void left_out_section(ReportDoc& doc, const nlohmann::json& provenance) {
   doc.add(bullets(rows));
 }
 
+// How the references beside Table 1 were made (docs/analysis.md, "References").
+std::string references_note(const ReferenceResult& r) {
+  return "Random policy = mean episode reward of a uniformly random policy over the paper's "
+         "unmasked action space (learner `random`, use_mask false, seed " +
+         std::to_string(r.seed) + ", " + std::to_string(r.episodes) +
+         " episodes: the scratch budget), with its 95% interval over episodes and its success "
+         "rate. Planner = the shortest plan on the world model from the start of episode " +
+         std::to_string(r.seed) +
+         " that earns the full reward, executed in the study's simulator: the steps it took and "
+         "its episode return (`lithe solve ACTIVITY --seed " +
+         std::to_string(r.seed) + "` with the study's --simulator and --param values prints it).";
+}
+
 void scratch_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
   // A similarity study has no scratch section: it never trains.
   if (a.scratch.empty() && a.transfer.empty() && !data.similarity.empty()) return;
@@ -297,6 +311,8 @@ void scratch_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
   Table t{{"activity", "runs", "chosen run", "final (chosen run)", "mean over runs [95% CI]",
            "paper Table 1"},
           {}};
+  const bool refs = !a.references.empty();
+  if (refs) t.header.insert(t.header.end(), {"random policy [95% CI]", "planner"});
   for (const auto& s : a.scratch) {
     std::string paper = "–";
     for (const auto& p : paper_table1())
@@ -304,12 +320,18 @@ void scratch_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
     t.rows.push_back({s.activity, std::to_string(s.runs.size()),
                       s.runs.empty() ? "–" : std::to_string(s.chosen_run),
                       fixed(s.final_mean_reward, 1), with_interval(s.final_over_runs, 1), paper});
+    if (!refs) continue;
+    const auto r = std::find_if(a.references.begin(), a.references.end(),
+                                [&](const ReferenceResult& x) { return x.activity == s.activity; });
+    t.rows.back().push_back(r == a.references.end() ? "–" : random_policy_text(*r));
+    t.rows.back().push_back(r == a.references.end() ? "–" : planner_text(r->planner));
   }
   doc.add(table(t));
   doc.add(paragraph("Final = mean episode reward over a run's last " +
                     fixed(100 * a.options.final_fraction, 0) +
                     "% of episodes; the run with the highest final is the activity's "
                     "source policy (the paper reports the top policy's)."));
+  if (refs) doc.add(paragraph(references_note(a.references.front())));
   doc.figure("scratch");
 }
 

@@ -12,7 +12,9 @@
 #include "lithe/sdk/encoder_cache.h"
 #include "lithe/study/executor.h"
 #include "lithe/study/similarity.h"
+#include "lithe/world/solve.h"
 #include "recorder.h"
+#include "references.h"
 #include "run_files.h"
 #include "run_plan.h"
 #include "run_studies.h"
@@ -81,6 +83,48 @@ void clear_folder(const fs::path& dir) {
   for (const auto& e : entries) fs::remove_all(e);
 }
 
+// A reference run's planner (docs/analysis.md, "References"): the solution from the start of
+// episode `seed` on the world model with the study simulator's shared parameters, executed in the
+// study's simulator; "none" with the reason for a simulator without the household world, and an
+// error recorded as the planner's, so the random policy's figures stay.
+nlohmann::json reference_plan(const Spec& spec, const host::Registry& reg,
+                              const ActivityData& activity, int64_t seed) {
+  const PluginChoice& sim = spec.simulator;
+  const auto& lib = reg.get(Kind::Simulator, sim.name);
+  if (!world::declares_world(lib.params()))
+    return {{"result", "none"},
+            {"plan_found", false},
+            {"goal_reached", false},
+            {"reason", "simulator '" + sim.name +
+                           "' is no household simulator (it does not declare the world's "
+                           "parameters): no world model to plan in"}};
+  world::PlanOptions options;
+  options.max_expansions = kReferencePlanStates;
+  options.full_reward = true;  // the return the reward gives at most
+  try {
+    const Params params = Params::checked(lib.params(), sim.params, lib.label());
+    const world::Solution s = world::solve(
+        activity, world::household_config(params),
+        [&] { return reg.make_simulator(sim.name, sim.params, activity); },
+        static_cast<uint64_t>(seed), options);
+    return world::solution_json(s);
+  } catch (const std::exception& e) {
+    return {
+        {"result", "error"}, {"plan_found", false}, {"goal_reached", false}, {"reason", e.what()}};
+  }
+}
+
+// What a run's job returns to the collector: its statistics, cache counters and, for a
+// reference run, the planner's record.
+std::string job_summary(const nlohmann::json& result, bool reused, bool redone) {
+  nlohmann::json j{{"reused", reused},
+                   {"redone", redone},
+                   {"stats", result.at("stats")},
+                   {"encoder_cache", result.value("encoder_cache", nlohmann::json())}};
+  if (result.contains("planner")) j["planner"] = result["planner"];
+  return j.dump();
+}
+
 // The job of a run: reuse a verified complete one, else train, and write result.json last.
 // Throws on failure, after recording why in error.txt.
 std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg,
@@ -90,12 +134,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
   bool redone = false;
   if (fs::exists(dir / "result.json")) {
     Verified v = verify_run(dir, p.id, transfer, [&p] { return inputs_of(p); });
-    if (v.stats) {
-      return nlohmann::json{{"reused", true},
-                            {"stats", v.result.at("stats")},
-                            {"encoder_cache", v.result.value("encoder_cache", nlohmann::json())}}
-          .dump();
-    }
+    if (v.stats) return job_summary(v.result, true, false);
     redone = true;
     // A changed input is what growing a study means; a damaged file is worth a warning.
     if (!v.inputs_changed) say(opt.warnings, "warning: " + v.redo_reason + "; run redone\n");
@@ -112,7 +151,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
     const auto* cache = dynamic_cast<const CachedEncoder*>(encoder.get());
     auto trace = opt.trace ? std::make_shared<detail::StepTrace>(dir / "steps.csv") : nullptr;
     RegistryEnvSource envs(reg, spec.simulator, activity, trace);
-    auto learner = reg.make_learner(spec.learner.name, p.learner);
+    auto learner = reg.make_learner(p.reference ? kReferenceLearner : spec.learner.name, p.learner);
     if (transfer) learner->init_from(p.source_policy, *p.init_options);
     Recorder recorder(dir / "episodes.csv", p.label, p.budget.max_episodes, opt.progress != nullptr,
                       cache);
@@ -153,12 +192,9 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                           {"episode_metrics", recorder.metric_sums()},
                           {"wall_seconds", seconds}};
     if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
+    if (p.reference) result["planner"] = reference_plan(spec, reg, activity, p.id.seed);
     host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
-    return nlohmann::json{{"reused", false},
-                          {"redone", redone},
-                          {"stats", result["stats"]},
-                          {"encoder_cache", result["encoder_cache"]}}
-        .dump();
+    return job_summary(result, false, redone);
   } catch (const std::exception& e) {
     if (stop_requested()) throw;  // interrupted, not failed: no error.txt
     std::string why = e.what();
@@ -188,15 +224,18 @@ class Collector {
     std::vector<Job> jobs;
     std::vector<std::pair<StudyState*, const RunPlan*>> owners;
     for (StudyState* st : studies)
-      for (const RunPlan& p : phase == Phase::scratch ? st->plan.scratch : st->plan.transfer) {
-        const RunPlan* plan = &p;
-        const Spec* spec = st->spec;
-        const activity::Taxonomy* taxonomy = st->taxonomy ? &*st->taxonomy : nullptr;
-        jobs.push_back({st->job_prefix + p.id.job, [plan, spec, taxonomy, this] {
-                          return do_run(*plan, *spec, reg_, taxonomy, opt_);
-                        }});
-        owners.emplace_back(st, plan);
-      }
+      for (const auto* runs : phase == Phase::scratch
+                                  ? std::vector{&st->plan.scratch, &st->plan.references}
+                                  : std::vector{&st->plan.transfer})
+        for (const RunPlan& p : *runs) {
+          const RunPlan* plan = &p;
+          const Spec* spec = st->spec;
+          const activity::Taxonomy* taxonomy = st->taxonomy ? &*st->taxonomy : nullptr;
+          jobs.push_back({st->job_prefix + p.id.job, [plan, spec, taxonomy, this] {
+                            return do_run(*plan, *spec, reg_, taxonomy, opt_);
+                          }});
+          owners.emplace_back(st, plan);
+        }
     if (jobs.empty()) return;
     ExecOptions eo;
     eo.threads = studies.front()->spec->threads;
@@ -215,7 +254,7 @@ class Collector {
     StudyOutcome& outcome = st.outcome;
     if (!o.ok && is_interrupted(o)) {
       outcome.interrupted = true;
-      ++outcome.runs_interrupted;
+      if (!p.reference) ++outcome.runs_interrupted;  // the learner's runs only, as runs_total
       return;
     }
     if (!o.ok) {
@@ -225,6 +264,11 @@ class Collector {
       return;
     }
     const auto j = nlohmann::json::parse(o.summary);
+    if (p.reference) {
+      ++(j.value("reused", false) ? outcome.references_resumed : outcome.references_done);
+      st.references.push_back(reference_of(p, j));
+      return;
+    }
     ++(j.value("reused", false) ? outcome.runs_resumed : outcome.runs_done);
     if (j.value("redone", false)) ++outcome.runs_redone;
     // The table lithe run prints, from the job summaries rather than every episodes.csv again.
@@ -233,6 +277,13 @@ class Collector {
     curves.push_back(
         read_curve(p.dir, Curve{p.study, p.source, p.target, p.variant, p.index, {}, {}}));
     st.results.cache.add_run(st.spec->encoder.name, p.study, j.at("encoder_cache"));
+  }
+
+  // A reference run's figures: the random policy's episodes and the planner's record.
+  static Reference reference_of(const RunPlan& p, const nlohmann::json& summary) {
+    const Curve c = read_curve(p.dir, Curve{Phase::scratch, "", p.target, p.variant, 0, {}, {}});
+    return Reference{p.target, p.id.seed, c.reward, c.success,
+                     planner_outcome(summary.value("planner", nlohmann::json::object()))};
   }
 
   const host::Registry& reg_;
@@ -328,6 +379,7 @@ void prepare_study(StudyState& st, const host::Registry& reg, bool lock) {
   st.results.left_out = spec.left_out;
   if (!spec.taxonomy.empty()) st.taxonomy = activity::Taxonomy::load(spec.taxonomy);
   st.outcome.runs_total = st.plan.scratch.size() + st.plan.transfer.size();
+  st.outcome.references_total = st.plan.references.size();
 }
 
 namespace {
@@ -367,6 +419,7 @@ void finish_study(StudyState& st, const host::Registry& reg, const RunOptions& o
   for (auto& c : st.scratch_curves) curves.push_back(std::move(c));
   for (auto& c : st.transfer_curves)
     if (!c.source.empty()) curves.push_back(std::move(c));
+  st.results.data.references = std::move(st.references);
   add_similarity(*st.spec, reg, st.taxonomy ? &*st.taxonomy : nullptr, st.results, st.outcome);
   write_study_files(st.out, *st.spec, reg, st.resolved, st.plan, st.results, opt.progress,
                     st.outcome);

@@ -44,6 +44,12 @@ InputBlocks input_blocks(const Spec& spec, const host::Registry& reg) {
   // The taxonomy fills in the abilities of activities the host completes.
   if (!spec.taxonomy.empty()) b.common["taxonomy"] = host::checksum(spec.taxonomy);
   b.learner = &reg.get(Kind::Learner, spec.learner.name);
+  // Without the random learner (a registry of other plugins) a study has no references.
+  b.random = spec.runs_scratch() && spec.train.references
+                 ? reg.find(Kind::Learner, kReferenceLearner)
+                 : nullptr;
+  if (b.random)
+    b.reference_learner = plugin_identity(Kind::Learner, {kReferenceLearner, {}, {}}, reg);
   for (const auto& a : spec.activities) {
     nlohmann::json j = plugin_inputs(Kind::Activity, a.plugin, reg);
     j["activity"] = a.label;
@@ -55,8 +61,14 @@ InputBlocks input_blocks(const Spec& spec, const host::Registry& reg) {
 nlohmann::json run_inputs(const InputBlocks& b, const RunInputsOf& r) {
   nlohmann::json j = b.common;
   j["activity"] = b.activities.at(r.activity);
+  const host::PluginLibrary* learner = r.reference ? b.random : b.learner;
+  if (r.reference) {
+    j["learner"] = b.reference_learner;
+    j.erase("encoder");
+    j["planner"] = {{"max_expansions", kReferencePlanStates}, {"full_reward", true}};
+  }
   j["learner"]["params"] =
-      params_json(Params::checked(b.learner->params(), r.learner, b.learner->label()));
+      params_json(Params::checked(learner->params(), r.learner, learner->label()));
   j["seed"] = r.seed;
   j["budget"] = {{"episodes", r.episodes}, {"steps", r.steps}};
   if (r.init_options) j["init_from"] = params_json(*r.init_options);

@@ -64,6 +64,33 @@ std::vector<RunPlan> plan_scratch(const Spec& spec, const host::Registry& reg, c
   return scratch;
 }
 
+// Per scratch activity, the random learner over the scratch budget with the study's seed, in
+// the paper's unmasked action space; the planner follows it in the same job (run.cpp).
+std::vector<RunPlan> plan_references(const Spec& spec, const fs::path& out,
+                                     const InputBlocks& blocks, const SpecDigest& digest) {
+  std::vector<RunPlan> references;
+  if (!blocks.random) return references;
+  for (const ActivityChoice* choice : spec.scratch_activities()) {
+    RunPlan p;
+    p.study = Phase::reference;
+    p.target = choice->label;
+    p.variant = kReferenceLearner;
+    p.dir = out / "reference" / choice->label;
+    p.activity = choice;
+    p.learner.set("seed", static_cast<int64_t>(spec.seed));
+    p.learner.set("use_mask", false);
+    p.budget = Budget{spec.train.steps, spec.train.episodes};
+    p.keep_policy = false;
+    p.blocks = &blocks;
+    p.reference = true;
+    set_identity(p, digest, "reference/" + choice->label, choice->label, 0,
+                 static_cast<int64_t>(spec.seed));
+    p.label = "reference " + choice->label;
+    references.push_back(std::move(p));
+  }
+  return references;
+}
+
 // A transfer study's run on `target` with seed index k, before its kind is set.
 RunPlan seed_plan(const Spec& spec, const host::Registry& reg, const InputBlocks& blocks,
                   const std::string& target, uint64_t k) {
@@ -130,7 +157,7 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::stri
 nlohmann::json inputs_of(const RunPlan& p) {
   return run_inputs(*p.blocks,
                     RunInputsOf{p.activity->label, p.learner, p.id.seed, p.budget.max_episodes,
-                                p.budget.max_steps, p.init_options});
+                                p.budget.max_steps, p.init_options, p.reference});
 }
 
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path& out,
@@ -138,8 +165,10 @@ StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path
   StudyPlan plan;
   plan.blocks = std::make_shared<const InputBlocks>(input_blocks(spec, reg));
   plan.spec_digest = std::make_shared<const host::TextChecksum>(resolved);
-  if (spec.runs_scratch())
+  if (spec.runs_scratch()) {
     plan.scratch = plan_scratch(spec, reg, out, *plan.blocks, plan.spec_digest);
+    plan.references = plan_references(spec, out, *plan.blocks, plan.spec_digest);
+  }
   // With targets by learned_below the transfer runs are planned after the scratch phase.
   if (spec.runs_transfer() && !spec.transfer.learned_below)
     plan.transfer = plan_transfer(spec, spec.transfer.targets, reg, out, plan);
@@ -196,6 +225,7 @@ void check_earlier_runs(const std::vector<RunPlan>& runs, bool verify_files, Ear
 EarlierRuns check_earlier_runs(const StudyPlan& plan, bool verify_files) {
   EarlierRuns found;
   check_earlier_runs(plan.scratch, verify_files, found);
+  check_earlier_runs(plan.references, verify_files, found);
   check_earlier_runs(plan.transfer, verify_files, found);
   return found;
 }

@@ -16,9 +16,10 @@
 
 namespace lithe::study::detail {
 
-// One run of the study: a scratch run, a scratch baseline of a transfer target, or a transfer
-// learner. Everything it needs is fixed before any run starts (but the source policy, fixed
-// after the scratch runs), so jobs share nothing mutable.
+// One run of the study: a scratch run, a scratch baseline of a transfer target, a transfer
+// learner, or a scratch activity's reference run (the random policy, then the planner). Everything
+// it needs is fixed before any run starts (but the source policy, fixed after the scratch runs), so
+// jobs share nothing mutable.
 struct RunPlan {
   Phase study = Phase::scratch;
   std::string source, target, variant;  // as in curves.csv
@@ -34,6 +35,7 @@ struct RunPlan {
   std::string label;                     // for progress lines
   bool keep_policy = true;               // keep_policies (docs/specs.md)
   const InputBlocks* blocks = nullptr;   // the study's (StudyPlan::blocks)
+  bool reference = false;                // the random learner (unmasked), then the planner
 };
 
 // The run's inputs (run_inputs.h), as its result.json records them.
@@ -42,6 +44,9 @@ nlohmann::json inputs_of(const RunPlan& p);
 struct StudyPlan {
   std::vector<RunPlan> scratch;   // the scratch study's runs, activity by activity
   std::vector<RunPlan> transfer;  // the baselines first (targets in spec order), then transfer
+  // One per scratch activity (train.references), run in the scratch phase's batch; never a
+  // source policy, never among the scratch statistics.
+  std::vector<RunPlan> references;
   std::shared_ptr<const InputBlocks> blocks;
   std::shared_ptr<const host::TextChecksum> spec_digest;  // of the resolved spec (older folders)
 };

@@ -29,6 +29,7 @@ struct StudyState {
   StudyResults results;
   StudyOutcome outcome;
   std::vector<Curve> scratch_curves, transfer_curves;
+  std::vector<Reference> references;  // the reference runs', spec order
 };
 
 // The resolved spec's text: what spec.yaml holds and each result.json's digest covers.

@@ -32,7 +32,7 @@ const std::vector<std::string> kTopKeys = {
     "lithe",    "name",     "seed",        "study",    "activity",     "activities", "simulator",
     "encoder",  "learner",  "train",       "taxonomy", "threads",      "max_runs",   "encoders",
     "transfer", "analysis", "plugin_path", "sweep",    "keep_policies"};
-const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs"};
+const std::vector<std::string> kTrainKeys = {"episodes", "steps", "runs", "references"};
 const std::vector<std::string> kTransferKeys = {"sources", "targets", "episodes",
                                                 "windows", "seeds",   "variants"};
 const std::vector<std::string> kAnalysisKeys = {"resamples", "seed", "reward_floor",
@@ -683,6 +683,9 @@ void read_train(const host::YamlDoc& doc, const YAML::Node& t, Spec& s) {
   if (t["steps"])
     s.train.steps = static_cast<uint64_t>(read_int(doc, t["steps"], "train.steps", 1));
   if (t["runs"]) s.train.runs = static_cast<uint64_t>(read_int(doc, t["runs"], "train.runs", 1));
+  if (t["references"])
+    s.train.references = std::get<bool>(host::value_from_yaml(
+        doc, t["references"], "train.references", param_bool("train.references", true, "")));
   if (s.train.episodes == 0 && s.train.steps == 0)
     fail(doc, t, "train", "give a budget: episodes, steps, or both");
 }
@@ -818,6 +821,7 @@ YAML::Node resolved_spec(const Spec& s, const host::Registry& reg) {
     n["train"]["episodes"] = s.train.episodes;
     n["train"]["steps"] = s.train.steps;
     n["train"]["runs"] = s.train.runs;
+    n["train"]["references"] = s.train.references;
   }
   for (const auto& e : s.encoders) {
     YAML::Node en = plugin_yaml(e.plugin, Kind::Encoder, reg);

@@ -139,7 +139,7 @@ nlohmann::json write_left_out(const fs::path& out, const std::vector<LeftOut>& l
 // (results.json first: its presence says all else is complete) would claim runs not done.
 void remove_study_claims(const fs::path& out) {
   for (const char* f : {"results.json", "report.html", "report.md", "curves.csv", "similarity.csv",
-                        "failures.csv", "excluded.csv"})
+                        "failures.csv", "excluded.csv", "references.json"})
     fs::remove(out / f);
 }
 

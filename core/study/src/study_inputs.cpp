@@ -16,6 +16,7 @@
 #include "lithe/host/yaml_params.h"
 #include "lithe/sdk/error.h"
 #include "lithe/study/report.h"
+#include "references.h"
 #include "report_util.h"
 
 namespace lithe::study {
@@ -155,6 +156,7 @@ void write_inputs(const fs::path& dir, const StudyData& data) {
     write_atomically(dir / "failures.csv", failures);
   else
     fs::remove(dir / "failures.csv");  // an earlier attempt's: those runs are done now
+  write_references(dir, data.references);
 }
 
 StudyData read_scratch_runs(const fs::path& dir) {
@@ -335,6 +337,7 @@ StudyData read_study_folder(const fs::path& dir) {
   read_curves(curves_file, d);
   read_similarity(dir / "similarity.csv", d);
   read_failures(dir / "failures.csv", d);
+  d.references = read_references(dir);
   return d;
 }
 

@@ -61,6 +61,9 @@ void add_outcome(StudyOutcome& sum, const StudyOutcome& o) {
   sum.runs_total += o.runs_total;
   sum.runs_done += o.runs_done;
   sum.runs_resumed += o.runs_resumed;
+  sum.references_total += o.references_total;
+  sum.references_done += o.references_done;
+  sum.references_resumed += o.references_resumed;
   sum.runs_redone += o.runs_redone;
   sum.failures.insert(sum.failures.end(), o.failures.begin(), o.failures.end());
   sum.missing.insert(sum.missing.end(), o.missing.begin(), o.missing.end());

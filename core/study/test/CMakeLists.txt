@@ -2,7 +2,7 @@
 lithe_add_test(study_test spec_test.cpp run_test.cpp executor_test.cpp stats_test.cpp
                analysis_test.cpp findings_test.cpp hypothesis_test.cpp report_test.cpp
                transfer_test.cpp shared_cache_test.cpp sweep_test.cpp figure_layout_test.cpp
-               grow_test.cpp
+               grow_test.cpp references_test.cpp
                LIBS lithe_study lithe_study_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(study_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"
                                              LITHE_PROJECT_VERSION="${PROJECT_VERSION}"

@@ -109,7 +109,7 @@ TEST_CASE("a finished study grown by a seed and a variant runs only the new runs
   CHECK(grown.runs_done == 10);
   CHECK(grown.runs_redone == 0);
   const auto after = run_results(out);
-  CHECK(after.size() == 22);
+  CHECK(after.size() == 22 + 2);  // and the two scratch activities' references, reused too
   for (const auto& [dir, result] : before) {
     INFO(dir);
     REQUIRE(after.count(dir) == 1);

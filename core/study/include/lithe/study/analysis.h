@@ -47,10 +47,32 @@ struct Failure {
   std::string reason;
 };
 
+// The planner's solution of an activity (lithe::world::solve, as `lithe solve --json` names its
+// fields): from the episode start of the study's seed, executed in the study's simulator.
+struct PlannerOutcome {
+  std::string result;  // solved, unsolved, unsolvable, unsupported; none: no world model
+  bool plan_found = false, plan_optimal = false, goal_reached = false, full_reward = false;
+  uint64_t plan_length = 0, steps = 0;  // the plan's actions; executed steps (repairs included)
+  double reward = stats::kNaN;          // the executed plan's episode return
+  std::string reason;  // no plan (or none computed): why; a plan without the full reward: why
+};
+
+// A scratch activity's references (docs/analysis.md, "References"), recorded by its reference
+// run: a uniformly random policy in the paper's unmasked action space over the scratch budget,
+// and the planner's solution.
+struct Reference {
+  std::string activity;
+  int64_t seed = 0;                   // the random policy's and the planner's
+  std::vector<double> random_reward;  // per episode
+  std::vector<uint8_t> random_success;
+  PlannerOutcome planner;
+};
+
 struct StudyData {
   std::vector<Curve> curves;
   std::vector<SimilarityMatrix> similarity;  // the first is the headline encoder
   std::vector<Failure> failures;
+  std::vector<Reference> references;  // scratch activities, spec order (train.references)
 };
 
 struct AnalysisOptions {
@@ -74,6 +96,17 @@ struct ScratchResult {
   uint64_t chosen_run = 0;                 // the highest final: the activity's source policy
   double final_mean_reward = stats::kNaN;  // the chosen run's final
   stats::Estimate final_over_runs;         // mean over runs with its bootstrap CI
+};
+
+// A reference's figures: the random policy's mean episode reward with its bootstrap interval
+// over episodes, its success rate, and the planner's outcome.
+struct ReferenceResult {
+  std::string activity;
+  int64_t seed = 0;
+  uint64_t episodes = 0;
+  stats::Estimate random_reward;
+  double random_success = stats::kNaN;
+  PlannerOutcome planner;
 };
 
 // rows = sources, columns = targets; NaN estimates where the pair was not measured.
@@ -164,6 +197,7 @@ struct Selection {
 struct Analysis {
   AnalysisOptions options;
   std::vector<ScratchResult> scratch;
+  std::vector<ReferenceResult> references;              // one per Reference of the data
   std::vector<std::string> sources, targets, variants;  // transfer design, first-seen order
   std::vector<VariantMeasures> transfer;                // one per variant
   std::vector<BaselineMeasures> baseline;               // one per target

@@ -21,6 +21,7 @@ enum class Phase {
   scratch,     // a scratch run of the scratch study
   transfer,    // a transfer study's run: a scratch baseline (no source) or a transfer learner
   similarity,  // the similarity matrices (failures only: an encoder that failed)
+  reference,   // a scratch activity's references: the random policy and the planner (no curves)
 };
 
 // Names as specs and files spell them; `name(StudyKind)` of every kind is in study_kinds().

@@ -18,6 +18,9 @@
 //                                              its inputs and their digest, job, activity,
 //                                              run, seed, checksums
 // <out>/runs/<activity>/run_<k>/error.txt      why a run failed (the study goes on)
+// <out>/reference/<activity>/...              a scratch activity's reference run: the random
+//                                              policy's episodes.csv, and result.json with the
+//                                              planner's solution (docs/analysis.md, "References")
 // <out>/baseline/<target>/seed_<k>/...        a transfer target's scratch baseline (same files)
 // <out>/transfer/<variant>/<source>/<target>/seed_<k>/...   a transfer run (same files; its
 //                                              result.json also records the source policy's
@@ -62,6 +65,9 @@ struct StudyOutcome {
   size_t runs_done = 0;     // run now
   size_t runs_resumed = 0;  // complete from an earlier invocation, skipped
   size_t runs_redone = 0;   // of runs_done: found complete, but with other inputs or damaged files
+  // The reference runs (train.references: a random policy and the planner per scratch
+  // activity), counted apart from the learner's runs above.
+  size_t references_total = 0, references_done = 0, references_resumed = 0;
   std::vector<std::string> failures;  // "<run>: <error>", "summary: <error>"
   std::vector<std::string> missing;   // what the analysis could not compute, and why
   size_t figures = 0;                 // figures drawn
@@ -86,7 +92,8 @@ StudyOutcome run_study(const Spec& spec, const host::Registry& registry, const R
 // the same). Reads, never writes. Throws what run_study throws for a foreign folder.
 struct RunGroup {
   Phase phase = Phase::scratch;
-  std::string group;  // "storing_food", "baseline storing_food", "paper -> storing_food"
+  // "storing_food", "reference storing_food", "baseline storing_food", "paper -> storing_food"
+  std::string group;
   size_t reused = 0, redone = 0, fresh = 0, pending = 0;
 };
 struct Forecast {

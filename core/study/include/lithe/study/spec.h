@@ -60,6 +60,9 @@ struct TrainBudget {
   uint64_t episodes = 0;  // per run; 0 = no episode limit
   uint64_t steps = 0;     // per run; 0 = no step limit
   uint64_t runs = 1;      // independent runs (seeds) per activity
+  // Per scratch activity, a uniformly random policy over the same budget and the planner's
+  // solution, reported beside Table 1 (docs/specs.md, "References").
+  bool references = true;
 };
 
 // One description encoder of a similarity study; `label` names it in the results (default: its
