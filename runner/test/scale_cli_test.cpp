@@ -203,9 +203,10 @@ TEST_CASE("progress: a bar on a terminal, plain lines in a log", "[cli][study][p
   const auto plain = run_lithe("run " + spec.string() + " --out " + (dir / "plain").string());
   REQUIRE(plain.exit_code == 0);
   CHECK(plain.err.find('\r') == std::string::npos);
-  CHECK_THAT(plain.err, Catch::Contains("scale (scratch): 6 runs on 2 threads\n"));
-  CHECK_THAT(plain.err, Catch::Contains("scale (scratch): 1/6 runs, ETA "));
-  CHECK_THAT(plain.err, Catch::Contains("scale (scratch): 6/6 runs: "));
+  // The scratch batch: 6 runs and the 2 activities' reference runs (random policy, planner).
+  CHECK_THAT(plain.err, Catch::Contains("scale (scratch): 8 runs on 2 threads\n"));
+  CHECK_THAT(plain.err, Catch::Contains("scale (scratch): 1/8 runs, ETA "));
+  CHECK_THAT(plain.err, Catch::Contains("scale (scratch): 8/8 runs: "));
   // A terminal (script(1) gives it one): the bar redrawn in place.
   const fs::path screen = dir / "screen";
   const std::string cmd = "script -qfec '" + std::string(LITHE_BINARY_DIR) + "/bin/lithe run " +
@@ -213,7 +214,7 @@ TEST_CASE("progress: a bar on a terminal, plain lines in a log", "[cli][study][p
                           screen.string() + " 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   const std::string shown = read_file(screen);
-  CHECK_THAT(shown, Catch::Contains("\r\033[Kscale (scratch) [") && Catch::Contains("] 6/6 runs") &&
+  CHECK_THAT(shown, Catch::Contains("\r\033[Kscale (scratch) [") && Catch::Contains("] 8/8 runs") &&
                         Catch::Contains(" elapsed"));
   CHECK_THAT(shown, Catch::Contains("ETA "));
 }

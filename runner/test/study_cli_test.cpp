@@ -62,12 +62,17 @@ TEST_CASE("a failed write is a failed run, never '0 failed'", "[cli][study][disk
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.err, Catch::Contains(std::string("cannot write ")) && Catch::Contains(file) &&
                           Catch::Contains("No space left on device"));
-    CHECK_THAT(r.out, Catch::Contains("0 runs done") && Catch::Contains("2 failed"));
+    // The two runs and the activity's reference run (random policy, planner) failed to write.
+    CHECK_THAT(r.out, Catch::Contains("0 runs done") && Catch::Contains("3 failed") &&
+                          Catch::Contains("references beside Table 1 (random policy, planner): "
+                                          "0 done"));
     CHECK_FALSE(fs::exists(run_dir(out, 0) / "result.json"));
+    CHECK_FALSE(fs::exists(out / "reference" / "locking_every_window" / "result.json"));
     // Without the failure the same folder resumes and completes both runs.
     const auto again = run_lithe(run_args(spec, out));
     CHECK(again.exit_code == 0);
-    CHECK_THAT(again.out, Catch::Contains("2 runs done, 0 resumed, 0 failed"));
+    CHECK_THAT(again.out, Catch::Contains("2 runs done, 0 resumed, 0 failed") &&
+                              Catch::Contains("(random policy, planner): 1 done"));
   }
   // The summary is the study's last write: the study fails naming it; the runs stay complete.
   const fs::path out = dir / "out_summary";
