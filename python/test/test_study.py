@@ -24,14 +24,21 @@ class StudyTest(unittest.TestCase):
             summary = lithe.run(SPEC, out, train__runs=2, set={"train.episodes": 5})
             self.assertEqual(summary["runs_total"], 4)
             self.assertEqual(summary["runs_done"], 4)
+            # The references beside Table 1, per activity: counted apart from the runs.
+            self.assertEqual(summary["references_total"], 2)
+            self.assertEqual(summary["references_done"], 2)
             self.assertEqual([s["activity"] for s in summary["summary"]], SPEC["activities"])
             again = lithe.run(SPEC, out, train__runs=2, set={"train.episodes": 5})
             self.assertEqual(again["runs_resumed"], 4)  # resumed, nothing redone
+            self.assertEqual(again["references_resumed"], 2)
             results = lithe.load_results(out, dataframe=False)
             self.assertIn("scratch", results)
             self.assertEqual(sorted(results["episodes"]),
+                             [f"reference/{a}" for a in sorted(SPEC["activities"])] +
                              [f"runs/{a}/run_{k}" for a in sorted(SPEC["activities"])
                               for k in (0, 1)])
+            self.assertEqual(len(results["episodes"]["reference/locking_every_window"]["reward"]),
+                             5)  # the random policy over the scratch budget
             ep = results["episodes"]["runs/locking_every_window/run_0"]
             self.assertEqual(len(ep["reward"]), 5)
             self.assertIsInstance(ep["reward"], np.ndarray)
