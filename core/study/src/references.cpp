@@ -108,8 +108,7 @@ ReferenceResult reference_from_json(const std::string& activity, const nlohmann:
 
 std::string random_policy_text(const ReferenceResult& r) {
   if (r.episodes == 0) return "–";
-  return with_interval(r.random_reward, 1) + ", " + fixed(100 * r.random_success, 0) +
-         "% success";
+  return with_interval(r.random_reward, 1) + ", " + fixed(100 * r.random_success, 0) + "% success";
 }
 
 std::string planner_text(const PlannerOutcome& p) {

@@ -117,9 +117,10 @@ TEST_CASE("references: the random policy is the random learner's own, apart from
   fs::remove_all(out);
 }
 
-TEST_CASE("references: reused on resume, the same on 1 and 2 threads, redone when their inputs "
-          "change",
-          "[study][references][resume]") {
+TEST_CASE(
+    "references: reused on resume, the same on 1 and 2 threads, redone when their inputs "
+    "change",
+    "[study][references][resume]") {
   const fs::path one = test::fresh_dir("references_t1"), two = test::fresh_dir("references_t2");
   REQUIRE(run(spec(1), one).failures.empty());
   const fs::path result = one / "reference" / kWindow / "result.json";
@@ -143,11 +144,11 @@ TEST_CASE("references: reused on resume, the same on 1 and 2 threads, redone whe
   CHECK(references(one) == references(two));
 
   // The forecast lists them; a longer scratch budget redoes them, more runs do not.
-  const study::Forecast more = study::forecast_study(spec(1, "{episodes: 12, runs: 3}"),
-                                                     registry(), one);
+  const study::Forecast more =
+      study::forecast_study(spec(1, "{episodes: 12, runs: 3}"), registry(), one);
   CHECK(more.total(study::Phase::reference).reused == 2);
-  const study::Forecast longer = study::forecast_study(spec(1, "{episodes: 14, runs: 2}"),
-                                                       registry(), one);
+  const study::Forecast longer =
+      study::forecast_study(spec(1, "{episodes: 14, runs: 2}"), registry(), one);
   CHECK(longer.total(study::Phase::reference).redone == 2);
   fs::remove_all(one);
   fs::remove_all(two);

@@ -33,7 +33,7 @@ std::string hosting_problem(const ActivityData& activity, const Config& config,
 
 struct Solution {
   uint64_t seed = 0;
-  std::string unsupported;  // the world cannot host the activity: why (nothing else is set)
+  std::string unsupported;         // the world cannot host the activity: why (nothing else is set)
   std::vector<std::string> notes;  // the category table's overrides
   PlanResult plan;
   Execution run;  // the plan executed (plan.found only)
