@@ -117,7 +117,7 @@ std::vector<ScratchResult> analyze_scratch(const StudyData& data, const Indexed&
       const size_t best = best_run(r.finals);
       r.chosen_run = r.runs[best];
       r.final_mean_reward = r.finals[best];
-      r.final_over_runs = stats::bootstrap(
+      r.final_over_runs = stats::bootstrap_pure(
           {r.finals}, [](const Groups& g) { return stats::mean(g[0]); },
           stream(opt.bootstrap, "scratch " + a));
     }
@@ -262,14 +262,14 @@ std::vector<BaselineMeasures> baseline_measures(const Indexed& ix, const Analysi
 Estimate ratio_iqm(const std::vector<PairData>& ps, const stats::BootstrapOptions& stream) {
   Tasks tasks;
   for (const auto& p : ps) tasks.push_back({p.transfer.area, p.scratch.area});
-  return stats::bootstrap_tasks(
+  return stats::bootstrap_per_task(
       tasks,
-      [](const Tasks& ts) {
-        std::vector<double> r;
-        for (const auto& g : ts) r.push_back(mean_ratio(g));
-        if (std::any_of(r.begin(), r.end(), [](double x) { return std::isnan(x); })) return kNaN;
-        return stats::interquartile_mean(r);
-      },
+      {mean_ratio,
+       [](const stats::DrawnTasks& d) {
+         const std::vector<double>& r = d.value;
+         if (std::any_of(r.begin(), r.end(), [](double x) { return std::isnan(x); })) return kNaN;
+         return stats::interquartile_mean(r);
+       }},
       stream, false);
 }
 
@@ -356,13 +356,14 @@ std::optional<Improvement> improvement_of(const std::string& better, const std::
   }
   if (tasks.empty()) return std::nullopt;
   Improvement imp{better, worse, w, tasks.size(), {}};
-  imp.probability = stats::bootstrap_tasks(
+  imp.probability = stats::bootstrap_per_task(
       tasks,
-      [](const Tasks& ts) {
-        double sum = 0;
-        for (const auto& g : ts) sum += stats::probability_of_improvement(g[0], g[1]);
-        return sum / static_cast<double>(ts.size());
-      },
+      {[](const Groups& g) { return stats::probability_of_improvement(g[0], g[1]); },
+       [](const stats::DrawnTasks& d) {
+         double sum = 0;
+         for (double p : d.value) sum += p;
+         return sum / static_cast<double>(d.value.size());
+       }},
       stream(opt.bootstrap, "poi " + better + " > " + worse + " W" + std::to_string(w)), false);
   return imp;
 }
@@ -389,14 +390,22 @@ void add_improvements(const MeasuredPairs& pairs, const AnalysisOptions& opt, An
     if (imp) a.improvement.push_back(std::move(*imp));
 }
 
-// (similarity, ratio) over pairs: groups {similarity}, transfer areas, scratch areas.
-std::pair<std::vector<double>, std::vector<double>> similarity_and_ratio(const Tasks& ts) {
-  std::vector<double> x, y;
-  for (const auto& g : ts) {
-    x.push_back(g[0][0]);
-    y.push_back(detail::ratio_of_means(g[1], g[2]));
-  }
-  return {x, y};
+// A correlation over pairs (tasks: groups {similarity}, transfer areas, scratch areas) of the
+// similarity with the ratio, as a statistic over the drawn pairs: Pearson's, or Spearman's with
+// the similarity's ranks counted (the pairs' similarities are fixed, only which are drawn varies).
+stats::PerTaskStatistic similarity_against_ratio(const Tasks& tasks, bool ranks) {
+  auto ratio = [](const Groups& g) { return detail::ratio_of_means(g[1], g[2]); };
+  std::vector<double> x(tasks.size());
+  for (size_t t = 0; t < tasks.size(); ++t) x[t] = tasks[t][0][0];
+  if (ranks)
+    return {ratio, [x_ranks = stats::DrawnRanks(x)](const stats::DrawnTasks& d) {
+              return stats::pearson(x_ranks(d.task), stats::average_ranks(d.value));
+            }};
+  return {ratio, [x = std::move(x)](const stats::DrawnTasks& d) {
+            std::vector<double> drawn(d.task.size());
+            for (size_t i = 0; i < drawn.size(); ++i) drawn[i] = x[d.task[i]];
+            return stats::pearson(drawn, d.value);
+          }};
 }
 
 // The Mantel test of the pooled correlation: the similarity matrix over every activity that is a
@@ -437,21 +446,15 @@ std::optional<Correlation> correlation_of(const SimilarityMatrix& sim, const std
   Correlation c{sim.encoder, v, w, target, tasks.size(), {}, {}};
   if (tasks.size() < 3) return std::nullopt;
   const std::string tag = sim.encoder + " " + v + " W" + std::to_string(w) + " " + target;
-  c.spearman = stats::bootstrap_tasks(
-      tasks,
-      [](const Tasks& ts) {
-        auto [x, y] = similarity_and_ratio(ts);
-        return stats::spearman(x, y);
-      },
-      stream(opt.bootstrap, "spearman " + tag), true);
-  c.pearson = stats::bootstrap_tasks(
-      tasks,
-      [](const Tasks& ts) {
-        auto [x, y] = similarity_and_ratio(ts);
-        return stats::pearson(x, y);
-      },
-      stream(opt.bootstrap, "pearson " + tag), true);
-  auto [x, y] = similarity_and_ratio(tasks);
+  c.spearman = stats::bootstrap_per_task(tasks, similarity_against_ratio(tasks, true),
+                                         stream(opt.bootstrap, "spearman " + tag), true);
+  c.pearson = stats::bootstrap_per_task(tasks, similarity_against_ratio(tasks, false),
+                                        stream(opt.bootstrap, "pearson " + tag), true);
+  std::vector<double> x, y;
+  for (const auto& g : tasks) {
+    x.push_back(g[0][0]);
+    y.push_back(detail::ratio_of_means(g[1], g[2]));
+  }
   const double mx = stats::mean(x), my = stats::mean(y);
   double sxy = 0, sxx = 0;
   for (size_t i = 0; i < x.size(); ++i) {

@@ -394,9 +394,10 @@ ReportOutcome write_outputs(const fs::path& dir, const StudyData& data,
   remove_outdated(dir / "matrices", write_matrices(dir, out.analysis, data), kMatrixPrefixes,
                   {".csv"});
   const bool can_draw = gnuplot_available();
+  const FigureLayout layout = figure_layout(out.analysis, data);
   try {
     if (can_draw) fs::remove_all(dir / "figures" / "data");  // the last drawing's script and data
-    out.figures = draw_figures(dir, out.analysis, data);
+    out.figures = draw_figures(dir, out.analysis, data, layout);
     std::set<std::string> drawn;
     for (const auto& f : out.figures) drawn.insert({f.name + ".svg", f.name + ".png"});
     if (can_draw) remove_outdated(dir / "figures", drawn, kFigurePrefixes, {".svg", ".png"});
@@ -407,7 +408,7 @@ ReportOutcome write_outputs(const fs::path& dir, const StudyData& data,
     out.figures_failed = can_draw;  // gnuplot is there and could not draw them
     if (log) *log << (can_draw ? "error: " : "warning: ") << out.figures_note << "\n";
   }
-  write_report(dir, out.analysis, data, out.figures, out.figures_note, provenance);
+  write_report(dir, out.analysis, data, layout, out.figures, out.figures_note, provenance);
   // Last: its presence means every other file is complete.
   write_results(dir, out.analysis, data, provenance, metrics);
   return out;

@@ -314,8 +314,7 @@ void scratch_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
 }
 
 // The figures' short labels and the activities they stand for, in the matrices' order.
-void labels_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
-  const FigureLayout l = figure_layout(a, data);
+void labels_section(ReportDoc& doc, const FigureLayout& l, const StudyData& data) {
   if (l.order.empty() || doc.figures.empty()) return;
   doc.add(heading(2, "Activity labels in the figures"));
   Table t{{"label", "activity"}, {}};
@@ -492,8 +491,8 @@ void selection_section(ReportDoc& doc, const Analysis& a) {
 
 // The report's sections in reading order.
 void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
-                  const std::vector<Figure>& figures, const std::string& figures_note,
-                  const nlohmann::json& provenance) {
+                  const FigureLayout& layout, const std::vector<Figure>& figures,
+                  const std::string& figures_note, const nlohmann::json& provenance) {
   const std::string title = "lithe study report: " + study_name(provenance);
   ReportDoc doc{{}, figures};
   doc.add(heading(1, title));
@@ -501,7 +500,7 @@ void write_report(const fs::path& dir, const Analysis& a, const StudyData& data,
   options_section(doc, a, data);
   missing_section(doc, a);
   left_out_section(doc, provenance);
-  labels_section(doc, a, data);
+  labels_section(doc, layout, data);
   scratch_section(doc, a, data);
   similarity_section(doc, data);
   transfer_section(doc, a);

@@ -1,5 +1,6 @@
 // The study's figures: one gnuplot script draws every figure twice (SVG, PNG). gnuplot runs as
-// a subprocess; its data files and the script stay in figures/data so a figure can be restyled.
+// a subprocess (one per core, each on its share of the figures); its data files and the script
+// stay in figures/data so a figure can be restyled.
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -11,8 +12,10 @@
 
 #include "lithe/host/files.h"
 #include "lithe/sdk/error.h"
+#include "lithe/study/executor.h"
 #include "lithe/study/figure_layout.h"
 #include "lithe/study/report.h"
+#include "parallel.h"
 #include "report_util.h"
 
 namespace lithe::study {
@@ -61,23 +64,31 @@ class Script {
   void figure(const fs::path& /*dir: the figures folder, where gnuplot runs*/, const Figure& named,
               int width, int height, const std::string& body) {
     const Figure f{file_stem(named.name), named.caption};
+    std::ostringstream text;
     for (const auto& [term, ext] :
          {std::pair{"svg dynamic", "svg"}, std::pair{"pngcairo", "png"}}) {
-      text_ << "set terminal " << term << " size " << width << "," << height
-            << " font 'Sans,12' noenhanced background '#ffffff'\n"
-            << "set output " << gq(f.name + "." + ext) << "\n"
-            << "reset\n"
-            << body << "unset output\n";
+      text << "set terminal " << term << " size " << width << "," << height
+           << " font 'Sans,12' noenhanced background '#ffffff'\n"
+           << "set output " << gq(f.name + "." + ext) << "\n"
+           << "reset\n"
+           << body << "unset output\n";
     }
+    texts_.push_back(text.str());
     figures_.push_back(f);
   }
 
-  std::string text() const { return text_.str(); }
+  // The script of every `parts`-th figure from the `part`-th (each figure starts with a reset,
+  // so any subset draws the same); by default, of them all.
+  std::string text(size_t part = 0, size_t parts = 1) const {
+    std::string s;
+    for (size_t i = part; i < texts_.size(); i += parts) s += texts_[i];
+    return s;
+  }
   const std::vector<Figure>& figures() const { return figures_; }
 
  private:
   fs::path data_;
-  std::ostringstream text_;
+  std::vector<std::string> texts_;  // per figure
   std::vector<Figure> figures_;
 };
 
@@ -585,19 +596,39 @@ void correlation_histograms(Script& sc, const fs::path& figdir, const Analysis& 
   }
 }
 
-// Runs gnuplot on the script in the figures folder and checks that every figure was written.
-void run_gnuplot(const fs::path& figdir, const Script& sc) {
-  const fs::path script = figdir / "data" / "figures.gp";
-  const fs::path log = figdir / "data" / "gnuplot.log";
-  write_atomically(script, sc.text());
+// Runs gnuplot on `script` (in figures/data) in the figures folder, its output in `log`.
+void gnuplot_on(const fs::path& figdir, const std::string& script, const std::string& log) {
   // Run in the figures folder: the script's paths are relative to it.
+  const fs::path data = figdir / "data";
   const int status =
       std::system(("cd " + shell_quote(figdir.string()) + " && " + shell_quote(program()) + " " +
-                   shell_quote((fs::path("data") / "figures.gp").string()) + " >" +
-                   shell_quote(fs::absolute(log).string()) + " 2>&1")
+                   shell_quote((fs::path("data") / script).string()) + " >" +
+                   shell_quote(fs::absolute(data / log).string()) + " 2>&1")
                       .c_str());
   if (status != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw Error("gnuplot failed on " + script.string() + ":\n" + host::read_text(log));
+    throw Error("gnuplot failed on " + (data / script).string() + ":\n" +
+                host::read_text(data / log));
+}
+
+// Runs gnuplot on the script in the figures folder and checks that every figure was written.
+// figures.gp draws them all (what restyling a figure edits); they are drawn by one gnuplot per
+// core, each on its share of them (figures_K.gp), as a large study has a hundred.
+void run_gnuplot(const fs::path& figdir, const Script& sc) {
+  write_atomically(figdir / "data" / "figures.gp", sc.text());
+  const size_t parts =
+      std::min(sc.figures().size(), static_cast<size_t>(std::max(1, default_threads())));
+  if (parts <= 1) {
+    gnuplot_on(figdir, "figures.gp", "gnuplot.log");
+  } else {
+    for (size_t k = 0; k < parts; ++k)
+      write_atomically(figdir / "data" / ("figures_" + std::to_string(k + 1) + ".gp"),
+                       sc.text(k, parts));
+    detail::parallel_for(parts, static_cast<int>(parts), [&](size_t k) {
+      const std::string n = std::to_string(k + 1);
+      gnuplot_on(figdir, "figures_" + n + ".gp", "gnuplot_" + n + ".log");
+    });
+  }
+  const fs::path log = figdir / "data" / (parts <= 1 ? "gnuplot.log" : "gnuplot_*.log");
   for (const auto& f : sc.figures())
     for (const char* ext : {".svg", ".png"})
       if (!fs::exists(figdir / (f.name + ext)) || fs::file_size(figdir / (f.name + ext)) == 0)
@@ -613,6 +644,11 @@ bool gnuplot_available() {
 
 // Every figure of a study in the report's order.
 std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const StudyData& data) {
+  return draw_figures(dir, a, data, figure_layout(a, data));
+}
+
+std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const StudyData& data,
+                                 const FigureLayout& l) {
   if (!gnuplot_available())
     throw Error("gnuplot ('" + program() +
                 "') is not installed: install Debian's gnuplot-nox (scripts/setup.sh does) and run "
@@ -620,7 +656,6 @@ std::vector<Figure> draw_figures(const fs::path& dir, const Analysis& a, const S
                 dir.string() + "` to draw the figures");
   const fs::path figdir = dir / "figures";
   Script sc(figdir / "data");
-  const FigureLayout l = figure_layout(a, data);
   if (!a.scratch.empty()) scratch_figure(sc, figdir, a, data, l);
   similarity_figures(sc, figdir, a, data, l);
   ratio_figures(sc, figdir, a, data, l);

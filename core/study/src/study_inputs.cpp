@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
-#include <sstream>
+#include <string_view>
+#include <tuple>
 
 #include "folder_spec.h"
 #include "lithe/host/files.h"
@@ -34,55 +37,101 @@ const std::string& csv_name(const std::string& s, const char* what) {
   return s;
 }
 
+// A field as a number; `where` (called only on failure) names the file, line and column.
+template <typename T, typename Where>
+T parse_field(std::string_view s, const char* expected, const Where& where) {
+  T v{};
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || s.empty())
+    throw InvalidArgument(where() + ": expected " + expected + ", found '" + std::string(s) + "'");
+  return v;
+}
+
+// One row of a CSV file: its fields as views into the file's text, valid while it is scanned.
+struct CsvRow {
+  const fs::path& file;
+  const std::vector<std::string>& header;
+  size_t line = 0;  // 1-based
+  std::vector<std::string_view> fields;
+
+  std::string where(size_t col) const {
+    return file.string() + ":" + std::to_string(line) + ": column '" + header[col] + "'";
+  }
+  double real(size_t col) const {
+    return parse_field<double>(fields[col], "a number", [&] { return where(col); });
+  }
+  uint64_t integer(size_t col) const {
+    return parse_field<uint64_t>(fields[col], "a non-negative integer", [&] { return where(col); });
+  }
+};
+
+// The fields of `line`, split at commas; with `limit` > 0 the last of `limit` fields takes the
+// rest of the line (free text with commas).
+void split_fields(std::string_view line, size_t limit, std::vector<std::string_view>& f) {
+  f.clear();
+  size_t start = 0;
+  while (true) {
+    const size_t comma = f.size() + 1 == limit ? std::string_view::npos : line.find(',', start);
+    f.push_back(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+}
+
+// Reads `file` (header first, checked against `expected_header` unless that is empty) and hands
+// each non-empty row to `row` in turn, without keeping them: a study's curves.csv has millions.
+// `rest_last`: the last column takes the rest of the line. Returns the header.
+std::vector<std::string> scan_csv(const fs::path& file,
+                                  const std::vector<std::string>& expected_header, bool rest_last,
+                                  const std::function<void(const CsvRow&)>& row) {
+  const std::string text = host::read_text(file);
+  std::vector<std::string> header;
+  CsvRow r{file, header, 0, {}};
+  for (size_t at = 0; at < text.size();) {
+    const size_t end = std::min(text.find('\n', at), text.size());
+    std::string_view line(text.data() + at, end - at);
+    at = end + 1;
+    ++r.line;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (r.line == 1) {
+      split_fields(line, 0, r.fields);
+      header.assign(r.fields.begin(), r.fields.end());
+      if (!expected_header.empty() && header != expected_header) {
+        std::string want;
+        for (const auto& h : expected_header) want += (want.empty() ? "" : ",") + h;
+        throw InvalidArgument(file.string() + ":1: expected the header '" + want + "', found '" +
+                              std::string(line) + "'");
+      }
+      continue;
+    }
+    if (line.empty()) continue;
+    split_fields(line, rest_last ? header.size() : 0, r.fields);
+    if (r.fields.size() != header.size())
+      throw InvalidArgument(file.string() + ":" + std::to_string(r.line) + ": expected " +
+                            std::to_string(header.size()) + " fields, found " +
+                            std::to_string(r.fields.size()));
+    row(r);
+  }
+  if (r.line == 0) throw InvalidArgument(file.string() + ": empty file (expected a header line)");
+  return header;
+}
+
+// A small CSV file's rows kept as text.
 struct CsvReader {
   fs::path file;
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
   std::vector<size_t> lines;  // 1-based line of each row
 
-  // `rest_last`: the last column takes the rest of the line (free text with commas).
   static CsvReader read(const fs::path& file, const std::vector<std::string>& expected_header,
                         bool rest_last = false) {
     CsvReader r;
     r.file = file;
-    std::istringstream in(host::read_text(file));
-    std::string line;
-    size_t n = 0;
-    auto split = [&](const std::string& l, size_t limit) {
-      std::vector<std::string> f;
-      size_t start = 0;
-      while (true) {
-        const size_t comma = f.size() + 1 == limit ? std::string::npos : l.find(',', start);
-        f.push_back(
-            l.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
-      return f;
-    };
-    while (std::getline(in, line)) {
-      ++n;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      if (n == 1) {
-        r.header = split(line, 0);
-        if (!expected_header.empty() && r.header != expected_header) {
-          std::string want;
-          for (const auto& h : expected_header) want += (want.empty() ? "" : ",") + h;
-          throw InvalidArgument(file.string() + ":1: expected the header '" + want + "', found '" +
-                                line + "'");
-        }
-        continue;
-      }
-      if (line.empty()) continue;
-      auto f = split(line, rest_last ? r.header.size() : 0);
-      if (f.size() != r.header.size())
-        throw InvalidArgument(file.string() + ":" + std::to_string(n) + ": expected " +
-                              std::to_string(r.header.size()) + " fields, found " +
-                              std::to_string(f.size()));
-      r.rows.push_back(std::move(f));
-      r.lines.push_back(n);
-    }
-    if (n == 0) throw InvalidArgument(file.string() + ": empty file (expected a header line)");
+    r.header = scan_csv(file, expected_header, rest_last, [&](const CsvRow& row) {
+      r.rows.emplace_back(row.fields.begin(), row.fields.end());
+      r.lines.push_back(row.line);
+    });
     return r;
   }
 
@@ -90,21 +139,11 @@ struct CsvReader {
     return file.string() + ":" + std::to_string(lines[row]) + ": column '" + header[col] + "'";
   }
   double real(size_t row, size_t col) const {
-    const std::string& s = rows[row][col];
-    double v = 0;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size() || s.empty())
-      throw InvalidArgument(where(row, col) + ": expected a number, found '" + s + "'");
-    return v;
+    return parse_field<double>(rows[row][col], "a number", [&] { return where(row, col); });
   }
   uint64_t integer(size_t row, size_t col) const {
-    const std::string& s = rows[row][col];
-    uint64_t v = 0;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size() || s.empty())
-      throw InvalidArgument(where(row, col) + ": expected a non-negative integer, found '" + s +
-                            "'");
-    return v;
+    return parse_field<uint64_t>(rows[row][col], "a non-negative integer",
+                                 [&] { return where(row, col); });
   }
 };
 
@@ -245,40 +284,68 @@ StudyData read_folder_without_curves(const fs::path& dir) {
                         ": no curves.csv and no runs/ here (is this a study's output folder?)");
 }
 
+// The curve a row of curves.csv belongs to: its five key fields, a new curve when first seen.
+class CurveIndex {
+ public:
+  explicit CurveIndex(StudyData& d) : d_(d) {}
+  Curve& of(const CsvRow& row, uint64_t run) {
+    // A curve's rows are consecutive in the files lithe writes: one lookup per curve.
+    const auto& f = row.fields;
+    if (last_ < d_.curves.size() && run == last_run_ && f[0] == key_[0] && f[1] == key_[1] &&
+        f[2] == key_[2] && f[3] == key_[3])
+      return d_.curves[last_];
+    for (size_t k = 0; k < 4; ++k) key_[k].assign(f[k]);
+    last_run_ = run;
+    const auto key = std::make_tuple(key_[0], key_[1], key_[2], key_[3], run);
+    auto it = at_.find(key);
+    if (it == at_.end()) {
+      const std::optional<Phase> study = phase(key_[0]);
+      if (!study)
+        throw InvalidArgument(row.where(0) + ": curve of unknown study '" + key_[0] +
+                              "' (valid: scratch, transfer)");
+      it = at_.emplace(key, d_.curves.size()).first;
+      d_.curves.push_back(Curve{*study, key_[1], key_[2], key_[3], run, {}, {}});
+    }
+    last_ = it->second;
+    return d_.curves[last_];
+  }
+
+ private:
+  StudyData& d_;
+  std::map<std::tuple<std::string, std::string, std::string, std::string, uint64_t>, size_t> at_;
+  std::string key_[4];
+  uint64_t last_run_ = 0;
+  size_t last_ = SIZE_MAX;
+};
+
 void read_curves(const fs::path& curves_file, StudyData& d) {
   // Without the success column: a curves.csv an older lithe wrote (no success measures).
-  const CsvReader cr = CsvReader::read(curves_file, {});
   const std::vector<std::string> older(kCurvesHeader.begin(), kCurvesHeader.end() - 1);
-  if (cr.header != kCurvesHeader && cr.header != older) {
-    std::string want;
-    for (const auto& h : kCurvesHeader) want += (want.empty() ? "" : ",") + h;
-    throw InvalidArgument(curves_file.string() + ":1: expected the header '" + want +
-                          "' (or without success)");
-  }
-  const bool has_success = cr.header == kCurvesHeader;
-  std::map<std::tuple<std::string, std::string, std::string, std::string, uint64_t>, size_t> at;
-  for (size_t i = 0; i < cr.rows.size(); ++i) {
-    const auto& f = cr.rows[i];
-    const uint64_t run = cr.integer(i, 4), episode = cr.integer(i, 5);
-    const auto key = std::make_tuple(f[0], f[1], f[2], f[3], run);
-    auto it = at.find(key);
-    if (it == at.end()) {
-      it = at.emplace(key, d.curves.size()).first;
-      const std::optional<Phase> study = phase(f[0]);
-      if (!study)
-        throw InvalidArgument(cr.where(i, 0) + ": curve of unknown study '" + f[0] +
-                              "' (valid: scratch, transfer)");
-      d.curves.push_back(Curve{*study, f[1], f[2], f[3], run, {}, {}});
+  bool checked = false, has_success = false;
+  auto check = [&](const std::vector<std::string>& header) {
+    if (header != kCurvesHeader && header != older) {
+      std::string want;
+      for (const auto& h : kCurvesHeader) want += (want.empty() ? "" : ",") + h;
+      throw InvalidArgument(curves_file.string() + ":1: expected the header '" + want +
+                            "' (or without success)");
     }
-    Curve& c = d.curves[it->second];
+    has_success = header == kCurvesHeader;
+    checked = true;
+  };
+  CurveIndex index(d);
+  const std::vector<std::string> header = scan_csv(curves_file, {}, false, [&](const CsvRow& row) {
+    if (!checked) check(row.header);
+    const uint64_t run = row.integer(4), episode = row.integer(5);
+    Curve& c = index.of(row, run);
     if (episode != c.reward.size() + 1)
-      throw InvalidArgument(cr.where(i, 5) + ": expected episode " +
+      throw InvalidArgument(row.where(5) + ": expected episode " +
                             std::to_string(c.reward.size() + 1) + " of this run, found " +
                             std::to_string(episode));
-    c.reward.push_back(cr.real(i, 6));
-    c.steps.push_back(f[7].empty() ? 0 : cr.integer(i, 7));
-    if (has_success && !f[8].empty()) c.success.push_back(cr.integer(i, 8) != 0 ? 1 : 0);
-  }
+    c.reward.push_back(row.real(6));
+    c.steps.push_back(row.fields[7].empty() ? 0 : row.integer(7));
+    if (has_success && !row.fields[8].empty()) c.success.push_back(row.integer(8) != 0 ? 1 : 0);
+  });
+  if (!checked) check(header);  // a file of no rows
 }
 
 void read_similarity(const fs::path& sim_file, StudyData& d) {

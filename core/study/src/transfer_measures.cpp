@@ -23,7 +23,7 @@ stats::BootstrapOptions stream(const stats::BootstrapOptions& base, const std::s
 Estimate mean_estimate(const std::vector<double>& v, const stats::BootstrapOptions& stream) {
   if (v.empty() || std::any_of(v.begin(), v.end(), [](double x) { return std::isnan(x); }))
     return {};
-  return stats::bootstrap(
+  return stats::bootstrap_pure(
       {v}, [](const Groups& g) { return stats::mean(g[0]); }, stream);
 }
 
@@ -105,22 +105,22 @@ namespace {
 
 // The ratio of the areas under the learning curves over the window, transfer / scratch.
 Estimate transfer_ratio(const PairRuns& p, const stats::BootstrapOptions& stream) {
-  return stats::bootstrap({p.transfer.area, p.scratch.area}, mean_ratio, stream);
+  return stats::bootstrap_pure({p.transfer.area, p.scratch.area}, mean_ratio, stream);
 }
 
 // The mean reward over the window's last head_episodes, transfer minus scratch.
 Estimate final_gain(const PairRuns& p, const stats::BootstrapOptions& stream) {
-  return stats::bootstrap({p.transfer.tail, p.scratch.tail}, mean_difference, stream);
+  return stats::bootstrap_pure({p.transfer.tail, p.scratch.tail}, mean_difference, stream);
 }
 
 // The drop from the window's first to its last head_episodes, transfer minus scratch.
 Estimate forgetting(const PairRuns& p, const stats::BootstrapOptions& stream) {
-  return stats::bootstrap({p.transfer.drop, p.scratch.drop}, mean_difference, stream);
+  return stats::bootstrap_pure({p.transfer.drop, p.scratch.drop}, mean_difference, stream);
 }
 
 // The mean reward over the first head_episodes, transfer minus scratch.
 Estimate jump_start(const PairRuns& p, const stats::BootstrapOptions& stream) {
-  return stats::bootstrap({p.transfer.head, p.scratch.head}, mean_difference, stream);
+  return stats::bootstrap_pure({p.transfer.head, p.scratch.head}, mean_difference, stream);
 }
 
 bool defined(const std::vector<double>& v) {
@@ -140,8 +140,8 @@ Estimate threshold_steps(const PairRuns& p, const stats::BootstrapOptions& strea
 // Episodes to the threshold, scratch minus transfer: > 0, transfer got there sooner.
 Estimate threshold_gain(const PairRuns& p, const stats::BootstrapOptions& stream) {
   if (!defined(p.transfer.threshold_episodes) || !defined(p.scratch.threshold_episodes)) return {};
-  return stats::bootstrap({p.scratch.threshold_episodes, p.transfer.threshold_episodes},
-                          mean_difference, stream);
+  return stats::bootstrap_pure({p.scratch.threshold_episodes, p.transfer.threshold_episodes},
+                               mean_difference, stream);
 }
 
 // The fraction of the transfer learner's episodes in the window that reached the goal.
@@ -153,7 +153,7 @@ Estimate success_area(const PairRuns& p, const stats::BootstrapOptions& stream) 
 // episodes: the goal reached in fewer steps).
 Estimate length_ratio(const PairRuns& p, const stats::BootstrapOptions& stream) {
   if (!defined(p.transfer.length_area) || !defined(p.scratch.length_area)) return {};
-  return stats::bootstrap({p.transfer.length_area, p.scratch.length_area}, mean_ratio, stream);
+  return stats::bootstrap_pure({p.transfer.length_area, p.scratch.length_area}, mean_ratio, stream);
 }
 
 // The fraction of transfer runs that never reach the threshold (no interval).

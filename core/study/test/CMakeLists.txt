@@ -1,5 +1,5 @@
 # lithe_study: specs, the study runner, statistics, analysis, the report's files.
-lithe_add_test(study_test spec_test.cpp run_test.cpp executor_test.cpp stats_test.cpp
+lithe_add_test(study_test spec_test.cpp run_test.cpp executor_test.cpp stats_test.cpp fast_stats_test.cpp
                analysis_test.cpp findings_test.cpp hypothesis_test.cpp report_test.cpp
                transfer_test.cpp shared_cache_test.cpp sweep_test.cpp figure_layout_test.cpp
                grow_test.cpp

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "lithe/study/analysis.h"
+#include "lithe/study/figure_layout.h"
 
 namespace lithe::study {
 
@@ -54,14 +55,18 @@ struct Figure {
   std::string name;  // file stem in <dir>/figures
   std::string caption;
 };
+// `layout`: figure_layout(a, data), which the report's label key shares (computed once).
+std::vector<Figure> draw_figures(const std::filesystem::path& dir, const Analysis& a,
+                                 const StudyData& data, const FigureLayout& layout);
 std::vector<Figure> draw_figures(const std::filesystem::path& dir, const Analysis& a,
                                  const StudyData& data);
 bool gnuplot_available();
 
-// report.md and report.html; `figures` may be empty (then the report says why).
+// report.md and report.html; `figures` may be empty (then the report says why); `layout` as the
+// figures were drawn with.
 void write_report(const std::filesystem::path& dir, const Analysis& a, const StudyData& data,
-                  const std::vector<Figure>& figures, const std::string& figures_note,
-                  const nlohmann::json& provenance);
+                  const FigureLayout& layout, const std::vector<Figure>& figures,
+                  const std::string& figures_note, const nlohmann::json& provenance);
 
 // Everything after the runs: analysis, matrices, figures, report, and results.json last. `log` gets
 // one line per step (nullptr: silent). A missing gnuplot is reported in the report and the
