@@ -16,11 +16,11 @@ cd "$work/elsewhere"
 listed=$("$prefix/bin/lithe" activities | grep -c "plugin 'bddl'")
 [ "$listed" = 100 ] || { echo "lithe activities listed $listed activities, not 100"; exit 1; }
 # The quick start as installed (a transfer study), shortened to keep CI cheap: 2 scratch runs,
-# 4 baselines and 6 transfer runs of 4 episodes.
+# 4 baselines and 6 transfer runs of 4 episodes, and the 2 scratch activities' reference runs.
 "$prefix/bin/lithe" -q run "$prefix/share/lithe/configs/quickstart.yaml" --out results \
   --set train.runs=1 --set train.episodes=4 --set transfer.episodes=4 \
   --set 'transfer.windows=[2, 4]' --set transfer.seeds=1 --set analysis.resamples=100
-[ "$(find results -name result.json | wc -l)" = 12 ] || { find results; exit 1; }
+[ "$(find results -name result.json | wc -l)" = 14 ] || { find results; exit 1; }
 [ -f results/results.json ] && [ -f results/report.html ] || { ls results; exit 1; }
 
 # The Python package, from the moved prefix: its plugins and data found relative to it.
