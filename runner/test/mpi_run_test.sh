@@ -83,7 +83,9 @@ activities:
 simulator: {name: symbolic}
 encoder: {name: hashing, dim: 32}
 learner: {name: ppo, n_steps: 64, batch_size: 32, n_epochs: 2, net_arch_pi: [16], net_arch_vf: [16]}
-train: {episodes: 6, runs: 2}
+# No references: the planner's search on these 8 activities would cost more than the runs
+# (the scratch and transfer studies above cover the references on 2 ranks).
+train: {episodes: 6, runs: 2, references: false}
 transfer: {sources: all, targets: {learned_below: 0}, episodes: 3, windows: [3], seeds: 2}
 encoders: [{name: hashing, dim: 32}]
 analysis: {resamples: 200, head_episodes: 2}
