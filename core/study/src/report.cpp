@@ -262,15 +262,8 @@ const std::vector<std::string> kMatrixPrefixes = {"jump_start_", "ratio_", "fina
 const std::vector<std::string> kFigurePrefixes = {"scratch_", "similarity_", "ratio_",
                                                   "curves_",  "scatter_",    "correlations_"};
 
-}  // namespace
-
-void write_results(const fs::path& dir, const Analysis& a, const StudyData& data,
-                   const nlohmann::json& provenance, const nlohmann::json& metrics) {
-  ojson j;
-  j["lithe_results"] = 1;
-  j["provenance"] = provenance;
-  j["analysis_options"] = options_json(a.options);
-
+// results.json's scratch: each activity's finals and chosen run.
+ojson scratch_json(const Analysis& a) {
   ojson scratch = ojson::object();
   for (const auto& s : a.scratch) {
     ojson finals = ojson::array();
@@ -281,7 +274,80 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
                            {"final_rewards", finals},
                            {"final_over_runs", estimate_json(s.final_over_runs)}};
   }
-  j["scratch"] = scratch;
+  return scratch;
+}
+
+// results.json's correlation: each encoder's, variant's and window's, with the Mantel test.
+ojson correlation_json(const Analysis& a) {
+  ojson corr = ojson::array();
+  for (const auto& c : a.correlation)
+    corr.push_back({{"encoder", c.encoder},
+                    {"variant", c.variant},
+                    {"window", c.window},
+                    {"target", c.target.empty() ? ojson(nullptr) : ojson(c.target)},
+                    {"points", c.points},
+                    {"spearman", estimate_json(c.spearman)},
+                    {"pearson", estimate_json(c.pearson)},
+                    {"slope", num(c.slope)},
+                    {"intercept", num(c.intercept)}});
+  for (size_t i = 0; i < a.correlation.size(); ++i) {
+    const MantelTest& t = a.correlation[i].mantel;
+    if (t.permutations == 0) continue;
+    corr[i]["mantel"] = {{"permutations", t.permutations},
+                         {"seed", t.seed},
+                         {"labels", t.labels},
+                         {"p_greater", num(t.p_greater)},
+                         {"p_two_sided", num(t.p_two_sided)}};
+  }
+  return corr;
+}
+
+// results.json's selection: the most similar source against the best, per target.
+ojson selection_json(const Analysis& a) {
+  ojson sel = ojson::array();
+  for (const auto& s : a.selection) {
+    ojson rows = ojson::array();
+    for (const auto& r : s.rows)
+      rows.push_back({{"target", r.target},
+                      {"most_similar", r.most_similar},
+                      {"best", r.best},
+                      {"hit", r.hit},
+                      {"top5", r.top5},
+                      {"regret", r.regret},
+                      {"random_hit", r.random_hit},
+                      {"random_top5", r.random_top5},
+                      {"random_regret", r.random_regret},
+                      {"best_ratio", estimate_json(r.best_ratio)},
+                      {"most_similar_ratio", estimate_json(r.chosen_ratio)},
+                      {"random_ratio", num(r.random_ratio)},
+                      {"most_similar_overlaps_best", r.chosen_overlaps_best}});
+    sel.push_back({{"encoder", s.encoder},
+                   {"variant", s.variant},
+                   {"window", s.window},
+                   {"targets", s.rows.size()},
+                   {"top1", num(s.top1)},
+                   {"regret", num(s.regret)},
+                   {"random_top1", num(s.random_top1)},
+                   {"random_regret", num(s.random_regret)},
+                   {"top1_ci", estimate_json(s.top1_ci)},
+                   {"top5", estimate_json(s.top5_ci)},
+                   {"random_top5", num(s.random_top5)},
+                   {"regret_ci", estimate_json(s.regret_ci)},
+                   {"rows", rows}});
+  }
+  return sel;
+}
+
+}  // namespace
+
+void write_results(const fs::path& dir, const Analysis& a, const StudyData& data,
+                   const nlohmann::json& provenance, const nlohmann::json& metrics) {
+  ojson j;
+  j["lithe_results"] = 1;
+  j["provenance"] = provenance;
+  j["analysis_options"] = options_json(a.options);
+
+  j["scratch"] = scratch_json(a);
   ojson references = ojson::object();
   for (const auto& r : a.references) references[r.activity] = reference_json(r);
   j["references"] = references;
@@ -327,60 +393,9 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
                    {"probability", estimate_json(i.probability)}});
   j["improvement"] = imp;
 
-  ojson corr = ojson::array();
-  for (const auto& c : a.correlation)
-    corr.push_back({{"encoder", c.encoder},
-                    {"variant", c.variant},
-                    {"window", c.window},
-                    {"target", c.target.empty() ? ojson(nullptr) : ojson(c.target)},
-                    {"points", c.points},
-                    {"spearman", estimate_json(c.spearman)},
-                    {"pearson", estimate_json(c.pearson)},
-                    {"slope", num(c.slope)},
-                    {"intercept", num(c.intercept)}});
-  for (size_t i = 0; i < a.correlation.size(); ++i) {
-    const MantelTest& t = a.correlation[i].mantel;
-    if (t.permutations == 0) continue;
-    corr[i]["mantel"] = {{"permutations", t.permutations},
-                         {"seed", t.seed},
-                         {"labels", t.labels},
-                         {"p_greater", num(t.p_greater)},
-                         {"p_two_sided", num(t.p_two_sided)}};
-  }
-  j["correlation"] = corr;
+  j["correlation"] = correlation_json(a);
 
-  ojson sel = ojson::array();
-  for (const auto& s : a.selection) {
-    ojson rows = ojson::array();
-    for (const auto& r : s.rows)
-      rows.push_back({{"target", r.target},
-                      {"most_similar", r.most_similar},
-                      {"best", r.best},
-                      {"hit", r.hit},
-                      {"top5", r.top5},
-                      {"regret", r.regret},
-                      {"random_hit", r.random_hit},
-                      {"random_top5", r.random_top5},
-                      {"random_regret", r.random_regret},
-                      {"best_ratio", estimate_json(r.best_ratio)},
-                      {"most_similar_ratio", estimate_json(r.chosen_ratio)},
-                      {"random_ratio", num(r.random_ratio)},
-                      {"most_similar_overlaps_best", r.chosen_overlaps_best}});
-    sel.push_back({{"encoder", s.encoder},
-                   {"variant", s.variant},
-                   {"window", s.window},
-                   {"targets", s.rows.size()},
-                   {"top1", num(s.top1)},
-                   {"regret", num(s.regret)},
-                   {"random_top1", num(s.random_top1)},
-                   {"random_regret", num(s.random_regret)},
-                   {"top1_ci", estimate_json(s.top1_ci)},
-                   {"top5", estimate_json(s.top5_ci)},
-                   {"random_top5", num(s.random_top5)},
-                   {"regret_ci", estimate_json(s.regret_ci)},
-                   {"rows", rows}});
-  }
-  j["selection"] = sel;
+  j["selection"] = selection_json(a);
   j["missing"] = a.missing;
   if (!metrics.is_null()) j["metrics"] = metrics;
   write_atomically(dir / "results.json", j.dump(2) + "\n");
