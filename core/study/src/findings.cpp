@@ -13,6 +13,7 @@
 namespace lithe::study {
 
 using detail::fixed;
+using detail::json_real;
 using detail::short_name;
 using nlohmann::json;
 
@@ -27,8 +28,6 @@ constexpr const char* kWindow = "locking_every_window";
 constexpr const char* kMicrowave = "cleaning_microwave_oven";
 constexpr double kTable1Tolerance = 26.4;  // 10% of the reward range, floor -64 to 200
 
-double value(const json& v) { return v.is_number() ? v.get<double>() : NAN; }
-
 std::string interval(double mean, double low, double high, int digits) {
   if (std::isnan(mean)) return "–";
   std::string s = fixed(mean, digits);
@@ -37,7 +36,7 @@ std::string interval(double mean, double low, double high, int digits) {
 }
 
 std::string interval(const json& e, int digits) {
-  return interval(value(e["mean"]), value(e["ci_low"]), value(e["ci_high"]), digits);
+  return interval(json_real(e["mean"]), json_real(e["ci_low"]), json_real(e["ci_high"]), digits);
 }
 
 // The transfer ratio matrices of the first variant, read by name.
@@ -78,9 +77,9 @@ struct Row {
 };
 
 std::string ratio_verdict(const json& e) {
-  if (value(e["ci_low"]) > 1) return "reproduced (interval above 1)";
-  if (value(e["ci_high"]) < 1) return "not reproduced (interval below 1)";
-  return std::isnan(value(e["mean"])) ? "not measured" : "not reproduced (interval includes 1)";
+  if (json_real(e["ci_low"]) > 1) return "reproduced (interval above 1)";
+  if (json_real(e["ci_high"]) < 1) return "not reproduced (interval below 1)";
+  return std::isnan(json_real(e["mean"])) ? "not measured" : "not reproduced (interval includes 1)";
 }
 
 // How far the learned reward is from a random policy and from the planner's return.
@@ -100,7 +99,7 @@ void table1_rows(const json& results, std::vector<Row>& rows) {
           "", "not in this study"};
     if (scratch.contains(p.activity)) {
       const json& s = scratch[p.activity];
-      const double chosen = value(s["final_mean_reward"]);
+      const double chosen = json_real(s["final_mean_reward"]);
       r.measured = "top run " + fixed(chosen, 1) + "; mean over runs " +
                    interval(s["final_over_runs"], 1) + references_text(results, p.activity);
       r.verdict =
@@ -133,7 +132,7 @@ double cupboard_dishes_similarity(const json& m) {
   const auto i = std::find(acts.begin(), acts.end(), kCupboard) - acts.begin();
   const auto j = std::find(acts.begin(), acts.end(), kDishes) - acts.begin();
   const auto n = static_cast<long>(acts.size());
-  return i < n && j < n ? value(m["matrix"][i][j]) : stats::kNaN;
+  return i < n && j < n ? json_real(m["matrix"][i][j]) : stats::kNaN;
 }
 
 void cupboard_dishes_rows(const json& results, const Ratios& ratios, std::vector<Row>& rows) {
@@ -159,7 +158,7 @@ void cupboard_dishes_rows(const json& results, const Ratios& ratios, std::vector
   if (ratios.has(kDishes, kCupboard)) {
     std::vector<std::string> above;
     for (const auto& s : ratios.sources)
-      if (s != kCupboard && value(ratios.cell(s, kCupboard, ratios.longest)["ci_low"]) > 1)
+      if (s != kCupboard && json_real(ratios.cell(s, kCupboard, ratios.longest)["ci_low"]) > 1)
         above.push_back(short_name(s));
     std::string list;
     for (const auto& n : above) list += (list.empty() ? "" : ", ") + n;
@@ -175,7 +174,7 @@ double column_mean(const Ratios& ratios, const std::string& t, uint64_t w) {
   double sum = 0;
   size_t n = 0;
   for (const auto& s : ratios.sources) {
-    const double v = value(ratios.cell(s, t, w)["mean"]);
+    const double v = json_real(ratios.cell(s, t, w)["mean"]);
     if (!std::isnan(v)) {
       sum += v;
       ++n;
@@ -213,8 +212,8 @@ void falling_row(const json& results, std::vector<Row>& rows) {
   if (iqm.contains("80") && iqm.contains("160")) {
     r.measured =
         "IQM over pairs W80 " + interval(iqm["80"], 3) + ", W160 " + interval(iqm["160"], 3);
-    const bool lower = value(iqm["160"]["mean"]) < value(iqm["80"]["mean"]);
-    const bool apart = value(iqm["160"]["ci_high"]) < value(iqm["80"]["ci_low"]);
+    const bool lower = json_real(iqm["160"]["mean"]) < json_real(iqm["80"]["mean"]);
+    const bool apart = json_real(iqm["160"]["ci_high"]) < json_real(iqm["80"]["ci_low"]);
     r.verdict = lower && apart ? "reproduced"
                 : lower        ? "not reproduced (lower, intervals overlap)"
                                : "not reproduced";

@@ -11,13 +11,6 @@ namespace lithe::study::detail {
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
-namespace {
-
-ojson num(double v) { return std::isnan(v) ? ojson(nullptr) : ojson(v); }
-double real(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : stats::kNaN; }
-
-}  // namespace
-
 PlannerOutcome planner_outcome(const nlohmann::json& j) {
   PlannerOutcome p;
   p.result = j.value("result", "none");
@@ -27,7 +20,7 @@ PlannerOutcome planner_outcome(const nlohmann::json& j) {
   p.full_reward = j.value("full_reward", false);
   p.plan_length = j.value("plan_length", uint64_t{0});
   p.steps = j.value("steps", uint64_t{0});
-  p.reward = real(j.value("reward", nlohmann::json()));
+  p.reward = json_real(j.value("reward", nlohmann::json()));
   p.reason = j.value("reason", j.value("reward_reason", ""));
   return p;
 }
@@ -38,7 +31,7 @@ ojson planner_record(const PlannerOutcome& p) {
     j.update(ojson{{"plan_optimal", p.plan_optimal},
                    {"plan_length", p.plan_length},
                    {"steps", p.steps},
-                   {"reward", num(p.reward)},
+                   {"reward", json_number(p.reward)},
                    {"goal_reached", p.goal_reached},
                    {"full_reward", p.full_reward}});
   if (!p.reason.empty()) j[p.plan_found ? "reward_reason" : "reason"] = p.reason;
@@ -84,10 +77,10 @@ ojson reference_json(const ReferenceResult& r) {
             {"use_mask", false},
             {"episodes", r.episodes},
             {"reward",
-             {{"mean", num(r.random_reward.value)},
-              {"ci_low", num(r.random_reward.low)},
-              {"ci_high", num(r.random_reward.high)}}},
-            {"success_rate", num(r.random_success)}}},
+             {{"mean", json_number(r.random_reward.value)},
+              {"ci_low", json_number(r.random_reward.low)},
+              {"ci_high", json_number(r.random_reward.high)}}},
+            {"success_rate", json_number(r.random_success)}}},
           {"planner", planner_record(r.planner)}};
 }
 
@@ -98,10 +91,10 @@ ReferenceResult reference_from_json(const std::string& activity, const nlohmann:
   const nlohmann::json random = j.value("random_policy", nlohmann::json::object());
   r.episodes = random.value("episodes", uint64_t{0});
   const nlohmann::json reward = random.value("reward", nlohmann::json::object());
-  r.random_reward = {real(reward.value("mean", nlohmann::json())),
-                     real(reward.value("ci_low", nlohmann::json())),
-                     real(reward.value("ci_high", nlohmann::json()))};
-  r.random_success = real(random.value("success_rate", nlohmann::json()));
+  r.random_reward = {json_real(reward.value("mean", nlohmann::json())),
+                     json_real(reward.value("ci_low", nlohmann::json())),
+                     json_real(reward.value("ci_high", nlohmann::json()))};
+  r.random_success = json_real(random.value("success_rate", nlohmann::json()));
   r.planner = planner_outcome(j.value("planner", nlohmann::json::object()));
   return r;
 }

@@ -55,10 +55,10 @@ std::string matrix_csv(const std::vector<std::string>& rows, const std::vector<s
 
 // --- JSON ------------------------------------------------------------------------------------
 
-ojson num(double v) { return std::isnan(v) ? ojson(nullptr) : ojson(v); }
-
 ojson estimate_json(const Estimate& e) {
-  return {{"mean", num(e.value)}, {"ci_low", num(e.low)}, {"ci_high", num(e.high)}};
+  return {{"mean", json_number(e.value)},
+          {"ci_low", json_number(e.low)},
+          {"ci_high", json_number(e.high)}};
 }
 
 ojson matrix_json(const EstimateMatrix& m) {
@@ -66,9 +66,9 @@ ojson matrix_json(const EstimateMatrix& m) {
   for (const auto& row : m) {
     ojson a = ojson::array(), b = ojson::array(), c = ojson::array();
     for (const auto& e : row) {
-      a.push_back(num(e.value));
-      b.push_back(num(e.low));
-      c.push_back(num(e.high));
+      a.push_back(json_number(e.value));
+      b.push_back(json_number(e.low));
+      c.push_back(json_number(e.high));
     }
     mean.push_back(a);
     low.push_back(b);
@@ -108,9 +108,9 @@ ojson decisive_json(const Analysis& a, const VariantMeasures& m) {
     for (const auto& p : ratios_excluding_one(a, mat))
       list.push_back({{"source", p.source},
                       {"target", p.target},
-                      {"mean", num(p.estimate.value)},
-                      {"ci_low", num(p.estimate.low)},
-                      {"ci_high", num(p.estimate.high)}});
+                      {"mean", json_number(p.estimate.value)},
+                      {"ci_low", json_number(p.estimate.low)},
+                      {"ci_high", json_number(p.estimate.high)}});
     j[std::to_string(w)] = list;
   }
   return j;
@@ -126,8 +126,8 @@ ojson baseline_json(const std::vector<BaselineMeasures>& bs) {
   ojson j = ojson::object();
   for (const auto& b : bs) {
     ojson censored = ojson::object();
-    for (const auto& [w, c] : b.censored) censored[std::to_string(w)] = num(c);
-    j[b.target] = {{"threshold", num(b.threshold)},
+    for (const auto& [w, c] : b.censored) censored[std::to_string(w)] = json_number(c);
+    j[b.target] = {{"threshold", json_number(b.threshold)},
                    {"threshold_episodes", by_window(b.threshold_episodes)},
                    {"threshold_steps", by_window(b.threshold_steps)},
                    {"censored", censored},
@@ -141,7 +141,7 @@ ojson similarity_json(const SimilarityMatrix& s) {
   ojson m = ojson::array();
   for (const auto& row : s.values) {
     ojson r = ojson::array();
-    for (double v : row) r.push_back(num(v));
+    for (double v : row) r.push_back(json_number(v));
     m.push_back(r);
   }
   return {{"activities", s.activities}, {"matrix", m}};
@@ -267,8 +267,8 @@ ojson scratch_json(const Analysis& a) {
   ojson scratch = ojson::object();
   for (const auto& s : a.scratch) {
     ojson finals = ojson::array();
-    for (double f : s.finals) finals.push_back(num(f));
-    scratch[s.activity] = {{"final_mean_reward", num(s.final_mean_reward)},
+    for (double f : s.finals) finals.push_back(json_number(f));
+    scratch[s.activity] = {{"final_mean_reward", json_number(s.final_mean_reward)},
                            {"chosen_run", s.chosen_run},
                            {"runs", s.runs},
                            {"final_rewards", finals},
@@ -288,16 +288,16 @@ ojson correlation_json(const Analysis& a) {
                     {"points", c.points},
                     {"spearman", estimate_json(c.spearman)},
                     {"pearson", estimate_json(c.pearson)},
-                    {"slope", num(c.slope)},
-                    {"intercept", num(c.intercept)}});
+                    {"slope", json_number(c.slope)},
+                    {"intercept", json_number(c.intercept)}});
   for (size_t i = 0; i < a.correlation.size(); ++i) {
     const MantelTest& t = a.correlation[i].mantel;
     if (t.permutations == 0) continue;
     corr[i]["mantel"] = {{"permutations", t.permutations},
                          {"seed", t.seed},
                          {"labels", t.labels},
-                         {"p_greater", num(t.p_greater)},
-                         {"p_two_sided", num(t.p_two_sided)}};
+                         {"p_greater", json_number(t.p_greater)},
+                         {"p_two_sided", json_number(t.p_two_sided)}};
   }
   return corr;
 }
@@ -319,19 +319,19 @@ ojson selection_json(const Analysis& a) {
                       {"random_regret", r.random_regret},
                       {"best_ratio", estimate_json(r.best_ratio)},
                       {"most_similar_ratio", estimate_json(r.chosen_ratio)},
-                      {"random_ratio", num(r.random_ratio)},
+                      {"random_ratio", json_number(r.random_ratio)},
                       {"most_similar_overlaps_best", r.chosen_overlaps_best}});
     sel.push_back({{"encoder", s.encoder},
                    {"variant", s.variant},
                    {"window", s.window},
                    {"targets", s.rows.size()},
-                   {"top1", num(s.top1)},
-                   {"regret", num(s.regret)},
-                   {"random_top1", num(s.random_top1)},
-                   {"random_regret", num(s.random_regret)},
+                   {"top1", json_number(s.top1)},
+                   {"regret", json_number(s.regret)},
+                   {"random_top1", json_number(s.random_top1)},
+                   {"random_regret", json_number(s.random_regret)},
                    {"top1_ci", estimate_json(s.top1_ci)},
                    {"top5", estimate_json(s.top5_ci)},
-                   {"random_top5", num(s.random_top5)},
+                   {"random_top5", json_number(s.random_top5)},
                    {"regret_ci", estimate_json(s.regret_ci)},
                    {"rows", rows}});
   }

@@ -20,6 +20,12 @@ using stats::Estimate;
 
 namespace detail {
 
+nlohmann::ordered_json json_number(double v) {
+  return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v);
+}
+
+double json_real(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : stats::kNaN; }
+
 void write_atomically(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
   host::write_file_atomic(path, text);

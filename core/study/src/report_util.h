@@ -3,11 +3,16 @@
 #define LITHE_STUDY_SRC_REPORT_UTIL_H_
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "lithe/study/analysis.h"
 
 namespace lithe::study::detail {
+
+// A measure in results.json: NaN (not measured) as null, and back.
+nlohmann::ordered_json json_number(double v);
+double json_real(const nlohmann::json& v);
 
 // Makes `path`'s folder and writes `text` there with host::write_file_atomic: complete or
 // absent, synced; a failure is a host::WriteError naming the file and the OS error.
