@@ -45,3 +45,8 @@ transfer:
 encoders:
   - {name: wordnet}
   - {name: hashing}
+# The transfer ratio's zero: the paper's -64 (64 invalid actions) is not the lowest reward of
+# every activity, since undoing a subgoal the start state satisfied costs reward too (in the
+# real run 11% of the episodes fell below -64, 12 targets' baselines had no positive area and so
+# no ratio). -max_steps - reward_scale = -264 bounds every activity (docs/findings.md).
+analysis: {reward_floor: -264}

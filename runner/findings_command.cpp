@@ -1,9 +1,12 @@
-// lithe findings DIR [--into FILE]: the paper's claims checked against a study's results.json
-// (docs/findings.md's generated section), printed, or written between the markers of FILE.
+// lithe findings DIR [--into FILE] [--block NAME] [--parts claims,similarity]: the paper's claims
+// and the similarity answer from a study's results.json (docs/findings.md's generated sections),
+// printed, or written between the markers of FILE's block NAME.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "cli.h"
 #include "lithe/host/files.h"
@@ -15,7 +18,8 @@ namespace lithe::runner {
 namespace {
 
 struct FindingsArgs {
-  std::string dir, into;
+  std::string dir, into, block;
+  std::vector<std::string> parts{"claims", "similarity"};
 };
 
 int findings(const FindingsArgs& args) {
@@ -29,14 +33,17 @@ int findings(const FindingsArgs& args) {
   } catch (const nlohmann::json::exception& e) {
     throw InvalidArgument(file.string() + ": not JSON (" + e.what() + ")");
   }
-  const std::string section = study::findings_markdown(results, args.dir);
+  study::FindingsParts parts{false, false};
+  for (const auto& p : args.parts) (p == "claims" ? parts.claims : parts.similarity) = true;
+  const std::string section = study::findings_markdown(results, args.dir, parts);
   if (args.into.empty()) {
     std::cout << section;
     return kExitOk;
   }
   const std::string before = fs::exists(args.into) ? host::read_text(args.into) : "";
-  host::write_file_atomic(args.into, study::replace_findings(before, section));
-  std::cout << "findings: " << args.into << " (between its lithe findings markers)\n";
+  host::write_file_atomic(args.into, study::replace_findings(before, section, args.block));
+  std::cout << "findings: " << args.into << " (between its " << study::findings_begin(args.block)
+            << " markers)\n";
   return kExitOk;
 }
 
@@ -53,6 +60,15 @@ void add_findings_command(CLI::App& app, Context&, Action& run) {
                   "write the section between the findings markers of this markdown file "
                   "(appended with markers when it has none) instead of printing it")
       ->type_name("FILE");
+  cmd->add_option("--block", args->block,
+                  "the named block of FILE to write (<!-- lithe findings NAME: begin ... -->), one "
+                  "per study; default the unnamed one")
+      ->type_name("NAME");
+  cmd->add_option("--parts", args->parts,
+                  "which parts: claims (the paper's claims table), similarity (did similarity "
+                  "predict transfer, per encoder); default both")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"claims", "similarity"}));
   cmd->callback([&run, args] { run = [args] { return findings(*args); }; });
 }
 

@@ -1,6 +1,7 @@
 // lithe report DIR: redraws results.json, the matrices, the figures and the report of a study
 // folder from its inputs (curves.csv, similarity.csv, failures.csv) alone.
 #include <charconv>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -19,7 +20,7 @@ namespace {
 struct ReportArgs {
   std::string dir;
   std::vector<std::string> windows;
-  std::string resamples, seed;
+  std::string resamples, seed, reward_floor;
 };
 
 // An integer of at least `min`, or InvalidArgument in the words of the spec's validation.
@@ -32,6 +33,15 @@ uint64_t count_arg(const std::string& option, const std::string& text, int64_t m
     throw InvalidArgument(option + ": " + text + " is out of range [" + std::to_string(min) +
                           ", inf]");
   return static_cast<uint64_t>(v);
+}
+
+// A finite number, or InvalidArgument naming the option.
+double real_arg(const std::string& option, const std::string& text) {
+  double v = 0;
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || p != text.data() + text.size() || ec != std::errc() || !std::isfinite(v))
+    throw InvalidArgument(option + ": expected a finite number, got '" + text + "'");
+  return v;
 }
 
 std::optional<std::vector<uint64_t>> windows_arg(const std::vector<std::string>& texts) {
@@ -84,6 +94,10 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
       ->type_name("N");
   cmd->add_option("--seed", args->seed, "bootstrap seed (default: as recorded, else the spec's)")
       ->type_name("S");
+  cmd->add_option("--reward-floor", args->reward_floor,
+                  "the lowest possible episode reward, the transfer ratio's zero (default: as "
+                  "recorded, else the spec's analysis.reward_floor, else the paper's -64)")
+      ->type_name("F");
   cmd->callback([&ctx, &run, args] {
     run = [&ctx, args] {
       namespace fs = std::filesystem;
@@ -96,12 +110,16 @@ void add_report_command(CLI::App& app, Context& ctx, Action& run) {
                                  : std::optional(count_arg("--resamples", args->resamples, 1));
       const auto seed =
           args->seed.empty() ? std::nullopt : std::optional(count_arg("--seed", args->seed, 0));
+      const auto floor = args->reward_floor.empty()
+                             ? std::nullopt
+                             : std::optional(real_arg("--reward-floor", args->reward_floor));
       // What an earlier results.json of this spec recorded is kept: the provenance of the
       // runs, their metrics, and the options, so a redraw computes the same numbers.
       study::FolderInputs in = study::read_report_folder(dir);
       if (windows) in.options.windows = *windows;
       if (resamples) in.options.bootstrap.resamples = *resamples;
       if (seed) in.options.bootstrap.seed = *seed;
+      if (floor) in.options.reward_floor = *floor;
       study::check_windows(in, in.options.windows,
                            windows ? "--windows" : "the recorded analysis_options.windows");
       auto out = study::write_outputs(dir, in.data, in.options, in.provenance,

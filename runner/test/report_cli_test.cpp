@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -49,6 +50,44 @@ TEST_CASE("lithe report redraws every output of a study folder from its inputs",
                          "LITHE_GNUPLOT=lithe-no-such-gnuplot");  // numbers only
   REQUIRE(again.exit_code == 0);
   CHECK(read_file(dir / "results.json") == before);
+}
+
+TEST_CASE("lithe report --reward-floor moves the ratio's zero, and a redraw keeps it",
+          "[cli][report]") {
+  const fs::path dir = folder("floor");
+  lithe::study::write_inputs(dir, lithe::test::synthetic_study());
+  const std::string numbers_only = "LITHE_GNUPLOT=lithe-no-such-gnuplot";
+  REQUIRE(run_lithe("-q report " + dir.string() + " --windows 20 40 --resamples 50", numbers_only)
+              .exit_code == 0);
+  const auto paper = nlohmann::json::parse(read_file(dir / "results.json"));
+  CHECK(paper["analysis_options"]["reward_floor"] == -64.0);
+  auto r = run_lithe("-q report " + dir.string() + " --reward-floor -264", numbers_only);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto low = nlohmann::json::parse(read_file(dir / "results.json"));
+  CHECK(low["analysis_options"]["reward_floor"] == -264.0);
+  CHECK(low["reward_floor_check"]["floor"] == -264.0);
+  CHECK(low["reward_floor_check"]["below"] == 0);
+  CHECK(low["reward_floor_check"]["episodes"] == paper["reward_floor_check"]["episodes"]);
+  // A lower zero pulls every ratio towards 1.
+  const auto& at_64 = paper["transfer"]["ratio"]["40"]["mean"];
+  const auto& at_264 = low["transfer"]["ratio"]["40"]["mean"];
+  size_t compared = 0;
+  for (size_t i = 0; i < at_64.size(); ++i)
+    for (size_t k = 0; k < at_64[i].size(); ++k) {
+      if (at_64[i][k].is_null()) continue;
+      CHECK(std::abs(at_264[i][k].get<double>() - 1) < std::abs(at_64[i][k].get<double>() - 1));
+      ++compared;
+    }
+  CHECK(compared == 4);
+  REQUIRE(run_lithe("-q report " + dir.string(), numbers_only).exit_code == 0);
+  CHECK(nlohmann::json::parse(
+            read_file(dir / "results.json"))["analysis_options"]["reward_floor"] == -264.0);
+  for (const char* bad : {"low", "-64x", "inf"}) {
+    auto b = run_lithe("report " + dir.string() + " --reward-floor " + bad);
+    CHECK(b.exit_code == 2);
+    CHECK_THAT(b.err, Catch::Contains("--reward-floor: expected a finite number"));
+  }
 }
 
 TEST_CASE("lithe report refuses a folder without curves or with malformed ones", "[cli][report]") {

@@ -310,5 +310,17 @@ TEST_CASE("a study's planner column is lithe solve's, and the report and finding
   REQUIRE(findings.exit_code == 0);
   CHECK_THAT(findings.out, Catch::Contains("random policy ") &&
                                Catch::Contains("planner " + steps + " steps (return 200.0)"));
+  // Only the similarity part, into a named block: this study has no transfer, and says so.
+  const fs::path doc = dir / "findings.md";
+  const auto part = run_lithe("findings " + out.string() + " --parts similarity --block refs " +
+                              "--into " + doc.string());
+  REQUIRE(part.exit_code == 0);
+  const std::string written = lithe::test::read_file(doc);
+  CHECK_THAT(written, Catch::Contains("<!-- lithe findings refs: begin") &&
+                          Catch::Contains("No answer in this results.json") &&
+                          !Catch::Contains("Verdict rules"));
+  const auto bad = run_lithe("findings " + out.string() + " --parts claims,tables");
+  CHECK(bad.exit_code != 0);
+  CHECK_THAT(bad.err, Catch::Contains("tables") && Catch::Contains("similarity"));
   fs::remove_all(dir);
 }

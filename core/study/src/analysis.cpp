@@ -279,10 +279,13 @@ std::vector<BaselineMeasures> baseline_measures(const Indexed& ix, const Analysi
   return out;
 }
 
-// The interquartile mean of the ratio over the measured pairs, with its interval over seeds.
+// The interquartile mean of the ratio over the measured pairs (those with a defined ratio: a
+// target whose scratch area is not positive has none), with its interval over seeds.
 Estimate ratio_iqm(const std::vector<PairData>& ps, const stats::BootstrapOptions& stream) {
   Tasks tasks;
-  for (const auto& p : ps) tasks.push_back({p.transfer.area, p.scratch.area});
+  for (const auto& p : ps)
+    if (!std::isnan(detail::ratio_of_means(p.transfer.area, p.scratch.area)))
+      tasks.push_back({p.transfer.area, p.scratch.area});
   return stats::bootstrap_per_task(
       tasks,
       {mean_ratio,
@@ -542,12 +545,30 @@ std::vector<PairEstimate> ratios_excluding_one(const Analysis& a, const Estimate
   return above;
 }
 
+namespace {
+
+FloorCheck check_floor(const StudyData& data, double floor) {
+  FloorCheck f;
+  for (const Curve& c : data.curves) {
+    if (c.study != Phase::transfer) continue;
+    for (double r : c.reward) {
+      ++f.episodes;
+      f.below += r < floor;
+      if (!(r >= f.lowest)) f.lowest = r;  // the first, then any lower
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
 Analysis analyze(const StudyData& data, const AnalysisOptions& opt) {
   for (uint64_t w : opt.windows)
     if (w == 0) throw InvalidArgument("a transfer window must be at least 1 episode");
   if (opt.head_episodes == 0) throw InvalidArgument("head_episodes must be at least 1");
   Analysis a;
   a.options = opt;
+  a.floor_check = check_floor(data, opt.reward_floor);
   const Indexed ix = index_curves(data);
   a.scratch = analyze_scratch(data, ix, opt);
   a.references = analyze_references(data, opt);

@@ -16,6 +16,7 @@
 #include "lithe_git_revision.h"
 #include "references.h"
 #include "report_util.h"
+#include "summary.h"
 
 namespace lithe::study {
 
@@ -346,6 +347,10 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
   j["lithe_results"] = 1;
   j["provenance"] = provenance;
   j["analysis_options"] = options_json(a.options);
+  j["reward_floor_check"] = {{"floor", a.options.reward_floor},
+                             {"episodes", a.floor_check.episodes},
+                             {"below", a.floor_check.below},
+                             {"lowest", json_number(a.floor_check.lowest)}};
 
   j["scratch"] = scratch_json(a);
   ojson references = ojson::object();
@@ -396,6 +401,9 @@ void write_results(const fs::path& dir, const Analysis& a, const StudyData& data
   j["correlation"] = correlation_json(a);
 
   j["selection"] = selection_json(a);
+  // The summary's answer in words (what `lithe findings` quotes), read as the report reads it.
+  const detail::Summary summary = detail::summarize(a);
+  j["summary"] = {{"scope", summary.scope}, {"encoders", summary.encoders}};
   j["missing"] = a.missing;
   if (!metrics.is_null()) j["metrics"] = metrics;
   write_atomically(dir / "results.json", j.dump(2) + "\n");

@@ -231,8 +231,15 @@ void options_section(ReportDoc& doc, const Analysis& a, const StudyData& data) {
   } else {
     os << ", transfer and scratch seeds resampled independently per pair. "
        << "Rewards shifted by the lowest possible episode reward " << number(o.reward_floor)
-       << " for the transfer ratio; jump-start and final-window gain over " << o.head_episodes
-       << " episodes. ";
+       << " for the transfer ratio";
+    const FloorCheck& f = a.floor_check;
+    if (f.below)
+      os << " (" << f.below << " of the " << f.episodes << " transfer-phase episodes lie below it, "
+         << "the lowest at " << number(f.lowest)
+         << ": their areas count negative, and a target whose scratch area is not positive has "
+            "no ratio; at 64 steps -264, -max_steps - reward_scale, bounds every activity: "
+            "analysis.reward_floor, or lithe report --reward-floor)";
+    os << "; jump-start and final-window gain over " << o.head_episodes << " episodes. ";
   }
   os << "Formulas: docs/analysis.md.";
   doc.add(paragraph(os.str()));

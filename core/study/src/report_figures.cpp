@@ -612,28 +612,38 @@ void gnuplot_on(const fs::path& figdir, const std::string& script, const std::st
 
 // Runs gnuplot on the script in the figures folder and checks that every figure was written.
 // figures.gp draws them all (what restyling a figure edits); they are drawn by one gnuplot per
-// core, each on its share of them (figures_K.gp), as a large study has a hundred.
+// core, each on its share of them (figures_K.gp), as a large study has a hundred. The shares'
+// scripts and logs go once drawn (their logs joined in gnuplot.log), so the folder holds the same
+// files for any core count; a failed share's stay, for its log.
 void run_gnuplot(const fs::path& figdir, const Script& sc) {
-  write_atomically(figdir / "data" / "figures.gp", sc.text());
+  const fs::path data = figdir / "data";
+  write_atomically(data / "figures.gp", sc.text());
   const size_t parts =
       std::min(sc.figures().size(), static_cast<size_t>(std::max(1, default_threads())));
+  auto share = [](const char* stem, size_t k, const char* ext) {
+    return std::string(stem) + "_" + std::to_string(k + 1) + ext;
+  };
   if (parts <= 1) {
     gnuplot_on(figdir, "figures.gp", "gnuplot.log");
   } else {
     for (size_t k = 0; k < parts; ++k)
-      write_atomically(figdir / "data" / ("figures_" + std::to_string(k + 1) + ".gp"),
-                       sc.text(k, parts));
+      write_atomically(data / share("figures", k, ".gp"), sc.text(k, parts));
     detail::parallel_for(parts, static_cast<int>(parts), [&](size_t k) {
-      const std::string n = std::to_string(k + 1);
-      gnuplot_on(figdir, "figures_" + n + ".gp", "gnuplot_" + n + ".log");
+      gnuplot_on(figdir, share("figures", k, ".gp"), share("gnuplot", k, ".log"));
     });
+    std::string log;
+    for (size_t k = 0; k < parts; ++k) {
+      log += host::read_text(data / share("gnuplot", k, ".log"));
+      fs::remove(data / share("gnuplot", k, ".log"));
+      fs::remove(data / share("figures", k, ".gp"));
+    }
+    write_atomically(data / "gnuplot.log", log);
   }
-  const fs::path log = figdir / "data" / (parts <= 1 ? "gnuplot.log" : "gnuplot_*.log");
   for (const auto& f : sc.figures())
     for (const char* ext : {".svg", ".png"})
       if (!fs::exists(figdir / (f.name + ext)) || fs::file_size(figdir / (f.name + ext)) == 0)
         throw Error("gnuplot wrote no " + (figdir / (f.name + ext)).string() +
-                    " (log: " + log.string() + ")");
+                    " (log: " + (data / "gnuplot.log").string() + ")");
 }
 
 }  // namespace

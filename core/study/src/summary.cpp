@@ -61,6 +61,29 @@ std::string p_text(double p, uint64_t permutations) {
   return os.str();
 }
 
+// "; within each target (91 targets, ...): median rho 0.05, 12 with an interval above 0 and 3
+// below 0": the per-target correlations (the histogram figure) in words; empty with none.
+std::string within_targets(const Analysis& a, const std::string& e, const std::string& v,
+                           uint64_t w) {
+  std::vector<double> rho;
+  size_t above = 0, below = 0;
+  for (const auto& c : a.correlation) {
+    if (c.encoder != e || c.variant != v || c.window != w || c.target.empty()) continue;
+    if (std::isnan(c.spearman.value)) continue;
+    rho.push_back(c.spearman.value);
+    above += c.spearman.low > 0;
+    below += c.spearman.high < 0;
+  }
+  if (rho.empty()) return "";
+  std::sort(rho.begin(), rho.end());
+  const size_t n = rho.size();
+  const double median = n % 2 ? rho[n / 2] : (rho[n / 2 - 1] + rho[n / 2]) / 2;
+  return "; within each target (" + std::to_string(n) +
+         " targets, its sources' pairs): median rho " + fixed(median, 2) + ", " +
+         std::to_string(above) + " with an interval above 0 and " + std::to_string(below) +
+         " below 0";
+}
+
 std::string encoder_sentence(const Analysis& a, const std::string& e, const std::string& v,
                              uint64_t w) {
   const Correlation* c = pooled(a, e, v, w);
@@ -76,13 +99,14 @@ std::string encoder_sentence(const Analysis& a, const std::string& e, const std:
          : verdict == "no evidence" ? "no evidence that similarity predicted transfer"
                                     : "weak evidence that similarity predicted transfer")
      << ": Spearman rho = " << with_interval(c->spearman, 2) << " over " << c->points << " pairs, "
-     << p_text(c->mantel.p_greater, c->mantel.permutations);
+     << p_text(c->mantel.p_greater, c->mantel.permutations) << within_targets(a, e, v, w);
   if (s && !s->rows.empty()) {
     const double hits = s->top1 * static_cast<double>(s->rows.size());
     os << "; the most similar source was the best for "
        << fixed(hits, std::abs(hits - std::round(hits)) < 1e-9 ? 0 : 1) << " of the "
        << s->rows.size() << " targets (top-1 " << with_interval(s->top1_ci, 2)
-       << ", a random source " << fixed(s->random_top1, 2) << "), regret "
+       << ", a random source " << fixed(s->random_top1, 2) << "; top-5 "
+       << with_interval(s->top5_ci, 2) << ", random " << fixed(s->random_top5, 2) << "), regret "
        << with_interval(s->regret_ci, 3) << " against " << fixed(s->random_regret, 3)
        << " for a random source";
   }

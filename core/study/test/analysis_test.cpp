@@ -83,6 +83,37 @@ TEST_CASE("transfer measures of a jump-start that is then forgotten", "[analysis
   CHECK(a.missing.empty());
 }
 
+TEST_CASE("rewards below the floor: counted, a target without a positive area has no ratio",
+          "[analysis]") {
+  // Target t: scratch at the floor of -64 with one episode at -100 (area -36 per run, not
+  // positive); target u: scratch -54 (area 10 per episode). Source s transfers to both at -44.
+  StudyData d;
+  for (uint64_t k = 0; k < 3; ++k) {
+    d.curves.push_back(curve("transfer", "", "t", kScratchVariant, k, 160, -64, 1, -100));
+    d.curves.push_back(curve("transfer", "s", "t", "default", k, 160, -44));
+    d.curves.push_back(curve("transfer", "", "u", kScratchVariant, k, 160, -54));
+    d.curves.push_back(curve("transfer", "s", "u", "default", k, 160, -44));
+  }
+  d.curves.push_back(curve("scratch", "", "s", kScratchVariant, 0, 160, -90));  // not counted
+  Analysis a = analyze(d, options());
+  CHECK(a.floor_check.episodes == 4 * 3 * 160);
+  CHECK(a.floor_check.below == 3);  // the scratch study's episodes are not transfer-phase ones
+  CHECK(a.floor_check.lowest == -100);
+  REQUIRE(a.targets == std::vector<std::string>{"t", "u"});
+  const auto& m = a.transfer[0];
+  CHECK(std::isnan(m.ratio.at(160)[0][0].value));
+  CHECK(m.ratio.at(160)[0][1].value == Approx(2.0));
+  // The IQM is over the pairs that have a ratio: u's alone.
+  CHECK(m.ratio_iqm.at(160).value == Approx(2.0));
+  // With the floor at -264 every area is positive and both targets have ratios.
+  AnalysisOptions low = options();
+  low.reward_floor = -264;
+  const Analysis b = analyze(d, low);
+  CHECK(b.floor_check.below == 0);
+  CHECK(b.transfer[0].ratio.at(160)[0][0].value == Approx(220.0 * 160 / (200.0 * 160 - 36)));
+  CHECK(b.transfer[0].ratio.at(160)[0][1].value == Approx(220.0 / 210.0));
+}
+
 TEST_CASE("seed spread gives an interval around the ratio of mean areas", "[analysis]") {
   StudyData d;
   const double transfer_level[] = {-54, -52, -50}, scratch_level[] = {-56, -54, -52};

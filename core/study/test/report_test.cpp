@@ -139,6 +139,14 @@ TEST_CASE("write_outputs writes results.json, matrices, figures and the report",
     CHECK(html.find(f.caption) != std::string::npos);
   }
   CHECK(html.find("data:image/png;base64,iVBORw0KGgo") != std::string::npos);
+  // Drawn by one gnuplot per core, the folder keeps only figures.gp and one log: the same files
+  // for any core count.
+  CHECK(fs::exists(dir / "figures" / "data" / "figures.gp"));
+  CHECK(fs::exists(dir / "figures" / "data" / "gnuplot.log"));
+  for (const auto& e : fs::directory_iterator(dir / "figures" / "data")) {
+    const std::string name = e.path().filename().string();
+    CHECK_FALSE((name.rfind("figures_", 0) == 0 || name.rfind("gnuplot_", 0) == 0));
+  }
 }
 
 TEST_CASE("a missing gnuplot is a clear note and the numbers are still written", "[report]") {

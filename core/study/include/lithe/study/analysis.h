@@ -194,8 +194,16 @@ struct Selection {
   double random_top5 = stats::kNaN;
 };
 
+// How the transfer phase's episode rewards sit against `reward_floor`: below it an episode's area
+// counts negative (a reward undoing subgoals the start state satisfied goes below -max_steps).
+struct FloorCheck {
+  size_t episodes = 0, below = 0;  // transfer-phase episodes, and those below the floor
+  double lowest = stats::kNaN;     // their lowest reward
+};
+
 struct Analysis {
   AnalysisOptions options;
+  FloorCheck floor_check;
   std::vector<ScratchResult> scratch;
   std::vector<ReferenceResult> references;              // one per Reference of the data
   std::vector<std::string> sources, targets, variants;  // transfer design, first-seen order

@@ -9,17 +9,28 @@
 
 namespace lithe::study {
 
+// Which parts a section has: the paper's claims table, and the answer to "did similarity
+// predict transfer?" per encoder (results.json's summary sentences).
+struct FindingsParts {
+  bool claims = true, similarity = true;
+};
+
 // The markdown section (no markers) for a results.json's content; `source` names it (the
 // folder) in the section's first line. Claims whose activities the study lacks say "not in this
 // study". Throws InvalidArgument when `results` is not a study's results.json.
-std::string findings_markdown(const nlohmann::json& results, const std::string& source);
+std::string findings_markdown(const nlohmann::json& results, const std::string& source,
+                              const FindingsParts& parts = {});
 
-// `document` with the text between kFindingsBegin and kFindingsEnd replaced by `section`
-// (markers kept); the markers appended when the document has none. Throws InvalidArgument when
-// only one marker is there or they are out of order.
-constexpr const char* kFindingsBegin = "<!-- lithe findings: begin (generated, do not edit) -->";
-constexpr const char* kFindingsEnd = "<!-- lithe findings: end -->";
-std::string replace_findings(const std::string& document, const std::string& section);
+// The markers of a generated block: "<!-- lithe findings: begin ..." for the unnamed block,
+// "<!-- lithe findings NAME: begin ..." for a named one (a document holds one block per study).
+std::string findings_begin(const std::string& block = "");
+std::string findings_end(const std::string& block = "");
+
+// `document` with the text between block `block_name`'s markers replaced by `section` (markers
+// kept); the markers appended when the document has none. Throws InvalidArgument when only one
+// marker is there or they are out of order.
+std::string replace_findings(const std::string& document, const std::string& section,
+                             const std::string& block_name = "");
 
 }  // namespace lithe::study
 
