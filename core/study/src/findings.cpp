@@ -28,15 +28,9 @@ constexpr const char* kWindow = "locking_every_window";
 constexpr const char* kMicrowave = "cleaning_microwave_oven";
 constexpr double kTable1Tolerance = 26.4;  // 10% of the reward range, floor -64 to 200
 
-std::string interval(double mean, double low, double high, int digits) {
-  if (std::isnan(mean)) return "–";
-  std::string s = fixed(mean, digits);
-  if (!std::isnan(low)) s += " [" + fixed(low, digits) + ", " + fixed(high, digits) + "]";
-  return s;
-}
-
+// "1.22 [1.15, 1.29]" from results.json's {mean, ci_low, ci_high}, as the report writes it.
 std::string interval(const json& e, int digits) {
-  return interval(json_real(e["mean"]), json_real(e["ci_low"]), json_real(e["ci_high"]), digits);
+  return detail::with_interval(detail::estimate_of(e), digits);
 }
 
 // The transfer ratio matrices of the first variant, read by name.

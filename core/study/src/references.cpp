@@ -76,10 +76,7 @@ ojson reference_json(const ReferenceResult& r) {
            {{"learner", "random"},
             {"use_mask", false},
             {"episodes", r.episodes},
-            {"reward",
-             {{"mean", json_number(r.random_reward.value)},
-              {"ci_low", json_number(r.random_reward.low)},
-              {"ci_high", json_number(r.random_reward.high)}}},
+            {"reward", estimate_json(r.random_reward)},
             {"success_rate", json_number(r.random_success)}}},
           {"planner", planner_record(r.planner)}};
 }
@@ -90,10 +87,7 @@ ReferenceResult reference_from_json(const std::string& activity, const nlohmann:
   r.seed = j.value("seed", int64_t{0});
   const nlohmann::json random = j.value("random_policy", nlohmann::json::object());
   r.episodes = random.value("episodes", uint64_t{0});
-  const nlohmann::json reward = random.value("reward", nlohmann::json::object());
-  r.random_reward = {json_real(reward.value("mean", nlohmann::json())),
-                     json_real(reward.value("ci_low", nlohmann::json())),
-                     json_real(reward.value("ci_high", nlohmann::json()))};
+  r.random_reward = estimate_of(random.value("reward", nlohmann::json::object()));
   r.random_success = json_real(random.value("success_rate", nlohmann::json()));
   r.planner = planner_outcome(j.value("planner", nlohmann::json::object()));
   return r;

@@ -56,12 +56,6 @@ std::string matrix_csv(const std::vector<std::string>& rows, const std::vector<s
 
 // --- JSON ------------------------------------------------------------------------------------
 
-ojson estimate_json(const Estimate& e) {
-  return {{"mean", json_number(e.value)},
-          {"ci_low", json_number(e.low)},
-          {"ci_high", json_number(e.high)}};
-}
-
 ojson matrix_json(const EstimateMatrix& m) {
   ojson mean = ojson::array(), low = ojson::array(), high = ojson::array();
   for (const auto& row : m) {

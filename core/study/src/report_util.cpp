@@ -26,6 +26,19 @@ nlohmann::ordered_json json_number(double v) {
 
 double json_real(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : stats::kNaN; }
 
+nlohmann::ordered_json estimate_json(const Estimate& e) {
+  return {{"mean", json_number(e.value)},
+          {"ci_low", json_number(e.low)},
+          {"ci_high", json_number(e.high)}};
+}
+
+Estimate estimate_of(const nlohmann::json& j) {
+  auto at = [&j](const char* key) {
+    return j.is_object() && j.contains(key) ? json_real(j[key]) : stats::kNaN;
+  };
+  return {at("mean"), at("ci_low"), at("ci_high")};
+}
+
 void write_atomically(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
   host::write_file_atomic(path, text);

@@ -13,6 +13,9 @@ namespace lithe::study::detail {
 // A measure in results.json: NaN (not measured) as null, and back.
 nlohmann::ordered_json json_number(double v);
 double json_real(const nlohmann::json& v);
+// An estimate as results.json writes it, {mean, ci_low, ci_high}, and back (absent keys NaN).
+nlohmann::ordered_json estimate_json(const stats::Estimate& e);
+stats::Estimate estimate_of(const nlohmann::json& j);
 
 // Makes `path`'s folder and writes `text` there with host::write_file_atomic: complete or
 // absent, synced; a failure is a host::WriteError naming the file and the OS error.

@@ -151,7 +151,8 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
     const auto* cache = dynamic_cast<const CachedEncoder*>(encoder.get());
     auto trace = opt.trace ? std::make_shared<detail::StepTrace>(dir / "steps.csv") : nullptr;
     RegistryEnvSource envs(reg, spec.simulator, activity, trace);
-    auto learner = reg.make_learner(p.reference ? kReferenceLearner : spec.learner.name, p.learner);
+    auto learner = reg.make_learner(
+        p.study == Phase::reference ? kReferenceLearner : spec.learner.name, p.learner);
     if (transfer) learner->init_from(p.source_policy, *p.init_options);
     Recorder recorder(dir / "episodes.csv", p.label, p.budget.max_episodes, opt.progress != nullptr,
                       cache);
@@ -192,7 +193,8 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
                           {"episode_metrics", recorder.metric_sums()},
                           {"wall_seconds", seconds}};
     if (transfer) result["source_policy_checksum"] = p.id.source_checksum;
-    if (p.reference) result["planner"] = reference_plan(spec, reg, activity, p.id.seed);
+    if (p.study == Phase::reference)
+      result["planner"] = reference_plan(spec, reg, activity, p.id.seed);
     host::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
     return job_summary(result, false, redone);
   } catch (const std::exception& e) {
@@ -254,7 +256,8 @@ class Collector {
     StudyOutcome& outcome = st.outcome;
     if (!o.ok && is_interrupted(o)) {
       outcome.interrupted = true;
-      if (!p.reference) ++outcome.runs_interrupted;  // the learner's runs only, as runs_total
+      if (p.study != Phase::reference)
+        ++outcome.runs_interrupted;  // the learner's runs only, as runs_total
       return;
     }
     if (!o.ok) {
@@ -264,7 +267,7 @@ class Collector {
       return;
     }
     const auto j = nlohmann::json::parse(o.summary);
-    if (p.reference) {
+    if (p.study == Phase::reference) {
       ++(j.value("reused", false) ? outcome.references_resumed : outcome.references_done);
       st.references.push_back(reference_of(p, j));
       return;

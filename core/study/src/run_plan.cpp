@@ -82,7 +82,6 @@ std::vector<RunPlan> plan_references(const Spec& spec, const fs::path& out,
     p.budget = Budget{spec.train.steps, spec.train.episodes};
     p.keep_policy = false;
     p.blocks = &blocks;
-    p.reference = true;
     set_identity(p, digest, "reference/" + choice->label, choice->label, 0,
                  static_cast<int64_t>(spec.seed));
     p.label = "reference " + choice->label;
@@ -157,7 +156,7 @@ std::vector<RunPlan> plan_transfer(const Spec& spec, const std::vector<std::stri
 nlohmann::json inputs_of(const RunPlan& p) {
   return run_inputs(*p.blocks,
                     RunInputsOf{p.activity->label, p.learner, p.id.seed, p.budget.max_episodes,
-                                p.budget.max_steps, p.init_options, p.reference});
+                                p.budget.max_steps, p.init_options, p.study == Phase::reference});
 }
 
 StudyPlan plan_study(const Spec& spec, const host::Registry& reg, const fs::path& out,

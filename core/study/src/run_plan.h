@@ -35,7 +35,6 @@ struct RunPlan {
   std::string label;                     // for progress lines
   bool keep_policy = true;               // keep_policies (docs/specs.md)
   const InputBlocks* blocks = nullptr;   // the study's (StudyPlan::blocks)
-  bool reference = false;                // the random learner (unmasked), then the planner
 };
 
 // The run's inputs (run_inputs.h), as its result.json records them.
