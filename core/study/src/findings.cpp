@@ -215,8 +215,8 @@ void falling_row(const json& results, std::vector<Row>& rows) {
   rows.push_back(r);
 }
 
-// The study's size: "93 scratch activities, 8556 measured (source, target) pairs of 93 sources
-// and 93 targets".
+// The study's size: "93 scratch activities, 7636 measured (source, target) pairs of 93 sources
+// and 83 targets" (pairs with a ratio at the first window).
 std::string study_size(const json& results) {
   const json& t = results.value("transfer", json::object());
   const size_t activities = results.value("scratch", json::object()).size();
