@@ -22,8 +22,11 @@
 #     - {name: bert, label: simcse, checkpoint: /path/to/sup-simcse-bert-base-uncased}
 #     - {name: wordnet}
 #
-# A DistilBERT
-# policy runs its forward pass on every state text: docs/benchmarks.md has its cost.
+# A DistilBERT policy runs its forward pass on every distinct state text: about 2 hours on the
+# 2-core machine with `precision: int8`, 6 in fp32. With `text_unit: sentence` in the encoder's
+# line it reads each fact on its own and a state as the mean of its facts' vectors (another
+# representation: docs/encoders.md), once per distinct fact: minutes. docs/benchmarks.md, "A
+# bert policy encoder", has both figures.
 lithe: 1
 name: paper
 seed: 0

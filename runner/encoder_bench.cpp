@@ -16,6 +16,7 @@
 #include "cli.h"
 #include "encoder_choice.h"
 #include "lithe/activity/catalog.h"
+#include "lithe/host/sentence_encoder.h"
 #include "lithe/runner/bench_loop.h"
 #include "lithe/sdk/cpu_clock.h"
 #include "lithe/sdk/encoder_cache.h"
@@ -228,10 +229,10 @@ nlohmann::json cache_run(Context& ctx, const EncoderBenchArgs& a, PassTimer& tim
   std::erase(cached.params, std::string("cache_size=0"));
   auto with_cache = make_encoder(ctx, cached);
   if (with_cache->needs_fit()) with_cache->fit(timed.views.data(), timed.views.size());
-  auto* c = dynamic_cast<CachedEncoder*>(with_cache.get());
+  const auto* c = host::encoder_cache(*with_cache);
   if (!c) return nullptr;
   size_t passes = 0;
-  const double seconds = timed(*c, a.batches.back(), 2, passes);
+  const double seconds = timed(*with_cache, a.batches.back(), 2, passes);
   const auto st = c->stats();
   return {{"passes", passes},
           {"texts_per_second", double(passes * timed.views.size()) / seconds},

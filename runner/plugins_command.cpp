@@ -37,7 +37,7 @@ nlohmann::json specs_json(const std::vector<ParamSpec>& specs) {
     };
     if (s.min) j["min"] = bound(*s.min);
     if (s.max) j["max"] = bound(*s.max);
-    if (study::is_path_param(s))
+    if (host::is_path_param(s))
       j["path"] = true;  // a file or folder: relative to the spec's folder
     out.push_back(std::move(j));
   }
@@ -68,7 +68,7 @@ void print_specs(std::ostream& os, const std::vector<ParamSpec>& specs, const st
     }
     // inclusive bounds, as check_param applies them
     if (s.min || s.max) os << "  in " << param_range_text(s);
-    if (study::is_path_param(s)) os << "  (path)";
+    if (host::is_path_param(s)) os << "  (path)";
     os << "\n" << indent << "  " << s.doc << "\n";
   }
 }

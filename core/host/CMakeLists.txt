@@ -3,6 +3,7 @@ add_library(lithe_host STATIC
   src/files.cpp
   src/library.cpp
   src/registry.cpp
+  src/sentence_encoder.cpp
   src/sha256.cpp
   src/spec_error.cpp
   src/yaml_load.cpp

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "bind.h"
+#include "lithe/host/sentence_encoder.h"
 #include "lithe/host/yaml_params.h"
 #include "lithe/sdk/encoder_cache.h"
 #include "lithe/study/executor.h"
@@ -50,7 +51,7 @@ py::array_t<float> encode(EncoderCore& e, const std::vector<std::string>& texts)
 
 py::dict cache_stats(const EncoderCore& e) {
   py::dict d;
-  if (const auto* c = dynamic_cast<const CachedEncoder*>(e.encoder.get())) {
+  if (const auto* c = lithe::host::encoder_cache(*e.encoder)) {
     const auto s = c->stats();
     d["hits"] = s.hits, d["misses"] = s.misses, d["size"] = s.size, d["capacity"] = s.capacity;
   }

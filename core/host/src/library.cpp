@@ -1,5 +1,8 @@
 #include "lithe/host/library.h"
 
+#include "lithe/host/sentence_encoder.h"
+
+#include <algorithm>
 #include <boost/dll/library_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <fstream>
@@ -242,18 +245,32 @@ std::shared_ptr<PluginLibrary> PluginLibrary::check_descriptor(const lithe_plugi
   self->init_from_options_ =
       read_specs(file, d->init_from_options, d->n_init_from_options, "init_from option");
   if (self->kind_ == Kind::Encoder) {
-    // The host caches every encoder's vectors (lithe/sdk/encoder_cache.h); the cache's size is
-    // a parameter of each encoder, so specs and `lithe plugins` show it where users look.
-    for (const char* reserved :
-         {kEncoderCacheParam, kEncoderCacheSharedParam, kEncoderCacheFolderParam})
+    // The host caches every encoder's vectors (lithe/sdk/encoder_cache.h) and can encode a
+    // text by its sentences (lithe/host/sentence_encoder.h); both are parameters of each
+    // encoder, so specs and `lithe plugins` show them where users look.
+    for (const char* reserved : {kEncoderCacheParam, kEncoderCacheSharedParam,
+                                 kEncoderCacheFolderParam, kEncoderTextUnitParam})
       if (seen.count(reserved))
         throw LoadError(file, std::string("parameter '") + reserved +
-                                  "' is reserved: the host caches every encoder's vectors");
+                                  "' is reserved: the host adds it to every encoder");
     self->params_.push_back(encoder_cache_param());
     self->params_.push_back(encoder_cache_shared_param());
     self->params_.push_back(encoder_cache_folder_param());
+    self->params_.push_back(encoder_text_unit_param());
   }
   return self;
+}
+
+bool is_path_param(const ParamSpec& spec) {
+  if (spec.type != ParamType::String && spec.type != ParamType::StringList) return false;
+  static const std::vector<std::string> names{"categories", "folders", "taxonomy", "checkpoint",
+                                              "database"};
+  static const std::vector<std::string> suffixes{"_path", "_file", "_folder", "_dir"};
+  const std::string& n = spec.name;
+  return std::find(names.begin(), names.end(), n) != names.end() ||
+         std::any_of(suffixes.begin(), suffixes.end(), [&](const std::string& s) {
+           return n.size() > s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0;
+         });
 }
 
 }  // namespace lithe::host

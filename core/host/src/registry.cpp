@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "lithe/host/files.h"
+#include "lithe/host/sentence_encoder.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/detail/c_views.h"
 #include "lithe/sdk/detail/proxy.h"
@@ -46,6 +47,13 @@ std::string file_signature(const fs::path& path) {
     s += f.string() + " " + std::to_string(fs::file_size(f)) + " " +
          std::to_string(fs::last_write_time(f).time_since_epoch().count()) + "\n";
   return s;
+}
+
+// Whether `lib`'s parameter `name` names a file or folder (is_path_param).
+bool names_path(const PluginLibrary& lib, const std::string& name) {
+  const auto& specs = lib.params();
+  return std::any_of(specs.begin(), specs.end(),
+                     [&](const ParamSpec& s) { return s.name == name && is_path_param(s); });
 }
 
 // The ISA variant of a plugin built with ISA_VARIANTS that this process loaded
@@ -267,16 +275,21 @@ std::unique_ptr<Encoder> Registry::make_encoder(std::string_view name, const Par
   auto* self = create_raw<lithe_encoder_api, lithe_encoder>(*lib, full);
   auto proxy = std::make_unique<bridge::EncoderProxy>(
       owned(lithe_encoder_ref{self, lib->api<lithe_encoder_api>()}, lib), lib->label());
-  const auto cache = full.get_int(kEncoderCacheParam);
-  if (cache == 0) return proxy;
-  const bool shared = full.get_bool(kEncoderCacheSharedParam) && !proxy->needs_fit();
-  auto store = shared ? encoding_store(*lib, full, proxy->dim()) : nullptr;
-  return std::make_unique<CachedEncoder>(std::move(proxy), static_cast<size_t>(cache),
-                                         std::move(store));
+  std::unique_ptr<Encoder> encoder = std::move(proxy);
+  if (const auto cache = full.get_int(kEncoderCacheParam); cache > 0) {
+    const bool shared = full.get_bool(kEncoderCacheSharedParam) && !encoder->needs_fit();
+    auto store = shared ? encoding_store(*lib, full, encoder->dim()) : nullptr;
+    encoder = std::make_unique<CachedEncoder>(std::move(encoder), static_cast<size_t>(cache),
+                                              std::move(store));
+  }
+  // Sentences go through the cache one by one: a fact's vector serves every state it is in.
+  if (full.get_string(kEncoderTextUnitParam) == "sentence")
+    encoder = std::make_unique<SentenceEncoder>(std::move(encoder));
+  return encoder;
 }
 
 // The key of an encoder configuration: the library, its version, every parameter, and the
-// content checksum of every file or folder a string parameter names (a checkpoint replaced by
+// content checksum of every file or folder a path parameter names (a checkpoint replaced by
 // another under the same name is another configuration).
 std::shared_ptr<EncodingStore> Registry::encoding_store(const PluginLibrary& lib,
                                                         const Params& full, size_t dim) const {
@@ -285,12 +298,15 @@ std::shared_ptr<EncodingStore> Registry::encoding_store(const PluginLibrary& lib
                     " dim " + std::to_string(dim);
   for (const auto& [name, value] : full.values()) {
     if (name == kEncoderCacheParam || name == kEncoderCacheSharedParam ||
-        name == kEncoderCacheFolderParam)
-      continue;  // how vectors are kept, not which
+        name == kEncoderCacheFolderParam || name == kEncoderTextUnitParam)
+      continue;  // how vectors are kept or which texts are asked for, not a text's vector
     key += "\n" + name + "=" + param_to_string(value);
+    // Only a path parameter's file enters by content: `precision: fp32` is a value even when
+    // the working folder holds a study's output folder called fp32 (whose changing content
+    // once gave every run a store of its own).
     const auto* text = std::get_if<std::string>(&value);
     std::error_code ec;
-    if (!text || text->empty() || !fs::exists(*text, ec)) continue;
+    if (!text || text->empty() || !names_path(lib, name) || !fs::exists(*text, ec)) continue;
     const std::string path = fs::absolute(*text, ec).lexically_normal().string();
     auto& [signature, digest] = stores_->digests[path];
     if (std::string now = file_signature(path); now != signature) {

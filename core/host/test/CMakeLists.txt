@@ -3,6 +3,7 @@
 # them (they load real and broken plugins).
 lithe_add_test(host_test loader_test.cpp yaml_params_test.cpp yaml_load_test.cpp checksum_test.cpp
                param_table_test.cpp bridge_test.cpp bridge_errors_test.cpp encoder_cache_test.cpp
+               sentence_encoder_test.cpp
                descriptor_replay_test.cpp
                LIBS lithe_host lithe_sdk_testing)
 target_compile_definitions(host_test PRIVATE LITHE_FIXTURE_DIR="${LITHE_FIXTURE_DIR}"

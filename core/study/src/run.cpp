@@ -8,6 +8,7 @@
 
 #include "folder_spec.h"
 #include "lithe/host/files.h"
+#include "lithe/host/sentence_encoder.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/encoder_cache.h"
 #include "lithe/study/executor.h"
@@ -148,7 +149,7 @@ std::string do_run(const RunPlan& p, const Spec& spec, const host::Registry& reg
     if (transfer && p.source_policy.empty()) throw Error(p.no_source);
     const ActivityData activity = load_activity(reg, *p.activity, taxonomy);
     auto encoder = reg.make_encoder(spec.encoder.name, spec.encoder.params);
-    const auto* cache = dynamic_cast<const CachedEncoder*>(encoder.get());
+    const auto* cache = host::encoder_cache(*encoder);
     auto trace = opt.trace ? std::make_shared<detail::StepTrace>(dir / "steps.csv") : nullptr;
     RegistryEnvSource envs(reg, spec.simulator, activity, trace);
     auto learner = reg.make_learner(
@@ -308,7 +309,7 @@ void add_similarity(const Spec& spec, const host::Registry& reg, const activity:
     try {
       auto enc = reg.make_encoder(e.plugin.name, e.plugin.params);
       SimilarityMatrix m{e.label, names, cosine_similarity(*enc, texts)};
-      if (const auto* cache = dynamic_cast<const CachedEncoder*>(enc.get())) {
+      if (const auto* cache = host::encoder_cache(*enc)) {
         const CachedEncoder::Stats s = cache->stats();
         results.cache.similarity[e.label] = CacheCount{e.plugin.name, 1, s.hits, s.misses};
       }

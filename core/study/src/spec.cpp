@@ -9,6 +9,7 @@
 
 #include "activity_rules.h"
 #include "lithe/host/files.h"
+#include "lithe/host/library.h"
 #include "lithe/host/spec_error.h"
 #include "lithe/sdk/suggest.h"
 #include "lithe/study/activities.h"
@@ -130,28 +131,12 @@ std::string resolved_path(const host::YamlDoc& doc, const YAML::Node& n, const s
   return p.string();
 }
 
-}  // namespace
-
-bool is_path_param(const ParamSpec& spec) {
-  if (spec.type != ParamType::String && spec.type != ParamType::StringList) return false;
-  static const std::vector<std::string> names{"categories", "folders", "taxonomy", "checkpoint",
-                                              "database"};
-  static const std::vector<std::string> suffixes{"_path", "_file", "_folder", "_dir"};
-  const std::string& n = spec.name;
-  return std::find(names.begin(), names.end(), n) != names.end() ||
-         std::any_of(suffixes.begin(), suffixes.end(), [&](const std::string& s) {
-           return n.size() > s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0;
-         });
-}
-
-namespace {
-
 // Parameters that name files or folders: a relative value is relative to the spec's folder.
 void resolve_path_params(const host::YamlDoc& doc, const YAML::Node& n, const std::string& key,
                          const std::vector<ParamSpec>& specs, Params& params) {
   for (const ParamSpec& spec : specs) {
     const std::string& name = spec.name;
-    if (!is_path_param(spec) || !params.has(name) || !n[name]) continue;
+    if (!host::is_path_param(spec) || !params.has(name) || !n[name]) continue;
     const std::string where = key + "." + name;
     if (const auto* one = std::get_if<std::string>(&params.at(name))) {
       params.set(name, resolved_path(doc, n[name], where, *one));
@@ -789,7 +774,7 @@ std::vector<PathChecksum> path_checksums(const PluginChoice& c, Kind kind,
   };
   std::vector<PathChecksum> out;
   for (const ParamSpec& spec : specs) {
-    if (!is_path_param(spec)) continue;
+    if (!host::is_path_param(spec)) continue;
     if (const auto* one = std::get_if<std::string>(&all.at(spec.name))) {
       if (!one->empty()) out.push_back({spec.name, *one, sum(*one)});
     } else if (const auto* many = std::get_if<std::vector<std::string>>(&all.at(spec.name))) {

@@ -15,14 +15,14 @@ namespace fs = std::filesystem;
 namespace {
 
 // A transfer study with ppo reading dense hashing vectors (so every state goes through the
-// cache), `cache` the encoder's cache_size (0: no cache at all).
-study::Spec cached_study(int cache) {
+// cache), `cache` the encoder's cache_size (0: no cache at all), `unit` its text_unit.
+study::Spec cached_study(int cache, const std::string& unit) {
   return test::spec_from_yaml(
       "lithe: 1\nname: shared_cache\nseed: 3\nstudy: transfer\n"
       "activities: [locking_every_window, cleaning_microwave_oven]\n"
       "simulator: {name: symbolic}\n"
       "encoder: {name: hashing, dim: 24, cache_size: " +
-          std::to_string(cache) +
+          std::to_string(cache) + ", text_unit: " + unit +
           "}\n"
           "learner: {name: ppo, n_steps: 64, batch_size: 32, n_epochs: 2, net_arch_pi: [16], "
           "net_arch_vf: [16], input: dense}\n"
@@ -54,12 +54,16 @@ std::map<std::string, std::string> learnt(const fs::path& out) {
 
 TEST_CASE("a study with the shared encoder cache gives the results of one with every cache off",
           "[study][cache][threads]") {
+  // By sentence, the cache holds sentences' vectors and a text's is their mean (text_unit).
+  const std::string unit = GENERATE(as<std::string>(), "text", "sentence");
+  INFO("text_unit " << unit);
   const fs::path off = test::fresh_dir("shared_cache_off"), on = test::fresh_dir("shared_cache_on");
   study::RunOptions opt;
   opt.out = off;
-  REQUIRE(study::run_study(cached_study(0), test::fixture_registry(), opt).failures.empty());
+  REQUIRE(study::run_study(cached_study(0, unit), test::fixture_registry(), opt).failures.empty());
   opt.out = on;
-  REQUIRE(study::run_study(cached_study(4096), test::fixture_registry(), opt).failures.empty());
+  REQUIRE(
+      study::run_study(cached_study(4096, unit), test::fixture_registry(), opt).failures.empty());
   const auto want = learnt(off), got = learnt(on);
   REQUIRE(want.size() > 20);
   CHECK(got.size() == want.size());

@@ -397,6 +397,30 @@ TEST_CASE("bert encoder: the host shares a cache per checkpoint content, not per
   fs::remove_all(dir);
 }
 
+TEST_CASE("bert encoder: a value that happens to name a folder is not keyed by its content",
+          "[encoder][bert][cache]") {
+  // A study run from a folder holding its output folder "mean" (or "int8", "fp32"): pooling is
+  // a value, not a path, so the folder's changing content must not give each run its own store.
+  const auto plugin = lithe::host::test::plugin_under_test();
+  const fs::path dir = fs::absolute(scratch_copy("tiny_distilbert", "value_names_folder"));
+  const fs::path work = dir.parent_path() / "value_names_folder_work", back = fs::current_path();
+  fs::create_directories(work / "mean");
+  fs::current_path(work);
+  auto store_of = [&] {
+    auto enc = plugin.make_encoder("bert", params(dir, "mean"));
+    auto* cached = dynamic_cast<lithe::CachedEncoder*>(enc.get());
+    REQUIRE(cached != nullptr);
+    return cached->store();
+  };
+  const lithe::EncodingStore* first = store_of();
+  std::ofstream(work / "mean" / "episodes.csv") << "a run wrote this\n";
+  const lithe::EncodingStore* second = store_of();
+  fs::current_path(back);
+  CHECK(second == first);
+  fs::remove_all(work);
+  fs::remove_all(dir);
+}
+
 namespace {
 
 // The fixtures' texts through both precisions: the largest difference of an element and the

@@ -1,6 +1,8 @@
 #include "lithe/testing/conformance.h"
 
+#include <unistd.h>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -429,8 +431,12 @@ Report check_learner(const std::function<std::unique_ptr<Learner>()>& make, EnvS
     Action a2 = learner->act(s, first.observation, first.info, encoder, true);
     r.expect(a == a2, "deterministic act differs between two calls");
 
-    const std::string path =
-        (std::filesystem::path(opt.scratch_dir) / "lithe_conformance_policy.bin").string();
+    // A name of this process and call: test processes run in parallel in one scratch folder.
+    static std::atomic<int> calls{0};
+    const std::string path = (std::filesystem::path(opt.scratch_dir) /
+                              ("lithe_conformance_policy_" + std::to_string(::getpid()) + "_" +
+                               std::to_string(calls++) + ".bin"))
+                                 .string();
     learner->save(path);
     auto loaded = make();
     loaded->load(path);

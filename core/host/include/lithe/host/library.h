@@ -67,6 +67,13 @@ class PluginLibrary {
   mutable std::string digest_;
 };
 
+// Whether a plugin parameter names files or folders: a string (list) called categories, folders,
+// taxonomy, checkpoint or database, or ending in _path, _file, _folder or _dir (the convention
+// third-party plugins follow; docs/new_plugin.md). A spec's relative value is relative to the
+// spec's folder, a study records a checksum of what it names, and an encoder's shared cache is
+// keyed by that checksum.
+bool is_path_param(const ParamSpec& spec);
+
 }  // namespace lithe::host
 
 #endif  // LITHE_HOST_LIBRARY_H_

@@ -178,12 +178,6 @@ std::vector<std::string> spec_plugin_paths(const host::YamlDoc& doc);
 // Reads and checks a spec: keys, types, plugins (by kind), parameters, activity names.
 Spec load_spec(const host::YamlDoc& doc, const host::Registry& registry);
 
-// Whether a plugin parameter names files or folders: a string (list) called categories, folders,
-// taxonomy, checkpoint or database, or ending in _path, _file, _folder or _dir (the convention
-// third-party plugins follow; docs/new_plugin.md). A spec's relative value is relative to the
-// spec's folder, and a study records a checksum of what it names.
-bool is_path_param(const ParamSpec& spec);
-
 // A file or folder a plugin's path parameter names, and its checksum
 // (host::checksum: sha256 of the file, or of a folder's sha256sum listing).
 struct PathChecksum {
