@@ -31,8 +31,10 @@ std::vector<std::string_view> split_sentences(std::string_view text) {
   };
   for (size_t i = 0; i < text.size(); ++i) {
     const bool full_stop = text[i] == '.' && (i + 1 == text.size() || is_space(text[i + 1]));
-    if (full_stop) emit(i + 1);
-    else if (text[i] == '\n') emit(i);
+    if (full_stop)
+      emit(i + 1);
+    else if (text[i] == '\n')
+      emit(i);
   }
   emit(text.size());
   if (out.empty()) out.push_back(text);

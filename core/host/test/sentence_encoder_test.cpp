@@ -94,7 +94,8 @@ TEST_CASE("sentence encoder: text_unit=sentence from the registry, cached or not
   lithe::host::Registry reg;
   reg.scan({LITHE_PLUGIN_DIR});
   const auto& specs = reg.find(lithe::Kind::Encoder, "hashing")->params();
-  CHECK(std::any_of(specs.begin(), specs.end(), [](const auto& s) { return s.name == "text_unit"; }));
+  CHECK(
+      std::any_of(specs.begin(), specs.end(), [](const auto& s) { return s.name == "text_unit"; }));
   lithe::Params sentence, uncached;
   sentence.set("text_unit", std::string("sentence"));
   uncached = sentence;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "lithe/study/stats.h"
 #include "report_util.h"
 
 namespace lithe::study::detail {
@@ -75,9 +76,8 @@ std::string within_targets(const Analysis& a, const std::string& e, const std::s
     below += c.spearman.high < 0;
   }
   if (rho.empty()) return "";
-  std::sort(rho.begin(), rho.end());
   const size_t n = rho.size();
-  const double median = n % 2 ? rho[n / 2] : (rho[n / 2 - 1] + rho[n / 2]) / 2;
+  const double median = stats::quantile(std::move(rho), 0.5);
   return "; within each target (" + std::to_string(n) +
          " targets, its sources' pairs): median rho " + fixed(median, 2) + ", " +
          std::to_string(above) + " with an interval above 0 and " + std::to_string(below) +
